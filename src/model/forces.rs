@@ -1,0 +1,375 @@
+//! Quadrature over each track's contact, the stress resultants and the equations of motion
+//! (A7–A9, A46–A49, A56–A58), generic over [`Real`] so that one code path gives values and
+//! exact Jacobians.
+//!
+//! Each track's contact `[-L/2, L/2]` is cut into panels at every point where an integrand
+//! is not smooth: the tension-segment ends `±(L/2 - l)`, the hull ICR `X_I` (where the
+//! lateral slip changes sign), the points where the normal stress crosses zero (lift-off),
+//! and a geometric grading about `X_I` down to the smallest feature scale of the slip field
+//! (the track ICR offset `|C_j|`, `w_eps/|r|`, and `1/(Lambda |r|)` while the dynamic
+//! cohesion is not saturated). Each panel gets an `n`-point Gauss–Legendre rule.
+
+use super::normal::{self, Linear};
+use super::shear;
+use super::soil;
+use super::solution::outer_track;
+use super::tension;
+use super::{Model, NodeSample, Real, SIDE};
+
+/// Ratio of successive panel sizes in the grading about the hull ICR.
+const GRADING: f64 = 3.0;
+/// The smallest graded panel, as a fraction of `L`: below it a feature contributes less
+/// than about 1e-6 of a force.
+const MIN_SCALE: f64 = 1e-6;
+/// Most breakpoints on one track.
+const MAX_BREAKS: usize = 64;
+
+/// Everything the stress field depends on at one instant.
+#[derive(Clone, Copy, Debug)]
+pub struct Inputs<T> {
+    /// Track speeds `V_j`, `[left, right]`, m/s.
+    pub speed: [T; 2],
+    /// Body-frame CG velocity forward, m/s.
+    pub v_x: T,
+    /// Body-frame CG velocity to the left, m/s.
+    pub v_y: T,
+    /// Yaw rate, rad/s.
+    pub r: T,
+    /// Body-frame CG acceleration `(a_x, a_y)` (A44), m/s^2 (load transfer).
+    pub accel: (T, T),
+    /// Yaw angle `psi`, rad (orientation on a slope: `chi = chi_0 + psi`).
+    pub psi: T,
+    /// Track tensions `T_j` assumed for the relief, `[left, right]`, N.
+    pub tension: [T; 2],
+}
+
+/// The stress resultants of one track.
+#[derive(Clone, Copy, Debug)]
+pub struct TrackForces<T> {
+    /// `D ∫ tau_x dX` (A10: the track tension), N.
+    pub traction: T,
+    /// `D ∫ tau_y dX`, N.
+    pub lateral: T,
+    /// `D ∫ [(X - C_X) tau_y - s_j (B/2) tau_x] dX`, yaw moment about the CG, N m.
+    pub moment: T,
+    /// `D ∫ (tau_x w_x + tau_y w_y) dX`, slip dissipation, W.
+    pub dissipation: T,
+    /// Normal load `N_j`, N.
+    pub normal_load: T,
+    /// `f_r N_j sgn(V_j)`, N.
+    pub rolling: T,
+    /// Longitudinal slip `w_x,j`, m/s.
+    pub slip_long: T,
+    /// Least normal stress before clamping, Pa.
+    pub min_normal_stress: f64,
+}
+
+/// The resultants of both tracks and the net generalised forces on the hull.
+#[derive(Clone, Copy, Debug)]
+pub struct Resultants<T> {
+    /// Per track, `[left, right]`.
+    pub tracks: [TrackForces<T>; 2],
+    /// Net longitudinal force (A47/A56): traction - rolling resistance + `W g_x`, N.
+    pub force_x: T,
+    /// Net lateral force (A48/A57): `Σ D ∫ tau_y + W g_y`, N.
+    pub force_y: T,
+    /// Net yaw moment about the CG (A49/A58), N m.
+    pub moment_z: T,
+    /// Along-slope gravity per unit weight `(g_x, g_y)`.
+    pub gravity: (T, T),
+}
+
+/// Smoothed sign for the rolling resistance, `V / sqrt(V^2 + v0^2)`, with
+/// `v0 = 10 w_eps`: the paper has no sign (forward running only); this keeps the equations
+/// continuous as a track speed passes through zero and differs from `sgn` by under 1e-6
+/// above 1 m/s.
+#[inline]
+pub fn rolling_sign<T: Real>(speed: T, w_eps: f64) -> T {
+    let v0 = 10.0 * w_eps;
+    speed / (speed * speed + v0 * v0).sqrt()
+}
+
+/// Evaluates the stress field of both tracks and its resultants.
+///
+/// When `sink` is given, the per-node data of each track are appended to it
+/// (`sink[j]`, rear to front), in `f64`.
+#[allow(clippy::too_many_lines)]
+pub fn evaluate<T: Real>(
+    model: &Model,
+    inp: &Inputs<T>,
+    mut sink: Option<&mut [Vec<NodeSample>; 2]>,
+) -> Resultants<T> {
+    let veh = &model.vehicle;
+    let opt = &model.options;
+    let l = veh.contact_length;
+    let half = 0.5 * l;
+    let d = veh.track_width;
+    let w_eps = opt.slip_regularisation;
+    let q0 = veh.weight / (d * l);
+    let (h, b, c_x) = (veh.cg_height / l, veh.tread / l, veh.cg_offset / l);
+    let cos_eta = model.ground.slope.cos();
+    let gravity = normal::slope_gravity(model.ground.slope, inp.psi + model.ground.aspect);
+    let f = (inp.accel.0 / opt.gravity, inp.accel.1 / opt.gravity);
+    let beta = veh.road_wheel_spacing / l;
+
+    let slip =
+        [0, 1].map(|j| super::slip::slip_long(inp.speed[j], inp.v_x, inp.r, SIDE[j], veh.tread));
+
+    // Tension relief (A10–A24).
+    let outer = outer_track(inp.r.re(), [inp.speed[0].re(), inp.speed[1].re()]);
+    let inner_nonneg = slip[1 - outer].re() >= 0.0;
+    let loads = tension::end_loads(
+        opt.tension,
+        inp.tension,
+        veh.approach_angle.sin(),
+        veh.departure_angle.sin(),
+        outer == super::LEFT,
+        inner_nonneg,
+    );
+    let a_coef = tension::shared_slope(&loads, beta);
+    let q = 1.0 / (d * l);
+
+    let r_re = inp.r.re();
+    let x_icr = if r_re.abs() > 0.0 {
+        Some(-inp.v_y / inp.r + veh.cg_offset)
+    } else {
+        None
+    };
+
+    let mut out = [0, 1].map(|_| TrackForces {
+        traction: T::cst(0.0),
+        lateral: T::cst(0.0),
+        moment: T::cst(0.0),
+        dissipation: T::cst(0.0),
+        normal_load: T::cst(0.0),
+        rolling: T::cst(0.0),
+        slip_long: T::cst(0.0),
+        min_normal_stress: f64::INFINITY,
+    });
+
+    for j in 0..2 {
+        let side = SIDE[j];
+        let base = normal::base_stress(q0, cos_eta, h, b, c_x, side, gravity, f);
+        let rel = tension::relief(loads[j], a_coef, beta, q);
+        let pieces: [Linear<T>; 3] = [0, 1, 2].map(|k| Linear {
+            c0: base.c0 + rel[k].c0,
+            c1: base.c1 + rel[k].c1,
+        });
+        let seg_x = [beta - 0.5, 0.5 - beta];
+        let wx = slip[j];
+        let a2 = wx * wx;
+        let speed = inp.speed[j];
+        let speed_abs = speed.abs();
+
+        // Breakpoints.
+        let mut bp = [T::cst(0.0); MAX_BREAKS];
+        let push = |x: T, bp: &mut [T; MAX_BREAKS], nb: &mut usize| {
+            let xr = x.re();
+            if xr > -half && xr < half && *nb < MAX_BREAKS {
+                bp[*nb] = x;
+                *nb += 1;
+            }
+        };
+        bp[0] = T::cst(-half);
+        bp[1] = T::cst(half);
+        let mut nb = 2;
+        if beta < 0.5 {
+            push(T::cst(seg_x[0] * l), &mut bp, &mut nb);
+            push(T::cst(seg_x[1] * l), &mut bp, &mut nb);
+        } else {
+            push(T::cst(0.0), &mut bp, &mut nb);
+        }
+        // Lift-off points: roots of each linear piece inside its segment.
+        let seg_bounds = [(-0.5, seg_x[0]), (seg_x[0], seg_x[1]), (seg_x[1], 0.5)];
+        for (p, (lo, hi)) in pieces.iter().zip(seg_bounds) {
+            let c1 = p.c1.re();
+            if c1 != 0.0 {
+                let x0 = -p.c0.re() / c1;
+                if x0 > lo && x0 < hi {
+                    push(-p.c0 / p.c1 * l, &mut bp, &mut nb);
+                }
+            }
+        }
+        if let Some(xi) = x_icr {
+            let xi_re = xi.re();
+            let wx_abs = wx.re().abs();
+            let r_abs = r_re.abs();
+            let mut scale = (wx_abs / r_abs).max(w_eps / r_abs);
+            if model.soil.lambda * wx_abs < 40.0 && model.soil.lambda > 0.0 {
+                scale = scale.min(1.0 / (model.soil.lambda * r_abs));
+            }
+            scale = scale.max(MIN_SCALE * l);
+            push(xi, &mut bp, &mut nb);
+            let reach = (xi_re + half).max(half - xi_re);
+            let mut s = scale;
+            while s < reach && nb + 2 <= MAX_BREAKS {
+                push(xi + s, &mut bp, &mut nb);
+                push(xi - s, &mut bp, &mut nb);
+                s *= GRADING;
+            }
+        }
+        let bp = &mut bp[..nb];
+        bp.sort_by(|a, b| a.re().total_cmp(&b.re()));
+
+        // Entry point of a belt element (A40).
+        let x_entry = if speed.re() >= 0.0 { half } else { -half };
+        let entry_y = super::slip::slip_lat(inp.v_y, inp.r, T::cst(x_entry), veh.cg_offset);
+        let entry_w = (a2 + entry_y * entry_y).sqrt();
+
+        let mut acc = out[j];
+        for k in 0..nb - 1 {
+            let (xa, xb) = (bp[k], bp[k + 1]);
+            if xb.re() - xa.re() <= 1e-12 * l {
+                continue;
+            }
+            let mid = (xa + xb) * 0.5;
+            let hw = (xb - xa) * 0.5;
+            let mid_nd = mid.re() / l;
+            let seg = if mid_nd < seg_x[0] {
+                0
+            } else if mid_nd > seg_x[1] {
+                2
+            } else {
+                1
+            };
+            let piece = pieces[seg];
+            for (t, wgt) in model.gl_x.iter().zip(&model.gl_w) {
+                let x = mid + hw * *t;
+                let sigma = piece.at(x / l);
+                let wy = super::slip::slip_lat(inp.v_y, inp.r, x, veh.cg_offset);
+                let w2 = a2 + wy * wy;
+                let w = w2.sqrt();
+                acc.min_normal_stress = acc.min_normal_stress.min(sigma.re());
+                let in_contact = sigma.re() > 0.0;
+                let (tau, tau_max, jrate) = if in_contact {
+                    let tau_max = soil::strength(&model.soil, sigma, w);
+                    let jrate = shear::displacement_rate(
+                        speed,
+                        model.delta_i,
+                        half,
+                        x,
+                        a2,
+                        wy,
+                        w,
+                        entry_y,
+                        entry_w,
+                    );
+                    (
+                        soil::kondner_rate_form(tau_max, model.g_e, jrate, speed_abs),
+                        tau_max,
+                        jrate,
+                    )
+                } else {
+                    (T::cst(0.0), T::cst(0.0), T::cst(0.0))
+                };
+                let (dx, dy) = shear::direction(wx, wy, w2, w_eps);
+                let (tx, ty) = (tau * dx, tau * dy);
+                let dw = hw * (*wgt * d);
+                acc.traction += tx * dw;
+                acc.lateral += ty * dw;
+                acc.moment += ((x - veh.cg_offset) * ty - tx * (side * 0.5 * veh.tread)) * dw;
+                acc.dissipation += (tx * wx + ty * wy) * dw;
+                if let Some(s) = sink.as_deref_mut() {
+                    let jr = if in_contact {
+                        jrate.re()
+                    } else {
+                        shear::displacement_rate(
+                            speed,
+                            model.delta_i,
+                            half,
+                            x,
+                            a2,
+                            wy,
+                            w,
+                            entry_y,
+                            entry_w,
+                        )
+                        .re()
+                    };
+                    let sp = speed_abs.re();
+                    s[j].push(NodeSample {
+                        x: x.re(),
+                        weight: hw.re() * *wgt,
+                        normal_stress: sigma.re().max(0.0),
+                        normal_stress_raw: sigma.re(),
+                        slip: [wx.re(), wy.re()],
+                        displacement: (sp > 1e-12).then(|| jr / sp),
+                        strength: tau_max.re(),
+                        shear: [tx.re(), ty.re()],
+                    });
+                }
+            }
+        }
+        acc.normal_load = normal::normal_load(veh.weight, cos_eta, h, b, side, gravity.1, f.1);
+        acc.rolling = acc.normal_load * rolling_sign(speed, w_eps) * veh.rolling_resistance;
+        acc.slip_long = wx;
+        out[j] = acc;
+    }
+
+    let weight = veh.weight;
+    let force_x =
+        out[0].traction + out[1].traction - out[0].rolling - out[1].rolling + gravity.0 * weight;
+    let force_y = out[0].lateral + out[1].lateral + gravity.1 * weight;
+    let half_b = 0.5 * veh.tread;
+    let moment_z = out[0].moment + out[1].moment + (out[0].rolling - out[1].rolling) * half_b;
+    Resultants {
+        tracks: out,
+        force_x,
+        force_y,
+        moment_z,
+        gravity,
+    }
+}
+
+/// Evaluates the model at `inp` (values only) and collects everything each stage computed.
+///
+/// `time`, `pose` (`x, y, psi`) and `yaw_accel` are carried into the solution as given.
+#[must_use]
+pub fn solution(
+    model: &Model,
+    inp: &Inputs<f64>,
+    time: f64,
+    pose: [f64; 3],
+    yaw_accel: f64,
+) -> super::Solution {
+    let mut nodes = [Vec::new(), Vec::new()];
+    let res = evaluate(model, inp, Some(&mut nodes));
+    let power = super::power::track_power(model, &res, inp.speed);
+    let [nl, nr] = nodes;
+    let mk = |j: usize, nodes: Vec<NodeSample>| {
+        let t = &res.tracks[j];
+        super::TrackSolution {
+            speed: inp.speed[j],
+            slip_long: t.slip_long,
+            tension: t.traction,
+            lateral_force: t.lateral,
+            moment: t.moment,
+            normal_load: t.normal_load,
+            rolling_resistance: t.rolling,
+            min_normal_stress: t.min_normal_stress,
+            dissipation: t.dissipation,
+            power: power[j],
+            sprocket_power: t.traction * inp.speed[j],
+            nodes,
+        }
+    };
+    let veh = &model.vehicle;
+    super::Solution {
+        time,
+        velocity: [inp.v_x, inp.v_y],
+        yaw_rate: inp.r,
+        pose,
+        acceleration: [inp.accel.0, inp.accel.1],
+        yaw_accel,
+        slope_gravity: [res.gravity.0, res.gravity.1],
+        centres: super::slip::centres(
+            inp.v_x,
+            inp.v_y,
+            inp.r,
+            [res.tracks[0].slip_long, res.tracks[1].slip_long],
+            veh.tread,
+            veh.cg_offset,
+        ),
+        tracks: [mk(0, nl), mk(1, nr)],
+    }
+}

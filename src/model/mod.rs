@@ -1,0 +1,202 @@
+//! The physics core: the WES terrain–vehicle interaction model for steering (GL-82-4,
+//! Appendix A), restated in one signed frame (`shared/MODEL.md`).
+//!
+//! # The frame, written down once
+//!
+//! Body frame: x forward, y left, z up; origin at the geometric centre of the track–ground
+//! contact; the CG on the x axis at `C_X` (forward positive), at height `H`. Yaw rate `r`
+//! counter-clockwise positive (a left turn); `psi` the yaw angle in the world frame. Track
+//! `j` in `{left, right}` lies at `y_j = s_j B/2`, `s_left = +1`, `s_right = -1`. A track
+//! speed `V_j` is the speed of the belt relative to the hull, positive when the ground run
+//! moves rearward (driving the vehicle forward). "Outer" and "inner" (the paper's tracks 1
+//! and 2) are derived from the sign of `r`. The paper's yaw rate is `omega = -r`.
+//!
+//! # Layout
+//!
+//! [`Model`] holds validated parameters and never changes during a run; a [`State`] holds
+//! what does; the stages ([`soil`], [`normal`], [`tension`], [`slip`], [`shear`],
+//! [`forces`], [`power`]) are plain functions named after the report's equations; a
+//! [`Solution`] holds what each stage computed, for the renderer, the recorder and the CLI.
+
+pub mod forces;
+pub mod newton;
+pub mod normal;
+pub mod params;
+pub mod power;
+pub mod quad;
+pub mod real;
+pub mod shear;
+pub mod slip;
+pub mod soil;
+mod solution;
+pub mod steady;
+pub mod tension;
+
+pub use params::{Ground, Options, ParamError, Soil, TensionRule, Vehicle};
+pub use real::{Dual, Real};
+pub use solution::{NodeSample, Solution, TrackSolution};
+
+/// Index of the left track in `[left, right]` arrays.
+pub const LEFT: usize = 0;
+/// Index of the right track in `[left, right]` arrays.
+pub const RIGHT: usize = 1;
+/// Lateral sign `s_j` of each track: +1 left, -1 right.
+pub const SIDE: [f64; 2] = [1.0, -1.0];
+
+/// Turn direction of a steady turn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Turn {
+    /// Counter-clockwise seen from above (`r > 0`); the right track is outer.
+    Left,
+    /// Clockwise seen from above (`r < 0`); the left track is outer.
+    Right,
+}
+
+impl Turn {
+    /// Sign of the yaw rate: +1 left, -1 right.
+    #[must_use]
+    pub fn sign(self) -> f64 {
+        match self {
+            Self::Left => 1.0,
+            Self::Right => -1.0,
+        }
+    }
+    /// Index of the outer track.
+    #[must_use]
+    pub fn outer(self) -> usize {
+        match self {
+            Self::Left => RIGHT,
+            Self::Right => LEFT,
+        }
+    }
+    /// The spelling used on the command line and in scenes.
+    #[must_use]
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Self::Left => "left",
+            Self::Right => "right",
+        }
+    }
+}
+
+/// The immutable model: validated parameters and the constants derived from them.
+#[derive(Clone, Debug)]
+pub struct Model {
+    /// The vehicle.
+    pub vehicle: Vehicle,
+    /// The soil.
+    pub soil: Soil,
+    /// The ground.
+    pub ground: Ground,
+    /// Solver options.
+    pub options: Options,
+    /// Mass `m = W / g`, kg.
+    pub mass: f64,
+    /// Effective shear stiffness `G_e` (with the shear-box correction if enabled), Pa/m.
+    pub g_e: f64,
+    /// Initial shear displacement `Delta_I`, m.
+    pub delta_i: f64,
+    /// Gauss–Legendre nodes on `[-1, 1]`.
+    pub(crate) gl_x: Vec<f64>,
+    /// Gauss–Legendre weights.
+    pub(crate) gl_w: Vec<f64>,
+}
+
+impl Model {
+    /// Validates the parameters and derives the model constants.
+    ///
+    /// # Errors
+    /// The first parameter out of its valid range.
+    pub fn new(
+        vehicle: Vehicle,
+        soil: Soil,
+        ground: Ground,
+        options: Options,
+    ) -> Result<Self, ParamError> {
+        vehicle.validate()?;
+        soil.validate()?;
+        ground.validate()?;
+        options.validate()?;
+        let mass = vehicle.weight / options.gravity;
+        let g_e = if options.shear_box_correction {
+            soil.g * params::SHEAR_BOX_LENGTH / vehicle.contact_length
+        } else {
+            soil.g
+        };
+        let delta_i = options
+            .initial_displacement
+            .unwrap_or(vehicle.rolling_resistance * vehicle.contact_length);
+        let (gl_x, gl_w) = quad::gauss_legendre(options.nodes_per_panel);
+        Ok(Self {
+            vehicle,
+            soil,
+            ground,
+            options,
+            mass,
+            g_e,
+            delta_i,
+            gl_x,
+            gl_w,
+        })
+    }
+
+    /// The same model with other options (validated).
+    ///
+    /// # Errors
+    /// An option out of range.
+    pub fn with_options(&self, options: Options) -> Result<Self, ParamError> {
+        Self::new(
+            self.vehicle.clone(),
+            self.soil.clone(),
+            self.ground.clone(),
+            options,
+        )
+    }
+
+    /// The same model on other ground (validated).
+    ///
+    /// # Errors
+    /// The slope out of range.
+    pub fn with_ground(&self, ground: Ground) -> Result<Self, ParamError> {
+        Self::new(
+            self.vehicle.clone(),
+            self.soil.clone(),
+            ground,
+            self.options.clone(),
+        )
+    }
+}
+
+/// The motion of the vehicle at one instant: what the transient integrates and the steady
+/// solvers solve for.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct State {
+    /// Time, s.
+    pub time: f64,
+    /// World x of the CG, m.
+    pub x: f64,
+    /// World y of the CG, m.
+    pub y: f64,
+    /// Yaw angle `psi`, counter-clockwise from world x, rad.
+    pub psi: f64,
+    /// Body-frame CG velocity, forward, m/s.
+    pub v_x: f64,
+    /// Body-frame CG velocity, to the left, m/s.
+    pub v_y: f64,
+    /// Yaw rate `r`, counter-clockwise positive, rad/s.
+    pub r: f64,
+    /// Track tensions `T_j = D ∫ tau_x dX` of the last solution, `[left, right]`, N.
+    /// Carried so that a solve can start from them.
+    pub tension: [f64; 2],
+}
+
+impl State {
+    /// A state moving straight ahead at `speed` (m/s), at the world origin, heading along world x.
+    #[must_use]
+    pub fn straight(speed: f64) -> Self {
+        Self {
+            v_x: speed,
+            ..Self::default()
+        }
+    }
+}

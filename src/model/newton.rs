@@ -1,0 +1,173 @@
+//! Damped Newton iteration with exact Jacobians from dual numbers.
+
+use super::Dual;
+
+/// Outcome of a Newton solve.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NewtonReport<const N: usize> {
+    /// The best point found.
+    pub x: [f64; N],
+    /// Max-norm of the (scaled) residual there.
+    pub residual: f64,
+    /// Iterations taken.
+    pub iterations: usize,
+    /// Whether the residual met the tolerance.
+    pub converged: bool,
+}
+
+/// Solves `A x = b` in place by Gaussian elimination with partial pivoting; `None` when
+/// singular.
+#[must_use]
+pub fn solve_linear<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Option<[f64; N]> {
+    for c in 0..N {
+        let mut p = c;
+        for rr in c + 1..N {
+            if a[rr][c].abs() > a[p][c].abs() {
+                p = rr;
+            }
+        }
+        if a[p][c].abs() < 1e-300 || !a[p][c].is_finite() {
+            return None;
+        }
+        a.swap(c, p);
+        b.swap(c, p);
+        for rr in c + 1..N {
+            let f = a[rr][c] / a[c][c];
+            if f != 0.0 {
+                for k in c..N {
+                    a[rr][k] -= f * a[c][k];
+                }
+                b[rr] -= f * b[c];
+            }
+        }
+    }
+    let mut x = [0.0; N];
+    for c in (0..N).rev() {
+        let mut s = b[c];
+        for k in c + 1..N {
+            s -= a[c][k] * x[k];
+        }
+        x[c] = s / a[c][c];
+    }
+    x.iter().all(|v| v.is_finite()).then_some(x)
+}
+
+fn norm<const N: usize>(e: &[Dual<N>; N]) -> f64 {
+    e.iter().fold(0.0, |m, v| {
+        if v.re.is_finite() {
+            m.max(v.re.abs())
+        } else {
+            f64::INFINITY
+        }
+    })
+}
+
+/// Damped Newton on `f(x) = 0` from `x0`: full steps while they reduce the max-norm of the
+/// residual, halved (up to 30 times) otherwise; each component of a step is limited to
+/// `max_step[k]`. Stops when the residual is below `tol` or after `max_iter` iterations,
+/// returning the best point seen.
+pub fn newton<const N: usize>(
+    mut f: impl FnMut(&[Dual<N>; N]) -> [Dual<N>; N],
+    x0: [f64; N],
+    max_step: [f64; N],
+    tol: f64,
+    max_iter: usize,
+) -> NewtonReport<N> {
+    let lift = |x: &[f64; N]| -> [Dual<N>; N] {
+        let mut d = [Dual::<N>::var(0.0, 0); N];
+        for k in 0..N {
+            d[k] = Dual::var(x[k], k);
+        }
+        d
+    };
+    let mut x = x0;
+    let mut e = f(&lift(&x));
+    let mut r = norm(&e);
+    let mut iterations = 0;
+    while r > tol && iterations < max_iter {
+        iterations += 1;
+        let mut jac = [[0.0; N]; N];
+        let mut rhs = [0.0; N];
+        for i in 0..N {
+            jac[i] = e[i].du;
+            rhs[i] = -e[i].re;
+        }
+        let Some(mut dx) = solve_linear(jac, rhs) else {
+            break;
+        };
+        // Limit the step component-wise, keeping its direction.
+        let mut scale: f64 = 1.0;
+        for k in 0..N {
+            if dx[k].abs() > max_step[k] {
+                scale = scale.min(max_step[k] / dx[k].abs());
+            }
+        }
+        for v in &mut dx {
+            *v *= scale;
+        }
+        let mut lambda = 1.0;
+        let mut accepted = false;
+        for _ in 0..30 {
+            let mut xt = x;
+            for k in 0..N {
+                xt[k] += lambda * dx[k];
+            }
+            let et = f(&lift(&xt));
+            let rt = norm(&et);
+            if rt < r || rt <= tol {
+                x = xt;
+                e = et;
+                r = rt;
+                accepted = true;
+                break;
+            }
+            lambda *= 0.5;
+        }
+        if !accepted {
+            break;
+        }
+    }
+    NewtonReport {
+        x,
+        residual: r,
+        iterations,
+        converged: r <= tol,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Real;
+
+    #[test]
+    fn solves_a_nonlinear_system() {
+        // x^2 + y^2 = 4, x y = 1.
+        let rep = newton(
+            |v: &[Dual<2>; 2]| [v[0] * v[0] + v[1] * v[1] - 4.0, v[0] * v[1] - 1.0],
+            [2.0, 0.3],
+            [1.0, 1.0],
+            1e-13,
+            50,
+        );
+        assert!(rep.converged, "{rep:?}");
+        let [x, y] = rep.x;
+        assert!((x * x + y * y - 4.0).abs() < 1e-12 && (x * y - 1.0).abs() < 1e-12);
+        // The exp of a dual keeps working through the solver.
+        let rep = newton(
+            |v: &[Dual<1>; 1]| [v[0].exp() - 3.0],
+            [0.0],
+            [5.0],
+            1e-14,
+            50,
+        );
+        assert!((rep.x[0] - 3f64.ln()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn linear_solver_pivots() {
+        let a = [[0.0, 1.0], [1.0, 0.0]];
+        assert_eq!(solve_linear(a, [2.0, 3.0]), Some([3.0, 2.0]));
+        assert_eq!(solve_linear([[1.0, 2.0], [2.0, 4.0]], [1.0, 1.0]), None);
+    }
+}

@@ -1,0 +1,51 @@
+//! Power (A59–A61), sprocket power and the power identity (MODEL.md section 8).
+
+use super::forces::{Resultants, rolling_sign};
+use super::{Model, Solution};
+
+/// Power of track `j` (A59), W: slip dissipation plus rolling resistance,
+/// `P_j = D ∫ (tau_x w_x + tau_y w_y) dX + f_r N_j |V_j|`.
+///
+/// `|V_j|` is taken as `V_j sgn(V_j)` with the same smoothed sign as the equations of
+/// motion, so that `P_j - T_j V_j = f_r N_j sgn(V_j) w_x,j` holds exactly.
+#[must_use]
+pub fn track_power(model: &Model, res: &Resultants<f64>, speed: [f64; 2]) -> [f64; 2] {
+    let w_eps = model.options.slip_regularisation;
+    [0, 1].map(|j| {
+        let t = &res.tracks[j];
+        t.dissipation
+            + model.vehicle.rolling_resistance
+                * t.normal_load
+                * speed[j]
+                * rolling_sign(speed[j], w_eps)
+    })
+}
+
+/// Residual of the power identity of MODEL.md section 8, W:
+///
+/// `Σ T_j V_j - [Σ D ∫ tau·w + f_r Σ N_j sgn(V_j)(v_x - r s_j B/2) - W (g_x v_x + g_y v_y)
+///   + m (v_x dv_x/dt + v_y dv_y/dt) + I_z r dr/dt]`.
+///
+/// It vanishes whenever the three equations of motion hold, whatever the stress model: a
+/// check of the bookkeeping of forces, moments and power.
+#[must_use]
+pub fn identity_residual(model: &Model, sol: &Solution) -> f64 {
+    let veh = &model.vehicle;
+    let [vx, vy] = sol.velocity;
+    let r = sol.yaw_rate;
+    // dv/dt from the body-frame accelerations (A44): a_x = dv_x/dt - r v_y, a_y = dv_y/dt + r v_x.
+    let dvx = sol.acceleration[0] + r * vy;
+    let dvy = sol.acceleration[1] - r * vx;
+    let mut lhs = 0.0;
+    let mut rhs = 0.0;
+    for (j, t) in sol.tracks.iter().enumerate() {
+        lhs += t.tension * t.speed;
+        let side = super::SIDE[j];
+        rhs += t.dissipation + t.rolling_resistance * (vx - r * side * 0.5 * veh.tread);
+    }
+    let [gx, gy] = sol.slope_gravity;
+    rhs += -veh.weight * (gx * vx + gy * vy)
+        + model.mass * (vx * dvx + vy * dvy)
+        + veh.yaw_inertia * r * sol.yaw_accel;
+    lhs - rhs
+}

@@ -1,0 +1,346 @@
+//! Steady turns (MODEL.md section 9): `dv/dt = 0`, `dr/dt = 0`, so `a_x = -r v_y`,
+//! `a_y = r v_x`, solved for three ways of driving.
+//!
+//! The unknowns are always the two longitudinal slips `w_x,j`, one more kinematic unknown
+//! (`v_y`, or the side-slip angle `alpha`), and the two track tensions (the tension relief
+//! makes the normal stress depend on them, A10–A24). The slips enter through
+//! `w_x,j = s sinh(q_j)` with `s = 10 w_eps`: near zero slip the forces change by
+//! `tau_M`-sized amounts over slips of order `w_eps`, far from it over slips of order
+//! `|r| L`; in `q` both are of order one, so damped Newton from the no-slip kinematic
+//! guess (`q = 0`) converges in a handful of iterations.
+
+use super::forces::{self, Inputs};
+use super::newton::{self, NewtonReport};
+use super::{Dual, Model, Real, SIDE, Solution, Turn};
+
+/// Scaled residual (force / W, moment / (W L)) below which a steady state is converged.
+pub const TOLERANCE: f64 = 1e-10;
+const MAX_ITER: usize = 60;
+
+/// How a steady turn is driven.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SteadyDrive {
+    /// Both track speeds given, m/s; unknowns `(v_x, v_y, r)`.
+    Tracks {
+        /// Left track speed, m/s.
+        left: f64,
+        /// Right track speed, m/s.
+        right: f64,
+    },
+    /// Turning radius of the CG, speed and direction given (the paper's steady-state runs);
+    /// unknowns `(V_outer, V_inner, alpha)`.
+    Radius {
+        /// Radius of the CG path, m.
+        radius: f64,
+        /// Speed of the CG, m/s.
+        speed: f64,
+        /// Direction of the turn.
+        turn: Turn,
+    },
+    /// Steering ratio `epsilon = V_outer / V_inner`, speed and direction given; unknowns
+    /// `(V_inner, alpha, r)`.
+    Ratio {
+        /// Steering ratio, >= 1.
+        ratio: f64,
+        /// Speed of the CG, m/s.
+        speed: f64,
+        /// Direction of the turn.
+        turn: Turn,
+    },
+}
+
+/// A drive that cannot be solved for.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{parameter} = {value} is out of range: {requirement}")]
+pub struct DriveError {
+    /// The parameter.
+    pub parameter: &'static str,
+    /// Its value (SI).
+    pub value: f64,
+    /// The valid range.
+    pub requirement: &'static str,
+}
+
+impl SteadyDrive {
+    /// Checks the driving values.
+    ///
+    /// # Errors
+    /// The first value out of range.
+    pub fn validate(&self) -> Result<(), DriveError> {
+        let err = |parameter, value, requirement| {
+            Err(DriveError {
+                parameter,
+                value,
+                requirement,
+            })
+        };
+        match *self {
+            Self::Tracks { left, right } => {
+                for (p, v) in [("left track speed", left), ("right track speed", right)] {
+                    if !v.is_finite() || v.abs() > 100.0 {
+                        return err(p, v, "must be finite, |V| <= 100 m/s");
+                    }
+                }
+            }
+            Self::Radius { radius, speed, .. } => {
+                if !(radius.is_finite() && radius > 0.0) {
+                    return err("radius", radius, "must be a finite number > 0 m");
+                }
+                if !(speed.is_finite() && speed > 0.0 && speed <= 100.0) {
+                    return err("speed", speed, "must be in (0, 100] m/s");
+                }
+            }
+            Self::Ratio { ratio, speed, .. } => {
+                if !(ratio.is_finite() && (1.0..=1e3).contains(&ratio)) {
+                    return err(
+                        "steering ratio",
+                        ratio,
+                        "must be in [1, 1000] (outer over inner track speed; for counter-rotating tracks drive by track speeds)",
+                    );
+                }
+                if !(speed.is_finite() && speed > 0.0 && speed <= 100.0) {
+                    return err("speed", speed, "must be in (0, 100] m/s");
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// A steady state and how it was found.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Steady {
+    /// What every stage computed at the steady state.
+    pub solution: Solution,
+    /// Whether the residual met [`TOLERANCE`].
+    pub converged: bool,
+    /// Newton iterations.
+    pub iterations: usize,
+    /// Max-norm of the scaled residual.
+    pub residual: f64,
+    /// The solver's unknowns, for continuation.
+    pub(crate) unknowns: [f64; 5],
+}
+
+/// The steady solver found no solution; carries the best state it reached.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("no steady state converged: scaled residual {residual:.3e} after {iterations} iterations")]
+pub struct NotConverged {
+    /// The best state found (its `converged` is false).
+    pub best: Box<Steady>,
+    /// Its scaled residual.
+    pub residual: f64,
+    /// Iterations taken.
+    pub iterations: usize,
+}
+
+/// Failure of a steady solve.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SteadyError {
+    /// The drive is out of range.
+    #[error(transparent)]
+    Drive(#[from] DriveError),
+    /// Newton did not converge.
+    #[error(transparent)]
+    NotConverged(#[from] NotConverged),
+}
+
+impl SteadyError {
+    /// The best state when the solver ran but did not converge.
+    #[must_use]
+    pub fn best(&self) -> Option<&Steady> {
+        match self {
+            Self::NotConverged(n) => Some(&n.best),
+            Self::Drive(_) => None,
+        }
+    }
+}
+
+fn slip_scale(model: &Model) -> f64 {
+    10.0 * model.options.slip_regularisation
+}
+
+/// Track speeds and motion from the unknowns `z = (q_L, q_R, theta, T_L/W, T_R/W)`.
+fn kinematics<T: Real>(drive: &SteadyDrive, model: &Model, z: &[T; 5]) -> ([T; 2], T, T, T) {
+    let s = slip_scale(model);
+    let b = model.vehicle.tread;
+    let w = [z[0].sinh() * s, z[1].sinh() * s];
+    match *drive {
+        SteadyDrive::Tracks { left, right } => {
+            let (vl, vr) = (T::cst(left), T::cst(right));
+            let v_x = (vl + vr - w[0] - w[1]) * 0.5;
+            let r = (w[0] - w[1] - vl + vr) / b;
+            ([vl, vr], v_x, z[2], r)
+        }
+        SteadyDrive::Radius {
+            radius,
+            speed,
+            turn,
+        } => {
+            let v_x = z[2].cos() * speed;
+            let v_y = z[2].sin() * speed;
+            let r = T::cst(turn.sign() * speed / radius);
+            let v = [0, 1].map(|j| w[j] + v_x - r * (SIDE[j] * 0.5 * b));
+            (v, v_x, v_y, r)
+        }
+        SteadyDrive::Ratio { ratio, speed, turn } => {
+            let v_x = z[2].cos() * speed;
+            let v_y = z[2].sin() * speed;
+            let o = turn.outer();
+            let i = 1 - o;
+            let r = (w[o] + v_x - (w[i] + v_x) * ratio) / (0.5 * b * (SIDE[o] - ratio * SIDE[i]));
+            let v = [0, 1].map(|j| w[j] + v_x - r * (SIDE[j] * 0.5 * b));
+            (v, v_x, v_y, r)
+        }
+    }
+}
+
+/// Scaled residuals of the steady equations of motion and of the tension fixed point.
+fn residual<T: Real>(drive: &SteadyDrive, model: &Model, z: &[T; 5]) -> [T; 5] {
+    let (speed, v_x, v_y, r) = kinematics(drive, model, z);
+    let weight = model.vehicle.weight;
+    let inp = Inputs {
+        speed,
+        v_x,
+        v_y,
+        r,
+        accel: (-(r * v_y), r * v_x),
+        psi: T::cst(0.0),
+        tension: [z[3] * weight, z[4] * weight],
+    };
+    let res = forces::evaluate(model, &inp, None);
+    let m = model.mass;
+    [
+        (res.force_x - inp.accel.0 * m) / weight,
+        (res.force_y - inp.accel.1 * m) / weight,
+        res.moment_z / (weight * model.vehicle.contact_length),
+        z[3] - res.tracks[0].traction / weight,
+        z[4] - res.tracks[1].traction / weight,
+    ]
+}
+
+/// The unknowns of `drive` that reproduce a previous solution (for continuation).
+fn unknowns_from(model: &Model, drive: &SteadyDrive, sol: &Solution) -> [f64; 5] {
+    let s = slip_scale(model);
+    let theta = match drive {
+        SteadyDrive::Tracks { .. } => sol.velocity[1],
+        _ => sol.side_slip(),
+    };
+    let w = model.vehicle.weight;
+    [
+        (sol.tracks[0].slip_long / s).asinh(),
+        (sol.tracks[1].slip_long / s).asinh(),
+        theta,
+        sol.tracks[0].tension / w,
+        sol.tracks[1].tension / w,
+    ]
+}
+
+/// Solves for the steady state of `drive`, from the no-slip kinematic guess or, for
+/// continuation along a sweep, from a previous solution `start` (of any drive).
+///
+/// # Errors
+/// [`SteadyError::Drive`] for values out of range; [`SteadyError::NotConverged`] with the
+/// best state when Newton fails (never a NaN state).
+pub fn solve(
+    model: &Model,
+    drive: &SteadyDrive,
+    start: Option<&Solution>,
+) -> Result<Steady, SteadyError> {
+    drive.validate()?;
+    let mut tries: Vec<[f64; 5]> = Vec::with_capacity(2);
+    if let Some(sol) = start {
+        let z = unknowns_from(model, drive, sol);
+        if z.iter().all(|v| v.is_finite()) {
+            tries.push(z);
+        }
+    }
+    tries.push([0.0; 5]);
+    let theta_step = match drive {
+        SteadyDrive::Tracks { left, right } => 0.25 * (left.abs().max(right.abs()) + 0.1),
+        _ => 0.2,
+    };
+    let max_step = [2.0, 2.0, theta_step, 0.5, 0.5];
+    let solve_from = |z0: [f64; 5]| {
+        newton::newton(
+            |z: &[Dual<5>; 5]| residual(drive, model, z),
+            z0,
+            max_step,
+            TOLERANCE,
+            MAX_ITER,
+        )
+    };
+    let mut rep = solve_from(tries[0]);
+    let mut total_iter = rep.iterations;
+    for z0 in tries.iter().skip(1) {
+        if rep.converged {
+            break;
+        }
+        let other = solve_from(*z0);
+        total_iter += other.iterations;
+        if other.residual < rep.residual {
+            rep = other;
+        }
+    }
+    let steady = finish(model, drive, &rep, total_iter);
+    if rep.converged {
+        Ok(steady)
+    } else {
+        Err(NotConverged {
+            residual: rep.residual,
+            iterations: total_iter,
+            best: Box::new(steady),
+        }
+        .into())
+    }
+}
+
+fn finish(model: &Model, drive: &SteadyDrive, rep: &NewtonReport<5>, iterations: usize) -> Steady {
+    let (speed, v_x, v_y, r) = kinematics(drive, model, &rep.x);
+    let weight = model.vehicle.weight;
+    let inp = Inputs {
+        speed,
+        v_x,
+        v_y,
+        r,
+        accel: (-r * v_y, r * v_x),
+        psi: 0.0,
+        tension: [rep.x[3] * weight, rep.x[4] * weight],
+    };
+    let solution = forces::solution(model, &inp, 0.0, [0.0; 3], 0.0);
+    Steady {
+        solution,
+        converged: rep.converged,
+        iterations,
+        residual: rep.residual,
+        unknowns: rep.x,
+    }
+}
+
+/// Scaled residual of the steady equations at a given motion and track speeds (for tests
+/// and for checking a state from elsewhere): max-norm of force / W, moment / (W L) and the
+/// tension mismatch / W.
+#[must_use]
+pub fn residual_at(model: &Model, speed: [f64; 2], v: [f64; 2], r: f64, tension: [f64; 2]) -> f64 {
+    let weight = model.vehicle.weight;
+    let inp = Inputs {
+        speed,
+        v_x: v[0],
+        v_y: v[1],
+        r,
+        accel: (-r * v[1], r * v[0]),
+        psi: 0.0,
+        tension,
+    };
+    let res = forces::evaluate(model, &inp, None);
+    let m = model.mass;
+    [
+        (res.force_x - inp.accel.0 * m) / weight,
+        (res.force_y - inp.accel.1 * m) / weight,
+        res.moment_z / (weight * model.vehicle.contact_length),
+        (tension[0] - res.tracks[0].traction) / weight,
+        (tension[1] - res.tracks[1].traction) / weight,
+    ]
+    .iter()
+    .fold(0.0, |a: f64, b| a.max(b.abs()))
+}
