@@ -115,7 +115,7 @@ impl FourierSeries {
         if a.is_empty() || a.len() != b.len() || !(period > 0.0 && period.is_finite()) {
             return None;
         }
-        if !a.iter().chain(b).all(|v| v.is_finite()) || !(unit > 0.0 && unit.is_finite()) {
+        if !(a.iter().chain(b).all(|v| v.is_finite()) && unit > 0.0 && unit.is_finite()) {
             return None;
         }
         Some(Self {

@@ -32,6 +32,7 @@ pub mod soil;
 mod solution;
 pub mod steady;
 pub mod tension;
+pub mod transient;
 
 pub use params::{Ground, Options, ParamError, Soil, TensionRule, Vehicle};
 pub use real::{Dual, Real};

@@ -188,9 +188,7 @@ impl Solution {
 pub fn outer_track(r: f64, speeds: [f64; 2]) -> usize {
     if r < -super::slip::STRAIGHT_YAW_RATE {
         super::LEFT
-    } else if r > super::slip::STRAIGHT_YAW_RATE {
-        super::RIGHT
-    } else if speeds[1] > speeds[0] {
+    } else if r > super::slip::STRAIGHT_YAW_RATE || speeds[1] > speeds[0] {
         super::RIGHT
     } else {
         super::LEFT

@@ -1,0 +1,709 @@
+//! Transient motion driven by track-speed histories (the paper's driving condition (b)),
+//! MODEL.md section 9.
+//!
+//! State `y = (x, y, psi, v_x, v_y, r)`. The equations of motion (A56–A58) are implicit in
+//! the accelerations, because the normal stress depends on them (load transfer, A5) and on
+//! the track tensions (relief, A10–A24); each evaluation therefore solves for
+//! `(dv_x/dt, dv_y/dt, dr/dt, T_left, T_right)` together. They are also stiff: near zero
+//! slip the regularised direction makes the forces change by `tau_M`-sized amounts over
+//! slips of order `w_eps`, so the relaxation time of the slip is microseconds in straight
+//! running.
+//!
+//! The integrator is TR-BDF2 (Bank et al. 1985; Hosea & Shampine 1996) written as an
+//! L-stable, stiffly accurate ESDIRK with two implicit stages, second order, with the
+//! embedded third-order solution for error control. The error estimate of the velocity
+//! components is filtered through the stage Jacobian (Hosea & Shampine), so stiff,
+//! well-damped components do not force tiny steps. Each implicit stage is solved by Newton
+//! with exact Jacobians from dual numbers. Output is by cubic Hermite interpolation of the
+//! state, followed by a consistent solve for the accelerations and tensions at each
+//! output time, so every output sample satisfies the equations of motion.
+
+use super::drive::Drive;
+use super::forces::{self, Inputs};
+use super::newton::{self, solve_linear};
+use super::{Dual, Model, Real, Solution, State};
+
+/// Integration options.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TransientOptions {
+    /// Relative tolerance of the local error.
+    pub rtol: f64,
+    /// Absolute tolerance of speeds (m/s) and yaw rate (rad/s), and of yaw angle (rad).
+    pub atol_speed: f64,
+    /// Absolute tolerance of world positions, m.
+    pub atol_position: f64,
+    /// Largest step, s.
+    pub max_step: f64,
+    /// First step tried, s.
+    pub initial_step: f64,
+    /// Most steps (accepted and rejected) in one call before giving up.
+    pub max_steps: usize,
+}
+
+impl Default for TransientOptions {
+    fn default() -> Self {
+        Self {
+            rtol: 1e-6,
+            atol_speed: 1e-6,
+            atol_position: 1e-4,
+            max_step: 0.5,
+            initial_step: 1e-3,
+            max_steps: 2_000_000,
+        }
+    }
+}
+
+/// Failure of a transient run.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum TransientError {
+    /// The accelerations could not be found at some state (the equations of motion have no
+    /// solution there, or Newton failed even on the smallest step).
+    #[error(
+        "the equations of motion could not be solved at t = {time:.6} s (scaled residual {residual:.3e}); last good state kept"
+    )]
+    NoSolution {
+        /// Time of the last good state, s.
+        time: f64,
+        /// Best scaled residual reached.
+        residual: f64,
+        /// The last good state.
+        state: Box<State>,
+    },
+    /// Too many steps.
+    #[error("step budget of {steps} exhausted at t = {time:.6} s")]
+    TooManySteps {
+        /// Time reached, s.
+        time: f64,
+        /// Steps taken.
+        steps: usize,
+    },
+    /// An input is out of range.
+    #[error("{0}")]
+    Input(String),
+}
+
+const NEWTON_TOL: f64 = 1e-10;
+const NEWTON_MAX: usize = 10;
+
+// TR-BDF2 tableau.
+const GAMMA: f64 = 2.0 - std::f64::consts::SQRT_2;
+const D: f64 = GAMMA / 2.0;
+const W: f64 = std::f64::consts::SQRT_2 / 4.0;
+const B: [f64; 3] = [W, W, D];
+const B_HAT: [f64; 3] = [(1.0 - W) / 3.0, (3.0 * W + 1.0) / 3.0, D / 3.0];
+const C2: f64 = GAMMA;
+
+type Vec6 = [f64; 6];
+
+/// Position rates from velocities and yaw angle.
+fn position_rates(v_x: f64, v_y: f64, psi: f64, r: f64) -> [f64; 3] {
+    let (s, c) = psi.sin_cos();
+    [v_x * c - v_y * s, v_x * s + v_y * c, r]
+}
+
+/// Result of a consistent solve at one stage.
+#[derive(Clone, Copy, Debug)]
+struct StageSolve {
+    /// Velocity-state derivatives `(dv_x, dv_y, dr)`.
+    k: [f64; 3],
+    /// Tensions, N.
+    tension: [f64; 2],
+    /// Jacobian of the scaled residual with respect to `(k, T/W)`.
+    jac: [[f64; 5]; 5],
+    /// Scaled residual.
+    residual: f64,
+    converged: bool,
+}
+
+/// Solves the equations of motion for `(k, T)` at the stage state
+/// `v = v0 + hd k`, `psi = psi0 + hd (r0 + hd k_r)` (with `hd = 0` this is a plain
+/// consistent solve at `(v0, psi0)`).
+#[allow(clippy::too_many_arguments)]
+fn solve_stage(
+    model: &Model,
+    speed: [f64; 2],
+    v0: [f64; 3],
+    psi0: f64,
+    r0_for_psi: f64,
+    hd: f64,
+    guess_k: [f64; 3],
+    guess_t: [f64; 2],
+) -> StageSolve {
+    let weight = model.vehicle.weight;
+    let l = model.vehicle.contact_length;
+    let m = model.mass;
+    let iz = model.vehicle.yaw_inertia;
+    let f = |z: &[Dual<5>; 5]| {
+        let vx = z[0] * hd + v0[0];
+        let vy = z[1] * hd + v0[1];
+        let r = z[2] * hd + v0[2];
+        let psi = (z[2] * hd + r0_for_psi) * hd + psi0;
+        let ax = z[0] - r * vy;
+        let ay = z[1] + r * vx;
+        let inp = Inputs {
+            speed: speed.map(Dual::cst),
+            v_x: vx,
+            v_y: vy,
+            r,
+            accel: (ax, ay),
+            psi,
+            tension: [z[3] * weight, z[4] * weight],
+        };
+        let res = forces::evaluate(model, &inp, None);
+        [
+            (res.force_x - ax * m) / weight,
+            (res.force_y - ay * m) / weight,
+            (res.moment_z - z[2] * iz) / (weight * l),
+            z[3] - res.tracks[0].traction / weight,
+            z[4] - res.tracks[1].traction / weight,
+        ]
+    };
+    let x0 = [
+        guess_k[0],
+        guess_k[1],
+        guess_k[2],
+        guess_t[0] / weight,
+        guess_t[1] / weight,
+    ];
+    let big = 1e3;
+    let rep = newton::newton(f, x0, [big, big, big, 1.0, 1.0], NEWTON_TOL, NEWTON_MAX);
+    // Jacobian at the solution, for the error filter.
+    let lifted: [Dual<5>; 5] = std::array::from_fn(|k| Dual::var(rep.x[k], k));
+    let e = f(&lifted);
+    let jac = std::array::from_fn(|i| e[i].du);
+    StageSolve {
+        k: [rep.x[0], rep.x[1], rep.x[2]],
+        tension: [rep.x[3] * weight, rep.x[4] * weight],
+        jac,
+        residual: rep.residual,
+        converged: rep.converged,
+    }
+}
+
+/// A sample of a run: the solution at an output time, without per-node data.
+pub type Sample = Solution;
+
+/// A finished run.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Run {
+    /// Output samples at the requested interval (first at the start, last at the end).
+    pub samples: Vec<Sample>,
+    /// Accepted steps.
+    pub steps: usize,
+    /// Rejected steps (error too large or Newton failure).
+    pub rejected: usize,
+}
+
+/// A steppable integrator, for the sandbox (advance by one frame) and for [`simulate`].
+#[derive(Clone, Debug)]
+pub struct Integrator<'a> {
+    model: &'a Model,
+    drive: &'a Drive,
+    opts: TransientOptions,
+    t: f64,
+    y: Vec6,
+    /// Full derivative at `(t, y)`.
+    f: Vec6,
+    tension: [f64; 2],
+    h: f64,
+    breaks: Vec<f64>,
+    /// Accepted steps so far.
+    pub steps: usize,
+    /// Rejected steps so far.
+    pub rejected: usize,
+    prev: Option<(f64, Vec6, Vec6)>,
+}
+
+impl<'a> Integrator<'a> {
+    /// Starts at `initial` (its time, pose, velocity and tensions as a guess), solving for
+    /// consistent accelerations and tensions.
+    ///
+    /// # Errors
+    /// [`TransientError::NoSolution`] when the equations of motion cannot be solved at the
+    /// initial state; [`TransientError::Input`] for a non-finite initial state or options.
+    pub fn new(
+        model: &'a Model,
+        drive: &'a Drive,
+        initial: &State,
+        opts: TransientOptions,
+    ) -> Result<Self, TransientError> {
+        let vals = [
+            initial.time,
+            initial.x,
+            initial.y,
+            initial.psi,
+            initial.v_x,
+            initial.v_y,
+            initial.r,
+        ];
+        if vals.iter().any(|v| !v.is_finite()) {
+            return Err(TransientError::Input("initial state must be finite".into()));
+        }
+        if !(opts.rtol > 0.0
+            && opts.atol_speed > 0.0
+            && opts.atol_position > 0.0
+            && opts.max_step > 0.0)
+        {
+            return Err(TransientError::Input(
+                "tolerances and max_step must be > 0".into(),
+            ));
+        }
+        let y = [
+            initial.x,
+            initial.y,
+            initial.psi,
+            initial.v_x,
+            initial.v_y,
+            initial.r,
+        ];
+        let speed = drive.speeds(initial.time);
+        let s = solve_stage(
+            model,
+            speed,
+            [y[3], y[4], y[5]],
+            y[2],
+            y[5],
+            0.0,
+            [0.0; 3],
+            initial.tension,
+        );
+        if !s.converged {
+            return Err(TransientError::NoSolution {
+                time: initial.time,
+                residual: s.residual,
+                state: Box::new(*initial),
+            });
+        }
+        let p = position_rates(y[3], y[4], y[2], y[5]);
+        let f = [p[0], p[1], p[2], s.k[0], s.k[1], s.k[2]];
+        let h = opts.initial_step.min(opts.max_step);
+        Ok(Self {
+            model,
+            drive,
+            opts,
+            t: initial.time,
+            y,
+            f,
+            tension: s.tension,
+            h,
+            breaks: drive.breaks(),
+            steps: 0,
+            rejected: 0,
+            prev: None,
+        })
+    }
+
+    /// Current time, s.
+    #[must_use]
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    /// Current state.
+    #[must_use]
+    pub fn state(&self) -> State {
+        State {
+            time: self.t,
+            x: self.y[0],
+            y: self.y[1],
+            psi: self.y[2],
+            v_x: self.y[3],
+            v_y: self.y[4],
+            r: self.y[5],
+            tension: self.tension,
+        }
+    }
+
+    fn err_norm(&self, y1: &Vec6, e: &Vec6) -> f64 {
+        let mut s = 0.0;
+        for i in 0..6 {
+            let atol = if i < 2 {
+                self.opts.atol_position
+            } else {
+                self.opts.atol_speed
+            };
+            let sc = atol + self.opts.rtol * self.y[i].abs().max(y1[i].abs());
+            s += (e[i] / sc).powi(2);
+        }
+        (s / 6.0).sqrt()
+    }
+
+    /// Attempts one step of size `h`; returns the new state, derivative, tension and error
+    /// norm, or `None` when a stage's Newton iteration failed.
+    fn try_step(&self, h: f64) -> Option<(Vec6, Vec6, [f64; 2], f64)> {
+        let (t, y, k1) = (self.t, self.y, self.f);
+        let hd = h * D;
+        // Stage 2 at t + gamma h.
+        let z2: Vec6 = std::array::from_fn(|i| y[i] + hd * k1[i]);
+        let s2 = solve_stage(
+            self.model,
+            self.drive.speeds(t + C2 * h),
+            [z2[3], z2[4], z2[5]],
+            z2[2],
+            z2[5],
+            hd,
+            [k1[3], k1[4], k1[5]],
+            self.tension,
+        );
+        if !s2.converged {
+            return None;
+        }
+        let y2: Vec6 = {
+            let vx = z2[3] + hd * s2.k[0];
+            let vy = z2[4] + hd * s2.k[1];
+            let r = z2[5] + hd * s2.k[2];
+            let psi = z2[2] + hd * r;
+            let p = position_rates(vx, vy, psi, r);
+            [p[0], p[1], p[2], s2.k[0], s2.k[1], s2.k[2]]
+        };
+        // Stage 3 at t + h.
+        let z3: Vec6 = std::array::from_fn(|i| y[i] + h * W * (k1[i] + y2[i]));
+        let s3 = solve_stage(
+            self.model,
+            self.drive.speeds(t + h),
+            [z3[3], z3[4], z3[5]],
+            z3[2],
+            z3[5],
+            hd,
+            s2.k,
+            s2.tension,
+        );
+        if !s3.converged {
+            return None;
+        }
+        let vx = z3[3] + hd * s3.k[0];
+        let vy = z3[4] + hd * s3.k[1];
+        let r = z3[5] + hd * s3.k[2];
+        let psi = z3[2] + hd * r;
+        let p3 = position_rates(vx, vy, psi, r);
+        let k3 = [p3[0], p3[1], p3[2], s3.k[0], s3.k[1], s3.k[2]];
+        let mut y1: Vec6 = std::array::from_fn(|i| z3[i] + hd * k3[i]);
+        y1[2] = psi;
+        y1[3] = vx;
+        y1[4] = vy;
+        y1[5] = r;
+        // Embedded error, velocity part filtered through the stage Jacobian.
+        let mut e: Vec6 = std::array::from_fn(|i| {
+            h * ((B[0] - B_HAT[0]) * k1[i] + (B[1] - B_HAT[1]) * y2[i] + (B[2] - B_HAT[2]) * k3[i])
+        });
+        let weight = self.model.vehicle.weight;
+        let m = self.model.mass;
+        let rhs = [
+            -m * e[3] / weight,
+            -m * e[4] / weight,
+            -self.model.vehicle.yaw_inertia * e[5] / (weight * self.model.vehicle.contact_length),
+            0.0,
+            0.0,
+        ];
+        // The stage Jacobian is d(res)/dk; res ~ (F(v0 + hd k) - M k)/W, so this solve is
+        // (M - hd dF/dv)^{-1} M e.
+        if let Some(fe) = solve_linear(s3.jac, rhs) {
+            e[3] = fe[0];
+            e[4] = fe[1];
+            e[5] = fe[2];
+        }
+        let err = self.err_norm(&y1, &e);
+        Some((y1, k3, s3.tension, err))
+    }
+
+    /// Advances to exactly `t_end` (landing on every break of the drive histories on the
+    /// way).
+    ///
+    /// # Errors
+    /// [`TransientError::NoSolution`] or [`TransientError::TooManySteps`]; the integrator
+    /// keeps its last good state.
+    pub fn advance_to(&mut self, t_end: f64) -> Result<(), TransientError> {
+        let mut budget = self.opts.max_steps;
+        while self.t < t_end - 1e-12 {
+            if budget == 0 {
+                return Err(TransientError::TooManySteps {
+                    time: self.t,
+                    steps: self.steps + self.rejected,
+                });
+            }
+            budget -= 1;
+            let next_break = self
+                .breaks
+                .iter()
+                .copied()
+                .find(|&b| b > self.t + 1e-12)
+                .unwrap_or(f64::INFINITY);
+            let limit = t_end.min(next_break);
+            let mut h = self.h.min(self.opts.max_step);
+            let landing = self.t + h >= limit - 1e-12;
+            if landing {
+                h = limit - self.t;
+            }
+            match self.try_step(h) {
+                Some((y1, f1, tension, err)) if err <= 1.0 => {
+                    self.prev = Some((self.t, self.y, self.f));
+                    self.t = if landing { limit } else { self.t + h };
+                    self.y = y1;
+                    self.f = f1;
+                    self.tension = tension;
+                    self.steps += 1;
+                    let fac = if err > 0.0 {
+                        0.9 * err.powf(-1.0 / 3.0)
+                    } else {
+                        5.0
+                    };
+                    let h_new = h * fac.clamp(0.2, 5.0);
+                    // Keep the proposal when a landing step was forced short.
+                    self.h = if landing { h_new.max(self.h) } else { h_new };
+                }
+                Some((_, _, _, err)) => {
+                    self.rejected += 1;
+                    self.h = h * (0.9 * err.powf(-1.0 / 3.0)).clamp(0.1, 0.5);
+                }
+                None => {
+                    self.rejected += 1;
+                    self.h = h * 0.25;
+                }
+            }
+            if self.h < 1e-12 {
+                let s = solve_stage(
+                    self.model,
+                    self.drive.speeds(self.t),
+                    [self.y[3], self.y[4], self.y[5]],
+                    self.y[2],
+                    self.y[5],
+                    0.0,
+                    [self.f[3], self.f[4], self.f[5]],
+                    self.tension,
+                );
+                return Err(TransientError::NoSolution {
+                    time: self.t,
+                    residual: s.residual,
+                    state: Box::new(self.state()),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// The state at `t` within the last accepted step (cubic Hermite), or the current state.
+    fn interpolate(&self, t: f64) -> Vec6 {
+        let Some((t0, y0, f0)) = self.prev else {
+            return self.y;
+        };
+        let h = self.t - t0;
+        if h <= 0.0 || t >= self.t {
+            return self.y;
+        }
+        let s = ((t - t0) / h).clamp(0.0, 1.0);
+        let h00 = (1.0 + 2.0 * s) * (1.0 - s) * (1.0 - s);
+        let h10 = s * (1.0 - s) * (1.0 - s);
+        let h01 = s * s * (3.0 - 2.0 * s);
+        let h11 = s * s * (s - 1.0);
+        std::array::from_fn(|i| {
+            h00 * y0[i] + h10 * h * f0[i] + h01 * self.y[i] + h11 * h * self.f[i]
+        })
+    }
+
+    /// The full solution (with per-node data) at time `t`, which must lie in the last
+    /// accepted step: the state is interpolated and the accelerations and tensions solved
+    /// for consistently there.
+    #[must_use]
+    pub fn solution_at(&self, t: f64) -> Solution {
+        let y = if (t - self.t).abs() < 1e-12 {
+            self.y
+        } else {
+            self.interpolate(t)
+        };
+        let speed = self.drive.speeds(t);
+        let s = solve_stage(
+            self.model,
+            speed,
+            [y[3], y[4], y[5]],
+            y[2],
+            y[5],
+            0.0,
+            [self.f[3], self.f[4], self.f[5]],
+            self.tension,
+        );
+        let (vx, vy, r) = (y[3], y[4], y[5]);
+        let inp = Inputs {
+            speed,
+            v_x: vx,
+            v_y: vy,
+            r,
+            accel: (s.k[0] - r * vy, s.k[1] + r * vx),
+            psi: y[2],
+            tension: s.tension,
+        };
+        forces::solution(self.model, &inp, t, [y[0], y[1], y[2]], s.k[2])
+    }
+
+    /// The full solution at the current time.
+    #[must_use]
+    pub fn solution(&self) -> Solution {
+        self.solution_at(self.t)
+    }
+}
+
+/// Runs `drive` from `initial` for `duration` seconds, calling `sink` with the full
+/// solution (per-node data included) every `interval` seconds, starting at the initial time
+/// and ending at the end.
+///
+/// # Errors
+/// See [`Integrator::advance_to`]; samples delivered before a failure stand.
+pub fn simulate_with(
+    model: &Model,
+    drive: &Drive,
+    initial: &State,
+    duration: f64,
+    interval: f64,
+    opts: &TransientOptions,
+    mut sink: impl FnMut(&Solution),
+) -> Result<(usize, usize), TransientError> {
+    if !(duration.is_finite() && duration >= 0.0) {
+        return Err(TransientError::Input(format!(
+            "duration = {duration} s: must be a finite number >= 0"
+        )));
+    }
+    if !(interval.is_finite() && interval > 0.0) {
+        return Err(TransientError::Input(format!(
+            "output interval = {interval} s: must be > 0"
+        )));
+    }
+    let mut it = Integrator::new(model, drive, initial, opts.clone())?;
+    let t0 = initial.time;
+    sink(&it.solution());
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let n = (duration / interval - 1e-9).ceil().max(0.0) as usize;
+    for k in 1..=n {
+        #[allow(clippy::cast_precision_loss)]
+        let t = (t0 + k as f64 * interval).min(t0 + duration);
+        it.advance_to(t)?;
+        sink(&it.solution());
+    }
+    Ok((it.steps, it.rejected))
+}
+
+/// Runs `drive` from `initial` for `duration` seconds with output every `interval` seconds;
+/// the samples carry no per-node data (use [`simulate_with`] for that).
+///
+/// # Errors
+/// See [`simulate_with`].
+pub fn simulate(
+    model: &Model,
+    drive: &Drive,
+    initial: &State,
+    duration: f64,
+    interval: f64,
+    opts: &TransientOptions,
+) -> Result<Run, TransientError> {
+    let mut samples = Vec::new();
+    let (steps, rejected) = simulate_with(model, drive, initial, duration, interval, opts, |s| {
+        let mut s = s.clone();
+        for t in &mut s.tracks {
+            t.nodes = Vec::new();
+        }
+        samples.push(s);
+    })?;
+    Ok(Run {
+        samples,
+        steps,
+        rejected,
+    })
+}
+
+/// What a run amounts to.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Summary {
+    /// Duration covered by the samples, s.
+    pub duration: f64,
+    /// Time-mean speed of the CG, m/s.
+    pub mean_speed: f64,
+    /// Distance travelled by the CG, m.
+    pub distance: f64,
+    /// Radius of the circle fitted (least squares, Kasa) to the CG path, m; `None` when the
+    /// path is too close to straight (or too short) for a circle.
+    pub fitted_radius: Option<f64>,
+    /// Largest |lateral acceleration|, g.
+    pub peak_lateral_accel_g: f64,
+    /// Time-mean total power `PT` (A61), W.
+    pub mean_power: f64,
+    /// Largest total power `PT`, W.
+    pub peak_power: f64,
+}
+
+/// Summarises a run's samples (trapezoidal time means).
+#[must_use]
+pub fn summary(samples: &[Sample], gravity: f64) -> Summary {
+    let mut s = Summary {
+        duration: 0.0,
+        mean_speed: 0.0,
+        distance: 0.0,
+        fitted_radius: None,
+        peak_lateral_accel_g: 0.0,
+        mean_power: 0.0,
+        peak_power: 0.0,
+    };
+    let Some(first) = samples.first() else {
+        return s;
+    };
+    let last = samples.last().unwrap_or(first);
+    s.duration = last.time - first.time;
+    let mut sp = 0.0;
+    let mut pw = 0.0;
+    for w in samples.windows(2) {
+        let dt = w[1].time - w[0].time;
+        sp += 0.5 * dt * (w[0].speed() + w[1].speed());
+        pw += 0.5 * dt * (w[0].power_total() + w[1].power_total());
+        s.distance += (w[1].pose[0] - w[0].pose[0]).hypot(w[1].pose[1] - w[0].pose[1]);
+    }
+    if s.duration > 0.0 {
+        s.mean_speed = sp / s.duration;
+        s.mean_power = pw / s.duration;
+    } else {
+        s.mean_speed = first.speed();
+        s.mean_power = first.power_total();
+    }
+    for x in samples {
+        s.peak_lateral_accel_g = s
+            .peak_lateral_accel_g
+            .max((x.acceleration[1] / gravity).abs());
+        s.peak_power = s.peak_power.max(x.power_total());
+    }
+    s.fitted_radius = fit_circle(
+        &samples
+            .iter()
+            .map(|x| [x.pose[0], x.pose[1]])
+            .collect::<Vec<_>>(),
+    );
+    s
+}
+
+/// Least-squares circle through points (Kasa's algebraic fit): minimises
+/// `Σ (x^2 + y^2 + D x + E y + F)^2`; radius `sqrt((D^2 + E^2)/4 - F)`. `None` for fewer
+/// than three points, collinear points or a radius beyond 1e5 m.
+#[must_use]
+pub fn fit_circle(points: &[[f64; 2]]) -> Option<f64> {
+    if points.len() < 3 {
+        return None;
+    }
+    #[allow(clippy::cast_precision_loss)]
+    let n = points.len() as f64;
+    let (mx, my) = points
+        .iter()
+        .fold((0.0, 0.0), |a, p| (a.0 + p[0] / n, a.1 + p[1] / n));
+    let mut a = [[0.0; 3]; 3];
+    let mut b = [0.0; 3];
+    for p in points {
+        let (x, y) = (p[0] - mx, p[1] - my);
+        let row = [x, y, 1.0];
+        let z = -(x * x + y * y);
+        for i in 0..3 {
+            for j in 0..3 {
+                a[i][j] += row[i] * row[j];
+            }
+            b[i] += row[i] * z;
+        }
+    }
+    let [d, e, f] = solve_linear(a, b)?;
+    let r2 = 0.25 * (d * d + e * e) - f;
+    (r2 > 0.0)
+        .then(|| r2.sqrt())
+        .filter(|r| r.is_finite() && *r < 1e5)
+}
