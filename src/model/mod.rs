@@ -20,6 +20,7 @@
 
 pub mod drive;
 pub mod forces;
+pub mod limits;
 pub mod newton;
 pub mod normal;
 pub mod params;
