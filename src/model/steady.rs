@@ -248,7 +248,7 @@ pub fn solve(
     start: Option<&Solution>,
 ) -> Result<Steady, SteadyError> {
     drive.validate()?;
-    let mut tries: Vec<[f64; 5]> = Vec::with_capacity(2);
+    let mut tries: Vec<[f64; 5]> = Vec::with_capacity(3);
     if let Some(sol) = start {
         let z = unknowns_from(model, drive, sol);
         if z.iter().all(|v| v.is_finite()) {
@@ -256,30 +256,13 @@ pub fn solve(
         }
     }
     tries.push([0.0; 5]);
-    let theta_step = match drive {
-        SteadyDrive::Tracks { left, right } => 0.25 * (left.abs().max(right.abs()) + 0.1),
-        _ => 0.2,
-    };
-    let max_step = [2.0, 2.0, theta_step, 0.5, 0.5];
-    let solve_from = |z0: [f64; 5]| {
-        newton::newton(
-            |z: &[Dual<5>; 5]| residual(drive, model, z),
-            z0,
-            max_step,
-            TOLERANCE,
-            MAX_ITER,
-        )
-    };
-    let mut rep = solve_from(tries[0]);
-    let mut total_iter = rep.iterations;
-    for z0 in tries.iter().skip(1) {
-        if rep.converged {
-            break;
-        }
-        let other = solve_from(*z0);
-        total_iter += other.iterations;
-        if other.residual < rep.residual {
-            rep = other;
+    let (mut rep, mut total_iter) = attempt(model, drive, &tries);
+    if !rep.converged {
+        // Homotopy from an easy drive (straight running, low speed, ratio 1) to this one.
+        let (h, n) = homotopy(model, drive);
+        total_iter += n;
+        if h.converged || h.residual < rep.residual {
+            rep = h;
         }
     }
     let steady = finish(model, drive, &rep, total_iter);
@@ -293,6 +276,102 @@ pub fn solve(
         }
         .into())
     }
+}
+
+fn max_step(drive: &SteadyDrive) -> [f64; 5] {
+    let theta_step = match drive {
+        SteadyDrive::Tracks { left, right } => 0.25 * (left.abs().max(right.abs()) + 0.1),
+        _ => 0.2,
+    };
+    [2.0, 2.0, theta_step, 0.5, 0.5]
+}
+
+/// Newton from each start in turn until one converges; the best report and the total
+/// iterations.
+fn attempt(model: &Model, drive: &SteadyDrive, starts: &[[f64; 5]]) -> (NewtonReport<5>, usize) {
+    let step = max_step(drive);
+    let mut best: Option<NewtonReport<5>> = None;
+    let mut total = 0;
+    for z0 in starts {
+        let rep = newton::newton(
+            |z: &[Dual<5>; 5]| residual(drive, model, z),
+            *z0,
+            step,
+            TOLERANCE,
+            MAX_ITER,
+        );
+        total += rep.iterations;
+        let converged = rep.converged;
+        if best.is_none_or(|b| rep.residual < b.residual) {
+            best = Some(rep);
+        }
+        if converged {
+            break;
+        }
+    }
+    let fallback = NewtonReport {
+        x: [0.0; 5],
+        residual: f64::INFINITY,
+        iterations: 0,
+        converged: false,
+    };
+    (best.unwrap_or(fallback), total)
+}
+
+/// The drive a fraction `lambda` of the way from an easy one to `drive`.
+fn partial(drive: &SteadyDrive, lambda: f64) -> SteadyDrive {
+    match *drive {
+        SteadyDrive::Tracks { left, right } => {
+            let (m, d) = (0.5 * (left + right), 0.5 * (left - right));
+            SteadyDrive::Tracks {
+                left: m + lambda * d,
+                right: m - lambda * d,
+            }
+        }
+        SteadyDrive::Radius {
+            radius,
+            speed,
+            turn,
+        } => SteadyDrive::Radius {
+            radius,
+            speed: speed * (0.1 + 0.9 * lambda),
+            turn,
+        },
+        SteadyDrive::Ratio { ratio, speed, turn } => SteadyDrive::Ratio {
+            ratio: 1.0 + lambda * (ratio - 1.0),
+            speed,
+            turn,
+        },
+    }
+}
+
+/// Continuation in `lambda` from 0 to 1 with adaptive steps; the report at the furthest
+/// `lambda` reached (converged only if it reached 1).
+fn homotopy(model: &Model, drive: &SteadyDrive) -> (NewtonReport<5>, usize) {
+    let (mut rep, mut total) = attempt(model, &partial(drive, 0.0), &[[0.0; 5]]);
+    if !rep.converged {
+        return (rep, total);
+    }
+    let (mut lambda, mut step): (f64, f64) = (0.0, 0.125);
+    while lambda < 1.0 && step > 1.0 / 4096.0 {
+        let next = (lambda + step).min(1.0);
+        let d = partial(drive, next);
+        let (r, n) = attempt(model, &d, &[rep.x]);
+        total += n;
+        if r.converged {
+            lambda = next;
+            rep = r;
+            step *= 1.5;
+        } else {
+            step *= 0.5;
+        }
+    }
+    if lambda < 1.0 {
+        // Report the best state of the target drive itself.
+        let (r, n) = attempt(model, drive, &[rep.x]);
+        return (r, total + n);
+    }
+    (rep, total)
 }
 
 fn finish(model: &Model, drive: &SteadyDrive, rep: &NewtonReport<5>, iterations: usize) -> Steady {
