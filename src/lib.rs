@@ -31,4 +31,5 @@
 
 pub mod model;
 pub mod presets;
+pub mod scene;
 pub mod units;

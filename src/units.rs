@@ -1,4 +1,11 @@
 //! Units at the edges: the report's psi, inches, feet, pounds and horsepower in SI.
+//!
+//! Inside the program everything is SI and radians. Scene files and the command line
+//! accept a quantity either as a plain number (SI) or as a string with a number and a unit,
+//! `"105 in"`, `"6.5 psi"`, `"10 s/in"`; [`parse_quantity`] reads such a string for an
+//! expected [`Dimension`] and [`format_quantity`] writes an SI value back with a unit.
+
+use std::fmt;
 
 /// One inch, m.
 pub const IN: f64 = 0.0254;
@@ -6,6 +13,8 @@ pub const IN: f64 = 0.0254;
 pub const FT: f64 = 0.3048;
 /// One pound-force, N.
 pub const LBF: f64 = 4.448_221_615_260_5;
+/// One pound (avoirdupois) of mass, kg.
+pub const LB: f64 = 0.453_592_37;
 /// One pound per square inch, Pa.
 pub const PSI: f64 = LBF / (IN * IN);
 /// One mechanical horsepower (550 ft lbf/s), W.
@@ -18,3 +27,613 @@ pub const MPH: f64 = 1609.344 / 3600.0;
 pub const KM_PER_H: f64 = 1000.0 / 3600.0;
 /// One degree, rad.
 pub const DEG: f64 = std::f64::consts::PI / 180.0;
+
+/// The physical dimension a quantity must have, with the units accepted for it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Dimension {
+    /// A pure number (plain number only, or `%`).
+    Dimensionless,
+    /// Length, m.
+    Length,
+    /// Force, N.
+    Force,
+    /// Mass, kg.
+    Mass,
+    /// Pressure or stress, Pa.
+    Pressure,
+    /// Inverse pressure, 1/Pa (the soil constant `N`).
+    InversePressure,
+    /// Speed, m/s.
+    Speed,
+    /// Time, s.
+    Time,
+    /// Rate constant, s/m (the soil constant `Lambda`).
+    RateConstant,
+    /// Stiffness per unit length, Pa/m (the soil constant `G`).
+    Stiffness,
+    /// Angle, rad.
+    Angle,
+    /// Power, W.
+    Power,
+    /// Moment of inertia, kg m^2.
+    Inertia,
+    /// Acceleration, m/s^2.
+    Acceleration,
+    /// Frequency, Hz (1/s).
+    Frequency,
+}
+
+/// One accepted unit: its spellings (the first is canonical) and its size in SI.
+struct UnitDef {
+    spellings: &'static [&'static str],
+    si: f64,
+}
+
+const fn u(spellings: &'static [&'static str], si: f64) -> UnitDef {
+    UnitDef { spellings, si }
+}
+
+const DIMENSIONLESS: &[UnitDef] = &[u(&[""], 1.0), u(&["%"], 0.01)];
+const LENGTH: &[UnitDef] = &[
+    u(&["m"], 1.0),
+    u(&["cm"], 0.01),
+    u(&["mm"], 0.001),
+    u(&["km"], 1000.0),
+    u(&["in", "inch", "inches"], IN),
+    u(&["ft", "foot", "feet"], FT),
+];
+const FORCE: &[UnitDef] = &[
+    u(&["N"], 1.0),
+    u(&["kN"], 1000.0),
+    u(&["lbf"], LBF),
+    u(&["kgf"], 9.806_65),
+];
+const MASS: &[UnitDef] = &[u(&["kg"], 1.0), u(&["t"], 1000.0), u(&["lb", "lbm"], LB)];
+const PRESSURE: &[UnitDef] = &[
+    u(&["Pa"], 1.0),
+    u(&["kPa"], 1e3),
+    u(&["MPa"], 1e6),
+    u(&["psi"], PSI),
+    u(&["bar"], 1e5),
+];
+const INVERSE_PRESSURE: &[UnitDef] = &[
+    u(&["1/Pa"], 1.0),
+    u(&["1/kPa"], 1e-3),
+    u(&["1/MPa"], 1e-6),
+    u(&["1/psi"], 1.0 / PSI),
+];
+const SPEED: &[UnitDef] = &[
+    u(&["m/s"], 1.0),
+    u(&["km/h", "kph"], KM_PER_H),
+    u(&["ft/s", "fps"], FT_PER_S),
+    u(&["in/s"], IN),
+    u(&["mph"], MPH),
+];
+const TIME: &[UnitDef] = &[
+    u(&["s", "sec"], 1.0),
+    u(&["ms"], 1e-3),
+    u(&["min"], 60.0),
+    u(&["h"], 3600.0),
+];
+const RATE_CONSTANT: &[UnitDef] = &[
+    u(&["s/m", "sec/m"], 1.0),
+    u(&["s/mm", "sec/mm"], 1000.0),
+    u(&["s/in", "sec/in"], 1.0 / IN),
+    u(&["s/ft", "sec/ft"], 1.0 / FT),
+];
+const STIFFNESS: &[UnitDef] = &[
+    u(&["Pa/m"], 1.0),
+    u(&["kPa/m"], 1e3),
+    u(&["MPa/m"], 1e6),
+    u(&["kPa/mm"], 1e6),
+    u(&["psi/in"], PSI / IN),
+];
+const ANGLE: &[UnitDef] = &[u(&["rad"], 1.0), u(&["deg", "degrees", "°"], DEG)];
+const POWER: &[UnitDef] = &[
+    u(&["W"], 1.0),
+    u(&["kW"], 1e3),
+    u(&["MW"], 1e6),
+    u(&["hp"], HP),
+];
+const INERTIA: &[UnitDef] = &[
+    u(&["kg m^2", "kg m2"], 1.0),
+    u(&["t m^2", "t m2"], 1e3),
+    u(&["lb ft^2", "lb ft2"], LB * FT * FT),
+    u(&["slug ft^2", "slug ft2"], LBF / FT * FT * FT),
+];
+const ACCELERATION: &[UnitDef] = &[
+    u(&["m/s^2", "m/s2"], 1.0),
+    u(&["ft/s^2", "ft/s2"], FT),
+    u(&["g", "g0"], crate::model::params::STANDARD_GRAVITY),
+];
+const FREQUENCY: &[UnitDef] = &[u(&["Hz", "1/s"], 1.0), u(&["kHz"], 1e3)];
+
+/// Every dimension, for looking up which one a misplaced unit belongs to.
+pub const ALL_DIMENSIONS: [Dimension; 15] = [
+    Dimension::Dimensionless,
+    Dimension::Length,
+    Dimension::Force,
+    Dimension::Mass,
+    Dimension::Pressure,
+    Dimension::InversePressure,
+    Dimension::Speed,
+    Dimension::Time,
+    Dimension::RateConstant,
+    Dimension::Stiffness,
+    Dimension::Angle,
+    Dimension::Power,
+    Dimension::Inertia,
+    Dimension::Acceleration,
+    Dimension::Frequency,
+];
+
+impl Dimension {
+    fn table(self) -> &'static [UnitDef] {
+        match self {
+            Self::Dimensionless => DIMENSIONLESS,
+            Self::Length => LENGTH,
+            Self::Force => FORCE,
+            Self::Mass => MASS,
+            Self::Pressure => PRESSURE,
+            Self::InversePressure => INVERSE_PRESSURE,
+            Self::Speed => SPEED,
+            Self::Time => TIME,
+            Self::RateConstant => RATE_CONSTANT,
+            Self::Stiffness => STIFFNESS,
+            Self::Angle => ANGLE,
+            Self::Power => POWER,
+            Self::Inertia => INERTIA,
+            Self::Acceleration => ACCELERATION,
+            Self::Frequency => FREQUENCY,
+        }
+    }
+
+    /// The name of the dimension in words ("length", "inverse pressure").
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Dimensionless => "pure number",
+            Self::Length => "length",
+            Self::Force => "force",
+            Self::Mass => "mass",
+            Self::Pressure => "pressure",
+            Self::InversePressure => "inverse pressure",
+            Self::Speed => "speed",
+            Self::Time => "time",
+            Self::RateConstant => "rate constant",
+            Self::Stiffness => "stiffness",
+            Self::Angle => "angle",
+            Self::Power => "power",
+            Self::Inertia => "moment of inertia",
+            Self::Acceleration => "acceleration",
+            Self::Frequency => "frequency",
+        }
+    }
+
+    /// The SI unit that a plain number is taken in ("m", "Pa", "" for a pure number).
+    #[must_use]
+    pub fn si_unit(self) -> &'static str {
+        self.table()
+            .first()
+            .and_then(|d| d.spellings.first())
+            .copied()
+            .unwrap_or("")
+    }
+
+    /// The unit the report (US customary) would use for this dimension.
+    #[must_use]
+    pub fn us_unit(self) -> &'static str {
+        match self {
+            Self::Dimensionless => "",
+            Self::Length => "ft",
+            Self::Force => "lbf",
+            Self::Mass => "lb",
+            Self::Pressure => "psi",
+            Self::InversePressure => "1/psi",
+            Self::Speed => "ft/s",
+            Self::Time => "s",
+            Self::RateConstant => "s/in",
+            Self::Stiffness => "psi/in",
+            Self::Angle | Self::Frequency => self.preferred_unit(),
+            Self::Power => "hp",
+            Self::Inertia => "slug ft^2",
+            Self::Acceleration => "ft/s^2",
+        }
+    }
+
+    /// The unit used for display in SI (degrees for angles, kW for power, kN for force).
+    #[must_use]
+    pub fn preferred_unit(self) -> &'static str {
+        match self {
+            Self::Angle => "deg",
+            Self::Power => "kW",
+            Self::Force => "kN",
+            Self::Pressure => "kPa",
+            Self::Frequency => "Hz",
+            _ => self.si_unit(),
+        }
+    }
+
+    /// The canonical spellings of the accepted units, for messages.
+    #[must_use]
+    pub fn accepted(self) -> Vec<&'static str> {
+        self.table()
+            .iter()
+            .filter_map(|d| d.spellings.first().copied())
+            .collect()
+    }
+
+    /// The accepted units as one string: `m, cm, mm, km, in, ft`; a plain number is SI.
+    #[must_use]
+    pub fn accepted_list(self) -> String {
+        let names: Vec<String> = self
+            .accepted()
+            .into_iter()
+            .map(|s| {
+                if s.is_empty() {
+                    "a plain number".to_owned()
+                } else {
+                    s.to_owned()
+                }
+            })
+            .collect();
+        if self == Self::Dimensionless {
+            names.join(", ")
+        } else {
+            format!(
+                "{} (a plain number is taken in {})",
+                names.join(", "),
+                self.si_unit()
+            )
+        }
+    }
+
+    /// The size in SI of one `unit` of this dimension, if the unit is accepted.
+    #[must_use]
+    pub fn factor(self, unit: &str) -> Option<f64> {
+        let unit = normalise_unit(unit);
+        self.table()
+            .iter()
+            .find(|d| d.spellings.contains(&unit.as_str()))
+            .map(|d| d.si)
+    }
+}
+
+impl fmt::Display for Dimension {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A quantity that could not be read.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum UnitError {
+    /// No number at the start of the text.
+    #[error(
+        "`{text}` is not a number with a unit (e.g. \"105 in\"); accepted units for a {dimension}: {accepted}"
+    )]
+    Syntax {
+        /// The text as given.
+        text: String,
+        /// The dimension expected.
+        dimension: Dimension,
+        /// The accepted units.
+        accepted: String,
+    },
+    /// The number is infinite or not a number.
+    #[error("`{text}` is not a finite number")]
+    NotFinite {
+        /// The text as given.
+        text: String,
+    },
+    /// The unit is a unit of another dimension.
+    #[error(
+        "`{unit}` is a unit of {found}, but a {expected} is expected; accepted units: {accepted}"
+    )]
+    WrongDimension {
+        /// The unit as given.
+        unit: String,
+        /// The dimension the unit belongs to.
+        found: Dimension,
+        /// The dimension expected.
+        expected: Dimension,
+        /// The accepted units.
+        accepted: String,
+    },
+    /// The unit is not known at all.
+    #[error("unknown unit `{unit}` for a {expected}; accepted units: {accepted}")]
+    UnknownUnit {
+        /// The unit as given.
+        unit: String,
+        /// The dimension expected.
+        expected: Dimension,
+        /// The accepted units.
+        accepted: String,
+    },
+}
+
+/// Spelling variants of one unit made equal: `*` and `·` as spaces, `²` as `^2`, runs of
+/// white space as one space, a leading `/` as `1/`.
+fn normalise_unit(unit: &str) -> String {
+    let replaced: String = unit
+        .chars()
+        .map(|c| match c {
+            '*' | '·' | '⋅' => ' ',
+            c => c,
+        })
+        .collect::<String>()
+        .replace('²', "^2");
+    let mut out = replaced.split_whitespace().collect::<Vec<_>>().join(" ");
+    if out.starts_with('/') {
+        out.insert(0, '1');
+    }
+    out
+}
+
+/// Splits `"105 in"` into the number text and the unit text (`"64ft"` works too).
+fn split_number(text: &str) -> (&str, &str) {
+    let bytes = text.as_bytes();
+    let mut end = 0;
+    let mut seen_digit = false;
+    let mut seen_exp = false;
+    let mut seen_dot = false;
+    while let Some(&c) = bytes.get(end) {
+        let ok = match c {
+            b'0'..=b'9' => {
+                seen_digit = true;
+                true
+            }
+            b'+' | b'-' => end == 0 || matches!(bytes.get(end - 1), Some(b'e' | b'E')),
+            b'.' if !seen_dot && !seen_exp => {
+                seen_dot = true;
+                true
+            }
+            b'e' | b'E' if seen_digit && !seen_exp => {
+                // An exponent only if digits follow (so "5 e" is not an exponent).
+                let next = bytes.get(end + 1).copied();
+                let after = bytes.get(end + 2).copied();
+                let digit_follows = matches!(next, Some(b'0'..=b'9'))
+                    || (matches!(next, Some(b'+' | b'-')) && matches!(after, Some(b'0'..=b'9')));
+                if digit_follows {
+                    seen_exp = true;
+                }
+                digit_follows
+            }
+            _ => false,
+        };
+        if !ok {
+            break;
+        }
+        end += 1;
+    }
+    let (number, unit) = text.split_at(end);
+    (number, unit.trim())
+}
+
+/// Reads a quantity such as `"6.5 psi"` for the dimension `dim` and returns it in SI.
+/// A number without a unit is taken as SI.
+///
+/// # Errors
+/// No number, a number that is not finite, a unit of another dimension, or an unknown unit;
+/// the last two list the units accepted for `dim`.
+pub fn parse_quantity(text: &str, dim: Dimension) -> Result<f64, UnitError> {
+    let trimmed = text.trim();
+    let (number, unit) = split_number(trimmed);
+    let value: f64 = number.parse().map_err(|_| UnitError::Syntax {
+        text: trimmed.to_owned(),
+        dimension: dim,
+        accepted: dim.accepted_list(),
+    })?;
+    if !value.is_finite() {
+        return Err(UnitError::NotFinite {
+            text: trimmed.to_owned(),
+        });
+    }
+    let factor = unit_factor(unit, dim)?;
+    Ok(value * factor)
+}
+
+/// The size in SI of one `unit` of `dim`; an empty unit is SI.
+///
+/// # Errors
+/// As [`parse_quantity`].
+pub fn unit_factor(unit: &str, dim: Dimension) -> Result<f64, UnitError> {
+    if unit.trim().is_empty() {
+        return Ok(1.0);
+    }
+    if let Some(f) = dim.factor(unit) {
+        return Ok(f);
+    }
+    let accepted = dim.accepted_list();
+    match ALL_DIMENSIONS
+        .iter()
+        .find(|d| **d != dim && d.factor(unit).is_some())
+    {
+        Some(&found) => Err(UnitError::WrongDimension {
+            unit: unit.trim().to_owned(),
+            found,
+            expected: dim,
+            accepted,
+        }),
+        None => Err(UnitError::UnknownUnit {
+            unit: unit.trim().to_owned(),
+            expected: dim,
+            accepted,
+        }),
+    }
+}
+
+/// A number rounded to 12 significant digits and printed in its shortest form, so that
+/// `105 in` converted to metres and back prints as `105`, not `104.99999999999999`.
+#[must_use]
+pub fn tidy_number(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{}", if x == 0.0 { 0.0 } else { x });
+    }
+    let rounded: f64 = format!("{x:.11e}").parse().unwrap_or(x);
+    format!("{rounded}")
+}
+
+/// Writes the SI value `si` of dimension `dim` in `unit`: `format_quantity(2.667, Length,
+/// "in")` gives `"105 in"`.
+///
+/// # Errors
+/// The unit is not accepted for `dim`.
+pub fn format_quantity(si: f64, dim: Dimension, unit: &str) -> Result<String, UnitError> {
+    let factor = unit_factor(unit, dim)?;
+    let number = tidy_number(si / factor);
+    let unit = normalise_unit(unit);
+    Ok(if unit.is_empty() {
+        number
+    } else {
+        format!("{number} {unit}")
+    })
+}
+
+/// A system of units for display.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum System {
+    /// SI (with degrees, kW, kN, kPa for readability).
+    #[default]
+    Si,
+    /// The report's US customary units (ft, ft/s, lbf, psi, hp).
+    Us,
+}
+
+impl System {
+    /// The display unit of `dim` in this system.
+    #[must_use]
+    pub fn unit(self, dim: Dimension) -> &'static str {
+        match self {
+            Self::Si => dim.preferred_unit(),
+            Self::Us => dim.us_unit(),
+        }
+    }
+
+    /// `si` in this system's display unit of `dim`, as a number.
+    #[must_use]
+    pub fn value(self, si: f64, dim: Dimension) -> f64 {
+        si / dim.factor(self.unit(dim)).unwrap_or(1.0)
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    fn close(a: f64, b: f64) {
+        assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} != {b}");
+    }
+
+    #[test]
+    fn conversions_match_their_definitions() {
+        // 1 psi = 6894.757 Pa; 1 in = 25.4 mm exactly; 1 ft/s = 0.3048 m/s exactly.
+        close(
+            parse_quantity("6.5 psi", Dimension::Pressure).unwrap(),
+            6.5 * 6_894.757_293_168,
+        );
+        close(parse_quantity("105 in", Dimension::Length).unwrap(), 2.667);
+        close(
+            parse_quantity("19.7 ft/s", Dimension::Speed).unwrap(),
+            19.7 * 0.3048,
+        );
+        close(
+            parse_quantity("18000 lbf", Dimension::Force).unwrap(),
+            80_067.989_074_689,
+        );
+        // 1 hp = 745.699_871_582_27 W (550 ft lbf/s).
+        close(
+            parse_quantity("200 hp", Dimension::Power).unwrap(),
+            149_139.974_316_454,
+        );
+        close(
+            parse_quantity("90 deg", Dimension::Angle).unwrap(),
+            std::f64::consts::FRAC_PI_2,
+        );
+        close(parse_quantity("145 kW", Dimension::Power).unwrap(), 145e3);
+        close(
+            parse_quantity("10 s/in", Dimension::RateConstant).unwrap(),
+            10.0 / 0.0254,
+        );
+        close(
+            parse_quantity("0.09 1/psi", Dimension::InversePressure).unwrap(),
+            0.09 / 6_894.757_293_168,
+        );
+        close(
+            parse_quantity("270 psi/in", Dimension::Stiffness).unwrap(),
+            270.0 * 6_894.757_293_168 / 0.0254,
+        );
+        close(
+            parse_quantity("25000 kg m^2", Dimension::Inertia).unwrap(),
+            25_000.0,
+        );
+        close(
+            parse_quantity("25000 kg*m²", Dimension::Inertia).unwrap(),
+            25_000.0,
+        );
+        close(parse_quantity("1e-4 m/s", Dimension::Speed).unwrap(), 1e-4);
+        close(
+            parse_quantity("64ft", Dimension::Length).unwrap(),
+            64.0 * 0.3048,
+        );
+        close(parse_quantity("1 min", Dimension::Time).unwrap(), 60.0);
+        close(parse_quantity("-3.5", Dimension::Speed).unwrap(), -3.5);
+        close(
+            parse_quantity("8 %", Dimension::Dimensionless).unwrap(),
+            0.08,
+        );
+    }
+
+    #[test]
+    fn wrong_dimension_lists_the_accepted_units() {
+        let e = parse_quantity("5 ft", Dimension::Power).unwrap_err();
+        let msg = e.to_string();
+        assert!(matches!(
+            e,
+            UnitError::WrongDimension {
+                found: Dimension::Length,
+                ..
+            }
+        ));
+        assert!(
+            msg.contains("kW") && msg.contains("hp") && msg.contains("length"),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn unknown_unit_and_bad_numbers_are_errors() {
+        let e = parse_quantity("5 furlongs", Dimension::Length).unwrap_err();
+        assert!(matches!(e, UnitError::UnknownUnit { .. }));
+        assert!(e.to_string().contains("in, ft"), "{e}");
+        assert!(matches!(
+            parse_quantity("in 5", Dimension::Length),
+            Err(UnitError::Syntax { .. })
+        ));
+        assert!(parse_quantity("", Dimension::Length).is_err());
+        assert!(parse_quantity("5 e", Dimension::Length).is_err());
+        assert!(parse_quantity("1e999 m", Dimension::Length).is_err());
+    }
+
+    #[test]
+    fn formatting_round_trips() {
+        let l = parse_quantity("105 in", Dimension::Length).unwrap();
+        assert_eq!(
+            format_quantity(l, Dimension::Length, "in").unwrap(),
+            "105 in"
+        );
+        let p = parse_quantity("6.5 psi", Dimension::Pressure).unwrap();
+        assert_eq!(
+            format_quantity(p, Dimension::Pressure, "psi").unwrap(),
+            "6.5 psi"
+        );
+        assert_eq!(
+            format_quantity(0.5, Dimension::Dimensionless, "").unwrap(),
+            "0.5"
+        );
+        assert!(format_quantity(1.0, Dimension::Length, "kW").is_err());
+        close(System::Us.value(FT, Dimension::Length), 1.0);
+        close(System::Si.value(DEG, Dimension::Angle), 1.0);
+    }
+}

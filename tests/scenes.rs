@@ -1,0 +1,356 @@
+//! Every shipped scene loads, compiles and (if steady) solves; scenes round-trip through
+//! `to_toml`; bad input gives errors that name file, line, column and field.
+
+use std::path::{Path, PathBuf};
+
+use tracksteer::model::steady;
+use tracksteer::scene::{ErrorKind, Scene, SceneDrive, SceneError};
+use tracksteer::units::{DEG, FT, IN, LBF, PSI};
+
+fn scenes_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes")
+}
+
+fn shipped() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(scenes_dir())
+        .expect("scenes/")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn there_are_the_promised_scenes() {
+    let names: Vec<String> = shipped()
+        .iter()
+        .filter_map(|p| p.file_stem().map(|s| s.to_string_lossy().into_owned()))
+        .collect();
+    for want in [
+        "m113_redwood_7b",
+        "m113_redwood_7a",
+        "m113_wes_site8",
+        "test099_fourier",
+        "test100_fourier",
+        "test118_fourier",
+        "test133_fourier",
+        "test140_fourier",
+        "test141_fourier",
+        "report_steady_R034ft",
+        "report_steady_R064ft",
+        "report_steady_R083ft",
+        "report_steady_R104ft",
+        "report_steady_R121ft",
+        "report_steady_R156ft",
+        "teach_rigid_plastic_clay",
+        "teach_sand",
+        "teach_hard_surface",
+        "teach_slope_traverse",
+    ] {
+        assert!(
+            names.iter().any(|n| n == want),
+            "missing scenes/{want}.toml"
+        );
+    }
+}
+
+#[test]
+fn every_scene_compiles_and_steady_ones_solve() {
+    for path in shipped() {
+        let scene = Scene::load(&path, &[]).unwrap_or_else(|e| panic!("{e}"));
+        let c = scene.compile().unwrap_or_else(|e| panic!("{e}"));
+        match &c.drive {
+            SceneDrive::Steady(d) => {
+                let st = steady::solve(&c.model, d, None)
+                    .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+                assert!(st.converged, "{}", path.display());
+            }
+            SceneDrive::Transient(t) => {
+                let d = c.duration.expect("transient scenes give a duration");
+                assert!(d > 0.0);
+                let v = t.drive.speeds(0.5 * d);
+                assert!(v.iter().all(|x| x.is_finite()));
+            }
+        }
+    }
+}
+
+#[test]
+fn every_scene_round_trips() {
+    for path in shipped() {
+        let scene = Scene::load(&path, &[]).expect("loads");
+        let text = scene.to_toml().expect("writes");
+        let again = Scene::parse(&text, &path, &[]).unwrap_or_else(|e| panic!("{e}\n{text}"));
+        assert_eq!(scene.spec, again.spec, "{}", path.display());
+        let (a, b) = (scene.compile().expect("a"), again.compile().expect("b"));
+        assert_eq!(a.model.vehicle, b.model.vehicle);
+        assert_eq!(a.model.soil, b.model.soil);
+        assert_eq!(a.drive, b.drive);
+    }
+}
+
+#[test]
+fn default_scene_values_are_the_reports_in_si() {
+    let c = Scene::load(scenes_dir().join("m113_redwood_7b.toml"), &[])
+        .expect("loads")
+        .compile()
+        .expect("compiles");
+    let v = &c.model.vehicle;
+    // Independent conversions: 105 in = 2.667 m, 18000 lbf, 6.5 psi, 270 psi/in.
+    assert!((v.contact_length - 2.667).abs() < 1e-12);
+    assert!((v.weight - 18_000.0 * LBF).abs() < 1e-9);
+    assert!((v.approach_angle - 30.0 * DEG).abs() < 1e-15);
+    assert!((c.model.soil.a - 6.5 * PSI).abs() < 1e-9);
+    assert!((c.model.soil.g - 270.0 * PSI / IN).abs() < 1e-3);
+    assert_eq!(
+        c.drive.steady(),
+        Some(&steady::SteadyDrive::Tracks {
+            left: 5.0,
+            right: 4.0
+        })
+    );
+}
+
+#[test]
+fn fourier_scene_follows_eq1_of_its_table() {
+    let c = Scene::load(scenes_dir().join("test140_fourier.toml"), &[])
+        .expect("loads")
+        .compile()
+        .expect("compiles");
+    let t = c.drive.transient().expect("transient");
+    // Eq. 1 averages to A_1 over a period: outer (left) 19.704 ft/s, inner 17.737 ft/s.
+    let n = 6000;
+    let mut mean = [0.0; 2];
+    for k in 0..n {
+        let v = t.drive.speeds(60.0 * (f64::from(k) + 0.5) / f64::from(n));
+        mean[0] += v[0] / f64::from(n);
+        mean[1] += v[1] / f64::from(n);
+    }
+    assert!((mean[0] - 19.704 * FT).abs() < 1e-6, "{mean:?}");
+    assert!((mean[1] - 17.737 * FT).abs() < 1e-6, "{mean:?}");
+    assert_eq!(c.duration, Some(60.0));
+    assert_eq!(t.initial.v_x, 0.0);
+}
+
+#[test]
+fn overrides_use_the_file_syntax() {
+    let path = scenes_dir().join("m113_redwood_7b.toml");
+    let sets = [
+        "vehicle.sprocket_power=\"120 kW\"",
+        "drive.left=6 m/s",
+        "ground.slope=\"10 deg\"",
+        "solver.tension=paper",
+    ]
+    .map(String::from);
+    let c = Scene::load(&path, &sets)
+        .expect("loads")
+        .compile()
+        .expect("compiles");
+    assert_eq!(c.model.vehicle.sprocket_power, 120e3);
+    assert!((c.model.ground.slope - 10.0 * DEG).abs() < 1e-15);
+    assert_eq!(
+        c.model.options.tension,
+        tracksteer::model::TensionRule::Paper
+    );
+    assert_eq!(
+        c.drive.steady(),
+        Some(&steady::SteadyDrive::Tracks {
+            left: 6.0,
+            right: 4.0
+        })
+    );
+    // A bad override names the argument.
+    for (arg, kind) in [
+        ("vehicle.contact_lenght=3", ErrorKind::UnknownKey),
+        ("vehicle.contact_length=\"3 kW\"", ErrorKind::Unit),
+        ("vehicle.contact_length=-3", ErrorKind::Value),
+        ("nonsense", ErrorKind::Override),
+    ] {
+        let e = Scene::load(&path, &[arg.to_owned()])
+            .and_then(|s| s.compile())
+            .expect_err(arg);
+        assert_eq!(e.kind, kind, "{e}");
+        assert!(e.to_string().contains(&format!("--set {arg}")), "{e}");
+    }
+}
+
+/// A scratch folder for bad scenes.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("tracksteer-scenes-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    dir
+}
+
+/// The default scene with line `key = ...` of the `[section]` replaced by `replacement`;
+/// returns the error and the 1-based line of the replacement.
+fn broken(
+    name: &str,
+    base: &str,
+    key: &str,
+    replacement: &str,
+) -> (SceneError, PathBuf, usize, String) {
+    let text = std::fs::read_to_string(scenes_dir().join(base)).expect("reads");
+    let mut line_no = 0;
+    let lines: Vec<String> = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| {
+            if l.starts_with(&format!("{key} ")) || l.starts_with(&format!("{key}=")) {
+                line_no = i + 1;
+                replacement.to_owned()
+            } else {
+                l.to_owned()
+            }
+        })
+        .collect();
+    assert!(line_no > 0, "no key {key}");
+    let dir = scratch(name);
+    let path = dir.join("scene.toml");
+    std::fs::write(&path, lines.join("\n")).expect("writes");
+    let e = Scene::load(&path, &[])
+        .and_then(|s| s.compile())
+        .expect_err(name);
+    (e, path, line_no, replacement.to_owned())
+}
+
+fn assert_place(e: &SceneError, path: &Path, line: usize, column: usize, field: &str) {
+    let msg = e.to_string();
+    let want = format!("{}:{line}:{column}:", path.display());
+    assert!(msg.starts_with(&want), "{msg}\n  wanted {want}");
+    assert!(msg.contains(field), "{msg}\n  wanted field {field}");
+}
+
+#[test]
+fn syntax_error_names_the_place() {
+    let (e, path, line, _) = broken("syntax", "m113_redwood_7b.toml", "tread", "tread = \"85 in");
+    assert_eq!(e.kind, ErrorKind::Syntax, "{e}");
+    let msg = e.to_string();
+    assert!(
+        msg.starts_with(&format!("{}:{line}:", path.display())),
+        "{msg}"
+    );
+}
+
+#[test]
+fn unknown_key_suggests_the_nearest() {
+    let (e, path, line, _) = broken(
+        "unknown",
+        "m113_redwood_7b.toml",
+        "contact_length",
+        "contact_lenght = \"105 in\"",
+    );
+    assert_eq!(e.kind, ErrorKind::UnknownKey);
+    assert_place(&e, &path, line, 1, "vehicle.contact_lenght");
+    assert!(
+        e.to_string().contains("did you mean `contact_length`?"),
+        "{e}"
+    );
+}
+
+#[test]
+fn wrong_unit_lists_accepted_units() {
+    let r = "sprocket_power = \"145 ft\"";
+    let (e, path, line, _) = broken("unit", "m113_redwood_7b.toml", "sprocket_power", r);
+    assert_eq!(e.kind, ErrorKind::Unit);
+    let col = r.find('"').expect("quote") + 1;
+    assert_place(&e, &path, line, col, "vehicle.sprocket_power");
+    assert!(
+        e.to_string().contains("kW") && e.to_string().contains("hp"),
+        "{e}"
+    );
+    let r = "sprocket_power = \"145 kilowatts\"";
+    let (e, _, _, _) = broken("unit2", "m113_redwood_7b.toml", "sprocket_power", r);
+    assert!(e.to_string().contains("unknown unit `kilowatts`"), "{e}");
+}
+
+#[test]
+fn negative_length_is_placed_at_its_key() {
+    let r = "contact_length = \"-105 in\"";
+    let (e, path, line, _) = broken("negative", "m113_redwood_7b.toml", "contact_length", r);
+    assert_eq!(e.kind, ErrorKind::Value);
+    let col = r.find('"').expect("quote") + 1;
+    assert_place(&e, &path, line, col, "vehicle.contact_length");
+    assert!(e.to_string().contains("> 0"), "{e}");
+}
+
+#[test]
+fn wrong_type_and_missing_keys_are_placed() {
+    let (e, path, line, _) = broken(
+        "type",
+        "m113_redwood_7b.toml",
+        "mode",
+        "mode = \"sideways\"",
+    );
+    assert_eq!(e.kind, ErrorKind::Type);
+    assert_place(&e, &path, line, 8, "drive.mode");
+    // `radius` under mode = "tracks" is not used.
+    let (e, path, line, _) = broken(
+        "unused",
+        "m113_redwood_7b.toml",
+        "duration",
+        "radius = \"64 ft\"",
+    );
+    assert_eq!(e.kind, ErrorKind::Drive);
+    assert_place(&e, &path, line, 1, "drive.radius");
+    // No `weight`.
+    let (e, _, _, _) = broken("missing", "m113_redwood_7b.toml", "weight", "");
+    assert_eq!(e.kind, ErrorKind::MissingKey);
+    assert!(e.to_string().contains("vehicle.weight"), "{e}");
+}
+
+#[test]
+fn missing_fourier_table_names_the_file() {
+    let r = "table = \"fourier/nope.csv\"";
+    let (e, path, line, _) = broken("nofile", "test140_fourier.toml", "table", r);
+    assert_eq!(e.kind, ErrorKind::Table);
+    assert_place(&e, &path, line, 9, "drive.table");
+    assert!(e.to_string().contains("nope.csv"), "{e}");
+}
+
+#[test]
+fn malformed_fourier_table_names_file_and_row() {
+    let dir = scratch("badtable");
+    std::fs::create_dir_all(dir.join("fourier")).expect("dir");
+    std::fs::write(
+        dir.join("fourier/bad.csv"),
+        "i,outer_A,outer_B,inner_A,inner_B\n1,19.7,0,17.7,0\n2,74.1,-54.1,64.5,-48.6\n3,17.0,oops,15.3,-0.3\n",
+    )
+    .expect("writes");
+    let r = "table = \"fourier/bad.csv\"";
+    let text = std::fs::read_to_string(scenes_dir().join("test140_fourier.toml")).expect("reads");
+    let text: String = text
+        .lines()
+        .map(|l| {
+            if l.starts_with("table ") {
+                r.to_owned()
+            } else {
+                l.to_owned()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let path = dir.join("scene.toml");
+    std::fs::write(&path, &text).expect("writes");
+    let e = Scene::load(&path, &[])
+        .and_then(|s| s.compile())
+        .expect_err("bad table");
+    assert_eq!(e.kind, ErrorKind::Table);
+    let msg = e.to_string();
+    // Row 3 of the coefficients is line 4 of the file.
+    assert!(msg.contains("bad.csv:4:") && msg.contains("oops"), "{msg}");
+    assert!(msg.contains("drive.table"), "{msg}");
+    // An unreadable table (not a CSV with the columns) names the file too.
+    std::fs::write(dir.join("fourier/bad.csv"), "\u{0}\u{1}garbage\n").expect("writes");
+    let e = Scene::load(&path, &[])
+        .and_then(|s| s.compile())
+        .expect_err("garbage");
+    assert!(e.to_string().contains("bad.csv:1:"), "{e}");
+}
+
+#[test]
+fn an_unreadable_scene_file_is_an_io_error() {
+    let e = Scene::load("/nonexistent/scene.toml", &[]).expect_err("missing");
+    assert_eq!(e.kind, ErrorKind::Io);
+    assert!(e.to_string().contains("/nonexistent/scene.toml"));
+}
