@@ -1,0 +1,338 @@
+//! `tracksteer limit`: the speed limit on radii (or steering ratios) and what governs it.
+
+use anyhow::{Result, bail};
+use serde_json::{Value, json};
+use tracksteer::model::limits::{self, LimitError, LimitOptions, SpeedLimit};
+use tracksteer::model::steady::SteadyDrive;
+use tracksteer::model::{Model, Turn};
+use tracksteer::units::{Dimension, System};
+
+use super::Outcome;
+use super::args::{self, Common, Format};
+use super::output::{self, show, sig};
+use super::progress;
+
+/// Options of `limit`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub common: Common,
+    /// Radii, comma-separated (e.g. 34ft,64ft,83ft); default: the scene's run.radii, else
+    /// its drive.radius.
+    #[arg(long, value_name = "R1,R2,...", conflicts_with = "ratio")]
+    pub radius: Option<String>,
+    /// Steering ratios instead of radii, comma-separated (the radius is then an output).
+    #[arg(long, value_name = "E1,E2,...")]
+    pub ratio: Option<String>,
+    /// Turn direction, left or right; default: the scene's drive.turn, else right.
+    #[arg(long, value_name = "left|right")]
+    pub turn: Option<String>,
+    /// Power available at the sprockets (e.g. "120 kW"); default: vehicle.sprocket_power.
+    #[arg(long, value_name = "P")]
+    pub power: Option<String>,
+    /// First speed of the search (default 1 m/s).
+    #[arg(long, value_name = "V")]
+    pub start_speed: Option<String>,
+    /// Speed step of the search (default 0.5 m/s).
+    #[arg(long, value_name = "V")]
+    pub step: Option<String>,
+    /// Highest speed searched (default 40 m/s).
+    #[arg(long, value_name = "V")]
+    pub max_speed: Option<String>,
+    /// Rapid-change factor of criteria (a) and (c) over the running mean slope (default 5).
+    #[arg(long, value_name = "F")]
+    pub slip_jump_factor: Option<f64>,
+}
+
+fn options(a: &Args) -> Result<LimitOptions> {
+    let mut o = LimitOptions::default();
+    if let Some(v) = &a.start_speed {
+        o.start_speed = args::quantity("--start-speed", v, Dimension::Speed)?;
+    }
+    if let Some(v) = &a.step {
+        o.speed_step = args::quantity("--step", v, Dimension::Speed)?;
+    }
+    if let Some(v) = &a.max_speed {
+        o.max_speed = args::quantity("--max-speed", v, Dimension::Speed)?;
+    }
+    if let Some(p) = &a.power {
+        o.power = Some(args::quantity("--power", p, Dimension::Power)?);
+    }
+    if let Some(f) = a.slip_jump_factor {
+        o.slip_jump_factor = f;
+    }
+    Ok(o)
+}
+
+/// One row of the table: the swept parameter and the result.
+struct Row {
+    radius: Option<f64>,
+    ratio: Option<f64>,
+    result: Result<SpeedLimit, LimitError>,
+}
+
+fn row_json(model: &Model, power: f64, row: &Row) -> Value {
+    let mut m = serde_json::Map::new();
+    m.insert("radius_requested".into(), output::opt(row.radius));
+    m.insert("ratio_requested".into(), output::opt(row.ratio));
+    m.insert("power_available".into(), output::num(power));
+    match &row.result {
+        Ok(l) => {
+            m.insert("converged".into(), json!(l.state.converged));
+            m.insert("speed_limit".into(), output::num(l.speed));
+            m.insert("governing".into(), json!(l.governing.name()));
+            m.insert(
+                "governing_is_stability".into(),
+                json!(l.governing.is_stability()),
+            );
+            m.insert(
+                "tripped".into(),
+                Value::Array(
+                    l.tripped
+                        .iter()
+                        .map(|(c, v)| json!({"criterion": c.name(), "speed": output::num(*v)}))
+                        .collect(),
+                ),
+            );
+            m.insert("solves".into(), json!(l.solves));
+            m.insert(
+                "state".into(),
+                Value::Object(output::steady_json(model, &l.state)),
+            );
+        }
+        Err(e) => {
+            m.insert("converged".into(), json!(false));
+            m.insert("speed_limit".into(), Value::Null);
+            m.insert("governing".into(), Value::Null);
+            m.insert("error".into(), json!(e.to_string()));
+            if let LimitError::NoStart { source, .. } = e
+                && let Some(best) = source.best()
+            {
+                m.insert(
+                    "state".into(),
+                    Value::Object(output::steady_json(model, best)),
+                );
+            }
+        }
+    }
+    Value::Object(m)
+}
+
+/// The flat CSV row (no nested state except its headline numbers).
+fn row_csv(model: &Model, power: f64, row: &Row) -> Value {
+    let mut v = row_json(model, power, row);
+    if let Value::Object(m) = &mut v {
+        let state = m.remove("state");
+        let tripped = m.remove("tripped");
+        let names: Vec<String> = tripped
+            .as_ref()
+            .and_then(Value::as_array)
+            .map(|a| {
+                a.iter()
+                    .filter_map(|t| {
+                        t.get("criterion")
+                            .and_then(Value::as_str)
+                            .map(str::to_owned)
+                    })
+                    .collect()
+            })
+            .unwrap_or_default();
+        m.insert("tripped".into(), json!(names.join(" ")));
+        m.remove("error");
+        for k in [
+            "radius",
+            "steering_ratio",
+            "power_total",
+            "lateral_accel_g",
+            "pivot_offset",
+        ] {
+            let x = state
+                .as_ref()
+                .and_then(|s| s.get(k))
+                .cloned()
+                .unwrap_or(Value::Null);
+            m.insert(k.into(), x);
+        }
+        for (side, key) in [("left", "speed_left"), ("right", "speed_right")] {
+            let x = state
+                .as_ref()
+                .and_then(|s| s.get("tracks"))
+                .and_then(|t| t.get(side))
+                .and_then(|t| t.get("speed"))
+                .cloned()
+                .unwrap_or(Value::Null);
+            m.insert(key.into(), x);
+        }
+    }
+    v
+}
+
+fn table(model: &Model, power: f64, rows: &[Row], sys: System) -> String {
+    use Dimension as D;
+    let mut s = format!(
+        "{:>10} {:>8} {:>12} {:<16} {:>10} {:>8} {:>8} {:>10} {:>12} {:>12}  {}\n",
+        "radius",
+        "ratio",
+        "speed limit",
+        "governed by",
+        "PT",
+        "PT/Pav",
+        "lat g",
+        "pivot",
+        "V outer",
+        "V inner",
+        "also tripped"
+    );
+    for row in rows {
+        match &row.result {
+            Ok(l) => {
+                let sol = &l.state.solution;
+                let o = sol.outer();
+                let also: Vec<String> = l
+                    .tripped
+                    .iter()
+                    .filter(|(c, _)| *c != l.governing)
+                    .map(|(c, v)| format!("{} at {}", c.name(), show(*v, D::Speed, sys)))
+                    .collect();
+                s.push_str(&format!(
+                    "{:>10} {:>8} {:>12} {:<16} {:>10} {:>8} {:>8} {:>10} {:>12} {:>12}  {}{}\n",
+                    sol.radius().map_or("-".into(), |r| show(r, D::Length, sys)),
+                    sol.steering_ratio().map_or("-".into(), sig),
+                    show(l.speed, D::Speed, sys),
+                    l.governing.name(),
+                    show(sol.power_total(), D::Power, sys),
+                    sig(sol.power_total() / power),
+                    sig(sol.lateral_accel_g(model.options.gravity)),
+                    sol.centres
+                        .map_or("-".into(), |c| show(c.pivot_offset, D::Length, sys)),
+                    show(sol.tracks[o].speed, D::Speed, sys),
+                    show(sol.tracks[1 - o].speed, D::Speed, sys),
+                    if also.is_empty() {
+                        String::new()
+                    } else {
+                        also.join(", ")
+                    },
+                    if l.state.converged {
+                        ""
+                    } else {
+                        "  (NOT CONVERGED)"
+                    },
+                ));
+            }
+            Err(e) => {
+                let what = row.radius.map_or_else(
+                    || format!("ratio {}", row.ratio.map_or("-".into(), sig)),
+                    |r| format!("radius {}", show(r, D::Length, sys)),
+                );
+                s.push_str(&format!("{what}: no limit found: {e}\n"));
+            }
+        }
+    }
+    s
+}
+
+pub fn run(a: &Args) -> Result<Outcome> {
+    let (scene, c) = a.common.load()?;
+    let opts = options(a)?;
+    let scene_drive = c.drive.steady().copied();
+    let turn = match (&a.turn, scene_drive) {
+        (Some(t), _) => args::turn(t)?,
+        (None, Some(SteadyDrive::Radius { turn, .. } | SteadyDrive::Ratio { turn, .. })) => turn,
+        _ => Turn::Right,
+    };
+    let (radii, ratios): (Vec<f64>, Vec<f64>) = if let Some(r) = &a.ratio {
+        (
+            Vec::new(),
+            args::quantities("--ratio", r, Dimension::Dimensionless)?,
+        )
+    } else if let Some(r) = &a.radius {
+        (
+            args::quantities("--radius", r, Dimension::Length)?,
+            Vec::new(),
+        )
+    } else if !c.radii.is_empty() {
+        (c.radii.clone(), Vec::new())
+    } else if let Some(SteadyDrive::Radius { radius, .. }) = scene_drive {
+        (vec![radius], Vec::new())
+    } else if let Some(SteadyDrive::Ratio { ratio, .. }) = scene_drive {
+        (Vec::new(), vec![ratio])
+    } else {
+        bail!(
+            "{}: give --radius (or --ratio); the scene has no run.radii and no radius drive",
+            scene.origin.file
+        );
+    };
+    let n = radii.len() + ratios.len();
+    let pb = progress::bar(u64::try_from(n).unwrap_or(0), "speed limits");
+    let mut rows = Vec::with_capacity(n);
+    for &r in &radii {
+        rows.push(Row {
+            radius: Some(r),
+            ratio: None,
+            result: limits::speed_limit(&c.model, r, turn, &opts),
+        });
+        pb.inc(1);
+    }
+    for &e in &ratios {
+        rows.push(Row {
+            radius: None,
+            ratio: Some(e),
+            result: limits::speed_limit_at_ratio(&c.model, e, turn, &opts),
+        });
+        pb.inc(1);
+    }
+    pb.finish_and_clear();
+    // Bad options are bad input, not a failure to converge.
+    if let Some(Row {
+        result: Err(e @ LimitError::Input(_)),
+        ..
+    }) = rows.first()
+    {
+        bail!("{e}");
+    }
+    let power = opts.power.unwrap_or(c.model.vehicle.sprocket_power);
+    match a.common.format() {
+        Format::Json => {
+            let out = json!({
+                "scene": scene.spec.name,
+                "turn": turn.as_str(),
+                "limits": rows.iter().map(|r| row_json(&c.model, power, r)).collect::<Vec<_>>(),
+            });
+            println!("{}", serde_json::to_string_pretty(&out)?);
+        }
+        Format::Csv => {
+            let v: Vec<Value> = rows.iter().map(|r| row_csv(&c.model, power, r)).collect();
+            print!(
+                "{}",
+                output::csv(
+                    &v,
+                    &[
+                        "radius_requested",
+                        "ratio_requested",
+                        "converged",
+                        "speed_limit",
+                        "governing"
+                    ]
+                )
+            );
+        }
+        Format::Human(sys) => {
+            println!("{}", scene.spec.name);
+            println!(
+                "speed limits, turning {}, power available {}",
+                turn.as_str(),
+                show(power, Dimension::Power, sys)
+            );
+            println!();
+            print!("{}", table(&c.model, power, &rows, sys));
+        }
+    }
+    let all_ok = rows
+        .iter()
+        .all(|r| r.result.as_ref().is_ok_and(|l| l.state.converged));
+    Ok(if all_ok {
+        Outcome::Done
+    } else {
+        Outcome::NotConverged
+    })
+}

@@ -1,0 +1,66 @@
+//! The command-line tool: one file per command; exit codes 0 success, 2 bad input,
+//! 3 no converged solution (the best state is still printed on stdout).
+
+mod args;
+mod limit;
+mod output;
+mod progress;
+mod ratio_sweep;
+mod simulate;
+mod steady;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Steering of tracked vehicles on soft soil: the WES terrain-vehicle model (GL-82-4).
+#[derive(Debug, Parser)]
+#[command(name = "tracksteer", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// One steady state: by track speeds, by radius and speed, or by steering ratio and speed.
+    Steady(steady::Args),
+    /// Speed limit on one or more radii (or steering ratios), with the governing criterion.
+    Limit(limit::Args),
+    /// Turning radius against steering ratio at one speed (the report's Figure 107).
+    RatioSweep(ratio_sweep::Args),
+    /// A transient run driven by the scene's track-speed histories.
+    Simulate(simulate::Args),
+}
+
+/// How a command ended when it did not fail on its input.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// Everything converged.
+    Done,
+    /// Some solution did not converge; the best state was reported.
+    NotConverged,
+}
+
+/// Exit code for bad input.
+const EXIT_BAD_INPUT: u8 = 2;
+/// Exit code when no converged solution was found.
+const EXIT_NOT_CONVERGED: u8 = 3;
+
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Steady(a) => steady::run(&a),
+        Command::Limit(a) => limit::run(&a),
+        Command::RatioSweep(a) => ratio_sweep::run(&a),
+        Command::Simulate(a) => simulate::run(&a),
+    };
+    match result {
+        Ok(Outcome::Done) => ExitCode::SUCCESS,
+        Ok(Outcome::NotConverged) => ExitCode::from(EXIT_NOT_CONVERGED),
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(EXIT_BAD_INPUT)
+        }
+    }
+}

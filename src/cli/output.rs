@@ -1,0 +1,312 @@
+//! Steady states as JSON (SI), CSV (SI) and readable tables (SI or US units).
+
+use serde_json::{Map, Value, json};
+use tracksteer::model::steady::Steady;
+use tracksteer::model::{LEFT, Model, RIGHT, Solution, TrackSolution};
+use tracksteer::units::{Dimension, System, tidy_number};
+
+/// A number for JSON: `null` when not finite (never NaN).
+pub fn num(x: f64) -> Value {
+    if x.is_finite() { json!(x) } else { Value::Null }
+}
+
+/// An optional number for JSON.
+pub fn opt(x: Option<f64>) -> Value {
+    x.map_or(Value::Null, num)
+}
+
+/// Turn direction of a solution: `left`, `right` or `straight`.
+pub fn turn_name(sol: &Solution) -> &'static str {
+    let r = sol.yaw_rate;
+    if r > tracksteer::model::slip::STRAIGHT_YAW_RATE {
+        "left"
+    } else if r < -tracksteer::model::slip::STRAIGHT_YAW_RATE {
+        "right"
+    } else {
+        "straight"
+    }
+}
+
+fn track_json(t: &TrackSolution) -> Value {
+    json!({
+        "speed": num(t.speed),
+        "slip_long": num(t.slip_long),
+        "tension": num(t.tension),
+        "lateral_force": num(t.lateral_force),
+        "normal_load": num(t.normal_load),
+        "min_pressure": num(t.min_normal_stress),
+        "rolling_resistance": num(t.rolling_resistance),
+        "dissipation": num(t.dissipation),
+        "power": num(t.power),
+        "sprocket_power": num(t.sprocket_power),
+    })
+}
+
+/// The quantities of a solution (the keys documented in README, "Command-line tool").
+pub fn solution_json(model: &Model, sol: &Solution) -> Map<String, Value> {
+    let l = model.vehicle.contact_length;
+    let o = sol.outer();
+    let xi = sol.xi(l);
+    let c = sol.centres;
+    let mut m = Map::new();
+    let mut put = |k: &str, v: Value| {
+        m.insert(k.to_owned(), v);
+    };
+    put("v_x", num(sol.velocity[0]));
+    put("v_y", num(sol.velocity[1]));
+    put("yaw_rate", num(sol.yaw_rate));
+    put("speed", num(sol.speed()));
+    put("radius", opt(sol.radius()));
+    put("side_slip", num(sol.side_slip()));
+    put("pivot_offset", opt(c.map(|c| c.pivot_offset)));
+    put("icr_x", opt(c.map(|c| c.hull[0])));
+    put("icr_y", opt(c.map(|c| c.hull[1])));
+    put("xi_outer", opt(xi.and_then(|x| x.get(o).copied())));
+    put("xi_inner", opt(xi.and_then(|x| x.get(1 - o).copied())));
+    put("steering_ratio", opt(sol.steering_ratio()));
+    put("turn", json!(turn_name(sol)));
+    put(
+        "lateral_accel_g",
+        num(sol.lateral_accel_g(model.options.gravity)),
+    );
+    put("power_total", num(sol.power_total()));
+    put("power_diff", num(sol.power_diff()));
+    put("dissipation", num(sol.dissipation()));
+    put("sprocket_power_total", num(sol.sprocket_power_total()));
+    put("power_available", num(model.vehicle.sprocket_power));
+    put(
+        "tracks",
+        json!({ "left": track_json(&sol.tracks[LEFT]), "right": track_json(&sol.tracks[RIGHT]) }),
+    );
+    m
+}
+
+/// A steady state as JSON: convergence first, then [`solution_json`].
+pub fn steady_json(model: &Model, st: &Steady) -> Map<String, Value> {
+    let mut m = Map::new();
+    m.insert("converged".into(), json!(st.converged));
+    m.insert("iterations".into(), json!(st.iterations));
+    m.insert("residual".into(), num(st.residual));
+    m.extend(solution_json(model, &st.solution));
+    m
+}
+
+/// Flattens a JSON object to `(dotted key, value)` pairs, for CSV.
+pub fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
+    match v {
+        Value::Object(m) => {
+            for (k, v) in m {
+                let key = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
+                flatten(&key, v, out);
+            }
+        }
+        Value::Null => out.push((prefix.to_owned(), String::new())),
+        Value::String(s) => out.push((prefix.to_owned(), csv_cell(s))),
+        other => out.push((prefix.to_owned(), other.to_string())),
+    }
+}
+
+fn csv_cell(s: &str) -> String {
+    if s.contains([',', '"', '\n']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_owned()
+    }
+}
+
+/// Rows of JSON objects as CSV (header from the first row's flattened keys, those named in
+/// `first` leading in that order).
+pub fn csv(rows: &[Value], first: &[&str]) -> String {
+    let mut out = String::new();
+    let mut header: Option<Vec<String>> = None;
+    for row in rows {
+        let mut cells = Vec::new();
+        flatten("", row, &mut cells);
+        cells.sort_by_key(|(k, _)| first.iter().position(|f| f == k).unwrap_or(first.len()));
+        if header.is_none() {
+            let h: Vec<String> = cells.iter().map(|(k, _)| k.clone()).collect();
+            out.push_str(&h.join(","));
+            out.push('\n');
+            header = Some(h);
+        }
+        let values: Vec<String> = cells.into_iter().map(|(_, v)| v).collect();
+        out.push_str(&values.join(","));
+        out.push('\n');
+    }
+    out
+}
+
+/// `si` in the display unit of `dim` with about 4 significant digits: `4.487 m/s`.
+pub fn show(si: f64, dim: Dimension, sys: System) -> String {
+    if !si.is_finite() {
+        return "-".into();
+    }
+    let v = sys.value(si, dim);
+    let unit = sys.unit(dim);
+    let n = sig(v);
+    if unit.is_empty() {
+        n
+    } else {
+        format!("{n} {unit}")
+    }
+}
+
+/// A number with 4 significant digits, no exponent for ordinary magnitudes.
+pub fn sig(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return if v.is_finite() {
+            "0".into()
+        } else {
+            "-".into()
+        };
+    }
+    let mag = v.abs().log10().floor();
+    if !(-4.0..7.0).contains(&mag) {
+        return format!("{v:.3e}");
+    }
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let decimals = (3.0 - mag).max(0.0) as usize;
+    format!("{v:.decimals$}")
+}
+
+fn opt_show(x: Option<f64>, dim: Dimension, sys: System) -> String {
+    x.map_or_else(|| "- (straight)".into(), |v| show(v, dim, sys))
+}
+
+/// A row of the per-track table: label, quantity, dimension.
+type TrackRow = (&'static str, fn(&TrackSolution) -> f64, Dimension);
+
+/// A readable table of one solution.
+pub fn solution_table(model: &Model, sol: &Solution, sys: System) -> String {
+    use Dimension as D;
+    let o = sol.outer();
+    let l = model.vehicle.contact_length;
+    let xi = sol.xi(l);
+    let c = sol.centres;
+    let g = model.options.gravity;
+    let mut s = String::new();
+    let mut line = |k: &str, v: String| {
+        s.push_str(&format!("  {k:<22} {v}\n"));
+    };
+    line("speed", show(sol.speed(), D::Speed, sys));
+    line(
+        "v_x, v_y",
+        format!(
+            "{}, {}",
+            show(sol.velocity[0], D::Speed, sys),
+            show(sol.velocity[1], D::Speed, sys)
+        ),
+    );
+    line(
+        "yaw rate",
+        format!(
+            "{} rad/s ({})",
+            sig(sol.yaw_rate),
+            show(sol.yaw_rate, D::Angle, sys) + "/s"
+        ),
+    );
+    line("turn", turn_name(sol).into());
+    line("radius", opt_show(sol.radius(), D::Length, sys));
+    line("side slip", show(sol.side_slip(), D::Angle, sys));
+    line(
+        "pivot offset",
+        opt_show(c.map(|c| c.pivot_offset), D::Length, sys),
+    );
+    line(
+        "ICR (x, y)",
+        c.map_or_else(
+            || "- (straight)".into(),
+            |c| {
+                format!(
+                    "{}, {}",
+                    show(c.hull[0], D::Length, sys),
+                    show(c.hull[1], D::Length, sys)
+                )
+            },
+        ),
+    );
+    line(
+        "xi outer, inner",
+        xi.map_or_else(
+            || "- (straight)".into(),
+            |x| {
+                format!(
+                    "{}, {}",
+                    sig(x.get(o).copied().unwrap_or(f64::NAN)),
+                    sig(x.get(1 - o).copied().unwrap_or(f64::NAN))
+                )
+            },
+        ),
+    );
+    line(
+        "steering ratio",
+        sol.steering_ratio()
+            .map_or_else(|| "- (inner track locked)".into(), sig),
+    );
+    line(
+        "lateral accel",
+        format!("{} g", sig(sol.lateral_accel_g(g))),
+    );
+    line("power PT", show(sol.power_total(), D::Power, sys));
+    line(
+        "power PTD (out - in)",
+        show(sol.power_diff(), D::Power, sys),
+    );
+    line(
+        "sprocket power",
+        show(sol.sprocket_power_total(), D::Power, sys),
+    );
+    line(
+        "power available",
+        show(model.vehicle.sprocket_power, D::Power, sys),
+    );
+    line("slip dissipation", show(sol.dissipation(), D::Power, sys));
+    s.push('\n');
+    s.push_str(&format!(
+        "  {:<22} {:>14} {:>14}\n",
+        "track", "left", "right"
+    ));
+    let rows: [TrackRow; 7] = [
+        ("speed", |t| t.speed, D::Speed),
+        ("slip (long.)", |t| t.slip_long, D::Speed),
+        ("tension", |t| t.tension, D::Force),
+        ("normal load", |t| t.normal_load, D::Force),
+        ("min pressure", |t| t.min_normal_stress, D::Pressure),
+        ("power", |t| t.power, D::Power),
+        ("sprocket power", |t| t.sprocket_power, D::Power),
+    ];
+    for (name, f, dim) in rows {
+        s.push_str(&format!(
+            "  {name:<22} {:>14} {:>14}\n",
+            show(f(&sol.tracks[LEFT]), dim, sys),
+            show(f(&sol.tracks[RIGHT]), dim, sys)
+        ));
+    }
+    s
+}
+
+/// The header line of a steady state.
+pub fn steady_header(st: &Steady) -> String {
+    if st.converged {
+        format!(
+            "converged in {} iterations (scaled residual {:.1e})\n",
+            st.iterations, st.residual
+        )
+    } else {
+        format!(
+            "NOT CONVERGED after {} iterations (scaled residual {:.1e}); best state found:\n",
+            st.iterations, st.residual
+        )
+    }
+}
+
+/// A value with its unit for a header: `64 ft`.
+pub fn quantity(si: f64, dim: Dimension, sys: System) -> String {
+    let v = sys.value(si, dim);
+    let unit = sys.unit(dim);
+    format!("{} {unit}", tidy_number((v * 1e4).round() / 1e4))
+}

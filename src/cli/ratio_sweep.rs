@@ -1,0 +1,152 @@
+//! `tracksteer ratio-sweep`: turning radius against steering ratio at one speed.
+
+use anyhow::{Result, bail};
+use serde_json::{Value, json};
+use tracksteer::model::Turn;
+use tracksteer::model::limits;
+use tracksteer::model::steady::{SteadyDrive, SteadyError};
+use tracksteer::units::Dimension;
+
+use super::Outcome;
+use super::args::{self, Common, Format};
+use super::output::{self, show, sig};
+
+/// Options of `ratio-sweep`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub common: Common,
+    /// Steering ratios: a range start:stop:step (e.g. 1.1:2.5:0.1) or a list 1.2,1.5,2.
+    #[arg(long, value_name = "RATIOS", default_value = "1.1:2.5:0.1")]
+    pub ratios: String,
+    /// Speed of the CG (e.g. "5 m/s"); default: the scene's drive.speed.
+    #[arg(long, value_name = "V")]
+    pub speed: Option<String>,
+    /// Turn direction, left or right; default: the scene's drive.turn, else right.
+    #[arg(long, value_name = "left|right")]
+    pub turn: Option<String>,
+}
+
+pub fn run(a: &Args) -> Result<Outcome> {
+    let (scene, c) = a.common.load()?;
+    let ratios = args::list_or_range("--ratios", &a.ratios, Dimension::Dimensionless)?;
+    let scene_drive = c.drive.steady().copied();
+    let speed = match (&a.speed, scene_drive) {
+        (Some(s), _) => args::quantity("--speed", s, Dimension::Speed)?,
+        (None, Some(SteadyDrive::Radius { speed, .. } | SteadyDrive::Ratio { speed, .. })) => speed,
+        _ => bail!("--speed is needed (the scene's drive has no speed)"),
+    };
+    let turn = match (&a.turn, scene_drive) {
+        (Some(t), _) => args::turn(t)?,
+        (None, Some(SteadyDrive::Radius { turn, .. } | SteadyDrive::Ratio { turn, .. })) => turn,
+        _ => Turn::Right,
+    };
+    for &e in &ratios {
+        SteadyDrive::Ratio {
+            ratio: e,
+            speed,
+            turn,
+        }
+        .validate()?;
+    }
+    // A steady solve takes milliseconds: no progress bar is needed here.
+    let results = limits::ratio_sweep(&c.model, speed, turn, &ratios);
+    let rows: Vec<Value> = results
+        .iter()
+        .map(|(ratio, res)| {
+            let mut m = serde_json::Map::new();
+            m.insert("ratio".into(), output::num(*ratio));
+            let st = match res {
+                Ok(st) => Some(st),
+                Err(SteadyError::NotConverged(n)) => Some(n.best.as_ref()),
+                Err(SteadyError::Drive(_)) => None,
+            };
+            if let Some(st) = st {
+                m.extend(output::steady_json(&c.model, st));
+            } else {
+                m.insert("converged".into(), json!(false));
+            }
+            Value::Object(m)
+        })
+        .collect();
+    let all_ok = results.iter().all(|(_, r)| r.is_ok());
+    match a.common.format() {
+        Format::Json => {
+            let out = json!({"scene": scene.spec.name, "speed": speed, "turn": turn.as_str(), "points": rows});
+            println!("{}", serde_json::to_string_pretty(&out)?);
+        }
+        Format::Csv => {
+            // The headline columns only; --json has everything.
+            let keys = [
+                "ratio",
+                "converged",
+                "radius",
+                "speed",
+                "side_slip",
+                "pivot_offset",
+                "lateral_accel_g",
+                "power_total",
+            ];
+            let flat: Vec<Value> = rows
+                .iter()
+                .map(|r| {
+                    let mut m = serde_json::Map::new();
+                    for k in keys {
+                        m.insert(k.into(), r.get(k).cloned().unwrap_or(Value::Null));
+                    }
+                    for side in ["left", "right"] {
+                        let v = r
+                            .get("tracks")
+                            .and_then(|t| t.get(side))
+                            .and_then(|t| t.get("speed"))
+                            .cloned();
+                        m.insert(format!("speed_{side}"), v.unwrap_or(Value::Null));
+                    }
+                    Value::Object(m)
+                })
+                .collect();
+            print!("{}", output::csv(&flat, &["ratio", "converged", "radius"]));
+        }
+        Format::Human(sys) => {
+            use Dimension as D;
+            println!("{}", scene.spec.name);
+            println!(
+                "radius against steering ratio at {}, turning {}",
+                show(speed, D::Speed, sys),
+                turn.as_str()
+            );
+            println!();
+            println!(
+                "{:>8} {:>12} {:>12} {:>12} {:>10} {:>8}",
+                "ratio", "radius", "V outer", "V inner", "PT", "lat g"
+            );
+            for (ratio, res) in &results {
+                let (st, flag) = match res {
+                    Ok(st) => (Some(st), ""),
+                    Err(SteadyError::NotConverged(n)) => (Some(n.best.as_ref()), "NOT CONVERGED"),
+                    Err(SteadyError::Drive(_)) => (None, "out of range"),
+                };
+                let Some(st) = st else {
+                    println!("{:>8} {flag}", sig(*ratio));
+                    continue;
+                };
+                let sol = &st.solution;
+                let o = sol.outer();
+                println!(
+                    "{:>8} {:>12} {:>12} {:>12} {:>10} {:>8}  {flag}",
+                    sig(*ratio),
+                    sol.radius().map_or("-".into(), |r| show(r, D::Length, sys)),
+                    show(sol.tracks[o].speed, D::Speed, sys),
+                    show(sol.tracks[1 - o].speed, D::Speed, sys),
+                    show(sol.power_total(), D::Power, sys),
+                    sig(sol.lateral_accel_g(c.model.options.gravity)),
+                );
+            }
+        }
+    }
+    Ok(if all_ok {
+        Outcome::Done
+    } else {
+        Outcome::NotConverged
+    })
+}

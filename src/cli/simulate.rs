@@ -1,0 +1,208 @@
+//! `tracksteer simulate`: a transient run driven by the scene's track-speed histories.
+
+use anyhow::{Result, bail};
+use serde_json::{Value, json};
+use tracksteer::model::drive::{Drive, History};
+use tracksteer::model::steady::{self, SteadyDrive};
+use tracksteer::model::transient::{self, Summary, TransientError, TransientOptions};
+use tracksteer::model::{Model, Solution, State};
+use tracksteer::scene::{Compiled, SceneDrive};
+use tracksteer::units::{Dimension, System};
+
+use super::Outcome;
+use super::args::{self, Common, Format};
+use super::output::{self, show, sig};
+use super::progress;
+
+/// Options of `simulate`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub common: Common,
+    /// Length of the run (e.g. "60 s"); default: the scene's drive.duration (fourier:
+    /// period; csv: last sample).
+    #[arg(long, value_name = "T")]
+    pub duration: Option<String>,
+    /// Output rate of the time histories (e.g. "10 Hz"); default: the scene's run.rate, else
+    /// 10 Hz.
+    #[arg(long, value_name = "HZ")]
+    pub rate: Option<String>,
+    /// Relative tolerance of the integrator's local error (default 1e-6).
+    #[arg(long, value_name = "TOL")]
+    pub rtol: Option<f64>,
+}
+
+/// The drive and initial state: a transient scene as it is; a steady scene held at its
+/// track speeds (tracks: from straight running at the initial speed; radius and ratio:
+/// from the steady turn itself).
+fn transient_drive(c: &Compiled) -> Result<(Drive, State)> {
+    match &c.drive {
+        SceneDrive::Transient(t) => Ok((t.drive.clone(), t.initial)),
+        SceneDrive::Steady(SteadyDrive::Tracks { left, right }) => {
+            let drive = Drive {
+                tracks: [History::Constant(*left), History::Constant(*right)],
+            };
+            let v0 = c.initial_speed.unwrap_or(0.5 * (left + right));
+            Ok((drive, State::straight(v0)))
+        }
+        SceneDrive::Steady(d) => {
+            let st = steady::solve(&c.model, d, None)?;
+            let s = &st.solution;
+            let drive = Drive {
+                tracks: [
+                    History::Constant(s.tracks[0].speed),
+                    History::Constant(s.tracks[1].speed),
+                ],
+            };
+            let initial = State {
+                v_x: s.velocity[0],
+                v_y: s.velocity[1],
+                r: s.yaw_rate,
+                tension: [s.tracks[0].tension, s.tracks[1].tension],
+                ..State::default()
+            };
+            Ok((drive, initial))
+        }
+    }
+}
+
+fn sample_json(model: &Model, s: &Solution) -> Value {
+    let mut m = serde_json::Map::new();
+    m.insert("time".into(), output::num(s.time));
+    m.insert("x".into(), output::num(s.pose[0]));
+    m.insert("y".into(), output::num(s.pose[1]));
+    m.insert("psi".into(), output::num(s.pose[2]));
+    m.extend(output::solution_json(model, s));
+    Value::Object(m)
+}
+
+fn summary_json(s: &Summary) -> Value {
+    json!({
+        "duration": output::num(s.duration),
+        "mean_speed": output::num(s.mean_speed),
+        "distance": output::num(s.distance),
+        "fitted_radius": output::opt(s.fitted_radius),
+        "peak_lateral_accel_g": output::num(s.peak_lateral_accel_g),
+        "mean_power": output::num(s.mean_power),
+        "peak_power": output::num(s.peak_power),
+    })
+}
+
+fn summary_table(s: &Summary, last: Option<&Solution>, sys: System) -> String {
+    use Dimension as D;
+    let mut out = String::new();
+    let mut line = |k: &str, v: String| out.push_str(&format!("  {k:<22} {v}\n"));
+    line("duration", show(s.duration, D::Time, sys));
+    line("mean speed", show(s.mean_speed, D::Speed, sys));
+    line("distance", show(s.distance, D::Length, sys));
+    line(
+        "fitted circle radius",
+        s.fitted_radius
+            .map_or("- (path near straight)".into(), |r| show(r, D::Length, sys)),
+    );
+    line(
+        "peak lateral accel",
+        format!("{} g", sig(s.peak_lateral_accel_g)),
+    );
+    line("mean power PT", show(s.mean_power, D::Power, sys));
+    line("peak power PT", show(s.peak_power, D::Power, sys));
+    if let Some(l) = last {
+        line(
+            "final position",
+            format!(
+                "{}, {}",
+                show(l.pose[0], D::Length, sys),
+                show(l.pose[1], D::Length, sys)
+            ),
+        );
+        line("final heading", show(l.pose[2], D::Angle, sys));
+        line("final speed", show(l.speed(), D::Speed, sys));
+    }
+    out
+}
+
+pub fn run(a: &Args) -> Result<Outcome> {
+    let (scene, c) = a.common.load()?;
+    let duration = match &a.duration {
+        Some(d) => args::quantity("--duration", d, Dimension::Time)?,
+        None => match c.duration {
+            Some(d) => d,
+            None => bail!(
+                "{}: give --duration (the scene sets no drive.duration)",
+                scene.origin.file
+            ),
+        },
+    };
+    let rate = match &a.rate {
+        Some(r) => args::quantity("--rate", r, Dimension::Frequency)?,
+        None => c.rate,
+    };
+    if !(duration.is_finite() && duration > 0.0 && rate.is_finite() && rate > 0.0) {
+        bail!("--duration and --rate must be > 0");
+    }
+    let mut opts = TransientOptions::default();
+    if let Some(r) = a.rtol {
+        opts.rtol = r;
+    }
+    let (drive, initial) = transient_drive(&c)?;
+    let interval = 1.0 / rate;
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let n = (duration / interval).ceil().max(0.0) as u64 + 1;
+    let pb = progress::bar(n, "simulating");
+    let mut samples: Vec<Solution> = Vec::new();
+    let result =
+        transient::simulate_with(&c.model, &drive, &initial, duration, interval, &opts, |s| {
+            let mut s = s.clone();
+            for t in &mut s.tracks {
+                t.nodes = Vec::new();
+            }
+            samples.push(s);
+            pb.inc(1);
+        });
+    pb.finish_and_clear();
+    let (completed, error, steps) = match result {
+        Ok(steps) => (true, None, Some(steps)),
+        Err(e @ TransientError::Input(_)) => return Err(e.into()),
+        Err(e) => (false, Some(e.to_string()), None),
+    };
+    let summary = transient::summary(&samples, c.model.options.gravity);
+    match a.common.format() {
+        Format::Json => {
+            let out = json!({
+                "scene": scene.spec.name,
+                "completed": completed,
+                "converged": completed,
+                "error": error,
+                "steps": steps.map(|s| s.0),
+                "rejected": steps.map(|s| s.1),
+                "summary": summary_json(&summary),
+                "samples": samples.iter().map(|s| sample_json(&c.model, s)).collect::<Vec<_>>(),
+            });
+            println!("{}", serde_json::to_string_pretty(&out)?);
+        }
+        Format::Csv => {
+            let rows: Vec<Value> = samples.iter().map(|s| sample_json(&c.model, s)).collect();
+            print!("{}", output::csv(&rows, &["time", "x", "y", "psi"]));
+        }
+        Format::Human(sys) => {
+            println!("{}", scene.spec.name);
+            println!(
+                "transient run of {} ({} samples at {} Hz){}",
+                show(duration, Dimension::Time, sys),
+                samples.len(),
+                sig(rate),
+                steps.map_or(String::new(), |(s, r)| format!(", {s} steps, {r} rejected"))
+            );
+            if let Some(e) = &error {
+                println!("NOT COMPLETED: {e}; summary of the samples before the failure:");
+            }
+            println!();
+            print!("{}", summary_table(&summary, samples.last(), sys));
+        }
+    }
+    Ok(if completed {
+        Outcome::Done
+    } else {
+        Outcome::NotConverged
+    })
+}

@@ -1,0 +1,197 @@
+//! `tracksteer steady`: one steady state.
+
+use anyhow::{Result, bail};
+use serde_json::{Value, json};
+use tracksteer::model::Turn;
+use tracksteer::model::steady::{self, SteadyDrive, SteadyError};
+use tracksteer::scene::{Compiled, Scene};
+use tracksteer::units::{Dimension, System};
+
+use super::Outcome;
+use super::args::{self, Common, Format};
+use super::output;
+
+/// Options of `steady`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    #[command(flatten)]
+    pub common: Common,
+    /// Track speeds VL,VR (e.g. "5 m/s,4 m/s" or 16ft/s,13ft/s; plain numbers m/s).
+    #[arg(long, value_name = "VL,VR", conflicts_with_all = ["radius", "ratio"])]
+    pub tracks: Option<String>,
+    /// Radius of the CG path (e.g. 64ft); with --speed and --turn.
+    #[arg(long, value_name = "R", conflicts_with = "ratio")]
+    pub radius: Option<String>,
+    /// Steering ratio V_outer / V_inner (>= 1); with --speed and --turn.
+    #[arg(long, value_name = "E")]
+    pub ratio: Option<String>,
+    /// Speed of the CG (e.g. "8 m/s"); default: the scene's drive.speed.
+    #[arg(long, value_name = "V")]
+    pub speed: Option<String>,
+    /// Turn direction, left or right; default: the scene's drive.turn.
+    #[arg(long, value_name = "left|right")]
+    pub turn: Option<String>,
+}
+
+/// The scene's speed and turn, for radius/ratio drives that give only one of them.
+fn scene_speed_turn(c: &Compiled) -> (Option<f64>, Option<Turn>) {
+    match c.drive.steady() {
+        Some(SteadyDrive::Radius { speed, turn, .. } | SteadyDrive::Ratio { speed, turn, .. }) => {
+            (Some(*speed), Some(*turn))
+        }
+        _ => (None, None),
+    }
+}
+
+/// The drive from the options, defaulting to the scene's.
+pub fn drive(a: &Args, scene: &Scene, c: &Compiled) -> Result<SteadyDrive> {
+    let (scene_speed, scene_turn) = scene_speed_turn(c);
+    let speed = || -> Result<f64> {
+        match &a.speed {
+            Some(s) => args::quantity("--speed", s, Dimension::Speed),
+            None => scene_speed.ok_or_else(|| {
+                anyhow::anyhow!("--speed is needed (the scene's drive has no speed)")
+            }),
+        }
+    };
+    let turn = || -> Result<Turn> {
+        match &a.turn {
+            Some(t) => args::turn(t),
+            None => scene_turn.ok_or_else(|| {
+                anyhow::anyhow!("--turn left|right is needed (the scene's drive has no turn)")
+            }),
+        }
+    };
+    let d = if let Some(t) = &a.tracks {
+        let v = args::quantities("--tracks", t, Dimension::Speed)?;
+        let [left, right] = v.as_slice() else {
+            bail!("--tracks {t}: expected two speeds VL,VR");
+        };
+        SteadyDrive::Tracks {
+            left: *left,
+            right: *right,
+        }
+    } else if let Some(r) = &a.radius {
+        SteadyDrive::Radius {
+            radius: args::quantity("--radius", r, Dimension::Length)?,
+            speed: speed()?,
+            turn: turn()?,
+        }
+    } else if let Some(e) = &a.ratio {
+        SteadyDrive::Ratio {
+            ratio: args::quantity("--ratio", e, Dimension::Dimensionless)?,
+            speed: speed()?,
+            turn: turn()?,
+        }
+    } else {
+        let Some(mut d) = c.drive.steady().copied() else {
+            bail!(
+                "{}: the scene's drive (mode = \"{}\") is a transient; give --tracks, --radius or --ratio, or use `simulate`",
+                scene.origin.file,
+                scene.spec.drive.mode.as_str()
+            );
+        };
+        if a.speed.is_some() || a.turn.is_some() {
+            match &mut d {
+                SteadyDrive::Radius {
+                    speed: s, turn: t, ..
+                }
+                | SteadyDrive::Ratio {
+                    speed: s, turn: t, ..
+                } => {
+                    *s = speed()?;
+                    *t = turn()?;
+                }
+                SteadyDrive::Tracks { .. } => {
+                    bail!("--speed and --turn go with --radius or --ratio")
+                }
+            }
+        }
+        d
+    };
+    d.validate()?;
+    Ok(d)
+}
+
+/// How the drive reads in a header.
+pub fn describe(d: &SteadyDrive, sys: System) -> String {
+    use output::quantity as q;
+    match *d {
+        SteadyDrive::Tracks { left, right } => format!(
+            "track speeds: left {}, right {}",
+            q(left, Dimension::Speed, sys),
+            q(right, Dimension::Speed, sys)
+        ),
+        SteadyDrive::Radius {
+            radius,
+            speed,
+            turn,
+        } => format!(
+            "radius {} at {}, turning {}",
+            q(radius, Dimension::Length, sys),
+            q(speed, Dimension::Speed, sys),
+            turn.as_str()
+        ),
+        SteadyDrive::Ratio { ratio, speed, turn } => format!(
+            "steering ratio {} at {}, turning {}",
+            output::sig(ratio),
+            q(speed, Dimension::Speed, sys),
+            turn.as_str()
+        ),
+    }
+}
+
+/// The drive as JSON.
+pub fn drive_json(d: &SteadyDrive) -> Value {
+    match *d {
+        SteadyDrive::Tracks { left, right } => {
+            json!({"mode": "tracks", "left": left, "right": right})
+        }
+        SteadyDrive::Radius {
+            radius,
+            speed,
+            turn,
+        } => {
+            json!({"mode": "radius", "radius": radius, "speed": speed, "turn": turn.as_str()})
+        }
+        SteadyDrive::Ratio { ratio, speed, turn } => {
+            json!({"mode": "ratio", "ratio": ratio, "speed": speed, "turn": turn.as_str()})
+        }
+    }
+}
+
+pub fn run(a: &Args) -> Result<Outcome> {
+    let (scene, c) = a.common.load()?;
+    let d = drive(a, &scene, &c)?;
+    let (st, outcome) = match steady::solve(&c.model, &d, None) {
+        Ok(st) => (st, Outcome::Done),
+        Err(SteadyError::NotConverged(n)) => (*n.best, Outcome::NotConverged),
+        Err(e @ SteadyError::Drive(_)) => return Err(e.into()),
+    };
+    match a.common.format() {
+        Format::Json => {
+            let mut m = output::steady_json(&c.model, &st);
+            m.insert("scene".into(), json!(scene.spec.name));
+            m.insert("drive".into(), drive_json(&d));
+            println!("{}", serde_json::to_string_pretty(&Value::Object(m))?);
+        }
+        Format::Csv => {
+            let m = output::steady_json(&c.model, &st);
+            print!(
+                "{}",
+                output::csv(
+                    &[Value::Object(m)],
+                    &["converged", "iterations", "residual"]
+                )
+            );
+        }
+        Format::Human(sys) => {
+            println!("{}", scene.spec.name);
+            println!("steady state, {}", describe(&d, sys));
+            print!("{}", output::steady_header(&st));
+            println!();
+            print!("{}", output::solution_table(&c.model, &st.solution, sys));
+        }
+    }
+    Ok(outcome)
+}
