@@ -1,0 +1,545 @@
+//! The command-line tool end to end: happy paths, JSON shape, `--set`, bad input (exit 2
+//! with the place named) and no steady state (exit 3 with the best state).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn scene(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("scenes")
+        .join(name)
+}
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tracksteer"))
+        .args(args)
+        .output()
+        .expect("runs")
+}
+
+fn json(out: &Output) -> Value {
+    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
+        panic!(
+            "stdout is not JSON ({e}):\n{}\nstderr:\n{}",
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr)
+        )
+    })
+}
+
+fn f(v: &Value, path: &str) -> f64 {
+    let mut x = v;
+    for k in path.split('.') {
+        x = &x[k];
+    }
+    x.as_f64()
+        .unwrap_or_else(|| panic!("{path} is not a number: {x}"))
+}
+
+fn default_scene() -> String {
+    scene("m113_redwood_7b.toml").display().to_string()
+}
+
+#[test]
+fn every_command_has_help_with_set() {
+    for cmd in ["steady", "limit", "ratio-sweep", "simulate"] {
+        let out = run(&[cmd, "--help"]);
+        assert!(out.status.success(), "{cmd}");
+        let text = String::from_utf8_lossy(&out.stdout);
+        assert!(
+            text.contains("--set") && text.contains("--json") && text.contains("--csv"),
+            "{cmd}: {text}"
+        );
+    }
+}
+
+#[test]
+fn steady_json_has_every_documented_key() {
+    let s = default_scene();
+    let out = run(&["steady", &s, "--json"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json(&out);
+    for k in [
+        "converged",
+        "iterations",
+        "residual",
+        "v_x",
+        "v_y",
+        "yaw_rate",
+        "speed",
+        "radius",
+        "side_slip",
+        "pivot_offset",
+        "icr_x",
+        "icr_y",
+        "xi_outer",
+        "xi_inner",
+        "steering_ratio",
+        "turn",
+        "lateral_accel_g",
+        "power_total",
+        "power_diff",
+        "dissipation",
+    ] {
+        assert!(v.get(k).is_some(), "missing key {k}");
+    }
+    for side in ["left", "right"] {
+        for k in [
+            "speed",
+            "slip_long",
+            "tension",
+            "normal_load",
+            "min_pressure",
+            "power",
+            "sprocket_power",
+        ] {
+            assert!(v["tracks"][side][k].is_number(), "tracks.{side}.{k}");
+        }
+    }
+    assert_eq!(v["converged"], Value::Bool(true));
+    // The scene's drive: left 5 m/s, right 4 m/s; the faster left track turns it right.
+    assert_eq!(f(&v, "tracks.left.speed"), 5.0);
+    assert_eq!(f(&v, "tracks.right.speed"), 4.0);
+    assert_eq!(v["turn"], "right");
+    assert!(f(&v, "yaw_rate") < 0.0);
+    assert!((f(&v, "steering_ratio") - 1.25).abs() < 1e-12);
+    // Steady state: the path radius is v / |r|.
+    let r = f(&v, "speed") / f(&v, "yaw_rate").abs();
+    assert!((f(&v, "radius") - r).abs() < 1e-6 * r);
+    // Power total is the sum of the tracks'.
+    let pt = f(&v, "tracks.left.power") + f(&v, "tracks.right.power");
+    assert!((f(&v, "power_total") - pt).abs() < 1e-6 * pt);
+}
+
+#[test]
+fn straight_running_gives_nulls_not_nan() {
+    let s = default_scene();
+    let out = run(&["steady", &s, "--tracks", "4 m/s,4 m/s", "--json"]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(!text.contains("NaN"));
+    let v = json(&out);
+    for k in [
+        "radius",
+        "pivot_offset",
+        "icr_x",
+        "icr_y",
+        "xi_outer",
+        "xi_inner",
+    ] {
+        assert!(
+            v[k].is_null(),
+            "{k} should be null in straight running: {}",
+            v[k]
+        );
+    }
+    assert_eq!(v["turn"], "straight");
+}
+
+#[test]
+fn steady_by_radius_with_units() {
+    let s = default_scene();
+    let out = run(&[
+        "steady", &s, "--radius", "64ft", "--speed", "8 m/s", "--turn", "left", "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json(&out);
+    assert!((f(&v, "radius") - 64.0 * 0.3048).abs() < 1e-6);
+    assert!((f(&v, "speed") - 8.0).abs() < 1e-9);
+    assert_eq!(v["turn"], "left");
+    // Left turn: the right track is outer and faster.
+    assert!(f(&v, "tracks.right.speed") > f(&v, "tracks.left.speed"));
+    // By ratio: the ratio is what was asked.
+    let out = run(&[
+        "steady", &s, "--ratio", "1.3", "--speed", "3", "--turn", "right", "--json",
+    ]);
+    let v = json(&out);
+    assert!((f(&v, "steering_ratio") - 1.3).abs() < 1e-9);
+}
+
+#[test]
+fn human_and_csv_output() {
+    let s = default_scene();
+    let out = run(&["steady", &s]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("m/s") && text.contains("kW") && text.contains("converged"),
+        "{text}"
+    );
+    let out = run(&["steady", &s, "--us"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("ft/s") && text.contains("hp") && text.contains("lbf"),
+        "{text}"
+    );
+    let out = run(&["steady", &s, "--csv"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 2, "{text}");
+    let header: Vec<&str> = lines[0].split(',').collect();
+    let row: Vec<&str> = lines[1].split(',').collect();
+    assert_eq!(header.len(), row.len());
+    assert_eq!(header[0], "converged");
+    let k = header
+        .iter()
+        .position(|h| *h == "tracks.left.speed")
+        .expect("column");
+    assert_eq!(row[k], "5.0");
+}
+
+#[test]
+fn set_overrides_reach_the_model() {
+    let s = default_scene();
+    let out = run(&[
+        "steady",
+        &s,
+        "--json",
+        "--set",
+        "drive.left=6 m/s",
+        "--set",
+        "vehicle.sprocket_power=\"120 kW\"",
+        "--set",
+        "solver.tension=paper",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json(&out);
+    assert_eq!(f(&v, "tracks.left.speed"), 6.0);
+    assert_eq!(f(&v, "power_available"), 120e3);
+    // A bad override: exit 2, the argument named.
+    let out = run(&["steady", &s, "--set", "vehicle.treed=2"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("--set vehicle.treed=2") && err.contains("did you mean `tread`"),
+        "{err}"
+    );
+}
+
+/// Writes `text` to a fresh scratch folder and returns the scene path.
+fn scratch_scene(name: &str, text: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("tracksteer-cli-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(dir.join("fourier")).expect("dir");
+    let p = dir.join("scene.toml");
+    std::fs::write(&p, text).expect("write");
+    p
+}
+
+/// The default scene with the line starting `key ` replaced; returns path and line number.
+fn edited(name: &str, base: &str, key: &str, line: &str) -> (PathBuf, usize) {
+    let text = std::fs::read_to_string(scene(base)).expect("read");
+    let mut at = 0;
+    let body: Vec<String> = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| {
+            if l.starts_with(&format!("{key} ")) {
+                at = i + 1;
+                line.to_owned()
+            } else {
+                l.to_owned()
+            }
+        })
+        .collect();
+    assert!(at > 0);
+    (scratch_scene(name, &body.join("\n")), at)
+}
+
+fn bad(cmd: &str, path: &Path) -> String {
+    let p = path.display().to_string();
+    let out = run(&[cmd, &p]);
+    assert_eq!(
+        out.status.code(),
+        Some(2),
+        "{cmd} {p}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(out.stdout.is_empty(), "nothing on stdout");
+    String::from_utf8_lossy(&out.stderr).into_owned()
+}
+
+#[test]
+fn bad_input_exits_2_naming_the_place() {
+    let (p, n) = edited("syntax", "m113_redwood_7b.toml", "tread", "tread = = 3");
+    let e = bad("steady", &p);
+    assert!(e.contains(&format!("{}:{n}:", p.display())), "{e}");
+
+    let (p, n) = edited(
+        "unknown",
+        "m113_redwood_7b.toml",
+        "contact_length",
+        "contact_lenght = \"105 in\"",
+    );
+    let e = bad("steady", &p);
+    assert!(
+        e.contains(&format!("{}:{n}:1:", p.display()))
+            && e.contains("did you mean `contact_length`"),
+        "{e}"
+    );
+
+    let (p, n) = edited(
+        "unit",
+        "m113_redwood_7b.toml",
+        "weight",
+        "weight = \"18000 psi\"",
+    );
+    let e = bad("limit", &p);
+    assert!(
+        e.contains(&format!("{}:{n}:10:", p.display()))
+            && e.contains("vehicle.weight")
+            && e.contains("lbf"),
+        "{e}"
+    );
+
+    let (p, n) = edited(
+        "negative",
+        "m113_redwood_7b.toml",
+        "track_width",
+        "track_width = \"-15 in\"",
+    );
+    let e = bad("simulate", &p);
+    assert!(
+        e.contains(&format!("{}:{n}:15:", p.display())) && e.contains("vehicle.track_width"),
+        "{e}"
+    );
+
+    let (p, n) = edited(
+        "nofile",
+        "test140_fourier.toml",
+        "table",
+        "table = \"fourier/missing.csv\"",
+    );
+    let e = bad("simulate", &p);
+    assert!(
+        e.contains(&format!("{}:{n}:9:", p.display())) && e.contains("missing.csv"),
+        "{e}"
+    );
+
+    let (p, _) = edited(
+        "badcsv",
+        "test140_fourier.toml",
+        "table",
+        "table = \"fourier/t.csv\"",
+    );
+    let dir = p.parent().expect("dir");
+    std::fs::write(
+        dir.join("fourier/t.csv"),
+        "i,outer_A,outer_B,inner_A\n1,2,3,4\n",
+    )
+    .expect("write");
+    let e = bad("simulate", &p);
+    assert!(
+        e.contains("t.csv:1:") && e.contains("inner_B") && e.contains("drive.table"),
+        "{e}"
+    );
+
+    let e = bad("steady", Path::new("/nonexistent/scene.toml"));
+    assert!(e.contains("/nonexistent/scene.toml"), "{e}");
+
+    // Bad command-line values are bad input too.
+    let s = default_scene();
+    let out = run(&[
+        "steady",
+        &s,
+        "--radius",
+        "64 furlongs",
+        "--speed",
+        "3",
+        "--turn",
+        "left",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("--radius"));
+}
+
+#[test]
+fn no_steady_state_exits_3_with_the_best_state() {
+    // 20 m/s on a 10 ft circle needs v^2/R = 13 g of lateral force: far beyond any soil
+    // shear strength here (A + C_d = 8.25 psi over the contact is about 1.4 W), so no
+    // steady state exists.
+    let s = default_scene();
+    let out = run(&[
+        "steady", &s, "--radius", "10ft", "--speed", "20 m/s", "--turn", "right", "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(3),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json(&out);
+    assert_eq!(v["converged"], Value::Bool(false));
+    assert!(f(&v, "residual") > 1e-6);
+}
+
+#[test]
+fn limit_reports_a_governing_criterion() {
+    let s = scene("report_steady_R064ft.toml").display().to_string();
+    let out = run(&["limit", &s, "--radius", "64ft", "--json"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json(&out);
+    let limits = v["limits"].as_array().expect("array");
+    assert_eq!(limits.len(), 1);
+    let l = &limits[0];
+    let known = [
+        "power",
+        "slip-jump",
+        "pivot-at-front",
+        "radius-jump",
+        "roll-over",
+        "spin-out",
+        "search-bound",
+    ];
+    assert!(
+        known.contains(&l["governing"].as_str().unwrap_or("?")),
+        "{l}"
+    );
+    assert!(f(l, "speed_limit") > 1.0);
+    // The state at the limit is on the requested radius, at the limit speed.
+    assert!((f(l, "state.radius") - 64.0 * 0.3048).abs() < 1e-6);
+    assert!((f(l, "state.speed") - f(l, "speed_limit")).abs() < 1e-9);
+    let out = run(&["limit", &s, "--radius", "64ft"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("governed by") && text.contains("m/s"),
+        "{text}"
+    );
+}
+
+#[test]
+fn ratio_sweep_tightens_with_ratio() {
+    let s = default_scene();
+    let out = run(&[
+        "ratio-sweep",
+        &s,
+        "--ratios",
+        "1.2:1.4:0.1",
+        "--speed",
+        "3 m/s",
+        "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json(&out);
+    let pts = v["points"].as_array().expect("points");
+    assert_eq!(pts.len(), 3);
+    let radii: Vec<f64> = pts.iter().map(|p| f(p, "radius")).collect();
+    // A larger speed ratio between the tracks turns tighter.
+    assert!(radii[0] > radii[1] && radii[1] > radii[2], "{radii:?}");
+    for (p, e) in pts.iter().zip([1.2, 1.3, 1.4]) {
+        assert!((f(p, "steering_ratio") - e).abs() < 1e-9);
+    }
+    let out = run(&[
+        "ratio-sweep",
+        &s,
+        "--ratios",
+        "1.2,1.5",
+        "--speed",
+        "3",
+        "--csv",
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(text.lines().count(), 3, "{text}");
+    assert!(text.starts_with("ratio,converged,radius"), "{text}");
+}
+
+#[test]
+fn simulate_summary_and_histories() {
+    let s = default_scene();
+    let out = run(&[
+        "simulate",
+        &s,
+        "--duration",
+        "2 s",
+        "--rate",
+        "5 Hz",
+        "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json(&out);
+    let samples = v["samples"].as_array().expect("samples");
+    assert_eq!(samples.len(), 11, "0 to 2 s every 0.2 s");
+    assert_eq!(f(&samples[0], "time"), 0.0);
+    assert!((f(&samples[10], "time") - 2.0).abs() < 1e-12);
+    assert!((f(&v, "summary.duration") - 2.0).abs() < 1e-12);
+    for k in [
+        "mean_speed",
+        "distance",
+        "peak_lateral_accel_g",
+        "mean_power",
+    ] {
+        assert!(v["summary"][k].is_number(), "{k}");
+    }
+    // The drive holds the tracks at 5 and 4 m/s.
+    assert_eq!(f(&samples[5], "tracks.left.speed"), 5.0);
+    let out = run(&["simulate", &s, "--duration", "1s", "--csv"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.starts_with("time,x,y,psi,"), "{text}");
+    assert_eq!(
+        text.lines().count(),
+        1 + 11,
+        "header + 0..1 s at the scene's 10 Hz"
+    );
+    let out = run(&["simulate", &s, "--duration", "1s"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("mean speed") && text.contains("fitted circle radius"),
+        "{text}"
+    );
+}
+
+#[test]
+fn simulate_a_fourier_field_test() {
+    let s = scene("test140_fourier.toml").display().to_string();
+    let out = run(&[
+        "simulate",
+        &s,
+        "--duration",
+        "3 s",
+        "--rate",
+        "1 Hz",
+        "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json(&out);
+    let samples = v["samples"].as_array().expect("samples");
+    assert_eq!(samples.len(), 4);
+    // Starts from rest as the scene says.
+    assert_eq!(f(&samples[0], "speed"), 0.0);
+}
