@@ -17,7 +17,7 @@ use super::tension;
 use super::{Model, NodeSample, Real, SIDE};
 
 /// Ratio of successive panel sizes in the grading about the hull ICR.
-const GRADING: f64 = 3.0;
+const GRADING: f64 = 4.0;
 /// The smallest graded panel, as a fraction of `L`: below it a feature contributes less
 /// than about 1e-6 of a force.
 const MIN_SCALE: f64 = 1e-6;

@@ -255,6 +255,7 @@ pub fn solve(
             tries.push(z);
         }
     }
+    tries.push(turning_guess(model, drive));
     tries.push([0.0; 5]);
     let (mut rep, mut total_iter) = attempt(model, drive, &tries);
     if !rep.converged {
@@ -276,6 +277,29 @@ pub fn solve(
         }
         .into())
     }
+}
+
+/// A first guess for a turn: the faster track slips forward and the slower one back, each
+/// by about a tenth of the difference of the track speeds (the track ICR offsets `|xi|`
+/// come out near 0.1 for the report's soils and vehicle); no slip in straight running.
+fn turning_guess(model: &Model, drive: &SteadyDrive) -> [f64; 5] {
+    let s = slip_scale(model);
+    let b = model.vehicle.tread;
+    let (faster_left, dv) = match *drive {
+        SteadyDrive::Tracks { left, right } => (left >= right, (left - right).abs()),
+        SteadyDrive::Radius {
+            radius,
+            speed,
+            turn,
+        } => (turn == Turn::Right, speed * b / radius),
+        SteadyDrive::Ratio { ratio, speed, turn } => (
+            turn == Turn::Right,
+            2.0 * speed * (ratio - 1.0) / (ratio + 1.0),
+        ),
+    };
+    let q = (0.1 * dv / s).asinh();
+    let (ql, qr) = if faster_left { (q, -q) } else { (-q, q) };
+    [ql, qr, 0.0, 0.0, 0.0]
 }
 
 fn max_step(drive: &SteadyDrive) -> [f64; 5] {
