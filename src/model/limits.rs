@@ -235,11 +235,33 @@ pub fn speed_limit_with(
                 let (vs, st, n) =
                     bisect_existence(model, &drive_at, v_prev, v, prev.clone(), opts.resolution);
                 solves += n;
+                // A continuous criterion may trip before the solution is lost.
+                let mut tripped = vec![(Criterion::SpinOut, vs, st.clone())];
+                let mg = margins(model, power, &st.solution);
+                for k in 0..3 {
+                    if mg[k] < 0.0 {
+                        let (vc, stc, n) = bisect_margin(
+                            model,
+                            &drive_at,
+                            power,
+                            k,
+                            v_prev,
+                            vs,
+                            &prev,
+                            opts.resolution,
+                        );
+                        solves += n;
+                        tripped.push((CONTINUOUS[k], vc, stc));
+                    }
+                }
+                tripped.sort_by(|a, b| a.1.total_cmp(&b.1));
+                let list = tripped.iter().map(|(c, v, _)| (*c, *v)).collect();
+                let (governing, speed, state) = tripped.swap_remove(0);
                 return Ok(SpeedLimit {
-                    speed: vs,
-                    governing: Criterion::SpinOut,
-                    state: st,
-                    tripped: vec![(Criterion::SpinOut, vs)],
+                    speed,
+                    governing,
+                    state,
+                    tripped: list,
                     solves,
                 });
             }
