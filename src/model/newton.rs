@@ -171,3 +171,102 @@ mod tests {
         assert_eq!(solve_linear([[1.0, 2.0], [2.0, 4.0]], [1.0, 1.0]), None);
     }
 }
+
+/// A square system `f(x) = 0` that can be evaluated in any [`Real`](super::Real): in `f64`
+/// for trial points and in dual numbers for the Jacobian.
+pub trait System<const N: usize> {
+    /// The residual at `x`.
+    fn eval<T: super::Real>(&self, x: &[T; N]) -> [T; N];
+}
+
+fn norm_f<const N: usize>(e: &[f64; N]) -> f64 {
+    e.iter().fold(0.0, |m, v| {
+        if v.is_finite() {
+            m.max(v.abs())
+        } else {
+            f64::INFINITY
+        }
+    })
+}
+
+/// Damped Newton like [`newton`], cheaper per iteration: trial points of the line search are
+/// evaluated in `f64`, and the dual-number Jacobian is only recomputed while convergence is
+/// not yet fast (once the residual is below `1e-5` and falling by 20x or more per step, the
+/// last Jacobian is kept: chord steps). A chord step that fails refreshes the Jacobian.
+pub fn newton_system<const N: usize, S: System<N>>(
+    sys: &S,
+    x0: [f64; N],
+    max_step: [f64; N],
+    tol: f64,
+    max_iter: usize,
+) -> NewtonReport<N> {
+    let lift = |x: &[f64; N]| -> [Dual<N>; N] { std::array::from_fn(|k| Dual::var(x[k], k)) };
+    let jacobian = |x: &[f64; N]| {
+        let e = sys.eval(&lift(x));
+        let jac: [[f64; N]; N] = std::array::from_fn(|i| e[i].du);
+        let f: [f64; N] = std::array::from_fn(|i| e[i].re);
+        (f, jac)
+    };
+    let mut x = x0;
+    let (mut fx, mut jac) = jacobian(&x);
+    let mut r = norm_f(&fx);
+    let mut fresh = true;
+    let mut iterations = 0;
+    while r > tol && iterations < max_iter {
+        iterations += 1;
+        let step = solve_linear(jac, fx.map(|v| -v)).map(|mut dx| {
+            let mut scale: f64 = 1.0;
+            for k in 0..N {
+                if dx[k].abs() > max_step[k] {
+                    scale = scale.min(max_step[k] / dx[k].abs());
+                }
+            }
+            for v in &mut dx {
+                *v *= scale;
+            }
+            dx
+        });
+        let mut accepted = None;
+        if let Some(dx) = step {
+            let mut lambda = 1.0;
+            for _ in 0..if fresh { 30 } else { 1 } {
+                let xt: [f64; N] = std::array::from_fn(|k| x[k] + lambda * dx[k]);
+                let ft = sys.eval(&xt);
+                let rt = norm_f(&ft);
+                if rt < r || rt <= tol {
+                    accepted = Some((xt, ft, rt));
+                    break;
+                }
+                lambda *= 0.5;
+            }
+        }
+        match accepted {
+            Some((xt, ft, rt)) => {
+                let fast = rt < 1e-5 && rt < 0.05 * r;
+                x = xt;
+                r = rt;
+                if r <= tol {
+                    break;
+                }
+                if fast {
+                    fx = ft;
+                    fresh = false;
+                } else {
+                    (fx, jac) = jacobian(&x);
+                    fresh = true;
+                }
+            }
+            None if !fresh => {
+                (fx, jac) = jacobian(&x);
+                fresh = true;
+            }
+            None => break,
+        }
+    }
+    NewtonReport {
+        x,
+        residual: r,
+        iterations,
+        converged: r <= tol,
+    }
+}

@@ -11,7 +11,7 @@
 
 use super::forces::{self, Inputs};
 use super::newton::{self, NewtonReport};
-use super::{Dual, Model, Real, SIDE, Solution, Turn};
+use super::{Model, Real, SIDE, Solution, Turn};
 
 /// Scaled residual (force / W, moment / (W L)) below which a steady state is converged.
 pub const TOLERANCE: f64 = 1e-10;
@@ -317,8 +317,8 @@ fn attempt(model: &Model, drive: &SteadyDrive, starts: &[[f64; 5]]) -> (NewtonRe
     let mut best: Option<NewtonReport<5>> = None;
     let mut total = 0;
     for z0 in starts {
-        let rep = newton::newton(
-            |z: &[Dual<5>; 5]| residual(drive, model, z),
+        let rep = newton::newton_system(
+            &SteadySystem { drive, model },
             *z0,
             step,
             TOLERANCE,
@@ -340,6 +340,17 @@ fn attempt(model: &Model, drive: &SteadyDrive, starts: &[[f64; 5]]) -> (NewtonRe
         converged: false,
     };
     (best.unwrap_or(fallback), total)
+}
+
+struct SteadySystem<'a> {
+    drive: &'a SteadyDrive,
+    model: &'a Model,
+}
+
+impl newton::System<5> for SteadySystem<'_> {
+    fn eval<T: Real>(&self, x: &[T; 5]) -> [T; 5] {
+        residual(self.drive, self.model, x)
+    }
 }
 
 /// The drive a fraction `lambda` of the way from an easy one to `drive`.
