@@ -135,43 +135,6 @@ pub fn newton<const N: usize>(
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::model::Real;
-
-    #[test]
-    fn solves_a_nonlinear_system() {
-        // x^2 + y^2 = 4, x y = 1.
-        let rep = newton(
-            |v: &[Dual<2>; 2]| [v[0] * v[0] + v[1] * v[1] - 4.0, v[0] * v[1] - 1.0],
-            [2.0, 0.3],
-            [1.0, 1.0],
-            1e-13,
-            50,
-        );
-        assert!(rep.converged, "{rep:?}");
-        let [x, y] = rep.x;
-        assert!((x * x + y * y - 4.0).abs() < 1e-12 && (x * y - 1.0).abs() < 1e-12);
-        // The exp of a dual keeps working through the solver.
-        let rep = newton(
-            |v: &[Dual<1>; 1]| [v[0].exp() - 3.0],
-            [0.0],
-            [5.0],
-            1e-14,
-            50,
-        );
-        assert!((rep.x[0] - 3f64.ln()).abs() < 1e-12);
-    }
-
-    #[test]
-    fn linear_solver_pivots() {
-        let a = [[0.0, 1.0], [1.0, 0.0]];
-        assert_eq!(solve_linear(a, [2.0, 3.0]), Some([3.0, 2.0]));
-        assert_eq!(solve_linear([[1.0, 2.0], [2.0, 4.0]], [1.0, 1.0]), None);
-    }
-}
-
 /// A square system `f(x) = 0` that can be evaluated in any [`Real`](super::Real): in `f64`
 /// for trial points and in dual numbers for the Jacobian.
 pub trait System<const N: usize> {
@@ -268,5 +231,42 @@ pub fn newton_system<const N: usize, S: System<N>>(
         residual: r,
         iterations,
         converged: r <= tol,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Real;
+
+    #[test]
+    fn solves_a_nonlinear_system() {
+        // x^2 + y^2 = 4, x y = 1.
+        let rep = newton(
+            |v: &[Dual<2>; 2]| [v[0] * v[0] + v[1] * v[1] - 4.0, v[0] * v[1] - 1.0],
+            [2.0, 0.3],
+            [1.0, 1.0],
+            1e-13,
+            50,
+        );
+        assert!(rep.converged, "{rep:?}");
+        let [x, y] = rep.x;
+        assert!((x * x + y * y - 4.0).abs() < 1e-12 && (x * y - 1.0).abs() < 1e-12);
+        // The exp of a dual keeps working through the solver.
+        let rep = newton(
+            |v: &[Dual<1>; 1]| [v[0].exp() - 3.0],
+            [0.0],
+            [5.0],
+            1e-14,
+            50,
+        );
+        assert!((rep.x[0] - 3f64.ln()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn linear_solver_pivots() {
+        let a = [[0.0, 1.0], [1.0, 0.0]];
+        assert_eq!(solve_linear(a, [2.0, 3.0]), Some([3.0, 2.0]));
+        assert_eq!(solve_linear([[1.0, 2.0], [2.0, 4.0]], [1.0, 1.0]), None);
     }
 }
