@@ -11,7 +11,7 @@
 
 use super::forces::{self, Inputs};
 use super::newton::{self, NewtonReport};
-use super::{Dual, Model, Real, SIDE, Solution, Turn};
+use super::{Model, Real, SIDE, Solution, Turn};
 
 /// Scaled residual (force / W, moment / (W L)) below which a steady state is converged.
 pub const TOLERANCE: f64 = 1e-10;
@@ -255,6 +255,7 @@ pub fn solve(
             tries.push(z);
         }
     }
+    tries.push(turning_guess(model, drive));
     tries.push([0.0; 5]);
     let (mut rep, mut total_iter) = attempt(model, drive, &tries);
     if !rep.converged {
@@ -278,6 +279,29 @@ pub fn solve(
     }
 }
 
+/// A first guess for a turn: the faster track slips forward and the slower one back, each
+/// by about a tenth of the difference of the track speeds (the track ICR offsets `|xi|`
+/// come out near 0.1 for the report's soils and vehicle); no slip in straight running.
+fn turning_guess(model: &Model, drive: &SteadyDrive) -> [f64; 5] {
+    let s = slip_scale(model);
+    let b = model.vehicle.tread;
+    let (faster_left, dv) = match *drive {
+        SteadyDrive::Tracks { left, right } => (left >= right, (left - right).abs()),
+        SteadyDrive::Radius {
+            radius,
+            speed,
+            turn,
+        } => (turn == Turn::Right, speed * b / radius),
+        SteadyDrive::Ratio { ratio, speed, turn } => (
+            turn == Turn::Right,
+            2.0 * speed * (ratio - 1.0) / (ratio + 1.0),
+        ),
+    };
+    let q = (0.1 * dv / s).asinh();
+    let (ql, qr) = if faster_left { (q, -q) } else { (-q, q) };
+    [ql, qr, 0.0, 0.0, 0.0]
+}
+
 fn max_step(drive: &SteadyDrive) -> [f64; 5] {
     let theta_step = match drive {
         SteadyDrive::Tracks { left, right } => 0.25 * (left.abs().max(right.abs()) + 0.1),
@@ -293,8 +317,8 @@ fn attempt(model: &Model, drive: &SteadyDrive, starts: &[[f64; 5]]) -> (NewtonRe
     let mut best: Option<NewtonReport<5>> = None;
     let mut total = 0;
     for z0 in starts {
-        let rep = newton::newton(
-            |z: &[Dual<5>; 5]| residual(drive, model, z),
+        let rep = newton::newton_system(
+            &SteadySystem { drive, model },
             *z0,
             step,
             TOLERANCE,
@@ -316,6 +340,17 @@ fn attempt(model: &Model, drive: &SteadyDrive, starts: &[[f64; 5]]) -> (NewtonRe
         converged: false,
     };
     (best.unwrap_or(fallback), total)
+}
+
+struct SteadySystem<'a> {
+    drive: &'a SteadyDrive,
+    model: &'a Model,
+}
+
+impl newton::System<5> for SteadySystem<'_> {
+    fn eval<T: Real>(&self, x: &[T; 5]) -> [T; 5] {
+        residual(self.drive, self.model, x)
+    }
 }
 
 /// The drive a fraction `lambda` of the way from an easy one to `drive`.
