@@ -2,9 +2,9 @@
 
 use anyhow::{Result, bail};
 use serde_json::{Value, json};
-use tracksteer::model::limits::{self, LimitError, LimitOptions, SpeedLimit};
+use tracksteer::model::limits::{self, Criterion, LimitError, LimitOptions, SpeedLimit};
 use tracksteer::model::steady::SteadyDrive;
-use tracksteer::model::{Model, Turn};
+use tracksteer::model::{LEFT, Model, Turn};
 use tracksteer::units::{Dimension, System};
 
 use super::Outcome;
@@ -71,6 +71,20 @@ struct Row {
     result: Result<SpeedLimit, LimitError>,
 }
 
+/// A criterion with the track it concerns: `slip-jump (left)`.
+fn label(c: Criterion) -> String {
+    match c {
+        Criterion::SlipJump { track } => {
+            format!(
+                "{} ({})",
+                c.name(),
+                if track == LEFT { "left" } else { "right" }
+            )
+        }
+        other => other.name().to_owned(),
+    }
+}
+
 fn row_json(model: &Model, power: f64, row: &Row) -> Value {
     let mut m = serde_json::Map::new();
     m.insert("radius_requested".into(), output::opt(row.radius));
@@ -81,6 +95,13 @@ fn row_json(model: &Model, power: f64, row: &Row) -> Value {
             m.insert("converged".into(), json!(l.state.converged));
             m.insert("speed_limit".into(), output::num(l.speed));
             m.insert("governing".into(), json!(l.governing.name()));
+            let track = |c: Criterion| match c {
+                Criterion::SlipJump { track } => {
+                    json!(if track == LEFT { "left" } else { "right" })
+                }
+                _ => Value::Null,
+            };
+            m.insert("governing_track".into(), track(l.governing));
             m.insert(
                 "governing_is_stability".into(),
                 json!(l.governing.is_stability()),
@@ -90,7 +111,7 @@ fn row_json(model: &Model, power: f64, row: &Row) -> Value {
                 Value::Array(
                     l.tripped
                         .iter()
-                        .map(|(c, v)| json!({"criterion": c.name(), "speed": output::num(*v)}))
+                        .map(|(c, v)| json!({"criterion": c.name(), "track": track(*c), "speed": output::num(*v)}))
                         .collect(),
                 ),
             );
@@ -192,14 +213,14 @@ fn table(model: &Model, power: f64, rows: &[Row], sys: System) -> String {
                     .tripped
                     .iter()
                     .filter(|(c, _)| *c != l.governing)
-                    .map(|(c, v)| format!("{} at {}", c.name(), show(*v, D::Speed, sys)))
+                    .map(|(c, v)| format!("{} at {}", label(*c), show(*v, D::Speed, sys)))
                     .collect();
                 s.push_str(&format!(
                     "{:>10} {:>8} {:>12} {:<16} {:>10} {:>8} {:>8} {:>10} {:>12} {:>12}  {}{}\n",
                     sol.radius().map_or("-".into(), |r| show(r, D::Length, sys)),
                     sol.steering_ratio().map_or("-".into(), sig),
                     show(l.speed, D::Speed, sys),
-                    l.governing.name(),
+                    label(l.governing),
                     show(sol.power_total(), D::Power, sys),
                     sig(sol.power_total() / power),
                     sig(sol.lateral_accel_g(model.options.gravity)),
