@@ -354,3 +354,141 @@ fn an_unreadable_scene_file_is_an_io_error() {
     assert_eq!(e.kind, ErrorKind::Io);
     assert!(e.to_string().contains("/nonexistent/scene.toml"));
 }
+
+#[test]
+fn teaching_presets_are_what_they_say() {
+    let load = |n: &str| {
+        Scene::load(scenes_dir().join(n), &[])
+            .expect("loads")
+            .compile()
+            .expect("compiles")
+    };
+    // Rigid-plastic cohesive: N = 0, C_d = 0, Lambda = 0, very large G.
+    let s = load("teach_rigid_plastic_clay.toml").model.soil;
+    assert!(
+        s.n == 0.0 && s.c_d == 0.0 && s.lambda == 0.0 && s.g >= 1e8,
+        "{s:?}"
+    );
+    assert!(s.cohesion() > 0.0);
+    // Cohesionless sand: M = A, C_d = 0.
+    let s = load("teach_sand.toml").model.soil;
+    assert!(s.cohesion() == 0.0 && s.c_d == 0.0, "{s:?}");
+    // Slope traverse: 10 deg, aspect 90 deg.
+    let g = load("teach_slope_traverse.toml").model.ground;
+    assert!((g.slope - 10.0 * DEG).abs() < 1e-15 && (g.aspect - 90.0 * DEG).abs() < 1e-15);
+}
+
+/// The Fourier scenes against `shared/data` (the project's data, when it lies beside the
+/// repository as in development and CI): the tables are the recommended readings, the
+/// period is the `T_t` estimate of tests.toml, with its range.
+#[test]
+fn fourier_scenes_match_the_recovered_data() {
+    let shared = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data");
+    let Ok(tests) = std::fs::read_to_string(shared.join("tests.toml")) else {
+        eprintln!("shared/data not beside the repository; skipped");
+        return;
+    };
+    let tests: toml::Table = toml::from_str(&tests).expect("tests.toml");
+    for n in [99, 100, 118, 133, 140, 141] {
+        let name = format!("test{n:03}");
+        let ours = std::fs::read_to_string(scenes_dir().join(format!("fourier/{name}.csv")))
+            .expect("ours");
+        let theirs =
+            std::fs::read_to_string(shared.join(format!("fourier/recommended/{name}.csv")))
+                .expect("recommended");
+        assert_eq!(
+            ours, theirs,
+            "{name}.csv differs from the recommended reading"
+        );
+        let t = &tests["test"][&n.to_string()];
+        let scene =
+            Scene::load(scenes_dir().join(format!("{name}_fourier.toml")), &[]).expect("loads");
+        let c = scene.compile().expect("compiles");
+        let period = match &c.drive.transient().expect("transient").drive.tracks[0] {
+            tracksteer::model::drive::History::Fourier(f) => f.period,
+            other => panic!("{other:?}"),
+        };
+        let want = t["T_t_estimate_s"].as_integer().expect("estimate") as f64;
+        assert_eq!(period, want, "{name}");
+        let range = t["T_t_range_s"].as_array().expect("range");
+        let range: Vec<String> = range
+            .iter()
+            .map(|v| format!("{} s", v.as_integer().unwrap_or(-1)))
+            .collect();
+        let spec_range: Vec<String> = scene
+            .spec
+            .drive
+            .period_range
+            .as_ref()
+            .expect("period_range")
+            .iter()
+            .map(ToString::to_string)
+            .collect();
+        assert_eq!(spec_range, range, "{name}");
+        assert_eq!(
+            scene.spec.drive.period_basis.as_deref(),
+            t["T_t_basis"].as_str(),
+            "{name}"
+        );
+    }
+}
+
+/// The default scene's text with its `[drive]` section replaced by `drive`.
+fn with_drive(drive: &str) -> String {
+    let text = std::fs::read_to_string(scenes_dir().join("m113_redwood_7b.toml")).expect("reads");
+    let start = text.find("[drive]").expect("[drive]");
+    let end = text.find("[solver]").expect("[solver]");
+    format!("{}{drive}\n{}", &text[..start], &text[end..])
+}
+
+#[test]
+fn steps_and_csv_drives_compile_and_round_trip() {
+    let dir = scratch("steps");
+    let text = with_drive(
+        "[drive]\nmode = \"steps\"\nleft = \"5 m/s\"\nright = \"5 m/s\"\nramp = \"0.5 s\"\nduration = \"4 s\"\n\
+         [[drive.steps]]\nat = \"1 s\"\nright = \"6 m/s\"\n[[drive.steps]]\nat = \"2 s\"\nleft = \"4 m/s\"\n",
+    );
+    let path = dir.join("steps.toml");
+    std::fs::write(&path, &text).expect("writes");
+    let scene = Scene::load(&path, &[]).unwrap_or_else(|e| panic!("{e}"));
+    let c = scene.compile().unwrap_or_else(|e| panic!("{e}"));
+    let d = &c.drive.transient().expect("transient").drive;
+    // Before the first step both at 5; after its 0.5 s ramp the right is at 6, the left
+    // holds; after the second the left is at 4.
+    assert_eq!(d.speeds(0.5), [5.0, 5.0]);
+    assert_eq!(d.speeds(1.6), [5.0, 6.0]);
+    assert_eq!(d.speeds(3.0), [4.0, 6.0]);
+    assert_eq!(c.duration, Some(4.0));
+    let again = Scene::parse(&scene.to_toml().expect("writes"), &path, &[]).expect("reads back");
+    assert_eq!(again.spec, scene.spec);
+
+    std::fs::write(
+        dir.join("run.csv"),
+        "time (s),left (ft/s),right\n0,10,3\n2,20,4\n",
+    )
+    .expect("writes");
+    let text = with_drive("[drive]\nmode = \"csv\"\nfile = \"run.csv\"\n");
+    let path = dir.join("csv.toml");
+    std::fs::write(&path, &text).expect("writes");
+    let c = Scene::load(&path, &[])
+        .and_then(|s| s.compile())
+        .unwrap_or_else(|e| panic!("{e}"));
+    let d = &c.drive.transient().expect("transient").drive;
+    // Halfway: left (15 ft/s) interpolated, right in m/s (no unit in its header).
+    let v = d.speeds(1.0);
+    assert!(
+        (v[0] - 15.0 * FT).abs() < 1e-12 && (v[1] - 3.5).abs() < 1e-12,
+        "{v:?}"
+    );
+    assert_eq!(c.duration, Some(2.0));
+    // A bad row names its line.
+    std::fs::write(
+        dir.join("run.csv"),
+        "time (s),left (ft/s),right\n0,10,3\n1,x,4\n",
+    )
+    .expect("writes");
+    let e = Scene::load(&path, &[])
+        .and_then(|s| s.compile())
+        .expect_err("bad row");
+    assert!(e.to_string().contains("run.csv:3:"), "{e}");
+}

@@ -258,7 +258,13 @@ fn apply_overrides<'a>(
         match parts.as_slice() {
             [key] => {
                 let top = fields::top_level();
-                if !top.contains(key) || fields::section(key).is_some() {
+                if fields::section(key).is_some() {
+                    return Err(set_error(
+                        ErrorKind::Override,
+                        format!("`{key}` is a section; set one of its keys: --set {key}.KEY=value"),
+                    ));
+                }
+                if !top.contains(key) {
                     let hint = nearest(key, top)
                         .map_or(String::new(), |s| format!("; did you mean `{s}`?"));
                     return Err(set_error(
@@ -325,6 +331,25 @@ fn apply_overrides<'a>(
     Ok(())
 }
 
+/// A serde message without the Rust type names: "expected struct VehicleSpec" becomes
+/// "expected a table".
+fn readable(msg: &str) -> String {
+    let mut out = msg.to_owned();
+    for name in [
+        "SceneSpec",
+        "VehicleSpec",
+        "SoilSpec",
+        "GroundSpec",
+        "DriveSpec",
+        "StepSpec",
+        "SolverSpec",
+        "RunSpec",
+    ] {
+        out = out.replace(&format!("struct {name}"), "a table");
+    }
+    out.replace(" as i128, expected i64", ", expected an integer")
+}
+
 /// Parses a scene's text with overrides into its spec and origin.
 ///
 /// # Errors
@@ -360,7 +385,7 @@ pub fn parse(
     }
     let de = toml::de::Deserializer::from(Spanned::new(span, root));
     let spec = SceneSpec::deserialize(de).map_err(|e| {
-        let msg = e.message().trim().to_owned();
+        let msg = readable(e.message().trim());
         let mut err = origin.error_at(e.span(), ErrorKind::Type, &msg);
         if let Some(rest) = msg.strip_prefix("missing field `") {
             let name = rest.split('`').next().unwrap_or("");
