@@ -428,6 +428,57 @@ fn limit_reports_a_governing_criterion() {
     );
 }
 
+/// The report's six radii through `limit` (the radii come from the scene's `[run] radii`):
+/// at the scene's sprocket power every radius names a criterion and stays within the power;
+/// with `--set` of 120 kW, power governs everywhere at MODEL.md's independent figures.
+#[test]
+fn limit_on_the_report_radii() {
+    let s = scene("report_steady_R034ft.toml").display().to_string();
+    let out = run(&["limit", &s, "--json"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json(&out);
+    let limits = v["limits"].as_array().expect("array");
+    assert_eq!(limits.len(), 6, "{v}");
+    for l in limits {
+        let available = f(l, "power_available");
+        assert!(
+            l["governing"].as_str().is_some_and(|g| !g.is_empty()),
+            "{l}"
+        );
+        assert!(f(l, "state.power_total") <= available * (1.0 + 1e-3), "{l}");
+    }
+    let out = run(&[
+        "limit",
+        &s,
+        "--json",
+        "--set",
+        "vehicle.sprocket_power=\"120 kW\"",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json(&out);
+    let want_ft_s = [27.0, 37.0, 41.0, 45.0, 47.0, 50.0];
+    let limits = v["limits"].as_array().expect("array");
+    assert_eq!(limits.len(), 6);
+    for (l, w) in limits.iter().zip(want_ft_s) {
+        assert_eq!(l["governing"].as_str(), Some("power"), "{l}");
+        let v_ft_s = f(l, "speed_limit") / 0.3048;
+        assert!(
+            (v_ft_s - w).abs() <= 0.03 * w,
+            "{v_ft_s} ft/s against about {w}"
+        );
+    }
+}
+
 #[test]
 fn ratio_sweep_tightens_with_ratio() {
     let s = default_scene();
