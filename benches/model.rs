@@ -55,6 +55,20 @@ fn benches(c: &mut Criterion) {
     c.bench_function("steady_solve_tracks_6_4", |b| {
         b.iter(|| steady::solve(black_box(&m), black_box(&drive), None).expect("converges"));
     });
+    // The sandbox's case: a slider moved a little, solve continues from the last state.
+    let near = steady::solve(
+        &m,
+        &SteadyDrive::Tracks {
+            left: 6.0,
+            right: 4.05,
+        },
+        None,
+    )
+    .expect("converges")
+    .solution;
+    c.bench_function("steady_solve_tracks_6_4_continued", |b| {
+        b.iter(|| steady::solve(black_box(&m), black_box(&drive), Some(&near)).expect("converges"));
+    });
     let opts = LimitOptions::default();
     c.bench_function("speed_limit_sweep_64ft", |b| {
         b.iter(|| {
