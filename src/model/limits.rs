@@ -237,53 +237,29 @@ pub fn speed_limit_with(
                 solves += n;
                 // A continuous criterion may trip before the solution is lost.
                 let mut tripped = vec![(Criterion::SpinOut, vs, st.clone())];
-                let mg = margins(model, power, &st.solution);
-                for k in 0..3 {
-                    if mg[k] < 0.0 {
-                        let (vc, stc, n) = bisect_margin(
-                            model,
-                            &drive_at,
-                            power,
-                            k,
-                            v_prev,
-                            vs,
-                            &prev,
-                            opts.resolution,
-                        );
-                        solves += n;
-                        tripped.push((CONTINUOUS[k], vc, stc));
-                    }
-                }
-                tripped.sort_by(|a, b| a.1.total_cmp(&b.1));
-                let list = tripped.iter().map(|(c, v, _)| (*c, *v)).collect();
-                let (governing, speed, state) = tripped.swap_remove(0);
-                return Ok(SpeedLimit {
-                    speed,
-                    governing,
-                    state,
-                    tripped: list,
-                    solves,
-                });
-            }
-        };
-        let mut tripped: Vec<(Criterion, f64, Steady)> = Vec::new();
-        let mg = margins(model, power, &next.solution);
-        for k in 0..3 {
-            if mg[k] < 0.0 {
-                let (vc, st, n) = bisect_margin(
+                let (more, n) = continuous_trips(
                     model,
                     &drive_at,
                     power,
-                    k,
-                    v_prev,
-                    v,
+                    &st.solution,
+                    (v_prev, vs),
                     &prev,
-                    opts.resolution,
+                    opts,
                 );
-                solves += n;
-                tripped.push((CONTINUOUS[k], vc, st));
+                tripped.extend(more);
+                return Ok(conclude(tripped, solves + n));
             }
-        }
+        };
+        let (mut tripped, n) = continuous_trips(
+            model,
+            &drive_at,
+            power,
+            &next.solution,
+            (v_prev, v),
+            &prev,
+            opts,
+        );
+        solves += n;
         // Rapid changes: slopes of the observed quantities against speed.
         let obs = observed(&next.solution);
         let slope: [f64; 3] =
@@ -307,16 +283,7 @@ pub fn speed_limit_with(
             }
         }
         if !tripped.is_empty() {
-            tripped.sort_by(|a, b| a.1.total_cmp(&b.1));
-            let list = tripped.iter().map(|(c, v, _)| (*c, *v)).collect();
-            let (governing, speed, state) = tripped.swap_remove(0);
-            return Ok(SpeedLimit {
-                speed,
-                governing,
-                state,
-                tripped: list,
-                solves,
-            });
+            return Ok(conclude(tripped, solves));
         }
         slopes.push(slope);
         prev_obs = obs;
@@ -331,6 +298,53 @@ pub fn speed_limit_with(
                 solves,
             });
         }
+    }
+}
+
+/// The continuous criteria over their limit at `at`, each located by bisection in
+/// `bracket` starting from `start`; with the solves spent.
+fn continuous_trips(
+    model: &Model,
+    drive_at: &impl Fn(f64) -> SteadyDrive,
+    power: f64,
+    at: &Solution,
+    bracket: (f64, f64),
+    start: &Steady,
+    opts: &LimitOptions,
+) -> (Vec<(Criterion, f64, Steady)>, usize) {
+    let mg = margins(model, power, at);
+    let mut out = Vec::new();
+    let mut solves = 0;
+    for k in 0..3 {
+        if mg[k] < 0.0 {
+            let (vc, st, n) = bisect_margin(
+                model,
+                drive_at,
+                power,
+                k,
+                bracket.0,
+                bracket.1,
+                start,
+                opts.resolution,
+            );
+            solves += n;
+            out.push((CONTINUOUS[k], vc, st));
+        }
+    }
+    (out, solves)
+}
+
+/// The limit from the criteria that tripped (non-empty): the lowest speed governs.
+fn conclude(mut tripped: Vec<(Criterion, f64, Steady)>, solves: usize) -> SpeedLimit {
+    tripped.sort_by(|a, b| a.1.total_cmp(&b.1));
+    let list = tripped.iter().map(|(c, v, _)| (*c, *v)).collect();
+    let (governing, speed, state) = tripped.swap_remove(0);
+    SpeedLimit {
+        speed,
+        governing,
+        state,
+        tripped: list,
+        solves,
     }
 }
 
