@@ -1,6 +1,6 @@
 //! Damped Newton iteration with exact Jacobians from dual numbers.
 
-use super::Dual;
+use super::{Dual, Real};
 
 /// Outcome of a Newton solve.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -13,6 +13,9 @@ pub struct NewtonReport<const N: usize> {
     pub iterations: usize,
     /// Whether the residual met the tolerance.
     pub converged: bool,
+    /// The last Jacobian the iteration used (at `x0` or a later iterate; it may lag `x` by
+    /// the final chord steps), row `i` the gradient of residual `i`.
+    pub jacobian: [[f64; N]; N],
 }
 
 /// Solves `A x = b` in place by Gaussian elimination with partial pivoting; `None` when
@@ -52,94 +55,11 @@ pub fn solve_linear<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Op
     x.iter().all(|v| v.is_finite()).then_some(x)
 }
 
-fn norm<const N: usize>(e: &[Dual<N>; N]) -> f64 {
-    e.iter().fold(0.0, |m, v| {
-        if v.re.is_finite() {
-            m.max(v.re.abs())
-        } else {
-            f64::INFINITY
-        }
-    })
-}
-
-/// Damped Newton on `f(x) = 0` from `x0`: full steps while they reduce the max-norm of the
-/// residual, halved (up to 30 times) otherwise; each component of a step is limited to
-/// `max_step[k]`. Stops when the residual is below `tol` or after `max_iter` iterations,
-/// returning the best point seen.
-pub fn newton<const N: usize>(
-    mut f: impl FnMut(&[Dual<N>; N]) -> [Dual<N>; N],
-    x0: [f64; N],
-    max_step: [f64; N],
-    tol: f64,
-    max_iter: usize,
-) -> NewtonReport<N> {
-    let lift = |x: &[f64; N]| -> [Dual<N>; N] {
-        let mut d = [Dual::<N>::var(0.0, 0); N];
-        for k in 0..N {
-            d[k] = Dual::var(x[k], k);
-        }
-        d
-    };
-    let mut x = x0;
-    let mut e = f(&lift(&x));
-    let mut r = norm(&e);
-    let mut iterations = 0;
-    while r > tol && iterations < max_iter {
-        iterations += 1;
-        let mut jac = [[0.0; N]; N];
-        let mut rhs = [0.0; N];
-        for i in 0..N {
-            jac[i] = e[i].du;
-            rhs[i] = -e[i].re;
-        }
-        let Some(mut dx) = solve_linear(jac, rhs) else {
-            break;
-        };
-        // Limit the step component-wise, keeping its direction.
-        let mut scale: f64 = 1.0;
-        for k in 0..N {
-            if dx[k].abs() > max_step[k] {
-                scale = scale.min(max_step[k] / dx[k].abs());
-            }
-        }
-        for v in &mut dx {
-            *v *= scale;
-        }
-        let mut lambda = 1.0;
-        let mut accepted = false;
-        for _ in 0..30 {
-            let mut xt = x;
-            for k in 0..N {
-                xt[k] += lambda * dx[k];
-            }
-            let et = f(&lift(&xt));
-            let rt = norm(&et);
-            if rt < r || rt <= tol {
-                x = xt;
-                e = et;
-                r = rt;
-                accepted = true;
-                break;
-            }
-            lambda *= 0.5;
-        }
-        if !accepted {
-            break;
-        }
-    }
-    NewtonReport {
-        x,
-        residual: r,
-        iterations,
-        converged: r <= tol,
-    }
-}
-
-/// A square system `f(x) = 0` that can be evaluated in any [`Real`](super::Real): in `f64`
+/// A square system `f(x) = 0` that can be evaluated in any [`Real`]: in `f64`
 /// for trial points and in dual numbers for the Jacobian.
 pub trait System<const N: usize> {
     /// The residual at `x`.
-    fn eval<T: super::Real>(&self, x: &[T; N]) -> [T; N];
+    fn eval<T: Real>(&self, x: &[T; N]) -> [T; N];
 }
 
 fn norm_f<const N: usize>(e: &[f64; N]) -> f64 {
@@ -152,8 +72,11 @@ fn norm_f<const N: usize>(e: &[f64; N]) -> f64 {
     })
 }
 
-/// Damped Newton like [`newton`], cheaper per iteration: trial points of the line search are
-/// evaluated in `f64`, and the dual-number Jacobian is only recomputed while convergence is
+/// Damped Newton on `sys(x) = 0` from `x0`: full steps while they reduce the max-norm of
+/// the residual, halved (up to 30 times) otherwise; each component of a step is limited to
+/// `max_step[k]`. Stops when the residual is below `tol` or after `max_iter` iterations,
+/// returning the best point seen. Trial points are evaluated in `f64`; the dual-number
+/// Jacobian is only recomputed while convergence is
 /// not yet fast (once the residual is below `1e-5` and falling by 20x or more per step, the
 /// last Jacobian is kept: chord steps). A chord step that fails refreshes the Jacobian.
 pub fn newton_system<const N: usize, S: System<N>>(
@@ -231,35 +154,36 @@ pub fn newton_system<const N: usize, S: System<N>>(
         residual: r,
         iterations,
         converged: r <= tol,
+        jacobian: jac,
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::Real;
+
+    struct Circle;
+    impl System<2> for Circle {
+        fn eval<T: Real>(&self, v: &[T; 2]) -> [T; 2] {
+            // x^2 + y^2 = 4, x y = 1.
+            [v[0] * v[0] + v[1] * v[1] - 4.0, v[0] * v[1] - 1.0]
+        }
+    }
+    struct Log3;
+    impl System<1> for Log3 {
+        fn eval<T: Real>(&self, v: &[T; 1]) -> [T; 1] {
+            [v[0].exp() - 3.0]
+        }
+    }
 
     #[test]
     fn solves_a_nonlinear_system() {
-        // x^2 + y^2 = 4, x y = 1.
-        let rep = newton(
-            |v: &[Dual<2>; 2]| [v[0] * v[0] + v[1] * v[1] - 4.0, v[0] * v[1] - 1.0],
-            [2.0, 0.3],
-            [1.0, 1.0],
-            1e-13,
-            50,
-        );
+        let rep = newton_system(&Circle, [2.0, 0.3], [1.0, 1.0], 1e-13, 50);
         assert!(rep.converged, "{rep:?}");
         let [x, y] = rep.x;
         assert!((x * x + y * y - 4.0).abs() < 1e-12 && (x * y - 1.0).abs() < 1e-12);
         // The exp of a dual keeps working through the solver.
-        let rep = newton(
-            |v: &[Dual<1>; 1]| [v[0].exp() - 3.0],
-            [0.0],
-            [5.0],
-            1e-14,
-            50,
-        );
+        let rep = newton_system(&Log3, [0.0], [5.0], 1e-14, 50);
         assert!((rep.x[0] - 3f64.ln()).abs() < 1e-12);
     }
 

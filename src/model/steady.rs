@@ -338,6 +338,7 @@ fn attempt(model: &Model, drive: &SteadyDrive, starts: &[[f64; 5]]) -> (NewtonRe
         residual: f64::INFINITY,
         iterations: 0,
         converged: false,
+        jacobian: [[0.0; 5]; 5],
     };
     (best.unwrap_or(fallback), total)
 }

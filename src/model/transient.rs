@@ -21,7 +21,7 @@
 use super::drive::Drive;
 use super::forces::{self, Inputs};
 use super::newton::{self, solve_linear};
-use super::{Dual, Model, Real, Solution, State};
+use super::{Model, Real, Solution, State};
 
 /// Integration options.
 #[derive(Clone, Debug, PartialEq)]
@@ -115,6 +115,49 @@ struct StageSolve {
     converged: bool,
 }
 
+/// The equations of motion at a stage, in the unknowns `z = (k, T/W)`, scaled like the
+/// steady residual (force / W, moment / (W L)).
+struct Stage<'a> {
+    model: &'a Model,
+    speed: [f64; 2],
+    v0: [f64; 3],
+    psi0: f64,
+    r0_for_psi: f64,
+    hd: f64,
+}
+
+impl newton::System<5> for Stage<'_> {
+    fn eval<T: Real>(&self, z: &[T; 5]) -> [T; 5] {
+        let model = self.model;
+        let (hd, v0) = (self.hd, self.v0);
+        let weight = model.vehicle.weight;
+        let vx = z[0] * hd + v0[0];
+        let vy = z[1] * hd + v0[1];
+        let r = z[2] * hd + v0[2];
+        let psi = (z[2] * hd + self.r0_for_psi) * hd + self.psi0;
+        let ax = z[0] - r * vy;
+        let ay = z[1] + r * vx;
+        let inp = Inputs {
+            speed: self.speed.map(T::cst),
+            v_x: vx,
+            v_y: vy,
+            r,
+            accel: (ax, ay),
+            psi,
+            tension: [z[3] * weight, z[4] * weight],
+        };
+        let res = forces::evaluate(model, &inp, None);
+        [
+            (res.force_x - ax * model.mass) / weight,
+            (res.force_y - ay * model.mass) / weight,
+            (res.moment_z - z[2] * model.vehicle.yaw_inertia)
+                / (weight * model.vehicle.contact_length),
+            z[3] - res.tracks[0].traction / weight,
+            z[4] - res.tracks[1].traction / weight,
+        ]
+    }
+}
+
 /// Solves the equations of motion for `(k, T)` at the stage state
 /// `v = v0 + hd k`, `psi = psi0 + hd (r0 + hd k_r)` (with `hd = 0` this is a plain
 /// consistent solve at `(v0, psi0)`).
@@ -130,33 +173,13 @@ fn solve_stage(
     guess_t: [f64; 2],
 ) -> StageSolve {
     let weight = model.vehicle.weight;
-    let l = model.vehicle.contact_length;
-    let m = model.mass;
-    let iz = model.vehicle.yaw_inertia;
-    let f = |z: &[Dual<5>; 5]| {
-        let vx = z[0] * hd + v0[0];
-        let vy = z[1] * hd + v0[1];
-        let r = z[2] * hd + v0[2];
-        let psi = (z[2] * hd + r0_for_psi) * hd + psi0;
-        let ax = z[0] - r * vy;
-        let ay = z[1] + r * vx;
-        let inp = Inputs {
-            speed: speed.map(Dual::cst),
-            v_x: vx,
-            v_y: vy,
-            r,
-            accel: (ax, ay),
-            psi,
-            tension: [z[3] * weight, z[4] * weight],
-        };
-        let res = forces::evaluate(model, &inp, None);
-        [
-            (res.force_x - ax * m) / weight,
-            (res.force_y - ay * m) / weight,
-            (res.moment_z - z[2] * iz) / (weight * l),
-            z[3] - res.tracks[0].traction / weight,
-            z[4] - res.tracks[1].traction / weight,
-        ]
+    let sys = Stage {
+        model,
+        speed,
+        v0,
+        psi0,
+        r0_for_psi,
+        hd,
     };
     let x0 = [
         guess_k[0],
@@ -166,15 +189,11 @@ fn solve_stage(
         guess_t[1] / weight,
     ];
     let big = 1e3;
-    let rep = newton::newton(f, x0, [big, big, big, 1.0, 1.0], NEWTON_TOL, NEWTON_MAX);
-    // Jacobian at the solution, for the error filter.
-    let lifted: [Dual<5>; 5] = std::array::from_fn(|k| Dual::var(rep.x[k], k));
-    let e = f(&lifted);
-    let jac = std::array::from_fn(|i| e[i].du);
+    let rep = newton::newton_system(&sys, x0, [big, big, big, 1.0, 1.0], NEWTON_TOL, NEWTON_MAX);
     StageSolve {
         k: [rep.x[0], rep.x[1], rep.x[2]],
         tension: [rep.x[3] * weight, rep.x[4] * weight],
-        jac,
+        jac: rep.jacobian,
         residual: rep.residual,
         converged: rep.converged,
     }
@@ -227,8 +246,7 @@ impl<'a> Integrator<'a> {
         initial: &State,
         opts: TransientOptions,
     ) -> Result<Self, TransientError> {
-        let vals = [
-            initial.time,
+        let y = [
             initial.x,
             initial.y,
             initial.psi,
@@ -236,7 +254,7 @@ impl<'a> Integrator<'a> {
             initial.v_y,
             initial.r,
         ];
-        if vals.iter().any(|v| !v.is_finite()) {
+        if !initial.time.is_finite() || y.iter().any(|v| !v.is_finite()) {
             return Err(TransientError::Input("initial state must be finite".into()));
         }
         if !(opts.rtol > 0.0
@@ -248,14 +266,6 @@ impl<'a> Integrator<'a> {
                 "tolerances and max_step must be > 0".into(),
             ));
         }
-        let y = [
-            initial.x,
-            initial.y,
-            initial.psi,
-            initial.v_x,
-            initial.v_y,
-            initial.r,
-        ];
         let speed = drive.speeds(initial.time);
         let s = solve_stage(
             model,
@@ -505,33 +515,36 @@ impl<'a> Integrator<'a> {
     /// for consistently there.
     #[must_use]
     pub fn solution_at(&self, t: f64) -> Solution {
-        let y = if (t - self.t).abs() < 1e-12 {
-            self.y
-        } else {
-            self.interpolate(t)
-        };
         let speed = self.drive.speeds(t);
-        let s = solve_stage(
-            self.model,
-            speed,
-            [y[3], y[4], y[5]],
-            y[2],
-            y[5],
-            0.0,
-            [self.f[3], self.f[4], self.f[5]],
-            self.tension,
-        );
+        // At the end of the last step the accelerations and tensions are already known (the
+        // last stage is the step's end point); in between, interpolate and solve.
+        let (y, k, tension) = if (t - self.t).abs() < 1e-12 {
+            (self.y, [self.f[3], self.f[4], self.f[5]], self.tension)
+        } else {
+            let y = self.interpolate(t);
+            let s = solve_stage(
+                self.model,
+                speed,
+                [y[3], y[4], y[5]],
+                y[2],
+                y[5],
+                0.0,
+                [self.f[3], self.f[4], self.f[5]],
+                self.tension,
+            );
+            (y, s.k, s.tension)
+        };
         let (vx, vy, r) = (y[3], y[4], y[5]);
         let inp = Inputs {
             speed,
             v_x: vx,
             v_y: vy,
             r,
-            accel: (s.k[0] - r * vy, s.k[1] + r * vx),
+            accel: (k[0] - r * vy, k[1] + r * vx),
             psi: y[2],
-            tension: s.tension,
+            tension,
         };
-        forces::solution(self.model, &inp, t, [y[0], y[1], y[2]], s.k[2])
+        forces::solution(self.model, &inp, t, [y[0], y[1], y[2]], k[2])
     }
 
     /// The full solution at the current time.
