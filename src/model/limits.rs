@@ -129,13 +129,11 @@ pub enum LimitError {
 /// Contact-averaged slip speed of each track, m/s.
 #[must_use]
 pub fn mean_slip_speed(sol: &Solution) -> [f64; 2] {
-    sol.tracks.clone().map(|t| {
-        let (mut s, mut w) = (0.0, 0.0);
-        for n in &t.nodes {
-            s += n.weight * n.slip_speed();
-            w += n.weight;
-        }
-        if w > 0.0 { s / w } else { 0.0 }
+    [0, 1].map(|j| {
+        let nodes = &sol.tracks[j].nodes;
+        let length: f64 = nodes.iter().map(|n| n.weight).sum();
+        let total: f64 = nodes.iter().map(|n| n.weight * n.slip_speed()).sum();
+        if length > 0.0 { total / length } else { 0.0 }
     })
 }
 

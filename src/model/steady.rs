@@ -118,8 +118,6 @@ pub struct Steady {
     pub iterations: usize,
     /// Max-norm of the scaled residual.
     pub residual: f64,
-    /// The solver's unknowns, for continuation.
-    pub(crate) unknowns: [f64; 5],
 }
 
 /// The steady solver found no solution; carries the best state it reached.
@@ -428,34 +426,5 @@ fn finish(model: &Model, drive: &SteadyDrive, rep: &NewtonReport<5>, iterations:
         converged: rep.converged,
         iterations,
         residual: rep.residual,
-        unknowns: rep.x,
     }
-}
-
-/// Scaled residual of the steady equations at a given motion and track speeds (for tests
-/// and for checking a state from elsewhere): max-norm of force / W, moment / (W L) and the
-/// tension mismatch / W.
-#[must_use]
-pub fn residual_at(model: &Model, speed: [f64; 2], v: [f64; 2], r: f64, tension: [f64; 2]) -> f64 {
-    let weight = model.vehicle.weight;
-    let inp = Inputs {
-        speed,
-        v_x: v[0],
-        v_y: v[1],
-        r,
-        accel: (-r * v[1], r * v[0]),
-        psi: 0.0,
-        tension,
-    };
-    let res = forces::evaluate(model, &inp, None);
-    let m = model.mass;
-    [
-        (res.force_x - inp.accel.0 * m) / weight,
-        (res.force_y - inp.accel.1 * m) / weight,
-        res.moment_z / (weight * model.vehicle.contact_length),
-        (tension[0] - res.tracks[0].traction) / weight,
-        (tension[1] - res.tracks[1].traction) / weight,
-    ]
-    .iter()
-    .fold(0.0, |a: f64, b| a.max(b.abs()))
 }
