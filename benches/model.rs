@@ -3,11 +3,10 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
-use tracksteer::model::drive::{Drive, FourierSeries, History};
 use tracksteer::model::limits::{self, LimitOptions};
 use tracksteer::model::steady::{self, SteadyDrive};
 use tracksteer::model::transient::{self, TransientOptions};
-use tracksteer::model::{Ground, Model, Options, State, Turn};
+use tracksteer::model::{Ground, Model, Options, Turn};
 use tracksteer::presets;
 use tracksteer::units::FT;
 
@@ -19,31 +18,6 @@ fn model() -> Model {
         Options::default(),
     )
     .expect("valid")
-}
-
-/// Test 140's recommended Eq. 1 coefficients (ft/s, ft); outer is the left track (a right
-/// turn), `T_t` = 60 s (the estimate in shared/data/tests.toml).
-fn test140() -> Drive {
-    let text = include_str!("../scenes/fourier/test140.csv");
-    let mut cols: [Vec<f64>; 4] = Default::default();
-    for line in text.lines().skip(1) {
-        let f: Vec<f64> = line
-            .split(',')
-            .skip(1)
-            .take(4)
-            .filter_map(|x| x.parse().ok())
-            .collect();
-        if f.len() == 4 {
-            for k in 0..4 {
-                cols[k].push(f[k]);
-            }
-        }
-    }
-    let outer = FourierSeries::from_table(&cols[0], &cols[1], FT, 60.0).expect("table");
-    let inner = FourierSeries::from_table(&cols[2], &cols[3], FT, 60.0).expect("table");
-    Drive {
-        tracks: [History::Fourier(outer), History::Fourier(inner)],
-    }
 }
 
 fn benches(c: &mut Criterion) {
@@ -75,15 +49,22 @@ fn benches(c: &mut Criterion) {
             limits::speed_limit(black_box(&m), 64.0 * FT, Turn::Right, &opts).expect("limit")
         });
     });
-    let d = test140();
-    let v0 = d.speeds(0.0);
-    let initial = State::straight(0.5 * (v0[0] + v0[1]));
+    // Test 140 as shipped: Eq. 1 with the recommended reading, T_t = 60 s, from the scene's
+    // initial state.
+    let scene = tracksteer::scene::Scene::load(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/test140_fourier.toml"),
+        &[],
+    )
+    .and_then(|s| s.compile())
+    .expect("test 140 scene");
+    let run = scene.drive.transient().expect("a transient scene").clone();
+    let (tm, d, initial) = (scene.model, run.drive, run.initial);
     let mut g = c.benchmark_group("transient");
     g.sample_size(10);
     g.bench_function("transient_60s_test140", |b| {
         b.iter(|| {
             transient::simulate(
-                black_box(&m),
+                black_box(&tm),
                 &d,
                 &initial,
                 60.0,
