@@ -173,6 +173,11 @@ pub fn sig(v: f64) -> String {
     format!("{v:.decimals$}")
 }
 
+/// Two values of one dimension, `a, b`.
+pub fn show_pair(a: f64, b: f64, dim: Dimension, sys: System) -> String {
+    format!("{}, {}", show(a, dim, sys), show(b, dim, sys))
+}
+
 fn opt_show(x: Option<f64>, dim: Dimension, sys: System) -> String {
     x.map_or_else(|| "- (straight)".into(), |v| show(v, dim, sys))
 }
@@ -195,11 +200,7 @@ pub fn solution_table(model: &Model, sol: &Solution, sys: System) -> String {
     line("speed", show(sol.speed(), D::Speed, sys));
     line(
         "v_x, v_y",
-        format!(
-            "{}, {}",
-            show(sol.velocity[0], D::Speed, sys),
-            show(sol.velocity[1], D::Speed, sys)
-        ),
+        show_pair(sol.velocity[0], sol.velocity[1], D::Speed, sys),
     );
     line(
         "yaw rate",
@@ -220,13 +221,7 @@ pub fn solution_table(model: &Model, sol: &Solution, sys: System) -> String {
         "ICR (x, y)",
         c.map_or_else(
             || "- (straight)".into(),
-            |c| {
-                format!(
-                    "{}, {}",
-                    show(c.hull[0], D::Length, sys),
-                    show(c.hull[1], D::Length, sys)
-                )
-            },
+            |c| show_pair(c.hull[0], c.hull[1], D::Length, sys),
         ),
     );
     line(

@@ -109,11 +109,7 @@ fn summary_table(s: &Summary, last: Option<&Solution>, sys: System) -> String {
     if let Some(l) = last {
         line(
             "final position",
-            format!(
-                "{}, {}",
-                show(l.pose[0], D::Length, sys),
-                show(l.pose[1], D::Length, sys)
-            ),
+            output::show_pair(l.pose[0], l.pose[1], D::Length, sys),
         );
         line("final heading", show(l.pose[2], D::Angle, sys));
         line("final speed", show(l.speed(), D::Speed, sys));
