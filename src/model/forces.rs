@@ -22,7 +22,7 @@ const GRADING: f64 = 4.0;
 /// than about 1e-6 of a force.
 const MIN_SCALE: f64 = 1e-6;
 /// Most breakpoints on one track.
-const MAX_BREAKS: usize = 64;
+const MAX_BREAKS: usize = 32;
 
 /// Everything the stress field depends on at one instant.
 #[derive(Clone, Copy, Debug)]
@@ -200,11 +200,18 @@ pub fn evaluate<T: Real>(
             }
             scale = scale.max(MIN_SCALE * l);
             push(xi, &mut bp, &mut nb);
+            let fixed = nb;
             let reach = (xi_re + half).max(half - xi_re);
             let mut s = scale;
             while s < reach && nb + 2 <= MAX_BREAKS {
-                push(xi + s, &mut bp, &mut nb);
-                push(xi - s, &mut bp, &mut nb);
+                // A graded point next to a break already there would only add a sliver
+                // panel: the break serves the grading as well.
+                for g in [xi + s, xi - s] {
+                    let gr = g.re();
+                    if bp[..fixed].iter().all(|b| (b.re() - gr).abs() > 0.3 * s) {
+                        push(g, &mut bp, &mut nb);
+                    }
+                }
                 s *= GRADING;
             }
         }

@@ -76,9 +76,10 @@ fn norm_f<const N: usize>(e: &[f64; N]) -> f64 {
 /// the residual, halved (up to 30 times) otherwise; each component of a step is limited to
 /// `max_step[k]`. Stops when the residual is below `tol` or after `max_iter` iterations,
 /// returning the best point seen. Trial points are evaluated in `f64`; the dual-number
-/// Jacobian is only recomputed while convergence is
-/// not yet fast (once the residual is below `1e-5` and falling by 20x or more per step, the
-/// last Jacobian is kept: chord steps). A chord step that fails refreshes the Jacobian.
+/// Jacobian is evaluated at the start and whenever a step made poor progress (needed
+/// damping, or less than halved the residual); after a good step it is updated by
+/// Broyden's rank-one secant formula instead. A step with an updated Jacobian that fails
+/// refreshes it.
 pub fn newton_system<const N: usize, S: System<N>>(
     sys: &S,
     x0: [f64; N],
@@ -120,21 +121,33 @@ pub fn newton_system<const N: usize, S: System<N>>(
                 let ft = sys.eval(&xt);
                 let rt = norm_f(&ft);
                 if rt < r || rt <= tol {
-                    accepted = Some((xt, ft, rt));
+                    accepted = Some((xt, ft, rt, lambda == 1.0));
                     break;
                 }
                 lambda *= 0.5;
             }
         }
         match accepted {
-            Some((xt, ft, rt)) => {
-                let fast = rt < 1e-5 && rt < 0.05 * r;
+            Some((xt, ft, rt, full)) => {
+                let good = full && rt < 0.5 * r;
+                let s: [f64; N] = std::array::from_fn(|k| xt[k] - x[k]);
                 x = xt;
                 r = rt;
                 if r <= tol {
                     break;
                 }
-                if fast {
+                if good {
+                    // Broyden's update: the secant condition J s = f(x + s) - f(x).
+                    let ss: f64 = s.iter().map(|v| v * v).sum();
+                    if ss > 0.0 {
+                        for i in 0..N {
+                            let js: f64 = (0..N).map(|k| jac[i][k] * s[k]).sum();
+                            let c = (ft[i] - fx[i] - js) / ss;
+                            for k in 0..N {
+                                jac[i][k] += c * s[k];
+                            }
+                        }
+                    }
                     fx = ft;
                     fresh = false;
                 } else {

@@ -121,7 +121,7 @@ impl Default for Options {
             initial_displacement: None,
             shear_box_correction: true,
             gravity: STANDARD_GRAVITY,
-            nodes_per_panel: 8,
+            nodes_per_panel: 6,
         }
     }
 }

@@ -83,7 +83,7 @@ impl Real for f64 {
     }
     #[inline]
     fn asinh(self) -> Self {
-        f64::asinh(self)
+        fast_asinh(self)
     }
     #[inline]
     fn sinh(self) -> Self {
@@ -97,6 +97,25 @@ impl Real for f64 {
     fn cos(self) -> Self {
         f64::cos(self)
     }
+}
+
+/// `asinh(x)` as `sgn(x) log1p(|x| + x^2 / (1 + sqrt(1 + x^2)))`: accurate to a few ulp for
+/// every finite `x` (no cancellation at small `x`), and cheaper than `f64::asinh`, which
+/// goes through `hypot`. Falls back to `f64::asinh` where `x^2` would overflow.
+#[inline]
+#[must_use]
+pub fn fast_asinh(x: f64) -> f64 {
+    fast_asinh_with(x, (x * x + 1.0).sqrt())
+}
+
+/// [`fast_asinh`] given `h = sqrt(1 + x^2)`.
+#[inline]
+fn fast_asinh_with(x: f64, h: f64) -> f64 {
+    let a = x.abs();
+    if a > 1e150 {
+        return x.asinh();
+    }
+    (a + a * a / (1.0 + h)).ln_1p().copysign(x)
 }
 
 /// A dual number `re + sum_k du[k] e_k` with `e_k e_l = 0`: value and gradient with
@@ -255,7 +274,8 @@ impl<const N: usize> Real for Dual<N> {
     }
     #[inline]
     fn asinh(self) -> Self {
-        self.chain(self.re.asinh(), 1.0 / (self.re * self.re + 1.0).sqrt())
+        let h = (self.re * self.re + 1.0).sqrt();
+        self.chain(fast_asinh_with(self.re, h), 1.0 / h)
     }
     #[inline]
     fn sinh(self) -> Self {
@@ -290,6 +310,22 @@ mod tests {
         assert!((d.re - f(x, y)).abs() < 1e-15);
         assert!((d.du[0] - fx).abs() < 1e-8, "{} vs {fx}", d.du[0]);
         assert!((d.du[1] - fy).abs() < 1e-8, "{} vs {fy}", d.du[1]);
+    }
+
+    #[test]
+    fn fast_asinh_matches_std() {
+        let mut x = 1e-300;
+        while x < 1e300 {
+            for v in [x, -x, 0.7 * x] {
+                let (a, b) = (fast_asinh(v), v.asinh());
+                assert!(
+                    (a - b).abs() <= 4.0 * f64::EPSILON * b.abs(),
+                    "{v}: {a} vs {b}"
+                );
+            }
+            x *= 3.7;
+        }
+        assert_eq!(fast_asinh(0.0), 0.0);
     }
 
     #[test]

@@ -277,12 +277,18 @@ pub fn solve(
     }
 }
 
-/// A first guess for a turn: the faster track slips forward and the slower one back, each
-/// by about a tenth of the difference of the track speeds (the track ICR offsets `|xi|`
-/// come out near 0.1 for the report's soils and vehicle); no slip in straight running.
+/// A first guess for a turn, from the rigid-plastic picture of MODEL.md check 3 with a
+/// friction coefficient `mu = tau / sigma` of the soil at the mean ground pressure:
+/// - the faster track slips forward and the slower one back, each by a tenth of the
+///   difference of the track speeds (the track ICR offsets `|xi|` come out near 0.1);
+/// - the hull ICR sits ahead of the CG by `p L = a_y L / (2 mu g)` (lateral equilibrium
+///   with uniform friction and small ICR offsets);
+/// - the tensions share the rolling resistance and balance Steeds' moment of lateral
+///   resistance `mu W L / 4` over the tread.
 fn turning_guess(model: &Model, drive: &SteadyDrive) -> [f64; 5] {
     let s = slip_scale(model);
-    let b = model.vehicle.tread;
+    let veh = &model.vehicle;
+    let b = veh.tread;
     let (faster_left, dv) = match *drive {
         SteadyDrive::Tracks { left, right } => (left >= right, (left - right).abs()),
         SteadyDrive::Radius {
@@ -297,7 +303,32 @@ fn turning_guess(model: &Model, drive: &SteadyDrive) -> [f64; 5] {
     };
     let q = (0.1 * dv / s).asinh();
     let (ql, qr) = if faster_left { (q, -q) } else { (-q, q) };
-    [ql, qr, 0.0, 0.0, 0.0]
+    let mut z = [ql, qr, 0.0, 0.0, 0.0];
+    // Friction coefficient at the mean pressure, fast shearing, large displacement.
+    let sigma = veh.weight / (2.0 * veh.track_width * veh.contact_length);
+    let mu = (super::soil::strength(&model.soil, sigma, 1.0) / sigma).max(0.05);
+    let rolling = 0.5 * veh.rolling_resistance;
+    let steeds = if dv > 0.0 {
+        mu * veh.contact_length / (4.0 * b)
+    } else {
+        0.0
+    };
+    let (faster, slower) = if faster_left { (3, 4) } else { (4, 3) };
+    z[faster] = rolling + steeds;
+    z[slower] = rolling - steeds;
+    // Hull ICR from the kinematics of the guess.
+    let (_, v_x, _, r) = kinematics(drive, model, &z);
+    // The ICR moves ahead of the CG whichever way the vehicle turns (behind it when
+    // reversing).
+    let lateral = (r * v_x).abs() * v_x.signum();
+    let x_i = lateral * veh.contact_length / (2.0 * mu * model.options.gravity);
+    let x_i = x_i.clamp(-0.45 * veh.contact_length, 0.45 * veh.contact_length);
+    let guess_vy = -r * x_i;
+    z[2] = match drive {
+        SteadyDrive::Tracks { .. } => guess_vy,
+        _ => (guess_vy).atan2(v_x.abs().max(1e-9)),
+    };
+    z
 }
 
 fn max_step(drive: &SteadyDrive) -> [f64; 5] {
