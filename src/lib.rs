@@ -30,6 +30,9 @@
 //! ```
 
 pub mod model;
+pub mod overlay;
 pub mod presets;
+#[cfg(feature = "gui")]
+pub mod render;
 pub mod scene;
 pub mod units;

@@ -6,6 +6,8 @@ mod limit;
 mod output;
 mod progress;
 mod ratio_sweep;
+#[cfg(feature = "gui")]
+mod render;
 mod simulate;
 mod steady;
 
@@ -31,6 +33,9 @@ enum Command {
     RatioSweep(ratio_sweep::Args),
     /// A transient run driven by the scene's track-speed histories.
     Simulate(simulate::Args),
+    /// One frame of the 3D view to PNG, offscreen (no window or display needed).
+    #[cfg(feature = "gui")]
+    Render(render::Args),
 }
 
 /// How a command ended when it did not fail on its input.
@@ -54,6 +59,8 @@ pub fn main() -> ExitCode {
         Command::Limit(a) => limit::run(&a),
         Command::RatioSweep(a) => ratio_sweep::run(&a),
         Command::Simulate(a) => simulate::run(&a),
+        #[cfg(feature = "gui")]
+        Command::Render(a) => render::run(&a),
     };
     match result {
         Ok(Outcome::Done) => ExitCode::SUCCESS,

@@ -35,7 +35,7 @@ pub struct Args {
 /// The drive and initial state: a transient scene as it is; a steady scene held at its
 /// track speeds (tracks: from straight running at the initial speed; radius and ratio:
 /// from the steady turn itself).
-fn transient_drive(c: &Compiled) -> Result<(Drive, State)> {
+pub fn transient_drive(c: &Compiled) -> Result<(Drive, State)> {
     match &c.drive {
         SceneDrive::Transient(t) => Ok((t.drive.clone(), t.initial)),
         SceneDrive::Steady(SteadyDrive::Tracks { left, right }) => {

@@ -1,0 +1,22 @@
+//! The 3D view (feature `gui`): a wgpu renderer with our own WGSL shaders (`shaders/`),
+//! drawing one frame of the model from the overlay geometry of a [`Solution`]
+//! (`crate::overlay`, which the recorder logs too). One code path, two ways to show it:
+//! offscreen into an image ([`Offscreen`], `tracksteer render`), and inside the sandbox,
+//! where [`Renderer::prepare`] and [`Renderer::paint`] run in egui's paint callback.
+//!
+//! [`Solution`]: crate::model::Solution
+
+pub mod camera;
+pub mod draw;
+pub mod frame;
+pub mod gpu;
+pub mod offscreen;
+pub mod renderer;
+pub mod trail;
+
+pub use camera::{Camera, Projection};
+pub use draw::DrawList;
+pub use frame::{Show, default_camera, frame};
+pub use gpu::{Gpu, RenderError};
+pub use offscreen::{Image, Offscreen};
+pub use renderer::Renderer;
