@@ -594,3 +594,34 @@ fn simulate_a_fourier_field_test() {
     // Starts from rest as the scene says.
     assert_eq!(f(&samples[0], "speed"), 0.0);
 }
+
+#[cfg(feature = "gui")]
+#[test]
+fn render_writes_a_png_of_the_requested_size() {
+    let dir = std::env::temp_dir().join(format!("tracksteer-render-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let out = dir.join("frame.png");
+    let s = default_scene();
+    let o = run(&["render", &s, "-o", out.to_str().expect("utf-8"), "--size", "320x180", "--camera", "top"]);
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    let img = tracksteer::render::Image::read_png(&out).expect("a PNG");
+    assert_eq!((img.width, img.height), (320, 180));
+    // A transient scene at a chosen time.
+    let t = scene("test140_fourier.toml").display().to_string();
+    let o = run(&["render", &t, "-o", out.to_str().expect("utf-8"), "--size", "160x90", "--time", "5 s"]);
+    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("t = 5.00 s"));
+    // Bad input: exit 2 with the argument named.
+    for (args, what) in [
+        (vec!["--size", "12x"], "--size"),
+        (vec!["--camera", "side"], "--camera"),
+        (vec!["--time", "3 s"], "--time"),
+    ] {
+        let mut a = vec!["render", s.as_str(), "-o", out.to_str().expect("utf-8")];
+        a.extend(args);
+        let o = run(&a);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(String::from_utf8_lossy(&o.stderr).contains(what), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
