@@ -29,6 +29,7 @@
 //! assert!(turn.solution.yaw_rate < 0.0);
 //! ```
 
+pub mod calibrate;
 pub mod model;
 pub mod presets;
 pub mod scene;

@@ -61,6 +61,8 @@ pub enum Dimension {
     Acceleration,
     /// Frequency, Hz (1/s).
     Frequency,
+    /// Area, m^2 (a shear-box cross-section).
+    Area,
 }
 
 /// One accepted unit: its spellings (the first is canonical) and its size in SI.
@@ -147,9 +149,16 @@ const ACCELERATION: &[UnitDef] = &[
     u(&["g", "g0"], crate::model::params::STANDARD_GRAVITY),
 ];
 const FREQUENCY: &[UnitDef] = &[u(&["Hz", "1/s"], 1.0), u(&["kHz"], 1e3)];
+const AREA: &[UnitDef] = &[
+    u(&["m^2", "m2"], 1.0),
+    u(&["cm^2", "cm2"], 1e-4),
+    u(&["mm^2", "mm2"], 1e-6),
+    u(&["in^2", "in2", "sq in"], IN * IN),
+    u(&["ft^2", "ft2", "sq ft"], FT * FT),
+];
 
 /// Every dimension, for looking up which one a misplaced unit belongs to.
-pub const ALL_DIMENSIONS: [Dimension; 15] = [
+pub const ALL_DIMENSIONS: [Dimension; 16] = [
     Dimension::Dimensionless,
     Dimension::Length,
     Dimension::Force,
@@ -165,6 +174,7 @@ pub const ALL_DIMENSIONS: [Dimension; 15] = [
     Dimension::Inertia,
     Dimension::Acceleration,
     Dimension::Frequency,
+    Dimension::Area,
 ];
 
 impl Dimension {
@@ -185,6 +195,7 @@ impl Dimension {
             Self::Inertia => INERTIA,
             Self::Acceleration => ACCELERATION,
             Self::Frequency => FREQUENCY,
+            Self::Area => AREA,
         }
     }
 
@@ -207,6 +218,7 @@ impl Dimension {
             Self::Inertia => "moment of inertia",
             Self::Acceleration => "acceleration",
             Self::Frequency => "frequency",
+            Self::Area => "area",
         }
     }
 
@@ -238,6 +250,7 @@ impl Dimension {
             Self::Power => "hp",
             Self::Inertia => "slug ft^2",
             Self::Acceleration => "ft/s^2",
+            Self::Area => "in^2",
         }
     }
 

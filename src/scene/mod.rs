@@ -8,9 +8,11 @@
 //! writes the scene back out. No physics here.
 
 mod compile;
+pub mod csv;
 pub mod error;
 mod fields;
 mod quantity;
+pub mod shear;
 mod source;
 pub mod spec;
 pub mod table;

@@ -3,7 +3,8 @@
 
 use std::path::Path;
 
-use crate::units::{Dimension, unit_factor};
+use super::csv::CsvFile;
+use crate::units::Dimension;
 
 /// A problem with a data file: the file, the line (from 1) if one is concerned, and what.
 #[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
@@ -31,27 +32,6 @@ pub struct FourierTable {
     pub inner_b: Vec<f64>,
 }
 
-fn read(path: &Path) -> Result<String, TableError> {
-    std::fs::read_to_string(path).map_err(|e| TableError {
-        path: path.display().to_string(),
-        line: None,
-        message: format!("cannot read: {e}"),
-    })
-}
-
-/// Lines that carry data: `(line number, cells)`, skipping blanks and `#` comments.
-fn rows(text: &str) -> impl Iterator<Item = (usize, Vec<&str>)> {
-    text.lines().enumerate().filter_map(|(i, l)| {
-        let l = l.trim();
-        (!l.is_empty() && !l.starts_with('#'))
-            .then(|| (i + 1, l.split(',').map(str::trim).collect()))
-    })
-}
-
-fn column(header: &[&str], name: &str) -> Option<usize> {
-    header.iter().position(|h| h.eq_ignore_ascii_case(name))
-}
-
 /// Reads a Fourier table CSV with the columns `i,outer_A,outer_B,inner_A,inner_B` (others
 /// are ignored), rows `i = 1, 2, ..., n` in order.
 ///
@@ -59,30 +39,12 @@ fn column(header: &[&str], name: &str) -> Option<usize> {
 /// The file is missing or unreadable, a column is missing, a row has a bad number or is
 /// out of order, or there are no rows.
 pub fn read_fourier(path: &Path) -> Result<FourierTable, TableError> {
-    let text = read(path)?;
-    let err = |line: Option<usize>, message: String| TableError {
-        path: path.display().to_string(),
-        line,
-        message,
-    };
-    let mut it = rows(&text);
-    let Some((hline, header)) = it.next() else {
-        return Err(err(
-            None,
-            "empty file; expected a header i,outer_A,outer_B,inner_A,inner_B".into(),
-        ));
-    };
-    let names = ["i", "outer_A", "outer_B", "inner_A", "inner_B"];
-    let mut idx = [0usize; 5];
-    for (slot, name) in idx.iter_mut().zip(names) {
-        *slot = column(&header, name).ok_or_else(|| {
-            err(
-                Some(hline),
-                format!(
-                    "the header has no column `{name}`; expected i,outer_A,outer_B,inner_A,inner_B"
-                ),
-            )
-        })?;
+    const EXPECTED: &str = "i,outer_A,outer_B,inner_A,inner_B";
+    let csv = CsvFile::read(path, EXPECTED)?;
+    let names = ["i", "outer_a", "outer_b", "inner_a", "inner_b"];
+    let mut cols = Vec::with_capacity(names.len());
+    for name in names {
+        cols.push(csv.required(&[name], Dimension::Dimensionless, None, EXPECTED)?);
     }
     let mut table = FourierTable {
         outer_a: Vec::new(),
@@ -90,27 +52,17 @@ pub fn read_fourier(path: &Path) -> Result<FourierTable, TableError> {
         inner_a: Vec::new(),
         inner_b: Vec::new(),
     };
-    for (line, cells) in it {
+    for row in &csv.rows {
         let mut values = [0.0f64; 5];
-        for ((v, &k), name) in values.iter_mut().zip(&idx).zip(names) {
-            let cell = cells.get(k).copied().unwrap_or("");
-            *v = cell
-                .parse::<f64>()
-                .ok()
-                .filter(|x| x.is_finite())
-                .ok_or_else(|| {
-                    err(
-                        Some(line),
-                        format!("`{cell}` in column `{name}` is not a number"),
-                    )
-                })?;
+        for (v, col) in values.iter_mut().zip(&cols) {
+            *v = csv.number(row, col)?;
         }
         let [i, oa, ob, ia, ib] = values;
         #[allow(clippy::cast_precision_loss)]
         let expected = (table.outer_a.len() + 1) as f64;
         if (i - expected).abs() > 0.0 {
-            return Err(err(
-                Some(line),
+            return Err(csv.error(
+                Some(row.line),
                 format!("row i = {i} out of order; expected i = {expected}"),
             ));
         }
@@ -120,7 +72,7 @@ pub fn read_fourier(path: &Path) -> Result<FourierTable, TableError> {
         table.inner_b.push(ib);
     }
     if table.outer_a.is_empty() {
-        return Err(err(None, "no coefficient rows".into()));
+        return Err(csv.error(None, "no coefficient rows"));
     }
     Ok(table)
 }
@@ -136,22 +88,6 @@ pub struct SpeedSamples {
     pub right: Vec<f64>,
 }
 
-/// A header cell `name (unit)` or `name [unit]` split into its name and unit.
-fn name_and_unit(cell: &str) -> (String, Option<String>) {
-    for (open, close) in [('(', ')'), ('[', ']')] {
-        if let (Some(a), true) = (cell.find(open), cell.ends_with(close)) {
-            let name = cell.get(..a).unwrap_or("").trim().to_ascii_lowercase();
-            let unit = cell
-                .get(a + 1..cell.len() - 1)
-                .unwrap_or("")
-                .trim()
-                .to_owned();
-            return (name, Some(unit));
-        }
-    }
-    (cell.trim().to_ascii_lowercase(), None)
-}
-
 /// Reads track speeds from a CSV with a header naming the columns `time`, `left` and
 /// `right`, each optionally with a unit: `time (s),left (ft/s),right (ft/s)`. Columns
 /// without a unit are in s and in `default_speed_unit` (m/s if `None`).
@@ -162,75 +98,30 @@ pub fn read_samples(
     path: &Path,
     default_speed_unit: Option<&str>,
 ) -> Result<SpeedSamples, TableError> {
-    let text = read(path)?;
-    let err = |line: Option<usize>, message: String| TableError {
-        path: path.display().to_string(),
-        line,
-        message,
-    };
-    let mut it = rows(&text);
-    let Some((hline, header)) = it.next() else {
-        return Err(err(
-            None,
-            "empty file; expected a header time (s),left (m/s),right (m/s)".into(),
-        ));
-    };
-    let parsed: Vec<(String, Option<String>)> = header.iter().map(|c| name_and_unit(c)).collect();
-    let mut idx = [0usize; 3];
-    let mut factor = [1.0f64; 3];
-    for (k, (name, dim)) in [
-        ("time", Dimension::Time),
-        ("left", Dimension::Speed),
-        ("right", Dimension::Speed),
-    ]
-    .into_iter()
-    .enumerate()
-    {
-        let pos = parsed
-            .iter()
-            .position(|(n, _)| n == name || (name == "time" && n == "t"))
-            .ok_or_else(|| err(Some(hline), format!("the header has no column `{name}`; expected time (s),left (m/s),right (m/s)")))?;
-        let unit = parsed
-            .get(pos)
-            .and_then(|(_, u)| u.clone())
-            .or_else(|| {
-                (dim == Dimension::Speed)
-                    .then(|| default_speed_unit.map(str::to_owned))
-                    .flatten()
-            })
-            .unwrap_or_default();
-        let f = unit_factor(&unit, dim)
-            .map_err(|e| err(Some(hline), format!("column `{name}`: {e}")))?;
-        if let (Some(i), Some(s)) = (idx.get_mut(k), factor.get_mut(k)) {
-            *i = pos;
-            *s = f;
-        }
-    }
+    const EXPECTED: &str = "time (s),left (m/s),right (m/s)";
+    let csv = CsvFile::read(path, EXPECTED)?;
+    let time = csv.required(&["time", "t"], Dimension::Time, None, EXPECTED)?;
+    let left = csv.required(&["left"], Dimension::Speed, default_speed_unit, EXPECTED)?;
+    let right = csv.required(&["right"], Dimension::Speed, default_speed_unit, EXPECTED)?;
     let mut out = SpeedSamples {
         times: Vec::new(),
         left: Vec::new(),
         right: Vec::new(),
     };
-    for (line, cells) in it {
-        let mut v = [0.0f64; 3];
-        for ((slot, &k), &f) in v.iter_mut().zip(&idx).zip(&factor) {
-            let cell = cells.get(k).copied().unwrap_or("");
-            *slot = cell
-                .parse::<f64>()
-                .ok()
-                .filter(|x| x.is_finite())
-                .ok_or_else(|| err(Some(line), format!("`{cell}` is not a number")))?
-                * f;
+    for row in &csv.rows {
+        let t = csv.number(row, &time)?;
+        if out.times.last().is_some_and(|&last| t <= last) {
+            return Err(csv.error(
+                Some(row.line),
+                format!("column `{}`: times must increase strictly", time.name),
+            ));
         }
-        if out.times.last().is_some_and(|&t| v[0] <= t) {
-            return Err(err(Some(line), "times must increase strictly".into()));
-        }
-        out.times.push(v[0]);
-        out.left.push(v[1]);
-        out.right.push(v[2]);
+        out.times.push(t);
+        out.left.push(csv.number(row, &left)?);
+        out.right.push(csv.number(row, &right)?);
     }
     if out.times.is_empty() {
-        return Err(err(None, "no samples".into()));
+        return Err(csv.error(None, "no samples"));
     }
     Ok(out)
 }
