@@ -192,15 +192,22 @@ impl Residuals<1> for A4<'_> {
 }
 
 /// `Lambda` by fitting A4 to the fast tests' curves (report paragraph 7) with the slow
-/// envelope, `c_d` (Pa) and `g` (Pa/m) known. When the fit only bounds `Lambda` from below
-/// (every curve on the rate plateau) the result says so and carries `default_lambda`
-/// (s/m, the report's Table 2 value) or the bound, whichever is larger.
+/// envelope, `c_d` (Pa, standard uncertainty `c_d_std`) and `g` (Pa/m) known.
+///
+/// With one rate the curves carry `Lambda` only through `C_d [1 - exp(-Lambda v)]`, the
+/// dynamic excess at the test's rate, which is also what `C_d` itself was measured from;
+/// so `Lambda` is called identified only if the profile is bounded on both sides both at
+/// `C_d` and at `C_d - 1.96 sd` (a smaller `C_d` pushes the fit onto the plateau). Its
+/// standard uncertainty adds the spread of the best `Lambda` over `C_d +- sd` to the
+/// conditional one from the Jacobian. Otherwise the result says so and carries
+/// `default_lambda` (s/m, the report's Table 2 value) or the data's lower bound, whichever
+/// is larger.
 ///
 /// # Errors
 /// No curve points.
 pub fn lambda_from_curves(
     env: &Envelope,
-    c_d: f64,
+    (c_d, c_d_std): (f64, Option<f64>),
     g: f64,
     curves: &[FastCurve<'_>],
     default_lambda: f64,
@@ -215,54 +222,79 @@ pub fn lambda_from_curves(
         ));
     }
     let scale = rows.iter().fold(0.0f64, |m, r| m.max(r.3)).max(1e-300);
-    let soil = |lambda: f64| Soil {
-        a: env.a,
-        m: env.m,
-        n: env.n,
-        c_d,
-        lambda,
-        g,
-    };
-    let ssr = |lambda: f64| {
-        let s = soil(lambda);
-        rows.iter()
-            .map(|&(sigma, v, d, t)| {
-                let r = t - kondner(strength(&s, sigma, v), g, d);
-                r * r
-            })
-            .sum::<f64>()
-    };
-    let dof = rows.len().saturating_sub(1);
     let floor = 1e-12 * rows.iter().map(|r| r.3 * r.3).sum::<f64>();
-    let p = profile(ssr, LAMBDA_GRID.0, LAMBDA_GRID.1, LAMBDA_POINTS, dof, floor);
+    let dof = rows.len().saturating_sub(1);
+    let at = |cd: f64| {
+        let s = Soil {
+            a: env.a,
+            m: env.m,
+            n: env.n,
+            c_d: cd,
+            lambda: 0.0,
+            g,
+        };
+        let ssr = |lambda: f64| {
+            let s = Soil {
+                lambda,
+                ..s.clone()
+            };
+            rows.iter()
+                .map(|&(sigma, v, d, t)| {
+                    let r = t - kondner(strength(&s, sigma, v), g, d);
+                    r * r
+                })
+                .sum::<f64>()
+        };
+        profile(ssr, LAMBDA_GRID.0, LAMBDA_GRID.1, LAMBDA_POINTS, dof, floor)
+    };
+    let p = at(c_d);
+    let sd = c_d_std.unwrap_or(0.0);
+    let low = at(c_d - 1.96 * sd);
     #[allow(clippy::cast_precision_loss)]
     let rms = (p.ssr / rows.len() as f64).sqrt();
-    if p.lower.is_some() && p.upper.is_some() {
+    let bounded = |q: &super::profile::Profile| q.lower.is_some() && q.upper.is_some();
+    if bounded(&p) && bounded(&low) {
+        let count = rows.len();
         let sys = A4 {
             env,
             c_d,
             g,
-            rows,
+            rows: rows.clone(),
             scale,
         };
         let fit = levenberg_marquardt(&sys, [p.best.ln()], 200);
         let lambda = fit.params[0].exp();
+        let spread = if sd > 0.0 {
+            0.5 * (at(c_d + sd).best - at(c_d - sd).best)
+        } else {
+            0.0
+        };
         return Ok(LambdaFit {
             value: lambda,
-            std: fit.std_errors().map(|s| s[0] * lambda),
+            std: fit
+                .std_errors()
+                .map(|s| ((s[0] * lambda).powi(2) + spread * spread).sqrt()),
             identified: true,
             lower: p.lower,
             upper: p.upper,
             rms,
-            method: "A4 fitted to the fast-test curves with G known (paragraph 7)".into(),
-            count: sys.rows.len(),
+            method: "A4 fitted to the fast-test curves with G and C_d known (paragraph 7)".into(),
+            count,
         });
     }
-    Ok(unidentified(
+    let mut out = unidentified(
         p.lower,
         default_lambda,
         rms,
         rows.len(),
         "A4 on the fast-test curves",
-    ))
+    );
+    if bounded(&p) {
+        out.method.push_str(&format!(
+            "; at the fitted C_d alone the curves would give {:.3} s/in, but C_d - 1.96 sd \
+             puts them on the rate plateau",
+            p.best * 0.0254
+        ));
+    }
+    Ok(out)
 }

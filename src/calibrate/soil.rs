@@ -108,7 +108,7 @@ impl SoilFit {
 }
 
 /// A velocity spread that counts as "several rates" (largest over smallest).
-const SEVERAL_RATES_RATIO: f64 = 1.5;
+const SEVERAL_RATES_RATIO: f64 = 2.0;
 
 fn check(tests: &[ShearTest]) -> Result<(), CalibrateError> {
     for t in tests {
@@ -223,7 +223,13 @@ pub fn fit_soil(tests: &[ShearTest], opts: &FitOptions) -> Result<SoilFit, Calib
                 "the data (no fast curves)",
             )
         } else {
-            lambda_from_curves(&slow, c_d.value, g.value, &fast_curves, opts.default_lambda)?
+            lambda_from_curves(
+                &slow,
+                (c_d.value, c_d.std),
+                g.value,
+                &fast_curves,
+                opts.default_lambda,
+            )?
         };
         (c_d, lambda)
     };

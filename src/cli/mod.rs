@@ -2,8 +2,11 @@
 //! 3 no converged solution (the best state is still printed on stdout).
 
 mod args;
+mod fit_soil;
+mod fourier_fit;
 mod limit;
 mod output;
+mod plot;
 mod progress;
 mod ratio_sweep;
 mod simulate;
@@ -31,6 +34,10 @@ enum Command {
     RatioSweep(ratio_sweep::Args),
     /// A transient run driven by the scene's track-speed histories.
     Simulate(simulate::Args),
+    /// Soil constants A, M, N, C_d, Lambda, G from direct-shear tests (report paragraphs 5-8).
+    FitSoil(fit_soil::Args),
+    /// Fourier filtering of measured track speeds into Eq. 1 coefficients (paragraph 11).
+    FourierFit(fourier_fit::Args),
 }
 
 /// How a command ended when it did not fail on its input.
@@ -54,6 +61,8 @@ pub fn main() -> ExitCode {
         Command::Limit(a) => limit::run(&a),
         Command::RatioSweep(a) => ratio_sweep::run(&a),
         Command::Simulate(a) => simulate::run(&a),
+        Command::FitSoil(a) => fit_soil::run(&a),
+        Command::FourierFit(a) => fourier_fit::run(&a),
     };
     match result {
         Ok(Outcome::Done) => ExitCode::SUCCESS,

@@ -1,0 +1,167 @@
+//! PNG plots (plotters, bitmap backend): data as points, models as lines.
+//!
+//! Labels need a TrueType font: the first of `$TRACKSTEER_FONT` and the usual DejaVu /
+//! Liberation paths that exists is registered; without one the plot is drawn without text
+//! and a note goes to stderr.
+
+use std::path::Path;
+use std::sync::OnceLock;
+
+use anyhow::{Result, anyhow};
+use plotters::prelude::*;
+
+/// How a series is drawn.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Style {
+    /// Markers only (measurements).
+    Points,
+    /// A line (models, filtered histories).
+    Line,
+}
+
+/// One named series of `(x, y)` in plot units.
+#[derive(Clone, Debug)]
+pub struct Series {
+    /// Legend text (none if empty).
+    pub name: String,
+    /// Points.
+    pub points: Vec<(f64, f64)>,
+    /// Points or line.
+    pub style: Style,
+    /// Colour index (0..7).
+    pub color: usize,
+}
+
+/// A whole plot.
+#[derive(Clone, Debug)]
+pub struct Plot<'a> {
+    /// Title.
+    pub title: &'a str,
+    /// X axis label.
+    pub x_label: &'a str,
+    /// Y axis label.
+    pub y_label: &'a str,
+    /// The series.
+    pub series: Vec<Series>,
+}
+
+const FONT_PATHS: [&str; 4] = [
+    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
+    "/usr/share/fonts/TTF/DejaVuSans.ttf",
+    "/usr/share/fonts/truetype/liberation/LiberationSans-Regular.ttf",
+    "/System/Library/Fonts/Supplemental/Arial.ttf",
+];
+
+/// Registers a font once; whether one is available.
+fn font() -> bool {
+    static FONT: OnceLock<bool> = OnceLock::new();
+    *FONT.get_or_init(|| {
+        let from_env = std::env::var("TRACKSTEER_FONT").ok();
+        let candidates = from_env.iter().map(String::as_str).chain(FONT_PATHS);
+        for p in candidates {
+            if let Ok(bytes) = std::fs::read(p) {
+                let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
+                if plotters::style::register_font("sans-serif", FontStyle::Normal, bytes).is_ok() {
+                    return true;
+                }
+            }
+        }
+        eprintln!(
+            "note: no TrueType font found (set TRACKSTEER_FONT); plots are drawn without labels"
+        );
+        false
+    })
+}
+
+fn palette(k: usize) -> RGBColor {
+    const C: [RGBColor; 8] = [
+        RGBColor(31, 119, 180),
+        RGBColor(214, 39, 40),
+        RGBColor(44, 160, 44),
+        RGBColor(255, 127, 14),
+        RGBColor(148, 103, 189),
+        RGBColor(140, 86, 75),
+        RGBColor(227, 119, 194),
+        RGBColor(23, 190, 207),
+    ];
+    C[k % C.len()]
+}
+
+fn range(series: &[Series], f: impl Fn(&(f64, f64)) -> f64) -> (f64, f64) {
+    let (lo, hi) = series
+        .iter()
+        .flat_map(|s| s.points.iter().map(&f))
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    if !(lo.is_finite() && hi.is_finite()) {
+        return (0.0, 1.0);
+    }
+    let pad = 0.05 * (hi - lo).max(1e-9);
+    (lo - pad, hi + pad)
+}
+
+/// Draws `plot` to a PNG at `path` (900 x 600).
+///
+/// # Errors
+/// The file cannot be written or the drawing fails.
+pub fn draw(path: &Path, plot: &Plot<'_>) -> Result<()> {
+    let err = |e: &dyn std::fmt::Display| anyhow!("plot {}: {e}", path.display());
+    let labels = font();
+    let root = BitMapBackend::new(path, (900, 600)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let (x0, x1) = range(&plot.series, |p| p.0);
+    let (y0, y1) = range(&plot.series, |p| p.1);
+    let mut builder = ChartBuilder::on(&root);
+    builder.margin(15);
+    if labels {
+        builder
+            .caption(plot.title, ("sans-serif", 22))
+            .x_label_area_size(45)
+            .y_label_area_size(70);
+    }
+    let mut chart = builder
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(|e| err(&e))?;
+    let mut mesh = chart.configure_mesh();
+    if labels {
+        mesh.x_desc(plot.x_label)
+            .y_desc(plot.y_label)
+            .label_style(("sans-serif", 15));
+    } else {
+        mesh.x_labels(0).y_labels(0);
+    }
+    mesh.draw().map_err(|e| err(&e))?;
+    for s in &plot.series {
+        let color = palette(s.color);
+        let drawn = match s.style {
+            Style::Line => chart
+                .draw_series(LineSeries::new(
+                    s.points.iter().copied(),
+                    color.stroke_width(2),
+                ))
+                .map_err(|e| err(&e))?,
+            Style::Points => chart
+                .draw_series(s.points.iter().map(|&p| Circle::new(p, 3, color.filled())))
+                .map_err(|e| err(&e))?,
+        };
+        if labels && !s.name.is_empty() {
+            drawn.label(s.name.clone()).legend(move |(x, y)| {
+                PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3))
+            });
+        }
+    }
+    if labels {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 14))
+            .position(SeriesLabelPosition::LowerRight)
+            .draw()
+            .map_err(|e| err(&e))?;
+    }
+    root.present().map_err(|e| err(&e))?;
+    Ok(())
+}
