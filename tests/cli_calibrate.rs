@@ -1,0 +1,332 @@
+//! `fit-soil` and `fourier-fit` end to end: happy paths on the synthetic example data of
+//! `scenes/calibration` (made from Table 2 and the test-140 table, see their headers), JSON
+//! shape, the written `[soil]` / `[drive]` sections read back by the scene loader, plots,
+//! and bad input (exit 2 naming file:line and column).
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+use serde_json::Value;
+use tracksteer::model::drive::History;
+use tracksteer::scene::Scene;
+use tracksteer::units::{FT, IN, PSI};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_tracksteer"))
+        .args(args)
+        .output()
+        .expect("runs")
+}
+
+fn json(out: &Output) -> Value {
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "stderr: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("JSON on stdout")
+}
+
+fn f(v: &Value, path: &str) -> f64 {
+    let mut x = v;
+    for k in path.split('.') {
+        x = &x[k];
+    }
+    x.as_f64().unwrap_or_else(|| panic!("{path}: {x}"))
+}
+
+fn temp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("tracksteer-cli-cal-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).expect("temp dir");
+    d
+}
+
+/// The default scene's text with one section replaced by `section` (a whole `[name]` block).
+fn scene_with(name: &str, section: &str) -> String {
+    let text = std::fs::read_to_string(root().join("scenes/m113_redwood_7b.toml")).expect("scene");
+    let mut out = String::new();
+    let mut skipping = false;
+    for line in text.lines() {
+        if line.starts_with('[') {
+            skipping = line.trim() == format!("[{name}]");
+        }
+        if !skipping {
+            out.push_str(line);
+            out.push('\n');
+        }
+    }
+    out.push('\n');
+    out.push_str(section);
+    out
+}
+
+fn shear_csv() -> String {
+    root()
+        .join("scenes/calibration/shear_139_144.csv")
+        .display()
+        .to_string()
+}
+
+#[test]
+fn fit_soil_json_table_and_round_trip() {
+    let dir = temp("soil");
+    let soil_toml = dir.join("soil.toml");
+    let prefix = dir.join("site7b");
+    let out = run(&[
+        "fit-soil",
+        &shear_csv(),
+        "--json",
+        "-o",
+        soil_toml.to_str().expect("utf8"),
+        "--plot",
+        prefix.to_str().expect("utf8"),
+    ]);
+    let v = json(&out);
+    for k in ["a", "m", "n", "c_d", "lambda", "g"] {
+        assert!(v["constants"][k]["value"].is_number(), "constants.{k}");
+        assert!(v["table2"][k].is_number(), "table2.{k}");
+    }
+    assert!(v["constants"]["lambda"]["identified"].is_boolean());
+    assert_eq!(v["tests"]["slow"], 8);
+    assert_eq!(v["tests"]["fast"], 8);
+    // The example was made from A = 6.5 psi, N = 0.09 1/psi, G = 270 psi/in (file header).
+    for (k, truth) in [("a", 6.5 * PSI), ("n", 0.09 / PSI), ("g", 270.0 * PSI / IN)] {
+        let got = f(&v, &format!("constants.{k}.value"));
+        let sd = f(&v, &format!("constants.{k}.std"));
+        assert!(
+            (got - truth).abs() < 4.0 * sd,
+            "{k}: {got} vs {truth} +- {sd}"
+        );
+    }
+    assert!((f(&v, "table2.a") - f(&v, "constants.a.value") / PSI).abs() < 1e-9);
+    // Two plots, PNG files.
+    let plots = v["plots"].as_array().expect("plots");
+    assert_eq!(plots.len(), 2);
+    for p in plots {
+        let bytes = std::fs::read(p.as_str().expect("path")).expect("png written");
+        assert!(bytes.starts_with(b"\x89PNG"), "{p}");
+    }
+    // The [soil] section reads back through the scene loader to the fitted constants (to
+    // the 5 significant digits written).
+    let section = std::fs::read_to_string(&soil_toml).expect("soil.toml");
+    let scene_path = dir.join("scene.toml");
+    let text = scene_with("soil", &section);
+    let scene = Scene::parse(&text, &scene_path, &[]).expect("parses");
+    let soil = scene.compile().expect("compiles").model.soil;
+    for (k, got) in [
+        ("a", soil.a),
+        ("m", soil.m),
+        ("n", soil.n),
+        ("c_d", soil.c_d),
+        ("lambda", soil.lambda),
+        ("g", soil.g),
+    ] {
+        let want = f(&v, &format!("constants.{k}.value"));
+        assert!(((got - want) / want).abs() < 1e-4, "{k}: {got} vs {want}");
+    }
+}
+
+#[test]
+fn fit_soil_prints_the_table_2_row() {
+    let out = run(&["fit-soil", &shear_csv()]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8_lossy(&out.stdout);
+    for k in [
+        "A ", "M ", "N ", "C_d", "Lambda", "G ", "psi/in", "1/psi", "s/in",
+    ] {
+        assert!(text.contains(k), "{k}: {text}");
+    }
+}
+
+fn bad(args: &[&str], needles: &[&str]) {
+    let out = run(args);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(out.stdout.is_empty());
+    for n in needles {
+        assert!(err.contains(n), "{n}: {err}");
+    }
+}
+
+#[test]
+fn fit_soil_bad_input_exits_2_with_the_place() {
+    let dir = temp("bad-soil");
+    let write = |name: &str, text: &str| {
+        let p = dir.join(name);
+        std::fs::write(&p, text).expect("write");
+        p.display().to_string()
+    };
+    let head = "test,rate,normal_stress (psi),shear_stress (psi)\n";
+    let p = write("neg.csv", &format!("{head}1,slow,0.54,-1.8\n"));
+    bad(
+        &["fit-soil", &p],
+        &["neg.csv:2", "column `shear_stress`", "negative"],
+    );
+    let p = write("nan.csv", &format!("{head}1,slow,NaN,1.8\n"));
+    bad(
+        &["fit-soil", &p],
+        &["nan.csv:2", "column `normal_stress`", "not a finite number"],
+    );
+    let p = write("missing.csv", &format!("{head}1,slow,,1.8\n"));
+    bad(
+        &["fit-soil", &p],
+        &["missing.csv:2", "column `normal_stress`", "missing value"],
+    );
+    let p = write("rate.csv", &format!("{head}1,medium,0.54,1.8\n"));
+    bad(
+        &["fit-soil", &p],
+        &["rate.csv:2", "column `rate`", "medium"],
+    );
+    let p = write("nocol.csv", "test,rate,shear_stress (psi)\n1,slow,1.8\n");
+    bad(&["fit-soil", &p], &["nocol.csv:1", "normal_stress"]);
+    let mut one = String::from(head);
+    for (k, rate) in ["slow", "slow", "fast", "fast"].iter().enumerate() {
+        one.push_str(&format!("{k},{rate},4.11,{}\n", 3.0 + k as f64 * 0.1));
+    }
+    let p = write("one.csv", &one);
+    bad(
+        &["fit-soil", &p],
+        &["one.csv", "three or more different normal stresses"],
+    );
+    let mut slow = String::from(head);
+    for (k, s) in [0.54, 2.29, 4.11, 7.67].iter().enumerate() {
+        slow.push_str(&format!("{k},slow,{s},{}\n", 1.7 + s * 0.3));
+    }
+    let p = write("slow.csv", &slow);
+    bad(&["fit-soil", &p], &["slow.csv", "no fast tests"]);
+    bad(&["fit-soil", &shear_csv(), "--area", "16 psi"], &["--area"]);
+}
+
+fn speeds_csv() -> String {
+    root()
+        .join("scenes/calibration/speeds_140.csv")
+        .display()
+        .to_string()
+}
+
+/// Eq. 1 from table columns (ft/s, ft), T in s, at t; ft/s.
+fn eq1(a: &[f64], b: &[f64], period: f64, t: f64) -> f64 {
+    let mut v = a[0];
+    for i in 1..a.len() {
+        let w = std::f64::consts::TAU * i as f64 / period;
+        v += w * (b[i] * (w * t).cos() - a[i] * (w * t).sin());
+    }
+    v
+}
+
+#[test]
+fn fourier_fit_json_and_drive_round_trip() {
+    let dir = temp("drive");
+    let drive = dir.join("drive.toml");
+    let prefix = dir.join("t140");
+    let out = run(&[
+        "fourier-fit",
+        &speeds_csv(),
+        "--period",
+        "60 s",
+        "--json",
+        "-o",
+        drive.to_str().expect("utf8"),
+        "--plot",
+        prefix.to_str().expect("utf8"),
+    ]);
+    let v = json(&out);
+    assert_eq!(v["terms"], 21);
+    assert_eq!(f(&v, "period"), 60.0);
+    assert_eq!(v["outer"], "left");
+    let table = v["table"].as_array().expect("table");
+    assert_eq!(table.len(), 21);
+    let col = |k: &str| -> Vec<f64> { table.iter().map(|r| r[k].as_f64().expect("num")).collect() };
+    let (oa, ob, ia, ib) = (
+        col("outer_A"),
+        col("outer_B"),
+        col("inner_A"),
+        col("inner_B"),
+    );
+    // The example is test 140's series plus 0.8 ft/s of noise at 10 Hz: A_1 = 19.704 and
+    // A_2 = 74.107 ft come back within 5 sd of the noise: sd of A_2 is
+    // sqrt(2 sigma^2 dt / (T w^2)) = 0.44 ft, of A_1 sigma sqrt(dt / T) = 0.033 ft/s.
+    assert!((oa[0] - 19.704).abs() < 0.17, "{}", oa[0]);
+    assert!((oa[1] - 74.107).abs() < 2.2, "{}", oa[1]);
+    assert!(v["tracks"]["left"]["rms_speed"].as_f64().expect("rms") / FT > 0.6);
+    assert!(
+        v["crossings"]["measured"].as_u64().expect("n")
+            > v["crossings"]["filtered"].as_u64().expect("n")
+    );
+    assert!(
+        std::fs::read(v["plots"][0].as_str().expect("plot"))
+            .expect("png")
+            .starts_with(b"\x89PNG")
+    );
+    // The [drive] section and its table read back through the scene loader to the series.
+    let section = std::fs::read_to_string(&drive).expect("drive.toml");
+    assert!(dir.join("drive_fourier.csv").exists());
+    let scene_path = dir.join("scene.toml");
+    let scene = Scene::parse(&scene_with("drive", &section), &scene_path, &[]).expect("parses");
+    let c = scene.compile().expect("compiles");
+    let td = c.drive.transient().expect("a transient drive");
+    let [History::Fourier(left), History::Fourier(right)] = &td.drive.tracks else {
+        panic!("fourier histories: {:?}", td.drive.tracks);
+    };
+    assert_eq!(left.period, 60.0);
+    assert_eq!(c.duration, Some(60.0));
+    for t in [0.0, 7.3, 30.0, 55.5] {
+        assert!(
+            (left.speed(t) / FT - eq1(&oa, &ob, 60.0, t)).abs() < 1e-4,
+            "left {t}"
+        );
+        assert!(
+            (right.speed(t) / FT - eq1(&ia, &ib, 60.0, t)).abs() < 1e-4,
+            "right {t}"
+        );
+    }
+}
+
+#[test]
+fn fourier_fit_table_and_bad_csv() {
+    let out = run(&["fourier-fit", &speeds_csv(), "--terms", "5"]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        text.contains("outer A") && text.contains("crossings"),
+        "{text}"
+    );
+    assert_eq!(
+        text.lines()
+            .filter(|l| l.trim_start().starts_with(char::is_numeric))
+            .count(),
+        5
+    );
+    let dir = temp("bad-speeds");
+    let p = dir.join("nocol.csv");
+    std::fs::write(&p, "time (s),left (ft/s)\n0,1\n").expect("write");
+    bad(
+        &["fourier-fit", p.to_str().expect("utf8")],
+        &["nocol.csv:1", "right"],
+    );
+    let p = dir.join("order.csv");
+    std::fs::write(
+        &p,
+        "time (s),left (ft/s),right (ft/s)\n0,1,1\n1,1,1\n0.5,1,1\n",
+    )
+    .expect("write");
+    bad(
+        &["fourier-fit", p.to_str().expect("utf8")],
+        &["order.csv:4", "time"],
+    );
+    let p = dir.join("nan.csv");
+    std::fs::write(&p, "time (s),left (ft/s),right (ft/s)\n0,1,1\n1,1,nan\n").expect("write");
+    bad(
+        &["fourier-fit", p.to_str().expect("utf8")],
+        &["nan.csv:3", "right"],
+    );
+    bad(
+        &["fourier-fit", &speeds_csv(), "--terms", "400"],
+        &["speeds_140.csv", "unknowns"],
+    );
+}
