@@ -2,8 +2,11 @@
 //! 3 no converged solution (the best state is still printed on stdout).
 
 mod args;
+mod fit_soil;
+mod fourier_fit;
 mod limit;
 mod output;
+mod plot;
 mod progress;
 mod ratio_sweep;
 #[cfg(feature = "gui")]
@@ -36,6 +39,10 @@ enum Command {
     /// One frame of the 3D view to PNG, offscreen (no window or display needed).
     #[cfg(feature = "gui")]
     Render(render::Args),
+    /// Soil constants A, M, N, C_d, Lambda, G from direct-shear tests (report paragraphs 5-8).
+    FitSoil(fit_soil::Args),
+    /// Fourier filtering of measured track speeds into Eq. 1 coefficients (paragraph 11).
+    FourierFit(fourier_fit::Args),
 }
 
 /// How a command ended when it did not fail on its input.
@@ -61,6 +68,8 @@ pub fn main() -> ExitCode {
         Command::Simulate(a) => simulate::run(&a),
         #[cfg(feature = "gui")]
         Command::Render(a) => render::run(&a),
+        Command::FitSoil(a) => fit_soil::run(&a),
+        Command::FourierFit(a) => fourier_fit::run(&a),
     };
     match result {
         Ok(Outcome::Done) => ExitCode::SUCCESS,
