@@ -9,9 +9,23 @@ use tracksteer::overlay::Look;
 use tracksteer::render::{self, Offscreen, Show, trail};
 
 fn benches(c: &mut Criterion) {
-    let m = Model::new(tracksteer::presets::m113(), tracksteer::presets::soil_139_144(), Ground::default(), Options::default())
-        .expect("valid");
-    let sol = steady::solve(&m, &SteadyDrive::Tracks { left: 5.0, right: 4.0 }, None).expect("converges").solution;
+    let m = Model::new(
+        tracksteer::presets::m113(),
+        tracksteer::presets::soil_139_144(),
+        Ground::default(),
+        Options::default(),
+    )
+    .expect("valid");
+    let sol = steady::solve(
+        &m,
+        &SteadyDrive::Tracks {
+            left: 5.0,
+            right: 4.0,
+        },
+        None,
+    )
+    .expect("converges")
+    .solution;
     let look = Look::for_model(&m);
     let path = trail::steady_trail(&m, &sol, 6.0, 80);
     let cam = render::default_camera(&m, &look, &sol, false);
@@ -19,9 +33,13 @@ fn benches(c: &mut Criterion) {
     eprintln!("adapter: {}", gpu.gpu.describe());
     let mut g = c.benchmark_group("render");
     g.sample_size(20);
-    g.bench_function("frame_build_draw_list", |b| b.iter(|| render::frame(&m, &look, &sol, &path, &Show::default())));
+    g.bench_function("frame_build_draw_list", |b| {
+        b.iter(|| render::frame(&m, &look, &sol, &path, &Show::default()))
+    });
     let list = render::frame(&m, &look, &sol, &path, &Show::default());
-    g.bench_function("frame_1280x720_offscreen", |b| b.iter(|| gpu.render(&list, &cam, 1280, 720).expect("renders")));
+    g.bench_function("frame_1280x720_offscreen", |b| {
+        b.iter(|| gpu.render(&list, &cam, 1280, 720).expect("renders"))
+    });
     g.finish();
 }
 

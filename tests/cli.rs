@@ -602,14 +602,42 @@ fn render_writes_a_png_of_the_requested_size() {
     std::fs::create_dir_all(&dir).expect("temp dir");
     let out = dir.join("frame.png");
     let s = default_scene();
-    let o = run(&["render", &s, "-o", out.to_str().expect("utf-8"), "--size", "320x180", "--camera", "top"]);
-    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = run(&[
+        "render",
+        &s,
+        "-o",
+        out.to_str().expect("utf-8"),
+        "--size",
+        "320x180",
+        "--camera",
+        "top",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let img = tracksteer::render::Image::read_png(&out).expect("a PNG");
     assert_eq!((img.width, img.height), (320, 180));
     // A transient scene at a chosen time.
     let t = scene("test140_fourier.toml").display().to_string();
-    let o = run(&["render", &t, "-o", out.to_str().expect("utf-8"), "--size", "160x90", "--time", "5 s"]);
-    assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = run(&[
+        "render",
+        &t,
+        "-o",
+        out.to_str().expect("utf-8"),
+        "--size",
+        "160x90",
+        "--time",
+        "5 s",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     assert!(String::from_utf8_lossy(&o.stdout).contains("t = 5.00 s"));
     // Bad input: exit 2 with the argument named.
     for (args, what) in [
@@ -621,7 +649,11 @@ fn render_writes_a_png_of_the_requested_size() {
         a.extend(args);
         let o = run(&a);
         assert_eq!(o.status.code(), Some(2));
-        assert!(String::from_utf8_lossy(&o.stderr).contains(what), "{}", String::from_utf8_lossy(&o.stderr));
+        assert!(
+            String::from_utf8_lossy(&o.stderr).contains(what),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
     }
     let _ = std::fs::remove_dir_all(&dir);
 }

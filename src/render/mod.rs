@@ -8,10 +8,12 @@
 
 pub mod camera;
 pub mod draw;
+pub mod egui_view;
 pub mod frame;
 pub mod gpu;
 pub mod offscreen;
 pub mod renderer;
+pub mod target;
 pub mod trail;
 
 pub use camera::{Camera, Projection};

@@ -5,21 +5,12 @@
 use super::camera::Camera;
 use super::draw::DrawList;
 use super::gpu::{Gpu, RenderError};
-use super::renderer::{DEPTH_FORMAT, Renderer};
+use super::renderer::Renderer;
+use super::target::{FORMAT, Target, samples_for};
 use std::path::Path;
 
-/// Colour format of offscreen images.
-pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 /// Largest image side accepted, px.
 pub const MAX_SIDE: u32 = 8192;
-
-/// Background (sky) colour, linear.
-const SKY: wgpu::Color = wgpu::Color {
-    r: 0.62,
-    g: 0.74,
-    b: 0.88,
-    a: 1.0,
-};
 
 /// An RGBA8 image, rows top to bottom, sRGB.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -112,13 +103,7 @@ impl Offscreen {
     /// No adapter or device.
     pub fn with_backends(backends: wgpu::Backends) -> Result<Self, RenderError> {
         let gpu = Gpu::headless(backends)?;
-        let flags = gpu.adapter.get_texture_format_features(FORMAT).flags;
-        let samples = if flags.sample_count_supported(4) {
-            4
-        } else {
-            1
-        };
-        let renderer = Renderer::new(&gpu.device, FORMAT, samples);
+        let renderer = Renderer::new(&gpu.device, FORMAT, samples_for(&gpu.adapter));
         Ok(Self { gpu, renderer })
     }
 
@@ -145,45 +130,13 @@ impl Offscreen {
             height,
             depth_or_array_layers: 1,
         };
-        let samples = self.renderer.samples;
-        let texture = |label, format, samples, usage| {
-            device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(label),
-                size,
-                mip_level_count: 1,
-                sample_count: samples,
-                dimension: wgpu::TextureDimension::D2,
-                format,
-                usage,
-                view_formats: &[],
-            })
-        };
-        let resolved = texture(
-            "image",
-            FORMAT,
-            1,
-            wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        let target = Target::new(
+            device,
+            width,
+            height,
+            self.renderer.samples,
+            wgpu::TextureUsages::COPY_SRC,
         );
-        let msaa = (samples > 1).then(|| {
-            texture(
-                "msaa",
-                FORMAT,
-                samples,
-                wgpu::TextureUsages::RENDER_ATTACHMENT,
-            )
-        });
-        let depth = texture(
-            "depth",
-            DEPTH_FORMAT,
-            samples,
-            wgpu::TextureUsages::RENDER_ATTACHMENT,
-        );
-        let resolved_view = resolved.create_view(&wgpu::TextureViewDescriptor::default());
-        let msaa_view = msaa
-            .as_ref()
-            .map(|t| t.create_view(&wgpu::TextureViewDescriptor::default()));
-        let depth_view = depth.create_view(&wgpu::TextureViewDescriptor::default());
-
         #[allow(clippy::cast_precision_loss)]
         let aspect = width as f32 / height as f32;
         self.renderer
@@ -191,36 +144,7 @@ impl Offscreen {
         let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
             label: Some("frame"),
         });
-        {
-            let (view, resolve_target) = match &msaa_view {
-                Some(m) => (m, Some(&resolved_view)),
-                None => (&resolved_view, None),
-            };
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("frame"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view,
-                    depth_slice: None,
-                    resolve_target,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(SKY),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &depth_view,
-                    depth_ops: Some(wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(1.0),
-                        store: wgpu::StoreOp::Discard,
-                    }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            self.renderer.paint(&mut pass);
-        }
+        target.encode(&mut encoder, &self.renderer);
         let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let row = 4 * width;
         let padded = row.div_ceil(align) * align;
@@ -232,7 +156,7 @@ impl Offscreen {
         });
         encoder.copy_texture_to_buffer(
             wgpu::TexelCopyTextureInfo {
-                texture: &resolved,
+                texture: &target.resolved,
                 mip_level: 0,
                 origin: wgpu::Origin3d::ZERO,
                 aspect: wgpu::TextureAspect::All,

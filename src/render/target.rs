@@ -1,0 +1,129 @@
+//! The offscreen colour target of the 3D view: multisampled colour and depth, resolved into
+//! a single-sample texture that is read back (PNG) or sampled by egui's pass (sandbox).
+
+use super::renderer::{DEPTH_FORMAT, Renderer};
+
+/// Colour format of the view's own target (sRGB, as a window's surface usually is).
+pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+
+/// Background (sky) colour, linear.
+pub const SKY: wgpu::Color = wgpu::Color {
+    r: 0.62,
+    g: 0.74,
+    b: 0.88,
+    a: 1.0,
+};
+
+/// Textures of one view size.
+pub struct Target {
+    /// Width and height, px.
+    pub size: [u32; 2],
+    /// The resolved image.
+    pub resolved: wgpu::Texture,
+    /// Its view.
+    pub resolved_view: wgpu::TextureView,
+    msaa_view: Option<wgpu::TextureView>,
+    depth_view: wgpu::TextureView,
+}
+
+impl Target {
+    /// Textures for a `width` x `height` view drawn with `samples` MSAA samples; the
+    /// resolved texture also gets `usage` (COPY_SRC to read back, TEXTURE_BINDING to sample).
+    #[must_use]
+    pub fn new(
+        device: &wgpu::Device,
+        width: u32,
+        height: u32,
+        samples: u32,
+        usage: wgpu::TextureUsages,
+    ) -> Self {
+        let size = wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        };
+        let texture = |label, format, samples, usage| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size,
+                mip_level_count: 1,
+                sample_count: samples,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let view = |t: &wgpu::Texture| t.create_view(&wgpu::TextureViewDescriptor::default());
+        let resolved = texture(
+            "3d view",
+            FORMAT,
+            1,
+            wgpu::TextureUsages::RENDER_ATTACHMENT | usage,
+        );
+        let msaa = (samples > 1).then(|| {
+            texture(
+                "3d view msaa",
+                FORMAT,
+                samples,
+                wgpu::TextureUsages::RENDER_ATTACHMENT,
+            )
+        });
+        let depth = texture(
+            "3d view depth",
+            DEPTH_FORMAT,
+            samples,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+        );
+        Self {
+            size: [width, height],
+            resolved_view: view(&resolved),
+            resolved,
+            msaa_view: msaa.as_ref().map(view),
+            depth_view: view(&depth),
+        }
+    }
+
+    /// Records the pass that draws the renderer's prepared frame into this target.
+    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, renderer: &Renderer) {
+        let (view, resolve_target) = match &self.msaa_view {
+            Some(m) => (m, Some(&self.resolved_view)),
+            None => (&self.resolved_view, None),
+        };
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("3d view"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(SKY),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &self.depth_view,
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        renderer.paint(&mut pass);
+    }
+}
+
+/// The MSAA sample count to use on an adapter: 4 where the format supports it, else 1.
+#[must_use]
+pub fn samples_for(adapter: &wgpu::Adapter) -> u32 {
+    let flags = adapter.get_texture_format_features(FORMAT).flags;
+    if flags.sample_count_supported(4) {
+        4
+    } else {
+        1
+    }
+}
