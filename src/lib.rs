@@ -7,7 +7,9 @@
 //! relief, slip velocities about each track's instantaneous centre of rotation, and the
 //! equations of motion in steady state and in transient, on level or sloping ground.
 //!
-//! The physics lives in [`model`], which depends on no GUI, GPU or I/O crate. SI units and
+//! The physics lives in [`model`], which depends on no GUI, GPU or I/O crate; [`overlay`]
+//! turns a model solution into world-frame geometry for every drawing; `record` (feature
+//! `record`) logs it to a Rerun `.rrd` file. SI units and
 //! radians throughout; [`units`] converts the report's psi, inches and ft/s at the edges.
 //!
 //! ```
@@ -30,6 +32,9 @@
 //! ```
 
 pub mod model;
+pub mod overlay;
 pub mod presets;
+#[cfg(feature = "record")]
+pub mod record;
 pub mod scene;
 pub mod units;

@@ -6,6 +6,8 @@ mod limit;
 mod output;
 mod progress;
 mod ratio_sweep;
+#[cfg(feature = "record")]
+mod record;
 mod simulate;
 mod steady;
 
@@ -31,6 +33,10 @@ enum Command {
     RatioSweep(ratio_sweep::Args),
     /// A transient run driven by the scene's track-speed histories.
     Simulate(simulate::Args),
+    /// A Rerun recording (.rrd) of the scene: a transient run, a steady state, or a
+    /// speed-limit sweep (--sweep); view it with `rerun FILE.rrd` (rerun-sdk 0.36.3).
+    #[cfg(feature = "record")]
+    Record(record::Args),
 }
 
 /// How a command ended when it did not fail on its input.
@@ -54,6 +60,8 @@ pub fn main() -> ExitCode {
         Command::Limit(a) => limit::run(&a),
         Command::RatioSweep(a) => ratio_sweep::run(&a),
         Command::Simulate(a) => simulate::run(&a),
+        #[cfg(feature = "record")]
+        Command::Record(a) => record::run(&a),
     };
     match result {
         Ok(Outcome::Done) => ExitCode::SUCCESS,

@@ -1,0 +1,48 @@
+//! The numbers plotted beside the drawing, read off a [`Solution`] (SI units).
+
+use crate::model::limits::mean_slip_speed;
+use crate::model::{Model, Solution};
+
+/// The plotted quantities of one solution.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Readouts {
+    /// Speed of the CG, m/s.
+    pub speed: f64,
+    /// Lateral acceleration of the CG (body y, left positive), g.
+    pub lateral_accel_g: f64,
+    /// Total power `PT` (A61), W.
+    pub power_total: f64,
+    /// Power `P_j` of `[left, right]` (A59), W.
+    pub power: [f64; 2],
+    /// Radius of curvature of the CG path (A29), m; `None` when straight.
+    pub radius: Option<f64>,
+    /// Pivot offset `P` (A31), m; `None` when straight.
+    pub pivot_offset: Option<f64>,
+    /// `xi_j = C_j / L` of `[left, right]`; `None` when straight.
+    pub xi: Option<[f64; 2]>,
+    /// Steering ratio `V_outer / V_inner`; `None` with the inner track locked.
+    pub steering_ratio: Option<f64>,
+    /// Track speeds `V_j` of `[left, right]`, m/s.
+    pub track_speed: [f64; 2],
+    /// Contact-averaged slip speed of `[left, right]`, m/s (the quantity of criterion (a)).
+    pub slip_speed: [f64; 2],
+}
+
+impl Readouts {
+    /// The readouts of `sol`.
+    #[must_use]
+    pub fn new(model: &Model, sol: &Solution) -> Self {
+        Self {
+            speed: sol.speed(),
+            lateral_accel_g: sol.lateral_accel_g(model.options.gravity),
+            power_total: sol.power_total(),
+            power: [sol.tracks[0].power, sol.tracks[1].power],
+            radius: sol.radius(),
+            pivot_offset: sol.centres.map(|c| c.pivot_offset),
+            xi: sol.xi(model.vehicle.contact_length),
+            steering_ratio: sol.steering_ratio(),
+            track_speed: [sol.tracks[0].speed, sol.tracks[1].speed],
+            slip_speed: mean_slip_speed(sol),
+        }
+    }
+}

@@ -1,0 +1,54 @@
+//! The entity-path tree of a recording (documented in README, "Recordings").
+
+/// View coordinates (z up) and the root of the 3D view.
+pub const WORLD: &str = "world";
+/// The ground plane (static box, tilted by the slope).
+pub const GROUND_PLANE: &str = "world/ground/plane";
+/// The ground grid (static line strips; its spacing is the scale).
+pub const GROUND_GRID: &str = "world/ground/grid";
+/// The up-slope direction (static arrow; sloping ground only).
+pub const UP_SLOPE: &str = "world/ground/up_slope";
+/// The hull: a `Transform3D` per step and a static box in its own frame.
+pub const HULL: &str = "world/vehicle/hull";
+/// The centre of gravity.
+pub const CG: &str = "world/vehicle/cg";
+/// The hull's instantaneous centre of rotation.
+pub const HULL_ICR: &str = "world/vehicle/icr";
+/// The pivot offset, a segment from the CG's foot.
+pub const PIVOT_OFFSET: &str = "world/vehicle/pivot_offset";
+/// The CG path completed so far (parts of [`TRAJECTORY_PART_POINTS`] points).
+pub const TRAJECTORY: &str = "world/trajectory";
+/// Points per completed trajectory part; the growing head holds fewer.
+pub const TRAJECTORY_PART_POINTS: usize = 100;
+/// The scene as TOML text.
+pub const INFO_SCENE: &str = "info/scene";
+/// Program, version and command line.
+pub const INFO_PROGRAM: &str = "info/program";
+/// The speed limit found by a sweep.
+pub const INFO_LIMIT: &str = "info/speed_limit";
+
+/// Timeline of a transient run or a steady state: simulated time, s.
+pub const SIM_TIME: &str = "sim_time";
+/// Timeline of a speed-limit sweep: speed of the steady turn in mm/s (a sequence).
+pub const SWEEP_SPEED: &str = "sweep_speed_mm_per_s";
+
+/// The name of track `j` in paths.
+pub const SIDE_NAMES: [&str; 2] = ["left", "right"];
+
+/// `world/vehicle/tracks/<side>/<what>`: `belt`, `slip`, `shear`, `normal_stress`, `icr`.
+#[must_use]
+pub fn track(j: usize, what: &str) -> String {
+    format!("world/vehicle/tracks/{}/{what}", SIDE_NAMES[j])
+}
+
+/// `world/trajectory/<k>`: a completed part, or `head` for the growing one.
+#[must_use]
+pub fn trajectory_part(k: usize) -> String {
+    format!("{TRAJECTORY}/part_{k:04}")
+}
+
+/// The growing end of the CG path.
+#[must_use]
+pub fn trajectory_head() -> String {
+    format!("{TRAJECTORY}/head")
+}
