@@ -11,6 +11,8 @@ mod progress;
 mod ratio_sweep;
 #[cfg(feature = "gui")]
 mod render;
+#[cfg(feature = "record")]
+mod record;
 mod simulate;
 mod steady;
 
@@ -43,6 +45,10 @@ enum Command {
     FitSoil(fit_soil::Args),
     /// Fourier filtering of measured track speeds into Eq. 1 coefficients (paragraph 11).
     FourierFit(fourier_fit::Args),
+    /// A Rerun recording (.rrd) of the scene: a transient run, a steady state, or a
+    /// speed-limit sweep (--sweep); view it with `rerun FILE.rrd` (rerun-sdk 0.36.3).
+    #[cfg(feature = "record")]
+    Record(record::Args),
 }
 
 /// How a command ended when it did not fail on its input.
@@ -70,6 +76,8 @@ pub fn main() -> ExitCode {
         Command::Render(a) => render::run(&a),
         Command::FitSoil(a) => fit_soil::run(&a),
         Command::FourierFit(a) => fourier_fit::run(&a),
+        #[cfg(feature = "record")]
+        Command::Record(a) => record::run(&a),
     };
     match result {
         Ok(Outcome::Done) => ExitCode::SUCCESS,

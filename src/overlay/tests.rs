@@ -71,7 +71,13 @@ fn bars_integrate_to_the_track_normal_loads() {
                 dot(d, d).sqrt() / look.stress_m_per_pa * n.weight * m.vehicle.track_width
             })
             .sum();
-        let want = sol.tracks[j].normal_load;
+        // The model's N_j integrates the unclamped stress (A5); the bars draw the stress
+        // clamped at zero where the track has lifted off, which adds that area back.
+        let lifted: f64 = nodes
+            .iter()
+            .map(|n| (-n.normal_stress_raw).max(0.0) * n.weight * m.vehicle.track_width)
+            .sum();
+        let want = sol.tracks[j].normal_load + lifted;
         assert!(
             (load - want).abs() < 1e-6 * m.vehicle.weight,
             "track {j}: bars {load} N, model {want} N"
