@@ -29,6 +29,8 @@
 //! assert!(turn.solution.yaw_rate < 0.0);
 //! ```
 
+#[cfg(feature = "gui")]
+pub mod app;
 pub mod calibrate;
 pub mod model;
 pub mod overlay;

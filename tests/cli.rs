@@ -657,3 +657,26 @@ fn render_writes_a_png_of_the_requested_size() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[cfg(feature = "gui")]
+#[test]
+fn the_sandbox_without_a_display_says_so_and_names_the_headless_commands() {
+    for args in [
+        &[][..],
+        &["sandbox"][..],
+        &["sandbox", "scenes/teach_sand.toml"][..],
+    ] {
+        let out = Command::new(env!("CARGO_BIN_EXE_tracksteer"))
+            .args(args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .env_remove("DISPLAY")
+            .env_remove("WAYLAND_DISPLAY")
+            .output()
+            .expect("runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains("no display"), "{err}");
+        assert!(err.contains("tracksteer render"), "{err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
+}

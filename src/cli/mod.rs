@@ -11,6 +11,8 @@ mod progress;
 mod ratio_sweep;
 #[cfg(feature = "gui")]
 mod render;
+#[cfg(feature = "gui")]
+mod sandbox;
 mod simulate;
 mod steady;
 
@@ -22,12 +24,16 @@ use clap::{Parser, Subcommand};
 #[derive(Debug, Parser)]
 #[command(name = "tracksteer", version, about, long_about = None)]
 struct Cli {
+    /// No command opens the sandbox on the built-in default scene.
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// The interactive sandbox (a window): the live model, controls, 3D view and plots.
+    #[cfg(feature = "gui")]
+    Sandbox(sandbox::Args),
     /// One steady state: by track speeds, by radius and speed, or by steering ratio and speed.
     Steady(steady::Args),
     /// Speed limit on one or more radii (or steering ratios), with the governing criterion.
@@ -61,7 +67,12 @@ const EXIT_NOT_CONVERGED: u8 = 3;
 
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result = match cli.command {
+    let Some(command) = cli.command else {
+        return no_command();
+    };
+    let result = match command {
+        #[cfg(feature = "gui")]
+        Command::Sandbox(a) => sandbox::run(&a),
         Command::Steady(a) => steady::run(&a),
         Command::Limit(a) => limit::run(&a),
         Command::RatioSweep(a) => ratio_sweep::run(&a),
@@ -71,6 +82,10 @@ pub fn main() -> ExitCode {
         Command::FitSoil(a) => fit_soil::run(&a),
         Command::FourierFit(a) => fourier_fit::run(&a),
     };
+    finish(result)
+}
+
+fn finish(result: anyhow::Result<Outcome>) -> ExitCode {
     match result {
         Ok(Outcome::Done) => ExitCode::SUCCESS,
         Ok(Outcome::NotConverged) => ExitCode::from(EXIT_NOT_CONVERGED),
@@ -78,5 +93,19 @@ pub fn main() -> ExitCode {
             eprintln!("error: {e:#}");
             ExitCode::from(EXIT_BAD_INPUT)
         }
+    }
+}
+
+/// No command: the sandbox on the default scene (or, without the GUI, the help).
+fn no_command() -> ExitCode {
+    #[cfg(feature = "gui")]
+    {
+        finish(sandbox::run(&sandbox::Args { scene: None }))
+    }
+    #[cfg(not(feature = "gui"))]
+    {
+        use clap::CommandFactory;
+        let _ = Cli::command().print_help();
+        ExitCode::from(EXIT_BAD_INPUT)
     }
 }

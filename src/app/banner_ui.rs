@@ -1,0 +1,40 @@
+//! Warnings and the not-converged banner.
+
+use super::command::Command;
+use super::sandbox::App;
+use super::sim::Convergence;
+
+/// Text of the not-converged banner, if the solution shown did not converge.
+#[must_use]
+pub fn not_converged_text(app: &App) -> Option<String> {
+    match app.sim.convergence {
+        Convergence::NotConverged {
+            residual,
+            iterations,
+        } => Some(format!(
+            "steady state NOT converged: scaled residual {residual:.2e} after {iterations} iterations; showing the best state found"
+        )),
+        _ => None,
+    }
+}
+
+/// The banner lines under the scene row.
+pub fn banner_ui(ui: &mut egui::Ui, app: &mut App) {
+    if let Some(t) = not_converged_text(app) {
+        ui.colored_label(egui::Color32::from_rgb(230, 60, 40), t);
+    }
+    if app.sim.warnings.is_empty() {
+        return;
+    }
+    let mut dismiss = false;
+    ui.horizontal_wrapped(|ui| {
+        ui.colored_label(egui::Color32::from_rgb(230, 160, 20), "warning");
+        dismiss = ui.small_button("dismiss").clicked();
+    });
+    for w in &app.sim.warnings {
+        ui.colored_label(egui::Color32::from_rgb(230, 160, 20), w);
+    }
+    if dismiss {
+        app.push(Command::DismissWarnings);
+    }
+}

@@ -1,0 +1,76 @@
+//! What the user asked for: the UI (and the tests) push [`Command`]s, and
+//! [`Sim::apply`](super::sim::Sim::apply) runs them in `App::logic`, between frames. Widget
+//! code never touches the simulation.
+
+use std::path::PathBuf;
+
+use crate::model::{TensionRule, Turn};
+
+/// How the steady turn (and the transient drive) is set.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Control {
+    /// Left and right track speeds, m/s.
+    Tracks {
+        /// Left track speed, m/s.
+        left: f64,
+        /// Right track speed, m/s.
+        right: f64,
+    },
+    /// Steering ratio (outer / inner track speed), CG speed (m/s) and direction.
+    Ratio {
+        /// Outer over inner track speed, >= 1.
+        ratio: f64,
+        /// CG speed, m/s.
+        speed: f64,
+        /// Direction of the turn.
+        turn: Turn,
+    },
+}
+
+/// Steady state (solved at once) or transient (time runs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    /// The model solves for the steady turn on every change.
+    Steady,
+    /// The equations of motion are integrated in time.
+    Transient,
+}
+
+/// Simulation speeds offered: simulated seconds per real second.
+pub const RATES: [f64; 5] = [0.1, 0.25, 0.5, 1.0, 2.0];
+
+/// One request from the UI.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Command {
+    /// New drive controls.
+    SetControl(Control),
+    /// Slope of the ground (rad, 0 = level) and the vehicle's heading on it: the angle
+    /// from the up-slope direction to the vehicle's x axis at the start, counter-clockwise
+    /// (rad).
+    SetGround {
+        /// Slope, rad.
+        slope_rad: f64,
+        /// Heading from up-slope, rad.
+        heading_rad: f64,
+    },
+    /// Tension relief rule.
+    SetTension(TensionRule),
+    /// Steady or transient.
+    SetMode(Mode),
+    /// Let time run (transient).
+    Play,
+    /// Stop time.
+    Pause,
+    /// Advance by [`STEP_S`](super::sim::STEP_S) of simulated time and pause.
+    Step,
+    /// Back to the start of the transient run.
+    Reset,
+    /// Requested simulated seconds per real second.
+    SetRate(f64),
+    /// Load a scene file from disk.
+    LoadScene(PathBuf),
+    /// Load the built-in default scene.
+    LoadDefaultScene,
+    /// Clear the warnings shown.
+    DismissWarnings,
+}

@@ -1,0 +1,118 @@
+//! Drive controls: mode, track speeds or steering ratio and speed, slope and heading, the
+//! tension rule. Values may be typed beyond the sliders' ranges; the model refuses what
+//! it cannot take, with the reason, and the last good state stays.
+
+use egui::{Slider, SliderClamping};
+
+use super::command::{Command, Control, Mode};
+use super::sandbox::App;
+use crate::model::{TensionRule, Turn};
+
+fn slider<'a>(
+    v: &'a mut f64,
+    range: std::ops::RangeInclusive<f64>,
+    text: &str,
+    unit: &str,
+) -> Slider<'a> {
+    Slider::new(v, range)
+        .text(text.to_owned())
+        .suffix(unit.to_owned())
+        .clamping(SliderClamping::Never)
+}
+
+/// The drive panel.
+pub fn controls_ui(ui: &mut egui::Ui, app: &mut App) {
+    let sim = &app.sim;
+    let mut out = Vec::new();
+    ui.heading("Drive");
+    ui.horizontal(|ui| {
+        let mut mode = sim.mode;
+        ui.radio_value(&mut mode, Mode::Steady, "steady")
+            .on_hover_text("solve for the steady turn on every change");
+        ui.radio_value(&mut mode, Mode::Transient, "transient")
+            .on_hover_text("integrate the equations of motion in time");
+        if mode != sim.mode {
+            out.push(Command::SetMode(mode));
+        }
+    });
+    if sim.mode == Mode::Transient && sim.transient.scene_drive {
+        ui.label("driven by the scene's track-speed histories (moving a control takes over)");
+    }
+    let is_tracks = matches!(sim.control, Control::Tracks { .. });
+    ui.horizontal(|ui| {
+        if ui.radio(is_tracks, "track speeds").clicked() && !is_tracks {
+            let [left, right] = sim.drive_speeds;
+            out.push(Command::SetControl(Control::Tracks { left, right }));
+        }
+        if ui.radio(!is_tracks, "steering ratio").clicked() && is_tracks {
+            let ratio = sim
+                .solution
+                .steering_ratio()
+                .filter(|e| *e >= 1.0)
+                .unwrap_or(1.25);
+            let speed = sim.solution.speed().max(0.5);
+            out.push(Command::SetControl(Control::Ratio {
+                ratio,
+                speed,
+                turn: sim.turn(),
+            }));
+        }
+    });
+    match sim.control {
+        Control::Tracks {
+            mut left,
+            mut right,
+        } => {
+            let a = ui.add(slider(&mut left, -5.0..=20.0, "left track", " m/s"));
+            let b = ui.add(slider(&mut right, -5.0..=20.0, "right track", " m/s"));
+            if a.changed() || b.changed() {
+                out.push(Command::SetControl(Control::Tracks { left, right }));
+            }
+            ui.weak("arrow keys: up/down faster/slower, left/right steer");
+        }
+        Control::Ratio {
+            mut ratio,
+            mut speed,
+            mut turn,
+        } => {
+            let a = ui.add(slider(&mut ratio, 1.0..=4.0, "steering ratio", ""));
+            let b = ui.add(slider(&mut speed, 0.1..=20.0, "speed", " m/s"));
+            let mut c = false;
+            ui.horizontal(|ui| {
+                c |= ui.radio_value(&mut turn, Turn::Left, "left turn").changed();
+                c |= ui
+                    .radio_value(&mut turn, Turn::Right, "right turn")
+                    .changed();
+            });
+            if a.changed() || b.changed() || c {
+                out.push(Command::SetControl(Control::Ratio { ratio, speed, turn }));
+            }
+        }
+    }
+    ui.separator();
+    ui.heading("Ground");
+    let g = sim.ground();
+    let (mut slope, mut heading) = (g.slope.to_degrees(), g.aspect.to_degrees());
+    let a = ui.add(slider(&mut slope, 0.0..=40.0, "slope", " deg"));
+    let b = ui
+        .add(slider(&mut heading, -180.0..=180.0, "heading", " deg"))
+        .on_hover_text("the vehicle's heading at the start, counter-clockwise from up-slope");
+    if a.changed() || b.changed() {
+        out.push(Command::SetGround {
+            slope_rad: slope.to_radians(),
+            heading_rad: heading.to_radians(),
+        });
+    }
+    ui.separator();
+    ui.horizontal(|ui| {
+        ui.label("tension relief");
+        let mut rule = sim.tension();
+        for r in [TensionRule::Belt, TensionRule::Paper, TensionRule::Off] {
+            ui.radio_value(&mut rule, r, r.as_str());
+        }
+        if rule != sim.tension() {
+            out.push(Command::SetTension(rule));
+        }
+    });
+    app.queue().extend(out);
+}

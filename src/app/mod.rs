@@ -1,0 +1,29 @@
+//! The interactive sandbox (feature `gui`): an eframe app with the live model, its
+//! controls, the 3D view, numbers and plots.
+//!
+//! The UI never changes the simulation: panels (`*_ui`, one file each) read [`Sim`] and push
+//! [`Command`]s; [`App::run_logic`] (eframe's `App::logic`) applies them between frames and
+//! lets time pass. Tests drive the app through the same queue ([`App::push`]). View
+//! settings (overlay toggles, camera) are not simulation and the view widgets change them
+//! directly.
+
+mod banner_ui;
+pub mod command;
+mod controls_ui;
+pub mod history;
+mod info_ui;
+mod native;
+mod overlays_ui;
+mod plots_ui;
+pub mod sandbox;
+mod scene_ui;
+pub mod sim;
+mod transport_ui;
+mod view_ui;
+
+pub use banner_ui::not_converged_text;
+pub use command::{Command, Control, Mode, RATES};
+pub use native::{NoDisplay, run};
+pub use sandbox::{App, ViewState};
+pub use scene_ui::find_scenes;
+pub use sim::{Convergence, Sim};

@@ -1,0 +1,70 @@
+//! Opening the sandbox's window (eframe with the wgpu renderer).
+
+use std::path::Path;
+
+use super::sandbox::App;
+use super::scene_ui::find_scenes;
+use super::sim::Sim;
+use crate::render::egui_view::ViewResources;
+
+/// There is no display to open a window on.
+#[derive(Debug, thiserror::Error)]
+#[error(
+    "{reason}. The sandbox needs a window; without a display, `tracksteer render <scene.toml> -o frame.png` draws the 3D view to a PNG and `tracksteer simulate <scene.toml>` prints a run"
+)]
+pub struct NoDisplay {
+    /// Why.
+    pub reason: String,
+}
+
+fn display_present() -> bool {
+    if cfg!(target_os = "linux") || cfg!(target_os = "freebsd") {
+        let set = |v: &str| std::env::var_os(v).is_some_and(|s| !s.is_empty());
+        set("DISPLAY") || set("WAYLAND_DISPLAY")
+    } else {
+        true
+    }
+}
+
+/// Opens the sandbox on `scene` (a file) or the built-in default scene, and runs until the
+/// window closes.
+///
+/// # Errors
+/// [`NoDisplay`] when no window can be opened; the scene's error when it does not load.
+pub fn run(scene: Option<&Path>) -> anyhow::Result<()> {
+    if !display_present() {
+        return Err(NoDisplay {
+            reason: "no display: neither DISPLAY nor WAYLAND_DISPLAY is set".into(),
+        }
+        .into());
+    }
+    let sim = match scene {
+        Some(p) => Sim::load(p),
+        None => Sim::default_scene(),
+    }
+    .map_err(anyhow::Error::msg)?;
+    let scenes = find_scenes(scene);
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title("tracksteer sandbox")
+            .with_inner_size([1280.0, 720.0]),
+        ..Default::default()
+    };
+    eframe::run_native(
+        "tracksteer",
+        options,
+        Box::new(move |cc| {
+            let has_view = cc.wgpu_render_state.as_ref().is_some_and(|s| {
+                ViewResources::install(s);
+                true
+            });
+            Ok(Box::new(App::new(sim, scenes, has_view)))
+        }),
+    )
+    .map_err(|e| {
+        NoDisplay {
+            reason: format!("cannot open a window: {e}"),
+        }
+        .into()
+    })
+}

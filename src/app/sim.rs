@@ -1,0 +1,527 @@
+//! The simulation the sandbox shows: the model, the drive controls, the last solution and
+//! the transient run. Changed only by [`Sim::apply`] (commands) and [`Sim::tick`] (time),
+//! both called from `App::logic`.
+
+use std::path::{Path, PathBuf};
+
+use super::command::{Command, Control, Mode, RATES};
+use super::history::History;
+use crate::model::drive::{Drive, History as SpeedHistory};
+use crate::model::steady::{self, Steady, SteadyDrive, SteadyError};
+use crate::model::transient::{Integrator, TransientError, TransientOptions};
+use crate::model::{Ground, Model, Solution, State, TensionRule, Turn};
+use crate::overlay::Look;
+use crate::render::trail;
+use crate::scene::{Scene, SceneDrive, TransientDrive};
+
+/// The default scene, built into the binary so that the sandbox starts from any folder.
+pub const DEFAULT_SCENE: &str = include_str!("../../scenes/m113_redwood_7b.toml");
+/// The name the default scene's messages carry.
+pub const DEFAULT_SCENE_PATH: &str = "scenes/m113_redwood_7b.toml";
+/// Simulated time of one "step", s.
+pub const STEP_S: f64 = 0.05;
+/// Longest real frame time turned into simulated time (a stalled frame does not jump), s.
+const MAX_FRAME_S: f64 = 0.1;
+/// At most this many trail points are kept.
+const MAX_TRAIL: usize = 20_000;
+
+/// How the last solution was found.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Convergence {
+    /// A converged steady state.
+    Steady {
+        /// Newton iterations.
+        iterations: usize,
+        /// Scaled residual.
+        residual: f64,
+    },
+    /// The steady solver did not converge; the best state is shown.
+    NotConverged {
+        /// Scaled residual of the best state.
+        residual: f64,
+        /// Iterations taken.
+        iterations: usize,
+    },
+    /// A transient run's state.
+    Transient {
+        /// Accepted integrator steps so far.
+        steps: usize,
+        /// Rejected steps so far.
+        rejected: usize,
+    },
+}
+
+/// The transient run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Transient {
+    /// Where the run starts (and `Reset` returns to).
+    pub start: State,
+    /// The current state.
+    pub state: State,
+    /// Time runs.
+    pub playing: bool,
+    /// Requested simulated seconds per real second.
+    pub rate: f64,
+    /// Measured simulated seconds per real second (smoothed), when playing.
+    pub achieved_rate: Option<f64>,
+    /// The scene's own track-speed histories drive the run (until a control is moved).
+    pub scene_drive: bool,
+}
+
+/// Everything the sandbox simulates.
+#[derive(Clone, Debug)]
+pub struct Sim {
+    /// Scene name (from the file).
+    pub scene_name: String,
+    /// Scene file (the default scene's name when built in).
+    pub scene_path: PathBuf,
+    /// The model in use (the scene's, with the current ground and tension rule).
+    pub model: Model,
+    /// Sizes and scales of the drawing.
+    pub look: Look,
+    /// Drive controls.
+    pub control: Control,
+    /// Steady or transient.
+    pub mode: Mode,
+    scene_drive: Option<TransientDrive>,
+    /// Track speeds of the controls (for ratio controls, of their steady state), m/s.
+    pub drive_speeds: [f64; 2],
+    /// The last steady result (converged, or the best state), for continuation.
+    pub steady: Option<Steady>,
+    /// What is shown.
+    pub solution: Solution,
+    /// How `solution` was found.
+    pub convergence: Convergence,
+    /// The transient run.
+    pub transient: Transient,
+    /// CG path, world, m.
+    pub trail: Vec<[f64; 3]>,
+    /// Time histories (transient).
+    pub history: History,
+    /// Messages for the user (bad values, solver failures); the state stays usable.
+    pub warnings: Vec<String>,
+    /// Bumped whenever `solution` changes.
+    pub revision: u64,
+}
+
+fn finite(sol: &Solution) -> bool {
+    sol.velocity
+        .iter()
+        .chain(sol.pose.iter())
+        .all(|v| v.is_finite())
+        && sol.yaw_rate.is_finite()
+        && sol
+            .tracks
+            .iter()
+            .all(|t| t.power.is_finite() && t.tension.is_finite() && t.normal_load.is_finite())
+}
+
+impl Control {
+    /// The steady drive these controls ask for.
+    #[must_use]
+    pub fn steady_drive(&self) -> SteadyDrive {
+        match *self {
+            Self::Tracks { left, right } => SteadyDrive::Tracks { left, right },
+            Self::Ratio { ratio, speed, turn } => SteadyDrive::Ratio { ratio, speed, turn },
+        }
+    }
+}
+
+impl Sim {
+    /// The built-in default scene.
+    ///
+    /// # Errors
+    /// Only if the built-in scene does not load (a test checks that it does).
+    pub fn default_scene() -> Result<Self, String> {
+        let scene = Scene::parse(DEFAULT_SCENE, Path::new(DEFAULT_SCENE_PATH), &[])
+            .map_err(|e| e.to_string())?;
+        Self::from_scene(&scene, PathBuf::from(DEFAULT_SCENE_PATH))
+    }
+
+    /// A scene file.
+    ///
+    /// # Errors
+    /// The scene's own error (file, line, column, field) as text.
+    pub fn load(path: &Path) -> Result<Self, String> {
+        let scene = Scene::load(path, &[]).map_err(|e| e.to_string())?;
+        Self::from_scene(&scene, path.to_path_buf())
+    }
+
+    /// A parsed scene: steady scenes open in steady mode at their drive (a radius scene at
+    /// the track speeds of its turn), transient scenes in transient mode, paused at their
+    /// start, driven by their own histories.
+    ///
+    /// # Errors
+    /// The scene does not compile, or a radius scene has no steady state at all.
+    pub fn from_scene(scene: &Scene, path: PathBuf) -> Result<Self, String> {
+        let c = scene.compile().map_err(|e| e.to_string())?;
+        let model = c.model;
+        let (control, mode, scene_drive) = match &c.drive {
+            SceneDrive::Steady(SteadyDrive::Tracks { left, right }) => (
+                Control::Tracks {
+                    left: *left,
+                    right: *right,
+                },
+                Mode::Steady,
+                None,
+            ),
+            SceneDrive::Steady(SteadyDrive::Ratio { ratio, speed, turn }) => (
+                Control::Ratio {
+                    ratio: *ratio,
+                    speed: *speed,
+                    turn: *turn,
+                },
+                Mode::Steady,
+                None,
+            ),
+            SceneDrive::Steady(d @ SteadyDrive::Radius { .. }) => {
+                let st = match steady::solve(&model, d, None) {
+                    Ok(s) => s,
+                    Err(e) => e.best().cloned().ok_or_else(|| e.to_string())?,
+                };
+                let t = &st.solution.tracks;
+                (
+                    Control::Tracks {
+                        left: t[0].speed,
+                        right: t[1].speed,
+                    },
+                    Mode::Steady,
+                    None,
+                )
+            }
+            SceneDrive::Transient(td) => {
+                let [left, right] = td.drive.speeds(td.initial.time);
+                (
+                    Control::Tracks { left, right },
+                    Mode::Transient,
+                    Some(td.clone()),
+                )
+            }
+        };
+        let start = scene_drive
+            .as_ref()
+            .map_or_else(State::default, |t| t.initial);
+        let mut sim = Self {
+            scene_name: scene.spec.name.clone(),
+            scene_path: path,
+            look: Look::for_model(&model),
+            model,
+            control,
+            mode: Mode::Steady,
+            scene_drive,
+            drive_speeds: [0.0; 2],
+            steady: None,
+            solution: Solution::default(),
+            convergence: Convergence::Steady {
+                iterations: 0,
+                residual: 0.0,
+            },
+            transient: Transient {
+                start,
+                state: start,
+                playing: false,
+                rate: 1.0,
+                achieved_rate: None,
+                scene_drive: false,
+            },
+            trail: Vec::new(),
+            history: History::default(),
+            warnings: Vec::new(),
+            revision: 0,
+        };
+        sim.solve_steady();
+        if mode == Mode::Transient {
+            sim.transient.scene_drive = true;
+            sim.enter_transient();
+        }
+        Ok(sim)
+    }
+
+    fn warn(&mut self, message: impl Into<String>) {
+        let m = message.into();
+        if !self.warnings.contains(&m) {
+            self.warnings.push(m);
+        }
+    }
+
+    /// The current ground (slope and heading).
+    #[must_use]
+    pub fn ground(&self) -> &Ground {
+        &self.model.ground
+    }
+
+    /// Applies one command.
+    pub fn apply(&mut self, cmd: Command) {
+        match cmd {
+            Command::SetControl(c) => self.set_control(c),
+            Command::SetGround {
+                slope_rad,
+                heading_rad,
+            } => {
+                let ground = Ground {
+                    slope: slope_rad,
+                    aspect: heading_rad,
+                };
+                match self.model.with_ground(ground) {
+                    Ok(m) => self.set_model(m),
+                    Err(e) => self.warn(format!("refused: {e}")),
+                }
+            }
+            Command::SetTension(rule) => {
+                let opts = crate::model::Options {
+                    tension: rule,
+                    ..self.model.options.clone()
+                };
+                match self.model.with_options(opts) {
+                    Ok(m) => self.set_model(m),
+                    Err(e) => self.warn(format!("refused: {e}")),
+                }
+            }
+            Command::SetMode(Mode::Steady) => {
+                self.mode = Mode::Steady;
+                self.transient.playing = false;
+                self.transient.achieved_rate = None;
+                self.solve_steady();
+            }
+            Command::SetMode(Mode::Transient) => {
+                if self.mode != Mode::Transient {
+                    self.enter_transient();
+                }
+            }
+            Command::Play => {
+                if self.mode == Mode::Transient {
+                    self.transient.playing = true;
+                }
+            }
+            Command::Pause => {
+                self.transient.playing = false;
+                self.transient.achieved_rate = None;
+            }
+            Command::Step => {
+                if self.mode == Mode::Transient {
+                    self.transient.playing = false;
+                    self.transient.achieved_rate = None;
+                    self.advance(STEP_S);
+                }
+            }
+            Command::Reset => {
+                if self.mode == Mode::Transient {
+                    self.transient.playing = false;
+                    self.restart_transient();
+                }
+            }
+            Command::SetRate(r) => {
+                if RATES.contains(&r) {
+                    self.transient.rate = r;
+                } else {
+                    self.warn(format!("refused: rate {r} (offered: {RATES:?})"));
+                }
+            }
+            Command::LoadScene(path) => match Self::load(&path) {
+                Ok(s) => *self = s,
+                Err(e) => self.warn(format!("scene not loaded: {e}")),
+            },
+            Command::LoadDefaultScene => match Self::default_scene() {
+                Ok(s) => *self = s,
+                Err(e) => self.warn(format!("scene not loaded: {e}")),
+            },
+            Command::DismissWarnings => self.warnings.clear(),
+        }
+    }
+
+    fn set_control(&mut self, c: Control) {
+        if let Err(e) = c.steady_drive().validate() {
+            self.warn(format!("refused: {e}"));
+            return;
+        }
+        self.control = c;
+        self.transient.scene_drive = false;
+        self.solve_steady();
+    }
+
+    fn set_model(&mut self, m: Model) {
+        self.look = Look::for_model(&m);
+        self.model = m;
+        self.solve_steady();
+    }
+
+    /// Solves the steady state of the controls from the last one (continuation); shows it
+    /// in steady mode. A failure keeps the best state (or the last good one) and says so.
+    fn solve_steady(&mut self) {
+        if let Control::Tracks { left, right } = self.control {
+            self.drive_speeds = [left, right];
+        }
+        let drive = self.control.steady_drive();
+        let start = self.steady.as_ref().map(|s| &s.solution);
+        let (sol, conv, keep) = match steady::solve(&self.model, &drive, start) {
+            Ok(s) => {
+                let c = Convergence::Steady {
+                    iterations: s.iterations,
+                    residual: s.residual,
+                };
+                (s.solution.clone(), c, Some(s))
+            }
+            Err(SteadyError::NotConverged(n)) if finite(&n.best.solution) => {
+                let c = Convergence::NotConverged {
+                    residual: n.residual,
+                    iterations: n.iterations,
+                };
+                (n.best.solution, c, None)
+            }
+            Err(e) => {
+                self.warn(format!("no steady state shown: {e}"));
+                return;
+            }
+        };
+        // A state that did not converge is shown but not continued from.
+        self.steady = keep;
+        self.drive_speeds = [sol.tracks[0].speed, sol.tracks[1].speed];
+        if self.mode == Mode::Steady {
+            self.trail = trail::steady_trail(&self.model, &sol, 6.0, 80);
+            self.solution = sol;
+            self.convergence = conv;
+            self.revision += 1;
+        } else if let Convergence::NotConverged { residual, .. } = conv {
+            self.warn(format!(
+                "the steady state of these controls did not converge (residual {residual:.2e}); its best track speeds drive the run"
+            ));
+        }
+    }
+
+    /// The track-speed histories of the run: the scene's, or constant at the controls.
+    #[must_use]
+    pub fn drive(&self) -> Drive {
+        match &self.scene_drive {
+            Some(t) if self.transient.scene_drive => t.drive.clone(),
+            _ => Drive {
+                tracks: self.drive_speeds.map(SpeedHistory::Constant),
+            },
+        }
+    }
+
+    /// Starts a transient run: a transient scene from its initial state, otherwise from
+    /// the steady state shown (the vehicle is in its turn; moving a control then shows
+    /// how it gets to the next one).
+    fn enter_transient(&mut self) {
+        self.mode = Mode::Transient;
+        self.transient.start = match &self.scene_drive {
+            Some(t) if self.transient.scene_drive => t.initial,
+            _ => {
+                let s = &self.solution;
+                State {
+                    v_x: s.velocity[0],
+                    v_y: s.velocity[1],
+                    r: s.yaw_rate,
+                    tension: [s.tracks[0].tension, s.tracks[1].tension],
+                    ..State::default()
+                }
+            }
+        };
+        self.restart_transient();
+    }
+
+    fn restart_transient(&mut self) {
+        self.transient.state = self.transient.start;
+        self.transient.achieved_rate = None;
+        self.history.clear();
+        self.trail.clear();
+        self.convergence = Convergence::Transient {
+            steps: 0,
+            rejected: 0,
+        };
+        // The solution at the start (consistent accelerations and tensions).
+        self.advance(0.0);
+    }
+
+    /// Advances the run by `dt` simulated seconds. A failure pauses the run, keeps the last
+    /// good state and says why.
+    fn advance(&mut self, dt: f64) {
+        let drive = self.drive();
+        let opts = TransientOptions {
+            max_steps: 20_000,
+            ..TransientOptions::default()
+        };
+        let state = self.transient.state;
+        let result = Integrator::new(&self.model, &drive, &state, opts).and_then(|mut i| {
+            i.advance_to(state.time + dt)?;
+            Ok((i.state(), i.solution(), i.steps, i.rejected))
+        });
+        match result {
+            Ok((next, sol, steps, rejected)) if finite(&sol) => {
+                self.transient.state = next;
+                if let Convergence::Transient {
+                    steps: s,
+                    rejected: r,
+                } = &mut self.convergence
+                {
+                    *s += steps;
+                    *r += rejected;
+                }
+                let p = trail::ground_point(&self.model, &sol);
+                if self
+                    .trail
+                    .last()
+                    .is_none_or(|q| (p[0] - q[0]).hypot(p[1] - q[1]) > 0.05)
+                {
+                    self.trail.push(p);
+                    if self.trail.len() > MAX_TRAIL {
+                        self.trail.drain(..MAX_TRAIL / 10);
+                    }
+                }
+                self.history
+                    .push(&self.model, &sol, self.look.plot_radius_max);
+                self.solution = sol;
+                self.revision += 1;
+            }
+            Ok(_) => {
+                self.transient.playing = false;
+                self.warn("the run produced a non-finite state; paused at the last good one");
+            }
+            Err(e) => {
+                self.transient.playing = false;
+                if let TransientError::NoSolution { state, .. } = &e {
+                    self.transient.state = **state;
+                }
+                self.warn(format!("run paused: {e}"));
+            }
+        }
+    }
+
+    /// Lets `frame_s` real seconds pass: a playing run advances by `frame_s x rate`
+    /// (`frame_s` capped at 0.1 s).
+    pub fn tick(&mut self, frame_s: f64) {
+        if self.mode == Mode::Transient && self.transient.playing && frame_s > 0.0 {
+            self.advance(frame_s.min(MAX_FRAME_S) * self.transient.rate);
+        }
+    }
+
+    /// Simulated time, s.
+    #[must_use]
+    pub fn time(&self) -> f64 {
+        match self.mode {
+            Mode::Steady => 0.0,
+            Mode::Transient => self.transient.state.time,
+        }
+    }
+
+    /// The controls' turn direction (for the ratio controls).
+    #[must_use]
+    pub fn turn(&self) -> Turn {
+        match self.control {
+            Control::Ratio { turn, .. } => turn,
+            Control::Tracks { .. } => {
+                if self.solution.yaw_rate > 0.0 {
+                    Turn::Left
+                } else {
+                    Turn::Right
+                }
+            }
+        }
+    }
+
+    /// The tension rule in use.
+    #[must_use]
+    pub fn tension(&self) -> TensionRule {
+        self.model.options.tension
+    }
+}
