@@ -13,6 +13,8 @@ mod ratio_sweep;
 mod render;
 #[cfg(feature = "record")]
 mod record;
+#[cfg(feature = "gui")]
+mod sandbox;
 mod simulate;
 mod steady;
 
@@ -24,12 +26,16 @@ use clap::{Parser, Subcommand};
 #[derive(Debug, Parser)]
 #[command(name = "tracksteer", version, about, long_about = None)]
 struct Cli {
+    /// No command opens the sandbox on the built-in default scene.
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// The interactive sandbox (a window): the live model, controls, 3D view and plots.
+    #[cfg(feature = "gui")]
+    Sandbox(sandbox::Args),
     /// One steady state: by track speeds, by radius and speed, or by steering ratio and speed.
     Steady(steady::Args),
     /// Speed limit on one or more radii (or steering ratios), with the governing criterion.
@@ -67,7 +73,12 @@ const EXIT_NOT_CONVERGED: u8 = 3;
 
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
-    let result = match cli.command {
+    let Some(command) = cli.command else {
+        return no_command();
+    };
+    let result = match command {
+        #[cfg(feature = "gui")]
+        Command::Sandbox(a) => sandbox::run(&a),
         Command::Steady(a) => steady::run(&a),
         Command::Limit(a) => limit::run(&a),
         Command::RatioSweep(a) => ratio_sweep::run(&a),
@@ -79,6 +90,10 @@ pub fn main() -> ExitCode {
         #[cfg(feature = "record")]
         Command::Record(a) => record::run(&a),
     };
+    finish(result)
+}
+
+fn finish(result: anyhow::Result<Outcome>) -> ExitCode {
     match result {
         Ok(Outcome::Done) => ExitCode::SUCCESS,
         Ok(Outcome::NotConverged) => ExitCode::from(EXIT_NOT_CONVERGED),
@@ -86,5 +101,19 @@ pub fn main() -> ExitCode {
             eprintln!("error: {e:#}");
             ExitCode::from(EXIT_BAD_INPUT)
         }
+    }
+}
+
+/// No command: the sandbox on the default scene (or, without the GUI, the help).
+fn no_command() -> ExitCode {
+    #[cfg(feature = "gui")]
+    {
+        finish(sandbox::run(&sandbox::Args { scene: None }))
+    }
+    #[cfg(not(feature = "gui"))]
+    {
+        use clap::CommandFactory;
+        let _ = Cli::command().print_help();
+        ExitCode::from(EXIT_BAD_INPUT)
     }
 }
