@@ -55,6 +55,7 @@ fn a_transient_recording_reads_back_with_one_row_per_step_and_the_runs_final_spe
     assert!(o.status.success(), "{}", stderr(&o));
     let back = Readback::from_file(&file).expect("decodes");
     assert!(!back.truncated, "a finished file decodes to its end");
+    assert!(back.footers >= 1, "a finished file has its footer");
     let entities = back.entities();
     for e in [
         "/world/vehicle/hull",
@@ -168,16 +169,15 @@ fn bad_input_leaves_no_file() {
     }
 }
 
-#[test]
-fn a_killed_run_leaves_a_readable_prefix() {
-    let file = out("killed.rrd");
-    let f = file.display().to_string();
+/// Starts a long recording, waits until steps have been flushed to disk (the static part
+/// alone is a few kB), and returns the running child.
+fn long_run(file: &Path) -> std::process::Child {
     let mut child = Command::new(env!("CARGO_BIN_EXE_tracksteer"))
         .args([
             "record",
             &scene("test140_fourier.toml"),
             "-o",
-            &f,
+            &file.display().to_string(),
             "--duration",
             "3000 s",
             "--rate",
@@ -187,14 +187,12 @@ fn a_killed_run_leaves_a_readable_prefix() {
         .stderr(Stdio::null())
         .spawn()
         .expect("spawns");
-    // Wait until the recorder has flushed steps to disk (statics alone are a few kB),
-    // then kill it without any chance to finish the file.
     let start = Instant::now();
     loop {
         std::thread::sleep(Duration::from_millis(100));
-        let len = std::fs::metadata(&file).map_or(0, |m| m.len());
+        let len = std::fs::metadata(file).map_or(0, |m| m.len());
         if len > 200_000 && start.elapsed() > Duration::from_millis(1500) {
-            break;
+            return child;
         }
         assert!(
             start.elapsed() < Duration::from_secs(120),
@@ -202,13 +200,43 @@ fn a_killed_run_leaves_a_readable_prefix() {
         );
         assert!(child.try_wait().expect("status").is_none(), "exited early");
     }
-    child.kill().expect("kill");
-    child.wait().expect("reaped");
-    let back = Readback::from_file(&file).expect("the prefix decodes");
+}
+
+fn assert_readable_prefix(back: &Readback) {
     let rows = back.rows(paths::HULL, paths::SIM_TIME);
     assert!(rows > 10, "only {rows} steps readable");
     assert!(!back.texts(paths::INFO_SCENE).is_empty());
-    let speed = back.scalars("plots/speed", paths::SIM_TIME);
-    assert!(speed.len() > 10);
+    assert!(back.scalars("plots/speed", paths::SIM_TIME).len() > 10);
+}
+
+#[test]
+fn a_killed_run_leaves_a_readable_prefix() {
+    let file = out("killed.rrd");
+    let mut child = long_run(&file);
+    // SIGKILL: no chance to finish the file.
+    child.kill().expect("kill");
+    child.wait().expect("reaped");
+    let back = Readback::from_file(&file).expect("the prefix decodes");
+    assert_readable_prefix(&back);
+    assert_eq!(back.footers, 0, "a killed writer leaves no footer");
+    let _ = std::fs::remove_file(&file);
+}
+
+#[test]
+fn ctrl_c_closes_the_file_properly() {
+    let file = out("interrupted.rrd");
+    let mut child = long_run(&file);
+    let pid = child.id().to_string();
+    let sent = Command::new("kill")
+        .args(["-INT", &pid])
+        .status()
+        .expect("kill runs");
+    assert!(sent.success());
+    let status = child.wait().expect("reaped");
+    assert_eq!(status.code(), Some(130));
+    let back = Readback::from_file(&file).expect("decodes");
+    assert_readable_prefix(&back);
+    assert!(!back.truncated);
+    assert!(back.footers >= 1, "the footer was written");
     let _ = std::fs::remove_file(&file);
 }

@@ -2,7 +2,8 @@
 //! steady scene's steady state, or with `--sweep` its speed-limit sweep.
 //!
 //! Everything that can be refused is checked before the output file is created (the
-//! scene, the options, the start of the run), so bad input leaves no file behind.
+//! scene, the options, the start of the run), so bad input leaves no file behind. Ctrl-C
+//! closes the file properly (exit 130).
 
 use std::path::PathBuf;
 
@@ -52,6 +53,24 @@ fn about(scene: &Scene) -> Result<About> {
     })
 }
 
+/// The recording file, closed properly (footer written) if the run is interrupted with
+/// Ctrl-C; exit code 130 then. A run killed outright still leaves the steps flushed so far.
+fn open(path: &std::path::Path, timeline: Timeline) -> Result<rerun::RecordingStream> {
+    let rec = record::to_file(path, timeline)?;
+    let on_interrupt = rec.clone();
+    let installed = ctrlc::set_handler(move || {
+        on_interrupt.finalize_deferred_sinks();
+        eprintln!("interrupted: the recording holds the steps logged so far");
+        std::process::exit(130);
+    });
+    if let Err(e) = installed {
+        eprintln!(
+            "warning: cannot catch Ctrl-C ({e}); an interrupted run leaves a file without its footer"
+        );
+    }
+    Ok(rec)
+}
+
 fn file_size(path: &std::path::Path) -> String {
     std::fs::metadata(path).map_or_else(
         |_| "size unknown".into(),
@@ -84,7 +103,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 Err(SteadyError::NotConverged(n)) => (n.best.solution, false),
                 Err(e) => return Err(e.into()),
             };
-            let rec = record::to_file(&a.output, Timeline::SimTime)?;
+            let rec = open(&a.output, Timeline::SimTime)?;
             let mut r = Recorder::new(rec, &c.model, Timeline::SimTime, &about)?;
             r.log(&sol)?;
             r.finish()?;
@@ -137,7 +156,7 @@ fn transient(a: &Args, scene: &Scene, c: &Compiled, about: &About) -> Result<Out
             return Ok(Outcome::NotConverged);
         }
     }
-    let rec = record::to_file(&a.output, Timeline::SimTime)?;
+    let rec = open(&a.output, Timeline::SimTime)?;
     let mut r = Recorder::new(rec, &c.model, Timeline::SimTime, about)?;
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let n = (duration * rate).ceil() as u64 + 1;
@@ -177,7 +196,7 @@ fn sweep(a: &Args, c: &Compiled, about: &About) -> Result<Outcome> {
     let opts = LimitOptions::default();
     // The search runs before the file exists: a turn with no steady state leaves none.
     let limit = run::speed_limit(&c.model, sweep, &opts)?;
-    let rec = record::to_file(&a.output, Timeline::SweepSpeed)?;
+    let rec = open(&a.output, Timeline::SweepSpeed)?;
     let mut r = Recorder::new(rec, &c.model, Timeline::SweepSpeed, about)?;
     r.note(
         record::paths::INFO_LIMIT,

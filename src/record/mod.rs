@@ -175,12 +175,14 @@ impl<'a> Recorder<'a> {
         self.steps
     }
 
-    /// Flushes everything to the sink and closes the stream (a file gets its footer).
+    /// Flushes everything to the sink and finishes a file (its footer is written now, even
+    /// if another clone of the stream, such as an interrupt handler's, lives on).
     ///
     /// # Errors
     /// [`RecordError::Flush`] when the data cannot be written.
     pub fn finish(self) -> Result<usize, RecordError> {
         self.rec.flush_blocking()?;
+        self.rec.finalize_deferred_sinks();
         Ok(self.steps)
     }
 }

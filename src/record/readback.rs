@@ -33,6 +33,9 @@ pub struct Readback {
     /// Messages that failed to decode at the end of the data (an interrupted write); the
     /// messages before them are kept.
     pub truncated: bool,
+    /// Footers (RRD manifests, one per store) read from a file: a file closed normally has
+    /// them, a file whose writer was killed has none (its messages still decode).
+    pub footers: usize,
 }
 
 impl Readback {
@@ -56,10 +59,10 @@ impl Readback {
             path: path.display().to_string(),
             source,
         })?;
-        let decoder = DecoderApp::decode_eager(BufReader::new(file))
+        let mut decoder = DecoderApp::decode_eager(BufReader::new(file))
             .map_err(|e| ReadError::Decode(e.to_string()))?;
         let mut out = Self::default();
-        for msg in decoder {
+        for msg in decoder.by_ref() {
             match msg {
                 Ok(msg) => out.add(&msg),
                 Err(_) => {
@@ -68,6 +71,7 @@ impl Readback {
                 }
             }
         }
+        out.footers = decoder.rrd_manifests().map_or(0, |m| m.len());
         Ok(out)
     }
 
