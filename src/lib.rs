@@ -37,9 +37,9 @@ pub mod calibrate;
 pub mod model;
 pub mod overlay;
 pub mod presets;
-#[cfg(feature = "gui")]
-pub mod render;
 #[cfg(feature = "record")]
 pub mod record;
+#[cfg(feature = "gui")]
+pub mod render;
 pub mod scene;
 pub mod units;

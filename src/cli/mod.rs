@@ -9,10 +9,10 @@ mod output;
 mod plot;
 mod progress;
 mod ratio_sweep;
-#[cfg(feature = "gui")]
-mod render;
 #[cfg(feature = "record")]
 mod record;
+#[cfg(feature = "gui")]
+mod render;
 #[cfg(feature = "gui")]
 mod sandbox;
 mod simulate;
