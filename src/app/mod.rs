@@ -19,6 +19,7 @@ pub mod sandbox;
 mod scene_ui;
 pub mod sim;
 mod transport_ui;
+pub mod units_ui;
 mod view_ui;
 
 pub use banner_ui::not_converged_text;

@@ -22,6 +22,8 @@ pub struct ViewState {
     pub top: bool,
     /// The camera follows the vehicle.
     pub follow: bool,
+    /// Units every number is shown in (the simulation is SI).
+    pub units: crate::units::System,
 }
 
 /// The sandbox.
@@ -54,6 +56,7 @@ impl App {
                 camera,
                 top: false,
                 follow: true,
+                units: crate::units::System::Si,
             },
             queue: Vec::new(),
             scenes,
