@@ -504,7 +504,8 @@ pub fn format_quantity(si: f64, dim: Dimension, unit: &str) -> Result<String, Un
 }
 
 /// A system of units for display.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum System {
     /// SI (with degrees, kW, kN, kPa for readability).
     #[default]

@@ -8,14 +8,20 @@
 //! directly.
 
 mod banner_ui;
+mod charts_ui;
 pub mod command;
 mod controls_ui;
+mod file_ui;
 pub mod history;
 mod info_ui;
+pub mod io;
+pub mod limits_chart;
 mod native;
 mod overlays_ui;
+pub mod persist;
 mod plots_ui;
 pub mod sandbox;
+pub mod scene_file;
 mod scene_ui;
 pub mod sim;
 mod transport_ui;

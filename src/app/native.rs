@@ -2,6 +2,7 @@
 
 use std::path::Path;
 
+use super::persist::Settings;
 use super::sandbox::App;
 use super::scene_ui::find_scenes;
 use super::sim::Sim;
@@ -38,11 +39,13 @@ pub fn run(scene: Option<&Path>) -> anyhow::Result<()> {
         }
         .into());
     }
-    let sim = match scene {
-        Some(p) => Sim::load(p),
-        None => Sim::default_scene(),
-    }
-    .map_err(anyhow::Error::msg)?;
+    // A scene given on the command line must load (before a window opens); without one,
+    // the last scene of the previous run (eframe storage) if it still loads, else the
+    // built-in default.
+    let given = scene
+        .map(Sim::load)
+        .transpose()
+        .map_err(anyhow::Error::msg)?;
     let scenes = find_scenes(scene);
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
@@ -58,7 +61,23 @@ pub fn run(scene: Option<&Path>) -> anyhow::Result<()> {
                 ViewResources::install(s);
                 true
             });
-            Ok(Box::new(App::new(sim, scenes, has_view)))
+            let settings = cc.storage.and_then(Settings::load);
+            let sim = match given {
+                Some(s) => s,
+                None => match settings
+                    .as_ref()
+                    .and_then(|s| s.last_scene.as_deref())
+                    .and_then(|p| Sim::load(p).ok())
+                {
+                    Some(s) => s,
+                    None => Sim::default_scene()?,
+                },
+            };
+            let mut app = App::new(sim, scenes, has_view);
+            if let Some(s) = &settings {
+                s.apply(&mut app);
+            }
+            Ok(Box::new(app))
         }),
     )
     .map_err(|e| {

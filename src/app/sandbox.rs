@@ -41,6 +41,8 @@ pub struct App {
     pub has_view: bool,
     draw: Option<(u64, Show, Arc<DrawList>)>,
     last_logic: Option<(Instant, f64)>,
+    /// Files: save as, reload on change, recording, screenshots, the limits charts.
+    pub io: super::io::Io,
 }
 
 impl App {
@@ -64,6 +66,7 @@ impl App {
             has_view,
             draw: None,
             last_logic: None,
+            io: super::io::Io::default(),
         }
     }
 
@@ -90,6 +93,7 @@ impl App {
         let dt = f64::from(ctx.input(|i| i.unstable_dt));
         self.sim.tick(dt);
         self.measure_rate();
+        self.run_io(ctx);
         if self.sim.mode == Mode::Transient && self.sim.transient.playing {
             ctx.request_repaint();
         }
@@ -157,6 +161,7 @@ impl App {
         super::overlays_ui::hotkeys(ui.ctx(), self);
         egui::Panel::top("top").show(ui, |ui| {
             super::scene_ui::scene_ui(ui, self);
+            super::file_ui::file_ui(ui, self);
             super::banner_ui::banner_ui(ui, self);
         });
         egui::Panel::left("controls")
@@ -181,6 +186,7 @@ impl App {
                 .show(ui, |ui| super::plots_ui::plots_ui(ui, self));
         }
         egui::CentralPanel::no_frame().show(ui, |ui| super::view_ui::view_ui(ui, self));
+        super::charts_ui::charts_window(ui.ctx(), self);
     }
 }
 
@@ -191,5 +197,9 @@ impl eframe::App for App {
 
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         self.show(ui);
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        super::persist::Settings::of(self).store(storage);
     }
 }

@@ -102,6 +102,11 @@ pub struct Sim {
     pub warnings: Vec<String>,
     /// Bumped whenever `solution` changes.
     pub revision: u64,
+    /// The scene as loaded (or last saved): the base that "save as" writes over and the
+    /// unsaved-changes marker compares with.
+    pub scene: Scene,
+    /// The controls the scene started with.
+    pub scene_control: Control,
 }
 
 fn finite(sol: &Solution) -> bool {
@@ -228,6 +233,8 @@ impl Sim {
             history: History::default(),
             warnings: Vec::new(),
             revision: 0,
+            scene: scene.clone(),
+            scene_control: control,
         };
         sim.solve_steady();
         if mode == Mode::Transient {

@@ -6,7 +6,8 @@ use crate::model::{Model, Solution};
 use crate::overlay::{GroundOverlay, Look, OrientedBox, VehicleOverlay, frame as of};
 
 /// Which overlays to draw.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
 #[allow(clippy::struct_excessive_bools)]
 pub struct Show {
     /// Slip-velocity arrows at the nodes.

@@ -1,0 +1,154 @@
+//! The "Limits" window: the speed limit against turn radius for the current soil and
+//! vehicle, one marker shape and colour per governing criterion (names from
+//! [`crate::model::limits::Criterion::name`]), and the turn radius against steering ratio
+//! at the current speed; the operating point marked on both. Reads the data computed in
+//! the logic ([`super::limits_chart`]); values in the user's units.
+
+use egui::Color32;
+use egui_plot::{Legend, Line, MarkerShape, Plot, Points};
+
+use super::sandbox::App;
+use super::units_ui::{show, suffix, to_display};
+use crate::model::limits::Criterion;
+use crate::units::Dimension;
+
+/// Marker and colour of a criterion.
+fn style(c: Criterion) -> (MarkerShape, Color32) {
+    match c {
+        Criterion::Power => (MarkerShape::Circle, Color32::from_rgb(230, 160, 40)),
+        Criterion::SlipJump { .. } => (MarkerShape::Diamond, Color32::from_rgb(200, 60, 200)),
+        Criterion::PivotAtFront => (MarkerShape::Square, Color32::from_rgb(70, 150, 240)),
+        Criterion::RadiusJump => (MarkerShape::Up, Color32::from_rgb(120, 200, 120)),
+        Criterion::RollOver => (MarkerShape::Cross, Color32::from_rgb(230, 70, 70)),
+        Criterion::SpinOut => (MarkerShape::Asterisk, Color32::from_rgb(240, 240, 90)),
+        Criterion::SearchBound => (MarkerShape::Down, Color32::GRAY),
+    }
+}
+
+/// The window (when open).
+pub fn charts_window(ctx: &egui::Context, app: &mut App) {
+    let mut open = app.io.charts_open;
+    egui::Window::new("Limits")
+        .open(&mut open)
+        .default_size([560.0, 620.0])
+        .show(ctx, |ui| charts_ui(ui, app));
+    app.io.charts_open = open;
+}
+
+fn charts_ui(ui: &mut egui::Ui, app: &App) {
+    let units = app.view.units;
+    let (len, spd) = (Dimension::Length, Dimension::Speed);
+    let sol = &app.sim.solution;
+    let here_r = sol.radius().filter(|r| r.is_finite());
+    let here_v = sol.speed();
+    let Some(c) = &app.io.charts.charts else {
+        ui.spinner();
+        ui.label("computing the speed limits...");
+        return;
+    };
+    let turn = c.key.turn.as_str();
+    ui.label(format!(
+        "{turn} turns; {} radii, {} ratios; computed in {:.2} s",
+        c.limits.len(),
+        c.ratios.len(),
+        c.elapsed_s
+    ));
+    let height = ((ui.available_height() - 60.0) / 2.0).max(150.0);
+    ui.strong("speed limit against turn radius");
+    Plot::new("limit_vs_radius")
+        .height(height)
+        .legend(Legend::default())
+        .x_axis_label(format!("radius{}", suffix(units, len)))
+        .y_axis_label(format!("speed limit{}", suffix(units, spd)))
+        .include_y(0.0)
+        .allow_scroll(false)
+        .show(ui, |p| {
+            let pts: Vec<[f64; 2]> = c
+                .limits
+                .iter()
+                .map(|l| {
+                    [
+                        to_display(units, l.radius, len),
+                        to_display(units, l.speed, spd),
+                    ]
+                })
+                .collect();
+            p.line(Line::new("limit", pts).color(Color32::from_gray(140)));
+            let mut kinds: Vec<&'static str> = Vec::new();
+            for l in &c.limits {
+                if !kinds.contains(&l.criterion.name()) {
+                    kinds.push(l.criterion.name());
+                }
+            }
+            for k in kinds {
+                let mut crit = None;
+                let pts: Vec<[f64; 2]> = c
+                    .limits
+                    .iter()
+                    .filter(|l| l.criterion.name() == k)
+                    .map(|l| {
+                        crit = Some(l.criterion);
+                        [
+                            to_display(units, l.radius, len),
+                            to_display(units, l.speed, spd),
+                        ]
+                    })
+                    .collect();
+                if let Some(cr) = crit {
+                    let (shape, colour) = style(cr);
+                    p.points(
+                        Points::new(k, pts)
+                            .shape(shape)
+                            .color(colour)
+                            .filled(true)
+                            .radius(5.0),
+                    );
+                }
+            }
+            if let Some(r) = here_r {
+                p.points(
+                    Points::new(
+                        "now",
+                        vec![[to_display(units, r, len), to_display(units, here_v, spd)]],
+                    )
+                    .shape(MarkerShape::Plus)
+                    .color(Color32::WHITE)
+                    .radius(9.0),
+                );
+            }
+        });
+    ui.strong(format!(
+        "turn radius against steering ratio at {}",
+        show(units, c.key.speed, spd, 2)
+    ));
+    Plot::new("radius_vs_ratio")
+        .height(height)
+        .legend(Legend::default())
+        .x_axis_label("steering ratio (outer / inner)")
+        .y_axis_label(format!("radius{}", suffix(units, len)))
+        .allow_scroll(false)
+        .show(ui, |p| {
+            let pts: Vec<[f64; 2]> = c
+                .ratios
+                .iter()
+                .map(|&(q, r)| [q, to_display(units, r, len)])
+                .collect();
+            p.line(Line::new("radius", pts.clone()).color(Color32::from_rgb(70, 150, 240)));
+            p.points(Points::new("steady states", pts).radius(2.5));
+            if let (Some(r), Some(q)) = (here_r, sol.steering_ratio().filter(|q| q.is_finite())) {
+                p.points(
+                    Points::new("now", vec![[q, to_display(units, r, len)]])
+                        .shape(MarkerShape::Plus)
+                        .color(Color32::WHITE)
+                        .radius(9.0),
+                );
+            }
+        });
+    if !c.missing.is_empty() {
+        ui.collapsing(format!("{} points missing", c.missing.len()), |ui| {
+            for m in &c.missing {
+                ui.label(m);
+            }
+        });
+    }
+}

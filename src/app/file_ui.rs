@@ -1,0 +1,110 @@
+//! The file row of the top bar: "save as" (with the unsaved-changes marker), reload,
+//! record to `.rrd`, screenshot (also F12), the "Limits" window toggle, and what was done
+//! last. Pushes [`IoCommand`]s; never writes a file itself.
+
+use std::path::PathBuf;
+
+use super::io::{IoCommand, default_name};
+use super::sandbox::App;
+
+/// The file row.
+pub fn file_ui(ui: &mut egui::Ui, app: &mut App) {
+    let mut out = Vec::new();
+    if !ui.ctx().egui_wants_keyboard_input() && ui.input(|i| i.key_pressed(egui::Key::F12)) {
+        out.push(IoCommand::Screenshot(default_name(&app.sim, "png")));
+    }
+    ui.horizontal(|ui| {
+        if app.io.unsaved.is_empty() {
+            ui.label("saved")
+                .on_hover_text("no changes since the scene was loaded or saved");
+        } else {
+            ui.colored_label(ui.visuals().warn_fg_color, "unsaved changes")
+                .on_hover_text(format!(
+                    "changed in the sandbox: {}",
+                    app.io.unsaved.join(", ")
+                ));
+        }
+        ui.label("save as");
+        let r = ui.add(
+            egui::TextEdit::singleline(&mut app.io.save_text)
+                .hint_text("path/to/new_scene.toml")
+                .desired_width(200.0),
+        );
+        let path = app.io.save_text.trim();
+        let exists = !path.is_empty() && std::path::Path::new(path).exists();
+        let label = if exists { "overwrite" } else { "save" };
+        let enter = r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+        let b = ui
+            .add_enabled(!path.is_empty(), egui::Button::new(label))
+            .on_hover_text("write the current setup (model, ground, drive) as a scene file")
+            .on_disabled_hover_text("type the path of the scene file to write");
+        if (b.clicked() || (enter && !exists)) && !path.is_empty() {
+            out.push(IoCommand::SaveScene(PathBuf::from(path)));
+        }
+        if ui
+            .button("reload")
+            .on_hover_text("read the scene file again (discards the changes made here)")
+            .clicked()
+        {
+            out.push(IoCommand::ReloadScene);
+        }
+        ui.separator();
+        record_ui(ui, app, &mut out);
+        ui.separator();
+        if ui
+            .button("screenshot")
+            .on_hover_text("save the window as a PNG in the working folder (F12)")
+            .clicked()
+        {
+            out.push(IoCommand::Screenshot(default_name(&app.sim, "png")));
+        }
+        ui.toggle_value(&mut app.io.charts_open, "limits")
+            .on_hover_text("speed limit against radius, radius against steering ratio");
+        if let Some(s) = &app.io.status {
+            ui.label(s);
+        }
+    });
+    for c in out {
+        app.io.push(c);
+    }
+}
+
+#[cfg(feature = "record")]
+fn record_ui(ui: &mut egui::Ui, app: &mut App, out: &mut Vec<IoCommand>) {
+    if app.io.recording().is_some() {
+        let n = app.io.recorded_steps();
+        if ui
+            .button(format!("stop recording ({n})"))
+            .on_hover_text("finish the .rrd file")
+            .clicked()
+        {
+            out.push(IoCommand::StopRecording);
+        }
+    } else {
+        ui.add(
+            egui::TextEdit::singleline(&mut app.io.record_text)
+                .hint_text("tracksteer-<scene>-<time>.rrd")
+                .desired_width(170.0),
+        );
+        if ui
+            .button("record")
+            .on_hover_text("record every solution shown to a Rerun .rrd file until stopped")
+            .clicked()
+        {
+            let t = app.io.record_text.trim();
+            let path = if t.is_empty() {
+                default_name(&app.sim, "rrd")
+            } else {
+                PathBuf::from(t)
+            };
+            out.push(IoCommand::StartRecording(path));
+        }
+    }
+}
+
+#[cfg(not(feature = "record"))]
+fn record_ui(ui: &mut egui::Ui, _app: &mut App, _out: &mut Vec<IoCommand>) {
+    ui.add_enabled(false, egui::Button::new("record"))
+        .on_disabled_hover_text("this build has no recorder: build with the feature `record`");
+    ui.label("(no recorder in this build)");
+}

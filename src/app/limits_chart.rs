@@ -1,0 +1,210 @@
+//! The data of the "Limits" charts: the speed limit against turn radius (with the
+//! criterion that governed each point) and the turn radius against steering ratio, for the
+//! current model. Computed on a background thread when the model (or, for the ratio
+//! sweep, the speed and direction) changes, never per frame; the charts show the last
+//! finished result while a new one is computed.
+
+use std::sync::mpsc::{Receiver, TryRecvError, channel};
+use std::time::Instant;
+
+use crate::model::limits::{self, Criterion, LimitOptions};
+use crate::model::{Model, Turn};
+
+/// Radii of the speed-limit chart: this many, geometrically spaced between
+/// [`RADIUS_MIN`] and [`RADIUS_MAX`].
+pub const RADII: usize = 20;
+/// Smallest radius of the speed-limit chart, m (34 ft, the report's smallest).
+pub const RADIUS_MIN: f64 = 34.0 * 0.3048;
+/// Largest radius of the speed-limit chart, m (250 ft).
+pub const RADIUS_MAX: f64 = 250.0 * 0.3048;
+/// Steering ratios of the radius chart: from 1.05 in steps of 0.05 up to this.
+pub const RATIO_MAX: f64 = 2.5;
+
+/// What the charts depend on: the model's parameters, the turn direction and the speed
+/// of the ratio sweep (rounded to 0.05 m/s, so that a transient run does not restart it
+/// every frame).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Key {
+    params: String,
+    /// Direction of the turns.
+    pub turn: Turn,
+    /// Speed of the ratio sweep, m/s.
+    pub speed: f64,
+}
+
+impl Key {
+    /// The key of `model` turning `turn` at `speed` (m/s).
+    #[must_use]
+    pub fn new(model: &Model, turn: Turn, speed: f64) -> Self {
+        Self {
+            params: format!(
+                "{:?}{:?}{:?}{:?}",
+                model.vehicle, model.soil, model.ground, model.options
+            ),
+            turn,
+            speed: (speed.abs() / 0.05).round() * 0.05,
+        }
+    }
+}
+
+/// One point of the speed-limit chart.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LimitPoint {
+    /// Radius of the CG path, m.
+    pub radius: f64,
+    /// Speed limit, m/s.
+    pub speed: f64,
+    /// The criterion that governed.
+    pub criterion: Criterion,
+}
+
+/// The charts' data for one key.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Charts {
+    /// What it was computed for.
+    pub key: Key,
+    /// Speed limit against radius (radii without a limit are left out).
+    pub limits: Vec<LimitPoint>,
+    /// `(steering ratio, radius m)` at `key.speed` (ratios without a steady state or with a
+    /// straight path are left out).
+    pub ratios: Vec<(f64, f64)>,
+    /// Why points are missing (radius or ratio and the solver's message).
+    pub missing: Vec<String>,
+    /// Wall time of the computation, s.
+    pub elapsed_s: f64,
+}
+
+/// The radii of the speed-limit chart, m.
+#[must_use]
+pub fn radii() -> Vec<f64> {
+    #[allow(clippy::cast_precision_loss)]
+    let n = (RADII - 1) as f64;
+    (0..RADII)
+        .map(|i| {
+            #[allow(clippy::cast_precision_loss)]
+            let f = i as f64 / n;
+            RADIUS_MIN * (RADIUS_MAX / RADIUS_MIN).powf(f)
+        })
+        .collect()
+}
+
+/// The steering ratios of the radius chart.
+#[must_use]
+pub fn ratios() -> Vec<f64> {
+    let mut out = Vec::new();
+    let mut k = 1.0;
+    loop {
+        let r = 1.0 + 0.05 * k;
+        if r > RATIO_MAX + 1e-9 {
+            break;
+        }
+        out.push(r);
+        k += 1.0;
+    }
+    out
+}
+
+/// Computes the charts (synchronously; [`ChartCache`] runs this on a thread).
+#[must_use]
+pub fn compute(model: &Model, key: Key) -> Charts {
+    let t0 = Instant::now();
+    let opts = LimitOptions::default();
+    let mut missing = Vec::new();
+    let mut points = Vec::new();
+    for r in radii() {
+        match limits::speed_limit(model, r, key.turn, &opts) {
+            Ok(l) if l.speed.is_finite() => points.push(LimitPoint {
+                radius: r,
+                speed: l.speed,
+                criterion: l.governing,
+            }),
+            Ok(_) => missing.push(format!("radius {r:.1} m: no finite limit")),
+            Err(e) => missing.push(format!("radius {r:.1} m: {e}")),
+        }
+    }
+    let mut sweep = Vec::new();
+    if key.speed > 0.0 {
+        for (ratio, res) in limits::ratio_sweep(model, key.speed, key.turn, &ratios()) {
+            match res {
+                Ok(s) => {
+                    if let Some(r) = s.solution.radius().filter(|r| r.is_finite()) {
+                        sweep.push((ratio, r));
+                    }
+                }
+                Err(e) => missing.push(format!("ratio {ratio:.2}: {e}")),
+            }
+        }
+    } else {
+        missing.push("ratio sweep: the vehicle stands still".to_owned());
+    }
+    Charts {
+        key,
+        limits: points,
+        ratios: sweep,
+        missing,
+        elapsed_s: t0.elapsed().as_secs_f64(),
+    }
+}
+
+/// The last computed charts and the computation under way.
+#[derive(Default)]
+pub struct ChartCache {
+    /// The newest finished result.
+    pub charts: Option<Charts>,
+    pending: Option<(Key, Receiver<Charts>)>,
+}
+
+impl ChartCache {
+    /// Starts a computation for `key` on a thread unless the last result or the one under
+    /// way is for it; collects a finished one. Returns whether one is under way.
+    pub fn update(&mut self, model: &Model, key: Key) -> bool {
+        if let Some((_, rx)) = &self.pending {
+            match rx.try_recv() {
+                Ok(c) => {
+                    self.charts = Some(c);
+                    self.pending = None;
+                }
+                Err(TryRecvError::Empty) => {}
+                Err(TryRecvError::Disconnected) => self.pending = None,
+            }
+        }
+        let done = self.charts.as_ref().is_some_and(|c| c.key == key);
+        let running = self.pending.as_ref().is_some_and(|(k, _)| *k == key);
+        if !done && !running {
+            let (tx, rx) = channel();
+            let (m, k) = (model.clone(), key.clone());
+            std::thread::spawn(move || {
+                // The receiver may be gone (a newer key); nothing to do then.
+                let _ = tx.send(compute(&m, k));
+            });
+            self.pending = Some((key, rx));
+        }
+        self.pending.is_some()
+    }
+
+    /// Waits for the computation under way (tests).
+    pub fn wait(&mut self) {
+        if let Some((_, rx)) = self.pending.take()
+            && let Ok(c) = rx.recv()
+        {
+            self.charts = Some(c);
+        }
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_radii_and_ratios_span_their_ranges() {
+        let r = radii();
+        assert_eq!(r.len(), RADII);
+        assert!((r[0] - RADIUS_MIN).abs() < 1e-12);
+        assert!((r[RADII - 1] - RADIUS_MAX).abs() < 1e-9);
+        let q = ratios();
+        assert!((q[0] - 1.05).abs() < 1e-12);
+        assert!((q.last().unwrap() - RATIO_MAX).abs() < 1e-9);
+    }
+}

@@ -1,0 +1,376 @@
+//! The current setup as a scene file: [`spec_of`] builds a [`SceneSpec`] from the
+//! simulation (the model's vehicle, soil, ground and options as changed in the sandbox, the
+//! drive controls as the steady drive, or a transient scene's own histories while they
+//! still drive the run), [`save`] writes it through the scene module's writer
+//! ([`Scene::to_toml`], which round-trips).
+//!
+//! Values keep the unit they were written in: a value the sandbox did not change keeps its
+//! text (`"105 in"`), a changed one is written in the same unit (`"110 in"`), or in SI
+//! when the original was a plain number. Relative data-file paths of a transient drive are
+//! rewritten for the new file's folder.
+
+use std::path::{Path, PathBuf};
+
+use super::command::Control;
+use super::sim::Sim;
+use crate::model::{Model, TensionRule, Turn};
+use crate::scene::spec::{DriveMode, DriveSpec, SceneSpec, Side, TensionSpec};
+use crate::scene::{Quantity, Scene};
+use crate::units::{self, Dimension};
+
+/// `si` as a quantity: `old` itself when it already says `si` (exactly), else `si` in the
+/// unit `old` was written in (SI number when `old` is a plain number or has no unit).
+fn quantity(old: Option<&Quantity>, si: f64, dim: Dimension) -> Quantity {
+    if let Some(q) = old
+        && q.si(dim).is_ok_and(|v| v == si)
+    {
+        return q.clone();
+    }
+    if let Some(Quantity::Text(t)) = old
+        && let Some(unit) = unit_of(t)
+        && let Ok(text) = units::format_quantity(si, dim, unit)
+    {
+        return Quantity::Text(text);
+    }
+    Quantity::Number(si)
+}
+
+/// The unit part of `"105 in"` (after the number), if any.
+fn unit_of(text: &str) -> Option<&str> {
+    let t = text.trim();
+    let start = t
+        .char_indices()
+        .find(|&(i, c)| {
+            !(c.is_ascii_digit()
+                || c == '.'
+                || ((c == '-' || c == '+')
+                    && (i == 0 || t[..i].ends_with('e') || t[..i].ends_with('E')))
+                || ((c == 'e' || c == 'E')
+                    && t[i + 1..]
+                        .starts_with(|d: char| d.is_ascii_digit() || d == '-' || d == '+')))
+        })
+        .map(|(i, _)| i)?;
+    let unit = t[start..].trim();
+    (!unit.is_empty()).then_some(unit)
+}
+
+/// An optional quantity: absent stays absent when the model holds the default `absent`.
+fn optional(old: Option<&Quantity>, si: f64, dim: Dimension, absent: f64) -> Option<Quantity> {
+    if old.is_none() && si == absent {
+        None
+    } else {
+        Some(quantity(old, si, dim))
+    }
+}
+
+fn side(turn: Turn) -> Side {
+    match turn {
+        Turn::Left => Side::Left,
+        Turn::Right => Side::Right,
+    }
+}
+
+fn tension_spec(t: TensionRule) -> TensionSpec {
+    match t {
+        TensionRule::Belt => TensionSpec::Belt,
+        TensionRule::Paper => TensionSpec::Paper,
+        TensionRule::Off => TensionSpec::Off,
+    }
+}
+
+/// `base` with the model's parameters written over it (vehicle, soil, ground, solver).
+fn with_model(base: &SceneSpec, m: &Model) -> SceneSpec {
+    use Dimension as D;
+    let mut s = base.clone();
+    let (v, sv) = (&m.vehicle, &mut s.vehicle);
+    let q = |old: &Quantity, si, dim| quantity(Some(old), si, dim);
+    sv.weight = q(&sv.weight, v.weight, D::Force);
+    sv.contact_length = q(&sv.contact_length, v.contact_length, D::Length);
+    sv.track_width = q(&sv.track_width, v.track_width, D::Length);
+    sv.tread = q(&sv.tread, v.tread, D::Length);
+    sv.road_wheel_spacing = q(&sv.road_wheel_spacing, v.road_wheel_spacing, D::Length);
+    sv.cg_height = q(&sv.cg_height, v.cg_height, D::Length);
+    sv.cg_offset = optional(sv.cg_offset.as_ref(), v.cg_offset, D::Length, 0.0);
+    sv.yaw_inertia = q(&sv.yaw_inertia, v.yaw_inertia, D::Inertia);
+    sv.approach_angle = q(&sv.approach_angle, v.approach_angle, D::Angle);
+    sv.departure_angle = q(&sv.departure_angle, v.departure_angle, D::Angle);
+    sv.sprocket_power = q(&sv.sprocket_power, v.sprocket_power, D::Power);
+    sv.rolling_resistance = q(
+        &sv.rolling_resistance,
+        v.rolling_resistance,
+        D::Dimensionless,
+    );
+    let (so, ss) = (&m.soil, &mut s.soil);
+    ss.a = q(&ss.a, so.a, D::Pressure);
+    ss.m = q(&ss.m, so.m, D::Pressure);
+    ss.n = q(&ss.n, so.n, D::InversePressure);
+    ss.c_d = q(&ss.c_d, so.c_d, D::Pressure);
+    ss.lambda = q(&ss.lambda, so.lambda, D::RateConstant);
+    ss.g = q(&ss.g, so.g, D::Stiffness);
+    let g = &mut s.ground;
+    g.slope = optional(g.slope.as_ref(), m.ground.slope, D::Angle, 0.0);
+    g.aspect = optional(g.aspect.as_ref(), m.ground.aspect, D::Angle, 0.0);
+    let (o, so) = (&m.options, &mut s.solver);
+    let d = crate::model::Options::default();
+    if so.tension.is_some() || o.tension != d.tension {
+        so.tension = Some(tension_spec(o.tension));
+    }
+    so.slip_regularisation = optional(
+        so.slip_regularisation.as_ref(),
+        o.slip_regularisation,
+        D::Speed,
+        d.slip_regularisation,
+    );
+    so.initial_displacement = match o.initial_displacement {
+        None if so.initial_displacement.is_none() => None,
+        None => Some(Quantity::from("auto")),
+        Some(x) => Some(quantity(
+            so.initial_displacement
+                .as_ref()
+                .filter(|q| !q.is_word("auto")),
+            x,
+            D::Length,
+        )),
+    };
+    if so.nodes_per_panel.is_some() || o.nodes_per_panel != d.nodes_per_panel {
+        so.nodes_per_panel = i64::try_from(o.nodes_per_panel).ok();
+    }
+    if so.shear_box_correction.is_some() || o.shear_box_correction != d.shear_box_correction {
+        so.shear_box_correction = Some(o.shear_box_correction);
+    }
+    so.gravity = optional(so.gravity.as_ref(), o.gravity, D::Acceleration, d.gravity);
+    s
+}
+
+/// A steady drive section for the controls, keeping `old`'s units and its `source`.
+fn drive_of(old: &DriveSpec, control: Control) -> DriveSpec {
+    use Dimension as D;
+    let mut d = DriveSpec {
+        mode: DriveMode::Tracks,
+        left: None,
+        right: None,
+        radius: None,
+        ratio: None,
+        speed: None,
+        turn: None,
+        table: None,
+        outer: None,
+        period: None,
+        period_range: None,
+        period_basis: None,
+        units: None,
+        file: None,
+        ramp: None,
+        duration: None,
+        initial_speed: None,
+        source: old.source.clone(),
+        steps: None,
+    };
+    // A speed in the unit the scene used for its speeds (m/s when it gave none).
+    let unit_q = old
+        .left
+        .clone()
+        .or_else(|| old.speed.clone())
+        .unwrap_or_else(|| Quantity::from("0 m/s"));
+    let speed = |si: f64| Some(quantity(Some(&unit_q), si, D::Speed));
+    match control {
+        Control::Tracks { left, right } => {
+            d.left = speed(left);
+            d.right = speed(right);
+            // A constant-speed scene keeps its run length and start (used by `simulate`).
+            if old.mode == DriveMode::Tracks {
+                d.duration.clone_from(&old.duration);
+                d.initial_speed.clone_from(&old.initial_speed);
+            }
+        }
+        Control::Ratio {
+            ratio,
+            speed: v,
+            turn,
+        } => {
+            d.mode = DriveMode::Ratio;
+            d.ratio = Some(quantity(old.ratio.as_ref(), ratio, D::Dimensionless));
+            d.speed = speed(v);
+            d.turn = Some(side(turn));
+        }
+    }
+    d
+}
+
+/// `rel` (relative to `from`) as a path usable from `to`: unchanged when the folders
+/// agree, else absolute.
+fn rebase(rel: &str, from: &Path, to: &Path) -> String {
+    let p = Path::new(rel);
+    if p.is_absolute() || same_dir(from, to) {
+        return rel.to_owned();
+    }
+    let abs = from.join(p);
+    std::fs::canonicalize(&abs)
+        .unwrap_or(abs)
+        .display()
+        .to_string()
+}
+
+fn same_dir(a: &Path, b: &Path) -> bool {
+    let norm = |p: &Path| {
+        let p = if p.as_os_str().is_empty() {
+            Path::new(".")
+        } else {
+            p
+        };
+        std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf())
+    };
+    norm(a) == norm(b)
+}
+
+/// Whether the scene's own transient drive (its histories) still drives the run.
+#[must_use]
+pub fn scene_drive_active(sim: &Sim) -> bool {
+    sim.transient.scene_drive
+        && matches!(
+            sim.scene.spec.drive.mode,
+            DriveMode::Fourier | DriveMode::Csv | DriveMode::Steps
+        )
+}
+
+/// The current setup as a scene spec, for a file in the folder `dir` (data-file paths are
+/// rewritten for it).
+#[must_use]
+pub fn spec_of(sim: &Sim, dir: &Path) -> SceneSpec {
+    let base = &sim.scene.spec;
+    let mut s = with_model(base, &sim.model);
+    let model_unchanged = s.vehicle == base.vehicle
+        && s.soil == base.soil
+        && s.ground == base.ground
+        && s.solver == base.solver;
+    if scene_drive_active(sim) {
+        let d = &mut s.drive;
+        if let Some(t) = &d.table {
+            d.table = Some(rebase(t, &sim.scene.base_dir, dir));
+        }
+        if let Some(f) = &d.file {
+            d.file = Some(rebase(f, &sim.scene.base_dir, dir));
+        }
+    } else if !(model_unchanged
+        && sim.control == sim.scene_control
+        && matches!(
+            base.drive.mode,
+            DriveMode::Tracks | DriveMode::Radius | DriveMode::Ratio
+        ))
+    {
+        // A radius scene loads as the track speeds of its turn: its own drive is kept
+        // only while neither the model nor the controls changed.
+        s.drive = drive_of(&base.drive, sim.control);
+    }
+    s
+}
+
+/// The dotted keys whose values differ between two specs (for the file's header and the
+/// unsaved-changes marker).
+#[must_use]
+pub fn changed_keys(old: &SceneSpec, new: &SceneSpec) -> Vec<String> {
+    let flat = |s: &SceneSpec| -> Vec<(String, String)> {
+        let Ok(toml::Value::Table(t)) = toml::Value::try_from(s) else {
+            return Vec::new();
+        };
+        let mut out = Vec::new();
+        for (k, v) in &t {
+            match v {
+                toml::Value::Table(sub) => {
+                    for (k2, v2) in sub {
+                        out.push((format!("{k}.{k2}"), v2.to_string()));
+                    }
+                }
+                _ => out.push((k.clone(), v.to_string())),
+            }
+        }
+        out
+    };
+    let (a, b) = (flat(old), flat(new));
+    let mut keys: Vec<String> = b
+        .iter()
+        .filter(|kv| !a.contains(kv))
+        .map(|(k, _)| k.clone())
+        .chain(
+            a.iter()
+                .filter(|(k, _)| !b.iter().any(|(k2, _)| k2 == k))
+                .map(|(k, _)| k.clone()),
+        )
+        .collect();
+    keys.sort();
+    keys.dedup();
+    keys
+}
+
+/// The keys changed in the sandbox since the scene was loaded or saved (empty: nothing to
+/// save).
+#[must_use]
+pub fn unsaved(sim: &Sim) -> Vec<String> {
+    changed_keys(&sim.scene.spec, &spec_of(sim, &sim.scene.base_dir))
+}
+
+/// The current setup as scene text for the file `path`, with a provenance header (where
+/// it was saved from and what changed).
+///
+/// # Errors
+/// The scene writer's error, as text.
+pub fn text_of(sim: &Sim, path: &Path) -> Result<String, String> {
+    let dir = path.parent().unwrap_or(Path::new(""));
+    let spec = spec_of(sim, dir);
+    let changed = changed_keys(&sim.scene.spec, &spec);
+    let scene = Scene::from_spec(spec, &path.display().to_string(), dir);
+    let body = scene.to_toml().map_err(|e| e.to_string())?;
+    let changed = if changed.is_empty() {
+        "nothing".to_owned()
+    } else {
+        changed.join(", ")
+    };
+    Ok(format!(
+        "# Saved from the tracksteer sandbox; based on {} (comments there are not kept).\n# Changed in the sandbox: {changed}.\n{body}",
+        sim.scene_path.display()
+    ))
+}
+
+/// Writes the current setup to `path` and makes it the scene the sandbox compares with
+/// (and watches). The file is checked by reading it back before the sandbox switches.
+///
+/// # Errors
+/// The file cannot be written, or (not expected) does not read back; as text naming the
+/// file.
+pub fn save(sim: &mut Sim, path: &Path) -> Result<PathBuf, String> {
+    let text = text_of(sim, path)?;
+    let back = Scene::parse(&text, path, &[])
+        .map_err(|e| format!("not saved: the written scene would not read back: {e}"))?;
+    std::fs::write(path, &text)
+        .map_err(|e| format!("not saved: cannot write {}: {e}", path.display()))?;
+    sim.scene = back;
+    sim.scene_path = path.to_path_buf();
+    sim.scene_name.clone_from(&sim.scene.spec.name);
+    if !scene_drive_active(sim) {
+        sim.scene_control = sim.control;
+    }
+    Ok(path.to_path_buf())
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_changed_value_keeps_its_unit_and_an_unchanged_one_its_text() {
+        let old = Quantity::from("105 in");
+        let si = 105.0 * 0.0254;
+        assert_eq!(quantity(Some(&old), si, Dimension::Length), old);
+        let new = quantity(Some(&old), 110.0 * 0.0254, Dimension::Length);
+        assert_eq!(new, Quantity::from("110 in"));
+        assert_eq!(
+            quantity(Some(&Quantity::Number(0.08)), 0.1, Dimension::Dimensionless),
+            Quantity::Number(0.1)
+        );
+        assert_eq!(unit_of("1e-4 m/s"), Some("m/s"));
+        assert_eq!(unit_of("64ft"), Some("ft"));
+        assert_eq!(unit_of("0.09 1/psi"), Some("1/psi"));
+        assert_eq!(unit_of("12"), None);
+    }
+}
