@@ -1,13 +1,18 @@
 //! The sandbox driven through egui_kittest with the wgpu renderer (lavapipe in CI): widgets
 //! and the command queue change the simulation only in `App::run_logic`.
+//!
+//! `the_default_layout_matches_its_snapshot` compares the window with
+//! `tests/snapshots/default_layout.png`. After a deliberate change of the layout, update the
+//! image with `UPDATE_SNAPSHOTS=1 cargo test --test sandbox the_default_layout`, look at it,
+//! and commit it (`*.new.png`, `*.diff.png` and `*.old.png` beside it are ignored by git).
 #![cfg(feature = "gui")]
 
 use std::path::PathBuf;
 
 use egui::accesskit::Role;
-use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::wgpu::{WgpuTestRenderer, create_render_state, default_wgpu_setup};
+use egui_kittest::{Harness, SnapshotOptions};
 use tracksteer::app::{App, Command, Control, Convergence, Mode, Sim, find_scenes};
 use tracksteer::model::Turn;
 use tracksteer::render::egui_view::ViewResources;
@@ -192,4 +197,20 @@ fn a_steady_state_that_does_not_converge_shows_a_banner_and_the_best_state() {
     assert!(finite(app));
     let _ = h.get_by_label_contains("NOT converged: scaled residual");
     h.render().expect("renders");
+}
+
+#[test]
+fn the_default_layout_matches_its_snapshot() {
+    // The built-in scene in steady mode at 1280 x 720: no time, rate or frame-time text is
+    // on screen (those appear in transient mode only). The tolerance admits the small
+    // rasterisation differences between software and hardware renderers (anti-aliased
+    // edges of the 3D view), not a moved panel or a changed number.
+    let mut h = harness();
+    h.run();
+    let options = SnapshotOptions::new()
+        .threshold(1.0)
+        .max_failed_pixels(1500);
+    if let Err(e) = h.try_snapshot_options("default_layout", &options) {
+        panic!("{e}");
+    }
 }

@@ -5,7 +5,7 @@
 //! the logic ([`super::limits_chart`]); values in the user's units.
 
 use egui::Color32;
-use egui_plot::{Legend, Line, MarkerShape, Plot, Points};
+use egui_plot::{Corner, Legend, Line, MarkerShape, Plot, Points};
 
 use super::sandbox::App;
 use super::units_ui::{show, suffix, to_display};
@@ -30,12 +30,14 @@ pub fn charts_window(ctx: &egui::Context, app: &mut App) {
     let mut open = app.io.charts_open;
     egui::Window::new("Limits")
         .open(&mut open)
+        .default_pos([300.0, 70.0])
         .default_size([560.0, 620.0])
         .show(ctx, |ui| charts_ui(ui, app));
     app.io.charts_open = open;
 }
 
 fn charts_ui(ui: &mut egui::Ui, app: &App) {
+    let mark = ui.visuals().strong_text_color();
     let units = app.view.units;
     let (len, spd) = (Dimension::Length, Dimension::Speed);
     let sol = &app.sim.solution;
@@ -47,17 +49,23 @@ fn charts_ui(ui: &mut egui::Ui, app: &App) {
         return;
     };
     let turn = c.key.turn.as_str();
-    ui.label(format!(
-        "{turn} turns; {} radii, {} ratios; computed in {:.2} s",
-        c.limits.len(),
-        c.ratios.len(),
-        c.elapsed_s
-    ));
+    ui.horizontal(|ui| {
+        ui.label(format!(
+            "{turn} turns; {} radii, {} ratios; computed in {:.2} s",
+            c.limits.len(),
+            c.ratios.len(),
+            c.elapsed_s
+        ));
+        if app.io.charts.pending() {
+            ui.spinner();
+            ui.label("updating for the changed model...");
+        }
+    });
     let height = ((ui.available_height() - 60.0) / 2.0).max(150.0);
     ui.strong("speed limit against turn radius");
     Plot::new("limit_vs_radius")
         .height(height)
-        .legend(Legend::default())
+        .legend(Legend::default().position(Corner::RightBottom))
         .x_axis_label(format!("radius{}", suffix(units, len)))
         .y_axis_label(format!("speed limit{}", suffix(units, spd)))
         .include_y(0.0)
@@ -112,7 +120,7 @@ fn charts_ui(ui: &mut egui::Ui, app: &App) {
                         vec![[to_display(units, r, len), to_display(units, here_v, spd)]],
                     )
                     .shape(MarkerShape::Plus)
-                    .color(Color32::WHITE)
+                    .color(mark)
                     .radius(9.0),
                 );
             }
@@ -139,7 +147,7 @@ fn charts_ui(ui: &mut egui::Ui, app: &App) {
                 p.points(
                     Points::new("now", vec![[q, to_display(units, r, len)]])
                         .shape(MarkerShape::Plus)
-                        .color(Color32::WHITE)
+                        .color(mark)
                         .radius(9.0),
                 );
             }

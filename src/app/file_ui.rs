@@ -83,9 +83,10 @@ fn record_ui(ui: &mut egui::Ui, app: &mut App, out: &mut Vec<IoCommand>) {
     } else {
         ui.add(
             egui::TextEdit::singleline(&mut app.io.record_text)
-                .hint_text("tracksteer-<scene>-<time>.rrd")
-                .desired_width(170.0),
-        );
+                .hint_text("file.rrd (or auto)")
+                .desired_width(130.0),
+        )
+        .on_hover_text("empty: tracksteer-<scene>-<UTC time>.rrd in the working folder");
         if ui
             .button("record")
             .on_hover_text("record every solution shown to a Rerun .rrd file until stopped")

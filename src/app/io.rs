@@ -6,6 +6,7 @@
 
 use std::path::{Path, PathBuf};
 use std::sync::mpsc::{Receiver, Sender, channel};
+use std::sync::{Arc, Mutex, Weak};
 use std::time::{Duration, Instant, SystemTime};
 
 use super::limits_chart::{ChartCache, Key};
@@ -79,6 +80,31 @@ pub struct Io {
     shots: (Sender<ShotResult>, Receiver<ShotResult>),
     /// Screenshots asked for and not yet written.
     pub shots_pending: usize,
+    /// The file the waker thread watches (see [`wake_on_change`]).
+    waker: Option<Arc<Mutex<PathBuf>>>,
+}
+
+/// A thread that wakes the UI (one repaint) when the file at `*watched` changes, so that
+/// an idle window still runs `run_logic`, which does the reload; it ends when `watched`
+/// is dropped with the app.
+fn wake_on_change(ctx: egui::Context, watched: Weak<Mutex<PathBuf>>) {
+    std::thread::spawn(move || {
+        let mut last: Option<(PathBuf, Option<Stamp>)> = None;
+        loop {
+            std::thread::sleep(POLL_INTERVAL);
+            let Some(w) = watched.upgrade() else { break };
+            let path = w.lock().map(|p| p.clone()).unwrap_or_default();
+            drop(w);
+            let now = stamp(&path);
+            if let Some((p, s)) = &last
+                && *p == path
+                && *s != now
+            {
+                ctx.request_repaint();
+            }
+            last = Some((path, now));
+        }
+    });
 }
 
 impl Default for Io {
@@ -97,6 +123,7 @@ impl Default for Io {
             recording: None,
             shots: channel(),
             shots_pending: 0,
+            waker: None,
         }
     }
 }
@@ -224,6 +251,21 @@ impl App {
             self.io_command(ctx, c);
         }
         self.poll_scene_file();
+        let path = &self.sim.scene_path;
+        match &self.io.waker {
+            Some(w) => {
+                if let Ok(mut p) = w.lock()
+                    && *p != *path
+                {
+                    p.clone_from(path);
+                }
+            }
+            None => {
+                let w = Arc::new(Mutex::new(path.clone()));
+                wake_on_change(ctx.clone(), Arc::downgrade(&w));
+                self.io.waker = Some(w);
+            }
+        }
         self.io.unsaved = scene_file::unsaved(&self.sim);
         if self.io.unsaved.is_empty() {
             self.io.changed_on_disk = false;

@@ -182,6 +182,12 @@ impl ChartCache {
         self.pending.is_some()
     }
 
+    /// Whether a computation is under way.
+    #[must_use]
+    pub fn pending(&self) -> bool {
+        self.pending.is_some()
+    }
+
     /// Waits for the computation under way (tests).
     pub fn wait(&mut self) {
         if let Some((_, rx)) = self.pending.take()
