@@ -416,10 +416,11 @@ fn a_recording_started_in_the_gui_logs_every_solution_shown() {
     }
     assert_eq!(back.rows(paths::HULL, STEP), n);
     assert_eq!(back.rows(paths::CG, paths::SIM_TIME), n);
-    let t = back.scalars("plots/speed/cg", STEP);
-    if !t.is_empty() {
-        assert_eq!(t.len(), n);
-    }
+    // The plotted CG speed: one value per solution, the last the run's.
+    let speed = back.scalars("plots/speed", STEP);
+    assert_eq!(speed.len(), n);
+    let last = speed.last().expect("values").1;
+    close(last, h.state().sim.solution.speed(), "last speed");
     assert!(back.texts(paths::INFO_SCENE)[0].contains("M113"));
 }
 
@@ -464,6 +465,16 @@ fn the_limits_charts_show_the_speed_limit_rising_with_radius() {
     h.run();
     let app = h.state();
     let c = app.io.charts.charts.clone().expect("computed");
+    eprintln!(
+        "limits charts: {} radii and {} ratios in {:.2} s",
+        c.limits.len(),
+        c.ratios.len(),
+        c.elapsed_s
+    );
+    let t0 = std::time::Instant::now();
+    let unsaved = tracksteer::app::scene_file::unsaved(&app.sim);
+    eprintln!("unsaved-changes check: {:?}", t0.elapsed());
+    assert!(unsaved.is_empty());
     assert_eq!(c.key.turn, Turn::Right);
     assert!(c.limits.len() >= 15, "{:?}", c.missing);
     let first = c.limits.first().expect("points");
@@ -482,4 +493,48 @@ fn the_limits_charts_show_the_speed_limit_rising_with_radius() {
     let model = h.state().sim.model.clone();
     assert!(!h.state_mut().io.charts.update(&model, computed.key.clone()));
     assert_eq!(h.state().io.charts.charts.as_ref(), Some(&computed));
+}
+
+#[test]
+fn a_radius_scene_keeps_its_radius_until_the_model_or_the_controls_change() {
+    let dir = scratch("save-radius");
+    let sim = Sim::load(&scene_file("report_steady_R064ft.toml")).expect("loads");
+    let mut h = harness_with(sim);
+    h.run();
+    assert!(
+        h.state().io.unsaved.is_empty(),
+        "{:?}",
+        h.state().io.unsaved
+    );
+    let same = dir.join("same.toml");
+    h.state_mut().io.push(IoCommand::SaveScene(same.clone()));
+    h.run();
+    let text = std::fs::read_to_string(&same).expect("written");
+    assert!(text.contains("mode = \"radius\""), "{text}");
+    assert!(text.contains("Changed in the sandbox: nothing."), "{text}");
+    same_solution(
+        &Sim::load(&same).expect("loads").solution,
+        &h.state().sim.solution,
+    );
+    // A slope changes the turn the track speeds give: the speeds are what is saved.
+    h.state_mut().push(Command::SetGround {
+        slope_rad: 5f64.to_radians(),
+        heading_rad: 0.0,
+    });
+    h.run();
+    let moved = dir.join("moved.toml");
+    h.state_mut().io.push(IoCommand::SaveScene(moved.clone()));
+    h.run();
+    let text = std::fs::read_to_string(&moved).expect("written");
+    assert!(text.contains("mode = \"tracks\""), "{text}");
+    let back = Sim::load(&moved).expect("loads");
+    // Values are written with 12 significant digits.
+    let (Control::Tracks { left: a, right: b }, Control::Tracks { left: c, right: d }) =
+        (back.control, h.state().sim.control)
+    else {
+        panic!("track-speed controls: {:?}", back.control);
+    };
+    close(a, c, "left");
+    close(b, d, "right");
+    same_solution(&back.solution, &h.state().sim.solution);
 }

@@ -82,6 +82,40 @@ pub struct Io {
     pub shots_pending: usize,
     /// The file the waker thread watches (see [`wake_on_change`]).
     waker: Option<Arc<Mutex<PathBuf>>>,
+    unsaved_key: Option<UnsavedKey>,
+}
+
+/// What the unsaved-changes marker depends on.
+#[derive(Clone, Debug, PartialEq)]
+struct UnsavedKey {
+    params: (
+        crate::model::Vehicle,
+        crate::model::Soil,
+        crate::model::Ground,
+        crate::model::Options,
+    ),
+    control: super::command::Control,
+    scene_drive: bool,
+    scene_path: PathBuf,
+    spec: crate::scene::SceneSpec,
+}
+
+impl UnsavedKey {
+    fn of(sim: &Sim) -> Self {
+        let m = &sim.model;
+        Self {
+            params: (
+                m.vehicle.clone(),
+                m.soil.clone(),
+                m.ground.clone(),
+                m.options.clone(),
+            ),
+            control: sim.control,
+            scene_drive: sim.transient.scene_drive,
+            scene_path: sim.scene_path.clone(),
+            spec: sim.scene.spec.clone(),
+        }
+    }
 }
 
 /// A thread that wakes the UI (one repaint) when the file at `*watched` changes, so that
@@ -124,6 +158,7 @@ impl Default for Io {
             shots: channel(),
             shots_pending: 0,
             waker: None,
+            unsaved_key: None,
         }
     }
 }
@@ -266,7 +301,12 @@ impl App {
                 self.io.waker = Some(w);
             }
         }
-        self.io.unsaved = scene_file::unsaved(&self.sim);
+        // The check costs ~0.1 ms (a spec built and compared); only when its inputs change.
+        let key = UnsavedKey::of(&self.sim);
+        if self.io.unsaved_key.as_ref() != Some(&key) {
+            self.io.unsaved = scene_file::unsaved(&self.sim);
+            self.io.unsaved_key = Some(key);
+        }
         if self.io.unsaved.is_empty() {
             self.io.changed_on_disk = false;
         }
