@@ -10,6 +10,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::wgpu::{WgpuTestRenderer, create_render_state, default_wgpu_setup};
 use tracksteer::app::io::{IoCommand, POLL_INTERVAL};
+use tracksteer::app::limits_chart::{ChartCache, Key};
 use tracksteer::app::persist::Settings;
 use tracksteer::app::{App, Command, Control, Mode, Sim};
 use tracksteer::model::{Solution, TensionRule, Turn};
@@ -355,6 +356,33 @@ fn settings_and_the_last_scene_survive_a_restart() {
     assert!(app.io.charts_open);
     assert!((app.sim.transient.rate - 0.25).abs() < 1e-12);
     assert_eq!(Settings::of(app), stored);
+    // The last scene is opened when it loads, else the default with a warning.
+    assert_eq!(
+        Settings::start_scene(Some(&stored))
+            .expect("opens")
+            .scene_path,
+        stored.last_scene.clone().expect("a scene")
+    );
+    let gone = Settings {
+        last_scene: Some(PathBuf::from("/no/such/last.toml")),
+        ..stored.clone()
+    };
+    let s = Settings::start_scene(Some(&gone)).expect("the default opens");
+    assert_eq!(
+        s.scene_name,
+        Sim::default_scene().expect("loads").scene_name
+    );
+    assert!(
+        s.warnings.iter().any(|w| w.contains("/no/such/last.toml")),
+        "{:?}",
+        s.warnings
+    );
+    assert!(
+        Settings::start_scene(None)
+            .expect("opens")
+            .warnings
+            .is_empty()
+    );
     // Unreadable storage gives nothing (the defaults), not a panic.
     assert_eq!(Settings::from_text("{not json"), None);
     assert_eq!(Settings::from_text("{}"), Some(Settings::default()));
@@ -476,12 +504,12 @@ fn the_limits_charts_show_the_speed_limit_rising_with_radius() {
     eprintln!("unsaved-changes check: {:?}", t0.elapsed());
     assert!(unsaved.is_empty());
     assert_eq!(c.key.turn, Turn::Right);
-    assert!(c.limits.len() >= 15, "{:?}", c.missing);
+    assert!(c.limits.len() >= 15, "{:?}", c.limits_missing);
     let first = c.limits.first().expect("points");
     let last = c.limits.last().expect("points");
     assert!(last.speed > first.speed + 2.0, "{first:?} .. {last:?}");
     assert_eq!(last.criterion.name(), "power", "power governs wide turns");
-    assert!(c.ratios.len() >= 10, "{:?}", c.missing);
+    assert!(c.ratios.len() >= 10, "{:?}", c.ratios_missing);
     // Radius falls as the steering ratio rises.
     let (r0, r1) = (c.ratios[0].1, c.ratios[c.ratios.len() - 1].1);
     assert!(r1 < r0, "{r0} -> {r1}");
@@ -493,6 +521,22 @@ fn the_limits_charts_show_the_speed_limit_rising_with_radius() {
     let model = h.state().sim.model.clone();
     assert!(!h.state_mut().io.charts.update(&model, computed.key.clone()));
     assert_eq!(h.state().io.charts.charts.as_ref(), Some(&computed));
+    // Only the speed changes: the limits are reused, the sweep is new.
+    let key = Key::new(&model, Turn::Right, 3.0);
+    let cache = &mut h.state_mut().io.charts;
+    assert!(cache.update(&model, key.clone()));
+    cache.wait();
+    let c2 = cache.charts.clone().expect("computed");
+    assert_eq!(c2.key, key);
+    assert_eq!(c2.limits, computed.limits);
+    assert_ne!(c2.ratios, computed.ratios);
+    // One computation at a time: a key asked for while a full one (about a second) runs
+    // waits for it.
+    let mut fresh = ChartCache::default();
+    assert!(fresh.update(&model, computed.key.clone()));
+    assert!(fresh.update(&model, key.clone()));
+    fresh.wait();
+    assert_eq!(fresh.charts.expect("computed").key, computed.key);
 }
 
 #[test]

@@ -152,9 +152,10 @@ fn charts_ui(ui: &mut egui::Ui, app: &App) {
                 );
             }
         });
-    if !c.missing.is_empty() {
-        ui.collapsing(format!("{} points missing", c.missing.len()), |ui| {
-            for m in &c.missing {
+    let missing = c.missing().count();
+    if missing > 0 {
+        ui.collapsing(format!("{missing} points missing"), |ui| {
+            for m in c.missing() {
                 ui.label(m);
             }
         });

@@ -369,6 +369,9 @@ impl App {
         match Sim::load(path) {
             Ok(mut s) => {
                 s.transient.rate = self.sim.transient.rate;
+                // Revisions go on counting, so that caches keyed by them (the draw list,
+                // the recording) see the new solution.
+                s.revision = self.sim.revision.wrapping_add(1 + s.revision);
                 self.sim = s;
                 self.io.changed_on_disk = false;
                 self.io.status = Some(format!("reloaded {}", path.display()));

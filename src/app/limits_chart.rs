@@ -65,13 +65,23 @@ pub struct Charts {
     pub key: Key,
     /// Speed limit against radius (radii without a limit are left out).
     pub limits: Vec<LimitPoint>,
+    /// Why radii are missing from `limits` (radius and the search's message).
+    pub limits_missing: Vec<String>,
     /// `(steering ratio, radius m)` at `key.speed` (ratios without a steady state or with a
     /// straight path are left out).
     pub ratios: Vec<(f64, f64)>,
-    /// Why points are missing (radius or ratio and the solver's message).
-    pub missing: Vec<String>,
-    /// Wall time of the computation, s.
+    /// Why ratios are missing from `ratios` (ratio and the solver's message).
+    pub ratios_missing: Vec<String>,
+    /// Wall time of the computation, s (the ratio sweep alone when the limits were
+    /// reused).
     pub elapsed_s: f64,
+}
+
+impl Charts {
+    /// Every reason for a missing point.
+    pub fn missing(&self) -> impl Iterator<Item = &String> {
+        self.limits_missing.iter().chain(&self.ratios_missing)
+    }
 }
 
 /// The radii of the speed-limit chart, m.
@@ -104,15 +114,14 @@ pub fn ratios() -> Vec<f64> {
     out
 }
 
-/// Computes the charts (synchronously; [`ChartCache`] runs this on a thread).
+/// The speed limits on [`radii`] for `model` turning `turn`, and why radii are missing.
 #[must_use]
-pub fn compute(model: &Model, key: Key) -> Charts {
-    let t0 = Instant::now();
+pub fn limit_points(model: &Model, turn: Turn) -> (Vec<LimitPoint>, Vec<String>) {
     let opts = LimitOptions::default();
     let mut missing = Vec::new();
     let mut points = Vec::new();
     for r in radii() {
-        match limits::speed_limit(model, r, key.turn, &opts) {
+        match limits::speed_limit(model, r, turn, &opts) {
             Ok(l) if l.speed.is_finite() => points.push(LimitPoint {
                 radius: r,
                 speed: l.speed,
@@ -122,7 +131,17 @@ pub fn compute(model: &Model, key: Key) -> Charts {
             Err(e) => missing.push(format!("radius {r:.1} m: {e}")),
         }
     }
+    (points, missing)
+}
+
+/// Computes the charts (synchronously; [`ChartCache`] runs this on a thread). `limits`:
+/// the speed limits of an earlier result for the same model and turn, reused.
+#[must_use]
+pub fn compute(model: &Model, key: Key, limits: Option<(Vec<LimitPoint>, Vec<String>)>) -> Charts {
+    let t0 = Instant::now();
+    let (points, limits_missing) = limits.unwrap_or_else(|| limit_points(model, key.turn));
     let mut sweep = Vec::new();
+    let mut ratios_missing = Vec::new();
     if key.speed > 0.0 {
         for (ratio, res) in limits::ratio_sweep(model, key.speed, key.turn, &ratios()) {
             match res {
@@ -131,17 +150,18 @@ pub fn compute(model: &Model, key: Key) -> Charts {
                         sweep.push((ratio, r));
                     }
                 }
-                Err(e) => missing.push(format!("ratio {ratio:.2}: {e}")),
+                Err(e) => ratios_missing.push(format!("ratio {ratio:.2}: {e}")),
             }
         }
     } else {
-        missing.push("ratio sweep: the vehicle stands still".to_owned());
+        ratios_missing.push("ratio sweep: the vehicle stands still".to_owned());
     }
     Charts {
         key,
         limits: points,
+        limits_missing,
         ratios: sweep,
-        missing,
+        ratios_missing,
         elapsed_s: t0.elapsed().as_secs_f64(),
     }
 }
@@ -151,35 +171,41 @@ pub fn compute(model: &Model, key: Key) -> Charts {
 pub struct ChartCache {
     /// The newest finished result.
     pub charts: Option<Charts>,
-    pending: Option<(Key, Receiver<Charts>)>,
+    pending: Option<Receiver<Charts>>,
 }
 
 impl ChartCache {
-    /// Starts a computation for `key` on a thread unless the last result or the one under
-    /// way is for it; collects a finished one. Returns whether one is under way.
+    /// Collects a finished computation; then, unless the newest result is for `key` or
+    /// one computation is still under way (at most one thread runs; a key that changed
+    /// meanwhile is computed next), starts one for `key` on a thread, reusing the speed
+    /// limits when only the speed changed. Returns whether one is under way.
     pub fn update(&mut self, model: &Model, key: Key) -> bool {
-        if let Some((_, rx)) = &self.pending {
+        if let Some(rx) = &self.pending {
             match rx.try_recv() {
                 Ok(c) => {
                     self.charts = Some(c);
                     self.pending = None;
                 }
-                Err(TryRecvError::Empty) => {}
+                Err(TryRecvError::Empty) => return true,
                 Err(TryRecvError::Disconnected) => self.pending = None,
             }
         }
-        let done = self.charts.as_ref().is_some_and(|c| c.key == key);
-        let running = self.pending.as_ref().is_some_and(|(k, _)| *k == key);
-        if !done && !running {
-            let (tx, rx) = channel();
-            let (m, k) = (model.clone(), key.clone());
-            std::thread::spawn(move || {
-                // The receiver may be gone (a newer key); nothing to do then.
-                let _ = tx.send(compute(&m, k));
-            });
-            self.pending = Some((key, rx));
+        if self.charts.as_ref().is_some_and(|c| c.key == key) {
+            return false;
         }
-        self.pending.is_some()
+        let reuse = self
+            .charts
+            .as_ref()
+            .filter(|c| c.key.params == key.params && c.key.turn == key.turn)
+            .map(|c| (c.limits.clone(), c.limits_missing.clone()));
+        let (tx, rx) = channel();
+        let m = model.clone();
+        std::thread::spawn(move || {
+            // The receiver may be gone (the app closed); nothing to do then.
+            let _ = tx.send(compute(&m, key, reuse));
+        });
+        self.pending = Some(rx);
+        true
     }
 
     /// Whether a computation is under way.
@@ -190,7 +216,7 @@ impl ChartCache {
 
     /// Waits for the computation under way (tests).
     pub fn wait(&mut self) {
-        if let Some((_, rx)) = self.pending.take()
+        if let Some(rx) = self.pending.take()
             && let Ok(c) = rx.recv()
         {
             self.charts = Some(c);

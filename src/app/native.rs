@@ -64,14 +64,7 @@ pub fn run(scene: Option<&Path>) -> anyhow::Result<()> {
             let settings = cc.storage.and_then(Settings::load);
             let sim = match given {
                 Some(s) => s,
-                None => match settings
-                    .as_ref()
-                    .and_then(|s| s.last_scene.as_deref())
-                    .and_then(|p| Sim::load(p).ok())
-                {
-                    Some(s) => s,
-                    None => Sim::default_scene()?,
-                },
+                None => Settings::start_scene(settings.as_ref())?,
             };
             let mut app = App::new(sim, scenes, has_view);
             if let Some(s) = &settings {

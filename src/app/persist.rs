@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use super::command::Command;
 use super::sandbox::App;
-use super::sim::DEFAULT_SCENE_PATH;
+use super::sim::{DEFAULT_SCENE_PATH, Sim};
 use crate::render::Show;
 use crate::units::System;
 
@@ -83,6 +83,28 @@ impl Settings {
         }
         if self.rate != app.sim.transient.rate {
             app.push(Command::SetRate(self.rate));
+        }
+    }
+
+    /// The scene to open when none is given: the last one if it still loads, else the
+    /// built-in default with a warning saying why the last one was not opened.
+    ///
+    /// # Errors
+    /// Only if the built-in scene does not load (a test checks that it does).
+    pub fn start_scene(settings: Option<&Self>) -> Result<Sim, String> {
+        let Some(last) = settings.and_then(|s| s.last_scene.as_deref()) else {
+            return Sim::default_scene();
+        };
+        match Sim::load(last) {
+            Ok(s) => Ok(s),
+            Err(e) => {
+                let mut s = Sim::default_scene()?;
+                s.warnings.push(format!(
+                    "the last scene, {}, was not opened (the built-in default is shown): {e}",
+                    last.display()
+                ));
+                Ok(s)
+            }
         }
     }
 
