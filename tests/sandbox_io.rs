@@ -413,8 +413,17 @@ fn a_recording_started_in_the_gui_logs_every_solution_shown() {
     }
     // A frame that changes nothing logs nothing.
     h.run();
+    assert_eq!(
+        h.state().io.recorded_steps(),
+        1 + 1 + 4,
+        "steady, the transient start, four steps"
+    );
+    // Another scene (a new model, revisions from 0 again) is logged too.
+    h.state_mut()
+        .push(Command::LoadScene(scene_file("teach_sand.toml")));
+    h.run();
     let n = h.state().io.recorded_steps();
-    assert_eq!(n, 1 + 1 + 4, "steady, the transient start, four steps");
+    assert_eq!(n, 7);
     let _ = h.get_by_label(&format!("stop recording ({n})"));
     h.state_mut().io.push(IoCommand::StopRecording);
     h.run();
@@ -425,7 +434,7 @@ fn a_recording_started_in_the_gui_logs_every_solution_shown() {
         app.io
             .status
             .as_deref()
-            .is_some_and(|s| s.contains("recorded 6 solutions")),
+            .is_some_and(|s| s.contains("recorded 7 solutions")),
         "{:?}",
         app.io.status
     );
@@ -449,7 +458,17 @@ fn a_recording_started_in_the_gui_logs_every_solution_shown() {
     assert_eq!(speed.len(), n);
     let last = speed.last().expect("values").1;
     close(last, h.state().sim.solution.speed(), "last speed");
-    assert!(back.texts(paths::INFO_SCENE)[0].contains("M113"));
+    // The static part was logged again for the new scene's model.
+    assert_eq!(back.static_rows(paths::GROUND_PLANE), 2);
+    let texts = back.texts(paths::INFO_SCENE);
+    assert!(
+        texts.first().is_some_and(|t| t.contains("M113")),
+        "{texts:?}"
+    );
+    assert!(
+        texts.last().is_some_and(|t| t.contains("sand")),
+        "{texts:?}"
+    );
 }
 
 #[test]
@@ -581,4 +600,24 @@ fn a_radius_scene_keeps_its_radius_until_the_model_or_the_controls_change() {
     close(a, c, "left");
     close(b, d, "right");
     same_solution(&back.solution, &h.state().sim.solution);
+}
+
+#[test]
+fn another_scene_or_a_reloaded_one_is_drawn_anew() {
+    let mut h = harness();
+    h.run();
+    let d0 = h.state_mut().draw_list();
+    h.state_mut()
+        .push(Command::LoadScene(scene_file("teach_sand.toml")));
+    h.run();
+    let d1 = h.state_mut().draw_list();
+    assert!(
+        !std::sync::Arc::ptr_eq(&d0, &d1),
+        "the new scene's draw list (revision {})",
+        h.state().sim.revision
+    );
+    h.state_mut().io.push(IoCommand::ReloadScene);
+    h.run();
+    let d2 = h.state_mut().draw_list();
+    assert!(!std::sync::Arc::ptr_eq(&d1, &d2), "the reloaded scene's");
 }

@@ -54,6 +54,7 @@ struct Recording {
     rec: crate::record::live::LiveRecorder,
     path: PathBuf,
     revision: u64,
+    scene: PathBuf,
 }
 
 /// File state of the sandbox (not simulation).
@@ -278,6 +279,18 @@ pub fn write_png(path: &Path, image: &egui::ColorImage) -> Result<(), String> {
     writer.finish().map_err(|e| err(&e))
 }
 
+/// What a session recording says about the setup: the scene's name and description and
+/// the current setup as scene text.
+#[cfg(feature = "record")]
+fn about(sim: &Sim) -> crate::record::About {
+    crate::record::About {
+        name: sim.scene_name.clone(),
+        description: sim.scene.spec.description.clone().unwrap_or_default(),
+        scene_toml: scene_file::text_of(sim, &sim.scene_path).unwrap_or_default(),
+        command: format!("tracksteer sandbox {}", sim.scene_path.display()),
+    }
+}
+
 impl App {
     /// Runs the queued file requests, follows the scene file, logs to a running recording,
     /// collects screenshots and keeps the charts' data current (called by `run_logic`).
@@ -432,19 +445,14 @@ impl App {
         if self.io.recording.is_some() {
             self.stop_recording();
         }
-        let about = crate::record::About {
-            name: self.sim.scene_name.clone(),
-            description: self.sim.scene.spec.description.clone().unwrap_or_default(),
-            scene_toml: scene_file::text_of(&self.sim, &self.sim.scene_path.clone())
-                .unwrap_or_default(),
-            command: format!("tracksteer sandbox {}", self.sim.scene_path.display()),
-        };
+        let about = about(&self.sim);
         match crate::record::live::LiveRecorder::create(&path, &self.sim.model, about) {
             Ok(rec) => {
                 self.io.recording = Some(Recording {
                     rec,
                     path: path.clone(),
                     revision: self.sim.revision.wrapping_sub(1),
+                    scene: self.sim.scene_path.clone(),
                 });
                 self.io.status = Some(format!("recording to {}", path.display()));
                 self.log_recording();
@@ -490,17 +498,23 @@ impl App {
         let Some(r) = &mut self.io.recording else {
             return;
         };
-        if r.revision == self.sim.revision {
-            return;
-        }
         let (m, n) = (r.rec.model(), &self.sim.model);
         let changed = m.vehicle != n.vehicle
             || m.soil != n.soil
             || m.ground != n.ground
             || m.options != n.options;
+        // A loaded scene is a new `Sim` whose revisions count from 0 again.
+        if r.revision == self.sim.revision && !changed && r.scene == self.sim.scene_path {
+            return;
+        }
+        r.scene.clone_from(&self.sim.scene_path);
         let transient = self.sim.mode == super::command::Mode::Transient;
-        let res = if changed { r.rec.set_model(n) } else { Ok(()) }
-            .and_then(|()| r.rec.log(&self.sim.solution, transient));
+        let res = if changed {
+            r.rec.set_model(n, about(&self.sim))
+        } else {
+            Ok(())
+        }
+        .and_then(|()| r.rec.log(&self.sim.solution, transient));
         r.revision = self.sim.revision;
         if let Err(e) = res {
             let path = r.path.display().to_string();

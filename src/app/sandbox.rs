@@ -88,6 +88,8 @@ impl App {
             self.sim.apply(c);
             if switches_camera || self.sim.scene_path != scene_before {
                 self.reset_camera();
+                // A new `Sim` counts revisions from 0 again: the cached drawing is stale.
+                self.draw = None;
             }
         }
         let dt = f64::from(ctx.input(|i| i.unstable_dt));

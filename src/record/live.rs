@@ -65,13 +65,15 @@ impl LiveRecorder {
         &self.model
     }
 
-    /// Switches to a changed model (ground, vehicle, soil): the static part is logged again
-    /// (static data is replaced, so the viewer shows the last model's ground and hull).
+    /// Switches to a changed model (ground, vehicle, soil) described by `about`: the static
+    /// part is logged again (static data is replaced, so the viewer shows the last model's
+    /// ground, hull and scene text).
     ///
     /// # Errors
     /// [`RecordError::Log`] when the stream refuses data.
-    pub fn set_model(&mut self, model: &Model) -> Result<(), RecordError> {
+    pub fn set_model(&mut self, model: &Model, about: About) -> Result<(), RecordError> {
         self.model = model.clone();
+        self.about = about;
         self.look = Look::for_model(model);
         log::statics(
             &self.rec,
