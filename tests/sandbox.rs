@@ -10,9 +10,9 @@
 use std::path::PathBuf;
 
 use egui::accesskit::Role;
+use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use egui_kittest::wgpu::{WgpuTestRenderer, create_render_state, default_wgpu_setup};
-use egui_kittest::{Harness, SnapshotOptions};
 use tracksteer::app::{App, Command, Control, Convergence, Mode, Sim, find_scenes};
 use tracksteer::model::Turn;
 use tracksteer::render::egui_view::ViewResources;
@@ -199,6 +199,9 @@ fn a_steady_state_that_does_not_converge_shows_a_banner_and_the_best_state() {
     h.render().expect("renders");
 }
 
+// The reference is of the default build: without the recorder the file row reads
+// differently.
+#[cfg(feature = "record")]
 #[test]
 fn the_default_layout_matches_its_snapshot() {
     // The built-in scene in steady mode at 1280 x 720: no time, rate or frame-time text is
@@ -207,7 +210,7 @@ fn the_default_layout_matches_its_snapshot() {
     // edges of the 3D view), not a moved panel or a changed number.
     let mut h = harness();
     h.run();
-    let options = SnapshotOptions::new()
+    let options = egui_kittest::SnapshotOptions::new()
         .threshold(1.0)
         .max_failed_pixels(1500);
     if let Err(e) = h.try_snapshot_options("default_layout", &options) {

@@ -621,3 +621,28 @@ fn another_scene_or_a_reloaded_one_is_drawn_anew() {
     let d2 = h.state_mut().draw_list();
     assert!(!std::sync::Arc::ptr_eq(&d1, &d2), "the reloaded scene's");
 }
+
+#[cfg(not(feature = "record"))]
+#[test]
+fn without_the_recorder_the_record_button_says_so() {
+    let dir = scratch("no-record");
+    let path = dir.join("session.rrd");
+    let mut h = harness();
+    h.run();
+    let _ = h.get_by_label("(no recorder in this build)");
+    h.state_mut()
+        .io
+        .push(IoCommand::StartRecording(path.clone()));
+    h.run();
+    let app = h.state();
+    assert!(app.io.recording().is_none());
+    assert!(
+        app.sim
+            .warnings
+            .iter()
+            .any(|w| w.contains("feature `record`")),
+        "{:?}",
+        app.sim.warnings
+    );
+    assert!(!path.exists());
+}
