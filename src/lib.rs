@@ -34,6 +34,7 @@
 #[cfg(feature = "gui")]
 pub mod app;
 pub mod calibrate;
+pub mod figure;
 pub mod model;
 pub mod overlay;
 pub mod presets;

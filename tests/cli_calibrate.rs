@@ -330,3 +330,83 @@ fn fourier_fit_table_and_bad_csv() {
         &["speeds_140.csv", "unknowns"],
     );
 }
+
+/// `fit-soil --rrd`: the envelope and curves as series on their timelines, their pictures,
+/// the fit's text; the A1 line starts at the fitted cohesion.
+#[cfg(feature = "record")]
+#[test]
+fn fit_soil_writes_its_figures_to_a_recording() {
+    use tracksteer::record::readback::Readback;
+    let dir = temp("soil-rrd");
+    let rrd = dir.join("fit.rrd");
+    let _ = std::fs::remove_file(&rrd);
+    let out = run(&[
+        "fit-soil",
+        &shear_csv(),
+        "--json",
+        "--rrd",
+        rrd.to_str().expect("utf8"),
+    ]);
+    let v = json(&out);
+    assert_eq!(v["recording"], rrd.display().to_string());
+    let r = Readback::from_file(&rrd).expect("the recording reads back");
+    let slow = r.scalars("figures/envelope/slow_tests", "normal_stress_mpsi");
+    assert_eq!(slow.len(), 8, "{:?}", r.entities());
+    assert!(slow.iter().all(|&(x, y)| x > 0 && y > 0.0));
+    let a1 = r.scalars("figures/envelope/a1_static", "normal_stress_mpsi");
+    assert_eq!(a1.len(), 101);
+    let cohesion = f(&v, "slow_envelope.cohesion") / PSI;
+    assert_eq!(a1[0].0, 0);
+    assert!(
+        (a1[0].1 - cohesion).abs() < 1e-9 * cohesion.max(1.0),
+        "{a1:?}"
+    );
+    // Strength grows with normal stress along A1.
+    assert!(a1.windows(2).all(|w| w[1].1 > w[0].1));
+    let curves: usize = r
+        .entities()
+        .iter()
+        .filter(|e| e.contains("figures/curves/") && e.contains("test"))
+        .map(|e| r.rows(e, "deformation_mil"))
+        .sum();
+    assert!(curves > 0, "{:?}", r.entities());
+    for e in ["images/envelope", "images/curves"] {
+        assert_eq!(r.static_rows(e), 1, "{e}");
+    }
+    let fit = r.texts("notes/fit").concat();
+    assert!(fit.contains("Lambda") && fit.contains("psi"), "{fit}");
+    assert!(r.texts("notes/soil_section").concat().contains("[soil]"));
+}
+
+/// `fourier-fit --rrd`: measured and filtered speeds on the `time` timeline and the
+/// coefficient table.
+#[cfg(feature = "record")]
+#[test]
+fn fourier_fit_writes_its_figure_to_a_recording() {
+    use tracksteer::record::readback::Readback;
+    let dir = temp("drive-rrd");
+    let rrd = dir.join("t140.rrd");
+    let _ = std::fs::remove_file(&rrd);
+    let out = run(&[
+        "fourier-fit",
+        &speeds_csv(),
+        "--json",
+        "--rrd",
+        rrd.to_str().expect("utf8"),
+    ]);
+    let v = json(&out);
+    let samples = usize::try_from(v["samples"].as_u64().expect("samples")).expect("fits");
+    let r = Readback::from_file(&rrd).expect("the recording reads back");
+    for side in ["left", "right"] {
+        let m = r.scalars(&format!("figures/speeds/{side}_measured"), "time");
+        assert_eq!(m.len(), samples, "{side}: {:?}", r.entities());
+        let fl = r.scalars(&format!("figures/speeds/{side}_filtered"), "time");
+        assert!(fl.len() >= 500, "{side}");
+        // The filtered history stays near the measured one on average (speeds in ft/s).
+        let mean = |s: &[(i64, f64)]| s.iter().map(|p| p.1).sum::<f64>() / s.len() as f64;
+        assert!((mean(&m) - mean(&fl)).abs() < 0.5, "{side}");
+    }
+    let t = r.texts("notes/coefficients").concat();
+    assert!(t.contains("| 21 |"), "{t}");
+    assert_eq!(r.static_rows("images/speeds"), 1);
+}

@@ -17,7 +17,8 @@ use tracksteer::units::{Dimension, IN, PSI};
 use super::Outcome;
 use super::args;
 use super::output::{num, opt, sig};
-use super::plot::{self, Plot, Series, Style};
+use super::plot::{self, Figure, Series, Style};
+use tracksteer::figure::XAxis;
 
 /// Options of `fit-soil`.
 #[derive(Debug, clap::Args)]
@@ -33,6 +34,9 @@ pub struct Args {
     /// Write PREFIX_envelope.png (and PREFIX_curves.png with fast-test curves).
     #[arg(long, value_name = "PREFIX")]
     pub plot: Option<PathBuf>,
+    /// Write the figures, their data and the fitted constants to a Rerun recording.
+    #[arg(long, value_name = "FILE.rrd")]
+    pub rrd: Option<PathBuf>,
     /// Ground contact pressure of the vehicle, where G is read.
     #[arg(long, default_value = "5.71 psi", value_name = "P")]
     pub ground_pressure: String,
@@ -208,9 +212,11 @@ fn toml_string(s: &str) -> String {
     toml::Value::String(s.to_owned()).to_string()
 }
 
-fn plots(prefix: &Path, fit: &SoilFit, tests: &[ShearTest]) -> Result<Vec<PathBuf>> {
+/// The figures a user looks at: the failure envelopes with the tests, and the fast tests'
+/// stress-deformation curves with Eq. A4 (when the file has curves).
+fn figures(fit: &SoilFit, tests: &[ShearTest]) -> Vec<Figure> {
     let soil = fit.soil();
-    let mut written = Vec::new();
+    let mut figs = Vec::new();
     let smax = tests.iter().fold(0.0f64, |m, t| m.max(t.sigma)) * 1.1;
     let grid: Vec<f64> = (0..=100).map(|k| smax * f64::from(k) / 100.0).collect();
     let pts = |rate: Rate| -> Vec<(f64, f64)> {
@@ -232,60 +238,93 @@ fn plots(prefix: &Path, fit: &SoilFit, tests: &[ShearTest]) -> Result<Vec<PathBu
             .map(|&s| (s / PSI, strength(&soil, s, w) / PSI))
             .collect()
     };
-    let env = Plot {
-        title: "Failure envelopes: direct-shear tests and the fitted A1 / A2",
-        x_label: "normal stress (psi)",
-        y_label: "shear strength (psi)",
+    let env = Figure {
+        slug: "envelope".into(),
+        title: "Failure envelopes: direct-shear tests and the fitted A1 / A2".into(),
+        x_label: "normal stress (psi)".into(),
+        y_label: "shear strength (psi)".into(),
+        x_axis: XAxis::Sequence {
+            name: "normal_stress_mpsi",
+            per_unit: 1000.0,
+        },
         series: vec![
             Series {
                 name: "slow tests".into(),
+                legend: true,
                 points: pts(Rate::Slow),
                 style: Style::Points,
                 color: 0,
             },
             Series {
                 name: "fast tests".into(),
+                legend: true,
                 points: pts(Rate::Fast),
                 style: Style::Points,
                 color: 1,
             },
             Series {
                 name: "A1 (static)".into(),
+                legend: true,
                 points: model(0.0),
                 style: Style::Line,
                 color: 0,
             },
             Series {
                 name: format!("A2 at {} in/s", sig(v_fast / IN)),
+                legend: true,
                 points: model(v_fast),
                 style: Style::Line,
                 color: 1,
             },
         ],
     };
-    let p = prefix.with_file_name(format!("{}_envelope.png", stem(prefix)));
-    plot::draw(&p, &env)?;
-    written.push(p);
-    let mut series = Vec::new();
-    for (k, t) in tests
+    figs.push(env);
+    // Replicate tests (same normal stress and rate) share a colour, a series and a line.
+    let mut groups: Vec<(f64, f64, Vec<&ShearTest>)> = Vec::new();
+    for t in tests
         .iter()
         .filter(|t| t.rate == Rate::Fast && !t.curve.is_empty())
-        .enumerate()
     {
-        let dmax = t.curve.iter().fold(0.0f64, |m, p| m.max(p.0));
-        let tm = strength(&soil, t.sigma, t.velocity.unwrap_or(v_fast));
+        let v = t.velocity.unwrap_or(v_fast);
+        let same = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(b.abs());
+        match groups
+            .iter_mut()
+            .find(|g| same(g.0, t.sigma) && same(g.1, v))
+        {
+            Some(g) => g.2.push(t),
+            None => groups.push((t.sigma, v, vec![t])),
+        }
+    }
+    let mut series = Vec::new();
+    for (k, (sigma, v, group)) in groups.iter().enumerate() {
+        let dmax = group
+            .iter()
+            .flat_map(|t| t.curve.iter())
+            .fold(0.0f64, |m, p| m.max(p.0));
+        let tm = strength(&soil, *sigma, *v);
+        let n = group.len();
         series.push(Series {
-            name: format!("test at {} psi", sig(t.sigma / PSI)),
-            points: t.curve.iter().map(|&(d, s)| (d / IN, s / PSI)).collect(),
+            name: format!(
+                "{} at {} psi, {} in/s",
+                if n == 1 {
+                    "test".to_owned()
+                } else {
+                    format!("{n} tests")
+                },
+                sig(sigma / PSI),
+                sig(v / IN)
+            ),
+            legend: true,
+            points: group
+                .iter()
+                .flat_map(|t| t.curve.iter().map(|&(d, s)| (d / IN, s / PSI)))
+                .collect(),
             style: Style::Points,
             color: k,
         });
         series.push(Series {
-            name: if k == 0 {
-                "A4 with the fitted constants".into()
-            } else {
-                String::new()
-            },
+            name: format!("A4 at {} psi, {} in/s", sig(sigma / PSI), sig(v / IN)),
+            legend: k == 0,
             points: (0..=80)
                 .map(|j| {
                     let d = dmax * f64::from(j) / 80.0;
@@ -297,14 +336,38 @@ fn plots(prefix: &Path, fit: &SoilFit, tests: &[ShearTest]) -> Result<Vec<PathBu
         });
     }
     if !series.is_empty() {
-        let curves = Plot {
-            title: "Fast tests: stress-deformation curves and A4",
-            x_label: "deformation (in)",
-            y_label: "shear stress (psi)",
+        figs.push(Figure {
+            slug: "curves".into(),
+            title: "Fast tests: stress-deformation curves and A4".into(),
+            x_label: "deformation (in)".into(),
+            y_label: "shear stress (psi)".into(),
+            x_axis: XAxis::Sequence {
+                name: "deformation_mil",
+                per_unit: 1000.0,
+            },
             series,
-        };
-        let p = prefix.with_file_name(format!("{}_curves.png", stem(prefix)));
-        plot::draw(&p, &curves)?;
+        });
+    }
+    figs
+}
+
+/// A note for the recording when its figures run along different timelines.
+fn lambda_timeline_note(figs: &[Figure]) -> Option<String> {
+    (figs.len() > 1).then(|| {
+        "The envelope runs along the timeline `normal_stress_mpsi` (normal stress in \
+         thousandths of a psi), the fast-test curves along `deformation_mil` (deformation in \
+         thousandths of an inch): choose the timeline in the time panel to see each plot. \
+         The pictures show both."
+            .to_owned()
+    })
+}
+
+/// Writes each figure as PREFIX_<slug>.png.
+pub fn write_pngs(prefix: &Path, figs: &[Figure]) -> Result<Vec<PathBuf>> {
+    let mut written = Vec::new();
+    for f in figs {
+        let p = prefix.with_file_name(format!("{}_{}.png", stem(prefix), f.slug));
+        plot::draw(&p, f)?;
         written.push(p);
     }
     Ok(written)
@@ -338,10 +401,25 @@ pub fn run(a: &Args) -> Result<Outcome> {
         std::fs::write(out, soil_toml(&fit, &a.tests, a.name.as_deref()))
             .with_context(|| format!("cannot write {}", out.display()))?;
     }
+    let figs = figures(&fit, &tests);
     let written = match &a.plot {
-        Some(prefix) => plots(prefix, &fit, &tests)?,
+        Some(prefix) => write_pngs(prefix, &figs)?,
         None => Vec::new(),
     };
+    if let Some(rrd) = &a.rrd {
+        let mut notes = vec![("fit", format!("```\n{}```", table(&fit, &tests)))];
+        if let Some(note) = lambda_timeline_note(&figs) {
+            notes.push(("timelines", note));
+        }
+        notes.push((
+            "soil section",
+            format!(
+                "```toml\n{}```",
+                soil_toml(&fit, &a.tests, a.name.as_deref())
+            ),
+        ));
+        plot::write_rrd(rrd, &figs, &notes)?;
+    }
     if a.json {
         let mut v = to_json(&fit, &tests, &a.tests);
         v["plots"] = json!(
@@ -350,11 +428,15 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 .map(|p| p.display().to_string())
                 .collect::<Vec<_>>()
         );
+        v["recording"] = json!(a.rrd.as_ref().map(|p| p.display().to_string()));
         println!("{}", serde_json::to_string_pretty(&v)?);
     } else {
         print!("{}", table(&fit, &tests));
         for p in &written {
             println!("plot: {}", p.display());
+        }
+        if let Some(p) = &a.rrd {
+            println!("recording: {}", p.display());
         }
     }
     Ok(Outcome::Done)

@@ -15,7 +15,8 @@ use super::Outcome;
 use super::args;
 use super::fit_soil::stem;
 use super::output::{num, sig};
-use super::plot::{self, Plot, Series, Style};
+use super::plot::{self, Figure, Series, Style};
+use tracksteer::figure::XAxis;
 
 /// Options of `fourier-fit`.
 #[derive(Debug, clap::Args)]
@@ -39,6 +40,9 @@ pub struct Args {
     /// Write PREFIX_speeds.png (measured and filtered speeds).
     #[arg(long, value_name = "PREFIX")]
     pub plot: Option<PathBuf>,
+    /// Write the figure, its data and the coefficient table to a Rerun recording.
+    #[arg(long, value_name = "FILE.rrd")]
+    pub rrd: Option<PathBuf>,
     /// JSON on stdout, SI units (the table in --units).
     #[arg(long)]
     pub json: bool,
@@ -125,14 +129,38 @@ pub fn run(a: &Args) -> Result<Outcome> {
             a.terms,
         )?;
     }
+    let fig = figure(&s.times, &s.left, &s.right, &left, &right, u, &a.units);
     let plots = match &a.plot {
         Some(prefix) => {
             let p = prefix.with_file_name(format!("{}_speeds.png", stem(prefix)));
-            draw(&p, &s.times, &s.left, &s.right, &left, &right, u, &a.units)?;
+            plot::draw(&p, &fig)?;
             vec![p]
         }
         None => Vec::new(),
     };
+    if let Some(rrd) = &a.rrd {
+        let text: String = rows
+            .iter()
+            .map(|r| {
+                format!(
+                    "| {} | {} | {} | {} | {} |\n",
+                    r[0],
+                    sig(r[1]),
+                    sig(r[2]),
+                    sig(r[3]),
+                    sig(r[4])
+                )
+            })
+            .collect();
+        let table = format!(
+            "Eq. 1, {} terms, T_t = {} s, outer track {side}; A_1 in {u_name}, A_i and B_i in its length.\n\n| i | outer A | outer B | inner A | inner B |\n|---|---|---|---|---|\n{text}\nCrossings of the two tracks: measured {n_measured}, filtered {}.",
+            a.terms,
+            sig(left.series.period),
+            filtered.len(),
+            u_name = a.units,
+        );
+        plot::write_rrd(rrd, std::slice::from_ref(&fig), &[("coefficients", table)])?;
+    }
     if a.json {
         let v = json!({
             "file": a.speeds.display().to_string(),
@@ -142,6 +170,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
             "table": rows.iter().map(|r| json!({"i": r[0], "outer_A": r[1], "outer_B": r[2], "inner_A": r[3], "inner_B": r[4]})).collect::<Vec<_>>(),
             "crossings": {"measured": n_measured, "filtered": filtered.len(), "filtered_times": filtered},
             "plots": plots.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
+            "recording": a.rrd.as_ref().map(|p| p.display().to_string()),
         });
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(Outcome::Done);
@@ -195,6 +224,9 @@ pub fn run(a: &Args) -> Result<Outcome> {
     );
     for p in &plots {
         let _ = writeln!(o, "plot: {}", p.display());
+    }
+    if let Some(p) = &a.rrd {
+        let _ = writeln!(o, "recording: {}", p.display());
     }
     print!("{o}");
     Ok(Outcome::Done)
@@ -254,8 +286,7 @@ fn write_drive(
 }
 
 #[allow(clippy::too_many_arguments)]
-fn draw(
-    path: &Path,
+fn figure(
     t: &[f64],
     left: &[f64],
     right: &[f64],
@@ -263,7 +294,7 @@ fn draw(
     fr: &FourierFit,
     u: f64,
     units: &str,
-) -> Result<()> {
+) -> Figure {
     let n = (t.len() * 4).clamp(500, 20_000);
     let (t0, t1) = (t[0], t[t.len() - 1]);
     #[allow(clippy::cast_precision_loss)]
@@ -277,36 +308,41 @@ fn draw(
     };
     let pts = |v: &[f64]| t.iter().zip(v).map(|(&a, &b)| (a, b / u)).collect();
     let y = format!("track speed ({units})");
-    let plot = Plot {
-        title: "Track speeds: measured and Fourier-filtered (Eq. 1)",
-        x_label: "time (s)",
-        y_label: &y,
+    Figure {
+        slug: "speeds".into(),
+        title: "Track speeds: measured and Fourier-filtered (Eq. 1)".into(),
+        x_label: "time (s)".into(),
+        y_label: y,
+        x_axis: XAxis::Seconds,
         series: vec![
             Series {
                 name: "left, measured".into(),
+                legend: true,
                 points: pts(left),
                 style: Style::Points,
                 color: 0,
             },
             Series {
                 name: "right, measured".into(),
+                legend: true,
                 points: pts(right),
                 style: Style::Points,
                 color: 1,
             },
             Series {
                 name: "left, filtered".into(),
+                legend: true,
                 points: line(fl),
                 style: Style::Line,
                 color: 2,
             },
             Series {
                 name: "right, filtered".into(),
+                legend: true,
                 points: line(fr),
                 style: Style::Line,
                 color: 3,
             },
         ],
-    };
-    plot::draw(path, &plot)
+    }
 }

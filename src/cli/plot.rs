@@ -10,40 +10,7 @@ use std::sync::OnceLock;
 use anyhow::{Result, anyhow};
 use plotters::prelude::*;
 
-/// How a series is drawn.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Style {
-    /// Markers only (measurements).
-    Points,
-    /// A line (models, filtered histories).
-    Line,
-}
-
-/// One named series of `(x, y)` in plot units.
-#[derive(Clone, Debug)]
-pub struct Series {
-    /// Legend text (none if empty).
-    pub name: String,
-    /// Points.
-    pub points: Vec<(f64, f64)>,
-    /// Points or line.
-    pub style: Style,
-    /// Colour index (0..7).
-    pub color: usize,
-}
-
-/// A whole plot.
-#[derive(Clone, Debug)]
-pub struct Plot<'a> {
-    /// Title.
-    pub title: &'a str,
-    /// X axis label.
-    pub x_label: &'a str,
-    /// Y axis label.
-    pub y_label: &'a str,
-    /// The series.
-    pub series: Vec<Series>,
-}
+pub use tracksteer::figure::{Figure, Series, Style};
 
 const FONT_PATHS: [&str; 4] = [
     "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
@@ -74,17 +41,8 @@ fn font() -> bool {
 }
 
 fn palette(k: usize) -> RGBColor {
-    const C: [RGBColor; 8] = [
-        RGBColor(31, 119, 180),
-        RGBColor(214, 39, 40),
-        RGBColor(44, 160, 44),
-        RGBColor(255, 127, 14),
-        RGBColor(148, 103, 189),
-        RGBColor(140, 86, 75),
-        RGBColor(227, 119, 194),
-        RGBColor(23, 190, 207),
-    ];
-    C[k % C.len()]
+    let [r, g, b] = tracksteer::figure::palette(k);
+    RGBColor(r, g, b)
 }
 
 fn range(series: &[Series], f: impl Fn(&(f64, f64)) -> f64) -> (f64, f64) {
@@ -106,7 +64,7 @@ fn range(series: &[Series], f: impl Fn(&(f64, f64)) -> f64) -> (f64, f64) {
 ///
 /// # Errors
 /// The file cannot be written or the drawing fails.
-pub fn draw(path: &Path, plot: &Plot<'_>) -> Result<()> {
+pub fn draw(path: &Path, plot: &Figure) -> Result<()> {
     let err = |e: &dyn std::fmt::Display| anyhow!("plot {}: {e}", path.display());
     let labels = font();
     let root = BitMapBackend::new(path, (900, 600)).into_drawing_area();
@@ -117,7 +75,7 @@ pub fn draw(path: &Path, plot: &Plot<'_>) -> Result<()> {
     builder.margin(15);
     if labels {
         builder
-            .caption(plot.title, ("sans-serif", 22))
+            .caption(plot.title.as_str(), ("sans-serif", 22))
             .x_label_area_size(45)
             .y_label_area_size(70);
     }
@@ -126,8 +84,8 @@ pub fn draw(path: &Path, plot: &Plot<'_>) -> Result<()> {
         .map_err(|e| err(&e))?;
     let mut mesh = chart.configure_mesh();
     if labels {
-        mesh.x_desc(plot.x_label)
-            .y_desc(plot.y_label)
+        mesh.x_desc(plot.x_label.as_str())
+            .y_desc(plot.y_label.as_str())
             .label_style(("sans-serif", 15));
     } else {
         mesh.x_labels(0).y_labels(0);
@@ -146,7 +104,7 @@ pub fn draw(path: &Path, plot: &Plot<'_>) -> Result<()> {
                 .draw_series(s.points.iter().map(|&p| Circle::new(p, 3, color.filled())))
                 .map_err(|e| err(&e))?,
         };
-        if labels && !s.name.is_empty() {
+        if labels && s.legend && !s.name.is_empty() {
             drawn.label(s.name.clone()).legend(move |(x, y)| {
                 PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(3))
             });
@@ -164,4 +122,45 @@ pub fn draw(path: &Path, plot: &Plot<'_>) -> Result<()> {
     }
     root.present().map_err(|e| err(&e))?;
     Ok(())
+}
+
+/// `plot` as PNG bytes (drawn through a temporary file, which is removed).
+///
+/// # Errors
+/// The temporary file cannot be written or read.
+#[cfg(feature = "record")]
+pub fn png_bytes(plot: &Figure) -> Result<Vec<u8>> {
+    let path = std::env::temp_dir().join(format!(
+        "tracksteer-{}-{}.png",
+        std::process::id(),
+        plot.slug
+    ));
+    draw(&path, plot)?;
+    let bytes = std::fs::read(&path);
+    let _ = std::fs::remove_file(&path);
+    Ok(bytes?)
+}
+
+/// Writes `figs` (their series, their PNG pictures) and the markdown `notes` to the Rerun
+/// recording `path`; the number of points logged. Without the `record` feature, an error
+/// that says so.
+///
+/// # Errors
+/// The recording cannot be written, or this build cannot write recordings.
+pub fn write_rrd(path: &Path, figs: &[Figure], notes: &[(&str, String)]) -> Result<usize> {
+    #[cfg(feature = "record")]
+    {
+        let pictures = figs.iter().map(png_bytes).collect::<Result<Vec<_>>>()?;
+        Ok(tracksteer::record::figures::write(
+            path, figs, &pictures, notes,
+        )?)
+    }
+    #[cfg(not(feature = "record"))]
+    {
+        let _ = (figs, notes);
+        Err(anyhow!(
+            "--rrd {}: this build has no `record` feature (rebuild with the default features); --plot writes the figures as PNG",
+            path.display()
+        ))
+    }
 }

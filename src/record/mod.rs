@@ -11,6 +11,7 @@
 //! prefix.
 
 pub mod blueprint;
+pub mod figures;
 mod log;
 pub mod paths;
 pub mod plots;
