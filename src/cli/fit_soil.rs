@@ -429,14 +429,14 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 .collect::<Vec<_>>()
         );
         v["recording"] = json!(a.rrd.as_ref().map(|p| p.display().to_string()));
-        println!("{}", serde_json::to_string_pretty(&v)?);
+        outln!("{}", serde_json::to_string_pretty(&v)?);
     } else {
-        print!("{}", table(&fit, &tests));
+        out!("{}", table(&fit, &tests));
         for p in &written {
-            println!("plot: {}", p.display());
+            outln!("plot: {}", p.display());
         }
         if let Some(p) = &a.rrd {
-            println!("recording: {}", p.display());
+            outln!("recording: {}", p.display());
         }
     }
     Ok(Outcome::Done)

@@ -172,7 +172,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
             "plots": plots.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
             "recording": a.rrd.as_ref().map(|p| p.display().to_string()),
         });
-        println!("{}", serde_json::to_string_pretty(&v)?);
+        outln!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(Outcome::Done);
     }
     let mut o = String::new();
@@ -228,7 +228,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
     if let Some(p) = &a.rrd {
         let _ = writeln!(o, "recording: {}", p.display());
     }
-    print!("{o}");
+    out!("{o}");
     Ok(Outcome::Done)
 }
 

@@ -319,11 +319,11 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 "turn": turn.as_str(),
                 "limits": rows.iter().map(|r| row_json(&c.model, power, r)).collect::<Vec<_>>(),
             });
-            println!("{}", serde_json::to_string_pretty(&out)?);
+            outln!("{}", serde_json::to_string_pretty(&out)?);
         }
         Format::Csv => {
             let v: Vec<Value> = rows.iter().map(|r| row_csv(&c.model, power, r)).collect();
-            print!(
+            out!(
                 "{}",
                 output::csv(
                     &v,
@@ -338,14 +338,14 @@ pub fn run(a: &Args) -> Result<Outcome> {
             );
         }
         Format::Human(sys) => {
-            println!("{}", scene.spec.name);
-            println!(
+            outln!("{}", scene.spec.name);
+            outln!(
                 "speed limits, turning {}, power available {}",
                 turn.as_str(),
                 show(power, Dimension::Power, sys)
             );
-            println!();
-            print!("{}", table(&c.model, power, &rows, sys));
+            outln!();
+            out!("{}", table(&c.model, power, &rows, sys));
         }
     }
     let all_ok = rows

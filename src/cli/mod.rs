@@ -1,5 +1,20 @@
 //! The command-line tool: one file per command; exit codes 0 success, 2 bad input,
 //! 3 no converged solution (the best state is still printed on stdout).
+//!
+//! Commands print through [`outln!`] and [`out!`], which end the process quietly (exit 0)
+//! when the reader closes stdout (`tracksteer limit scene.toml | head`), where `println!`
+//! would panic.
+
+/// `println!` that stops quietly when stdout is closed.
+macro_rules! outln {
+    () => { $crate::cli::emit(format_args!(""), true) };
+    ($($t:tt)*) => { $crate::cli::emit(format_args!($($t)*), true) };
+}
+
+/// `print!` that stops quietly when stdout is closed.
+macro_rules! out {
+    ($($t:tt)*) => { $crate::cli::emit(format_args!($($t)*), false) };
+}
 
 mod args;
 mod fit_soil;
@@ -18,7 +33,24 @@ mod sandbox;
 mod simulate;
 mod steady;
 
+use std::io::Write as _;
 use std::process::ExitCode;
+
+/// Writes `args` (and a newline) to stdout; a closed pipe ends the process with success,
+/// any other write error with exit code 1 and a message.
+pub fn emit(args: std::fmt::Arguments<'_>, newline: bool) {
+    let mut o = std::io::stdout().lock();
+    let r = o
+        .write_fmt(args)
+        .and_then(|()| if newline { o.write_all(b"\n") } else { Ok(()) });
+    if let Err(e) = r {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("error: cannot write to stdout: {e}");
+        std::process::exit(1);
+    }
+}
 
 use clap::{Parser, Subcommand};
 

@@ -73,7 +73,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
     match a.common.format() {
         Format::Json => {
             let out = json!({"scene": scene.spec.name, "speed": speed, "turn": turn.as_str(), "points": rows});
-            println!("{}", serde_json::to_string_pretty(&out)?);
+            outln!("{}", serde_json::to_string_pretty(&out)?);
         }
         Format::Csv => {
             // The headline columns only; --json has everything.
@@ -105,20 +105,25 @@ pub fn run(a: &Args) -> Result<Outcome> {
                     Value::Object(m)
                 })
                 .collect();
-            print!("{}", output::csv(&flat, &["ratio", "converged", "radius"]));
+            out!("{}", output::csv(&flat, &["ratio", "converged", "radius"]));
         }
         Format::Human(sys) => {
             use Dimension as D;
-            println!("{}", scene.spec.name);
-            println!(
+            outln!("{}", scene.spec.name);
+            outln!(
                 "radius against steering ratio at {}, turning {}",
                 show(speed, D::Speed, sys),
                 turn.as_str()
             );
-            println!();
-            println!(
+            outln!();
+            outln!(
                 "{:>8} {:>12} {:>12} {:>12} {:>10} {:>8}",
-                "ratio", "radius", "V outer", "V inner", "PT", "lat g"
+                "ratio",
+                "radius",
+                "V outer",
+                "V inner",
+                "PT",
+                "lat g"
             );
             for (ratio, res) in &results {
                 let (st, flag) = match res {
@@ -127,12 +132,12 @@ pub fn run(a: &Args) -> Result<Outcome> {
                     Err(SteadyError::Drive(_)) => (None, "out of range"),
                 };
                 let Some(st) = st else {
-                    println!("{:>8} {flag}", sig(*ratio));
+                    outln!("{:>8} {flag}", sig(*ratio));
                     continue;
                 };
                 let sol = &st.solution;
                 let o = sol.outer();
-                println!(
+                outln!(
                     "{:>8} {:>12} {:>12} {:>12} {:>10} {:>8}  {flag}",
                     sig(*ratio),
                     sol.radius().map_or("-".into(), |r| show(r, D::Length, sys)),

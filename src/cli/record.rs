@@ -107,7 +107,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
             let mut r = Recorder::new(rec, &c.model, Timeline::SimTime, &about)?;
             r.log(&sol)?;
             r.finish()?;
-            println!(
+            outln!(
                 "{}: the steady state{} ({})",
                 a.output.display(),
                 if converged {
@@ -180,7 +180,7 @@ fn transient(a: &Args, scene: &Scene, c: &Compiled, about: &About) -> Result<Out
             Outcome::NotConverged
         }
     };
-    println!(
+    outln!(
         "{}: {steps} steps of a transient run at {rate} Hz ({})",
         a.output.display(),
         file_size(&a.output)
@@ -211,7 +211,7 @@ fn sweep(a: &Args, c: &Compiled, about: &About) -> Result<Outcome> {
     run::record_sweep(&mut r, sweep, &limit, &opts, || pb.inc(1))?;
     pb.finish_and_clear();
     let steps = r.finish()?;
-    println!(
+    outln!(
         "{}: {steps} steady states up to the speed limit {:.3} m/s ({}) ({})",
         a.output.display(),
         limit.speed,

@@ -124,7 +124,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
     image
         .write_png(&a.output)
         .with_context(|| format!("cannot write {}", a.output.display()))?;
-    println!(
+    outln!(
         "wrote {} ({w}x{h}, t = {:.2} s, {})",
         a.output.display(),
         sol.time,

@@ -174,15 +174,15 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 "summary": summary_json(&summary),
                 "samples": samples.iter().map(|s| sample_json(&c.model, s)).collect::<Vec<_>>(),
             });
-            println!("{}", serde_json::to_string_pretty(&out)?);
+            outln!("{}", serde_json::to_string_pretty(&out)?);
         }
         Format::Csv => {
             let rows: Vec<Value> = samples.iter().map(|s| sample_json(&c.model, s)).collect();
-            print!("{}", output::csv(&rows, &["time", "x", "y", "psi"]));
+            out!("{}", output::csv(&rows, &["time", "x", "y", "psi"]));
         }
         Format::Human(sys) => {
-            println!("{}", scene.spec.name);
-            println!(
+            outln!("{}", scene.spec.name);
+            outln!(
                 "transient run of {} ({} samples at {} Hz){}",
                 show(duration, Dimension::Time, sys),
                 samples.len(),
@@ -190,10 +190,10 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 steps.map_or(String::new(), |(s, r)| format!(", {s} steps, {r} rejected"))
             );
             if let Some(e) = &error {
-                println!("NOT COMPLETED: {e}; summary of the samples before the failure:");
+                outln!("NOT COMPLETED: {e}; summary of the samples before the failure:");
             }
-            println!();
-            print!("{}", summary_table(&summary, samples.last(), sys));
+            outln!();
+            out!("{}", summary_table(&summary, samples.last(), sys));
         }
     }
     Ok(if completed {

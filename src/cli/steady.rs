@@ -173,11 +173,11 @@ pub fn run(a: &Args) -> Result<Outcome> {
             let mut m = output::steady_json(&c.model, &st);
             m.insert("scene".into(), json!(scene.spec.name));
             m.insert("drive".into(), drive_json(&d));
-            println!("{}", serde_json::to_string_pretty(&Value::Object(m))?);
+            outln!("{}", serde_json::to_string_pretty(&Value::Object(m))?);
         }
         Format::Csv => {
             let m = output::steady_json(&c.model, &st);
-            print!(
+            out!(
                 "{}",
                 output::csv(
                     &[Value::Object(m)],
@@ -186,11 +186,11 @@ pub fn run(a: &Args) -> Result<Outcome> {
             );
         }
         Format::Human(sys) => {
-            println!("{}", scene.spec.name);
-            println!("steady state, {}", describe(&d, sys));
-            print!("{}", output::steady_header(&st));
-            println!();
-            print!("{}", output::solution_table(&c.model, &st.solution, sys));
+            outln!("{}", scene.spec.name);
+            outln!("steady state, {}", describe(&d, sys));
+            out!("{}", output::steady_header(&st));
+            outln!();
+            out!("{}", output::solution_table(&c.model, &st.solution, sys));
         }
     }
     Ok(outcome)
