@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use crate::model::{TensionRule, Turn};
+use crate::model::{Options, Soil, TensionRule, Turn, Vehicle};
 
 /// How the steady turn (and the transient drive) is set.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -73,4 +73,13 @@ pub enum Command {
     LoadDefaultScene,
     /// Clear the warnings shown.
     DismissWarnings,
+    /// New soil constants (A1-A4), SI; validated, refused with the field and reason.
+    SetSoil(Soil),
+    /// New vehicle parameters, SI; validated, refused with the field and reason.
+    SetVehicle(Vehicle),
+    /// New solver options (MODEL.md sections 4 and 6); validated likewise.
+    SetOptions(Options),
+    /// Show a warning (input the panels could not read, e.g. typed text that is not a
+    /// number); nothing else changes.
+    Warn(String),
 }

@@ -10,19 +10,26 @@
 mod banner_ui;
 pub mod command;
 mod controls_ui;
+mod explain_ui;
+mod help_ui;
 pub mod history;
 mod info_ui;
 mod native;
 mod overlays_ui;
+pub mod param_ui;
 mod plots_ui;
 pub mod sandbox;
 mod scene_ui;
+mod soil_ui;
 pub mod sim;
 mod transport_ui;
 pub mod units_ui;
+mod vehicle_ui;
 mod view_ui;
 
 pub use banner_ui::not_converged_text;
+pub use explain_ui::EXPLAIN_TITLE;
+pub use help_ui::HELP_TITLE;
 pub use command::{Command, Control, Mode, RATES};
 pub use native::{NoDisplay, run};
 pub use sandbox::{App, ViewState};

@@ -5,28 +5,126 @@ use egui::Key;
 use super::command::{Command, Control, Mode, RATES};
 use super::sandbox::App;
 use crate::render::Show;
+use crate::units::System;
 
 /// Track-speed change per arrow-key press, m/s.
-const SPEED_STEP: f64 = 0.25;
+pub const SPEED_STEP: f64 = 0.25;
 
-/// Overlay toggles: label, hotkey, the flag.
+/// Overlay toggles: label, hotkey, what it shows (the tooltip). The checkboxes, the keys
+/// and the help window all read this table.
+pub const TOGGLES: [(&str, Key, &str); 6] = [
+    ("slip velocity", Key::S, "slip-velocity arrows of each belt"),
+    ("shear stress", Key::H, "shear-stress arrows of each belt"),
+    ("normal stress", Key::N, "normal-stress bars and their colour bar"),
+    (
+        "centres of rotation, pivot",
+        Key::C,
+        "hull and track centres of rotation, pivot offset",
+    ),
+    ("trail", Key::T, "path of the centre of gravity"),
+    ("track resultants", Key::F, "resultant soil force on each track"),
+];
+
+/// Overlay toggles: label, hotkey, the flag (in [`TOGGLES`] order).
 fn toggles(show: &mut Show) -> [(&'static str, Key, &mut bool); 6] {
-    [
-        ("slip velocity", Key::S, &mut show.slip),
-        ("shear stress", Key::H, &mut show.shear),
-        ("normal stress", Key::N, &mut show.normal_stress),
-        ("centres of rotation, pivot", Key::C, &mut show.centres),
-        ("trail", Key::T, &mut show.trail),
-        ("track resultants", Key::F, &mut show.resultants),
-    ]
+    let flags = [
+        &mut show.slip,
+        &mut show.shear,
+        &mut show.normal_stress,
+        &mut show.centres,
+        &mut show.trail,
+        &mut show.resultants,
+    ];
+    let mut k = 0;
+    flags.map(|f| {
+        let (label, key, _) = TOGGLES[k];
+        k += 1;
+        (label, key, f)
+    })
+}
+
+/// What a key does (besides the overlay toggles).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Action {
+    /// Orbit or top camera.
+    Camera,
+    /// Play or pause (transient).
+    PlayPause,
+    /// One step (transient).
+    Step,
+    /// Back to the start (transient).
+    Reset,
+    /// The next slower rate.
+    Slower,
+    /// The next faster rate.
+    Faster,
+    /// Change the track speeds by `[left, right]` (m/s, track-speed controls).
+    Drive([f64; 2]),
+    /// SI or US units.
+    Units,
+    /// The help window.
+    Help,
+    /// The "what am I looking at" window.
+    Explain,
+}
+
+/// Every key other than the overlay toggles: key, action, description. [`hotkeys`] and
+/// the help window both read this table.
+pub const HOTKEYS: [(Key, Action, &str); 14] = [
+    (
+        Key::ArrowUp,
+        Action::Drive([SPEED_STEP, SPEED_STEP]),
+        "both tracks 0.25 m/s faster (track-speed controls)",
+    ),
+    (
+        Key::ArrowDown,
+        Action::Drive([-SPEED_STEP, -SPEED_STEP]),
+        "both tracks 0.25 m/s slower",
+    ),
+    (
+        Key::ArrowLeft,
+        Action::Drive([-SPEED_STEP, SPEED_STEP]),
+        "steer left: left track 0.25 m/s slower, right faster",
+    ),
+    (
+        Key::ArrowRight,
+        Action::Drive([SPEED_STEP, -SPEED_STEP]),
+        "steer right: left track 0.25 m/s faster, right slower",
+    ),
+    (Key::Space, Action::PlayPause, "play or pause (transient)"),
+    (Key::Period, Action::Step, "one step of 0.05 s, then pause (transient)"),
+    (Key::Backspace, Action::Reset, "back to the start of the run (transient)"),
+    (Key::Minus, Action::Slower, "slower rate (transient)"),
+    (Key::Plus, Action::Faster, "faster rate (transient)"),
+    (Key::Equals, Action::Faster, "faster rate (transient)"),
+    (Key::V, Action::Camera, "orbit or top camera"),
+    (Key::U, Action::Units, "SI or US units"),
+    (Key::F1, Action::Help, "this help: keys and mouse"),
+    (Key::F2, Action::Explain, "what am I looking at: the overlays explained"),
+];
+
+/// Mouse controls of the 3D view: gesture, effect.
+pub const MOUSE: [(&str, &str); 2] = [
+    ("drag", "rotate the orbit camera"),
+    ("wheel", "zoom"),
+];
+
+/// The key that does `action`, for tooltips ("Space").
+#[must_use]
+pub fn key_of(action: Action) -> &'static str {
+    HOTKEYS
+        .iter()
+        .find(|(_, a, _)| *a == action)
+        .map_or("", |(k, _, _)| k.name())
 }
 
 /// The overlay and camera panel.
 pub fn overlays_ui(ui: &mut egui::Ui, app: &mut App) {
     ui.heading("Overlays");
     egui::Grid::new("toggles").num_columns(2).show(ui, |ui| {
-        for (label, key, flag) in toggles(&mut app.view.show) {
-            ui.checkbox(flag, label);
+        for ((label, key, flag), (_, _, tip)) in toggles(&mut app.view.show).into_iter().zip(TOGGLES) {
+            ui.checkbox(flag, label)
+                .on_hover_text(format!("{tip} (key {})", key.name()));
             ui.weak(key.name());
             ui.end_row();
         }
@@ -42,7 +140,7 @@ pub fn overlays_ui(ui: &mut egui::Ui, app: &mut App) {
         let before = app.view.top;
         ui.radio_value(&mut app.view.top, false, "orbit");
         ui.radio_value(&mut app.view.top, true, "top");
-        ui.weak("V");
+        ui.weak(key_of(Action::Camera));
         if app.view.top != before {
             app.reset_camera();
         }
@@ -51,7 +149,13 @@ pub fn overlays_ui(ui: &mut egui::Ui, app: &mut App) {
     if ui.button("reset view").clicked() {
         app.reset_camera();
     }
-    ui.weak("drag to rotate, wheel to zoom");
+    ui.weak(
+        MOUSE
+            .iter()
+            .map(|(g, e)| format!("{g}: {e}"))
+            .collect::<Vec<_>>()
+            .join(", "),
+    );
 }
 
 /// Keyboard: overlay toggles, camera, time and driving. Nothing while a text field has
@@ -66,52 +170,56 @@ pub fn hotkeys(ctx: &egui::Context, app: &mut App) {
             *flag = !*flag;
         }
     }
-    if pressed(Key::V) {
-        app.view.top = !app.view.top;
-        app.reset_camera();
-    }
     let sim = &app.sim;
     let mut out = Vec::new();
-    if sim.mode == Mode::Transient {
-        if pressed(Key::Space) {
-            out.push(if sim.transient.playing {
+    let rate = RATES.iter().position(|r| *r == sim.transient.rate);
+    let transient = sim.mode == Mode::Transient;
+    let mut camera = false;
+    for (key, action, _) in HOTKEYS {
+        if !pressed(key) {
+            continue;
+        }
+        match action {
+            Action::Camera => camera = true,
+            Action::PlayPause if transient => out.push(if sim.transient.playing {
                 Command::Pause
             } else {
                 Command::Play
-            });
-        }
-        if pressed(Key::Period) {
-            out.push(Command::Step);
-        }
-        if pressed(Key::Backspace) {
-            out.push(Command::Reset);
-        }
-        let k = RATES.iter().position(|r| *r == sim.transient.rate);
-        if let Some(k) = k {
-            if pressed(Key::Minus) && k > 0 {
-                out.push(Command::SetRate(RATES[k - 1]));
+            }),
+            Action::Step if transient => out.push(Command::Step),
+            Action::Reset if transient => out.push(Command::Reset),
+            Action::Slower if transient => {
+                if let Some(k) = rate.filter(|k| *k > 0) {
+                    out.push(Command::SetRate(RATES[k - 1]));
+                }
             }
-            if (pressed(Key::Plus) || pressed(Key::Equals)) && k + 1 < RATES.len() {
-                out.push(Command::SetRate(RATES[k + 1]));
+            Action::Faster if transient => {
+                if let Some(k) = rate.filter(|k| k + 1 < RATES.len()) {
+                    out.push(Command::SetRate(RATES[k + 1]));
+                }
             }
+            Action::Drive([dl, dr]) => {
+                if let Control::Tracks { left, right } = sim.control {
+                    out.push(Command::SetControl(Control::Tracks {
+                        left: left + dl,
+                        right: right + dr,
+                    }));
+                }
+            }
+            Action::Units => {
+                app.view.units = match app.view.units {
+                    System::Si => System::Us,
+                    System::Us => System::Si,
+                };
+            }
+            Action::Help => app.view.help = !app.view.help,
+            Action::Explain => app.view.explain = !app.view.explain,
+            _ => {}
         }
     }
-    if let Control::Tracks { left, right } = sim.control {
-        let d = SPEED_STEP;
-        let change = [
-            (Key::ArrowUp, [d, d]),
-            (Key::ArrowDown, [-d, -d]),
-            (Key::ArrowLeft, [-d, d]),
-            (Key::ArrowRight, [d, -d]),
-        ];
-        for (key, [dl, dr]) in change {
-            if pressed(key) {
-                out.push(Command::SetControl(Control::Tracks {
-                    left: left + dl,
-                    right: right + dr,
-                }));
-            }
-        }
+    if camera {
+        app.view.top = !app.view.top;
+        app.reset_camera();
     }
     app.queue().extend(out);
 }

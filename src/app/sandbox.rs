@@ -24,6 +24,10 @@ pub struct ViewState {
     pub follow: bool,
     /// Units every number is shown in (the simulation is SI).
     pub units: crate::units::System,
+    /// The help window (F1) is open.
+    pub help: bool,
+    /// The "what am I looking at" window (F2) is open.
+    pub explain: bool,
 }
 
 /// The sandbox.
@@ -57,6 +61,8 @@ impl App {
                 top: false,
                 follow: true,
                 units: crate::units::System::Si,
+                help: false,
+                explain: false,
             },
             queue: Vec::new(),
             scenes,
@@ -157,6 +163,7 @@ impl App {
         super::overlays_ui::hotkeys(ui.ctx(), self);
         egui::Panel::top("top").show(ui, |ui| {
             super::scene_ui::scene_ui(ui, self);
+            super::help_ui::top_bar_ui(ui, self);
             super::banner_ui::banner_ui(ui, self);
         });
         egui::Panel::left("controls")
@@ -168,6 +175,13 @@ impl App {
                     super::transport_ui::transport_ui(ui, self);
                     ui.separator();
                     super::overlays_ui::overlays_ui(ui, self);
+                    ui.separator();
+                    egui::CollapsingHeader::new("Soil")
+                        .show(ui, |ui| super::soil_ui::soil_ui(ui, self));
+                    egui::CollapsingHeader::new("Vehicle")
+                        .show(ui, |ui| super::vehicle_ui::vehicle_ui(ui, self));
+                    egui::CollapsingHeader::new("Solver options")
+                        .show(ui, |ui| super::vehicle_ui::options_ui(ui, self));
                 });
             });
         egui::Panel::right("info")
@@ -181,6 +195,8 @@ impl App {
                 .show(ui, |ui| super::plots_ui::plots_ui(ui, self));
         }
         egui::CentralPanel::no_frame().show(ui, |ui| super::view_ui::view_ui(ui, self));
+        super::help_ui::help_window(ui.ctx(), self);
+        super::explain_ui::explain_window(ui.ctx(), self);
     }
 }
 

@@ -326,6 +326,31 @@ impl Sim {
                 Err(e) => self.warn(format!("scene not loaded: {e}")),
             },
             Command::DismissWarnings => self.warnings.clear(),
+            Command::SetSoil(soil) => {
+                let m = self.model.with_soil(soil);
+                self.rebuild(m);
+            }
+            Command::SetVehicle(vehicle) => {
+                let m = self.model.with_vehicle(vehicle);
+                self.rebuild(m);
+            }
+            Command::SetOptions(options) => {
+                let m = self.model.with_options(options);
+                self.rebuild(m);
+            }
+            Command::Warn(w) => self.warn(w),
+        }
+    }
+
+    /// Uses a rebuilt model, or keeps the last good one and says which field was refused
+    /// and why ("refused: soil.a: -1 Pa: must be a finite number > 0").
+    fn rebuild(&mut self, m: Result<Model, crate::model::ParamError>) {
+        match m {
+            Ok(m) => self.set_model(m),
+            Err(e) => self.warn(format!(
+                "refused: {}: {} {}: {}",
+                e.field, e.value, e.unit, e.requirement
+            )),
         }
     }
 

@@ -156,6 +156,32 @@ impl Model {
         )
     }
 
+    /// The same model on another soil (validated).
+    ///
+    /// # Errors
+    /// A soil constant out of range.
+    pub fn with_soil(&self, soil: Soil) -> Result<Self, ParamError> {
+        Self::new(
+            self.vehicle.clone(),
+            soil,
+            self.ground.clone(),
+            self.options.clone(),
+        )
+    }
+
+    /// The same model with another vehicle (validated).
+    ///
+    /// # Errors
+    /// A vehicle parameter out of range.
+    pub fn with_vehicle(&self, vehicle: Vehicle) -> Result<Self, ParamError> {
+        Self::new(
+            vehicle,
+            self.soil.clone(),
+            self.ground.clone(),
+            self.options.clone(),
+        )
+    }
+
     /// The same model on other ground (validated).
     ///
     /// # Errors

@@ -1,0 +1,138 @@
+//! "What am I looking at": a window (F2) that explains each overlay of the 3D view for a
+//! student, in a few sentences each, naming the report equation (GL-82-4 Appendix A, as
+//! numbered in `shared/MODEL.md`) or the MODEL.md section it comes from.
+
+use super::overlays_ui::{Action, TOGGLES, key_of};
+use super::sandbox::App;
+
+/// Title of the window.
+pub const EXPLAIN_TITLE: &str = "What am I looking at?";
+
+/// One overlay: heading, index into [`TOGGLES`] of its key (if it has one), the text.
+pub const EXPLANATIONS: [(&str, Option<usize>, &str); 8] = [
+    (
+        "Hull, tracks and ground",
+        None,
+        "The translucent box is the hull; the dark belts are the two tracks, each touching \
+         the ground over the contact length L with width D, their centres the tread B apart \
+         (MODEL.md section 1, Figure A4). The white marker is the centre of gravity (CG), \
+         C_X ahead of the contact centre and H above the ground; the body frame has x \
+         forward, y to the left. The grid is 10 m (1 m near the vehicle), the scale bar 5 m \
+         in 1 m segments, and on a slope a white arrow points up-slope (A54, A55).",
+    ),
+    (
+        "Centres of rotation and pivot offset",
+        Some(3),
+        "The red marker is the hull's instantaneous centre of rotation (ICR), the point \
+         about which the whole hull turns at this instant: X_I - C_X = -v_y / r, Y_I = v_x / r \
+         (MODEL.md section 5, A25-A39). The orange markers are the belts' own centres of \
+         rotation, where a belt's velocity over the ground vanishes: level with the hull's \
+         ICR, offset sideways from each track's centre line by C_j = w_x,j / |r| (A33, A38) \
+         because the belt slips. The magenta arrow is the pivot offset \
+         P = X_I - C_X (A31): a turning hull pivots ahead of its CG, and a pivot at the front \
+         of the contact (X_I >= L/2) is one of the report's stability limits (paragraph 14).",
+    ),
+    (
+        "Slip velocity",
+        Some(0),
+        "The blue arrows show how each belt element slides over the soil (the slip \
+         velocity, taken as minus the belt's velocity over the ground). Its longitudinal part \
+         is the track speed minus the hull's speed at that track, w_x,j = V_j - (v_x - r s_j \
+         B/2) (A37); its lateral part w_y = -r (X - X_I) grows with the distance from the ICR \
+         and changes sign there (A34, A36); the slip speed is w = sqrt(w_x^2 + w_y^2) (A39).",
+    ),
+    (
+        "Shear stress",
+        Some(1),
+        "The orange arrows are the shear stress the soil puts on the track, along the slip \
+         velocity (A7-A9; the direction is smoothed over w_eps, MODEL.md section 6). Its size \
+         follows Kondner's hyperbolic law tau = G_e tau_M Delta / (tau_M + G_e |Delta|) \
+         (A3, A4): it grows with the shear displacement Delta a belt element has collected \
+         since it entered the contact (A40), up to the soil strength \
+         tau_M = A + C_d [1 - exp(-Lambda w)] - M exp(-N sigma), which rises with the normal \
+         stress sigma and the slip rate w (A1, A2).",
+    ),
+    (
+        "Normal stress and its colour bar",
+        Some(2),
+        "The bars on each belt are the normal stress R_j(x) the track presses into the soil, \
+         coloured from 0 (purple) to twice the mean pressure W / (2 D L) (yellow), as on the \
+         colour bar at the lower left. The distribution is linear along the track (A5, A6; \
+         slope terms A54, A55): the weight shifted by the CG offset, plus the load transfer \
+         of the accelerations (in a turn the outer track carries more). Track tension \
+         relieves the stress over one road-wheel spacing at the tight end of each track \
+         (A10-A24, MODEL.md section 4); where the stress would be negative the track has \
+         lifted off and there is no bar.",
+    ),
+    (
+        "Trail",
+        Some(4),
+        "The yellow line is the path of the CG over the ground (A25-A30): in steady state the \
+         circle of radius R_o = v / |r| over the last 6 s, in a transient run the path driven \
+         so far, whose curvature radius is the plotted radius (A29).",
+    ),
+    (
+        "Track resultants",
+        Some(5),
+        "The black arrows are the total soil force on each track: the traction \
+         T_j = D (integral of tau_x dX) (A10), which the sprocket supplies, and the lateral \
+         force D (integral of tau_y dX) that resists the sideways slide. With rolling \
+         resistance f_r N_j (A46) and gravity on a slope they make the equations of motion \
+         (A46-A49, MODEL.md section 7); in a steady turn they balance the centripetal force \
+         and the yaw moment.",
+    ),
+    (
+        "Numbers on the right and the plots",
+        None,
+        "The power of each track is P_j, slip losses plus rolling resistance (A59); the \
+         total PT = P_outer + P_inner (A61) is compared with the sprocket power for the speed \
+         limit. xi = C_j / L are the track-centre offsets of A33 and A38, p = P / L the pivot \
+         offset (A31).",
+    ),
+];
+
+/// The window (toggled by its button and F2).
+pub fn explain_window(ctx: &egui::Context, app: &mut App) {
+    let mut open = app.view.explain;
+    egui::Window::new(EXPLAIN_TITLE)
+        .open(&mut open)
+        .default_pos([330.0, 110.0])
+        .default_width(420.0)
+        .default_height(480.0)
+        .vscroll(true)
+        .show(ctx, |ui| {
+            ui.weak(format!(
+                "Equation numbers are the report's (GL-82-4 Appendix A) as restated in \
+                 MODEL.md. Close with {}.",
+                key_of(Action::Explain)
+            ));
+            for (title, toggle, text) in EXPLANATIONS {
+                ui.add_space(4.0);
+                match toggle.and_then(|k| TOGGLES.get(k)) {
+                    Some((_, key, _)) => ui.strong(format!("{title} (key {})", key.name())),
+                    None => ui.strong(title),
+                };
+                ui.label(text);
+            }
+        });
+    app.view.explain = open;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_overlay_toggle_is_explained_and_every_text_cites_an_equation() {
+        for k in 0..TOGGLES.len() {
+            assert!(
+                EXPLANATIONS.iter().any(|(_, t, _)| *t == Some(k)),
+                "{}",
+                TOGGLES[k].0
+            );
+        }
+        for (title, _, text) in EXPLANATIONS {
+            assert!(text.contains("(A") || text.contains("MODEL.md"), "{title}");
+        }
+    }
+}

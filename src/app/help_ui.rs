@@ -1,0 +1,63 @@
+//! The second row of the top bar (units switch, help, "what am I looking at") and the F1
+//! help window. The help lists the keys from the same tables the keyboard handler and the
+//! checkboxes use ([`TOGGLES`], [`HOTKEYS`], [`MOUSE`]), so it cannot go stale.
+
+use super::overlays_ui::{Action, HOTKEYS, MOUSE, TOGGLES, key_of};
+use super::sandbox::App;
+use crate::units::System;
+
+/// Title of the help window.
+pub const HELP_TITLE: &str = "Help: keys and mouse";
+
+/// The row under the scene menu: SI / US, help, explanations.
+pub fn top_bar_ui(ui: &mut egui::Ui, app: &mut App) {
+    ui.horizontal(|ui| {
+        ui.label("units");
+        let k = key_of(Action::Units);
+        ui.selectable_value(&mut app.view.units, System::Si, "SI")
+            .on_hover_text(format!("m, m/s, kN, kPa, kW (key {k})"));
+        ui.selectable_value(&mut app.view.units, System::Us, "US")
+            .on_hover_text(format!("the report's ft, ft/s, lbf, psi, hp (key {k})"));
+        ui.separator();
+        ui.toggle_value(&mut app.view.help, "help")
+            .on_hover_text(format!("keys and mouse ({})", key_of(Action::Help)));
+        ui.toggle_value(&mut app.view.explain, "what am I looking at?")
+            .on_hover_text(format!(
+                "each overlay explained, with its report equation ({})",
+                key_of(Action::Explain)
+            ));
+    });
+}
+
+/// The help window (F1): every key and mouse control.
+pub fn help_window(ctx: &egui::Context, app: &mut App) {
+    let mut open = app.view.help;
+    egui::Window::new(HELP_TITLE)
+        .open(&mut open)
+        .resizable(false)
+        .default_pos([320.0, 90.0])
+        .show(ctx, |ui| {
+            egui::Grid::new("help keys")
+                .num_columns(2)
+                .striped(true)
+                .show(ui, |ui| {
+                    for (label, key, tip) in TOGGLES {
+                        ui.monospace(key.name());
+                        ui.label(format!("show or hide: {label} ({tip})"));
+                        ui.end_row();
+                    }
+                    for (key, _, what) in HOTKEYS {
+                        ui.monospace(key.name());
+                        ui.label(what);
+                        ui.end_row();
+                    }
+                    for (gesture, what) in MOUSE {
+                        ui.monospace(gesture);
+                        ui.label(format!("{what} (3D view)"));
+                        ui.end_row();
+                    }
+                });
+            ui.weak("keys do nothing while a text field is being edited");
+        });
+    app.view.help = open;
+}

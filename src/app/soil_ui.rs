@@ -1,0 +1,250 @@
+//! The soil panel: the report's soils (and two teaching soils) as presets, and the six
+//! constants `A, M, N, C_d, Lambda, G` of (A1)-(A4), each in the user's units (SI: kPa,
+//! 1/kPa, s/m, MPa/m; US: psi, 1/psi, s/in, psi/in as in the report's Table 2). A change is
+//! a [`Command::SetSoil`]; the model refuses a constant out of range with the reason.
+
+use super::command::Command;
+use super::param_ui::{Param, Units, param_row, significant};
+use super::sandbox::App;
+use crate::model::Soil;
+use crate::presets;
+use crate::units::{Dimension, PSI, System};
+
+/// A soil offered in the preset menu.
+pub struct SoilPreset {
+    /// Name shown.
+    pub name: &'static str,
+    /// Where the values come from.
+    pub provenance: &'static str,
+    /// The constants, SI.
+    pub soil: fn() -> Soil,
+}
+
+fn teach_sand() -> Soil {
+    // scenes/teach_sand.toml: A = M = 10 psi, N = 0.07 1/psi, C_d = 0, Lambda = 0,
+    // G = 100 psi/in.
+    presets::soil_from_report(10.0, 10.0, 0.07, 0.0, 0.0, 100.0)
+}
+
+fn teach_clay() -> Soil {
+    // scenes/teach_rigid_plastic_clay.toml: c = 10 kPa, N = 0, C_d = 0, Lambda = 0,
+    // G = 1e9 Pa/m.
+    Soil {
+        a: 10e3,
+        m: 0.0,
+        n: 0.0,
+        c_d: 0.0,
+        lambda: 0.0,
+        g: 1e9,
+    }
+}
+
+/// The soils offered: Table 2 of GL-82-4 (printed) and the two teaching soils of
+/// `scenes/` (assumed).
+pub const SOIL_PRESETS: [SoilPreset; 5] = [
+    SoilPreset {
+        name: "Redwood site 7B, series 139-144 (CH clay, natural)",
+        provenance: "GL-82-4 Table 2, series 139-144, printed (the default scene's soil)",
+        soil: presets::soil_139_144,
+    },
+    SoilPreset {
+        name: "Redwood site 7A, series 131-134 (CH clay, plowed)",
+        provenance: "GL-82-4 Table 2, series 131-134, printed",
+        soil: presets::soil_131_134,
+    },
+    SoilPreset {
+        name: "WES site 8, series 157-159 (CL clay, hydraulic fill)",
+        provenance: "GL-82-4 Table 2, series 157-159, printed",
+        soil: presets::soil_157_159,
+    },
+    SoilPreset {
+        name: "cohesionless sand (teaching)",
+        provenance: "assumed (scenes/teach_sand.toml): A = M, C_d = 0, Lambda = 0",
+        soil: teach_sand,
+    },
+    SoilPreset {
+        name: "rigid-plastic clay (teaching, Steeds limit)",
+        provenance: "assumed (scenes/teach_rigid_plastic_clay.toml): N = 0, C_d = 0, G very large",
+        soil: teach_clay,
+    },
+];
+
+/// Whether two soils have the same constants (to 1e-9 relative).
+fn same(a: &Soil, b: &Soil) -> bool {
+    let pairs = [
+        (a.a, b.a),
+        (a.m, b.m),
+        (a.n, b.n),
+        (a.c_d, b.c_d),
+        (a.lambda, b.lambda),
+        (a.g, b.g),
+    ];
+    pairs
+        .iter()
+        .all(|(x, y)| (x - y).abs() <= 1e-9 * x.abs().max(y.abs()))
+}
+
+/// The preset the soil is, if any.
+#[must_use]
+pub fn matching_preset(soil: &Soil) -> Option<&'static SoilPreset> {
+    SOIL_PRESETS.iter().find(|p| same(&(p.soil)(), soil))
+}
+
+const STRESS: Units = Units {
+    si: "kPa",
+    us: "psi",
+};
+
+/// The six constants: label, field, tooltip, dimension, units.
+pub const SOIL_PARAMS: [Param; 6] = [
+    Param {
+        label: "A",
+        field: "soil.a",
+        tip: "A: the soil's shear strength at large normal stress (asymptote of the static \
+              envelope tau_M = A - M exp(-N sigma), Eq. A1). Must be > 0.",
+        dim: Dimension::Pressure,
+        units: STRESS,
+    },
+    Param {
+        label: "M",
+        field: "soil.m",
+        tip: "M: A - M is the static cohesion C, the strength at zero normal stress (Eq. A1). \
+              M = A is a cohesionless soil. Must be in [0, A].",
+        dim: Dimension::Pressure,
+        units: STRESS,
+    },
+    Param {
+        label: "N",
+        field: "soil.n",
+        tip: "N: how fast the static strength rises with normal stress, the curvature of \
+              the envelope (Eq. A1). N = 0 is a purely cohesive soil. Must be >= 0.",
+        dim: Dimension::InversePressure,
+        units: Units {
+            si: "1/kPa",
+            us: "1/psi",
+        },
+    },
+    Param {
+        label: "C_d",
+        field: "soil.c_d",
+        tip: "C_d: the gain in strength at high rates of shearing, the dynamic cohesion \
+              C_d [1 - exp(-Lambda w)] of Eq. A2. Must be >= 0.",
+        dim: Dimension::Pressure,
+        units: STRESS,
+    },
+    Param {
+        label: "Lambda",
+        field: "soil.lambda",
+        tip: "Lambda: rate constant of the dynamic cohesion (Eq. A2); w is the slip speed. \
+              Lambda = 0 gives the static criterion A1. Must be >= 0.",
+        dim: Dimension::RateConstant,
+        units: Units {
+            si: "s/m",
+            us: "s/in",
+        },
+    },
+    Param {
+        label: "G",
+        field: "soil.g",
+        tip: "G: initial shear stiffness of Kondner's hyperbolic law \
+              tau = G tau_M Delta / (tau_M + G |Delta|) (Eqs. A3, A4), as measured in the \
+              4 in shear box; the model uses G_e = G x 4 in / L (footnote to A7). Must be > 0.",
+        dim: Dimension::Stiffness,
+        units: Units {
+            si: "MPa/m",
+            us: "psi/in",
+        },
+    },
+];
+
+fn value(s: &Soil, k: usize) -> f64 {
+    [s.a, s.m, s.n, s.c_d, s.lambda, s.g][k]
+}
+
+fn set(s: &mut Soil, k: usize, v: f64) {
+    *[
+        &mut s.a,
+        &mut s.m,
+        &mut s.n,
+        &mut s.c_d,
+        &mut s.lambda,
+        &mut s.g,
+    ][k] = v;
+}
+
+/// The soil panel (inside a collapsing section of the left panel).
+pub fn soil_ui(ui: &mut egui::Ui, app: &mut App) {
+    let system = app.view.units;
+    let soil = app.sim.model.soil.clone();
+    let mut out = Vec::new();
+    let current = matching_preset(&soil);
+    let name = current.map_or("custom (edited, or the scene's own)", |p| p.name);
+    egui::ComboBox::from_id_salt("soil preset")
+        .selected_text(name)
+        .width(ui.available_width() - 8.0)
+        .show_ui(ui, |ui| {
+            for p in &SOIL_PRESETS {
+                let chosen = current.is_some_and(|c| c.name == p.name);
+                if ui
+                    .selectable_label(chosen, p.name)
+                    .on_hover_text(p.provenance)
+                    .clicked()
+                {
+                    out.push(Command::SetSoil((p.soil)()));
+                }
+            }
+        })
+        .response
+        .on_hover_text("soil presets: the report's Table 2 and two teaching soils");
+    if let Some(p) = current {
+        ui.weak(p.provenance);
+    }
+    let mut refusals = Vec::new();
+    egui::Grid::new("soil constants")
+        .num_columns(2)
+        .show(ui, |ui| {
+            for (k, p) in SOIL_PARAMS.iter().enumerate() {
+                if let Some(v) = param_row(ui, p, value(&soil, k), system, &mut refusals) {
+                    let mut s = soil.clone();
+                    set(&mut s, k, v);
+                    out.push(Command::SetSoil(s));
+                }
+            }
+        });
+    let c = soil.cohesion();
+    let cohesion = match system {
+        System::Si => format!("{} kPa", significant(c / 1e3)),
+        System::Us => format!("{} psi", significant(c / PSI)),
+    };
+    ui.weak(format!("static cohesion C = A - M = {cohesion}"))
+        .on_hover_text("the strength of the soil at zero normal stress (Eq. A1)");
+    out.extend(refusals.into_iter().map(Command::Warn));
+    app.queue().extend(out);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_preset_is_a_valid_soil_and_is_recognised() {
+        for p in &SOIL_PRESETS {
+            let s = (p.soil)();
+            assert!(s.validate().is_ok(), "{}", p.name);
+            assert_eq!(matching_preset(&s).map(|m| m.name), Some(p.name));
+        }
+        for k in 0..6 {
+            let mut s = presets::soil_139_144();
+            set(&mut s, k, 1.0);
+            assert!((value(&s, k) - 1.0).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn every_constant_has_units_of_its_dimension() {
+        for p in &SOIL_PARAMS {
+            assert!(p.dim.factor(p.units.si).is_some(), "{}", p.field);
+            assert!(p.dim.factor(p.units.us).is_some(), "{}", p.field);
+        }
+    }
+}
