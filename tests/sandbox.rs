@@ -193,3 +193,224 @@ fn a_steady_state_that_does_not_converge_shows_a_banner_and_the_best_state() {
     let _ = h.get_by_label_contains("NOT converged: scaled residual");
     h.render().expect("renders");
 }
+
+/// The left panel's collapsing section `name`, opened.
+fn open_section(h: &mut Harness<'static, App>, name: &str) {
+    h.get_by_label(name).scroll_to_me();
+    h.run();
+    h.get_by_label(name).click();
+    h.run();
+}
+
+/// Scrolls the left panel to the widget with `role` and `label`.
+fn scroll_to(h: &mut Harness<'static, App>, role: Role, label: &str) {
+    h.get_by_role_and_label(role, label).scroll_to_me();
+    h.run();
+}
+
+#[test]
+fn a_soil_constant_set_in_the_panel_changes_the_solution() {
+    let mut h = harness();
+    h.run();
+    open_section(&mut h, "Soil");
+    let before = h.state().sim.solution.clone();
+    let _ = h.get_by_label_contains("Table 2, series 139-144");
+    // A is shown in kPa (SI): 6.5 psi = 44.8 kPa; a stronger soil.
+    h.get_by_role_and_label(Role::SpinButton, "A")
+        .set_value_accesskit(60.0);
+    h.run();
+    let app = h.state();
+    assert!(app.sim.warnings.is_empty(), "{:?}", app.sim.warnings);
+    assert!(
+        (app.sim.model.soil.a - 60e3).abs() < 1e-6,
+        "{}",
+        app.sim.model.soil.a
+    );
+    assert!(matches!(app.sim.convergence, Convergence::Steady { .. }));
+    let after = &app.sim.solution;
+    assert!(
+        (after.yaw_rate - before.yaw_rate).abs() > 1e-4
+            || (after.tracks[0].tension - before.tracks[0].tension).abs() > 1.0,
+        "{} -> {}",
+        before.yaw_rate,
+        after.yaw_rate
+    );
+    let _ = h.get_by_value("custom (edited, or the scene's own)");
+    // Typed text with a unit: back to 6.5 psi.
+    let a = h.get_by_role_and_label(Role::SpinButton, "A");
+    a.focus();
+    h.run();
+    h.get_by_role_and_label(Role::SpinButton, "A")
+        .type_text("6.5 psi");
+    h.key_press(egui::Key::Enter);
+    h.run();
+    let app = h.state();
+    assert!(app.sim.warnings.is_empty(), "{:?}", app.sim.warnings);
+    assert!(
+        (app.sim.model.soil.a - 6.5 * tracksteer::units::PSI).abs() < 1e-6,
+        "{}",
+        app.sim.model.soil.a
+    );
+    // The soil is the preset again; another preset from the menu.
+    h.get_by_value("Redwood site 7B, series 139-144 (CH clay, natural)")
+        .click();
+    h.run();
+    h.get_by_label("WES site 8, series 157-159 (CL clay, hydraulic fill)")
+        .click();
+    h.run();
+    assert_eq!(
+        h.state().sim.model.soil,
+        tracksteer::presets::soil_157_159()
+    );
+    assert!(finite(h.state()));
+    h.render().expect("renders with the soil panel open");
+}
+
+#[test]
+fn nonsensical_soil_and_vehicle_values_are_refused_with_the_reason() {
+    let mut h = harness();
+    h.run();
+    open_section(&mut h, "Soil");
+    open_section(&mut h, "Vehicle");
+    let before = h.state().sim.solution.clone();
+    let model_before = h.state().sim.model.clone();
+    h.get_by_role_and_label(Role::SpinButton, "A")
+        .set_value_accesskit(-5.0);
+    h.run();
+    scroll_to(&mut h, Role::SpinButton, "contact length L");
+    h.get_by_role_and_label(Role::SpinButton, "contact length L")
+        .set_value_accesskit(0.0);
+    h.run();
+    // Text that is not a number.
+    scroll_to(&mut h, Role::SpinButton, "G");
+    h.get_by_role_and_label(Role::SpinButton, "G").focus();
+    h.run();
+    h.get_by_role_and_label(Role::SpinButton, "G")
+        .type_text("NaN");
+    h.key_press(egui::Key::Enter);
+    h.run();
+    let w = h.state().sim.warnings.clone();
+    assert!(
+        w.iter().any(|w| w.starts_with("refused: soil.a: ")),
+        "{w:?}"
+    );
+    assert!(
+        w.iter()
+            .any(|w| w.starts_with("refused: vehicle.contact_length: ")),
+        "{w:?}"
+    );
+    assert!(
+        w.iter()
+            .any(|w| w.starts_with("refused: soil.g: ") && w.contains("NaN")),
+        "{w:?}"
+    );
+    // Straight through the queue, too: NaN and infinite values.
+    let mut soil = model_before.soil.clone();
+    soil.n = f64::NAN;
+    h.state_mut().push(Command::SetSoil(soil));
+    let mut v = model_before.vehicle.clone();
+    v.weight = f64::INFINITY;
+    h.state_mut().push(Command::SetVehicle(v));
+    h.run();
+    let app = h.state();
+    assert!(
+        app.sim
+            .warnings
+            .iter()
+            .any(|w| w.starts_with("refused: soil.n: NaN")),
+        "{:?}",
+        app.sim.warnings
+    );
+    assert!(
+        app.sim
+            .warnings
+            .iter()
+            .any(|w| w.starts_with("refused: vehicle.weight: inf")),
+        "{:?}",
+        app.sim.warnings
+    );
+    assert_eq!(app.sim.solution, before);
+    assert_eq!(app.sim.model.soil, model_before.soil);
+    assert_eq!(app.sim.model.vehicle, model_before.vehicle);
+    assert!(finite(app));
+    // The warnings are on screen.
+    let _ = h.get_by_label_contains("refused: vehicle.contact_length");
+    h.render().expect("renders");
+}
+
+#[test]
+fn a_vehicle_parameter_set_in_the_panel_changes_the_solution() {
+    let mut h = harness();
+    h.run();
+    open_section(&mut h, "Vehicle");
+    let r0 = h.state().sim.solution.yaw_rate;
+    // Tread 85 in = 2.159 m; a wider vehicle turns less at the same track speeds.
+    scroll_to(&mut h, Role::SpinButton, "tread B");
+    h.get_by_role_and_label(Role::SpinButton, "tread B")
+        .set_value_accesskit(2.6);
+    h.run();
+    let app = h.state();
+    assert!(app.sim.warnings.is_empty(), "{:?}", app.sim.warnings);
+    assert!((app.sim.model.vehicle.tread - 2.6).abs() < 1e-12);
+    let r1 = app.sim.solution.yaw_rate;
+    assert!(r1.abs() < r0.abs() - 1e-3, "{r0} -> {r1}");
+    open_section(&mut h, "Solver options");
+    let corr = "shear-box correction G_e = G x 4 in / L";
+    h.get_by_label(corr).scroll_to_me();
+    h.run();
+    h.get_by_label(corr).click();
+    h.run();
+    assert!(!h.state().sim.model.options.shear_box_correction);
+    assert!(finite(h.state()));
+}
+
+#[test]
+fn f1_opens_the_help_and_f2_the_explanations() {
+    let mut h = harness();
+    h.run();
+    assert!(h.query_by_label(tracksteer::app::HELP_TITLE).is_none());
+    h.key_press(egui::Key::F1);
+    h.run();
+    assert!(h.state().view.help);
+    let _ = h.get_by_label(tracksteer::app::HELP_TITLE);
+    let _ = h.get_by_label("orbit or top camera");
+    let _ = h.get_by_label("SI or US units");
+    let _ = h.get_by_label_contains("show or hide: slip velocity");
+    let _ = h.get_by_label("rotate the orbit camera (3D view)");
+    h.key_press(egui::Key::F1);
+    h.run();
+    assert!(!h.state().view.help);
+    h.key_press(egui::Key::F2);
+    h.run();
+    let _ = h.get_by_label(tracksteer::app::EXPLAIN_TITLE);
+    let _ = h.get_by_label_contains("w_x,j = V_j - (v_x - r s_j");
+    let _ = h.get_by_label_contains("Kondner's hyperbolic law");
+    h.render().expect("renders with the explanations open");
+}
+
+#[test]
+fn the_unit_switch_shows_us_units_and_sliders_convert_back_to_si() {
+    let mut h = harness();
+    h.run();
+    assert!(h.query_all_by_label_contains("ft/s").next().is_none());
+    h.key_press(egui::Key::U);
+    h.run();
+    assert_eq!(h.state().view.units, tracksteer::units::System::Us);
+    // The default scene: 5 / 4 m/s = 16.404 / 13.123 ft/s.
+    let _ = h.get_by_label("16.404 / 13.123 ft/s");
+    h.get_by_role_and_label(Role::Slider, "left track")
+        .set_value_accesskit(10.0);
+    h.run();
+    match h.state().sim.control {
+        Control::Tracks { left, right } => {
+            assert!((left - 3.048).abs() < 1e-12, "{left}");
+            assert!((right - 4.0).abs() < 1e-12, "{right}");
+        }
+        c @ Control::Ratio { .. } => panic!("{c:?}"),
+    }
+    // Back to SI with the top-bar switch.
+    h.get_by_label("SI").click();
+    h.run();
+    assert_eq!(h.state().view.units, tracksteer::units::System::Si);
+    let _ = h.get_by_label("3.048 / 4.000 m/s");
+}

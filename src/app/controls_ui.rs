@@ -6,7 +6,25 @@ use egui::{Slider, SliderClamping};
 
 use super::command::{Command, Control, Mode};
 use super::sandbox::App;
+use super::units_ui::{from_display, suffix, to_display};
 use crate::model::{TensionRule, Turn};
+use crate::units::{Dimension, System};
+
+/// A speed slider in the user's units: the SI value `si` and range (m/s) are shown in
+/// `system`; returns the new SI value when the slider moved.
+fn speed_slider(
+    ui: &mut egui::Ui,
+    si: f64,
+    range_si: std::ops::RangeInclusive<f64>,
+    text: &str,
+    system: System,
+) -> Option<f64> {
+    let d = Dimension::Speed;
+    let mut v = to_display(system, si, d);
+    let range = to_display(system, *range_si.start(), d)..=to_display(system, *range_si.end(), d);
+    let r = ui.add(slider(&mut v, range, text, &suffix(system, d)));
+    r.changed().then(|| from_display(system, v, d))
+}
 
 fn slider<'a>(
     v: &'a mut f64,
@@ -23,6 +41,7 @@ fn slider<'a>(
 /// The drive panel.
 pub fn controls_ui(ui: &mut egui::Ui, app: &mut App) {
     let sim = &app.sim;
+    let system = app.view.units;
     let mut out = Vec::new();
     ui.heading("Drive");
     ui.horizontal(|ui| {
@@ -59,24 +78,24 @@ pub fn controls_ui(ui: &mut egui::Ui, app: &mut App) {
         }
     });
     match sim.control {
-        Control::Tracks {
-            mut left,
-            mut right,
-        } => {
-            let a = ui.add(slider(&mut left, -5.0..=20.0, "left track", " m/s"));
-            let b = ui.add(slider(&mut right, -5.0..=20.0, "right track", " m/s"));
-            if a.changed() || b.changed() {
-                out.push(Command::SetControl(Control::Tracks { left, right }));
+        Control::Tracks { left, right } => {
+            let a = speed_slider(ui, left, -5.0..=20.0, "left track", system);
+            let b = speed_slider(ui, right, -5.0..=20.0, "right track", system);
+            if a.is_some() || b.is_some() {
+                out.push(Command::SetControl(Control::Tracks {
+                    left: a.unwrap_or(left),
+                    right: b.unwrap_or(right),
+                }));
             }
             ui.weak("arrow keys: up/down faster/slower, left/right steer");
         }
         Control::Ratio {
             mut ratio,
-            mut speed,
+            speed,
             mut turn,
         } => {
             let a = ui.add(slider(&mut ratio, 1.0..=4.0, "steering ratio", ""));
-            let b = ui.add(slider(&mut speed, 0.1..=20.0, "speed", " m/s"));
+            let b = speed_slider(ui, speed, 0.1..=20.0, "speed", system);
             let mut c = false;
             ui.horizontal(|ui| {
                 c |= ui.radio_value(&mut turn, Turn::Left, "left turn").changed();
@@ -84,8 +103,12 @@ pub fn controls_ui(ui: &mut egui::Ui, app: &mut App) {
                     .radio_value(&mut turn, Turn::Right, "right turn")
                     .changed();
             });
-            if a.changed() || b.changed() || c {
-                out.push(Command::SetControl(Control::Ratio { ratio, speed, turn }));
+            if a.changed() || b.is_some() || c {
+                out.push(Command::SetControl(Control::Ratio {
+                    ratio,
+                    speed: b.unwrap_or(speed),
+                    turn,
+                }));
             }
         }
     }
@@ -105,10 +128,22 @@ pub fn controls_ui(ui: &mut egui::Ui, app: &mut App) {
     }
     ui.separator();
     ui.horizontal(|ui| {
-        ui.label("tension relief");
+        ui.label("tension relief").on_hover_text(
+            "how track tension relieves the normal stress at the track ends (A10-A24, MODEL.md section 4)",
+        );
         let mut rule = sim.tension();
-        for r in [TensionRule::Belt, TensionRule::Paper, TensionRule::Off] {
-            ui.radio_value(&mut rule, r, r.as_str());
+        for (r, tip) in [
+            (
+                TensionRule::Belt,
+                "a driving track is tight at the rear, a braking one at the front (default)",
+            ),
+            (
+                TensionRule::Paper,
+                "the report's rule as printed (A11-A13): outer track at the rear, inner by the sign of xi",
+            ),
+            (TensionRule::Off, "no tension relief"),
+        ] {
+            ui.radio_value(&mut rule, r, r.as_str()).on_hover_text(tip);
         }
         if rule != sim.tension() {
             out.push(Command::SetTension(rule));

@@ -1,13 +1,35 @@
-//! The numbers of the solution shown (SI units).
+//! The numbers of the solution shown, in the user's units (SI or US).
 
 use super::sandbox::App;
 use super::sim::Convergence;
+use super::units_ui::show;
 use crate::model::{LEFT, RIGHT};
+use crate::units::{Dimension, System};
 
 fn opt(v: Option<f64>, digits: usize, unit: &str) -> String {
     match v {
-        Some(x) if x.is_finite() => format!("{x:.digits$} {unit}"),
+        Some(x) if x.is_finite() => format!("{x:.digits$} {unit}").trim_end().to_owned(),
         _ => "- (straight)".to_owned(),
+    }
+}
+
+/// An optional SI value in `system` ("- (straight)" when undefined).
+fn opt_in(system: System, v: Option<f64>, dim: Dimension, digits: usize) -> String {
+    match v {
+        Some(x) if x.is_finite() => show(system, x, dim, digits),
+        _ => "- (straight)".to_owned(),
+    }
+}
+
+/// A left / right pair "a / b unit" in `system`.
+fn pair(system: System, v: [f64; 2], dim: Dimension, digits: usize) -> String {
+    let a = show(system, v[LEFT], dim, digits);
+    let b = show(system, v[RIGHT], dim, digits);
+    // "1.00 ft/s / 2.00 ft/s" reads as "1.00 / 2.00 ft/s".
+    let unit = system.unit(dim);
+    match a.strip_suffix(unit) {
+        Some(a) if !unit.is_empty() => format!("{}/ {b}", a),
+        _ => format!("{a} / {b}"),
     }
 }
 
@@ -29,8 +51,10 @@ pub fn info_ui(ui: &mut egui::Ui, app: &mut App) {
         .num_columns(2)
         .striped(true)
         .show(ui, |ui| {
+            let u = app.view.units;
+            let tr = &s.tracks;
             row(ui, "time", format!("{:.2} s", s.time));
-            row(ui, "speed", format!("{:.3} m/s", s.speed()));
+            row(ui, "speed", show(u, s.speed(), Dimension::Speed, 3));
             row(
                 ui,
                 "yaw rate",
@@ -40,9 +64,9 @@ pub fn info_ui(ui: &mut egui::Ui, app: &mut App) {
                     s.yaw_rate.to_degrees()
                 ),
             );
-            row(ui, "radius", opt(s.radius(), 2, "m"));
+            row(ui, "radius", opt_in(u, s.radius(), Dimension::Length, 2));
             let p = s.centres.map(|c| c.pivot_offset);
-            row(ui, "pivot offset P", opt(p, 3, "m"));
+            row(ui, "pivot offset P", opt_in(u, p, Dimension::Length, 3));
             row(ui, "p = P/L", opt(p.map(|p| p / l), 3, ""));
             let xi = s.xi(l);
             row(ui, "xi left", opt(xi.map(|x| x[LEFT]), 3, ""));
@@ -61,45 +85,41 @@ pub fn info_ui(ui: &mut egui::Ui, app: &mut App) {
             row(
                 ui,
                 "track speed L / R",
-                format!(
-                    "{:.3} / {:.3} m/s",
-                    s.tracks[LEFT].speed, s.tracks[RIGHT].speed
-                ),
+                pair(u, [tr[LEFT].speed, tr[RIGHT].speed], Dimension::Speed, 3),
             );
             row(
                 ui,
                 "power L / R",
-                format!(
-                    "{:.1} / {:.1} kW",
-                    s.tracks[LEFT].power / 1e3,
-                    s.tracks[RIGHT].power / 1e3
-                ),
+                pair(u, [tr[LEFT].power, tr[RIGHT].power], Dimension::Power, 1),
             );
             row(
                 ui,
                 "power total",
                 format!(
-                    "{:.1} kW of {:.0} kW",
-                    s.power_total() / 1e3,
-                    m.vehicle.sprocket_power / 1e3
+                    "{} of {}",
+                    show(u, s.power_total(), Dimension::Power, 1),
+                    show(u, m.vehicle.sprocket_power, Dimension::Power, 0)
                 ),
             );
+            let f = if u == System::Si { 2 } else { 0 };
             row(
                 ui,
                 "tension L / R",
-                format!(
-                    "{:.2} / {:.2} kN",
-                    s.tracks[LEFT].tension / 1e3,
-                    s.tracks[RIGHT].tension / 1e3
+                pair(
+                    u,
+                    [tr[LEFT].tension, tr[RIGHT].tension],
+                    Dimension::Force,
+                    f,
                 ),
             );
             row(
                 ui,
                 "normal load L / R",
-                format!(
-                    "{:.2} / {:.2} kN",
-                    s.tracks[LEFT].normal_load / 1e3,
-                    s.tracks[RIGHT].normal_load / 1e3
+                pair(
+                    u,
+                    [tr[LEFT].normal_load, tr[RIGHT].normal_load],
+                    Dimension::Force,
+                    f,
                 ),
             );
             let conv = match &sim.convergence {

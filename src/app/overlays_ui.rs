@@ -15,14 +15,22 @@ pub const SPEED_STEP: f64 = 0.25;
 pub const TOGGLES: [(&str, Key, &str); 6] = [
     ("slip velocity", Key::S, "slip-velocity arrows of each belt"),
     ("shear stress", Key::H, "shear-stress arrows of each belt"),
-    ("normal stress", Key::N, "normal-stress bars and their colour bar"),
+    (
+        "normal stress",
+        Key::N,
+        "normal-stress bars and their colour bar",
+    ),
     (
         "centres of rotation, pivot",
         Key::C,
         "hull and track centres of rotation, pivot offset",
     ),
     ("trail", Key::T, "path of the centre of gravity"),
-    ("track resultants", Key::F, "resultant soil force on each track"),
+    (
+        "track resultants",
+        Key::F,
+        "resultant soil force on each track",
+    ),
 ];
 
 /// Overlay toggles: label, hotkey, the flag (in [`TOGGLES`] order).
@@ -92,22 +100,31 @@ pub const HOTKEYS: [(Key, Action, &str); 14] = [
         "steer right: left track 0.25 m/s faster, right slower",
     ),
     (Key::Space, Action::PlayPause, "play or pause (transient)"),
-    (Key::Period, Action::Step, "one step of 0.05 s, then pause (transient)"),
-    (Key::Backspace, Action::Reset, "back to the start of the run (transient)"),
+    (
+        Key::Period,
+        Action::Step,
+        "one step of 0.05 s, then pause (transient)",
+    ),
+    (
+        Key::Backspace,
+        Action::Reset,
+        "back to the start of the run (transient)",
+    ),
     (Key::Minus, Action::Slower, "slower rate (transient)"),
     (Key::Plus, Action::Faster, "faster rate (transient)"),
     (Key::Equals, Action::Faster, "faster rate (transient)"),
     (Key::V, Action::Camera, "orbit or top camera"),
     (Key::U, Action::Units, "SI or US units"),
     (Key::F1, Action::Help, "this help: keys and mouse"),
-    (Key::F2, Action::Explain, "what am I looking at: the overlays explained"),
+    (
+        Key::F2,
+        Action::Explain,
+        "what am I looking at: the overlays explained",
+    ),
 ];
 
 /// Mouse controls of the 3D view: gesture, effect.
-pub const MOUSE: [(&str, &str); 2] = [
-    ("drag", "rotate the orbit camera"),
-    ("wheel", "zoom"),
-];
+pub const MOUSE: [(&str, &str); 2] = [("drag", "rotate the orbit camera"), ("wheel", "zoom")];
 
 /// The key that does `action`, for tooltips ("Space").
 #[must_use]
@@ -122,7 +139,9 @@ pub fn key_of(action: Action) -> &'static str {
 pub fn overlays_ui(ui: &mut egui::Ui, app: &mut App) {
     ui.heading("Overlays");
     egui::Grid::new("toggles").num_columns(2).show(ui, |ui| {
-        for ((label, key, flag), (_, _, tip)) in toggles(&mut app.view.show).into_iter().zip(TOGGLES) {
+        for ((label, key, flag), (_, _, tip)) in
+            toggles(&mut app.view.show).into_iter().zip(TOGGLES)
+        {
             ui.checkbox(flag, label)
                 .on_hover_text(format!("{tip} (key {})", key.name()));
             ui.weak(key.name());

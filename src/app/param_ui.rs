@@ -137,7 +137,7 @@ pub fn param_row(
         refusals.push(format!("refused: {}: {e}", p.field));
         return None;
     }
-    (response.changed() && significant(shown) != significant(old)).then(|| shown * f)
+    (response.changed() && significant(shown) != significant(old)).then_some(shown * f)
 }
 
 #[cfg(test)]

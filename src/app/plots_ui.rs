@@ -1,17 +1,37 @@
-//! Live time histories of a transient run (egui_plot).
+//! Live time histories of a transient run (egui_plot), in the user's units.
 
 use egui_plot::{Line, Plot};
 
 use super::sandbox::App;
+use super::units_ui::to_display;
+use crate::units::Dimension;
+
+/// `[t, v]` samples with `v` multiplied by `f`.
+fn scaled(data: &[[f64; 2]], f: f64) -> Vec<[f64; 2]> {
+    data.iter().map(|p| [p[0], p[1] * f]).collect()
+}
 
 /// Four plots side by side: speed, lateral acceleration, power, radius.
 pub fn plots_ui(ui: &mut egui::Ui, app: &mut App) {
     let h = &app.sim.history;
-    let series: [(&str, &str, &Vec<[f64; 2]>); 4] = [
-        ("speed", "m/s", &h.speed),
-        ("lateral accel", "g", &h.lateral_g),
-        ("total power", "kW", &h.power_kw),
-        ("radius", "m", &h.radius),
+    let u = app.view.units;
+    let series: [(&str, &str, Vec<[f64; 2]>); 4] = [
+        (
+            "speed",
+            u.unit(Dimension::Speed),
+            scaled(&h.speed, to_display(u, 1.0, Dimension::Speed)),
+        ),
+        ("lateral accel", "g", h.lateral_g.clone()),
+        (
+            "total power",
+            u.unit(Dimension::Power),
+            scaled(&h.power_kw, to_display(u, 1e3, Dimension::Power)),
+        ),
+        (
+            "radius",
+            u.unit(Dimension::Length),
+            scaled(&h.radius, to_display(u, 1.0, Dimension::Length)),
+        ),
     ];
     let height = (ui.available_height() - 8.0).max(80.0);
     ui.columns(series.len(), |cols| {
@@ -22,7 +42,7 @@ pub fn plots_ui(ui: &mut egui::Ui, app: &mut App) {
                 .y_axis_label(format!("{name} ({unit})"))
                 .allow_scroll(false)
                 .show(ui, |p| {
-                    p.line(Line::new(name, data.clone()));
+                    p.line(Line::new(name, data));
                 });
         }
     });

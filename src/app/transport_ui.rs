@@ -1,6 +1,7 @@
 //! Time controls of a transient run: play, pause, step, reset, the rate ladder.
 
 use super::command::{Command, Mode, RATES};
+use super::overlays_ui::{Action, key_of};
 use super::sandbox::App;
 use super::sim::STEP_S;
 
@@ -21,19 +22,26 @@ pub fn transport_ui(ui: &mut egui::Ui, app: &mut App) {
         } else {
             ("play", Command::Play)
         };
-        if ui.button(label).on_hover_text("Space").clicked() {
+        if ui
+            .button(label)
+            .on_hover_text(format!("play or pause ({})", key_of(Action::PlayPause)))
+            .clicked()
+        {
             out.push(cmd);
         }
         if ui
             .button("step")
-            .on_hover_text(format!("advance {STEP_S} s and pause (.)"))
+            .on_hover_text(format!(
+                "advance {STEP_S} s and pause ({})",
+                key_of(Action::Step)
+            ))
             .clicked()
         {
             out.push(Command::Step);
         }
         if ui
             .button("reset")
-            .on_hover_text("back to the start (Backspace)")
+            .on_hover_text(format!("back to the start ({})", key_of(Action::Reset)))
             .clicked()
         {
             out.push(Command::Reset);
@@ -44,7 +52,11 @@ pub fn transport_ui(ui: &mut egui::Ui, app: &mut App) {
         for r in RATES {
             if ui
                 .selectable_label(tr.rate == r, format!("{r}x"))
-                .on_hover_text("- and + step the rate")
+                .on_hover_text(format!(
+                    "simulated seconds per real second; {} and {} step the rate",
+                    key_of(Action::Slower),
+                    key_of(Action::Faster)
+                ))
                 .clicked()
             {
                 out.push(Command::SetRate(r));

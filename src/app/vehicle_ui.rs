@@ -265,13 +265,14 @@ pub fn options_ui(ui: &mut egui::Ui, app: &mut App) {
                     ..opts.clone()
                 });
             }
-            ui.label("nodes per panel").on_hover_text(
+            let label = ui.label("nodes per panel").on_hover_text(
                 "Gauss-Legendre nodes per quadrature panel along each track (2 to 32); \
                  more nodes, smoother stress fields, slower solves",
             );
             let mut n = opts.nodes_per_panel;
             if ui
                 .add(egui::DragValue::new(&mut n).range(2..=32).speed(0.1))
+                .labelled_by(label.id)
                 .changed()
                 && n != opts.nodes_per_panel
             {
@@ -299,7 +300,9 @@ pub fn options_ui(ui: &mut egui::Ui, app: &mut App) {
     let mut corr = opts.shear_box_correction;
     if ui
         .checkbox(&mut corr, "shear-box correction G_e = G x 4 in / L")
-        .on_hover_text("the footnote to A7: the stiffness measured in the 4 in box, scaled to the track")
+        .on_hover_text(
+            "the footnote to A7: the stiffness measured in the 4 in box, scaled to the track",
+        )
         .changed()
     {
         push(Options {
@@ -326,7 +329,11 @@ mod tests {
         assert_eq!(seen, [1; 12]);
         let mut v = crate::presets::m113();
         for k in 0..12 {
-            set(&mut v, k, 0.25 + 0.01 * f64::from(u8::try_from(k).unwrap_or(0)));
+            set(
+                &mut v,
+                k,
+                0.25 + 0.01 * f64::from(u8::try_from(k).unwrap_or(0)),
+            );
         }
         for k in 0..12 {
             let want = 0.25 + 0.01 * f64::from(u8::try_from(k).unwrap_or(0));

@@ -34,12 +34,16 @@ pub fn view_ui(ui: &mut egui::Ui, app: &mut App) {
         );
     }
     if app.view.show.normal_stress {
-        legend(ui, rect, app.sim.look.stress_colour_max_pa);
+        legend(ui, rect, app.sim.look.stress_colour_max_pa, app.view.units);
     }
 }
 
-/// The normal-stress colour bar (viridis, 0 to `max_pa`) in the view's lower-left corner.
-fn legend(ui: &egui::Ui, view: Rect, max_pa: f64) {
+/// The normal-stress colour bar (viridis, 0 to `max_pa`, Pa) in the view's lower-left
+/// corner, labelled in `units` (kPa or psi).
+fn legend(ui: &egui::Ui, view: Rect, max_pa: f64, units: crate::units::System) {
+    let p = crate::units::Dimension::Pressure;
+    let max = super::units_ui::to_display(units, max_pa, p);
+    let digits = if max < 100.0 { 1 } else { 0 };
     let painter = ui.painter_at(view);
     let size = Vec2::new(220.0, 14.0);
     let min = view.left_bottom() + Vec2::new(16.0, -44.0);
@@ -85,14 +89,14 @@ fn legend(ui: &egui::Ui, view: Rect, max_pa: f64) {
     painter.text(
         bar.center_bottom() + Vec2::new(0.0, 3.0),
         egui::Align2::CENTER_TOP,
-        format!("{:.0}", 0.5 * max_pa / 1e3),
+        format!("{:.digits$}", 0.5 * max),
         font.clone(),
         text,
     );
     painter.text(
         bar.right_bottom() + Vec2::new(0.0, 3.0),
         egui::Align2::RIGHT_TOP,
-        format!("{:.0} kPa", max_pa / 1e3),
+        format!("{max:.digits$} {}", units.unit(p)),
         font,
         text,
     );
