@@ -2,7 +2,7 @@
 //! student, in a few sentences each, naming the report equation (GL-82-4 Appendix A, as
 //! numbered in `shared/MODEL.md`) or the MODEL.md section it comes from.
 
-use super::overlays_ui::{Action, TOGGLES, key_of};
+use super::overlays_ui::{Action, TOGGLES, key_label, key_of};
 use super::sandbox::App;
 
 /// Title of the window.
@@ -94,11 +94,13 @@ pub const EXPLANATIONS: [(&str, Option<usize>, &str); 8] = [
 /// The window (toggled by its button and F2).
 pub fn explain_window(ctx: &egui::Context, app: &mut App) {
     let mut open = app.view.explain;
+    // Over the right part of the 3D view, so that the help window (left) does not hide it.
+    let r = ctx.content_rect();
     egui::Window::new(EXPLAIN_TITLE)
         .open(&mut open)
-        .default_pos([330.0, 110.0])
+        .default_pos([(r.right() - 720.0).max(r.left()), r.top() + 70.0])
         .default_width(420.0)
-        .default_height(480.0)
+        .default_height((r.height() - 140.0).clamp(200.0, 520.0))
         .vscroll(true)
         .show(ctx, |ui| {
             ui.weak(format!(
@@ -109,7 +111,7 @@ pub fn explain_window(ctx: &egui::Context, app: &mut App) {
             for (title, toggle, text) in EXPLANATIONS {
                 ui.add_space(4.0);
                 match toggle.and_then(|k| TOGGLES.get(k)) {
-                    Some((_, key, _)) => ui.strong(format!("{title} (key {})", key.name())),
+                    Some((_, key, _)) => ui.strong(format!("{title} (key {})", key_label(*key))),
                     None => ui.strong(title),
                 };
                 ui.label(text);

@@ -2,7 +2,7 @@
 //! help window. The help lists the keys from the same tables the keyboard handler and the
 //! checkboxes use ([`TOGGLES`], [`HOTKEYS`], [`MOUSE`]), so it cannot go stale.
 
-use super::overlays_ui::{Action, HOTKEYS, MOUSE, TOGGLES, key_of};
+use super::overlays_ui::{Action, HOTKEYS, MOUSE, TOGGLES, key_label, key_of};
 use super::sandbox::App;
 use crate::units::System;
 
@@ -42,13 +42,24 @@ pub fn help_window(ctx: &egui::Context, app: &mut App) {
                 .striped(true)
                 .show(ui, |ui| {
                     for (label, key, tip) in TOGGLES {
-                        ui.monospace(key.name());
+                        ui.monospace(key_label(key));
                         ui.label(format!("show or hide: {label} ({tip})"));
                         ui.end_row();
                     }
-                    for (key, _, what) in HOTKEYS {
-                        ui.monospace(key.name());
-                        ui.label(what);
+                    // Keys with the same action and text share a row ("+ / =").
+                    let mut k = 0;
+                    while let Some((key, action, what)) = HOTKEYS.get(k) {
+                        let mut keys = vec![key_label(*key)];
+                        k += 1;
+                        while let Some((other, a, w)) = HOTKEYS.get(k)
+                            && a == action
+                            && w == what
+                        {
+                            keys.push(key_label(*other));
+                            k += 1;
+                        }
+                        ui.monospace(keys.join(" / "));
+                        ui.label(*what);
                         ui.end_row();
                     }
                     for (gesture, what) in MOUSE {

@@ -126,13 +126,26 @@ pub const HOTKEYS: [(Key, Action, &str); 14] = [
 /// Mouse controls of the 3D view: gesture, effect.
 pub const MOUSE: [(&str, &str); 2] = [("drag", "rotate the orbit camera"), ("wheel", "zoom")];
 
+/// How a key is written for the user: the character for punctuation ("." rather than
+/// "Period"), else egui's name ("Space", "F1").
+#[must_use]
+pub fn key_label(key: Key) -> &'static str {
+    match key {
+        Key::Period => ".",
+        Key::Minus => "-",
+        Key::Plus => "+",
+        Key::Equals => "=",
+        k => k.name(),
+    }
+}
+
 /// The key that does `action`, for tooltips ("Space").
 #[must_use]
 pub fn key_of(action: Action) -> &'static str {
     HOTKEYS
         .iter()
         .find(|(_, a, _)| *a == action)
-        .map_or("", |(k, _, _)| k.name())
+        .map_or("", |(k, _, _)| key_label(*k))
 }
 
 /// The overlay and camera panel.
@@ -143,8 +156,8 @@ pub fn overlays_ui(ui: &mut egui::Ui, app: &mut App) {
             toggles(&mut app.view.show).into_iter().zip(TOGGLES)
         {
             ui.checkbox(flag, label)
-                .on_hover_text(format!("{tip} (key {})", key.name()));
-            ui.weak(key.name());
+                .on_hover_text(format!("{tip} (key {})", key_label(key)));
+            ui.weak(key_label(key));
             ui.end_row();
         }
     });

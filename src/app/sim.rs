@@ -349,7 +349,10 @@ impl Sim {
             Ok(m) => self.set_model(m),
             Err(e) => self.warn(format!(
                 "refused: {}: {} {}: {}",
-                e.field, e.value, e.unit, e.requirement
+                e.field,
+                crate::units::tidy_number(e.value),
+                e.unit,
+                e.requirement
             )),
         }
     }

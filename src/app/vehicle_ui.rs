@@ -175,21 +175,20 @@ pub fn vehicle_ui(ui: &mut egui::Ui, app: &mut App) {
     let vehicle = app.sim.model.vehicle.clone();
     let mut out = Vec::new();
     let mut refusals = Vec::new();
-    for (heading, members) in GROUPS {
-        ui.strong(heading);
-        egui::Grid::new(("vehicle", heading))
-            .num_columns(2)
-            .show(ui, |ui| {
-                for &k in members {
-                    let p = &VEHICLE_PARAMS[k];
-                    if let Some(x) = param_row(ui, p, value(&vehicle, k), system, &mut refusals) {
-                        let mut v = vehicle.clone();
-                        set(&mut v, k, x);
-                        out.push(Command::SetVehicle(v));
-                    }
+    egui::Grid::new("vehicle").num_columns(2).show(ui, |ui| {
+        for (heading, members) in GROUPS {
+            ui.strong(heading);
+            ui.end_row();
+            for &k in members {
+                let p = &VEHICLE_PARAMS[k];
+                if let Some(x) = param_row(ui, p, value(&vehicle, k), system, &mut refusals) {
+                    let mut v = vehicle.clone();
+                    set(&mut v, k, x);
+                    out.push(Command::SetVehicle(v));
                 }
-            });
-    }
+            }
+        }
+    });
     let mass = app.sim.model.mass;
     let shown = match system {
         System::Si => format!("{} kg", significant(mass)),
