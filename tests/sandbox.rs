@@ -414,3 +414,64 @@ fn the_unit_switch_shows_us_units_and_sliders_convert_back_to_si() {
     assert_eq!(h.state().view.units, tracksteer::units::System::Si);
     let _ = h.get_by_label("3.048 / 4.000 m/s");
 }
+
+#[test]
+fn extreme_but_valid_parameters_leave_a_usable_finite_state() {
+    let mut h = harness();
+    h.run();
+    let base = h.state().sim.model.clone();
+    let soils = [
+        tracksteer::model::Soil {
+            a: 1e-3,
+            m: 0.0,
+            ..base.soil.clone()
+        },
+        tracksteer::model::Soil {
+            g: 1e-6,
+            ..base.soil.clone()
+        },
+        tracksteer::model::Soil {
+            a: 1e9,
+            m: 1e9,
+            n: 1e3,
+            c_d: 1e9,
+            lambda: 1e6,
+            g: 1e15,
+        },
+    ];
+    let vehicles = [
+        tracksteer::model::Vehicle {
+            weight: 1e9,
+            ..base.vehicle.clone()
+        },
+        tracksteer::model::Vehicle {
+            tread: 50.0,
+            cg_height: 0.0,
+            ..base.vehicle.clone()
+        },
+        tracksteer::model::Vehicle {
+            cg_height: 30.0,
+            cg_offset: 1.3,
+            ..base.vehicle.clone()
+        },
+    ];
+    for mode in [Mode::Steady, Mode::Transient] {
+        h.state_mut().push(Command::LoadDefaultScene);
+        h.state_mut().push(Command::SetMode(mode));
+        h.run();
+        for s in &soils {
+            h.state_mut().push(Command::SetSoil(s.clone()));
+            h.state_mut().push(Command::Step);
+            h.run();
+            assert!(finite(h.state()), "{mode:?} {s:?}");
+        }
+        h.state_mut().push(Command::SetSoil(base.soil.clone()));
+        for v in &vehicles {
+            h.state_mut().push(Command::SetVehicle(v.clone()));
+            h.state_mut().push(Command::Step);
+            h.run();
+            assert!(finite(h.state()), "{mode:?} {v:?}");
+        }
+        h.render().expect("renders after extreme values");
+    }
+}
