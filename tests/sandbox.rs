@@ -475,3 +475,38 @@ fn extreme_but_valid_parameters_leave_a_usable_finite_state() {
         h.render().expect("renders after extreme values");
     }
 }
+
+#[test]
+fn the_keys_of_the_help_table_do_what_it_says() {
+    let mut h = harness();
+    h.run();
+    h.key_press(egui::Key::ArrowUp);
+    h.run();
+    assert_eq!(
+        h.state().sim.control,
+        Control::Tracks {
+            left: 5.25,
+            right: 4.25
+        }
+    );
+    h.key_press(egui::Key::S);
+    h.run();
+    assert!(!h.state().view.show.slip);
+    h.state_mut().push(Command::SetMode(Mode::Transient));
+    h.run();
+    h.key_press(egui::Key::Plus);
+    h.run();
+    assert_eq!(h.state().sim.transient.rate, 2.0);
+    h.key_press(egui::Key::Minus);
+    h.run();
+    h.key_press(egui::Key::Minus);
+    h.run();
+    assert_eq!(h.state().sim.transient.rate, 0.5);
+    h.key_press(egui::Key::Period);
+    h.run();
+    assert!((h.state().sim.time() - 0.05).abs() < 1e-12);
+    // The overlay checkbox's tooltip names its key.
+    h.get_by_label("shear stress").hover();
+    h.run();
+    let _ = h.get_by_label_contains("(key H)");
+}

@@ -207,10 +207,13 @@ pub fn hotkeys(ctx: &egui::Context, app: &mut App) {
     let rate = RATES.iter().position(|r| *r == sim.transient.rate);
     let transient = sim.mode == Mode::Transient;
     let mut camera = false;
+    // One action once per frame, even if two of its keys fired (`+` and `=`).
+    let mut done: Vec<Action> = Vec::new();
     for (key, action, _) in HOTKEYS {
-        if !pressed(key) {
+        if !pressed(key) || done.contains(&action) {
             continue;
         }
+        done.push(action);
         match action {
             Action::Camera => camera = true,
             Action::PlayPause if transient => out.push(if sim.transient.playing {
