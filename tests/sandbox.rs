@@ -354,6 +354,21 @@ fn a_vehicle_parameter_set_in_the_panel_changes_the_solution() {
     assert!((app.sim.model.vehicle.tread - 2.6).abs() < 1e-12);
     let r1 = app.sim.solution.yaw_rate;
     assert!(r1.abs() < r0.abs() - 1e-3, "{r0} -> {r1}");
+    // In a paused transient run the state is shown under the new model at once.
+    h.state_mut().push(Command::SetMode(Mode::Transient));
+    h.run();
+    let (t, before) = (h.state().sim.time(), h.state().sim.solution.clone());
+    let mut soil = h.state().sim.model.soil.clone();
+    soil.a *= 1.5;
+    h.state_mut().push(Command::SetSoil(soil));
+    h.run();
+    assert_eq!(h.state().sim.time(), t);
+    assert!(
+        (h.state().sim.solution.tracks[0].tension - before.tracks[0].tension).abs() > 1.0,
+        "{} -> {}",
+        before.tracks[0].tension,
+        h.state().sim.solution.tracks[0].tension
+    );
     open_section(&mut h, "Solver options");
     let corr = "shear-box correction G_e = G x 4 in / L";
     h.get_by_label(corr).scroll_to_me();

@@ -343,10 +343,16 @@ impl Sim {
     }
 
     /// Uses a rebuilt model, or keeps the last good one and says which field was refused
-    /// and why ("refused: soil.a: -1 Pa: must be a finite number > 0").
+    /// and why ("refused: soil.a: -1 Pa: must be a finite number > 0"). A transient run
+    /// shows the current state under the new model at once (paused or not).
     fn rebuild(&mut self, m: Result<Model, crate::model::ParamError>) {
         match m {
-            Ok(m) => self.set_model(m),
+            Ok(m) => {
+                self.set_model(m);
+                if self.mode == Mode::Transient {
+                    self.advance(0.0);
+                }
+            }
             Err(e) => self.warn(format!(
                 "refused: {}: {} {}: {}",
                 e.field,
