@@ -400,6 +400,11 @@ fn f1_opens_the_help_and_f2_the_explanations() {
     let _ = h.get_by_label(tracksteer::app::EXPLAIN_TITLE);
     let _ = h.get_by_label_contains("w_x,j = V_j - (v_x - r s_j");
     let _ = h.get_by_label_contains("Kondner's hyperbolic law");
+    // With the current values, in the user's units.
+    let _ = h.get_by_label_contains("now: P = 0.223 m (p = P/L = 0.084)");
+    h.state_mut().view.units = tracksteer::units::System::Us;
+    h.run();
+    let _ = h.get_by_label_contains("now: P = 0.733 ft");
     h.render().expect("renders with the explanations open");
 }
 

@@ -4,6 +4,9 @@
 
 use super::overlays_ui::{Action, TOGGLES, key_label, key_of};
 use super::sandbox::App;
+use super::units_ui::show;
+use crate::model::{LEFT, RIGHT};
+use crate::units::Dimension;
 
 /// Title of the window.
 pub const EXPLAIN_TITLE: &str = "What am I looking at?";
@@ -18,7 +21,8 @@ pub const EXPLANATIONS: [(&str, Option<usize>, &str); 8] = [
          (MODEL.md section 1, Figure A4). The white marker is the centre of gravity (CG), \
          C_X ahead of the contact centre and H above the ground; the body frame has x \
          forward, y to the left. The grid is 10 m (1 m near the vehicle), the scale bar 5 m \
-         in 1 m segments, and on a slope a white arrow points up-slope (A54, A55).",
+         in 1 m segments, and on a slope a white arrow points up-slope (the slope enters the normal stress, \
+         A54, A55).",
     ),
     (
         "Centres of rotation and pivot offset",
@@ -91,6 +95,107 @@ pub const EXPLANATIONS: [(&str, Option<usize>, &str); 8] = [
     ),
 ];
 
+/// The current values behind explanation `k` (in [`EXPLANATIONS`] order), in the user's
+/// units.
+fn now(app: &App, k: usize) -> String {
+    let u = app.view.units;
+    let m = &app.sim.model;
+    let v = &m.vehicle;
+    let s = &app.sim.solution;
+    let t = &s.tracks;
+    let len = |x: f64| show(u, x, Dimension::Length, 3);
+    let pair = |d: Dimension, a: f64, b: f64, digits: usize| {
+        format!("{} / {}", show(u, a, d, digits), show(u, b, d, digits))
+    };
+    let force_digits = if u == crate::units::System::Si { 2 } else { 0 };
+    match k {
+        0 => format!(
+            "now: L = {}, B = {}, D = {}, C_X = {}, H = {}",
+            len(v.contact_length),
+            len(v.tread),
+            len(v.track_width),
+            len(v.cg_offset),
+            len(v.cg_height)
+        ),
+        1 => s.centres.map_or_else(
+            || "now: running straight (r = 0), no centre of rotation".to_owned(),
+            |c| {
+                format!(
+                    "now: P = {} (p = P/L = {:.3}); C left / right = {} / {}",
+                    len(c.pivot_offset),
+                    c.pivot_offset / v.contact_length,
+                    len(c.icr_offset[LEFT]),
+                    len(c.icr_offset[RIGHT])
+                )
+            },
+        ),
+        2 => format!(
+            "now: longitudinal slip w_x left / right = {}",
+            pair(Dimension::Speed, t[LEFT].slip_long, t[RIGHT].slip_long, 3)
+        ),
+        3 => {
+            let strengths = t
+                .iter()
+                .flat_map(|t| &t.nodes)
+                .filter(|n| n.normal_stress > 0.0)
+                .map(|n| n.strength);
+            let (lo, hi) = strengths.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+                (a.min(x), b.max(x))
+            });
+            if lo <= hi {
+                format!(
+                    "now: strength tau_M under the tracks from {} to {}",
+                    show(u, lo, Dimension::Pressure, 2),
+                    show(u, hi, Dimension::Pressure, 2)
+                )
+            } else {
+                "now: no node in contact".to_owned()
+            }
+        }
+        4 => format!(
+            "now: normal load left / right = {}; least stress left / right = {} \
+             (negative: lifted off); colour bar 0 to {}",
+            pair(
+                Dimension::Force,
+                t[LEFT].normal_load,
+                t[RIGHT].normal_load,
+                force_digits
+            ),
+            pair(
+                Dimension::Pressure,
+                t[LEFT].min_normal_stress,
+                t[RIGHT].min_normal_stress,
+                2
+            ),
+            show(u, app.sim.look.stress_colour_max_pa, Dimension::Pressure, 1)
+        ),
+        5 => s.radius().map_or_else(
+            || "now: running straight".to_owned(),
+            |r| format!("now: radius R_o = {}", len(r)),
+        ),
+        6 => format!(
+            "now: traction T left / right = {}; lateral force = {}",
+            pair(
+                Dimension::Force,
+                t[LEFT].tension,
+                t[RIGHT].tension,
+                force_digits
+            ),
+            pair(
+                Dimension::Force,
+                t[LEFT].lateral_force,
+                t[RIGHT].lateral_force,
+                force_digits
+            )
+        ),
+        _ => format!(
+            "now: PT = {} of {} at the sprockets",
+            show(u, s.power_total(), Dimension::Power, 1),
+            show(u, v.sprocket_power, Dimension::Power, 0)
+        ),
+    }
+}
+
 /// The window (toggled by its button and F2).
 pub fn explain_window(ctx: &egui::Context, app: &mut App) {
     let mut open = app.view.explain;
@@ -108,13 +213,14 @@ pub fn explain_window(ctx: &egui::Context, app: &mut App) {
                  MODEL.md. Close with {}.",
                 key_of(Action::Explain)
             ));
-            for (title, toggle, text) in EXPLANATIONS {
+            for (k, (title, toggle, text)) in EXPLANATIONS.into_iter().enumerate() {
                 ui.add_space(4.0);
                 match toggle.and_then(|k| TOGGLES.get(k)) {
                     Some((_, key, _)) => ui.strong(format!("{title} (key {})", key_label(*key))),
                     None => ui.strong(title),
                 };
                 ui.label(text);
+                ui.weak(now(app, k));
             }
         });
     app.view.explain = open;
