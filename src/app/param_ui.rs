@@ -5,7 +5,7 @@
 
 use std::cell::RefCell;
 
-use crate::units::{Dimension, System, parse_quantity};
+use crate::units::{Dimension, System, UnitError, parse_quantity};
 
 /// The units a parameter is shown in: one for SI, one for US customary, each accepted by
 /// [`Dimension::factor`] for the parameter's dimension (e.g. kPa / psi for the soil's `A`).
@@ -82,10 +82,35 @@ pub fn significant(v: f64) -> String {
 /// unit.
 pub fn parse_display(text: &str, p: &Param, system: System) -> Result<f64, String> {
     let t = text.trim();
+    let accepted = p
+        .dim
+        .accepted()
+        .into_iter()
+        .filter(|u| !u.is_empty())
+        .collect::<Vec<_>>()
+        .join(", ");
+    let shown = match p.units.unit(system) {
+        "" => "a plain number".to_owned(),
+        u => format!("a number in {u}"),
+    };
     let si = match t.parse::<f64>() {
         Ok(v) if v.is_finite() => return Ok(v),
         Ok(_) => return Err(format!("`{t}` is not a finite number")),
-        Err(_) => parse_quantity(t, p.dim).map_err(|e| e.to_string())?,
+        Err(_) => parse_quantity(t, p.dim).map_err(|e| match e {
+            UnitError::Syntax { .. } => {
+                format!("`{t}` is not a number; type {shown}, or a number with a unit ({accepted})")
+            }
+            UnitError::NotFinite { .. } => format!("`{t}` is not a finite number"),
+            UnitError::WrongDimension {
+                unit,
+                found,
+                expected,
+                ..
+            } => format!("`{unit}` is a unit of {found}, not of {expected}; accepted: {accepted}"),
+            UnitError::UnknownUnit { unit, expected, .. } => {
+                format!("unknown unit `{unit}` for a {expected}; accepted: {accepted}")
+            }
+        })?,
     };
     Ok(si / factor(p, system))
 }
@@ -164,8 +189,11 @@ mod tests {
         assert!(parse_display("NaN", &A, System::Si).is_err());
         assert!(parse_display("inf", &A, System::Si).is_err());
         let e = parse_display("5 ft", &A, System::Si).unwrap_err();
-        assert!(e.contains("length"), "{e}");
-        assert!(parse_display("abc", &A, System::Si).is_err());
+        assert!(e.contains("length") && e.contains("psi"), "{e}");
+        let e = parse_display("abc", &A, System::Us).unwrap_err();
+        assert!(e.contains("a number in psi"), "{e}");
+        let e = parse_display("5 furlongs", &A, System::Us).unwrap_err();
+        assert!(e.contains("unknown unit `furlongs`"), "{e}");
     }
 
     #[test]
