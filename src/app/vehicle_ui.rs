@@ -200,7 +200,7 @@ pub fn vehicle_ui(ui: &mut egui::Ui, app: &mut App) {
 }
 
 const W_EPS: Param = Param {
-    label: "slip regularisation w_eps",
+    label: "slip smoothing w_eps",
     field: "solver.slip_regularisation",
     tip: "w_eps: the shear stress points along the slip, tau (w_x, w_y) / sqrt(w^2 + w_eps^2) \
           (MODEL.md section 6, A7-A9); in straight running it sets the predicted slip. In \
@@ -213,7 +213,7 @@ const W_EPS: Param = Param {
 };
 
 const DELTA_I: Param = Param {
-    label: "initial displacement Delta_I",
+    label: "initial shear Delta_I",
     field: "solver.initial_displacement",
     tip: "Delta_I: shear displacement of a belt element as it enters the contact (A40); the \
           report ties it to f_r L. Must be >= 0.",
