@@ -326,6 +326,40 @@ impl Sim {
                 Err(e) => self.warn(format!("scene not loaded: {e}")),
             },
             Command::DismissWarnings => self.warnings.clear(),
+            Command::SetSoil(soil) => {
+                let m = self.model.with_soil(soil);
+                self.rebuild(m);
+            }
+            Command::SetVehicle(vehicle) => {
+                let m = self.model.with_vehicle(vehicle);
+                self.rebuild(m);
+            }
+            Command::SetOptions(options) => {
+                let m = self.model.with_options(options);
+                self.rebuild(m);
+            }
+            Command::Warn(w) => self.warn(w),
+        }
+    }
+
+    /// Uses a rebuilt model, or keeps the last good one and says which field was refused
+    /// and why ("refused: soil.a: -1 Pa: must be a finite number > 0"). A transient run
+    /// shows the current state under the new model at once (paused or not).
+    fn rebuild(&mut self, m: Result<Model, crate::model::ParamError>) {
+        match m {
+            Ok(m) => {
+                self.set_model(m);
+                if self.mode == Mode::Transient {
+                    self.advance(0.0);
+                }
+            }
+            Err(e) => self.warn(format!(
+                "refused: {}: {} {}: {}",
+                e.field,
+                crate::units::tidy_number(e.value),
+                e.unit,
+                e.requirement
+            )),
         }
     }
 
