@@ -646,3 +646,43 @@ fn without_the_recorder_the_record_button_says_so() {
     );
     assert!(!path.exists());
 }
+
+#[test]
+fn soil_vehicle_and_option_edits_are_saved_in_their_units() {
+    let dir = scratch("save-edits");
+    let mut h = harness();
+    h.run();
+    let m = h.state().sim.model.clone();
+    let mut soil = m.soil.clone();
+    soil.a = 7.0 * 6_894.757_293_168;
+    let mut vehicle = m.vehicle.clone();
+    vehicle.weight *= 1.1;
+    let mut options = m.options.clone();
+    options.nodes_per_panel = 8;
+    for c in [
+        Command::SetSoil(soil),
+        Command::SetVehicle(vehicle),
+        Command::SetOptions(options),
+    ] {
+        h.state_mut().push(c);
+    }
+    h.run();
+    assert!(
+        h.state().sim.warnings.is_empty(),
+        "{:?}",
+        h.state().sim.warnings
+    );
+    let path = dir.join("edited.toml");
+    h.state_mut().io.push(IoCommand::SaveScene(path.clone()));
+    h.run();
+    let text = std::fs::read_to_string(&path).expect("written");
+    assert!(text.contains("a = \"7 psi\""), "{text}");
+    assert!(text.contains("weight = \"19800 lbf\""), "{text}");
+    assert!(text.contains("nodes_per_panel = 8"), "{text}");
+    let back = Sim::load(&path).expect("loads");
+    let app = h.state();
+    close(back.model.soil.a, app.sim.model.soil.a, "A");
+    close(back.model.vehicle.weight, app.sim.model.vehicle.weight, "W");
+    assert_eq!(back.model.options, app.sim.model.options);
+    same_solution(&back.solution, &app.sim.solution);
+}
