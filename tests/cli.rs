@@ -680,3 +680,52 @@ fn the_sandbox_without_a_display_says_so_and_names_the_headless_commands() {
         assert!(!err.contains("panicked"), "{err}");
     }
 }
+
+/// `tracksteer <scene.toml>` is the sandbox on that scene (here without a display, so it
+/// fails fast with the sandbox's own message); command names stay commands, and a word that
+/// is neither is a usage error naming the commands.
+#[cfg(feature = "gui")]
+#[test]
+fn a_scene_alone_opens_the_sandbox_and_commands_stay_unambiguous() {
+    let bare = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_tracksteer"))
+            .args(args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .env_remove("DISPLAY")
+            .env_remove("WAYLAND_DISPLAY")
+            .output()
+            .expect("runs")
+    };
+    for args in [
+        &["scenes/teach_sand.toml"][..],
+        &["scenes/m113_redwood_7b.toml"][..],
+        // A name ending in .toml is a scene even before it is looked for.
+        &["not/yet/written.toml"][..],
+    ] {
+        let out = bare(args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains("no display"), "{args:?}: {err}");
+        assert!(err.contains("tracksteer render"), "{err}");
+        assert!(err.contains("tracksteer simulate"), "{err}");
+        assert!(!err.contains("panicked"), "{err}");
+    }
+    // `steady` is the command (its own usage error: the scene argument is missing), not a
+    // scene named "steady".
+    let out = bare(&["steady"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("tracksteer steady"), "{err}");
+    assert!(!err.contains("no display"), "{err}");
+    // A typo is neither a command nor a scene.
+    let out = bare(&["stedy"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("neither a command nor a scene"), "{err}");
+    assert!(err.contains("steady") && err.contains("sandbox"), "{err}");
+    assert!(err.contains("did you mean 'steady'"), "{err}");
+    // A scene and a command together are refused.
+    let out = bare(&["scenes/teach_sand.toml", "steady"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(!String::from_utf8_lossy(&out.stderr).contains("no display"));
+}

@@ -193,3 +193,250 @@ fn a_steady_state_that_does_not_converge_shows_a_banner_and_the_best_state() {
     let _ = h.get_by_label_contains("NOT converged: scaled residual");
     h.render().expect("renders");
 }
+
+fn scene_path(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("scenes")
+        .join(name)
+}
+
+/// The sandbox keeps one integrator between frames, so a run played frame by frame is the
+/// run `simulate` computes with output at the frame times (same steps, same states).
+#[test]
+fn a_played_run_is_the_simulated_run() {
+    use tracksteer::app::sim::transient_options;
+    use tracksteer::model::transient::simulate;
+    let frame = 1.0 / 60.0;
+    let frames = 90;
+    for name in ["test140_fourier.toml", "m113_redwood_7b.toml"] {
+        let mut sim = Sim::load(&scene_path(name)).expect("loads");
+        sim.apply(Command::SetMode(Mode::Transient));
+        let start = sim.transient.start;
+        let drive = sim.drive();
+        sim.apply(Command::Play);
+        let mut played = Vec::new();
+        for _ in 0..frames {
+            sim.tick(frame);
+            played.push(sim.solution.clone());
+        }
+        assert!(sim.warnings.is_empty(), "{name}: {:?}", sim.warnings);
+        #[allow(clippy::cast_precision_loss)]
+        let duration = frames as f64 * frame;
+        let run = simulate(
+            &sim.model,
+            &drive,
+            &start,
+            duration,
+            frame,
+            &transient_options(),
+        )
+        .expect("the run");
+        assert_eq!(run.samples.len(), frames + 1, "{name}");
+        for (k, (p, s)) in played.iter().zip(&run.samples[1..]).enumerate() {
+            assert!((p.time - s.time).abs() < 1e-12, "{name} frame {k}");
+            for (a, b) in p
+                .pose
+                .iter()
+                .chain(&p.velocity)
+                .chain(std::iter::once(&p.yaw_rate))
+                .zip(
+                    s.pose
+                        .iter()
+                        .chain(&s.velocity)
+                        .chain(std::iter::once(&s.yaw_rate)),
+                )
+            {
+                assert!(
+                    (a - b).abs() <= 1e-9 * (1.0 + b.abs()),
+                    "{name} frame {k}: {a} vs {b}"
+                );
+            }
+        }
+        let Convergence::Transient { steps, rejected } = sim.convergence else {
+            panic!("{:?}", sim.convergence);
+        };
+        assert_eq!((steps, rejected), (run.steps, run.rejected), "{name}");
+    }
+}
+
+#[test]
+fn step_and_reset_work_with_the_kept_integrator() {
+    let mut sim = Sim::load(&scene_path("test140_fourier.toml")).expect("loads");
+    assert_eq!(sim.mode, Mode::Transient);
+    sim.apply(Command::Play);
+    let mut first = Vec::new();
+    for _ in 0..20 {
+        sim.tick(1.0 / 30.0);
+        first.push(sim.transient.state);
+    }
+    sim.apply(Command::Step);
+    assert!(!sim.transient.playing);
+    let t = sim.time();
+    assert!((t - (20.0 / 30.0 + 0.05)).abs() < 1e-9, "{t}");
+    sim.apply(Command::Reset);
+    assert_eq!(sim.time(), 0.0);
+    sim.apply(Command::Play);
+    let mut again = Vec::new();
+    for _ in 0..20 {
+        sim.tick(1.0 / 30.0);
+        again.push(sim.transient.state);
+    }
+    // Reset rebuilds the integrator: the replay is the same run, bit for bit.
+    assert_eq!(first, again);
+    // A new control mid-run drives from the current state on.
+    let t0 = sim.time();
+    sim.apply(Command::SetControl(Control::Tracks {
+        left: 3.0,
+        right: 3.0,
+    }));
+    assert!(!sim.transient.scene_drive);
+    sim.tick(0.1);
+    assert!((sim.time() - t0 - 0.1).abs() < 1e-9);
+    assert_eq!(sim.drive().speeds(sim.time()), [3.0, 3.0]);
+    assert!(sim.warnings.is_empty(), "{:?}", sim.warnings);
+}
+
+#[test]
+fn the_radius_control_solves_the_turn_and_drives_the_run() {
+    let mut h = harness();
+    h.run();
+    h.get_by_role_and_label(Role::RadioButton, "radius").click();
+    h.run();
+    assert!(
+        matches!(h.state().sim.control, Control::Radius { .. }),
+        "{:?}",
+        h.state().sim.control
+    );
+    h.get_by_role_and_label(Role::Slider, "radius")
+        .set_value_accesskit(25.0);
+    h.run();
+    let app = h.state();
+    let Control::Radius {
+        radius,
+        speed,
+        turn,
+    } = app.sim.control
+    else {
+        panic!("{:?}", app.sim.control);
+    };
+    assert!((radius - 25.0).abs() < 1e-9, "{radius}");
+    assert_eq!(turn, Turn::Right, "the 5 / 4 m/s turn is to the right");
+    assert!(matches!(app.sim.convergence, Convergence::Steady { .. }));
+    let r = app.sim.solution.radius().expect("turning");
+    assert!((r - 25.0).abs() < 1e-3 * 25.0, "{r}");
+    assert!((app.sim.solution.speed() - speed).abs() < 1e-6 * speed);
+    // In the report's units the slider is in feet.
+    h.state_mut().view.units = tracksteer::units::System::Us;
+    h.run();
+    h.get_by_role_and_label(Role::Slider, "radius")
+        .set_value_accesskit(100.0);
+    h.run();
+    let Control::Radius { radius, .. } = h.state().sim.control else {
+        panic!();
+    };
+    assert!((radius - 30.48).abs() < 1e-9, "{radius}");
+    // A radius <= 0 is refused with the reason; the last state stays.
+    let before = h.state().sim.solution.clone();
+    for bad in [0.0, -3.0, f64::NAN] {
+        h.state_mut().push(Command::SetControl(Control::Radius {
+            radius: bad,
+            speed: 5.0,
+            turn: Turn::Left,
+        }));
+        h.run();
+    }
+    let app = h.state();
+    assert!(
+        app.sim.warnings.iter().any(|w| w.contains("radius = 0")),
+        "{:?}",
+        app.sim.warnings
+    );
+    assert!(app.sim.warnings.iter().any(|w| w.contains("radius = -3")));
+    assert_eq!(app.sim.solution, before);
+    // The transient run is driven by the steady turn's track speeds: it stays on it.
+    let speeds = [before.tracks[0].speed, before.tracks[1].speed];
+    h.state_mut().push(Command::DismissWarnings);
+    h.state_mut().push(Command::SetMode(Mode::Transient));
+    h.run();
+    assert_eq!(h.state().sim.drive().speeds(0.0), speeds);
+    for _ in 0..4 {
+        h.state_mut().push(Command::Step);
+        h.run();
+    }
+    let app = h.state();
+    assert!(app.sim.warnings.is_empty(), "{:?}", app.sim.warnings);
+    let r = app.sim.solution.radius().expect("turning");
+    assert!((r - 30.48).abs() < 0.01 * 30.48, "{r}");
+    h.render().expect("renders");
+}
+
+/// Hovering a node of the right track in the 3D view picks it; a click pins it in the info
+/// panel until cleared.
+#[test]
+fn hovering_the_view_picks_a_node_and_a_click_pins_it() {
+    use tracksteer::app::pick::{Hit, project};
+    let mut h = harness();
+    h.run();
+    let app = h.state();
+    let rect = app.view.pick.view_rect.expect("the view was drawn");
+    let sol = &app.sim.solution;
+    let m = &app.sim.model;
+    let right = 1;
+    let nodes = &sol.tracks[right].nodes;
+    let i = nodes.len() / 2;
+    let x = nodes[i].x;
+    let p = tracksteer::app::pick::track_point(m, sol, right, x);
+    let p = [p[0], p[1], p[2] + 0.99 * app.sim.look.track_height];
+    let s = project(&app.view.camera, p, [rect.width(), rect.height()]).expect("visible");
+    let pos = rect.min + egui::vec2(s[0], s[1]);
+    // The mean node spacing (the nodes are graded, densest about the centre of rotation;
+    // the pointer's position is rounded to the screen's pixels).
+    #[allow(clippy::cast_precision_loss)]
+    let spacing = m.vehicle.contact_length / nodes.len() as f64;
+    h.hover_at(pos);
+    h.run();
+    let Some(Hit::Track(t)) = h.state().view.pick.hover else {
+        panic!("{:?}", h.state().view.pick.hover);
+    };
+    assert_eq!(t.track, right);
+    assert!((t.x - x).abs() <= spacing, "{} vs {x}", t.x);
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::default(),
+        });
+        h.step();
+    }
+    h.run();
+    assert!(h.state().view.pick.pinned.is_some());
+    let _ = h.get_by_label("Pinned pick");
+    let _ = h.get_by_label("shear displacement");
+    let _ = h.get_by_label_contains("right (node");
+    h.render().expect("renders");
+    h.get_by_label("clear pick").click();
+    h.run();
+    assert!(h.state().view.pick.pinned.is_none());
+    // A pin is dropped with its scene.
+    h.hover_at(pos);
+    h.run();
+    h.event(egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: egui::Modifiers::default(),
+    });
+    h.event(egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::default(),
+    });
+    h.run();
+    assert!(h.state().view.pick.pinned.is_some());
+    h.state_mut()
+        .push(Command::LoadScene(scene_path("teach_sand.toml")));
+    h.run();
+    assert!(h.state().view.pick.pinned.is_none());
+}

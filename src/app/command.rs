@@ -25,6 +25,16 @@ pub enum Control {
         /// Direction of the turn.
         turn: Turn,
     },
+    /// Radius of the CG path (m), CG speed (m/s) and direction (the report's steady-state
+    /// runs; `SteadyDrive::Radius`, unknowns the two track speeds and the slip angle).
+    Radius {
+        /// Radius of the CG path, m, > 0.
+        radius: f64,
+        /// CG speed, m/s.
+        speed: f64,
+        /// Direction of the turn.
+        turn: Turn,
+    },
 }
 
 /// Steady state (solved at once) or transient (time runs).

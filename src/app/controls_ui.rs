@@ -1,4 +1,5 @@
-//! Drive controls: mode, track speeds or steering ratio and speed, slope and heading, the
+//! Drive controls: mode, track speeds, steering ratio and speed or radius and speed (the
+//! radius controls are in `radius_ui`), slope and heading, the
 //! tension rule. Values may be typed beyond the sliders' ranges; the model refuses what
 //! it cannot take, with the reason, and the last good state stays.
 
@@ -39,12 +40,13 @@ pub fn controls_ui(ui: &mut egui::Ui, app: &mut App) {
         ui.label("driven by the scene's track-speed histories (moving a control takes over)");
     }
     let is_tracks = matches!(sim.control, Control::Tracks { .. });
+    let is_ratio = matches!(sim.control, Control::Ratio { .. });
     ui.horizontal(|ui| {
         if ui.radio(is_tracks, "track speeds").clicked() && !is_tracks {
             let [left, right] = sim.drive_speeds;
             out.push(Command::SetControl(Control::Tracks { left, right }));
         }
-        if ui.radio(!is_tracks, "steering ratio").clicked() && is_tracks {
+        if ui.radio(is_ratio, "steering ratio").clicked() && !is_ratio {
             let ratio = sim
                 .solution
                 .steering_ratio()
@@ -56,6 +58,9 @@ pub fn controls_ui(ui: &mut egui::Ui, app: &mut App) {
                 speed,
                 turn: sim.turn(),
             }));
+        }
+        if let Some(c) = super::radius_ui::radius_radio(ui, sim) {
+            out.push(Command::SetControl(c));
         }
     });
     match sim.control {
@@ -87,6 +92,9 @@ pub fn controls_ui(ui: &mut egui::Ui, app: &mut App) {
             if a.changed() || b.changed() || c {
                 out.push(Command::SetControl(Control::Ratio { ratio, speed, turn }));
             }
+        }
+        Control::Radius { .. } => {
+            out.extend(super::radius_ui::radius_sliders(ui, sim, app.view.units));
         }
     }
     ui.separator();

@@ -24,6 +24,8 @@ pub struct ViewState {
     pub follow: bool,
     /// Units every number is shown in (the simulation is SI).
     pub units: crate::units::System,
+    /// Picking: the hovered point and the pinned pick.
+    pub pick: super::pick_ui::PickState,
 }
 
 /// The sandbox.
@@ -57,6 +59,7 @@ impl App {
                 top: false,
                 follow: true,
                 units: crate::units::System::Si,
+                pick: super::pick_ui::PickState::default(),
             },
             queue: Vec::new(),
             scenes,
@@ -173,7 +176,10 @@ impl App {
         egui::Panel::right("info")
             .default_size(270.0)
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| super::info_ui::info_ui(ui, self));
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    super::info_ui::info_ui(ui, self);
+                    super::pick_ui::pinned_ui(ui, self);
+                });
             });
         if self.sim.mode == Mode::Transient {
             egui::Panel::bottom("plots")

@@ -102,6 +102,19 @@ pub struct Sim {
     pub warnings: Vec<String>,
     /// Bumped whenever `solution` changes.
     pub revision: u64,
+    /// The transient integrator, kept between frames (its step size and last step carry
+    /// over); `None` until the next advance rebuilds it from the model, the drive and
+    /// `transient.state` (after a command changed one of them).
+    integrator: Option<Integrator<'static>>,
+}
+
+/// Options of the sandbox's transient runs (the defaults with a per-frame step budget).
+#[must_use]
+pub fn transient_options() -> TransientOptions {
+    TransientOptions {
+        max_steps: 20_000,
+        ..TransientOptions::default()
+    }
 }
 
 fn finite(sol: &Solution) -> bool {
@@ -123,6 +136,15 @@ impl Control {
         match *self {
             Self::Tracks { left, right } => SteadyDrive::Tracks { left, right },
             Self::Ratio { ratio, speed, turn } => SteadyDrive::Ratio { ratio, speed, turn },
+            Self::Radius {
+                radius,
+                speed,
+                turn,
+            } => SteadyDrive::Radius {
+                radius,
+                speed,
+                turn,
+            },
         }
     }
 }
@@ -179,15 +201,25 @@ impl Sim {
                     Ok(s) => s,
                     Err(e) => e.best().cloned().ok_or_else(|| e.to_string())?,
                 };
-                let t = &st.solution.tracks;
-                (
-                    Control::Tracks {
-                        left: t[0].speed,
-                        right: t[1].speed,
+                let control = match *d {
+                    SteadyDrive::Radius {
+                        radius,
+                        speed,
+                        turn,
+                    } => Control::Radius {
+                        radius,
+                        speed,
+                        turn,
                     },
-                    Mode::Steady,
-                    None,
-                )
+                    _ => {
+                        let t = &st.solution.tracks;
+                        Control::Tracks {
+                            left: t[0].speed,
+                            right: t[1].speed,
+                        }
+                    }
+                };
+                (control, Mode::Steady, None)
             }
             SceneDrive::Transient(td) => {
                 let [left, right] = td.drive.speeds(td.initial.time);
@@ -228,6 +260,7 @@ impl Sim {
             history: History::default(),
             warnings: Vec::new(),
             revision: 0,
+            integrator: None,
         };
         sim.solve_steady();
         if mode == Mode::Transient {
@@ -336,12 +369,14 @@ impl Sim {
         }
         self.control = c;
         self.transient.scene_drive = false;
+        self.integrator = None;
         self.solve_steady();
     }
 
     fn set_model(&mut self, m: Model) {
         self.look = Look::for_model(&m);
         self.model = m;
+        self.integrator = None;
         self.solve_steady();
     }
 
@@ -421,6 +456,7 @@ impl Sim {
     }
 
     fn restart_transient(&mut self) {
+        self.integrator = None;
         self.transient.state = self.transient.start;
         self.transient.achieved_rate = None;
         self.history.clear();
@@ -433,21 +469,42 @@ impl Sim {
         self.advance(0.0);
     }
 
-    /// Advances the run by `dt` simulated seconds. A failure pauses the run, keeps the last
-    /// good state and says why.
+    /// Advances the run by `dt` simulated seconds with the kept integrator (rebuilt first
+    /// when a command changed the model, the drive or the state). A failure pauses the run,
+    /// keeps the last good state and says why.
     fn advance(&mut self, dt: f64) {
-        let drive = self.drive();
-        let opts = TransientOptions {
-            max_steps: 20_000,
-            ..TransientOptions::default()
+        let stale = self
+            .integrator
+            .as_ref()
+            .is_none_or(|i| i.state() != self.transient.state);
+        if stale {
+            match Integrator::owned(
+                self.model.clone(),
+                self.drive(),
+                &self.transient.state,
+                transient_options(),
+            ) {
+                Ok(i) => self.integrator = Some(i),
+                Err(e) => {
+                    self.integrator = None;
+                    self.transient.playing = false;
+                    if let TransientError::NoSolution { state, .. } = &e {
+                        self.transient.state = **state;
+                    }
+                    self.warn(format!("run paused: {e}"));
+                    return;
+                }
+            }
+        }
+        let Some(i) = self.integrator.as_mut() else {
+            return;
         };
-        let state = self.transient.state;
-        let result = Integrator::new(&self.model, &drive, &state, opts).and_then(|mut i| {
-            i.advance_to(state.time + dt)?;
-            Ok((i.state(), i.solution(), i.steps, i.rejected))
-        });
-        match result {
-            Ok((next, sol, steps, rejected)) if finite(&sol) => {
+        let (steps0, rejected0) = (i.steps, i.rejected);
+        let result = i.advance_to(i.time() + dt);
+        let (next, steps, rejected) = (i.state(), i.steps - steps0, i.rejected - rejected0);
+        let sol = result.map(|()| i.solution());
+        match sol {
+            Ok(sol) if finite(&sol) => {
                 self.transient.state = next;
                 if let Convergence::Transient {
                     steps: s,
@@ -474,14 +531,16 @@ impl Sim {
                 self.revision += 1;
             }
             Ok(_) => {
+                self.integrator = None;
                 self.transient.playing = false;
                 self.warn("the run produced a non-finite state; paused at the last good one");
             }
             Err(e) => {
+                // The integrator keeps its last good state; continue from there with a
+                // fresh one (first step size again).
+                self.integrator = None;
                 self.transient.playing = false;
-                if let TransientError::NoSolution { state, .. } = &e {
-                    self.transient.state = **state;
-                }
+                self.transient.state = next;
                 self.warn(format!("run paused: {e}"));
             }
         }
@@ -504,11 +563,11 @@ impl Sim {
         }
     }
 
-    /// The controls' turn direction (for the ratio controls).
+    /// The controls' turn direction (for the ratio and radius controls).
     #[must_use]
     pub fn turn(&self) -> Turn {
         match self.control {
-            Control::Ratio { turn, .. } => turn,
+            Control::Ratio { turn, .. } | Control::Radius { turn, .. } => turn,
             Control::Tracks { .. } => {
                 if self.solution.yaw_rate > 0.0 {
                     Turn::Left

@@ -36,6 +36,7 @@ pub fn view_ui(ui: &mut egui::Ui, app: &mut App) {
     if app.view.show.normal_stress {
         legend(ui, rect, app.sim.look.stress_colour_max_pa);
     }
+    super::pick_ui::view_pick(ui, app, rect, &response);
 }
 
 /// The normal-stress colour bar (viridis, 0 to `max_pa`) in the view's lower-left corner.

@@ -24,9 +24,19 @@ use clap::{Parser, Subcommand};
 
 /// Steering of tracked vehicles on soft soil: the WES terrain-vehicle model (GL-82-4).
 #[derive(Debug, Parser)]
-#[command(name = "tracksteer", version, about, long_about = None)]
+#[command(
+    name = "tracksteer",
+    version,
+    about,
+    long_about = None,
+    args_conflicts_with_subcommands = true
+)]
 struct Cli {
-    /// No command opens the sandbox on the built-in default scene.
+    /// A scene file (an existing path, or a name ending in .toml) to open the sandbox on,
+    /// as `tracksteer sandbox <SCENE>` does; a command's name is always the command.
+    #[arg(value_name = "SCENE")]
+    scene: Option<std::path::PathBuf>,
+    /// No command (and no scene) opens the sandbox on the built-in default scene.
     #[command(subcommand)]
     command: Option<Command>,
 }
@@ -74,7 +84,10 @@ const EXIT_NOT_CONVERGED: u8 = 3;
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let Some(command) = cli.command else {
-        return no_command();
+        return match cli.scene {
+            Some(scene) => scene_command(scene),
+            None => no_command(),
+        };
     };
     let result = match command {
         #[cfg(feature = "gui")]
@@ -102,6 +115,72 @@ fn finish(result: anyhow::Result<Outcome>) -> ExitCode {
             ExitCode::from(EXIT_BAD_INPUT)
         }
     }
+}
+
+/// Whether `arg` (the first word, when it is not a command's name) names a scene: a path
+/// that exists or a name ending in `.toml`.
+fn is_scene(arg: &std::path::Path) -> bool {
+    arg.exists()
+        || arg
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("toml"))
+}
+
+/// `tracksteer <scene.toml>`: the sandbox on that scene. A first word that is neither a
+/// command nor a scene is a usage error (exit 2) naming the commands.
+fn scene_command(scene: std::path::PathBuf) -> ExitCode {
+    use clap::CommandFactory;
+    if !is_scene(&scene) {
+        let names: Vec<String> = Cli::command()
+            .get_subcommands()
+            .map(|c| c.get_name().to_owned())
+            .collect();
+        let word = scene.to_string_lossy();
+        let tip = names
+            .iter()
+            .map(|n| (edit_distance(&word, n), n))
+            .filter(|(d, _)| *d <= 2)
+            .min()
+            .map_or_else(String::new, |(_, n)| format!("; did you mean '{n}'?"));
+        let msg = format!(
+            "'{}' is neither a command nor a scene file (a scene is an existing path or a name ending in .toml); commands: {}{tip}",
+            scene.display(),
+            names.join(", ")
+        );
+        let _ = Cli::command()
+            .error(clap::error::ErrorKind::InvalidSubcommand, msg)
+            .print();
+        return ExitCode::from(EXIT_BAD_INPUT);
+    }
+    #[cfg(feature = "gui")]
+    {
+        finish(sandbox::run(&sandbox::Args { scene: Some(scene) }))
+    }
+    #[cfg(not(feature = "gui"))]
+    {
+        finish(Err(anyhow::anyhow!(
+            "{} is a scene, but this build has no sandbox (feature \"gui\"); `tracksteer simulate {}` or `tracksteer steady {}` work without it",
+            scene.display(),
+            scene.display(),
+            scene.display()
+        )))
+    }
+}
+
+/// Levenshtein distance of `a` and `b` (characters).
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let cur = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != *cb)).min(row[j] + 1).min(cur + 1);
+            prev = cur;
+        }
+    }
+    row[b.len()]
 }
 
 /// No command: the sandbox on the default scene (or, without the GUI, the help).

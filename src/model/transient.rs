@@ -18,6 +18,8 @@
 //! state, followed by a consistent solve for the accelerations and tensions at each
 //! output time, so every output sample satisfies the equations of motion.
 
+use std::borrow::Cow;
+
 use super::drive::Drive;
 use super::forces::{self, Inputs};
 use super::newton::{self, solve_linear};
@@ -214,10 +216,14 @@ pub struct Run {
 }
 
 /// A steppable integrator, for the sandbox (advance by one frame) and for [`simulate`].
+///
+/// It borrows its model and drive ([`Integrator::new`]) or owns them
+/// ([`Integrator::owned`], an `Integrator<'static>` that can be kept between frames, e.g.
+/// by the sandbox); both step identically.
 #[derive(Clone, Debug)]
 pub struct Integrator<'a> {
-    model: &'a Model,
-    drive: &'a Drive,
+    model: Cow<'a, Model>,
+    drive: Cow<'a, Drive>,
     opts: TransientOptions,
     t: f64,
     y: Vec6,
@@ -246,6 +252,67 @@ impl<'a> Integrator<'a> {
         initial: &State,
         opts: TransientOptions,
     ) -> Result<Self, TransientError> {
+        Self::start(Cow::Borrowed(model), Cow::Borrowed(drive), initial, opts)
+    }
+
+    /// Like [`Integrator::new`], owning `model` and `drive`: the integrator borrows
+    /// nothing and can be stored (the sandbox keeps one between frames).
+    ///
+    /// # Errors
+    /// As [`Integrator::new`].
+    pub fn owned(
+        model: Model,
+        drive: Drive,
+        initial: &State,
+        opts: TransientOptions,
+    ) -> Result<Integrator<'static>, TransientError> {
+        Integrator::start(Cow::Owned(model), Cow::Owned(drive), initial, opts)
+    }
+
+    /// This integrator with its model and drive owned (cloned if borrowed), at the same
+    /// state, step size and counters.
+    #[must_use]
+    pub fn into_owned(self) -> Integrator<'static> {
+        Integrator {
+            model: Cow::Owned(self.model.into_owned()),
+            drive: Cow::Owned(self.drive.into_owned()),
+            opts: self.opts,
+            t: self.t,
+            y: self.y,
+            f: self.f,
+            tension: self.tension,
+            h: self.h,
+            breaks: self.breaks,
+            steps: self.steps,
+            rejected: self.rejected,
+            prev: self.prev,
+        }
+    }
+
+    /// The model integrated.
+    #[must_use]
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The track-speed histories driving the run.
+    #[must_use]
+    pub fn drive(&self) -> &Drive {
+        &self.drive
+    }
+
+    /// The options in use.
+    #[must_use]
+    pub fn options(&self) -> &TransientOptions {
+        &self.opts
+    }
+
+    fn start(
+        model: Cow<'a, Model>,
+        drive: Cow<'a, Drive>,
+        initial: &State,
+        opts: TransientOptions,
+    ) -> Result<Self, TransientError> {
         let y = [
             initial.x,
             initial.y,
@@ -268,7 +335,7 @@ impl<'a> Integrator<'a> {
         }
         let speed = drive.speeds(initial.time);
         let s = solve_stage(
-            model,
+            &model,
             speed,
             [y[3], y[4], y[5]],
             y[2],
@@ -287,6 +354,7 @@ impl<'a> Integrator<'a> {
         let p = position_rates(y[3], y[4], y[2], y[5]);
         let f = [p[0], p[1], p[2], s.k[0], s.k[1], s.k[2]];
         let h = opts.initial_step.min(opts.max_step);
+        let breaks = drive.breaks();
         Ok(Self {
             model,
             drive,
@@ -296,7 +364,7 @@ impl<'a> Integrator<'a> {
             f,
             tension: s.tension,
             h,
-            breaks: drive.breaks(),
+            breaks,
             steps: 0,
             rejected: 0,
             prev: None,
@@ -346,7 +414,7 @@ impl<'a> Integrator<'a> {
         // Stage 2 at t + gamma h.
         let z2: Vec6 = std::array::from_fn(|i| y[i] + hd * k1[i]);
         let s2 = solve_stage(
-            self.model,
+            &self.model,
             self.drive.speeds(t + C2 * h),
             [z2[3], z2[4], z2[5]],
             z2[2],
@@ -369,7 +437,7 @@ impl<'a> Integrator<'a> {
         // Stage 3 at t + h.
         let z3: Vec6 = std::array::from_fn(|i| y[i] + h * W * (k1[i] + y2[i]));
         let s3 = solve_stage(
-            self.model,
+            &self.model,
             self.drive.speeds(t + h),
             [z3[3], z3[4], z3[5]],
             z3[2],
@@ -472,7 +540,7 @@ impl<'a> Integrator<'a> {
             }
             if self.h < 1e-12 {
                 let s = solve_stage(
-                    self.model,
+                    &self.model,
                     self.drive.speeds(self.t),
                     [self.y[3], self.y[4], self.y[5]],
                     self.y[2],
@@ -523,7 +591,7 @@ impl<'a> Integrator<'a> {
         } else {
             let y = self.interpolate(t);
             let s = solve_stage(
-                self.model,
+                &self.model,
                 speed,
                 [y[3], y[4], y[5]],
                 y[2],
@@ -544,7 +612,7 @@ impl<'a> Integrator<'a> {
             psi: y[2],
             tension,
         };
-        forces::solution(self.model, &inp, t, [y[0], y[1], y[2]], k[2])
+        forces::solution(&self.model, &inp, t, [y[0], y[1], y[2]], k[2])
     }
 
     /// The full solution at the current time.
@@ -719,4 +787,67 @@ pub fn fit_circle(points: &[[f64; 2]]) -> Option<f64> {
     (r2 > 0.0)
         .then(|| r2.sqrt())
         .filter(|r| r.is_finite() && *r < 1e5)
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used)]
+mod tests {
+    use super::*;
+    use crate::model::drive::{History, Steps};
+    use crate::model::{Ground, Options};
+    use crate::presets;
+
+    fn model() -> Model {
+        Model::new(
+            presets::m113(),
+            presets::soil_139_144(),
+            Ground::default(),
+            Options::default(),
+        )
+        .expect("valid")
+    }
+
+    fn drive() -> Drive {
+        Drive {
+            tracks: [
+                History::Steps(Steps::single(4.0, 5.0, 0.1, 0.3)),
+                History::Constant(4.0),
+            ],
+        }
+    }
+
+    #[test]
+    fn an_owned_integrator_steps_like_a_borrowed_one() {
+        let (m, d) = (model(), drive());
+        let start = State {
+            v_x: 4.0,
+            ..State::default()
+        };
+        let opts = TransientOptions::default();
+        let mut borrowed = Integrator::new(&m, &d, &start, opts.clone()).expect("starts");
+        // Owns clones: the originals may go away while it runs.
+        let mut owned = Integrator::owned(model(), drive(), &start, opts).expect("starts");
+        for k in 1..=12 {
+            let t = 0.05 * f64::from(k);
+            borrowed.advance_to(t).expect("steps");
+            owned.advance_to(t).expect("steps");
+            assert_eq!(borrowed.state(), owned.state(), "t = {t}");
+        }
+        assert_eq!(
+            (borrowed.steps, borrowed.rejected),
+            (owned.steps, owned.rejected)
+        );
+        // Turning a borrowed one into an owned one mid-run changes nothing either.
+        let mut moved = borrowed.clone().into_owned();
+        borrowed.advance_to(1.0).expect("steps");
+        moved.advance_to(1.0).expect("steps");
+        assert_eq!(borrowed.state(), moved.state());
+        assert_eq!(borrowed.solution(), moved.solution());
+        assert_eq!(moved.drive(), &d);
+        assert_eq!(moved.options(), &TransientOptions::default());
+        assert!(
+            borrowed.state().r < -0.01,
+            "the left track is faster: a right turn"
+        );
+    }
 }

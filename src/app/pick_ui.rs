@@ -1,0 +1,270 @@
+//! Picking in the 3D view, the user's side: the hovered point's readout next to the cursor
+//! (track, place along it, normal and shear stress, slip velocity, shear displacement, or
+//! the ground point), a click pins it (its readout in the info panel, following the same
+//! place on the track as the solution changes, until cleared or the scene changes), and a
+//! marker in the view. The geometry is [`super::pick`]. View state, not simulation: edited
+//! directly.
+
+use std::path::PathBuf;
+
+use egui::{Color32, Pos2, Rect, Stroke, Vec2};
+
+use super::pick::{Hit, PickShapes, camera_ray, node_near, project, track_point};
+use super::sandbox::App;
+use super::units_ui::show;
+use crate::model::{LEFT, Model, NodeSample, Solution};
+use crate::units::{Dimension, System};
+
+/// Readout lines: (name, value shown).
+pub type Lines = Vec<(String, String)>;
+
+/// A pinned pick.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Pinned {
+    /// The scene it was made on (a pin is dropped when the scene changes).
+    pub scene_path: PathBuf,
+    /// What is pinned.
+    pub place: Place,
+}
+
+/// A place in the scene that a pin follows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Place {
+    /// A place on a track: the node nearest to body X `x` (m, forward from the centre of
+    /// the contact) of `track` ([`LEFT`] or [`RIGHT`]), in whatever solution is shown.
+    Track {
+        /// [`LEFT`] or [`RIGHT`].
+        track: usize,
+        /// Body-frame X, m.
+        x: f64,
+    },
+    /// A fixed point on the ground, world, m.
+    Ground {
+        /// The point, m.
+        point: [f64; 3],
+    },
+}
+
+/// Picking state of the view.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct PickState {
+    /// What the pointer is over in the last frame.
+    pub hover: Option<Hit>,
+    /// The pinned pick.
+    pub pinned: Option<Pinned>,
+    /// The view's rectangle in the last frame (egui points), for tests and markers.
+    pub view_rect: Option<Rect>,
+}
+
+fn side(track: usize) -> &'static str {
+    if track == LEFT { "left" } else { "right" }
+}
+
+/// The direction of a body-frame vector as "N deg" counter-clockwise from forward.
+fn direction(v: [f64; 2]) -> String {
+    if v[0] == 0.0 && v[1] == 0.0 {
+        "-".to_owned()
+    } else {
+        format!("{:.0} deg", v[1].atan2(v[0]).to_degrees())
+    }
+}
+
+/// The readout of one node of `track` (name, value), in `units`.
+#[must_use]
+pub fn node_lines(
+    sol: &Solution,
+    track: usize,
+    node: usize,
+    n: &NodeSample,
+    units: System,
+) -> Lines {
+    let count = sol.tracks.get(track).map_or(0, |t| t.nodes.len());
+    let len = Dimension::Length;
+    let p = Dimension::Pressure;
+    let slip = n.slip[0].hypot(n.slip[1]);
+    vec![
+        (
+            "track".into(),
+            format!("{} (node {} of {count})", side(track), node + 1),
+        ),
+        (
+            "position".into(),
+            format!("{} from centre, forward +", show(units, n.x, len, 3)),
+        ),
+        ("normal stress".into(), show(units, n.normal_stress, p, 2)),
+        (
+            "shear stress".into(),
+            format!(
+                "{} at {} (of {} strength)",
+                show(units, n.shear_magnitude(), p, 2),
+                direction(n.shear),
+                show(units, n.strength, p, 2)
+            ),
+        ),
+        (
+            "slip velocity".into(),
+            format!(
+                "{} at {}",
+                show(units, slip, Dimension::Speed, 3),
+                direction(n.slip)
+            ),
+        ),
+        (
+            "shear displacement".into(),
+            n.displacement
+                .map_or_else(|| "- (locked track)".to_owned(), |d| show(units, d, len, 3)),
+        ),
+    ]
+}
+
+/// The readout of a ground point (world, m).
+#[must_use]
+pub fn ground_lines(point: [f64; 3], units: System) -> Lines {
+    let len = Dimension::Length;
+    vec![(
+        "ground point".into(),
+        format!(
+            "x {}, y {}, z {}",
+            show(units, point[0], len, 2),
+            show(units, point[1], len, 2),
+            show(units, point[2], len, 2)
+        ),
+    )]
+}
+
+/// The readout of `place` in the solution shown, and its world position (for the marker).
+fn place_lines(
+    model: &Model,
+    sol: &Solution,
+    place: Place,
+    units: System,
+) -> Option<(Lines, [f64; 3])> {
+    match place {
+        Place::Track { track, x } => {
+            let (i, n) = node_near(sol, track, x)?;
+            Some((
+                node_lines(sol, track, i, n, units),
+                track_point(model, sol, track, n.x),
+            ))
+        }
+        Place::Ground { point } => Some((ground_lines(point, units), point)),
+    }
+}
+
+fn place_of(hit: &Hit) -> Place {
+    match *hit {
+        Hit::Track(t) => Place::Track {
+            track: t.track,
+            x: t.x,
+        },
+        Hit::Ground { point } => Place::Ground { point },
+    }
+}
+
+/// Picking in the view: the hovered readout and marker, a click pins. Called by the view
+/// after drawing, with its rectangle and response.
+pub fn view_pick(ui: &egui::Ui, app: &mut App, rect: Rect, response: &egui::Response) {
+    let units = app.view.units;
+    let st = &mut app.view.pick;
+    st.view_rect = Some(rect);
+    if st
+        .pinned
+        .as_ref()
+        .is_some_and(|p| p.scene_path != app.sim.scene_path)
+    {
+        st.pinned = None;
+    }
+    let sim = &app.sim;
+    let size = [rect.width(), rect.height()];
+    let camera = app.view.camera;
+    let hover_pos = response.hover_pos().filter(|p| rect.contains(*p));
+    st.hover = hover_pos.and_then(|p| {
+        let ray = camera_ray(&camera, [p.x - rect.min.x, p.y - rect.min.y], size)?;
+        PickShapes::new(&sim.model, &sim.look, &sim.solution).cast(&ray)
+    });
+    if response.clicked()
+        && let Some(h) = &st.hover
+    {
+        st.pinned = Some(Pinned {
+            scene_path: sim.scene_path.clone(),
+            place: place_of(h),
+        });
+    }
+    let painter = ui.painter_at(rect);
+    let to_screen =
+        |p: [f64; 3]| project(&camera, p, size).map(|[x, y]| rect.min + Vec2::new(x, y));
+    if let Some(p) = &st.pinned
+        && let Some((_, w)) = place_lines(&sim.model, &sim.solution, p.place, units)
+        && let Some(s) = to_screen(w)
+    {
+        painter.circle_stroke(s, 7.0, Stroke::new(2.5, Color32::from_rgb(255, 80, 200)));
+        painter.circle_filled(s, 2.5, Color32::from_rgb(255, 80, 200));
+    }
+    let Some((hit, pos)) = st.hover.as_ref().zip(hover_pos) else {
+        return;
+    };
+    if let Some((lines, w)) = place_lines(&sim.model, &sim.solution, place_of(hit), units) {
+        if let Some(s) = to_screen(w) {
+            painter.circle_stroke(s, 5.0, Stroke::new(2.0, Color32::YELLOW));
+        }
+        readout_box(&painter, rect, pos, &lines);
+    }
+}
+
+/// The readout drawn next to the cursor, kept inside the view.
+fn readout_box(painter: &egui::Painter, view: Rect, cursor: Pos2, lines: &[(String, String)]) {
+    let text: Vec<String> = lines.iter().map(|(k, v)| format!("{k}: {v}")).collect();
+    let galley = painter.layout_no_wrap(
+        text.join("\n"),
+        egui::FontId::monospace(12.0),
+        Color32::WHITE,
+    );
+    let pad = Vec2::splat(6.0);
+    let size = galley.size() + 2.0 * pad;
+    let mut min = cursor + Vec2::new(18.0, 18.0);
+    if min.x + size.x > view.max.x {
+        min.x = (cursor.x - 12.0 - size.x).max(view.min.x);
+    }
+    if min.y + size.y > view.max.y {
+        min.y = (cursor.y - 12.0 - size.y).max(view.min.y);
+    }
+    let back = Rect::from_min_size(min, size);
+    painter.rect_filled(back, 4.0, Color32::from_black_alpha(200));
+    painter.galley(min + pad, galley, Color32::WHITE);
+}
+
+/// The pinned pick in the info panel, with "clear pick".
+pub fn pinned_ui(ui: &mut egui::Ui, app: &mut App) {
+    let Some(p) = &app.view.pick.pinned else {
+        ui.separator();
+        ui.weak("hover the view for the stresses at a point; click to pin");
+        return;
+    };
+    if p.scene_path != app.sim.scene_path {
+        app.view.pick.pinned = None;
+        return;
+    }
+    ui.separator();
+    ui.heading("Pinned pick");
+    let sim = &app.sim;
+    match place_lines(&sim.model, &sim.solution, p.place, app.view.units) {
+        Some((lines, _)) => {
+            egui::Grid::new("pinned pick")
+                .num_columns(2)
+                .striped(true)
+                .show(ui, |ui| {
+                    for (k, v) in lines {
+                        ui.label(k);
+                        ui.monospace(v);
+                        ui.end_row();
+                    }
+                });
+        }
+        None => {
+            ui.label("the pinned track has no nodes in this solution");
+        }
+    }
+    if ui.button("clear pick").clicked() {
+        app.view.pick.pinned = None;
+    }
+}
