@@ -10,6 +10,7 @@
 mod banner_ui;
 pub mod command;
 mod controls_ui;
+pub mod frame_log;
 pub mod history;
 mod info_ui;
 mod native;

@@ -58,7 +58,7 @@ pub fn run(scene: Option<&Path>) -> anyhow::Result<()> {
                 ViewResources::install(s);
                 true
             });
-            Ok(Box::new(App::new(sim, scenes, has_view)))
+            Ok(super::frame_log::wrap(App::new(sim, scenes, has_view)))
         }),
     )
     .map_err(|e| {
