@@ -303,34 +303,41 @@ mod tests {
             },
         ] {
             let (model, look, sol) = scene(ground);
-            let cam = default_camera(&model, &look, &sol, false);
-            let shapes = PickShapes::new(&model, &look, &sol);
-            let v = &model.vehicle;
-            let body = frame::world_from_body(&model.ground, sol.pose, v.cg_offset);
-            for j in [LEFT, RIGHT] {
-                let nodes = &sol.tracks[j].nodes;
-                for i in [nodes.len() / 5, nodes.len() / 2, 4 * nodes.len() / 5] {
-                    let n = nodes[i];
-                    // The top face of the belt above the node.
-                    let p = body.apply([n.x, SIDE[j] * 0.5 * v.tread, look.track_height * 0.999]);
-                    #[allow(clippy::cast_possible_truncation)]
-                    let px = cam
-                        .project(v3(p), SIZE[0] as u32, SIZE[1] as u32)
-                        .expect("in front of the camera");
-                    let ray = camera_ray(&cam, px, SIZE).expect("a ray");
-                    let Some(Hit::Track(h)) = shapes.cast(&ray) else {
-                        panic!("track {j} node {i}: {:?}", shapes.cast(&ray));
-                    };
-                    assert_eq!(h.track, j, "node {i}");
-                    let tol = spacing(&sol, j, i);
-                    assert!(
-                        (h.x - n.x).abs() <= tol,
-                        "track {j} node {i}: x {} picked {} (spacing {tol})",
-                        n.x,
-                        h.x
-                    );
-                    assert!((h.x_hit - n.x).abs() < 0.02, "{} vs {}", h.x_hit, n.x);
-                }
+            for top in [false, true] {
+                let cam = default_camera(&model, &look, &sol, top);
+                check_nodes(&model, &look, &sol, &cam);
+            }
+        }
+    }
+
+    /// Rays through the projected tops of a few nodes of each belt pick those nodes.
+    fn check_nodes(model: &Model, look: &Look, sol: &Solution, cam: &Camera) {
+        let shapes = PickShapes::new(model, look, sol);
+        let v = &model.vehicle;
+        let body = frame::world_from_body(&model.ground, sol.pose, v.cg_offset);
+        for j in [LEFT, RIGHT] {
+            let nodes = &sol.tracks[j].nodes;
+            for i in [nodes.len() / 5, nodes.len() / 2, 4 * nodes.len() / 5] {
+                let n = nodes[i];
+                // The top face of the belt above the node.
+                let p = body.apply([n.x, SIDE[j] * 0.5 * v.tread, look.track_height * 0.999]);
+                #[allow(clippy::cast_possible_truncation)]
+                let px = cam
+                    .project(v3(p), SIZE[0] as u32, SIZE[1] as u32)
+                    .expect("in front of the camera");
+                let ray = camera_ray(cam, px, SIZE).expect("a ray");
+                let Some(Hit::Track(h)) = shapes.cast(&ray) else {
+                    panic!("track {j} node {i}: {:?}", shapes.cast(&ray));
+                };
+                assert_eq!(h.track, j, "node {i}");
+                let tol = spacing(sol, j, i);
+                assert!(
+                    (h.x - n.x).abs() <= tol,
+                    "track {j} node {i}: x {} picked {} (spacing {tol})",
+                    n.x,
+                    h.x
+                );
+                assert!((h.x_hit - n.x).abs() < 0.02, "{} vs {}", h.x_hit, n.x);
             }
         }
     }
