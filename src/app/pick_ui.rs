@@ -60,12 +60,16 @@ fn side(track: usize) -> &'static str {
     if track == LEFT { "left" } else { "right" }
 }
 
-/// The direction of a body-frame vector as "N deg" counter-clockwise from forward.
+/// What the directions of the readout mean.
+pub const DIRECTIONS: &str = "directions: deg from the vehicle's forward axis, counter-clockwise";
+
+/// The direction of a body-frame vector, counter-clockwise from the vehicle's forward
+/// axis, as " @ N deg" (nothing for a zero vector).
 fn direction(v: [f64; 2]) -> String {
     if v[0] == 0.0 && v[1] == 0.0 {
-        "-".to_owned()
+        String::new()
     } else {
-        format!("{:.0} deg", v[1].atan2(v[0]).to_degrees())
+        format!(" @ {:.0} deg", v[1].atan2(v[0]).to_degrees())
     }
 }
 
@@ -87,24 +91,21 @@ pub fn node_lines(
             "track".into(),
             format!("{} (node {} of {count})", side(track), node + 1),
         ),
-        (
-            "position".into(),
-            format!("{} from centre, forward +", show(units, n.x, len, 3)),
-        ),
+        ("position (fwd +)".into(), show(units, n.x, len, 3)),
         ("normal stress".into(), show(units, n.normal_stress, p, 2)),
         (
             "shear stress".into(),
             format!(
-                "{} at {} (of {} strength)",
+                "{}{}",
                 show(units, n.shear_magnitude(), p, 2),
-                direction(n.shear),
-                show(units, n.strength, p, 2)
+                direction(n.shear)
             ),
         ),
+        ("shear strength".into(), show(units, n.strength, p, 2)),
         (
             "slip velocity".into(),
             format!(
-                "{} at {}",
+                "{}{}",
                 show(units, slip, Dimension::Speed, 3),
                 direction(n.slip)
             ),
@@ -121,6 +122,8 @@ pub fn node_lines(
 #[must_use]
 pub fn ground_lines(point: [f64; 3], units: System) -> Lines {
     let len = Dimension::Length;
+    // Below a millimetre is zero (no "-0.00").
+    let point = point.map(|v| if v.abs() < 1e-3 { 0.0 } else { v });
     vec![(
         "ground point".into(),
         format!(
@@ -197,6 +200,7 @@ pub fn view_pick(ui: &egui::Ui, app: &mut App, rect: Rect, response: &egui::Resp
         && let Some((_, w)) = place_lines(&sim.model, &sim.solution, p.place, units)
         && let Some(s) = to_screen(w)
     {
+        painter.circle_stroke(s, 7.0, Stroke::new(4.5, Color32::BLACK));
         painter.circle_stroke(s, 7.0, Stroke::new(2.5, Color32::from_rgb(255, 80, 200)));
         painter.circle_filled(s, 2.5, Color32::from_rgb(255, 80, 200));
     }
@@ -205,6 +209,7 @@ pub fn view_pick(ui: &egui::Ui, app: &mut App, rect: Rect, response: &egui::Resp
     };
     if let Some((lines, w)) = place_lines(&sim.model, &sim.solution, place_of(hit), units) {
         if let Some(s) = to_screen(w) {
+            painter.circle_stroke(s, 5.0, Stroke::new(4.0, Color32::BLACK));
             painter.circle_stroke(s, 5.0, Stroke::new(2.0, Color32::YELLOW));
         }
         readout_box(&painter, rect, pos, &lines);
@@ -213,7 +218,10 @@ pub fn view_pick(ui: &egui::Ui, app: &mut App, rect: Rect, response: &egui::Resp
 
 /// The readout drawn next to the cursor, kept inside the view.
 fn readout_box(painter: &egui::Painter, view: Rect, cursor: Pos2, lines: &[(String, String)]) {
-    let text: Vec<String> = lines.iter().map(|(k, v)| format!("{k}: {v}")).collect();
+    let mut text: Vec<String> = lines.iter().map(|(k, v)| format!("{k}: {v}")).collect();
+    if lines.iter().any(|(_, v)| v.contains(" @ ")) {
+        text.push("(angles: deg from forward, ccw)".to_owned());
+    }
     let galley = painter.layout_no_wrap(
         text.join("\n"),
         egui::FontId::monospace(12.0),
@@ -221,13 +229,27 @@ fn readout_box(painter: &egui::Painter, view: Rect, cursor: Pos2, lines: &[(Stri
     );
     let pad = Vec2::splat(6.0);
     let size = galley.size() + 2.0 * pad;
+    // Right of the cursor, else left of it; when neither fits, under (or over) it.
     let mut min = cursor + Vec2::new(18.0, 18.0);
-    if min.x + size.x > view.max.x {
-        min.x = (cursor.x - 12.0 - size.x).max(view.min.x);
+    let beside = if min.x + size.x <= view.max.x {
+        true
+    } else {
+        min.x = cursor.x - 12.0 - size.x;
+        min.x >= view.min.x
+    };
+    if beside {
+        if min.y + size.y > view.max.y {
+            min.y = cursor.y - 12.0 - size.y;
+        }
+    } else {
+        min.x = (cursor.x - 0.5 * size.x).clamp(view.min.x, (view.max.x - size.x).max(view.min.x));
+        min.y = if cursor.y + 24.0 + size.y <= view.max.y {
+            cursor.y + 24.0
+        } else {
+            cursor.y - 24.0 - size.y
+        };
     }
-    if min.y + size.y > view.max.y {
-        min.y = (cursor.y - 12.0 - size.y).max(view.min.y);
-    }
+    min.y = min.y.max(view.min.y);
     let back = Rect::from_min_size(min, size);
     painter.rect_filled(back, 4.0, Color32::from_black_alpha(200));
     painter.galley(min + pad, galley, Color32::WHITE);
@@ -264,7 +286,52 @@ pub fn pinned_ui(ui: &mut egui::Ui, app: &mut App) {
             ui.label("the pinned track has no nodes in this solution");
         }
     }
+    if matches!(p.place, Place::Track { .. }) {
+        ui.weak(DIRECTIONS);
+    }
     if ui.button("clear pick").clicked() {
         app.view.pick.pinned = None;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn readouts_are_in_the_chosen_units_without_minus_zero() {
+        let g = ground_lines([0.5, -0.0004, -1e-5], System::Si);
+        assert_eq!(g[0].1, "x 0.50 m, y 0.00 m, z 0.00 m");
+        let g = ground_lines([0.3048, 0.0, 0.0], System::Us);
+        assert_eq!(g[0].1, "x 1.00 ft, y 0.00 ft, z 0.00 ft");
+        let n = NodeSample {
+            x: -0.5,
+            weight: 0.05,
+            normal_stress: 41_400.0,
+            normal_stress_raw: 41_400.0,
+            slip: [0.0, -0.2],
+            displacement: None,
+            strength: 37_000.0,
+            shear: [-3_000.0, 0.0],
+        };
+        let mut sol = Solution::default();
+        sol.tracks[1].nodes = vec![n; 3];
+        let si = node_lines(&sol, 1, 2, &n, System::Si);
+        let get = |lines: &Lines, k: &str| {
+            lines
+                .iter()
+                .find(|(name, _)| name == k)
+                .map(|(_, v)| v.clone())
+                .unwrap_or_default()
+        };
+        assert_eq!(get(&si, "track"), "right (node 3 of 3)");
+        assert_eq!(get(&si, "position (fwd +)"), "-0.500 m");
+        assert_eq!(get(&si, "normal stress"), "41.40 kPa");
+        assert_eq!(get(&si, "shear stress"), "3.00 kPa @ 180 deg");
+        assert_eq!(get(&si, "slip velocity"), "0.200 m/s @ -90 deg");
+        assert_eq!(get(&si, "shear displacement"), "- (locked track)");
+        let us = node_lines(&sol, 1, 2, &n, System::Us);
+        assert!(get(&us, "normal stress").ends_with("psi"), "{us:?}");
+        assert!(get(&us, "slip velocity").contains("ft/s"), "{us:?}");
     }
 }
