@@ -1,5 +1,5 @@
 //! The file row of the top bar: "save as" (with the unsaved-changes marker), reload,
-//! record to `.rrd`, screenshot (also F12), the "Limits" window toggle, and what was done
+//! record to `.rrd`, screenshot (also F12, in the key table of `overlays_ui`), the "Limits" window toggle, and what was done
 //! last. Pushes [`IoCommand`]s; never writes a file itself.
 
 use std::path::PathBuf;
@@ -10,9 +10,6 @@ use super::sandbox::App;
 /// The file row.
 pub fn file_ui(ui: &mut egui::Ui, app: &mut App) {
     let mut out = Vec::new();
-    if !ui.ctx().egui_wants_keyboard_input() && ui.input(|i| i.key_pressed(egui::Key::F12)) {
-        out.push(IoCommand::Screenshot(default_name(&app.sim, "png")));
-    }
     ui.horizontal(|ui| {
         if app.io.unsaved.is_empty() {
             ui.label("saved")

@@ -70,7 +70,7 @@ pub fn run(scene: Option<&Path>) -> anyhow::Result<()> {
             if let Some(s) = &settings {
                 s.apply(&mut app);
             }
-            Ok(Box::new(app))
+            Ok(super::frame_log::wrap(app))
         }),
     )
     .map_err(|e| {

@@ -74,11 +74,13 @@ pub enum Action {
     Help,
     /// The "what am I looking at" window.
     Explain,
+    /// Save the window as a PNG in the working folder.
+    Screenshot,
 }
 
 /// Every key other than the overlay toggles: key, action, description. [`hotkeys`] and
 /// the help window both read this table.
-pub const HOTKEYS: [(Key, Action, &str); 14] = [
+pub const HOTKEYS: [(Key, Action, &str); 15] = [
     (
         Key::ArrowUp,
         Action::Drive([SPEED_STEP, SPEED_STEP]),
@@ -120,6 +122,11 @@ pub const HOTKEYS: [(Key, Action, &str); 14] = [
         Key::F2,
         Action::Explain,
         "what am I looking at: the overlays explained",
+    ),
+    (
+        Key::F12,
+        Action::Screenshot,
+        "save the window as a PNG in the working folder",
     ),
 ];
 
@@ -207,6 +214,7 @@ pub fn hotkeys(ctx: &egui::Context, app: &mut App) {
     let rate = RATES.iter().position(|r| *r == sim.transient.rate);
     let transient = sim.mode == Mode::Transient;
     let mut camera = false;
+    let mut screenshot = false;
     // One action once per frame, even if two of its keys fired (`+` and `=`).
     let mut done: Vec<Action> = Vec::new();
     for (key, action, _) in HOTKEYS {
@@ -249,12 +257,17 @@ pub fn hotkeys(ctx: &egui::Context, app: &mut App) {
             }
             Action::Help => app.view.help = !app.view.help,
             Action::Explain => app.view.explain = !app.view.explain,
+            Action::Screenshot => screenshot = true,
             _ => {}
         }
     }
     if camera {
         app.view.top = !app.view.top;
         app.reset_camera();
+    }
+    if screenshot {
+        let path = super::io::default_name(&app.sim, "png");
+        app.io.push(super::io::IoCommand::Screenshot(path));
     }
     app.queue().extend(out);
 }

@@ -28,6 +28,8 @@ pub struct ViewState {
     pub help: bool,
     /// The "what am I looking at" window (F2) is open.
     pub explain: bool,
+    /// Picking: the hovered point and the pinned pick.
+    pub pick: super::pick_ui::PickState,
 }
 
 /// The sandbox.
@@ -65,6 +67,7 @@ impl App {
                 units: crate::units::System::Si,
                 help: false,
                 explain: false,
+                pick: super::pick_ui::PickState::default(),
             },
             queue: Vec::new(),
             scenes,
@@ -194,7 +197,10 @@ impl App {
         egui::Panel::right("info")
             .default_size(270.0)
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| super::info_ui::info_ui(ui, self));
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    super::info_ui::info_ui(ui, self);
+                    super::pick_ui::pinned_ui(ui, self);
+                });
             });
         if self.sim.mode == Mode::Transient {
             egui::Panel::bottom("plots")

@@ -193,6 +193,16 @@ fn drive_of(old: &DriveSpec, control: Control) -> DriveSpec {
             d.speed = speed(v);
             d.turn = Some(side(turn));
         }
+        Control::Radius {
+            radius,
+            speed: v,
+            turn,
+        } => {
+            d.mode = DriveMode::Radius;
+            d.radius = Some(quantity(old.radius.as_ref(), radius, D::Length));
+            d.speed = speed(v);
+            d.turn = Some(side(turn));
+        }
     }
     d
 }
@@ -258,8 +268,8 @@ pub fn spec_of(sim: &Sim, dir: &Path) -> SceneSpec {
             DriveMode::Tracks | DriveMode::Radius | DriveMode::Ratio
         ))
     {
-        // A radius scene loads as the track speeds of its turn: its own drive is kept
-        // only while neither the model nor the controls changed.
+        // A scene's own steady drive is kept while neither the model nor the controls
+        // changed (its text and units stay as written); otherwise the controls are written.
         s.drive = drive_of(&base.drive, sim.control);
     }
     s
