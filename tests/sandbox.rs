@@ -207,12 +207,13 @@ fn the_default_layout_matches_its_snapshot() {
     // The built-in scene in steady mode at 1280 x 720: no time, rate or frame-time text is
     // on screen (those appear in transient mode only). The tolerance admits the small
     // rasterisation differences between software and hardware renderers (anti-aliased
-    // edges of the 3D view), not a moved panel or a changed number.
+    // edges of the 3D view), not a moved panel or a changed number: one more radio button
+    // in the drive row differs by about 1000 pixels and fails (checked), hence 400.
     let mut h = harness();
     h.run();
     let options = egui_kittest::SnapshotOptions::new()
         .threshold(1.0)
-        .max_failed_pixels(1500);
+        .max_failed_pixels(400);
     if let Err(e) = h.try_snapshot_options("default_layout", &options) {
         panic!("{e}");
     }
@@ -776,6 +777,9 @@ fn hovering_the_view_picks_a_node_and_a_click_pins_it() {
     let _ = h.get_by_label("shear displacement");
     let _ = h.get_by_label_contains("right (node");
     h.render().expect("renders");
+    // The info panel scrolls at 720 px: bring the button into view before clicking it.
+    h.get_by_label("clear pick").scroll_to_me();
+    h.run();
     h.get_by_label("clear pick").click();
     h.run();
     assert!(h.state().view.pick.pinned.is_none());
