@@ -579,26 +579,39 @@ fn a_radius_scene_keeps_its_radius_until_the_model_or_the_controls_change() {
         &Sim::load(&same).expect("loads").solution,
         &h.state().sim.solution,
     );
-    // A slope changes the turn the track speeds give: the speeds are what is saved.
+    // A slope changes the scene: the radius control (radius, speed, turn) and the slope
+    // are what is saved, and they load back to the same turn.
     h.state_mut().push(Command::SetGround {
         slope_rad: 5f64.to_radians(),
         heading_rad: 0.0,
     });
     h.run();
+    assert!(!h.state().io.unsaved.is_empty());
     let moved = dir.join("moved.toml");
     h.state_mut().io.push(IoCommand::SaveScene(moved.clone()));
     h.run();
     let text = std::fs::read_to_string(&moved).expect("written");
-    assert!(text.contains("mode = \"tracks\""), "{text}");
+    assert!(text.contains("mode = \"radius\""), "{text}");
+    assert!(text.contains("ground.slope"), "{text}");
     let back = Sim::load(&moved).expect("loads");
-    // Values are written with 12 significant digits.
-    let (Control::Tracks { left: a, right: b }, Control::Tracks { left: c, right: d }) =
-        (back.control, h.state().sim.control)
+    let (
+        Control::Radius {
+            radius: a,
+            speed: b,
+            ..
+        },
+        Control::Radius {
+            radius: c,
+            speed: d,
+            ..
+        },
+    ) = (back.control, h.state().sim.control)
     else {
-        panic!("track-speed controls: {:?}", back.control);
+        panic!("radius controls: {:?}", back.control);
     };
-    close(a, c, "left");
-    close(b, d, "right");
+    close(a, c, "radius");
+    close(b, d, "speed");
+    close(back.model.ground.slope, 5f64.to_radians(), "slope");
     same_solution(&back.solution, &h.state().sim.solution);
 }
 
