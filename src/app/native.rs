@@ -8,6 +8,10 @@ use super::scene_ui::find_scenes;
 use super::sim::Sim;
 use crate::render::egui_view::ViewResources;
 
+/// Environment variable that sets the 3D view's MSAA samples (1 or 4; default 4 on a GPU,
+/// 1 on a software rasteriser).
+pub const MSAA_VAR: &str = "TRACKSTEER_MSAA";
+
 /// There is no display to open a window on.
 #[derive(Debug, thiserror::Error)]
 #[error(
@@ -58,7 +62,11 @@ pub fn run(scene: Option<&Path>) -> anyhow::Result<()> {
         options,
         Box::new(move |cc| {
             let has_view = cc.wgpu_render_state.as_ref().is_some_and(|s| {
-                ViewResources::install(s);
+                let requested = std::env::var(MSAA_VAR)
+                    .ok()
+                    .and_then(|v| v.trim().parse().ok());
+                let samples = crate::render::target::view_samples_for(&s.adapter, requested);
+                ViewResources::install_with_samples(s, samples);
                 true
             });
             let settings = cc.storage.and_then(Settings::load);

@@ -22,14 +22,26 @@ pub struct ViewResources {
 }
 
 impl ViewResources {
-    /// Pipelines for egui's target format `egui_format` on `adapter`.
+    /// Pipelines for egui's target format `egui_format` on `adapter`, with the MSAA of the
+    /// offscreen renderer (4x where supported).
     #[must_use]
     pub fn new(
         device: &wgpu::Device,
         adapter: &wgpu::Adapter,
         egui_format: wgpu::TextureFormat,
     ) -> Self {
-        let renderer = Renderer::new(device, FORMAT, samples_for(adapter));
+        Self::with_samples(device, egui_format, samples_for(adapter))
+    }
+
+    /// Pipelines for egui's target format `egui_format` drawing with `samples` MSAA
+    /// samples (1, or a count the adapter supports for the view's format).
+    #[must_use]
+    pub fn with_samples(
+        device: &wgpu::Device,
+        egui_format: wgpu::TextureFormat,
+        samples: u32,
+    ) -> Self {
+        let renderer = Renderer::new(device, FORMAT, samples);
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("composite"),
             source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/composite.wgsl").into()),
@@ -106,9 +118,15 @@ impl ViewResources {
         }
     }
 
-    /// Installs the view's resources into an egui-wgpu render state (once, at start-up).
+    /// Installs the view's resources into an egui-wgpu render state (once, at start-up),
+    /// with the offscreen renderer's MSAA.
     pub fn install(state: &egui_wgpu::RenderState) {
-        let res = Self::new(&state.device, &state.adapter, state.target_format);
+        Self::install_with_samples(state, samples_for(&state.adapter));
+    }
+
+    /// Installs the view's resources drawing with `samples` MSAA samples.
+    pub fn install_with_samples(state: &egui_wgpu::RenderState, samples: u32) {
+        let res = Self::with_samples(&state.device, state.target_format, samples);
         state.renderer.write().callback_resources.insert(res);
     }
 

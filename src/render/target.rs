@@ -127,3 +127,18 @@ pub fn samples_for(adapter: &wgpu::Adapter) -> u32 {
         1
     }
 }
+
+/// The MSAA sample count of the interactive view on `adapter`: `requested` (from
+/// `TRACKSTEER_MSAA`, 1 or 4) when given and supported; otherwise 4 on a GPU and 1 on a
+/// software rasteriser (lavapipe / llvmpipe), where 4x MSAA costs more than the rest of
+/// the frame (BENCHMARKS.md, "Sandbox frame budget").
+#[must_use]
+pub fn view_samples_for(adapter: &wgpu::Adapter, requested: Option<u32>) -> u32 {
+    let best = samples_for(adapter);
+    match requested {
+        Some(1) => 1,
+        Some(4) => best,
+        _ if adapter.get_info().device_type == wgpu::DeviceType::Cpu => 1,
+        _ => best,
+    }
+}
