@@ -7,35 +7,16 @@
 //! and commit it (`*.new.png`, `*.diff.png` and `*.old.png` beside it are ignored by git).
 #![cfg(feature = "gui")]
 
+mod common;
+use common::harness;
+
 use std::path::PathBuf;
 
 use egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use egui_kittest::wgpu::{WgpuTestRenderer, create_render_state, default_wgpu_setup};
 use tracksteer::app::{App, Command, Control, Convergence, Mode, Sim, find_scenes};
 use tracksteer::model::Turn;
-use tracksteer::render::egui_view::ViewResources;
-
-fn harness() -> Harness<'static, App> {
-    let state = create_render_state(
-        default_wgpu_setup(),
-        egui_wgpu::RendererOptions::PREDICTABLE,
-    );
-    ViewResources::install(&state);
-    let sim = Sim::default_scene().expect("the built-in scene loads");
-    let app = App::new(sim, Vec::new(), true);
-    Harness::builder()
-        .with_size([1280.0, 720.0])
-        .renderer(WgpuTestRenderer::from_render_state(state))
-        .build_ui_state(
-            |ui, app: &mut App| {
-                app.run_logic(ui.ctx());
-                app.show(ui);
-            },
-            app,
-        )
-}
 
 fn finite(app: &App) -> bool {
     let s = &app.sim.solution;

@@ -3,42 +3,19 @@
 //! recording the session to `.rrd`, window screenshots, and the "Limits" charts.
 #![cfg(feature = "gui")]
 
+mod common;
+use common::{harness, harness_with};
+
 use std::path::{Path, PathBuf};
 use std::time::{Duration, SystemTime};
 
-use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use egui_kittest::wgpu::{WgpuTestRenderer, create_render_state, default_wgpu_setup};
 use tracksteer::app::io::{IoCommand, POLL_INTERVAL};
 use tracksteer::app::limits_chart::{ChartCache, Key};
 use tracksteer::app::persist::Settings;
-use tracksteer::app::{App, Command, Control, Mode, Sim};
+use tracksteer::app::{Command, Control, Mode, Sim};
 use tracksteer::model::{Solution, TensionRule, Turn};
-use tracksteer::render::egui_view::ViewResources;
 use tracksteer::units::System;
-
-fn harness_with(sim: Sim) -> Harness<'static, App> {
-    let state = create_render_state(
-        default_wgpu_setup(),
-        egui_wgpu::RendererOptions::PREDICTABLE,
-    );
-    ViewResources::install(&state);
-    let app = App::new(sim, Vec::new(), true);
-    Harness::builder()
-        .with_size([1280.0, 720.0])
-        .renderer(WgpuTestRenderer::from_render_state(state))
-        .build_ui_state(
-            |ui, app: &mut App| {
-                app.run_logic(ui.ctx());
-                app.show(ui);
-            },
-            app,
-        )
-}
-
-fn harness() -> Harness<'static, App> {
-    harness_with(Sim::default_scene().expect("the built-in scene loads"))
-}
 
 /// A fresh scratch folder of this test.
 fn scratch(name: &str) -> PathBuf {

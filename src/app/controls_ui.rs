@@ -20,11 +20,35 @@ fn speed_slider(
     text: &str,
     system: System,
 ) -> Option<f64> {
-    let d = Dimension::Speed;
-    let mut v = to_display(system, si, d);
-    let range = to_display(system, *range_si.start(), d)..=to_display(system, *range_si.end(), d);
-    let r = ui.add(slider(&mut v, range, text, &suffix(system, d)));
-    r.changed().then(|| from_display(system, v, d))
+    quantity_slider(ui, si, range_si, text, system, Dimension::Speed, false)
+}
+
+/// A slider of an SI value of dimension `dim` shown in `system`'s unit (logarithmic if
+/// `log`); the new SI value when it was moved or typed.
+pub(super) fn quantity_slider(
+    ui: &mut egui::Ui,
+    si: f64,
+    range_si: std::ops::RangeInclusive<f64>,
+    text: &str,
+    system: System,
+    dim: Dimension,
+    log: bool,
+) -> Option<f64> {
+    let mut v = to_display(system, si, dim);
+    let range =
+        to_display(system, *range_si.start(), dim)..=to_display(system, *range_si.end(), dim);
+    let r = ui.add(slider(&mut v, range, text, &suffix(system, dim)).logarithmic(log));
+    r.changed().then(|| from_display(system, v, dim))
+}
+
+/// "left turn" / "right turn" radio buttons; whether the choice changed.
+pub(super) fn turn_radio(ui: &mut egui::Ui, turn: &mut Turn) -> bool {
+    ui.horizontal(|ui| {
+        let a = ui.radio_value(turn, Turn::Left, "left turn").changed();
+        let b = ui.radio_value(turn, Turn::Right, "right turn").changed();
+        a || b
+    })
+    .inner
 }
 
 fn slider<'a>(
@@ -101,13 +125,7 @@ pub fn controls_ui(ui: &mut egui::Ui, app: &mut App) {
         } => {
             let a = ui.add(slider(&mut ratio, 1.0..=4.0, "steering ratio", ""));
             let b = speed_slider(ui, speed, 0.1..=20.0, "speed", system);
-            let mut c = false;
-            ui.horizontal(|ui| {
-                c |= ui.radio_value(&mut turn, Turn::Left, "left turn").changed();
-                c |= ui
-                    .radio_value(&mut turn, Turn::Right, "right turn")
-                    .changed();
-            });
+            let c = turn_radio(ui, &mut turn);
             if a.changed() || b.is_some() || c {
                 out.push(Command::SetControl(Control::Ratio {
                     ratio,

@@ -1,12 +1,9 @@
 //! The radius + speed drive controls (the report's steady-state runs): a CG path radius,
 //! a CG speed and a turn direction, shown in the user's units ([`super::units_ui`]).
 
-use egui::{Slider, SliderClamping};
-
 use super::command::{Command, Control};
+use super::controls_ui::{quantity_slider, turn_radio};
 use super::sim::Sim;
-use super::units_ui::{from_display, suffix, to_display};
-use crate::model::Turn;
 use crate::units::{Dimension, System};
 
 /// Radius offered when switching to these controls from a straight run, m.
@@ -47,40 +44,30 @@ pub fn radius_sliders(ui: &mut egui::Ui, sim: &Sim, units: System) -> Vec<Comman
     else {
         return Vec::new();
     };
-    let (len, spd) = (Dimension::Length, Dimension::Speed);
-    let mut r = to_display(units, radius, len);
-    let mut v = to_display(units, speed, spd);
-    let a = ui.add(
-        Slider::new(
-            &mut r,
-            to_display(units, RADIUS_RANGE_M.0, len)..=to_display(units, RADIUS_RANGE_M.1, len),
-        )
-        .logarithmic(true)
-        .text("radius")
-        .suffix(suffix(units, len))
-        .clamping(SliderClamping::Never),
+    let r = quantity_slider(
+        ui,
+        radius,
+        RADIUS_RANGE_M.0..=RADIUS_RANGE_M.1,
+        "radius",
+        units,
+        Dimension::Length,
+        true,
     );
-    let b = ui.add(
-        Slider::new(
-            &mut v,
-            to_display(units, SPEED_RANGE_MS.0, spd)..=to_display(units, SPEED_RANGE_MS.1, spd),
-        )
-        .text("speed")
-        .suffix(suffix(units, spd))
-        .clamping(SliderClamping::Never),
+    let v = quantity_slider(
+        ui,
+        speed,
+        SPEED_RANGE_MS.0..=SPEED_RANGE_MS.1,
+        "speed",
+        units,
+        Dimension::Speed,
+        false,
     );
-    let mut c = false;
-    ui.horizontal(|ui| {
-        c |= ui.radio_value(&mut turn, Turn::Left, "left turn").changed();
-        c |= ui
-            .radio_value(&mut turn, Turn::Right, "right turn")
-            .changed();
-    });
+    let c = turn_radio(ui, &mut turn);
     ui.weak("the track speeds of this steady turn drive a transient run");
-    if a.changed() || b.changed() || c {
+    if r.is_some() || v.is_some() || c {
         vec![Command::SetControl(Control::Radius {
-            radius: from_display(units, r, len),
-            speed: from_display(units, v, spd),
+            radius: r.unwrap_or(radius),
+            speed: v.unwrap_or(speed),
             turn,
         })]
     } else {

@@ -352,7 +352,7 @@ fn figures(fit: &SoilFit, tests: &[ShearTest]) -> Vec<Figure> {
 }
 
 /// A note for the recording when its figures run along different timelines.
-fn lambda_timeline_note(figs: &[Figure]) -> Option<String> {
+fn timeline_note(figs: &[Figure]) -> Option<String> {
     (figs.len() > 1).then(|| {
         "The envelope runs along the timeline `normal_stress_mpsi` (normal stress in \
          thousandths of a psi), the fast-test curves along `deformation_mil` (deformation in \
@@ -408,7 +408,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
     };
     if let Some(rrd) = &a.rrd {
         let mut notes = vec![("fit", format!("```\n{}```", table(&fit, &tests)))];
-        if let Some(note) = lambda_timeline_note(&figs) {
+        if let Some(note) = timeline_note(&figs) {
             notes.push(("timelines", note));
         }
         notes.push((

@@ -12,11 +12,10 @@ use rerun::blueprint::{
 };
 use rerun::components::MarkerShape;
 use rerun::{
-    Color, EncodedImage, RecordingStream, RecordingStreamBuilder, Scalars, SeriesLines,
-    SeriesPoints, TextDocument,
+    Color, EncodedImage, RecordingStream, Scalars, SeriesLines, SeriesPoints, TextDocument,
 };
 
-use super::{APP_ID, RecordError};
+use super::RecordError;
 use crate::figure::{Figure, Style, XAxis, palette, slug};
 
 /// Root of the figures' scalar series.
@@ -129,13 +128,7 @@ pub fn write(
     pictures: &[Vec<u8>],
     notes: &[(&str, String)],
 ) -> Result<usize, RecordError> {
-    let rec = RecordingStreamBuilder::new(APP_ID)
-        .with_default_blueprint(layout(figs, !pictures.is_empty(), notes))
-        .save(path)
-        .map_err(|source| RecordError::Create {
-            path: path.to_path_buf(),
-            source,
-        })?;
+    let rec = super::file_with_layout(path, layout(figs, !pictures.is_empty(), notes))?;
     let mut rows = 0;
     for f in figs {
         rows += log_figure(&rec, f)?;
@@ -152,7 +145,6 @@ pub fn write(
             &TextDocument::from_markdown(text.as_str()),
         )?;
     }
-    rec.flush_blocking()?;
-    rec.finalize_deferred_sinks();
+    super::finish_stream(&rec)?;
     Ok(rows)
 }

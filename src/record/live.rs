@@ -6,9 +6,9 @@
 use std::path::Path;
 use std::time::Instant;
 
-use rerun::{RecordingStream, RecordingStreamBuilder};
+use rerun::RecordingStream;
 
-use super::{APP_ID, About, FLUSH_INTERVAL, RecordError, blueprint, log, paths};
+use super::{About, RecordError, blueprint, log, paths};
 use crate::model::{Model, Solution};
 use crate::overlay::{GroundOverlay, Look};
 
@@ -33,13 +33,7 @@ impl LiveRecorder {
     /// [`RecordError::Create`] when the file cannot be created, [`RecordError::Log`] when
     /// the stream refuses data.
     pub fn create(path: &Path, model: &Model, about: About) -> Result<Self, RecordError> {
-        let rec = RecordingStreamBuilder::new(APP_ID)
-            .with_default_blueprint(blueprint::layout(STEP))
-            .save(path)
-            .map_err(|source| RecordError::Create {
-                path: path.to_path_buf(),
-                source,
-            })?;
+        let rec = super::file_with_layout(path, blueprint::layout(STEP))?;
         let look = Look::for_model(model);
         log::statics(
             &rec,
@@ -92,15 +86,15 @@ impl LiveRecorder {
     pub fn log(&mut self, sol: &Solution, transient: bool) -> Result<(), RecordError> {
         self.rec.set_time_sequence(STEP, self.steps);
         self.rec.set_duration_secs(paths::SIM_TIME, sol.time);
-        let o = log::step(&self.rec, &self.model, &self.look, sol)?;
-        if transient {
-            self.trajectory.extend(&self.rec, o.cg_ground)?;
-        }
+        super::log_solution(
+            &self.rec,
+            &self.model,
+            &self.look,
+            sol,
+            transient.then_some(&mut self.trajectory),
+            &mut self.last_flush,
+        )?;
         self.steps += 1;
-        if self.last_flush.elapsed() >= FLUSH_INTERVAL {
-            self.rec.flush_blocking()?;
-            self.last_flush = Instant::now();
-        }
         Ok(())
     }
 
@@ -115,8 +109,7 @@ impl LiveRecorder {
     /// # Errors
     /// [`RecordError::Flush`] when the data cannot be written.
     pub fn finish(self) -> Result<usize, RecordError> {
-        self.rec.flush_blocking()?;
-        self.rec.finalize_deferred_sinks();
+        super::finish_stream(&self.rec)?;
         Ok(self.steps())
     }
 }

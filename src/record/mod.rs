@@ -91,13 +91,53 @@ impl Timeline {
 /// # Errors
 /// [`RecordError::Create`] when the file cannot be created.
 pub fn to_file(path: &Path, timeline: Timeline) -> Result<RecordingStream, RecordError> {
+    file_with_layout(path, blueprint::layout(timeline.name()))
+}
+
+/// A recording stream to the file at `path` that carries the default layout `layout`.
+///
+/// # Errors
+/// [`RecordError::Create`] when the file cannot be created.
+pub fn file_with_layout(
+    path: &Path,
+    layout: rerun::blueprint::Blueprint,
+) -> Result<RecordingStream, RecordError> {
     RecordingStreamBuilder::new(APP_ID)
-        .with_default_blueprint(blueprint::layout(timeline.name()))
+        .with_default_blueprint(layout)
         .save(path)
         .map_err(|source| RecordError::Create {
             path: path.to_path_buf(),
             source,
         })
+}
+
+/// Logs the drawing of one solution (and, with `trajectory`, extends the CG path), then
+/// flushes the stream if [`FLUSH_INTERVAL`] has passed since `last_flush`.
+fn log_solution(
+    rec: &RecordingStream,
+    model: &Model,
+    look: &Look,
+    sol: &Solution,
+    trajectory: Option<&mut log::Trajectory>,
+    last_flush: &mut Instant,
+) -> Result<(), RecordError> {
+    let o = log::step(rec, model, look, sol)?;
+    if let Some(t) = trajectory {
+        t.extend(rec, o.cg_ground)?;
+    }
+    if last_flush.elapsed() >= FLUSH_INTERVAL {
+        rec.flush_blocking()?;
+        *last_flush = Instant::now();
+    }
+    Ok(())
+}
+
+/// Flushes everything and finishes the file: its footer is written now, even if another
+/// clone of the stream (such as an interrupt handler's) lives on.
+fn finish_stream(rec: &RecordingStream) -> Result<(), RecordError> {
+    rec.flush_blocking()?;
+    rec.finalize_deferred_sinks();
+    Ok(())
 }
 
 /// Logs solutions of one model to a recording stream.
@@ -149,15 +189,16 @@ impl<'a> Recorder<'a> {
                 self.rec.set_time_sequence(paths::SWEEP_SPEED, mm);
             }
         }
-        let o = log::step(&self.rec, self.model, &self.look, sol)?;
-        if self.timeline == Timeline::SimTime {
-            self.trajectory.extend(&self.rec, o.cg_ground)?;
-        }
+        let path = (self.timeline == Timeline::SimTime).then_some(&mut self.trajectory);
+        log_solution(
+            &self.rec,
+            self.model,
+            &self.look,
+            sol,
+            path,
+            &mut self.last_flush,
+        )?;
         self.steps += 1;
-        if self.last_flush.elapsed() >= FLUSH_INTERVAL {
-            self.rec.flush_blocking()?;
-            self.last_flush = Instant::now();
-        }
         Ok(())
     }
 
@@ -183,8 +224,7 @@ impl<'a> Recorder<'a> {
     /// # Errors
     /// [`RecordError::Flush`] when the data cannot be written.
     pub fn finish(self) -> Result<usize, RecordError> {
-        self.rec.flush_blocking()?;
-        self.rec.finalize_deferred_sinks();
+        finish_stream(&self.rec)?;
         Ok(self.steps)
     }
 }
