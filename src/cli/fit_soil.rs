@@ -214,7 +214,7 @@ fn toml_string(s: &str) -> String {
 
 /// The figures a user looks at: the failure envelopes with the tests, and the fast tests'
 /// stress-deformation curves with Eq. A4 (when the file has curves).
-fn figures(fit: &SoilFit, tests: &[ShearTest]) -> Vec<Figure> {
+fn figures(fit: &SoilFit, tests: &[ShearTest], fast_velocity: f64) -> Vec<Figure> {
     let soil = fit.soil();
     let mut figs = Vec::new();
     let smax = tests.iter().fold(0.0f64, |m, t| m.max(t.sigma)) * 1.1;
@@ -226,13 +226,18 @@ fn figures(fit: &SoilFit, tests: &[ShearTest]) -> Vec<Figure> {
             .map(|t| (t.sigma / PSI, t.tau / PSI))
             .collect()
     };
-    let v_fast = tests
+    // The fit's own rule: a fast test without a velocity ran at `--fast-velocity`.
+    let velocity = |t: &ShearTest| t.velocity.unwrap_or(fast_velocity);
+    let fast: Vec<f64> = tests
         .iter()
         .filter(|t| t.rate == Rate::Fast)
-        .filter_map(|t| t.velocity)
-        .sum::<f64>()
-        / tests.iter().filter(|t| t.velocity.is_some()).count().max(1) as f64;
-    let v_fast = if v_fast > 0.0 { v_fast } else { 0.75 * IN };
+        .map(velocity)
+        .collect();
+    let v_fast = if fast.is_empty() {
+        fast_velocity
+    } else {
+        fast.iter().sum::<f64>() / fast.len() as f64
+    };
     let model = |w: f64| -> Vec<(f64, f64)> {
         grid.iter()
             .map(|&s| (s / PSI, strength(&soil, s, w) / PSI))
@@ -285,7 +290,7 @@ fn figures(fit: &SoilFit, tests: &[ShearTest]) -> Vec<Figure> {
         .iter()
         .filter(|t| t.rate == Rate::Fast && !t.curve.is_empty())
     {
-        let v = t.velocity.unwrap_or(v_fast);
+        let v = velocity(t);
         let same = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(b.abs());
         match groups
             .iter_mut()
@@ -401,7 +406,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
         std::fs::write(out, soil_toml(&fit, &a.tests, a.name.as_deref()))
             .with_context(|| format!("cannot write {}", out.display()))?;
     }
-    let figs = figures(&fit, &tests);
+    let figs = figures(&fit, &tests, opts.fast_velocity);
     let written = match &a.plot {
         Some(prefix) => write_pngs(prefix, &figs)?,
         None => Vec::new(),
