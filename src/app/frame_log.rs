@@ -100,6 +100,10 @@ impl eframe::App for Timed {
         }
     }
 
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::App::save(&mut self.app, storage);
+    }
+
     fn on_exit(&mut self) {
         let _ = self.out.flush();
     }

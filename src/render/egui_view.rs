@@ -19,6 +19,9 @@ pub struct ViewResources {
     layout: wgpu::BindGroupLayout,
     sampler: wgpu::Sampler,
     bind_group: Option<wgpu::BindGroup>,
+    /// What the target holds now: the draw list, camera and size it was drawn with (a
+    /// repaint that changes none of them, such as a hover or a tooltip, draws nothing).
+    drawn: Option<(Arc<DrawList>, Camera, [u32; 2])>,
 }
 
 impl ViewResources {
@@ -115,6 +118,7 @@ impl ViewResources {
             layout,
             sampler,
             bind_group: None,
+            drawn: None,
         }
     }
 
@@ -206,6 +210,12 @@ impl egui_wgpu::CallbackTrait for ViewCallback {
             return Vec::new();
         };
         let [w, h] = self.size_px;
+        if res.drawn.as_ref().is_some_and(|(d, c, size)| {
+            Arc::ptr_eq(d, &self.draw) && *c == self.camera && *size == self.size_px
+        }) && res.target.is_some()
+        {
+            return Vec::new();
+        }
         res.ensure_target(device, w, h);
         #[allow(clippy::cast_precision_loss)]
         let aspect = w as f32 / h as f32;
@@ -218,6 +228,7 @@ impl egui_wgpu::CallbackTrait for ViewCallback {
         );
         if let Some(t) = &res.target {
             t.encode(encoder, &res.renderer);
+            res.drawn = Some((self.draw.clone(), self.camera, self.size_px));
         }
         Vec::new()
     }
