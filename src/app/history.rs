@@ -1,21 +1,24 @@
 //! Time histories of a transient run for the live plots (SI, except power in kW).
 
+use egui_plot::PlotPoint;
+
 use crate::model::{Model, Solution};
 
 /// At most this many samples per series; the oldest tenth is dropped beyond it.
 pub const MAX_SAMPLES: usize = 20_000;
 
-/// `[time s, value]` series of a run.
+/// `(time s, value)` series of a run, stored as the plots draw them (borrowed, not copied,
+/// each frame).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct History {
     /// CG speed, m/s.
-    pub speed: Vec<[f64; 2]>,
+    pub speed: Vec<PlotPoint>,
     /// Lateral acceleration, g.
-    pub lateral_g: Vec<[f64; 2]>,
+    pub lateral_g: Vec<PlotPoint>,
     /// Total power `PT` (A61), kW.
-    pub power_kw: Vec<[f64; 2]>,
+    pub power_kw: Vec<PlotPoint>,
     /// Radius of the CG path, m (left out when straight or above `radius_max`).
-    pub radius: Vec<[f64; 2]>,
+    pub radius: Vec<PlotPoint>,
 }
 
 impl History {
@@ -28,15 +31,18 @@ impl History {
     /// skipped (a paused run adds no points).
     pub fn push(&mut self, model: &Model, sol: &Solution, radius_max: f64) {
         let t = sol.time;
-        if self.speed.last().is_some_and(|p| p[0] >= t) {
+        if self.speed.last().is_some_and(|p| p.x >= t) {
             return;
         }
-        self.speed.push([t, sol.speed()]);
-        self.lateral_g
-            .push([t, sol.lateral_accel_g(model.options.gravity)]);
-        self.power_kw.push([t, sol.power_total() / 1e3]);
+        self.speed.push(PlotPoint::new(t, sol.speed()));
+        self.lateral_g.push(PlotPoint::new(
+            t,
+            sol.lateral_accel_g(model.options.gravity),
+        ));
+        self.power_kw
+            .push(PlotPoint::new(t, sol.power_total() / 1e3));
         if let Some(r) = sol.radius().filter(|r| *r <= radius_max) {
-            self.radius.push([t, r]);
+            self.radius.push(PlotPoint::new(t, r));
         }
         for s in [
             &mut self.speed,

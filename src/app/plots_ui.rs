@@ -1,27 +1,33 @@
 //! Live time histories of a transient run (egui_plot), in the user's units.
 
-use egui_plot::{Line, Plot};
+use egui_plot::{Line, Plot, PlotPoint, PlotPoints};
 
 use super::sandbox::App;
 use super::units_ui::to_display;
 use crate::units::Dimension;
 
-/// `[t, v]` samples with `v` multiplied by `f`.
-fn scaled(data: &[[f64; 2]], f: f64) -> Vec<[f64; 2]> {
-    data.iter().map(|p| [p[0], p[1] * f]).collect()
+/// `(t, v)` samples with `v` multiplied by `f`: the series itself (borrowed) when `f` is 1,
+/// as in SI, else a scaled copy.
+fn scaled(data: &[PlotPoint], f: f64) -> PlotPoints<'_> {
+    #[allow(clippy::float_cmp)]
+    if f == 1.0 {
+        PlotPoints::Borrowed(data)
+    } else {
+        PlotPoints::Owned(data.iter().map(|p| PlotPoint::new(p.x, p.y * f)).collect())
+    }
 }
 
 /// Four plots side by side: speed, lateral acceleration, power, radius.
 pub fn plots_ui(ui: &mut egui::Ui, app: &mut App) {
     let h = &app.sim.history;
     let u = app.view.units;
-    let series: [(&str, &str, Vec<[f64; 2]>); 4] = [
+    let series: [(&str, &str, PlotPoints<'_>); 4] = [
         (
             "speed",
             u.unit(Dimension::Speed),
             scaled(&h.speed, to_display(u, 1.0, Dimension::Speed)),
         ),
-        ("lateral accel", "g", h.lateral_g.clone()),
+        ("lateral accel", "g", PlotPoints::Borrowed(&h.lateral_g)),
         (
             "total power",
             u.unit(Dimension::Power),
