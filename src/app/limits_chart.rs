@@ -8,15 +8,15 @@ use std::sync::mpsc::{Receiver, TryRecvError, channel};
 use std::time::Instant;
 
 use crate::model::limits::{self, Criterion, LimitOptions};
-use crate::model::{Model, Turn};
+use crate::model::{Ground, Model, Options, Soil, Turn, Vehicle};
 
 /// Radii of the speed-limit chart: this many, geometrically spaced between
 /// [`RADIUS_MIN`] and [`RADIUS_MAX`].
 pub const RADII: usize = 20;
 /// Smallest radius of the speed-limit chart, m (34 ft, the report's smallest).
-pub const RADIUS_MIN: f64 = 34.0 * 0.3048;
+pub const RADIUS_MIN: f64 = 34.0 * crate::units::FT;
 /// Largest radius of the speed-limit chart, m (250 ft).
-pub const RADIUS_MAX: f64 = 250.0 * 0.3048;
+pub const RADIUS_MAX: f64 = 250.0 * crate::units::FT;
 /// Steering ratios of the radius chart: from 1.05 in steps of 0.05 up to this.
 pub const RATIO_MAX: f64 = 2.5;
 
@@ -25,7 +25,8 @@ pub const RATIO_MAX: f64 = 2.5;
 /// every frame).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Key {
-    params: String,
+    /// The model's parameters (validated, so finite and comparable).
+    params: (Vehicle, Soil, Ground, Options),
     /// Direction of the turns.
     pub turn: Turn,
     /// Speed of the ratio sweep, m/s.
@@ -37,9 +38,11 @@ impl Key {
     #[must_use]
     pub fn new(model: &Model, turn: Turn, speed: f64) -> Self {
         Self {
-            params: format!(
-                "{:?}{:?}{:?}{:?}",
-                model.vehicle, model.soil, model.ground, model.options
+            params: (
+                model.vehicle.clone(),
+                model.soil.clone(),
+                model.ground.clone(),
+                model.options.clone(),
             ),
             turn,
             speed: (speed.abs() / 0.05).round() * 0.05,
