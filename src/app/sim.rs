@@ -183,6 +183,7 @@ impl Sim {
     pub fn from_scene(scene: &Scene, path: PathBuf) -> Result<Self, String> {
         let c = scene.compile().map_err(|e| e.to_string())?;
         let model = c.model;
+        let mut seed = None;
         let (control, mode, scene_drive) = match &c.drive {
             SceneDrive::Steady(SteadyDrive::Tracks { left, right }) => (
                 Control::Tracks {
@@ -201,30 +202,30 @@ impl Sim {
                 Mode::Steady,
                 None,
             ),
-            SceneDrive::Steady(d @ SteadyDrive::Radius { .. }) => {
-                let st = match steady::solve(&model, d, None) {
-                    Ok(s) => s,
-                    Err(e) => e.best().cloned().ok_or_else(|| e.to_string())?,
-                };
-                let control = match *d {
-                    SteadyDrive::Radius {
-                        radius,
-                        speed,
-                        turn,
-                    } => Control::Radius {
-                        radius,
-                        speed,
-                        turn,
-                    },
-                    _ => {
-                        let t = &st.solution.tracks;
-                        Control::Tracks {
-                            left: t[0].speed,
-                            right: t[1].speed,
-                        }
+            SceneDrive::Steady(
+                d @ SteadyDrive::Radius {
+                    radius,
+                    speed,
+                    turn,
+                },
+            ) => {
+                // A radius with no steady state at all is refused here; a converged one
+                // is where the first solve continues from.
+                match steady::solve(&model, d, None) {
+                    Ok(s) => seed = Some(s),
+                    Err(e) => {
+                        e.best().ok_or_else(|| e.to_string())?;
                     }
-                };
-                (control, Mode::Steady, None)
+                }
+                (
+                    Control::Radius {
+                        radius: *radius,
+                        speed: *speed,
+                        turn: *turn,
+                    },
+                    Mode::Steady,
+                    None,
+                )
             }
             SceneDrive::Transient(td) => {
                 let [left, right] = td.drive.speeds(td.initial.time);
@@ -247,7 +248,7 @@ impl Sim {
             mode: Mode::Steady,
             scene_drive,
             drive_speeds: [0.0; 2],
-            steady: None,
+            steady: seed,
             solution: Solution::default(),
             convergence: Convergence::Steady {
                 iterations: 0,
