@@ -197,12 +197,6 @@ impl Io {
     }
 }
 
-fn warn(sim: &mut Sim, m: String) {
-    if !sim.warnings.contains(&m) {
-        sim.warnings.push(m);
-    }
-}
-
 /// `name` made safe for a file name (letters, digits, `-`, `_`).
 fn file_stem(name: &str) -> String {
     let s: String = name
@@ -328,7 +322,7 @@ impl App {
             self.io.shots_pending = self.io.shots_pending.saturating_sub(1);
             match r {
                 Ok(p) => self.io.status = Some(format!("screenshot saved to {}", p.display())),
-                Err(e) => warn(&mut self.sim, e),
+                Err(e) => self.sim.warn(e),
             }
         }
         if self.io.charts_open {
@@ -352,7 +346,7 @@ impl App {
                         last_poll: Some(Instant::now()),
                     });
                 }
-                Err(e) => warn(&mut self.sim, e),
+                Err(e) => self.sim.warn(e),
             },
             IoCommand::ReloadScene => {
                 let path = self.sim.scene_path.clone();
@@ -389,13 +383,10 @@ impl App {
                 self.io.changed_on_disk = false;
                 self.io.status = Some(format!("reloaded {}", path.display()));
             }
-            Err(e) => warn(
-                &mut self.sim,
-                format!(
-                    "{} does not load; the sandbox keeps its state: {e}",
-                    path.display()
-                ),
-            ),
+            Err(e) => self.sim.warn(format!(
+                "{} does not load; the sandbox keeps its state: {e}",
+                path.display()
+            )),
         }
     }
 
@@ -430,8 +421,7 @@ impl App {
             self.reload(&path);
         } else {
             self.io.changed_on_disk = true;
-            warn(
-                &mut self.sim,
+            self.sim.warn(
                 format!(
                     "{} changed on disk; not reloaded because the sandbox has unsaved changes (\"reload\" replaces them, \"save as\" keeps them)",
                     path.display()
@@ -457,19 +447,16 @@ impl App {
                 self.io.status = Some(format!("recording to {}", path.display()));
                 self.log_recording();
             }
-            Err(e) => warn(&mut self.sim, format!("not recording: {e}")),
+            Err(e) => self.sim.warn(format!("not recording: {e}")),
         }
     }
 
     #[cfg(not(feature = "record"))]
     fn start_recording(&mut self, path: PathBuf) {
-        warn(
-            &mut self.sim,
-            format!(
-                "not recording to {}: this build has no recorder (feature `record`)",
-                path.display()
-            ),
-        );
+        self.sim.warn(format!(
+            "not recording to {}: this build has no recorder (feature `record`)",
+            path.display()
+        ));
     }
 
     #[cfg(feature = "record")]
@@ -480,10 +467,9 @@ impl App {
                     self.io.status =
                         Some(format!("recorded {n} solutions to {}", r.path.display()));
                 }
-                Err(e) => warn(
-                    &mut self.sim,
-                    format!("recording {} failed: {e}", r.path.display()),
-                ),
+                Err(e) => self
+                    .sim
+                    .warn(format!("recording {} failed: {e}", r.path.display())),
             }
         }
     }
@@ -519,7 +505,7 @@ impl App {
         if let Err(e) = res {
             let path = r.path.display().to_string();
             self.io.recording = None;
-            warn(&mut self.sim, format!("recording {path} stopped: {e}"));
+            self.sim.warn(format!("recording {path} stopped: {e}"));
         }
     }
 

@@ -278,7 +278,8 @@ impl Sim {
         Ok(sim)
     }
 
-    fn warn(&mut self, message: impl Into<String>) {
+    /// Adds a message for the user (once).
+    pub(crate) fn warn(&mut self, message: impl Into<String>) {
         let m = message.into();
         if !self.warnings.contains(&m) {
             self.warnings.push(m);
