@@ -378,40 +378,148 @@ fn teaching_presets_are_what_they_say() {
     assert!((g.slope - 10.0 * DEG).abs() < 1e-15 && (g.aspect - 90.0 * DEG).abs() < 1e-15);
 }
 
-/// The Fourier scenes against `shared/data` (the project's data, when it lies beside the
-/// repository as in development and CI): the tables are the recommended readings, the
-/// period is the `T_t` estimate of tests.toml, with its range.
+fn docs_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("docs")
+}
+
+/// The Fourier tests with recovered coefficients.
+const FOURIER_TESTS: [u32; 6] = [99, 100, 118, 133, 140, 141];
+
+/// The numeric cells of a row of a markdown table in `text` whose first cell is `first`.
+fn doc_row(text: &str, first: &str) -> Vec<f64> {
+    let line = text
+        .lines()
+        .find(|l| l.split('|').nth(1).is_some_and(|c| c.trim() == first))
+        .unwrap_or_else(|| panic!("docs/data.md has no table row `{first}`"));
+    line.split('|')
+        .skip(2)
+        .flat_map(|c| c.split('/'))
+        .filter_map(|c| c.trim().parse().ok())
+        .collect()
+}
+
+/// The first five columns (`i, outer_A, outer_B, inner_A, inner_B`) of a coefficient table
+/// and its remaining text per row.
+fn coefficients(path: &Path) -> Vec<([f64; 5], String)> {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut lines = text.lines();
+    let header = lines.next().expect("header");
+    assert!(
+        header.starts_with("i,outer_A,outer_B,inner_A,inner_B,"),
+        "{}: {header}",
+        path.display()
+    );
+    lines
+        .map(|l| {
+            let mut cells = l.splitn(6, ',');
+            let mut v = [0.0; 5];
+            for x in &mut v {
+                *x = cells
+                    .next()
+                    .and_then(|c| c.trim().parse().ok())
+                    .unwrap_or_else(|| panic!("{}: bad row {l}", path.display()));
+            }
+            (v, cells.next().unwrap_or("").to_owned())
+        })
+        .collect()
+}
+
+/// Each shipped Fourier table against what docs/data.md quotes: 21 rows, the mean speeds
+/// `A_1` of Tables 5, 10 and 12 (also in docs/data/tests.toml), the column sums, `B_1 = 0`,
+/// and no difference from the table as printed (docs/data/fourier/as_printed) but those its
+/// last column lists.
 #[test]
-fn fourier_scenes_match_the_recovered_data() {
-    let shared = Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/data");
-    let Ok(tests) = std::fs::read_to_string(shared.join("tests.toml")) else {
-        eprintln!("shared/data not beside the repository; skipped");
-        return;
-    };
-    let tests: toml::Table = toml::from_str(&tests).expect("tests.toml");
-    for n in [99, 100, 118, 133, 140, 141] {
+fn fourier_tables_are_the_documented_readings() {
+    let doc = std::fs::read_to_string(docs_dir().join("data.md")).expect("docs/data.md");
+    let tests: toml::Table = toml::from_str(
+        &std::fs::read_to_string(docs_dir().join("data/tests.toml")).expect("tests.toml"),
+    )
+    .expect("tests.toml parses");
+    const COLUMNS: [&str; 5] = ["i", "outer_A", "outer_B", "inner_A", "inner_B"];
+    for n in FOURIER_TESTS {
         let name = format!("test{n:03}");
-        let ours = std::fs::read_to_string(scenes_dir().join(format!("fourier/{name}.csv")))
-            .expect("ours");
-        let theirs =
-            std::fs::read_to_string(shared.join(format!("fourier/recommended/{name}.csv")))
-                .expect("recommended");
-        assert_eq!(
-            ours, theirs,
-            "{name}.csv differs from the recommended reading"
+        let ours = coefficients(&scenes_dir().join(format!("fourier/{name}.csv")));
+        let printed = coefficients(&docs_dir().join(format!("data/fourier/as_printed/{name}.csv")));
+        assert_eq!(ours.len(), 21, "{name}: Eq. 1 has 21 rows");
+        assert_eq!(printed.len(), 21, "{name}: as printed");
+        // Mean speeds: the field-test table of docs/data.md and tests.toml.
+        let means = doc_row(&doc, &n.to_string());
+        let a1 = [ours[0].0[1], ours[0].0[3]];
+        assert!(
+            means.windows(2).any(|w| w == a1),
+            "{name}: A_1 {a1:?} not quoted in docs/data.md ({means:?})"
         );
+        let quoted = &tests["test"][&n.to_string()]["mean_track_speed_ftps"];
+        assert_eq!(quoted["outer"].as_float(), Some(a1[0]), "{name}");
+        assert_eq!(quoted["inner"].as_float(), Some(a1[1]), "{name}");
+        assert!(
+            ours[0].0[2] == 0.0 && ours[0].0[4] == 0.0,
+            "{name}: B_1 = 0"
+        );
+        // Column sums.
+        let sums = doc_row(&doc, &format!("{name}.csv"));
+        assert_eq!(sums.len(), 4, "{name}: four sums in docs/data.md");
+        for (c, want) in sums.iter().enumerate() {
+            let got: f64 = ours.iter().map(|(v, _)| v[c + 1]).sum();
+            assert!(
+                (got - want).abs() < 5e-5,
+                "{name}: sum of {} is {got}, docs/data.md says {want}",
+                COLUMNS[c + 1]
+            );
+        }
+        // Changes from the printed table: exactly the ones listed, each `col:old->new`.
+        for ((row, changes), (as_printed, _)) in ours.iter().zip(&printed) {
+            assert_eq!(row[0], as_printed[0], "{name}: row order");
+            let mut listed = [false; 5];
+            for change in changes.split('|').map(str::trim).filter(|c| !c.is_empty()) {
+                let (col, values) = change.split_once(':').expect("col:old->new");
+                let (old, new) = values.split_once("->").expect("old->new");
+                let c = COLUMNS
+                    .iter()
+                    .position(|k| *k == col)
+                    .unwrap_or_else(|| panic!("{change}"));
+                let (old, new): (f64, f64) = (old.parse().expect("old"), new.parse().expect("new"));
+                assert_eq!(as_printed[c], old, "{name} row {}: {change}", row[0]);
+                assert_eq!(row[c], new, "{name} row {}: {change}", row[0]);
+                listed[c] = true;
+            }
+            for c in 1..5 {
+                if !listed[c] {
+                    assert_eq!(
+                        row[c], as_printed[c],
+                        "{name} row {}: {} differs from the printed table without a note",
+                        row[0], COLUMNS[c]
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// The Fourier scenes: the period is the `T_t` estimate of docs/data/tests.toml with its
+/// range and basis, and Eq. 1 of the compiled drive averages to the table's `A_1` over it.
+#[test]
+fn fourier_scenes_use_the_documented_period() {
+    let tests: toml::Table = toml::from_str(
+        &std::fs::read_to_string(docs_dir().join("data/tests.toml")).expect("tests.toml"),
+    )
+    .expect("tests.toml parses");
+    for n in FOURIER_TESTS {
+        let name = format!("test{n:03}");
         let t = &tests["test"][&n.to_string()];
         let scene =
             Scene::load(scenes_dir().join(format!("{name}_fourier.toml")), &[]).expect("loads");
         let c = scene.compile().expect("compiles");
-        let period = match &c.drive.transient().expect("transient").drive.tracks[0] {
+        let drive = &c.drive.transient().expect("transient").drive;
+        let period = match &drive.tracks[0] {
             tracksteer::model::drive::History::Fourier(f) => f.period,
             other => panic!("{other:?}"),
         };
         let want = t["T_t_estimate_s"].as_integer().expect("estimate") as f64;
         assert_eq!(period, want, "{name}");
-        let range = t["T_t_range_s"].as_array().expect("range");
-        let range: Vec<String> = range
+        let range: Vec<String> = t["T_t_range_s"]
+            .as_array()
+            .expect("range")
             .iter()
             .map(|v| format!("{} s", v.as_integer().unwrap_or(-1)))
             .collect();
@@ -430,7 +538,68 @@ fn fourier_scenes_match_the_recovered_data() {
             t["T_t_basis"].as_str(),
             "{name}"
         );
+        // The outer columns drive the left track (outer = "left").
+        let mean = t["mean_track_speed_ftps"].as_table().expect("means");
+        let k = 4000;
+        let mut avg = [0.0; 2];
+        for i in 0..k {
+            let v = drive.speeds(period * (f64::from(i) + 0.5) / f64::from(k));
+            avg[0] += v[0] / f64::from(k);
+            avg[1] += v[1] / f64::from(k);
+        }
+        for (j, side) in ["outer", "inner"].iter().enumerate() {
+            let want = mean[*side].as_float().expect("float") * FT;
+            assert!(
+                (avg[j] - want).abs() < 1e-6,
+                "{name} {side}: {} vs {want}",
+                avg[j]
+            );
+        }
     }
+}
+
+/// Every physical value of a shipped scene (`[vehicle]`, `[soil]`, `[ground]`, `[drive]`)
+/// carries a provenance tag in its comment: printed, inferred, M113 data or assumed
+/// (docs/data.md).
+#[test]
+fn every_scene_value_has_a_provenance_tag() {
+    const TAGS: [&str; 4] = ["printed", "inferred", "M113 data", "assumed"];
+    const UNTAGGED: [&str; 5] = ["name", "description", "source", "period_basis", "mode"];
+    let mut missing = Vec::new();
+    let mut seen = 0;
+    for path in shipped() {
+        let text = std::fs::read_to_string(&path).expect("reads");
+        let mut section = String::new();
+        for (i, line) in text.lines().enumerate() {
+            let l = line.trim_start();
+            if l.starts_with('[') {
+                section = l.trim_matches(|c| c == '[' || c == ']').to_owned();
+                continue;
+            }
+            let Some((key, rest)) = l.split_once('=') else {
+                continue;
+            };
+            let key = key.trim();
+            let top = section.split('.').next().unwrap_or("");
+            if l.starts_with('#')
+                || !["vehicle", "soil", "ground", "drive"].contains(&top)
+                || UNTAGGED.contains(&key)
+            {
+                continue;
+            }
+            seen += 1;
+            let comment = rest.split_once('#').map_or("", |(_, c)| c);
+            if !TAGS.iter().any(|t| comment.contains(t)) {
+                missing.push(format!("{}:{}: {line}", path.display(), i + 1));
+            }
+        }
+    }
+    assert!(seen > 300, "only {seen} values looked at");
+    assert!(
+        missing.is_empty(),
+        "values without a provenance tag:\n{}",
+        missing.join("\n")
+    );
 }
 
 /// The default scene's text with its `[drive]` section replaced by `drive`.
