@@ -486,3 +486,116 @@ fn fourier_drive_runs_and_steady_inputs_settle() {
             .all(|s| s.velocity.iter().all(|v| v.is_finite()))
     );
 }
+
+/// `R / R_kin` of a steady turn, with `R_kin = (B/2)(epsilon + 1)/(epsilon - 1)`
+/// (docs/model.md section 5).
+fn radius_over_kinematic(m: &Model, s: &tracksteer::model::Solution) -> f64 {
+    let eps = s.steering_ratio().expect("inner track moves");
+    let r_kin = 0.5 * m.vehicle.tread * (eps + 1.0) / (eps - 1.0);
+    s.radius().expect("turning") / r_kin
+}
+
+/// Check 9: in the Coulomb limit (rolling resistance to zero, low speed, the shear law
+/// saturated, uniform pressure) the track slip poles sit at `xi = ±0.136` and
+/// `R / R_kin = 1.336` for `B / L = 85 / 105`, whatever the friction level
+/// (docs/model.md section 10, check 9).
+#[test]
+fn coulomb_limit_of_the_slip_geometry() {
+    let mut vehicle = presets::m113();
+    vehicle.cg_offset = 0.0;
+    vehicle.rolling_resistance = 1e-6;
+    assert!((vehicle.tread / vehicle.contact_length - 85.0 / 105.0).abs() < 1e-12);
+    // Three friction levels: the cohesions of Table 2's three rows (1.75, 1.56, 4.06 psi),
+    // without friction or rate effect, 1000 times as stiff in shear.
+    for table2 in [
+        presets::soil_131_134(),
+        presets::soil_139_144(),
+        presets::soil_157_159(),
+    ] {
+        let soil = Soil {
+            n: 0.0,
+            c_d: 0.0,
+            g: 1000.0 * table2.g,
+            ..table2
+        };
+        let m = Model::new(
+            vehicle.clone(),
+            soil,
+            Ground::default(),
+            Options {
+                tension: TensionRule::Off,
+                ..Options::default()
+            },
+        )
+        .expect("valid");
+        for (ratio, turn) in [(1.3, Turn::Right), (2.0, Turn::Left)] {
+            let drive = SteadyDrive::Ratio {
+                ratio,
+                speed: 0.5,
+                turn,
+            };
+            let s = steady::solve(&m, &drive, None).expect("converges").solution;
+            let o = turn.outer();
+            let xi = s.xi(m.vehicle.contact_length).expect("turning");
+            let k = radius_over_kinematic(&m, &s);
+            let c = m.soil.cohesion();
+            assert!(
+                (xi[o] - 0.136).abs() < 1e-3 && (xi[1 - o] + 0.136).abs() < 1e-3,
+                "cohesion {c} Pa, ratio {ratio}: xi outer {} inner {}",
+                xi[o],
+                xi[1 - o]
+            );
+            assert!(
+                (k - 1.336).abs() < 2e-3,
+                "cohesion {c} Pa, ratio {ratio}: R/R_kin = {k}"
+            );
+        }
+    }
+}
+
+/// Check 10: over a whole Fourier-driven event the heading changes by
+/// `(A1_outer - A1_inner) T_t / (B k)`, `k = R / R_kin` of the steady turn at the run's
+/// mean track speeds: test 140 at `T_t = 60 s`, about 729 degrees (docs/model.md section 10,
+/// check 10).
+#[test]
+fn heading_of_a_fourier_driven_event() {
+    let scene =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/test140_fourier.toml");
+    let c = tracksteer::scene::Scene::load(&scene, &[])
+        .expect("loads")
+        .compile()
+        .expect("compiles");
+    let t = c.drive.transient().expect("transient");
+    let [History::Fourier(outer), History::Fourier(inner)] = &t.drive.tracks else {
+        panic!("test 140 is driven by Eq. 1 on both tracks, the outer on the left");
+    };
+    let period = outer.period;
+    assert_eq!(period, 60.0);
+    // A_1 of Table 12, ft/s: 19.704 outer, 17.737 inner (docs/data.md).
+    let ft = 0.3048;
+    assert!((outer.mean - 19.704 * ft).abs() < 1e-12 && (inner.mean - 17.737 * ft).abs() < 1e-12);
+    let m = &c.model;
+    let k = radius_over_kinematic(m, &solve(m, outer.mean, inner.mean).solution);
+    assert!((1.2..1.4).contains(&k), "k = {k}");
+    let want = (outer.mean - inner.mean) * period / (m.vehicle.tread * k);
+    let run = transient::simulate(
+        m,
+        &t.drive,
+        &t.initial,
+        period,
+        0.5,
+        &TransientOptions::default(),
+    )
+    .expect("runs");
+    let first = run.samples.first().expect("samples");
+    let last = run.samples.last().expect("samples");
+    assert!((last.time - period).abs() < 1e-9, "ended at {}", last.time);
+    // The outer track is the left one: a right turn, heading decreasing.
+    let heading = last.pose[2] - first.pose[2];
+    assert!(
+        (-heading - want).abs() < 0.05 * want,
+        "heading {:.1} deg, expected -{:.1} deg (k = {k:.4})",
+        heading / DEG,
+        want / DEG
+    );
+}
