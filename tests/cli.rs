@@ -1,6 +1,9 @@
 //! The command-line tool end to end: happy paths, JSON shape, `--set`, bad input (exit 2
 //! with the place named) and no steady state (exit 3 with the best state).
 
+#[cfg(feature = "gui")]
+mod gpu;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -602,6 +605,26 @@ fn render_writes_a_png_of_the_requested_size() {
     std::fs::create_dir_all(&dir).expect("temp dir");
     let out = dir.join("frame.png");
     let s = default_scene();
+    // Bad input: exit 2 with the argument named (before any adapter is looked for).
+    for (args, what) in [
+        (vec!["--size", "12x"], "--size"),
+        (vec!["--camera", "side"], "--camera"),
+        (vec!["--time", "3 s"], "--time"),
+    ] {
+        let mut a = vec!["render", s.as_str(), "-o", out.to_str().expect("utf-8")];
+        a.extend(args);
+        let o = run(&a);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(
+            String::from_utf8_lossy(&o.stderr).contains(what),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+    }
+    if !gpu::available("cli::render_writes_a_png_of_the_requested_size") {
+        let _ = std::fs::remove_dir_all(&dir);
+        return;
+    }
     let o = run(&[
         "render",
         &s,
@@ -639,22 +662,6 @@ fn render_writes_a_png_of_the_requested_size() {
         String::from_utf8_lossy(&o.stderr)
     );
     assert!(String::from_utf8_lossy(&o.stdout).contains("t = 5.00 s"));
-    // Bad input: exit 2 with the argument named.
-    for (args, what) in [
-        (vec!["--size", "12x"], "--size"),
-        (vec!["--camera", "side"], "--camera"),
-        (vec!["--time", "3 s"], "--time"),
-    ] {
-        let mut a = vec!["render", s.as_str(), "-o", out.to_str().expect("utf-8")];
-        a.extend(args);
-        let o = run(&a);
-        assert_eq!(o.status.code(), Some(2));
-        assert!(
-            String::from_utf8_lossy(&o.stderr).contains(what),
-            "{}",
-            String::from_utf8_lossy(&o.stderr)
-        );
-    }
     let _ = std::fs::remove_dir_all(&dir);
 }
 

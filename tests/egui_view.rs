@@ -2,6 +2,8 @@
 //! egui's pass) shows the same image as the offscreen path.
 #![cfg(feature = "gui")]
 
+mod gpu;
+
 use std::sync::{Arc, Mutex};
 
 use egui_kittest::Harness;
@@ -14,6 +16,9 @@ use tracksteer::render::{self, Offscreen, Show, trail};
 
 #[test]
 fn the_view_inside_egui_matches_the_offscreen_image() {
+    if !gpu::available("egui_view::the_view_inside_egui_matches_the_offscreen_image") {
+        return;
+    }
     let m = Model::new(
         tracksteer::presets::m113(),
         tracksteer::presets::soil_139_144(),

@@ -5,6 +5,8 @@
 //! `TRACKSTEER_UPDATE_GOLDEN=1 cargo test --test render golden`.
 #![cfg(feature = "gui")]
 
+mod gpu;
+
 use glam::Vec3;
 use std::path::PathBuf;
 use tracksteer::model::steady::{self, SteadyDrive};
@@ -33,7 +35,7 @@ fn draw(m: &Model, sol: &Solution, show: &Show, top: bool, w: u32, h: u32) -> (I
     let path = trail::steady_trail(m, sol, 6.0, 80);
     let list = render::frame(m, &look, sol, &path, show);
     let cam = render::default_camera(m, &look, sol, top);
-    let mut gpu = Offscreen::new().expect("a GPU adapter (CI installs mesa-vulkan-drivers)");
+    let mut gpu = Offscreen::new().expect("a GPU adapter (checked by gpu::available)");
     (gpu.render(&list, &cam, w, h).expect("renders"), cam)
 }
 
@@ -56,6 +58,9 @@ fn bare() -> Show {
 
 #[test]
 fn frame_is_not_blank() {
+    if !gpu::available("render::frame_is_not_blank") {
+        return;
+    }
     let m = model(Ground::default());
     let (img, _) = draw(&m, &solve(&m, 5.0, 4.0), &Show::default(), false, 320, 200);
     let mut counts = std::collections::HashMap::new();
@@ -70,6 +75,9 @@ fn frame_is_not_blank() {
 
 #[test]
 fn vehicle_is_where_the_camera_says() {
+    if !gpu::available("render::vehicle_is_where_the_camera_says") {
+        return;
+    }
     let m = model(Ground::default());
     let sol = solve(&m, 5.0, 4.0);
     let look = Look::for_model(&m);
@@ -114,6 +122,9 @@ fn vehicle_is_where_the_camera_says() {
 
 #[test]
 fn arrows_and_bars_follow_the_slip() {
+    if !gpu::available("render::arrows_and_bars_follow_the_slip") {
+        return;
+    }
     let m = model(Ground::default());
     let sharp = solve(&m, 6.0, 4.0);
     let gentle = solve(&m, 5.0, 4.8);
@@ -158,6 +169,9 @@ fn golden(name: &str) -> PathBuf {
 
 #[test]
 fn golden_images() {
+    if !gpu::available("render::golden_images") {
+        return;
+    }
     let m = model(Ground::default());
     let sol = solve(&m, 5.0, 4.0);
     for (top, name) in [(false, "default_orbit.png"), (true, "default_top.png")] {
@@ -217,6 +231,9 @@ fn no_adapter_is_a_clear_error() {
 
 #[test]
 fn slope_tilts_the_ground() {
+    if !gpu::available("render::slope_tilts_the_ground") {
+        return;
+    }
     let level = model(Ground::default());
     let slope = model(Ground {
         slope: 15f64.to_radians(),

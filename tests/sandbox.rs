@@ -53,7 +53,7 @@ fn moving_the_left_track_slider_changes_the_solved_yaw_rate() {
     }));
     h.run();
     assert!((h.state().sim.solution.yaw_rate - r0).abs() < 1e-9);
-    h.render().expect("the layout renders");
+    common::render(&mut h, "the layout renders");
 }
 
 #[test]
@@ -79,7 +79,7 @@ fn transient_mode_steps_and_plays_forward_in_time() {
     h.run();
     assert_eq!(h.state().sim.time(), 0.0);
     assert!(finite(h.state()));
-    h.render().expect("the layout with plots renders");
+    common::render(&mut h, "the layout with plots renders");
 }
 
 #[test]
@@ -156,7 +156,7 @@ fn nonsensical_values_warn_and_keep_the_last_state() {
     h.get_by_label("dismiss").click();
     h.run();
     assert!(h.state().sim.warnings.is_empty());
-    h.render().expect("renders");
+    common::render(&mut h, "renders");
 }
 
 #[test]
@@ -177,7 +177,7 @@ fn a_steady_state_that_does_not_converge_shows_a_banner_and_the_best_state() {
     );
     assert!(finite(app));
     let _ = h.get_by_label_contains("NOT converged: scaled residual");
-    h.render().expect("renders");
+    common::render(&mut h, "renders");
 }
 
 // The reference is of the default build: without the recorder the file row reads
@@ -185,6 +185,9 @@ fn a_steady_state_that_does_not_converge_shows_a_banner_and_the_best_state() {
 #[cfg(feature = "record")]
 #[test]
 fn the_default_layout_matches_its_snapshot() {
+    if !common::gpu::available("sandbox::the_default_layout_matches_its_snapshot") {
+        return;
+    }
     // The built-in scene in steady mode at 1280 x 720: no time, rate or frame-time text is
     // on screen (those appear in transient mode only). The tolerance admits the small
     // rasterisation differences between software and hardware renderers (anti-aliased
@@ -269,7 +272,7 @@ fn a_soil_constant_set_in_the_panel_changes_the_solution() {
         tracksteer::presets::soil_157_159()
     );
     assert!(finite(h.state()));
-    h.render().expect("renders with the soil panel open");
+    common::render(&mut h, "renders with the soil panel open");
 }
 
 #[test]
@@ -341,7 +344,7 @@ fn nonsensical_soil_and_vehicle_values_are_refused_with_the_reason() {
     assert!(finite(app));
     // The warnings are on screen.
     let _ = h.get_by_label_contains("refused: vehicle.contact_length");
-    h.render().expect("renders");
+    common::render(&mut h, "renders");
 }
 
 #[test]
@@ -411,7 +414,7 @@ fn f1_opens_the_help_and_f2_the_explanations() {
     h.state_mut().view.units = tracksteer::units::System::Us;
     h.run();
     let _ = h.get_by_label_contains("now: P = 0.733 ft");
-    h.render().expect("renders with the explanations open");
+    common::render(&mut h, "renders with the explanations open");
 }
 
 #[test]
@@ -498,7 +501,7 @@ fn extreme_but_valid_parameters_leave_a_usable_finite_state() {
             h.run();
             assert!(finite(h.state()), "{mode:?} {v:?}");
         }
-        h.render().expect("renders after extreme values");
+        common::render(&mut h, "renders after extreme values");
     }
 }
 
@@ -710,7 +713,7 @@ fn the_radius_control_solves_the_turn_and_drives_the_run() {
     assert!(app.sim.warnings.is_empty(), "{:?}", app.sim.warnings);
     let r = app.sim.solution.radius().expect("turning");
     assert!((r - 30.48).abs() < 0.01 * 30.48, "{r}");
-    h.render().expect("renders");
+    common::render(&mut h, "renders");
 }
 
 /// Hovering a node of the right track in the 3D view picks it; a click pins it in the info
@@ -757,7 +760,7 @@ fn hovering_the_view_picks_a_node_and_a_click_pins_it() {
     let _ = h.get_by_label("Pinned pick");
     let _ = h.get_by_label("shear displacement");
     let _ = h.get_by_label_contains("right (node");
-    h.render().expect("renders");
+    common::render(&mut h, "renders");
     // The info panel scrolls at 720 px: bring the button into view before clicking it.
     h.get_by_label("clear pick").scroll_to_me();
     h.run();

@@ -450,6 +450,9 @@ fn a_recording_started_in_the_gui_logs_every_solution_shown() {
 
 #[test]
 fn a_screenshot_writes_the_window_as_png() {
+    if !common::gpu::available("sandbox_io::a_screenshot_writes_the_window_as_png") {
+        return;
+    }
     let dir = scratch("shot");
     let path = dir.join("window.png");
     let mut h = harness();
@@ -510,7 +513,7 @@ fn the_limits_charts_show_the_speed_limit_rising_with_radius() {
     let (r0, r1) = (c.ratios[0].1, c.ratios[c.ratios.len() - 1].1);
     assert!(r1 < r0, "{r0} -> {r1}");
     let _ = h.get_by_label("speed limit against turn radius");
-    h.render().expect("renders");
+    common::render(&mut h, "renders");
     // Same model: nothing is computed again.
     let computed = c;
     h.run();
