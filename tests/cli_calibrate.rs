@@ -410,3 +410,43 @@ fn fourier_fit_writes_its_figure_to_a_recording() {
     assert!(t.contains("| 21 |"), "{t}");
     assert_eq!(r.static_rows("images/speeds"), 1);
 }
+
+/// The plots are labelled with the bundled font whatever the machine has: with
+/// `TRACKSTEER_FONT` pointing at nothing the title is still drawn (dark text above the
+/// chart, where an unlabelled plot has only its white margin and light grid).
+#[cfg(feature = "gui")]
+#[test]
+fn plots_carry_labels_in_the_bundled_font() {
+    let dir = temp("font");
+    let prefix = dir.join("p");
+    let out = Command::new(env!("CARGO_BIN_EXE_tracksteer"))
+        .args([
+            "fit-soil",
+            &shear_csv(),
+            "--json",
+            "--plot",
+            prefix.to_str().expect("utf8"),
+        ])
+        .env("TRACKSTEER_FONT", dir.join("no-such-font.ttf"))
+        .output()
+        .expect("runs");
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    let v = json(&out);
+    assert!(err.contains("using the bundled font"), "{err}");
+    let path = v["plots"][0].as_str().expect("a plot").to_owned();
+    let decoder = png::Decoder::new(std::io::BufReader::new(
+        std::fs::File::open(&path).expect("written"),
+    ));
+    let mut reader = decoder.read_info().expect("a PNG");
+    let mut buf = vec![0; reader.output_buffer_size().expect("size")];
+    let info = reader.next_frame(&mut buf).expect("pixels");
+    let channels = info.color_type.samples();
+    assert_eq!(info.bit_depth, png::BitDepth::Eight);
+    let width = info.width as usize;
+    // The title band: the 15 px margin and the caption below it.
+    let dark = (0..45 * width)
+        .filter(|&i| buf[i * channels..i * channels + 3].iter().all(|&c| c < 90))
+        .count();
+    assert!(dark > 150, "{dark} dark pixels in the title band of {path}");
+    let _ = std::fs::remove_dir_all(&dir);
+}

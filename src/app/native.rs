@@ -12,6 +12,15 @@ use crate::render::egui_view::ViewResources;
 /// 1 on a software rasteriser).
 pub const MSAA_VAR: &str = "TRACKSTEER_MSAA";
 
+/// The window icon, `assets/icon.png` (256 x 256), drawn by `python3 assets/make_icon.py`.
+pub const ICON_PNG: &[u8] = include_bytes!("../../assets/icon.png");
+
+/// The window icon decoded; `None` (the platform's default icon) if it does not decode.
+#[must_use]
+pub fn icon() -> Option<egui::IconData> {
+    eframe::icon_data::from_png_bytes(ICON_PNG).ok()
+}
+
 /// There is no display to open a window on.
 #[derive(Debug, thiserror::Error)]
 #[error(
@@ -51,10 +60,14 @@ pub fn run(scene: Option<&Path>) -> anyhow::Result<()> {
         .transpose()
         .map_err(anyhow::Error::msg)?;
     let scenes = find_scenes(scene);
+    let mut viewport = egui::ViewportBuilder::default()
+        .with_title("tracksteer sandbox")
+        .with_inner_size([1280.0, 720.0]);
+    if let Some(icon) = icon() {
+        viewport = viewport.with_icon(icon);
+    }
     let options = eframe::NativeOptions {
-        viewport: egui::ViewportBuilder::default()
-            .with_title("tracksteer sandbox")
-            .with_inner_size([1280.0, 720.0]),
+        viewport,
         ..Default::default()
     };
     eframe::run_native(
@@ -87,4 +100,18 @@ pub fn run(scene: Option<&Path>) -> anyhow::Result<()> {
         }
         .into()
     })
+}
+
+#[cfg(test)]
+mod tests {
+    /// The bundled icon decodes to a 256 x 256 picture, round (transparent corners, opaque
+    /// centre).
+    #[test]
+    fn the_icon_decodes() {
+        let icon = super::icon().expect("assets/icon.png decodes");
+        assert_eq!((icon.width, icon.height), (256, 256));
+        let alpha = |x: usize, y: usize| icon.rgba[4 * (y * 256 + x) + 3];
+        assert_eq!(alpha(0, 0), 0);
+        assert_eq!(alpha(128, 128), 255);
+    }
 }

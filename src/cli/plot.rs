@@ -1,8 +1,8 @@
 //! PNG plots (plotters, bitmap backend): data as points, models as lines.
 //!
-//! Labels need a TrueType font: the first of `$TRACKSTEER_FONT` and the usual DejaVu /
-//! Liberation paths that exists is registered; without one the plot is drawn without text
-//! and a note goes to stderr.
+//! Labels are drawn in DejaVu Sans, bundled in `assets/fonts/` (licence beside it) and
+//! embedded in the binary, so plots carry their text on a machine without system fonts;
+//! `$TRACKSTEER_FONT` (a path to a TrueType file) chooses another.
 
 use std::path::Path;
 use std::sync::OnceLock;
@@ -12,30 +12,33 @@ use plotters::prelude::*;
 
 pub use tracksteer::figure::{Figure, Series, Style};
 
-const FONT_PATHS: [&str; 4] = [
-    "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf",
-    "/usr/share/fonts/TTF/DejaVuSans.ttf",
-    "/usr/share/fonts/truetype/liberation/LiberationSans-Regular.ttf",
-    "/System/Library/Fonts/Supplemental/Arial.ttf",
-];
+/// DejaVu Sans 2.37 (Debian's fonts-dejavu-core), `assets/fonts/LICENSE-DejaVu.txt`.
+static BUNDLED_FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 
-/// Registers a font once; whether one is available.
+/// Registers the font once; whether labels can be drawn.
 fn font() -> bool {
     static FONT: OnceLock<bool> = OnceLock::new();
     *FONT.get_or_init(|| {
-        let from_env = std::env::var("TRACKSTEER_FONT").ok();
-        let candidates = from_env.iter().map(String::as_str).chain(FONT_PATHS);
-        for p in candidates {
-            if let Ok(bytes) = std::fs::read(p) {
-                let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
-                if plotters::style::register_font("sans-serif", FontStyle::Normal, bytes).is_ok() {
-                    return true;
+        if let Ok(path) = std::env::var("TRACKSTEER_FONT") {
+            match std::fs::read(&path) {
+                Ok(bytes) => {
+                    let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
+                    if plotters::style::register_font("sans-serif", FontStyle::Normal, bytes)
+                        .is_ok()
+                    {
+                        return true;
+                    }
+                    eprintln!(
+                        "note: TRACKSTEER_FONT={path} is not a TrueType font; using the bundled one"
+                    );
                 }
+                Err(e) => eprintln!("note: TRACKSTEER_FONT={path}: {e}; using the bundled font"),
             }
         }
-        eprintln!(
-            "note: no TrueType font found (set TRACKSTEER_FONT); plots are drawn without labels"
-        );
+        if plotters::style::register_font("sans-serif", FontStyle::Normal, BUNDLED_FONT).is_ok() {
+            return true;
+        }
+        eprintln!("note: the bundled font did not load; plots are drawn without labels");
         false
     })
 }
