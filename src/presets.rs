@@ -1,4 +1,4 @@
-//! The report's vehicle and soils as built-in presets (values from `shared/data/`; each
+//! The report's vehicle and soils as built-in presets (values from `docs/data/`; each
 //! marked printed, inferred or assumed in the scene files that ship them).
 
 use crate::model::{Soil, Vehicle};

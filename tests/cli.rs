@@ -433,7 +433,7 @@ fn limit_reports_a_governing_criterion() {
 
 /// The report's six radii through `limit` (the radii come from the scene's `[run] radii`):
 /// at the scene's sprocket power every radius names a criterion and stays within the power;
-/// with `--set` of 120 kW, power governs everywhere at MODEL.md's independent figures.
+/// with `--set` of 120 kW, power governs everywhere at docs/model.md's independent figures.
 #[test]
 fn limit_on_the_report_radii() {
     let s = scene("report_steady_R034ft.toml").display().to_string();

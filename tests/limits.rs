@@ -28,7 +28,7 @@ fn limit(m: &Model, radius_ft: f64, power: f64) -> limits::SpeedLimit {
 
 #[test]
 fn power_limits_at_120_kw_match_model_md() {
-    // MODEL.md section 9: at 120 kW power governs everywhere, about 27, 37, 41, 45, 47 and
+    // docs/model.md section 9: at 120 kW power governs everywhere, about 27, 37, 41, 45, 47 and
     // 50 ft/s (independent implementation; "about": we allow 3 %).
     let m = model();
     let want = [27.0, 37.0, 41.0, 45.0, 47.0, 50.0];

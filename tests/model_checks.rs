@@ -1,4 +1,4 @@
-//! The checks of MODEL.md section 10, each with its tolerance.
+//! The checks of docs/model.md section 10, each with its tolerance.
 
 use tracksteer::model::drive::{Drive, FourierSeries, History, Steps};
 use tracksteer::model::forces::{self, Inputs};

@@ -1,5 +1,5 @@
-//! The five reference steady states of `shared/data/reference_steady.md`, computed by an
-//! independent implementation of MODEL.md, as golden values (1e-4 relative; absolute
+//! The five reference steady states of `docs/data/reference_steady.md`, computed by an
+//! independent implementation of docs/model.md, as golden values (1e-4 relative; absolute
 //! floors for quantities that are tiny or set by `w_eps`).
 
 use tracksteer::model::steady::{self, SteadyDrive};

@@ -1,5 +1,5 @@
-//! The reference step-steer transient of `shared/data/reference_steady.md` (Radau IIA,
-//! rtol 1e-6, by an independent implementation of MODEL.md).
+//! The reference step-steer transient of `docs/data/reference_steady.md` (Radau IIA,
+//! rtol 1e-6, by an independent implementation of docs/model.md).
 
 use tracksteer::model::drive::{Drive, History, Steps};
 use tracksteer::model::steady::{self, SteadyDrive};

@@ -87,7 +87,7 @@ pub enum Command {
     SetSoil(Soil),
     /// New vehicle parameters, SI; validated, refused with the field and reason.
     SetVehicle(Vehicle),
-    /// New solver options (MODEL.md sections 4 and 6); validated likewise.
+    /// New solver options (docs/model.md sections 4 and 6); validated likewise.
     SetOptions(Options),
     /// Show a warning (input the panels could not read, e.g. typed text that is not a
     /// number); nothing else changes.

@@ -155,7 +155,7 @@ pub fn controls_ui(ui: &mut egui::Ui, app: &mut App) {
     ui.separator();
     ui.horizontal(|ui| {
         ui.label("tension relief").on_hover_text(
-            "how track tension relieves the normal stress at the track ends (A10-A24, MODEL.md section 4)",
+            "how track tension relieves the normal stress at the track ends (A10-A24, docs/model.md section 4)",
         );
         let mut rule = sim.tension();
         for (r, tip) in [

@@ -1,6 +1,6 @@
 //! "What am I looking at": a window (F2) that explains each overlay of the 3D view for a
 //! student, in a few sentences each, naming the report equation (GL-82-4 Appendix A, as
-//! numbered in `shared/MODEL.md`) or the MODEL.md section it comes from.
+//! numbered in `docs/model.md`) or the docs/model.md section it comes from.
 
 use super::overlays_ui::{Action, TOGGLES, key_label, key_of};
 use super::sandbox::App;
@@ -18,7 +18,7 @@ pub const EXPLANATIONS: [(&str, Option<usize>, &str); 8] = [
         None,
         "The translucent box is the hull; the dark belts are the two tracks, each touching \
          the ground over the contact length L with width D, their centres the tread B apart \
-         (MODEL.md section 1, Figure A4). The white marker is the centre of gravity (CG), \
+         (docs/model.md section 1, Figure A4). The white marker is the centre of gravity (CG), \
          C_X ahead of the contact centre and H above the ground; the body frame has x \
          forward, y to the left. The grid is 10 m (1 m near the vehicle), the scale bar 5 m \
          in 1 m segments, and on a slope a white arrow points up-slope (the slope enters the normal stress, \
@@ -29,7 +29,7 @@ pub const EXPLANATIONS: [(&str, Option<usize>, &str); 8] = [
         Some(3),
         "The red marker is the hull's instantaneous centre of rotation (ICR), the point \
          about which the whole hull turns at this instant: X_I - C_X = -v_y / r, Y_I = v_x / r \
-         (MODEL.md section 5, A25-A39). The orange markers are the belts' own centres of \
+         (docs/model.md section 5, A25-A39). The orange markers are the belts' own centres of \
          rotation, where a belt's velocity over the ground vanishes: level with the hull's \
          ICR, offset sideways from each track's centre line by C_j = w_x,j / |r| (A33, A38) \
          because the belt slips. The magenta arrow is the pivot offset \
@@ -49,7 +49,7 @@ pub const EXPLANATIONS: [(&str, Option<usize>, &str); 8] = [
         "Shear stress",
         Some(1),
         "The orange arrows are the shear stress the soil puts on the track, along the slip \
-         velocity (A7-A9; the direction is smoothed over w_eps, MODEL.md section 6). Its size \
+         velocity (A7-A9; the direction is smoothed over w_eps, docs/model.md section 6). Its size \
          follows Kondner's hyperbolic law tau = G_e tau_M Delta / (tau_M + G_e |Delta|) \
          (A3, A4): it grows with the shear displacement Delta a belt element has collected \
          since it entered the contact (A40), up to the soil strength \
@@ -65,7 +65,7 @@ pub const EXPLANATIONS: [(&str, Option<usize>, &str); 8] = [
          slope terms A54, A55): the weight shifted by the CG offset, plus the load transfer \
          of the accelerations (in a turn the outer track carries more). Track tension \
          relieves the stress over one road-wheel spacing at the tight end of each track \
-         (A10-A24, MODEL.md section 4); where the stress would be negative the track has \
+         (A10-A24, docs/model.md section 4); where the stress would be negative the track has \
          lifted off and there is no bar.",
     ),
     (
@@ -82,7 +82,7 @@ pub const EXPLANATIONS: [(&str, Option<usize>, &str); 8] = [
          T_j = D (integral of tau_x dX) (A10), which the sprocket supplies, and the lateral \
          force D (integral of tau_y dX) that resists the sideways slide. With rolling \
          resistance f_r N_j (A46) and gravity on a slope they make the equations of motion \
-         (A46-A49, MODEL.md section 7); in a steady turn they balance the centripetal force \
+         (A46-A49, docs/model.md section 7); in a steady turn they balance the centripetal force \
          and the yaw moment.",
     ),
     (
@@ -210,7 +210,7 @@ pub fn explain_window(ctx: &egui::Context, app: &mut App) {
         .show(ctx, |ui| {
             ui.weak(format!(
                 "Equation numbers are the report's (GL-82-4 Appendix A) as restated in \
-                 MODEL.md. Close with {}.",
+                 docs/model.md. Close with {}.",
                 key_of(Action::Explain)
             ));
             for (k, (title, toggle, text)) in EXPLANATIONS.into_iter().enumerate() {
@@ -240,7 +240,10 @@ mod tests {
             );
         }
         for (title, _, text) in EXPLANATIONS {
-            assert!(text.contains("(A") || text.contains("MODEL.md"), "{title}");
+            assert!(
+                text.contains("(A") || text.contains("docs/model.md"),
+                "{title}"
+            );
         }
     }
 }

@@ -1,6 +1,6 @@
 //! The vehicle panel: every parameter of [`Vehicle`], grouped (mass, running gear, centre
 //! of gravity, track ends, power and resistance), in the user's units; and the solver
-//! options a user would change (MODEL.md sections 4 and 6). A change is a
+//! options a user would change (docs/model.md sections 4 and 6). A change is a
 //! [`Command::SetVehicle`] or [`Command::SetOptions`]; the model refuses a value out of
 //! range with the field and the reason, and the last good model stays.
 
@@ -203,7 +203,7 @@ const W_EPS: Param = Param {
     label: "slip smoothing w_eps",
     field: "solver.slip_regularisation",
     tip: "w_eps: the shear stress points along the slip, tau (w_x, w_y) / sqrt(w^2 + w_eps^2) \
-          (MODEL.md section 6, A7-A9); in straight running it sets the predicted slip. In \
+          (docs/model.md section 6, A7-A9); in straight running it sets the predicted slip. In \
           (0, 0.1] m/s.",
     dim: Dimension::Speed,
     units: Units {

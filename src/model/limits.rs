@@ -1,4 +1,4 @@
-//! Speed limits on a steady turn (report paragraph 14, Figures 107–112; MODEL.md section 9),
+//! Speed limits on a steady turn (report paragraph 14, Figures 107–112; docs/model.md section 9),
 //! and radius against steering ratio.
 //!
 //! The speed is raised along the turn, continuing the steady solution from step to step,

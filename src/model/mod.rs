@@ -1,5 +1,5 @@
 //! The physics core: the WES terrain–vehicle interaction model for steering (GL-82-4,
-//! Appendix A), restated in one signed frame (`shared/MODEL.md`).
+//! Appendix A), restated in one signed frame (`docs/model.md`).
 //!
 //! # The frame, written down once
 //!

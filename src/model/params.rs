@@ -10,7 +10,7 @@ pub const STANDARD_GRAVITY: f64 = 9.80665;
 /// Length of the direct-shear box (4 in), m: the `G` correction of the footnote to (A7).
 pub const SHEAR_BOX_LENGTH: f64 = 0.1016;
 
-/// The tracked vehicle (the report's Table 3, lost; see `shared/data/README.md`).
+/// The tracked vehicle (the report's Table 3, lost; see `docs/data.md`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Vehicle {
     /// Weight `W`, N.
@@ -66,7 +66,7 @@ pub struct Ground {
     pub aspect: f64,
 }
 
-/// How track tension relieves the normal stress at the track ends (MODEL.md section 4).
+/// How track tension relieves the normal stress at the track ends (docs/model.md section 4).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum TensionRule {
     /// A driving track is tight at the rear, a braking track at the front (default).
@@ -101,7 +101,7 @@ impl fmt::Display for TensionRule {
 pub struct Options {
     /// Tension relief rule.
     pub tension: TensionRule,
-    /// Slip-direction regularisation `w_eps`, m/s (MODEL.md section 6).
+    /// Slip-direction regularisation `w_eps`, m/s (docs/model.md section 6).
     pub slip_regularisation: f64,
     /// Initial shear displacement `Delta_I`, m; `None` means the report's `f_r L`.
     pub initial_displacement: Option<f64>,

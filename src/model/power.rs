@@ -1,4 +1,4 @@
-//! Power (A59–A61), sprocket power and the power identity (MODEL.md section 8).
+//! Power (A59–A61), sprocket power and the power identity (docs/model.md section 8).
 
 use super::forces::{Resultants, rolling_sign};
 use super::{Model, Solution};
@@ -21,7 +21,7 @@ pub fn track_power(model: &Model, res: &Resultants<f64>, speed: [f64; 2]) -> [f6
     })
 }
 
-/// Residual of the power identity of MODEL.md section 8, W:
+/// Residual of the power identity of docs/model.md section 8, W:
 ///
 /// `Σ T_j V_j - [Σ D ∫ tau·w + f_r Σ N_j sgn(V_j)(v_x - r s_j B/2) - W (g_x v_x + g_y v_y)
 ///   + m (v_x dv_x/dt + v_y dv_y/dt) + I_z r dr/dt]`.

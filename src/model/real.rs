@@ -2,7 +2,7 @@
 //! exact first derivatives with respect to `N` unknowns.
 //!
 //! The solvers need the Jacobian of the equations of motion. Finite differences are poor
-//! here: the regularised slip direction (MODEL.md section 6) changes the forces by
+//! here: the regularised slip direction (docs/model.md section 6) changes the forces by
 //! `tau_M`-sized amounts over slip changes of order `w_eps = 1e-4 m/s`, so no single step
 //! size suits every state. Dual numbers give the derivative of the discrete quadrature sum
 //! itself, to rounding, in one pass.

@@ -61,7 +61,7 @@ pub fn displacement_rate<T: Real>(
 }
 
 /// Unit-ish direction of the shear stress along the regularised slip direction
-/// (MODEL.md section 6): `(w_x, w_y) / sqrt(w^2 + w_eps^2)`.
+/// (docs/model.md section 6): `(w_x, w_y) / sqrt(w^2 + w_eps^2)`.
 #[inline]
 pub fn direction<T: Real>(wx: T, wy: T, w2: T, w_eps: f64) -> (T, T) {
     let inv = T::cst(1.0) / (w2 + w_eps * w_eps).sqrt();

@@ -1,4 +1,4 @@
-//! Kinematics and slip (A25–A39), in the signed frame of MODEL.md section 5.
+//! Kinematics and slip (A25–A39), in the signed frame of docs/model.md section 5.
 //!
 //! | code | report | unit |
 //! |---|---|---|

@@ -45,7 +45,7 @@ pub fn kondner<T: Real>(tau_max: T, g_e: f64, delta: T) -> T {
     }
 }
 
-/// Kondner's law in the form that stays finite for a locked track (MODEL.md section 6), Pa:
+/// Kondner's law in the form that stays finite for a locked track (docs/model.md section 6), Pa:
 /// with `J = Delta |V_j|` (m^2/s), `tau = tau_M G_e J / (tau_M |V_j| + G_e J)`.
 ///
 /// Tends to `tau_M` as `|V_j| -> 0` with `J > 0`; zero when both vanish.

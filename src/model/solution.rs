@@ -183,7 +183,7 @@ impl Solution {
 }
 
 /// The outer track of a motion: left when `r < 0`, right when `r > 0`; in straight running
-/// the faster track, left on a tie (MODEL.md section 4).
+/// the faster track, left on a tie (docs/model.md section 4).
 #[must_use]
 pub fn outer_track(r: f64, speeds: [f64; 2]) -> usize {
     if r < -super::slip::STRAIGHT_YAW_RATE {

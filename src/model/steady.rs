@@ -1,4 +1,4 @@
-//! Steady turns (MODEL.md section 9): `dv/dt = 0`, `dr/dt = 0`, so `a_x = -r v_y`,
+//! Steady turns (docs/model.md section 9): `dv/dt = 0`, `dr/dt = 0`, so `a_x = -r v_y`,
 //! `a_y = r v_x`, solved for three ways of driving.
 //!
 //! The unknowns are always the two longitudinal slips `w_x,j`, one more kinematic unknown
@@ -277,7 +277,7 @@ pub fn solve(
     }
 }
 
-/// A first guess for a turn, from the rigid-plastic picture of MODEL.md check 3 with a
+/// A first guess for a turn, from the rigid-plastic picture of docs/model.md check 3 with a
 /// friction coefficient `mu = tau / sigma` of the soil at the mean ground pressure:
 /// - the faster track slips forward and the slower one back, each by a tenth of the
 ///   difference of the track speeds (the track ICR offsets `|xi|` come out near 0.1);

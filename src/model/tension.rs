@@ -1,4 +1,4 @@
-//! Track-tension relief of the normal stress (A10–A24, restated in MODEL.md section 4).
+//! Track-tension relief of the normal stress (A10–A24, restated in docs/model.md section 4).
 //!
 //! With a front end load `n_f` (over `x >= 1/2 - beta`) and a rear one `n_r` (over
 //! `x <= beta - 1/2`) on each track, N:

@@ -1,5 +1,5 @@
 //! Transient motion driven by track-speed histories (the paper's driving condition (b)),
-//! MODEL.md section 9.
+//! docs/model.md section 9.
 //!
 //! State `y = (x, y, psi, v_x, v_y, r)`. The equations of motion (A56–A58) are implicit in
 //! the accelerations, because the normal stress depends on them (load transfer, A5) and on

@@ -166,7 +166,7 @@ fn track_centres_are_where_each_belt_is_at_rest_on_the_ground() {
         let icr = o.tracks[j].icr.expect("a turn has track centres");
         let d = rotate(inverse(o.world_from_body.rotation), sub(icr, o.cg_ground));
         // A belt point moves over the ground at the hull's velocity there minus the belt
-        // speed along body x (MODEL.md section 5): u_x = v_x - r y - V_j.
+        // speed along body x (docs/model.md section 5): u_x = v_x - r y - V_j.
         let u_x = sol.velocity[0] - r * d[1] - sol.tracks[j].speed;
         assert!(u_x.abs() < 1e-9, "track {j}: {u_x}");
     }
