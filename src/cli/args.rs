@@ -115,3 +115,86 @@ pub fn turn(text: &str) -> Result<Turn> {
         other => bail!("--turn {other}: expected left or right"),
     }
 }
+
+/// Most output samples (time points) one run may write: duration x rate.
+pub const MAX_SAMPLES: f64 = 1e6;
+
+/// The number of output samples of a run of `duration` at `rate` (both already checked
+/// finite and > 0), refused above [`MAX_SAMPLES`] with the cap and how to split the run.
+pub fn output_samples(duration: f64, rate: f64) -> Result<u64> {
+    let n = (duration * rate).ceil() + 1.0;
+    if !(n.is_finite() && n <= MAX_SAMPLES) {
+        bail!(
+            "a run of {} s at {} Hz would write {} samples; at most {} per run: lower --rate or split the run into shorter --duration parts",
+            super::output::sig(duration),
+            super::output::sig(rate),
+            super::output::sig(n),
+            super::output::sig(MAX_SAMPLES)
+        );
+    }
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    Ok(n as u64)
+}
+
+/// Longest word (run of non-blank characters) quoted whole in a message.
+const LONG_WORD: usize = 60;
+
+/// `message` with every word longer than 60 characters cut to its first 40 and last 10
+/// characters around a count of what was left out, so that a 30 kB unit string or a
+/// 300-digit number is not repeated in full.
+pub fn shorten(message: &str) -> String {
+    let mut out = String::with_capacity(message.len().min(4096));
+    let mut word = String::new();
+    let flush = |word: &mut String, out: &mut String| {
+        let n = word.chars().count();
+        if n > LONG_WORD {
+            let head: String = word.chars().take(40).collect();
+            let tail: String = word.chars().skip(n - 10).collect();
+            out.push_str(&format!("{head}…[{} characters]…{tail}", n - 50));
+        } else {
+            out.push_str(word);
+        }
+        word.clear();
+    };
+    for c in message.chars() {
+        if c.is_whitespace() {
+            flush(&mut word, &mut out);
+            out.push(c);
+        } else {
+            word.push(c);
+        }
+    }
+    flush(&mut word, &mut out);
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn long_words_are_cut_short_words_kept() {
+        let long = "9".repeat(300);
+        let m = shorten(&format!("--radius {long} m: bad"));
+        assert!(m.starts_with("--radius 9999"), "{m}");
+        assert!(m.contains("[250 characters]"), "{m}");
+        assert!(m.ends_with(" m: bad"), "{m}");
+        assert!(m.chars().count() < 120, "{m}");
+        assert_eq!(shorten("a b  c"), "a b  c");
+    }
+
+    #[test]
+    fn sample_cap() {
+        assert_eq!(output_samples(60.0, 10.0).ok(), Some(601));
+        assert!(output_samples(1e9, 10.0).is_err());
+        assert!(output_samples(5.0, 1e300).is_err());
+        let e = output_samples(1e6, 10.0)
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert!(
+            e.contains("at most 1e+06") || e.contains("1000000") || e.contains("1e6"),
+            "{e}"
+        );
+    }
+}

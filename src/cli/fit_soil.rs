@@ -16,7 +16,7 @@ use tracksteer::units::{Dimension, IN, PSI};
 
 use super::Outcome;
 use super::args;
-use super::output::{num, opt, sig};
+use super::output::{self, num, opt, sig};
 use super::plot::{self, Figure, Series, Style};
 use tracksteer::figure::XAxis;
 
@@ -38,16 +38,36 @@ pub struct Args {
     #[arg(long, value_name = "FILE.rrd")]
     pub rrd: Option<PathBuf>,
     /// Ground contact pressure of the vehicle, where G is read.
-    #[arg(long, default_value = "5.71 psi", value_name = "P")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        default_value = "5.71 psi",
+        value_name = "P"
+    )]
     pub ground_pressure: String,
     /// Deformation velocity of fast tests without a `velocity` value (report: 0.75 in/s).
-    #[arg(long, default_value = "0.75 in/s", value_name = "V")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        default_value = "0.75 in/s",
+        value_name = "V"
+    )]
     pub fast_velocity: String,
     /// Lambda to keep when the data do not determine it (report Table 2: 10 s/in).
-    #[arg(long, default_value = "10 s/in", value_name = "LAMBDA")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        default_value = "10 s/in",
+        value_name = "LAMBDA"
+    )]
     pub lambda_default: String,
     /// Box area for loads when the file has no `area` column (the 4 x 4 in box).
-    #[arg(long, default_value = "16 in^2", value_name = "AREA")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        default_value = "16 in^2",
+        value_name = "AREA"
+    )]
     pub area: String,
     /// Name of the soil in the written section.
     #[arg(long)]
@@ -402,6 +422,14 @@ pub fn run(a: &Args) -> Result<Outcome> {
     };
     let tests = read_shear_tests(&a.tests, area)?;
     let fit = fit_soil(&tests, &opts).with_context(|| a.tests.display().to_string())?;
+    // Valid rows that give no usable fit: exit 3, and nothing written that the model
+    // would refuse to load.
+    if let Err(e) = fit.soil().validate() {
+        return Err(super::unsolved(format!(
+            "{}: the fitted constants are not a soil the model can take: {e}; nothing was written",
+            a.tests.display()
+        )));
+    }
     if let Some(out) = &a.output {
         std::fs::write(out, soil_toml(&fit, &a.tests, a.name.as_deref()))
             .with_context(|| format!("cannot write {}", out.display()))?;
@@ -434,7 +462,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 .collect::<Vec<_>>()
         );
         v["recording"] = json!(a.rrd.as_ref().map(|p| p.display().to_string()));
-        outln!("{}", serde_json::to_string_pretty(&v)?);
+        outln!("{}", output::json_text(&v)?);
     } else {
         out!("{}", table(&fit, &tests));
         for p in &written {

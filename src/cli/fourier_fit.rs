@@ -14,7 +14,7 @@ use tracksteer::units::{Dimension, unit_factor};
 use super::Outcome;
 use super::args;
 use super::fit_soil::stem;
-use super::output::{num, sig};
+use super::output::{self, num, sig};
 use super::plot::{self, Figure, Series, Style};
 use tracksteer::figure::XAxis;
 
@@ -28,7 +28,7 @@ pub struct Args {
     #[arg(long, default_value_t = 21)]
     pub terms: usize,
     /// Event duration T_t; default: the span of the samples.
-    #[arg(long, value_name = "T")]
+    #[arg(long, allow_hyphen_values = true, value_name = "T")]
     pub period: Option<String>,
     /// Speed unit of the written table (A_1 in it, A_i and B_i in its length).
     #[arg(long, default_value = "ft/s", value_name = "UNIT")]
@@ -172,7 +172,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
             "plots": plots.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
             "recording": a.rrd.as_ref().map(|p| p.display().to_string()),
         });
-        outln!("{}", serde_json::to_string_pretty(&v)?);
+        outln!("{}", output::json_text(&v)?);
         return Ok(Outcome::Done);
     }
     let mut o = String::new();

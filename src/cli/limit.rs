@@ -19,28 +19,33 @@ pub struct Args {
     pub common: Common,
     /// Radii, comma-separated (e.g. 34ft,64ft,83ft); default: the scene's run.radii, else
     /// its drive.radius.
-    #[arg(long, value_name = "R1,R2,...", conflicts_with = "ratio")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        value_name = "R1,R2,...",
+        conflicts_with = "ratio"
+    )]
     pub radius: Option<String>,
     /// Steering ratios instead of radii, comma-separated (the radius is then an output).
-    #[arg(long, value_name = "E1,E2,...")]
+    #[arg(long, allow_hyphen_values = true, value_name = "E1,E2,...")]
     pub ratio: Option<String>,
     /// Turn direction, left or right; default: the scene's drive.turn, else right.
     #[arg(long, value_name = "left|right")]
     pub turn: Option<String>,
     /// Power available at the sprockets (e.g. "120 kW"); default: vehicle.sprocket_power.
-    #[arg(long, value_name = "P")]
+    #[arg(long, allow_hyphen_values = true, value_name = "P")]
     pub power: Option<String>,
     /// First speed of the search (default 1 m/s).
-    #[arg(long, value_name = "V")]
+    #[arg(long, allow_hyphen_values = true, value_name = "V")]
     pub start_speed: Option<String>,
     /// Speed step of the search (default 0.5 m/s).
-    #[arg(long, value_name = "V")]
+    #[arg(long, allow_hyphen_values = true, value_name = "V")]
     pub step: Option<String>,
     /// Highest speed searched (default 40 m/s).
-    #[arg(long, value_name = "V")]
+    #[arg(long, allow_hyphen_values = true, value_name = "V")]
     pub max_speed: Option<String>,
     /// Rapid-change factor of criteria (a) and (c) over the running mean slope (default 5).
-    #[arg(long, value_name = "F")]
+    #[arg(long, allow_hyphen_values = true, value_name = "F")]
     pub slip_jump_factor: Option<f64>,
 }
 
@@ -61,7 +66,52 @@ fn options(a: &Args) -> Result<LimitOptions> {
     if let Some(f) = a.slip_jump_factor {
         o.slip_jump_factor = f;
     }
+    check_options(&o)?;
     Ok(o)
+}
+
+/// Most speeds one search may step through ((max - start) / step).
+const MAX_SEARCH_POINTS: f64 = 1e4;
+
+/// Each search option checked on its own, so that the message names the option.
+fn check_options(o: &LimitOptions) -> Result<()> {
+    let s = |v: f64| format!("{} m/s", sig(v));
+    if !(o.start_speed.is_finite() && o.start_speed > 0.0) {
+        bail!("--start-speed {}: must be a speed > 0", s(o.start_speed));
+    }
+    if !(o.max_speed.is_finite() && o.max_speed > o.start_speed) {
+        bail!(
+            "--max-speed {}: must be above the start speed ({})",
+            s(o.max_speed),
+            s(o.start_speed)
+        );
+    }
+    if !(o.speed_step.is_finite() && o.speed_step > 0.0) {
+        bail!("--step {}: must be a speed > 0", s(o.speed_step));
+    }
+    let points = (o.max_speed - o.start_speed) / o.speed_step;
+    if !(points <= MAX_SEARCH_POINTS) {
+        bail!(
+            "--step {}: {} to {} would take {} steps; at most {}: take a larger --step or a narrower --start-speed/--max-speed",
+            s(o.speed_step),
+            s(o.start_speed),
+            s(o.max_speed),
+            sig(points.ceil()),
+            sig(MAX_SEARCH_POINTS)
+        );
+    }
+    if let Some(p) = o.power
+        && !(p.is_finite() && p > 0.0)
+    {
+        bail!("--power {} W: must be a power > 0", sig(p));
+    }
+    if !(o.slip_jump_factor.is_finite() && o.slip_jump_factor > 1.0) {
+        bail!(
+            "--slip-jump-factor {}: must be a number > 1",
+            sig(o.slip_jump_factor)
+        );
+    }
+    Ok(())
 }
 
 /// One row of the table: the swept parameter and the result.
@@ -319,7 +369,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 "turn": turn.as_str(),
                 "limits": rows.iter().map(|r| row_json(&c.model, power, r)).collect::<Vec<_>>(),
             });
-            outln!("{}", serde_json::to_string_pretty(&out)?);
+            outln!("{}", output::json_text(&out)?);
         }
         Format::Csv => {
             let v: Vec<Value> = rows.iter().map(|r| row_csv(&c.model, power, r)).collect();
@@ -334,7 +384,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
                         "speed_limit",
                         "governing"
                     ]
-                )
+                )?
             );
         }
         Format::Human(sys) => {

@@ -114,6 +114,16 @@ const EXIT_BAD_INPUT: u8 = 2;
 const EXIT_NOT_CONVERGED: u8 = 3;
 
 pub fn main() -> ExitCode {
+    // A first word that is neither a command, an option nor a scene is a usage error
+    // naming the commands, whatever follows it (clap alone would report a conflict with
+    // the SCENE argument).
+    if let Some(first) = std::env::args().nth(1)
+        && !first.starts_with('-')
+        && !command_names().iter().any(|n| *n == first)
+        && !is_scene(std::path::Path::new(&first))
+    {
+        return not_a_command(&first);
+    }
     let cli = Cli::parse();
     let Some(command) = cli.command else {
         return match cli.scene {
@@ -138,13 +148,35 @@ pub fn main() -> ExitCode {
     finish(result)
 }
 
+/// An error that is not the input's fault: the input is valid, but no solution was found
+/// or the run stopped early (exit code 3, where any other error is bad input, 2).
+#[derive(Debug)]
+pub struct Unsolved(pub String);
+
+impl std::fmt::Display for Unsolved {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for Unsolved {}
+
+/// An [`Unsolved`] error (exit 3) with `message`.
+pub fn unsolved(message: impl Into<String>) -> anyhow::Error {
+    anyhow::Error::new(Unsolved(message.into()))
+}
+
 fn finish(result: anyhow::Result<Outcome>) -> ExitCode {
     match result {
         Ok(Outcome::Done) => ExitCode::SUCCESS,
         Ok(Outcome::NotConverged) => ExitCode::from(EXIT_NOT_CONVERGED),
         Err(e) => {
-            eprintln!("error: {e:#}");
-            ExitCode::from(EXIT_BAD_INPUT)
+            eprintln!("error: {}", args::shorten(&format!("{e:#}")));
+            if e.chain().any(|c| c.is::<Unsolved>()) {
+                ExitCode::from(EXIT_NOT_CONVERGED)
+            } else {
+                ExitCode::from(EXIT_BAD_INPUT)
+            }
         }
     }
 }
@@ -161,28 +193,8 @@ fn is_scene(arg: &std::path::Path) -> bool {
 /// `tracksteer <scene.toml>`: the sandbox on that scene. A first word that is neither a
 /// command nor a scene is a usage error (exit 2) naming the commands.
 fn scene_command(scene: std::path::PathBuf) -> ExitCode {
-    use clap::CommandFactory;
     if !is_scene(&scene) {
-        let names: Vec<String> = Cli::command()
-            .get_subcommands()
-            .map(|c| c.get_name().to_owned())
-            .collect();
-        let word = scene.to_string_lossy();
-        let tip = names
-            .iter()
-            .map(|n| (edit_distance(&word, n), n))
-            .filter(|(d, _)| *d <= 2)
-            .min()
-            .map_or_else(String::new, |(_, n)| format!("; did you mean '{n}'?"));
-        let msg = format!(
-            "'{}' is neither a command nor a scene file (a scene is an existing path or a name ending in .toml); commands: {}{tip}",
-            scene.display(),
-            names.join(", ")
-        );
-        let _ = Cli::command()
-            .error(clap::error::ErrorKind::InvalidSubcommand, msg)
-            .print();
-        return ExitCode::from(EXIT_BAD_INPUT);
+        return not_a_command(&scene.to_string_lossy());
     }
     #[cfg(feature = "gui")]
     {
@@ -197,6 +209,38 @@ fn scene_command(scene: std::path::PathBuf) -> ExitCode {
             scene.display()
         )))
     }
+}
+
+/// The commands' names (and clap's `help`).
+fn command_names() -> Vec<String> {
+    use clap::CommandFactory;
+    Cli::command()
+        .get_subcommands()
+        .map(|c| c.get_name().to_owned())
+        .chain(std::iter::once("help".to_owned()))
+        .collect()
+}
+
+/// The usage error for a first word that is neither a command nor a scene (exit 2): the
+/// commands, and the nearest one.
+fn not_a_command(word: &str) -> ExitCode {
+    use clap::CommandFactory;
+    let names = command_names();
+    let tip = names
+        .iter()
+        .map(|n| (edit_distance(word, n), n))
+        .filter(|(d, _)| *d <= 2)
+        .min()
+        .map_or_else(String::new, |(_, n)| format!("; did you mean '{n}'?"));
+    let msg = format!(
+        "'{}' is neither a command nor a scene file (a scene is an existing path or a name ending in .toml); commands: {}{tip}",
+        args::shorten(word),
+        names.join(", ")
+    );
+    let _ = Cli::command()
+        .error(clap::error::ErrorKind::InvalidSubcommand, msg)
+        .print();
+    ExitCode::from(EXIT_BAD_INPUT)
 }
 
 /// Levenshtein distance of `a` and `b` (characters).

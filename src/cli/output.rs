@@ -7,7 +7,57 @@ use tracksteer::units::{Dimension, System, tidy_number};
 
 /// A number for JSON: `null` when not finite (never NaN).
 pub fn num(x: f64) -> Value {
-    if x.is_finite() { json!(x) } else { Value::Null }
+    if x.is_finite() {
+        json!(x)
+    } else {
+        Value::String(NON_FINITE.into())
+    }
+}
+
+/// What [`num`] writes for a non-finite number: a marker that [`checked`] finds before
+/// anything is printed (JSON `null` is kept for quantities undefined in straight running).
+const NON_FINITE: &str = "\u{1}non-finite";
+
+/// The path (`samples[3].tracks.left.tension`) of the first non-finite number in `v`.
+fn non_finite_path(v: &Value, path: &str) -> Option<String> {
+    match v {
+        Value::String(s) if s == NON_FINITE => Some(path.to_owned()),
+        Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .find_map(|(i, x)| non_finite_path(x, &format!("{path}[{i}]"))),
+        Value::Object(m) => m.iter().find_map(|(k, x)| {
+            let p = if path.is_empty() {
+                k.clone()
+            } else {
+                format!("{path}.{k}")
+            };
+            non_finite_path(x, &p)
+        }),
+        _ => None,
+    }
+}
+
+/// `v` unless it holds a non-finite number: then an exit-3 error naming the quantity
+/// (nothing is printed; a result with NaN or infinity in it is no result).
+///
+/// # Errors
+/// The first non-finite quantity, by its JSON path.
+pub fn checked(v: &Value) -> anyhow::Result<&Value> {
+    match non_finite_path(v, "") {
+        Some(p) => Err(super::unsolved(format!(
+            "the result is not finite: {p} is NaN or infinite (the arithmetic overflowed); nothing was printed"
+        ))),
+        None => Ok(v),
+    }
+}
+
+/// `v` as pretty JSON, after [`checked`].
+///
+/// # Errors
+/// As [`checked`].
+pub fn json_text(v: &Value) -> anyhow::Result<String> {
+    Ok(serde_json::to_string_pretty(checked(v)?)?)
 }
 
 /// An optional number for JSON.
@@ -120,7 +170,13 @@ fn csv_cell(s: &str) -> String {
 
 /// Rows of JSON objects as CSV (header from the first row's flattened keys, those named in
 /// `first` leading in that order).
-pub fn csv(rows: &[Value], first: &[&str]) -> String {
+///
+/// # Errors
+/// A row holds a non-finite number ([`checked`]).
+pub fn csv(rows: &[Value], first: &[&str]) -> anyhow::Result<String> {
+    for row in rows {
+        checked(row)?;
+    }
     let mut out = String::new();
     let mut header: Option<Vec<String>> = None;
     for row in rows {
@@ -137,7 +193,7 @@ pub fn csv(rows: &[Value], first: &[&str]) -> String {
         out.push_str(&values.join(","));
         out.push('\n');
     }
-    out
+    Ok(out)
 }
 
 /// `si` in the display unit of `dim` with about 4 significant digits: `4.487 m/s`.

@@ -17,10 +17,15 @@ pub struct Args {
     #[command(flatten)]
     pub common: Common,
     /// Steering ratios: a range start:stop:step (e.g. 1.1:2.5:0.1) or a list 1.2,1.5,2.
-    #[arg(long, value_name = "RATIOS", default_value = "1.1:2.5:0.1")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        value_name = "RATIOS",
+        default_value = "1.1:2.5:0.1"
+    )]
     pub ratios: String,
     /// Speed of the CG (e.g. "5 m/s"); default: the scene's drive.speed.
-    #[arg(long, value_name = "V")]
+    #[arg(long, allow_hyphen_values = true, value_name = "V")]
     pub speed: Option<String>,
     /// Turn direction, left or right; default: the scene's drive.turn, else right.
     #[arg(long, value_name = "left|right")]
@@ -73,7 +78,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
     match a.common.format() {
         Format::Json => {
             let out = json!({"scene": scene.spec.name, "speed": speed, "turn": turn.as_str(), "points": rows});
-            outln!("{}", serde_json::to_string_pretty(&out)?);
+            outln!("{}", output::json_text(&out)?);
         }
         Format::Csv => {
             // The headline columns only; --json has everything.
@@ -105,7 +110,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
                     Value::Object(m)
                 })
                 .collect();
-            out!("{}", output::csv(&flat, &["ratio", "converged", "radius"]));
+            out!("{}", output::csv(&flat, &["ratio", "converged", "radius"])?);
         }
         Format::Human(sys) => {
             use Dimension as D;

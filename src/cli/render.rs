@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use tracksteer::model::steady;
-use tracksteer::model::transient::{self, TransientOptions};
+use tracksteer::model::transient::{self, TransientError, TransientOptions};
 use tracksteer::overlay::Look;
 use tracksteer::render::{self, Offscreen, Show, trail};
 use tracksteer::scene::{Scene, SceneDrive};
@@ -28,7 +28,7 @@ pub struct Args {
     #[arg(long, default_value = "1280x720")]
     pub size: String,
     /// Time of the frame in a transient scene (default: the end of the run), e.g. "20 s".
-    #[arg(long, value_name = "T")]
+    #[arg(long, allow_hyphen_values = true, value_name = "T")]
     pub time: Option<String>,
     /// Camera: orbit (perspective, behind the vehicle) or top (orthographic, from above).
     #[arg(long, default_value = "orbit")]
@@ -50,6 +50,9 @@ fn size(text: &str) -> Result<(u32, u32)> {
         ),
     }
 }
+
+/// Latest `--time` drawn for a transient scene that gives no `drive.duration`, s.
+const MAX_TIME_WITHOUT_DURATION: f64 = 3600.0;
 
 /// Renders the scene's frame.
 pub fn run(a: &Args) -> Result<Outcome> {
@@ -85,14 +88,30 @@ pub fn run(a: &Args) -> Result<Outcome> {
             (st.solution, path)
         }
         SceneDrive::Transient(_) => {
-            let (drive, initial) = super::simulate::transient_drive(&c)?;
-            let end = c.duration.unwrap_or(10.0);
+            let (drive, initial) =
+                super::simulate::transient_drive(&c).with_context(|| scene.origin.file.clone())?;
             let t = match &a.time {
                 Some(t) => args::quantity("--time", t, Dimension::Time)?,
-                None => end,
+                None => c.duration.unwrap_or(10.0),
             };
             if !(t.is_finite() && t >= 0.0) {
-                bail!("--time {t} s: must be >= 0");
+                bail!(
+                    "--time {}: must be a time >= 0",
+                    a.time.as_deref().unwrap_or("")
+                );
+            }
+            let end = c.duration.unwrap_or(MAX_TIME_WITHOUT_DURATION);
+            if t > end * (1.0 + 1e-9) {
+                bail!(
+                    "--time {}: beyond the run, which lasts {} s ({})",
+                    a.time.as_deref().unwrap_or(""),
+                    super::output::sig(end),
+                    if c.duration.is_some() {
+                        "drive.duration"
+                    } else {
+                        "the scene gives no drive.duration; this is the longest time drawn"
+                    }
+                );
             }
             let mut path = Vec::new();
             let mut last = None;
@@ -108,7 +127,10 @@ pub fn run(a: &Args) -> Result<Outcome> {
                     last = Some(s.clone());
                 },
             )
-            .context("the transient run failed")?;
+            .map_err(|e| match e {
+                TransientError::Input(m) => anyhow::anyhow!("{m}"),
+                e => super::unsolved(format!("the transient run failed: {e}")),
+            })?;
             (last.context("the run produced no sample")?, path)
         }
     };

@@ -1,9 +1,9 @@
 //! `tracksteer simulate`: a transient run driven by the scene's track-speed histories.
 
-use anyhow::{Result, bail};
+use anyhow::{Context as _, Result, bail};
 use serde_json::{Value, json};
 use tracksteer::model::drive::{Drive, History};
-use tracksteer::model::steady::{self, SteadyDrive};
+use tracksteer::model::steady::{self, SteadyDrive, SteadyError};
 use tracksteer::model::transient::{self, Summary, TransientError, TransientOptions};
 use tracksteer::model::{Model, Solution, State};
 use tracksteer::scene::{Compiled, SceneDrive};
@@ -21,14 +21,14 @@ pub struct Args {
     pub common: Common,
     /// Length of the run (e.g. "60 s"); default: the scene's drive.duration (fourier:
     /// period; csv: last sample).
-    #[arg(long, value_name = "T")]
+    #[arg(long, allow_hyphen_values = true, value_name = "T")]
     pub duration: Option<String>,
     /// Output rate of the time histories (e.g. "10 Hz"); default: the scene's run.rate, else
     /// 10 Hz.
-    #[arg(long, value_name = "HZ")]
+    #[arg(long, allow_hyphen_values = true, value_name = "HZ")]
     pub rate: Option<String>,
     /// Relative tolerance of the integrator's local error (default 1e-6).
-    #[arg(long, value_name = "TOL")]
+    #[arg(long, allow_hyphen_values = true, value_name = "TOL")]
     pub rtol: Option<f64>,
 }
 
@@ -46,7 +46,12 @@ pub fn transient_drive(c: &Compiled) -> Result<(Drive, State)> {
             Ok((drive, State::straight(v0)))
         }
         SceneDrive::Steady(d) => {
-            let st = steady::solve(&c.model, d, None)?;
+            let st = steady::solve(&c.model, d, None).map_err(|e| match e {
+                SteadyError::Drive(e) => anyhow::Error::new(e),
+                e => super::unsolved(format!(
+                    "[drive]: no steady turn to start the transient run from: {e}"
+                )),
+            })?;
             let s = &st.solution;
             let drive = Drive {
                 tracks: [
@@ -133,17 +138,19 @@ pub fn run(a: &Args) -> Result<Outcome> {
         Some(r) => args::quantity("--rate", r, Dimension::Frequency)?,
         None => c.rate,
     };
-    if !(duration.is_finite() && duration > 0.0 && rate.is_finite() && rate > 0.0) {
-        bail!("--duration and --rate must be > 0");
+    if !(duration.is_finite() && duration > 0.0) {
+        bail!("--duration {}: must be a finite time > 0", sig(duration));
     }
+    if !(rate.is_finite() && rate > 0.0) {
+        bail!("--rate {}: must be a finite rate > 0", sig(rate));
+    }
+    let n = args::output_samples(duration, rate)?;
     let mut opts = TransientOptions::default();
     if let Some(r) = a.rtol {
         opts.rtol = r;
     }
-    let (drive, initial) = transient_drive(&c)?;
+    let (drive, initial) = transient_drive(&c).with_context(|| scene.origin.file.clone())?;
     let interval = 1.0 / rate;
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-    let n = (duration / interval).ceil().max(0.0) as u64 + 1;
     let pb = progress::bar(n, "simulating");
     let mut samples: Vec<Solution> = Vec::new();
     let result =
@@ -174,11 +181,11 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 "summary": summary_json(&summary),
                 "samples": samples.iter().map(|s| sample_json(&c.model, s)).collect::<Vec<_>>(),
             });
-            outln!("{}", serde_json::to_string_pretty(&out)?);
+            outln!("{}", output::json_text(&out)?);
         }
         Format::Csv => {
             let rows: Vec<Value> = samples.iter().map(|s| sample_json(&c.model, s)).collect();
-            out!("{}", output::csv(&rows, &["time", "x", "y", "psi"]));
+            out!("{}", output::csv(&rows, &["time", "x", "y", "psi"])?);
         }
         Format::Human(sys) => {
             outln!("{}", scene.spec.name);

@@ -4,6 +4,7 @@ use anyhow::{Result, bail};
 use serde_json::{Value, json};
 use tracksteer::model::Turn;
 use tracksteer::model::steady::{self, SteadyDrive, SteadyError};
+use tracksteer::scene::error::ErrorKind;
 use tracksteer::scene::{Compiled, Scene};
 use tracksteer::units::{Dimension, System};
 
@@ -17,16 +18,21 @@ pub struct Args {
     #[command(flatten)]
     pub common: Common,
     /// Track speeds VL,VR (e.g. "5 m/s,4 m/s" or 16ft/s,13ft/s; plain numbers m/s).
-    #[arg(long, value_name = "VL,VR", conflicts_with_all = ["radius", "ratio"])]
+    #[arg(long, allow_hyphen_values = true, value_name = "VL,VR", conflicts_with_all = ["radius", "ratio"])]
     pub tracks: Option<String>,
     /// Radius of the CG path (e.g. 64ft); with --speed and --turn.
-    #[arg(long, value_name = "R", conflicts_with = "ratio")]
+    #[arg(
+        long,
+        allow_hyphen_values = true,
+        value_name = "R",
+        conflicts_with = "ratio"
+    )]
     pub radius: Option<String>,
     /// Steering ratio V_outer / V_inner (>= 1); with --speed and --turn.
-    #[arg(long, value_name = "E")]
+    #[arg(long, allow_hyphen_values = true, value_name = "E")]
     pub ratio: Option<String>,
     /// Speed of the CG (e.g. "8 m/s"); default: the scene's drive.speed.
-    #[arg(long, value_name = "V")]
+    #[arg(long, allow_hyphen_values = true, value_name = "V")]
     pub speed: Option<String>,
     /// Turn direction, left or right; default: the scene's drive.turn.
     #[arg(long, value_name = "left|right")]
@@ -85,11 +91,16 @@ pub fn drive(a: &Args, scene: &Scene, c: &Compiled) -> Result<SteadyDrive> {
         }
     } else {
         let Some(mut d) = c.drive.steady().copied() else {
-            bail!(
-                "{}: the scene's drive (mode = \"{}\") is a transient; give --tracks, --radius or --ratio, or use `simulate`",
-                scene.origin.file,
-                scene.spec.drive.mode.as_str()
-            );
+            return Err(scene
+                .error(
+                    "drive.mode",
+                    ErrorKind::Drive,
+                    format!(
+                        "\"{}\" is a transient drive; give --tracks, --radius or --ratio, or use `simulate`",
+                        scene.spec.drive.mode.as_str()
+                    ),
+                )
+                .into());
         };
         if a.speed.is_some() || a.turn.is_some() {
             match &mut d {
@@ -173,7 +184,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
             let mut m = output::steady_json(&c.model, &st);
             m.insert("scene".into(), json!(scene.spec.name));
             m.insert("drive".into(), drive_json(&d));
-            outln!("{}", serde_json::to_string_pretty(&Value::Object(m))?);
+            outln!("{}", output::json_text(&Value::Object(m))?);
         }
         Format::Csv => {
             let m = output::steady_json(&c.model, &st);
@@ -182,7 +193,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 output::csv(
                     &[Value::Object(m)],
                     &["converged", "iterations", "residual"]
-                )
+                )?
             );
         }
         Format::Human(sys) => {

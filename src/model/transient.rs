@@ -38,8 +38,19 @@ pub struct TransientOptions {
     pub max_step: f64,
     /// First step tried, s.
     pub initial_step: f64,
-    /// Most steps (accepted and rejected) in one call before giving up.
+    /// Most steps (accepted and rejected) in one call of [`Integrator::advance_to`] before
+    /// giving up (a per-frame budget for the sandbox).
     pub max_steps: usize,
+    /// Work budget of a whole run: an integrator may take at most
+    /// `budget_steps + budget_steps_per_second * (t - t_start)` steps (accepted and
+    /// rejected) by simulated time `t`. It counts work, not wall time, so a run stops at the
+    /// same place on every machine. A smooth run takes a few dozen steps per simulated second
+    /// (test 140: 1 612 + 146 rejected in 60 s); a run that needs microsecond steps (a very
+    /// light vehicle on stiff soil) stops with [`TransientError::TooManySteps`] instead of
+    /// spinning.
+    pub budget_steps: usize,
+    /// See [`TransientOptions::budget_steps`], steps per simulated second.
+    pub budget_steps_per_second: f64,
 }
 
 impl Default for TransientOptions {
@@ -51,6 +62,8 @@ impl Default for TransientOptions {
             max_step: 0.5,
             initial_step: 1e-3,
             max_steps: 2_000_000,
+            budget_steps: 20_000,
+            budget_steps_per_second: 1_000.0,
         }
     }
 }
@@ -71,8 +84,11 @@ pub enum TransientError {
         /// The last good state.
         state: Box<State>,
     },
-    /// Too many steps.
-    #[error("step budget of {steps} exhausted at t = {time:.6} s")]
+    /// The step budget ([`TransientOptions::max_steps`] per call, or the run's
+    /// [`TransientOptions::budget_steps`]) is spent.
+    #[error(
+        "step budget exhausted at t = {time:.6} s after {steps} steps (accepted and rejected): the run needs steps too small to finish (a very stiff or inconsistent vehicle); last good state kept"
+    )]
     TooManySteps {
         /// Time reached, s.
         time: f64,
@@ -83,6 +99,11 @@ pub enum TransientError {
     #[error("{0}")]
     Input(String),
 }
+
+/// Longest run [`simulate_with`] accepts, s (about a day of simulated time: a field event
+/// lasts a minute or two; with the work budget of [`TransientOptions`] this keeps every
+/// run finite).
+pub const MAX_DURATION: f64 = 1e5;
 
 const NEWTON_TOL: f64 = 1e-10;
 const NEWTON_MAX: usize = 10;
@@ -232,6 +253,8 @@ pub struct Integrator<'a> {
     tension: [f64; 2],
     h: f64,
     breaks: Vec<f64>,
+    /// Time the integrator started at (the run's work budget counts from here).
+    t_start: f64,
     /// Accepted steps so far.
     pub steps: usize,
     /// Rejected steps so far.
@@ -283,6 +306,7 @@ impl<'a> Integrator<'a> {
             tension: self.tension,
             h: self.h,
             breaks: self.breaks,
+            t_start: self.t_start,
             steps: self.steps,
             rejected: self.rejected,
             prev: self.prev,
@@ -327,10 +351,11 @@ impl<'a> Integrator<'a> {
         if !(opts.rtol > 0.0
             && opts.atol_speed > 0.0
             && opts.atol_position > 0.0
-            && opts.max_step > 0.0)
+            && opts.max_step > 0.0
+            && opts.budget_steps_per_second >= 0.0)
         {
             return Err(TransientError::Input(
-                "tolerances and max_step must be > 0".into(),
+                "tolerances, max_step and the step budget must be > 0".into(),
             ));
         }
         let speed = drive.speeds(initial.time);
@@ -365,6 +390,7 @@ impl<'a> Integrator<'a> {
             tension: s.tension,
             h,
             breaks,
+            t_start: initial.time,
             steps: 0,
             rejected: 0,
             prev: None,
@@ -492,8 +518,13 @@ impl<'a> Integrator<'a> {
     /// keeps its last good state.
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), TransientError> {
         let mut budget = self.opts.max_steps;
+        #[allow(clippy::cast_precision_loss)]
+        let run_budget = self.opts.budget_steps as f64
+            + self.opts.budget_steps_per_second * (t_end - self.t_start).max(0.0);
         while self.t < t_end - 1e-12 {
-            if budget == 0 {
+            #[allow(clippy::cast_precision_loss)]
+            let spent = (self.steps + self.rejected) as f64;
+            if budget == 0 || spent >= run_budget {
                 return Err(TransientError::TooManySteps {
                     time: self.t,
                     steps: self.steps + self.rejected,
@@ -637,9 +668,9 @@ pub fn simulate_with(
     opts: &TransientOptions,
     mut sink: impl FnMut(&Solution),
 ) -> Result<(usize, usize), TransientError> {
-    if !(duration.is_finite() && duration >= 0.0) {
+    if !(duration.is_finite() && (0.0..=MAX_DURATION).contains(&duration)) {
         return Err(TransientError::Input(format!(
-            "duration = {duration} s: must be a finite number >= 0"
+            "duration = {duration:.6e} s: must be a finite time in [0, {MAX_DURATION:.0}] s (about a day; split a longer run)"
         )));
     }
     if !(interval.is_finite() && interval > 0.0) {

@@ -78,7 +78,7 @@ impl CsvFile {
     /// The file cannot be read or has no header.
     pub fn read(path: &Path, expected: &str) -> Result<Self, TableError> {
         let shown = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| TableError {
+        let text = super::read::read_text(path).map_err(|e| TableError {
             path: shown.clone(),
             line: None,
             message: format!("cannot read: {e}"),

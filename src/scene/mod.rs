@@ -12,6 +12,7 @@ pub mod csv;
 pub mod error;
 mod fields;
 mod quantity;
+pub mod read;
 pub mod shear;
 mod source;
 pub mod spec;
@@ -45,7 +46,7 @@ impl Scene {
     /// The file cannot be read, or as [`Scene::parse`].
     pub fn load(path: impl AsRef<Path>, overrides: &[String]) -> Result<Self, SceneError> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| SceneError {
+        let text = read::read_text(path).map_err(|e| SceneError {
             file: path.display().to_string(),
             place: None,
             field: None,
