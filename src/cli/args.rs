@@ -77,6 +77,9 @@ pub fn quantities(flag: &str, text: &str, dim: Dimension) -> Result<Vec<f64>> {
     if v.is_empty() {
         bail!("{flag} {text}: no values");
     }
+    if v.len() > 10_000 {
+        bail!("{flag}: {} values; at most 10000", v.len());
+    }
     Ok(v)
 }
 
