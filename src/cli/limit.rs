@@ -90,7 +90,7 @@ fn check_options(o: &LimitOptions) -> Result<()> {
         bail!("--step {}: must be a speed > 0", s(o.speed_step));
     }
     let points = (o.max_speed - o.start_speed) / o.speed_step;
-    if !(points <= MAX_SEARCH_POINTS) {
+    if points.is_nan() || points > MAX_SEARCH_POINTS {
         bail!(
             "--step {}: {} to {} would take {} steps; at most {}: take a larger --step or a narrower --start-speed/--max-speed",
             s(o.speed_step),

@@ -119,7 +119,7 @@ pub fn main() -> ExitCode {
     // the SCENE argument).
     if let Some(first) = std::env::args().nth(1)
         && !first.starts_with('-')
-        && !command_names().iter().any(|n| *n == first)
+        && !command_names().contains(&first)
         && !is_scene(std::path::Path::new(&first))
     {
         return not_a_command(&first);
