@@ -30,7 +30,7 @@ fn benches(c: &mut Criterion) {
     });
     g.bench_function("transient_60s_50hz_record_to_file", |b| {
         b.iter(|| {
-            let rec = record::to_file(&path, Timeline::SimTime).expect("file");
+            let rec = record::to_file(&path, &record::FileOptions::default()).expect("file");
             let mut r =
                 Recorder::new(rec, &model, Timeline::SimTime, &About::default()).expect("statics");
             run::transient(&mut r, &t.drive, &t.initial, 60.0, 0.02, &opts, || {}).expect("runs");

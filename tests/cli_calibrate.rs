@@ -331,8 +331,8 @@ fn fourier_fit_table_and_bad_csv() {
     );
 }
 
-/// `fit-soil --rrd`: the envelope and curves as series on their timelines, their pictures,
-/// the fit's text; the A1 line starts at the fitted cohesion.
+/// `fit-soil --rrd`: the envelope and curves drawn as static 2D figures, their pictures,
+/// the fit's text; the A1 line starts at zero normal stress and rises.
 #[cfg(feature = "record")]
 #[test]
 fn fit_soil_writes_its_figures_to_a_recording() {
@@ -350,25 +350,30 @@ fn fit_soil_writes_its_figures_to_a_recording() {
     let v = json(&out);
     assert_eq!(v["recording"], rrd.display().to_string());
     let r = Readback::from_file(&rrd).expect("the recording reads back");
-    let slow = r.scalars("figures/envelope/slow_tests", "normal_stress_mpsi");
+    let slow = r.points2d("figures/envelope/series/slow_tests");
     assert_eq!(slow.len(), 8, "{:?}", r.entities());
-    assert!(slow.iter().all(|&(x, y)| x > 0 && y > 0.0));
-    let a1 = r.scalars("figures/envelope/a1_static", "normal_stress_mpsi");
+    let a1 = r.strips2d("figures/envelope/series/a1_static");
+    assert_eq!(a1.len(), 1);
+    let a1 = &a1[0];
     assert_eq!(a1.len(), 101);
-    let cohesion = f(&v, "slow_envelope.cohesion") / PSI;
-    assert_eq!(a1[0].0, 0);
+    // The envelope's x axis starts at zero normal stress, at the left of the box; strength
+    // grows with normal stress along A1 (up the figure: the view's y decreases).
+    assert!(a1[0][0].abs() < 1e-6, "{:?}", a1[0]);
     assert!(
-        (a1[0].1 - cohesion).abs() < 1e-9 * cohesion.max(1.0),
-        "{a1:?}"
+        a1.windows(2)
+            .all(|w| w[1][0] > w[0][0] && w[1][1] < w[0][1])
     );
-    // Strength grows with normal stress along A1.
-    assert!(a1.windows(2).all(|w| w[1].1 > w[0].1));
-    let curves: usize = r
+    // The tests lie inside the figure's box.
+    assert!(
+        slow.iter()
+            .all(|p| (0.0..=160.0).contains(&p[0]) && (0.0..=100.0).contains(&p[1]))
+    );
+    let curves = r
         .entities()
         .iter()
-        .filter(|e| e.contains("figures/curves/") && e.contains("test"))
-        .map(|e| r.rows(e, "deformation_mil"))
-        .sum();
+        .filter(|e| e.contains("figures/curves/series/") && e.contains("test"))
+        .filter(|e| r.static_rows(e) > 0)
+        .count();
     assert!(curves > 0, "{:?}", r.entities());
     for e in ["images/envelope", "images/curves"] {
         assert_eq!(r.static_rows(e), 1, "{e}");
@@ -378,8 +383,8 @@ fn fit_soil_writes_its_figures_to_a_recording() {
     assert!(r.texts("notes/soil_section").concat().contains("[soil]"));
 }
 
-/// `fourier-fit --rrd`: measured and filtered speeds on the `time` timeline and the
-/// coefficient table.
+/// `fourier-fit --rrd`: measured and filtered speeds drawn in one static 2D figure, and
+/// the coefficient table.
 #[cfg(feature = "record")]
 #[test]
 fn fourier_fit_writes_its_figure_to_a_recording() {
@@ -398,13 +403,17 @@ fn fourier_fit_writes_its_figure_to_a_recording() {
     let samples = usize::try_from(v["samples"].as_u64().expect("samples")).expect("fits");
     let r = Readback::from_file(&rrd).expect("the recording reads back");
     for side in ["left", "right"] {
-        let m = r.scalars(&format!("figures/speeds/{side}_measured"), "time");
+        let m = r.points2d(&format!("figures/speeds/series/{side}_measured"));
         assert_eq!(m.len(), samples, "{side}: {:?}", r.entities());
-        let fl = r.scalars(&format!("figures/speeds/{side}_filtered"), "time");
+        let fl = r
+            .strips2d(&format!("figures/speeds/series/{side}_filtered"))
+            .concat();
         assert!(fl.len() >= 500, "{side}");
-        // The filtered history stays near the measured one on average (speeds in ft/s).
-        let mean = |s: &[(i64, f64)]| s.iter().map(|p| p.1).sum::<f64>() / s.len() as f64;
-        assert!((mean(&m) - mean(&fl)).abs() < 0.5, "{side}");
+        // The filtered history stays near the measured one on average (within 3 % of the
+        // figure's height).
+        #[allow(clippy::cast_precision_loss)]
+        let mean = |s: &[[f32; 2]]| s.iter().map(|p| f64::from(p[1])).sum::<f64>() / s.len() as f64;
+        assert!((mean(&m) - mean(&fl)).abs() < 3.0, "{side}");
     }
     let t = r.texts("notes/coefficients").concat();
     assert!(t.contains("| 21 |"), "{t}");

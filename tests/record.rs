@@ -8,6 +8,7 @@ use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
 use serde_json::Value;
+use tracksteer::overlay::palette;
 use tracksteer::record::paths;
 use tracksteer::record::readback::Readback;
 
@@ -106,7 +107,7 @@ fn a_steady_sweep_records_the_limit() {
     let back = Readback::from_file(&file).expect("decodes");
     let note = back.texts(paths::INFO_LIMIT).join("");
     assert!(note.contains("Speed limit"), "{note}");
-    assert!(back.rows(paths::HULL, paths::SWEEP_SPEED) > 10);
+    assert!(back.rows(paths::HULL, paths::SWEEP_STEP) > 10);
     assert_eq!(back.rows(paths::HULL, paths::SIM_TIME), 0);
     let _ = std::fs::remove_file(&file);
 }
@@ -150,8 +151,8 @@ fn bad_input_leaves_no_file() {
             &scene("m113_redwood_7b.toml"),
             "-o",
             &f,
-            "--duration",
-            "5 s",
+            "--rate",
+            "5 Hz",
         ],
         &[
             "record",
@@ -238,5 +239,304 @@ fn ctrl_c_closes_the_file_properly() {
     assert_readable_prefix(&back);
     assert!(!back.truncated);
     assert!(back.footers >= 1, "the footer was written");
+    let _ = std::fs::remove_file(&file);
+}
+
+/// The 3D views of a recording's layout and the entity each eye tracks.
+fn tracked(back: &Readback) -> Vec<(String, Option<String>)> {
+    back.views()
+        .into_iter()
+        .filter(|v| v.class == "3D")
+        .map(|v| {
+            let eye = format!("{}/EyeControls3D", v.path);
+            (
+                v.name,
+                back.blueprint_string(&eye, "EyeControls3D:tracking_entity"),
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn the_layout_follows_the_hull_names_the_recording_and_has_no_wall_clock() {
+    let file = out("layout.rrd");
+    let f = file.display().to_string();
+    let o = run(&[
+        "record",
+        &scene("test140_fourier.toml"),
+        "-o",
+        &f,
+        "--duration",
+        "3 s",
+        "--rate",
+        "10 Hz",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let back = Readback::from_file(&file).expect("decodes");
+    let views = tracked(&back);
+    assert!(
+        views.iter().any(|(_, t)| t
+            .as_deref()
+            .is_some_and(|t| t.trim_start_matches('/') == paths::HULL)),
+        "no 3D view tracks the hull: {views:?}"
+    );
+    // A top view too, and plots and texts, each with data.
+    assert!(views.len() >= 2, "{views:?}");
+    let all = back.views();
+    assert!(all.iter().filter(|v| v.class == "TimeSeries").count() >= 12);
+    for v in &all {
+        assert!(
+            back.has_data_under(&v.origin),
+            "{} ({}) shows nothing",
+            v.name,
+            v.origin
+        );
+    }
+    // The top view, sent again at the end, frames the path: the eye stands above the
+    // middle of the path's bounds.
+    let top = all
+        .iter()
+        .find(|v| v.name.starts_with("top"))
+        .expect("a top view");
+    let eye = back
+        .blueprint_vec3(
+            &format!("{}/EyeControls3D", top.path),
+            "EyeControls3D:position",
+        )
+        .expect("an eye");
+    let path: Vec<[f32; 3]> = back.strips3d("world/trajectory/head").concat();
+    let (lo, hi) = path
+        .iter()
+        .fold(([f32::MAX; 2], [f32::MIN; 2]), |(lo, hi), p| {
+            (
+                [lo[0].min(p[0]), lo[1].min(p[1])],
+                [hi[0].max(p[0]), hi[1].max(p[1])],
+            )
+        });
+    for k in 0..2 {
+        let mid = 0.5 * (lo[k] + hi[k]);
+        assert!(
+            (eye[k] - mid).abs() < 0.05 * (hi[k] - lo[k]).max(1.0),
+            "{eye:?} vs {lo:?}..{hi:?}"
+        );
+    }
+    // The recording carries the scene's name; there is no wall-clock timeline.
+    let name = back.string("__properties", "RecordingInfo:name");
+    assert!(
+        name.as_deref().is_some_and(|n| n.contains("140")),
+        "{name:?}"
+    );
+    assert!(
+        !back.timelines().iter().any(|t| t == "log_time"),
+        "{:?}",
+        back.timelines()
+    );
+    // Every series colour reads on the viewer's dark background.
+    let colours = back.series_colours();
+    assert!(colours.len() >= 20, "{colours:?}");
+    for (path, c) in colours {
+        let l = palette::relative_luminance(c);
+        assert!(l >= 0.12, "{path}: {c:?} has luminance {l:.3}");
+    }
+    // More of the state is plotted.
+    for e in [
+        "plots/yaw_rate",
+        "plots/side_slip",
+        "plots/heading",
+        "plots/tension/left",
+        "plots/normal_load/right",
+        "plots/min_pressure/left",
+        "plots/power/available",
+    ] {
+        assert_eq!(back.scalars(e, paths::SIM_TIME).len(), 31, "{e}");
+    }
+    // The summary names the run's numbers and the drawing scales.
+    let summary = back.texts(paths::INFO_SUMMARY).join("\n");
+    assert!(
+        summary.contains("mean speed") && summary.contains("m per m/s"),
+        "{summary}"
+    );
+    let _ = std::fs::remove_file(&file);
+}
+
+#[test]
+fn log_time_is_kept_when_asked_for() {
+    let file = out("log_time.rrd");
+    let f = file.display().to_string();
+    let o = run(&[
+        "record",
+        &scene("m113_redwood_7b.toml"),
+        "-o",
+        &f,
+        "--log-time",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let back = Readback::from_file(&file).expect("decodes");
+    assert!(back.timelines().iter().any(|t| t == "log_time"));
+    let _ = std::fs::remove_file(&file);
+}
+
+#[test]
+fn a_steady_recording_holds_one_closed_lap_and_the_state() {
+    let file = out("steady.rrd");
+    let f = file.display().to_string();
+    let o = run(&["record", &scene("m113_redwood_7b.toml"), "-o", &f]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let back = Readback::from_file(&file).expect("decodes");
+    let lap = back.strips3d(paths::STEADY_CIRCLE);
+    assert_eq!(lap.len(), 1);
+    let lap = &lap[0];
+    assert!(lap.len() >= 50, "{} points", lap.len());
+    assert_eq!(lap.first(), lap.last(), "closed");
+    // The lap is a circle of the state's radius (from `steady --json`).
+    let st = run(&["steady", &scene("m113_redwood_7b.toml"), "--json"]);
+    let v: Value = serde_json::from_slice(&st.stdout).expect("json");
+    let radius = v["radius"].as_f64().expect("a turn");
+    let n = lap.len() - 1;
+    #[allow(clippy::cast_precision_loss)]
+    let c = lap[..n].iter().fold([0.0f64; 2], |a, p| {
+        [
+            a[0] + f64::from(p[0]) / n as f64,
+            a[1] + f64::from(p[1]) / n as f64,
+        ]
+    });
+    for p in lap {
+        let d = (f64::from(p[0]) - c[0]).hypot(f64::from(p[1]) - c[1]);
+        assert!((d - radius).abs() < 0.02 * radius, "{d} vs {radius}");
+    }
+    let state = back.texts(paths::INFO_STATE).join("\n");
+    assert!(
+        state.contains("steering ratio") && state.contains("normal load"),
+        "{state}"
+    );
+    let _ = std::fs::remove_file(&file);
+}
+
+#[test]
+fn a_steady_scene_with_a_duration_records_the_transient_from_its_turn() {
+    let file = out("steady_transient.rrd");
+    let f = file.display().to_string();
+    let s = scene("report_steady_R064ft.toml");
+    let o = run(&[
+        "record",
+        &s,
+        "-o",
+        &f,
+        "--duration",
+        "2 s",
+        "--rate",
+        "5 Hz",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let back = Readback::from_file(&file).expect("decodes");
+    let sim = run(&[
+        "simulate",
+        &s,
+        "--duration",
+        "2 s",
+        "--rate",
+        "5 Hz",
+        "--json",
+    ]);
+    let v: Value = serde_json::from_slice(&sim.stdout).expect("json");
+    let samples = v["samples"].as_array().expect("samples");
+    let speed = back.scalars("plots/speed", paths::SIM_TIME);
+    assert_eq!(speed.len(), samples.len());
+    for (a, b) in speed.iter().zip(samples) {
+        assert_eq!(a.1, b["speed"].as_f64().expect("speed"));
+    }
+    assert!(back.strips3d(paths::STEADY_CIRCLE).is_empty());
+    let _ = std::fs::remove_file(&file);
+}
+
+#[test]
+fn a_sweep_runs_on_a_short_step_timeline_with_its_criteria_drawn() {
+    let file = out("sweep64.rrd");
+    let f = file.display().to_string();
+    let s = scene("report_steady_R064ft.toml");
+    let o = run(&["record", &s, "-o", &f, "--sweep"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let back = Readback::from_file(&file).expect("decodes");
+    let steps = back.rows(paths::HULL, paths::SWEEP_STEP);
+    assert!(steps > 10 && steps <= 1000, "{steps}");
+    let speed = back.scalars("plots/speed", paths::SWEEP_STEP);
+    let last = speed.last().expect("steps").0;
+    assert!(last < 1000, "the timeline spans {last} steps");
+    // The criteria as lines over the whole sweep.
+    assert_eq!(
+        back.scalars("plots/power/available", paths::SWEEP_STEP)
+            .len(),
+        steps
+    );
+    assert_eq!(
+        back.scalars("plots/pivot_offset/front", paths::SWEEP_STEP)
+            .len(),
+        steps
+    );
+    // The limit as `limit --json` finds it, marked.
+    let l = run(&["limit", &s, "--radius", "64ft", "--json"]);
+    let v: Value = serde_json::from_slice(&l.stdout).expect("json");
+    let lim = &v["limits"][0];
+    let gov = lim["governing"].as_str().expect("governing");
+    let marks = back.scalars(
+        &format!("plots/speed/tripped/{}", gov.replace('-', "_")),
+        paths::SWEEP_STEP,
+    );
+    assert_eq!(marks.len(), 1, "{gov}");
+    let tripped = lim["tripped"].as_array().expect("tripped");
+    let at = tripped
+        .iter()
+        .find(|t| t["criterion"] == gov)
+        .and_then(|t| t["speed"].as_f64())
+        .expect("the governing criterion tripped");
+    assert!((marks[0].1 - at).abs() < 1e-9, "{marks:?} vs {at}");
+    let limit = lim["speed_limit"].as_f64().expect("limit");
+    assert!((at - limit).abs() < 1e-3, "{at} vs {limit}");
+    assert!(back.views().iter().all(|v| back.has_data_under(&v.origin)));
+    let _ = std::fs::remove_file(&file);
+}
+
+#[test]
+fn the_cause_of_an_unwritable_output_is_printed_once() {
+    let o = run(&[
+        "record",
+        &scene("test140_fourier.toml"),
+        "-o",
+        "/nonexistent/x.rrd",
+        "--duration",
+        "1 s",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = stderr(&o);
+    assert_eq!(e.lines().filter(|l| !l.trim().is_empty()).count(), 1, "{e}");
+    assert_eq!(e.matches("No such file").count(), 1, "{e}");
+}
+
+#[test]
+fn fit_soil_draws_every_figure_in_a_view_with_data() {
+    let file = out("fit.rrd");
+    let f = file.display().to_string();
+    let csv = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("scenes/calibration/shear_139_144.csv")
+        .display()
+        .to_string();
+    let o = run(&["fit-soil", &csv, "--rrd", &f]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let back = Readback::from_file(&file).expect("decodes");
+    let views = back.views();
+    assert!(
+        views.iter().filter(|v| v.class == "2D").count() >= 2,
+        "{views:?}"
+    );
+    for v in &views {
+        assert!(
+            back.has_data_under(&v.origin),
+            "{} ({}) shows nothing",
+            v.name,
+            v.origin
+        );
+    }
+    // Everything is static: no view depends on a timeline.
+    assert!(back.timelines().is_empty(), "{:?}", back.timelines());
     let _ = std::fs::remove_file(&file);
 }

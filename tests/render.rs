@@ -81,19 +81,19 @@ fn vehicle_is_where_the_camera_says() {
             let [x, y] = cam.project(f(p), img.width, img.height).expect("in view");
             img.pixel(x.round() as u32, y.round() as u32)
         };
-        // Bare ground, 6 m to the right of the vehicle.
-        let ground = at(v.world_from_body.apply([0.0, -6.0, 0.0]));
-        // The top of each (opaque, dark) track belt.
+        // Bare ground, 6.5 m to the right of the vehicle (between the 1 m grid lines).
+        let ground = at(v.world_from_body.apply([0.5, -6.5, 0.0]));
+        // The top of each (opaque, mid-grey) track belt: lighter than the dark ground.
+        let brightness = |p: [u8; 4]| -> i32 { p[..3].iter().map(|&c| i32::from(c)).sum() };
         for t in &v.tracks {
             let b = t.belt.expect("belt");
             let p = at([b.center[0], b.center[1], b.center[2] + b.half_size[2]]);
-            let sum: i32 = p[..3].iter().map(|&c| i32::from(c)).sum();
             assert!(
-                sum < 200,
-                "track top {p:?} is not dark (top view {top_view})"
+                brightness(p) > brightness(ground) + 45,
+                "track top {p:?} is not lighter than the ground {ground:?} (top view {top_view})"
             );
             assert!(
-                dist(p, ground) > 60,
+                dist(p, ground) > 45,
                 "track top {p:?} looks like the ground {ground:?}"
             );
         }

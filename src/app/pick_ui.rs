@@ -201,8 +201,8 @@ pub fn view_pick(ui: &egui::Ui, app: &mut App, rect: Rect, response: &egui::Resp
         && let Some(s) = to_screen(w)
     {
         painter.circle_stroke(s, 7.0, Stroke::new(4.5, Color32::BLACK));
-        painter.circle_stroke(s, 7.0, Stroke::new(2.5, Color32::from_rgb(255, 80, 200)));
-        painter.circle_filled(s, 2.5, Color32::from_rgb(255, 80, 200));
+        painter.circle_stroke(s, 7.0, Stroke::new(2.5, pick_colour()));
+        painter.circle_filled(s, 2.5, pick_colour());
     }
     let Some((hit, pos)) = st.hover.as_ref().zip(hover_pos) else {
         return;
@@ -292,6 +292,12 @@ pub fn pinned_ui(ui: &mut egui::Ui, app: &mut App) {
     if ui.button("clear pick").clicked() {
         app.view.pick.pinned = None;
     }
+}
+
+/// The pick ring's colour: the palette's.
+fn pick_colour() -> Color32 {
+    let [r, g, b, _] = crate::overlay::palette::PICK;
+    Color32::from_rgb(r, g, b)
 }
 
 #[cfg(test)]

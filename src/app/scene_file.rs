@@ -164,6 +164,7 @@ fn drive_of(old: &DriveSpec, control: Control) -> DriveSpec {
         duration: None,
         initial_speed: None,
         source: old.source.clone(),
+        measured: None,
         steps: None,
     };
     // A speed in the unit the scene used for its speeds (m/s when it gave none).

@@ -3,7 +3,7 @@
 use egui::{Color32, Pos2, Rect, Sense, Shape, Vec2};
 
 use super::sandbox::App;
-use crate::overlay::colour::viridis;
+use crate::overlay::palette;
 use crate::render::egui_view::ViewCallback;
 
 /// The central view.
@@ -58,7 +58,7 @@ fn legend(ui: &egui::Ui, view: Rect, max_pa: f64, units: crate::units::System) {
     let n = 32;
     for k in 0..=n {
         let t = f64::from(k) / f64::from(n);
-        let [r, g, b, _] = viridis(t, 1.0);
+        let [r, g, b, _] = palette::normal_stress(t, 1.0);
         #[allow(clippy::cast_possible_truncation)]
         let x = bar.min.x + size.x * t as f32;
         let c = Color32::from_rgb(r, g, b);

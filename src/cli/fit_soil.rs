@@ -356,17 +356,6 @@ fn figures(fit: &SoilFit, tests: &[ShearTest], fast_velocity: f64) -> Vec<Figure
     figs
 }
 
-/// A note for the recording when its figures run along different timelines.
-fn timeline_note(figs: &[Figure]) -> Option<String> {
-    (figs.len() > 1).then(|| {
-        "The envelope runs along the timeline `normal_stress_mpsi` (normal stress in \
-         thousandths of a psi), the fast-test curves along `deformation_mil` (deformation in \
-         thousandths of an inch): choose the timeline in the time panel to see each plot. \
-         The pictures show both."
-            .to_owned()
-    })
-}
-
 /// Writes each figure as PREFIX_<slug>.png.
 pub fn write_pngs(prefix: &Path, figs: &[Figure]) -> Result<Vec<PathBuf>> {
     let mut written = Vec::new();
@@ -413,9 +402,6 @@ pub fn run(a: &Args) -> Result<Outcome> {
     };
     if let Some(rrd) = &a.rrd {
         let mut notes = vec![("fit", format!("```\n{}```", table(&fit, &tests)))];
-        if let Some(note) = timeline_note(&figs) {
-            notes.push(("timelines", note));
-        }
         notes.push((
             "soil section",
             format!(
@@ -423,7 +409,8 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 soil_toml(&fit, &a.tests, a.name.as_deref())
             ),
         ));
-        plot::write_rrd(rrd, &figs, &notes)?;
+        let name = format!("fit-soil {}", a.tests.display());
+        plot::write_rrd(rrd, &name, &figs, &notes)?;
     }
     if a.json {
         let mut v = to_json(&fit, &tests, &a.tests);

@@ -159,7 +159,13 @@ pub fn run(a: &Args) -> Result<Outcome> {
             filtered.len(),
             u_name = a.units,
         );
-        plot::write_rrd(rrd, std::slice::from_ref(&fig), &[("coefficients", table)])?;
+        let name = format!("fourier-fit {}", a.speeds.display());
+        plot::write_rrd(
+            rrd,
+            &name,
+            std::slice::from_ref(&fig),
+            &[("coefficients", table)],
+        )?;
     }
     if a.json {
         let v = json!({
@@ -281,8 +287,33 @@ fn write_drive(
             source.display()
         ))
     );
+    if let Some(rel) = relative_to(out, source) {
+        let _ = writeln!(
+            t,
+            "measured = {}  # the speeds fitted (drawn beside the drive in recordings)",
+            quote(&rel)
+        );
+    }
     std::fs::write(out, t).with_context(|| format!("cannot write {}", out.display()))?;
     Ok(())
+}
+
+/// `file` as a path relative to the folder of `scene` (`/` separated), for a scene key;
+/// `None` when either cannot be resolved.
+fn relative_to(scene: &Path, file: &Path) -> Option<String> {
+    let dir = scene.parent().filter(|p| !p.as_os_str().is_empty());
+    let dir = std::fs::canonicalize(dir.unwrap_or_else(|| Path::new("."))).ok()?;
+    let file = std::fs::canonicalize(file).ok()?;
+    let a: Vec<_> = dir.components().collect();
+    let b: Vec<_> = file.components().collect();
+    let common = a.iter().zip(&b).take_while(|(x, y)| x == y).count();
+    let mut parts: Vec<String> = vec!["..".into(); a.len() - common];
+    parts.extend(
+        b[common..]
+            .iter()
+            .map(|c| c.as_os_str().to_string_lossy().into_owned()),
+    );
+    Some(parts.join("/"))
 }
 
 #[allow(clippy::too_many_arguments)]

@@ -141,23 +141,28 @@ pub fn png_bytes(plot: &Figure) -> Result<Vec<u8>> {
     Ok(bytes?)
 }
 
-/// Writes `figs` (their series, their PNG pictures) and the markdown `notes` to the Rerun
-/// recording `path`; the number of points logged. Without the `record` feature, an error
+/// Writes `figs` (drawn as 2D figures, and their PNG pictures) and the markdown `notes` to
+/// the Rerun recording `path` named `name`; the number of points logged. Without the `record` feature, an error
 /// that says so.
 ///
 /// # Errors
 /// The recording cannot be written, or this build cannot write recordings.
-pub fn write_rrd(path: &Path, figs: &[Figure], notes: &[(&str, String)]) -> Result<usize> {
+pub fn write_rrd(
+    path: &Path,
+    name: &str,
+    figs: &[Figure],
+    notes: &[(&str, String)],
+) -> Result<usize> {
     #[cfg(feature = "record")]
     {
         let pictures = figs.iter().map(png_bytes).collect::<Result<Vec<_>>>()?;
         Ok(tracksteer::record::figures::write(
-            path, figs, &pictures, notes,
+            path, name, figs, &pictures, notes,
         )?)
     }
     #[cfg(not(feature = "record"))]
     {
-        let _ = (figs, notes);
+        let _ = (figs, notes, name);
         Err(anyhow!(
             "--rrd {}: this build has no `record` feature (rebuild with the default features); --plot writes the figures as PNG",
             path.display()

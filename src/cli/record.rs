@@ -10,13 +10,16 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, bail};
 use tracksteer::model::limits::LimitOptions;
 use tracksteer::model::steady::{self, SteadyError};
-use tracksteer::model::transient::{Integrator, TransientError, TransientOptions};
+use tracksteer::model::transient::{self, Integrator, TransientError, TransientOptions};
+use tracksteer::model::{Model, Solution};
+use tracksteer::overlay::trail;
 use tracksteer::record::run::{self, RunError};
-use tracksteer::record::{self, About, Recorder, Timeline};
+use tracksteer::record::{self, About, FileOptions, Recorder, Timeline, paths};
 use tracksteer::scene::{Compiled, Scene, SceneDrive};
-use tracksteer::units::Dimension;
+use tracksteer::units::{Dimension, System};
 
-use super::Outcome;
+use super::output::{self, show};
+use super::{Outcome, simulate};
 use super::{args, progress};
 
 /// Options of `record`.
@@ -27,17 +30,22 @@ pub struct Args {
     /// The recording to write (conventionally `*.rrd`; replaced if it exists).
     #[arg(short, long, value_name = "FILE")]
     pub output: PathBuf,
-    /// Length of a transient run (e.g. "60 s"); default: the scene's drive.duration.
+    /// Length of a transient run (e.g. "60 s"); default: the scene's drive.duration. With a
+    /// steady scene: run the transient from its steady turn, as `simulate` does.
     #[arg(long, value_name = "T")]
     pub duration: Option<String>,
     /// Steps per second of a transient run (e.g. "50 Hz"); default: the scene's run.rate,
     /// else 10 Hz.
     #[arg(long, value_name = "HZ")]
     pub rate: Option<String>,
-    /// A steady scene: record its speed-limit sweep (over speed, on the timeline
-    /// sweep_speed_mm_per_s) instead of its one steady state.
+    /// A steady scene: record its speed-limit sweep (one step per speed, on the timeline
+    /// sweep_step) instead of its one steady state.
     #[arg(long)]
     pub sweep: bool,
+    /// Keep the wall-clock timeline `log_time` in the file (off: it is the time of
+    /// writing, not of the model).
+    #[arg(long)]
+    pub log_time: bool,
     /// Override a scene value, same syntax as the file: --set vehicle.sprocket_power="120 kW"
     /// (repeatable; bare words are strings).
     #[arg(long = "set", value_name = "SECTION.KEY=VALUE")]
@@ -55,8 +63,14 @@ fn about(scene: &Scene) -> Result<About> {
 
 /// The recording file, closed properly (footer written) if the run is interrupted with
 /// Ctrl-C; exit code 130 then. A run killed outright still leaves the steps flushed so far.
-fn open(path: &std::path::Path, timeline: Timeline) -> Result<rerun::RecordingStream> {
-    let rec = record::to_file(path, timeline)?;
+fn open(a: &Args, about: &About) -> Result<rerun::RecordingStream> {
+    let rec = record::to_file(
+        &a.output,
+        &FileOptions {
+            name: about.name.clone(),
+            log_time: a.log_time,
+        },
+    )?;
     let on_interrupt = rec.clone();
     let installed = ctrlc::set_handler(move || {
         on_interrupt.finalize_deferred_sinks();
@@ -91,45 +105,81 @@ pub fn run(a: &Args) -> Result<Outcome> {
             "{}: --sweep needs a steady scene (drive.mode tracks, radius or ratio)",
             scene.origin.file
         ),
-        SceneDrive::Transient(_) => transient(a, &scene, &c, &about),
-        SceneDrive::Steady(_) if a.duration.is_some() || a.rate.is_some() => bail!(
-            "{}: --duration and --rate apply to transient scenes; a steady scene records its steady state (or, with --sweep, its speed-limit sweep)",
+        SceneDrive::Steady(_) if a.sweep && (a.duration.is_some() || a.rate.is_some()) => bail!(
+            "{}: --sweep records steady states; --duration and --rate apply to a transient run",
             scene.origin.file
         ),
         SceneDrive::Steady(_) if a.sweep => sweep(a, &c, &about),
-        SceneDrive::Steady(d) => {
-            let (sol, converged) = match steady::solve(&c.model, d, None) {
-                Ok(s) => (s.solution, true),
-                Err(SteadyError::NotConverged(n)) => (n.best.solution, false),
-                Err(e) => return Err(e.into()),
-            };
-            let rec = open(&a.output, Timeline::SimTime)?;
-            let mut r = Recorder::new(rec, &c.model, Timeline::SimTime, &about)?;
-            r.log(&sol)?;
-            r.finish()?;
-            outln!(
-                "{}: the steady state{} ({})",
-                a.output.display(),
-                if converged {
-                    ""
-                } else {
-                    " (NOT CONVERGED: best state)"
-                },
-                file_size(&a.output)
-            );
-            Ok(if converged {
-                Outcome::Done
-            } else {
-                Outcome::NotConverged
-            })
-        }
+        SceneDrive::Steady(_) if a.duration.is_none() && a.rate.is_some() => bail!(
+            "{}: --rate applies to a transient run; a steady scene runs one with --duration (else it records its steady state)",
+            scene.origin.file
+        ),
+        SceneDrive::Steady(d) if a.duration.is_none() => steady_state(a, &c, d, &about),
+        _ => transient(a, &scene, &c, &about),
+    }
+}
+
+/// The steady state, one lap of its circle and its table.
+fn steady_state(a: &Args, c: &Compiled, d: &steady::SteadyDrive, about: &About) -> Result<Outcome> {
+    let (st, converged) = match steady::solve(&c.model, d, None) {
+        Ok(s) => (s, true),
+        Err(SteadyError::NotConverged(n)) => (*n.best, false),
+        Err(e) => return Err(e.into()),
+    };
+    let sol = &st.solution;
+    let rec = open(a, about)?;
+    let mut r = Recorder::new(rec, &c.model, Timeline::SimTime, about)?;
+    r.with_markers()?;
+    if let Some(lap) = trail::steady_lap(&c.model, sol, LAP_POINTS) {
+        r.steady_lap(&lap)?;
+    }
+    r.log(sol)?;
+    let table = format!(
+        "{}\n```text\n{}{}```\n",
+        super::steady::describe(d, System::Si),
+        output::steady_header(&st),
+        output::solution_table(&c.model, sol, System::Si)
+    );
+    r.note(paths::INFO_STATE, &format!("# Steady state\n\n{table}"))?;
+    r.summary(&format!(
+        "# {}: steady state\n\n{}\n{}",
+        about.name,
+        lap_note(sol),
+        table
+    ))?;
+    r.finish()?;
+    outln!(
+        "{}: the steady state{} ({})",
+        a.output.display(),
+        if converged {
+            ""
+        } else {
+            " (NOT CONVERGED: best state)"
+        },
+        file_size(&a.output)
+    );
+    Ok(if converged {
+        Outcome::Done
+    } else {
+        Outcome::NotConverged
+    })
+}
+
+/// Points of a steady lap.
+const LAP_POINTS: usize = 121;
+
+fn lap_note(sol: &Solution) -> String {
+    if sol.yaw_rate.abs() < 1e-9 {
+        "Straight running: no lap to draw.\n".into()
+    } else {
+        format!(
+            "One lap of the circle (yellow, {LAP_POINTS} points) takes {:.1} s.\n",
+            std::f64::consts::TAU / sol.yaw_rate.abs()
+        )
     }
 }
 
 fn transient(a: &Args, scene: &Scene, c: &Compiled, about: &About) -> Result<Outcome> {
-    let SceneDrive::Transient(t) = &c.drive else {
-        bail!("not a transient scene");
-    };
     let duration = match &a.duration {
         Some(d) => args::quantity("--duration", d, Dimension::Time)?,
         None => c.duration.with_context(|| {
@@ -146,9 +196,11 @@ fn transient(a: &Args, scene: &Scene, c: &Compiled, about: &About) -> Result<Out
     if !(duration.is_finite() && duration > 0.0 && rate.is_finite() && rate > 0.0) {
         bail!("--duration and --rate must be > 0");
     }
+    // A steady scene runs from its steady turn, as `simulate` does.
+    let (drive, initial) = simulate::transient_drive(c)?;
     let opts = TransientOptions::default();
     // The start of the run is checked before the file exists.
-    match Integrator::new(&c.model, &t.drive, &t.initial, opts.clone()) {
+    match Integrator::new(&c.model, &drive, &initial, opts.clone()) {
         Ok(_) => {}
         Err(e @ TransientError::Input(_)) => return Err(e.into()),
         Err(e) => {
@@ -156,29 +208,53 @@ fn transient(a: &Args, scene: &Scene, c: &Compiled, about: &About) -> Result<Out
             return Ok(Outcome::NotConverged);
         }
     }
-    let rec = open(&a.output, Timeline::SimTime)?;
+    let rec = open(a, about)?;
     let mut r = Recorder::new(rec, &c.model, Timeline::SimTime, about)?;
+    if let Some(m) = &c.measured {
+        r.measured(
+            &m.samples.times,
+            [&m.samples.left, &m.samples.right],
+            &m.path.display().to_string(),
+        )?;
+    }
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let n = (duration * rate).ceil() as u64 + 1;
     let pb = progress::bar(n, "recording");
     let result = run::transient(
         &mut r,
-        &t.drive,
-        &t.initial,
+        &drive,
+        &initial,
         duration,
         1.0 / rate,
         &opts,
         || pb.inc(1),
     );
     pb.finish_and_clear();
-    let steps = r.finish()?;
-    let outcome = match result {
-        Ok(_) => Outcome::Done,
+    let done = match result {
+        Ok(done) => done,
         Err(RunError::Record(e)) => return Err(e.into()),
-        Err(RunError::Transient(e)) => {
-            eprintln!("error: {e}; the recording holds the steps before it");
-            Outcome::NotConverged
-        }
+        Err(RunError::Transient(e)) => return Err(e.into()),
+    };
+    let summary = transient::summary(&done.samples, c.model.options.gravity);
+    let mut text = format!(
+        "# {}: transient run\n\n{} s at {rate} Hz: {} samples, {} integrator steps, {} rejected.\n\n```text\n{}```\n",
+        about.name,
+        duration,
+        done.samples.len(),
+        done.steps,
+        done.rejected,
+        simulate::summary_table(&summary, done.samples.last(), System::Si)
+    );
+    if let Some(e) = &done.error {
+        text.push_str(&format!("\n**Stopped early:** {e}\n"));
+    }
+    r.summary(&text)?;
+    let steps = r.finish()?;
+    let outcome = if let Some(e) = &done.error {
+        eprintln!("error: {e}; the recording holds the steps before it");
+        Outcome::NotConverged
+    } else {
+        Outcome::Done
     };
     outln!(
         "{}: {steps} steps of a transient run at {rate} Hz ({})",
@@ -196,20 +272,17 @@ fn sweep(a: &Args, c: &Compiled, about: &About) -> Result<Outcome> {
     let opts = LimitOptions::default();
     // The search runs before the file exists: a turn with no steady state leaves none.
     let limit = run::speed_limit(&c.model, sweep, &opts)?;
-    let rec = open(&a.output, Timeline::SweepSpeed)?;
-    let mut r = Recorder::new(rec, &c.model, Timeline::SweepSpeed, about)?;
-    r.note(
-        record::paths::INFO_LIMIT,
-        &format!(
-            "Speed limit {:.3} m/s, governed by {} ({} steady solves).",
-            limit.speed,
-            limit.governing.name(),
-            limit.solves
-        ),
-    )?;
+    let rec = open(a, about)?;
+    let mut r = Recorder::new(rec, &c.model, Timeline::SweepStep, about)?;
+    let text = limit_text(&c.model, &limit);
+    r.note(paths::INFO_LIMIT, &text)?;
     let pb = progress::bar(0, "recording the sweep");
     run::record_sweep(&mut r, sweep, &limit, &opts, || pb.inc(1))?;
     pb.finish_and_clear();
+    r.summary(&format!(
+        "# {}: speed-limit sweep\n\nOne step per speed (the timeline `sweep_step`; the speed of each step is the speed plot), from {} m/s by {} m/s up to the limit, then each further criterion that tripped in the last speed step (diamonds in the speed plot). Red lines: the available power (power plot) and the front of the contact L/2 (pivot plot).\n\n{text}",
+        about.name, opts.start_speed, opts.speed_step
+    ))?;
     let steps = r.finish()?;
     outln!(
         "{}: {steps} steady states up to the speed limit {:.3} m/s ({}) ({})",
@@ -219,4 +292,28 @@ fn sweep(a: &Args, c: &Compiled, about: &About) -> Result<Outcome> {
         file_size(&a.output)
     );
     Ok(Outcome::Done)
+}
+
+/// The speed limit with every criterion that tripped and the power at the limit.
+fn limit_text(model: &Model, limit: &tracksteer::model::limits::SpeedLimit) -> String {
+    let sol = &limit.state.solution;
+    let mut s = format!(
+        "## Speed limit {:.3} m/s ({}), governed by {}\n\n",
+        limit.speed,
+        show(limit.speed, Dimension::Speed, System::Us),
+        limit.governing.name()
+    );
+    s.push_str("| criterion | tripped at (m/s) |\n|---|---|\n");
+    for (cr, v) in &limit.tripped {
+        s.push_str(&format!("| {} | {v:.3} |\n", cr.name()));
+    }
+    s.push_str(&format!(
+        "\nAt the limit: PT = {:.1} kW of Pav = {:.1} kW available; radius {}; {} steady solves.\n",
+        1e-3 * sol.power_total(),
+        1e-3 * model.vehicle.sprocket_power,
+        sol.radius()
+            .map_or_else(|| "- (straight)".into(), |r| format!("{r:.2} m")),
+        limit.solves
+    ));
+    s
 }

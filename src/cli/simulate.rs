@@ -88,7 +88,7 @@ fn summary_json(s: &Summary) -> Value {
     })
 }
 
-fn summary_table(s: &Summary, last: Option<&Solution>, sys: System) -> String {
+pub fn summary_table(s: &Summary, last: Option<&Solution>, sys: System) -> String {
     use Dimension as D;
     let mut out = String::new();
     let mut line = |k: &str, v: String| out.push_str(&format!("  {k:<22} {v}\n"));

@@ -1,5 +1,5 @@
-//! Colours: the map for normal stress and the fixed colours of the drawing, as
-//! `[r, g, b, a]` bytes (sRGB, unmultiplied alpha).
+//! Colour maps, as `[r, g, b, a]` bytes (sRGB, unmultiplied alpha); the named colours of
+//! the drawing are in [`super::palette`].
 
 /// An sRGB colour with alpha.
 pub type Rgba = [u8; 4];
@@ -36,31 +36,6 @@ pub fn viridis(value: f64, max: f64) -> Rgba {
     };
     [c(0), c(1), c(2), 255]
 }
-
-/// Hull: grey, translucent so that the CG and the centres inside show.
-pub const HULL: Rgba = [150, 160, 150, 90];
-/// Tracks: dark grey.
-pub const TRACK: Rgba = [60, 60, 60, 255];
-/// Ground plane: sand.
-pub const GROUND: Rgba = [194, 178, 128, 255];
-/// Grid lines.
-pub const GRID: Rgba = [120, 110, 80, 255];
-/// Slip-velocity arrows: orange.
-pub const SLIP: Rgba = [255, 140, 0, 255];
-/// Shear-stress arrows: red.
-pub const SHEAR: Rgba = [220, 30, 30, 255];
-/// CG: white.
-pub const CG: Rgba = [255, 255, 255, 255];
-/// Hull centre of rotation and pivot offset: magenta.
-pub const HULL_ICR: Rgba = [230, 0, 230, 255];
-/// Track centres of rotation: cyan.
-pub const TRACK_ICR: Rgba = [0, 200, 230, 255];
-/// CG trajectory: blue.
-pub const TRAJECTORY: Rgba = [40, 90, 220, 255];
-/// Left and right series in the plots (and the left, right track ICRs): blue, orange.
-pub const SIDES: [Rgba; 2] = [[31, 119, 180, 255], [255, 127, 14, 255]];
-/// A single or total series in the plots: black.
-pub const TOTAL: Rgba = [20, 20, 20, 255];
 
 #[cfg(test)]
 mod tests {

@@ -13,7 +13,9 @@
 
 pub mod colour;
 pub mod frame;
+pub mod palette;
 mod readouts;
+pub mod trail;
 
 use crate::model::{LEFT, Model, RIGHT, SIDE, Solution};
 pub use colour::Rgba;
@@ -35,6 +37,15 @@ pub struct Look {
     pub shear_m_per_pa: f64,
     /// Normal-stress bars: metres drawn per Pa.
     pub stress_m_per_pa: f64,
+    /// Resultant soil force on a track: metres drawn per N.
+    pub resultant_m_per_n: f64,
+    /// Height above the ground of the node overlays (slip and shear arrows, the feet of
+    /// the normal-stress bars): the top of the belt, so the belt does not hide them, m.
+    pub node_lift: f64,
+    /// Where a node's slip arrow starts across its belt: this fraction of the track width
+    /// outward from the belt's centre line (the shear arrow starts as far inward), so the
+    /// two never start at the same point.
+    pub arrow_offset: f64,
     /// Normal stress at the top of the colour map, Pa.
     pub stress_colour_max_pa: f64,
     /// Half-width of the ground plane drawn, m.
@@ -48,24 +59,74 @@ pub struct Look {
 
 impl Look {
     /// Sizes and scales for a model: boxes from the tread, track width and CG height; bars
-    /// 1 m tall at the mean pressure of one track `q = W / (2 D L)`; shear arrows 1 m at the
-    /// same `q`; slip arrows 0.25 m per m/s; colour map up to `2 q`.
+    /// [`BAR_M_AT_MEAN_PRESSURE`] tall at the mean pressure of one track
+    /// `q = W / (2 D L)`; shear arrows [`SHEAR_M_AT_MEAN_PRESSURE`] long at the same `q`;
+    /// slip arrows [`SLIP_M_PER_M_PER_S`]; resultants [`RESULTANT_M_AT_HALF_WEIGHT`] at
+    /// half the weight; colour map up to `2 q`.
     #[must_use]
     pub fn for_model(model: &Model) -> Self {
         let v = &model.vehicle;
         let q = v.weight / (2.0 * v.track_width * v.contact_length);
+        let track_height = 0.6 * v.cg_height;
         Self {
-            track_height: 0.6 * v.cg_height,
+            track_height,
             hull_bottom: 0.4 * v.cg_height,
             hull_top: 1.8 * v.cg_height,
-            slip_m_per_m_per_s: 0.25,
-            shear_m_per_pa: 1.0 / q,
-            stress_m_per_pa: 1.0 / q,
+            slip_m_per_m_per_s: SLIP_M_PER_M_PER_S,
+            shear_m_per_pa: SHEAR_M_AT_MEAN_PRESSURE / q,
+            stress_m_per_pa: BAR_M_AT_MEAN_PRESSURE / q,
+            resultant_m_per_n: RESULTANT_M_AT_HALF_WEIGHT / (0.5 * v.weight),
+            node_lift: track_height + 0.02,
+            arrow_offset: 0.25,
             stress_colour_max_pa: 2.0 * q,
             ground_half_extent: 250.0,
             grid_spacing: 10.0,
             plot_radius_max: 1000.0,
         }
+    }
+}
+
+/// Slip arrows: metres drawn per m/s of the belt's slip velocity.
+pub const SLIP_M_PER_M_PER_S: f64 = 1.0;
+/// Shear arrows: metres drawn at one track's mean pressure `W / (2 D L)`.
+pub const SHEAR_M_AT_MEAN_PRESSURE: f64 = 0.5;
+/// Normal-stress bars: metres drawn at one track's mean pressure.
+pub const BAR_M_AT_MEAN_PRESSURE: f64 = 0.6;
+/// Resultant soil force of a track: metres drawn at half the vehicle's weight.
+pub const RESULTANT_M_AT_HALF_WEIGHT: f64 = 3.0;
+
+impl Look {
+    /// The drawing scales in words (a legend, a recording's text panel).
+    #[must_use]
+    pub fn scales_text(&self) -> String {
+        format!(
+            "- slip velocity of the belt over the ground (blue arrows, outer half of each belt): {} m per m/s\n\
+             - shear stress of the soil on the belt (orange arrows, inner half; opposite to the slip): {} m at {:.1} kPa (one track's mean pressure)\n\
+             - normal stress (bars on each belt): {} m at {:.1} kPa, coloured from teal (0) to yellow ({:.1} kPa)\n\
+             - resultant soil force on each track (green): {} m per {:.1} kN (half the weight)\n\
+             - ground grid: {} m\n",
+            self.slip_m_per_m_per_s,
+            self.shear_m_per_pa * self.mean_pressure(),
+            1e-3 * self.mean_pressure(),
+            self.stress_m_per_pa * self.mean_pressure(),
+            1e-3 * self.mean_pressure(),
+            1e-3 * self.stress_colour_max_pa,
+            self.resultant_m_per_n * self.half_weight(),
+            1e-3 * self.half_weight(),
+            self.grid_spacing,
+        )
+    }
+
+    /// One track's mean pressure `q`, Pa (the colour map's top is `2 q`).
+    #[must_use]
+    pub fn mean_pressure(&self) -> f64 {
+        0.5 * self.stress_colour_max_pa
+    }
+
+    /// Half the vehicle's weight, N (from the resultant scale).
+    #[must_use]
+    pub fn half_weight(&self) -> f64 {
+        RESULTANT_M_AT_HALF_WEIGHT / self.resultant_m_per_n
     }
 }
 
@@ -107,13 +168,19 @@ pub struct Bar {
 pub struct TrackOverlay {
     /// The track as a box over the contact patch.
     pub belt: Option<OrientedBox>,
-    /// Slip velocity `w` at each quadrature node (the ground's velocity relative to the
-    /// belt, along which the soil drags it), from the node on the ground.
+    /// Slip velocity at each quadrature node: the belt's velocity over the ground, `-w`
+    /// (the model's `w` is the ground's velocity relative to the belt), from the node on
+    /// the belt's top, [`Look::arrow_offset`] of the track width outward.
     pub slip: Vec<Arrow>,
-    /// Shear stress on the belt at each node (the soil's pull on the vehicle).
+    /// Shear stress on the belt at each node (the soil's pull on the vehicle, along `w`,
+    /// so opposite to the slip arrow), from the node on the belt's top, as far inward.
     pub shear: Vec<Arrow>,
-    /// Normal stress at each node, a bar along the plane normal.
+    /// Normal stress at each node, a bar along the plane normal standing on the belt's
+    /// centre line.
     pub normal_stress: Vec<Bar>,
+    /// The resultant soil force on the track `(T_j, F_y,j)` from the middle of the belt,
+    /// in the ground plane.
+    pub resultant: Option<Arrow>,
     /// The track's instantaneous centre of rotation, on the ground; `None` in straight
     /// running.
     pub icr: Option<[f64; 3]>,
@@ -187,16 +254,18 @@ impl VehicleOverlay {
                     .map(|c| on_ground(c.tracks[j][0], c.tracks[j][1])),
                 ..TrackOverlay::default()
             };
+            let across = look.arrow_offset * v.track_width * SIDE[j];
+            let on_belt = |x: f64, dy: f64| body.apply([x, y + dy, look.node_lift]);
             for n in &t.nodes {
-                let foot = on_ground(n.x, y);
-                let slip = frame::scale(look.slip_m_per_m_per_s, [n.slip[0], n.slip[1], 0.0]);
+                let foot = on_belt(n.x, 0.0);
+                let slip = frame::scale(-look.slip_m_per_m_per_s, [n.slip[0], n.slip[1], 0.0]);
                 let shear = frame::scale(look.shear_m_per_pa, [n.shear[0], n.shear[1], 0.0]);
                 o.slip.push(Arrow {
-                    origin: foot,
+                    origin: on_belt(n.x, across),
                     vector: body.direction(slip),
                 });
                 o.shear.push(Arrow {
-                    origin: foot,
+                    origin: on_belt(n.x, -across),
                     vector: body.direction(shear),
                 });
                 o.normal_stress.push(Bar {
@@ -206,9 +275,14 @@ impl VehicleOverlay {
                         frame::scale(n.normal_stress * look.stress_m_per_pa, normal),
                     ),
                     value: n.normal_stress,
-                    colour: colour::viridis(n.normal_stress, look.stress_colour_max_pa),
+                    colour: palette::normal_stress(n.normal_stress, look.stress_colour_max_pa),
                 });
             }
+            let k = look.resultant_m_per_n;
+            o.resultant = Some(Arrow {
+                origin: on_belt(0.0, 0.0),
+                vector: body.direction([k * t.tension, k * t.lateral_force, 0.0]),
+            });
             o
         });
         Self {

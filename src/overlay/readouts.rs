@@ -26,6 +26,22 @@ pub struct Readouts {
     pub track_speed: [f64; 2],
     /// Contact-averaged slip speed of `[left, right]`, m/s (the quantity of criterion (a)).
     pub slip_speed: [f64; 2],
+    /// Yaw rate `r`, rad/s (counter-clockwise positive).
+    pub yaw_rate: f64,
+    /// Side-slip angle `atan2(v_y, v_x)`, rad.
+    pub side_slip: f64,
+    /// Heading `psi` (yaw angle in the ground plane), rad.
+    pub heading: f64,
+    /// Track tension `T_j` of `[left, right]` (A10), N.
+    pub tension: [f64; 2],
+    /// Normal load `N_j` of `[left, right]`, N.
+    pub normal_load: [f64; 2],
+    /// Least normal stress along `[left, right]` before clamping, Pa (negative: lift-off).
+    pub min_pressure: [f64; 2],
+    /// Power available at the sprockets, W.
+    pub power_available: f64,
+    /// Half the contact length `L/2`, m: the pivot offset at which criterion (b) trips.
+    pub half_contact_length: f64,
 }
 
 impl Readouts {
@@ -43,6 +59,17 @@ impl Readouts {
             steering_ratio: sol.steering_ratio(),
             track_speed: [sol.tracks[0].speed, sol.tracks[1].speed],
             slip_speed: mean_slip_speed(sol),
+            yaw_rate: sol.yaw_rate,
+            side_slip: sol.side_slip(),
+            heading: sol.pose[2],
+            tension: [sol.tracks[0].tension, sol.tracks[1].tension],
+            normal_load: [sol.tracks[0].normal_load, sol.tracks[1].normal_load],
+            min_pressure: [
+                sol.tracks[0].min_normal_stress,
+                sol.tracks[1].min_normal_stress,
+            ],
+            power_available: model.vehicle.sprocket_power,
+            half_contact_length: 0.5 * model.vehicle.contact_length,
         }
     }
 }

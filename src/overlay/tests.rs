@@ -109,7 +109,7 @@ fn shear_arrows_integrate_to_the_track_forces() {
 }
 
 #[test]
-fn nodes_lie_on_the_tilted_ground_under_their_track() {
+fn node_arrows_lie_on_the_belt_top_slip_outward_shear_inward() {
     let m = model(sloped());
     let look = Look::for_model(&m);
     let sol = turn(&m);
@@ -117,19 +117,48 @@ fn nodes_lie_on_the_tilted_ground_under_their_track() {
     let n = rotate(frame::world_from_plane(&m.ground), [0.0, 0.0, 1.0]);
     assert!(n[2] < 1.0 - 1e-3, "the plane is tilted");
     let body_from_world = inverse(o.world_from_body.rotation);
+    let local = |p: [f64; 3]| rotate(body_from_world, sub(p, o.world_from_body.translation));
+    let across = look.arrow_offset * m.vehicle.track_width;
     for j in [LEFT, RIGHT] {
-        for a in &o.tracks[j].slip {
-            assert!((dot(a.origin, n) - GROUND_LIFT).abs() < 1e-9);
-            assert!(dot(a.vector, n).abs() < 1e-12, "slip lies in the plane");
-            let local = rotate(
-                body_from_world,
-                sub(a.origin, o.world_from_body.translation),
+        let centre = SIDE[j] * 0.5 * m.vehicle.tread;
+        for (k, (s, t)) in o.tracks[j].slip.iter().zip(&o.tracks[j].shear).enumerate() {
+            for a in [s, t] {
+                assert!((dot(a.origin, n) - look.node_lift).abs() < 1e-9);
+                assert!(dot(a.vector, n).abs() < 1e-12, "arrows lie in the plane");
+                assert!(local(a.origin)[0].abs() <= 0.5 * m.vehicle.contact_length + 1e-9);
+            }
+            // The slip starts on the outer half of the belt, the shear on the inner half.
+            assert!((local(s.origin)[1] - (centre + SIDE[j] * across)).abs() < 1e-9);
+            assert!((local(t.origin)[1] - (centre - SIDE[j] * across)).abs() < 1e-9);
+            // The slip arrow is the belt's velocity over the ground, -w; the soil's shear
+            // on the belt opposes it (they are antiparallel where both are drawn).
+            let node = &sol.tracks[j].nodes[k];
+            let sv = rotate(body_from_world, s.vector);
+            let w = [node.slip[0], node.slip[1]];
+            assert!((sv[0] + look.slip_m_per_m_per_s * w[0]).abs() < 1e-12);
+            assert!((sv[1] + look.slip_m_per_m_per_s * w[1]).abs() < 1e-12);
+            let (ls, lt) = (
+                dot(s.vector, s.vector).sqrt(),
+                dot(t.vector, t.vector).sqrt(),
             );
-            assert!((local[1] - SIDE[j] * 0.5 * m.vehicle.tread).abs() < 1e-9);
-            assert!(local[0].abs() <= 0.5 * m.vehicle.contact_length + 1e-9);
+            if ls > 1e-6 && lt > 1e-6 {
+                assert!(dot(s.vector, t.vector) < -0.99 * ls * lt, "node {k}");
+            }
         }
+        // The resultant is the track's traction; a track the soil pushes forward (driving)
+        // slips rearward over the ground, a braking one forward.
+        let r = o.tracks[j].resultant.expect("resultant");
+        let rv = rotate(body_from_world, r.vector);
+        assert!((rv[0] - look.resultant_m_per_n * sol.tracks[j].tension).abs() < 1e-9);
+        let slip_x: f64 = o.tracks[j]
+            .slip
+            .iter()
+            .map(|a| rotate(body_from_world, a.vector)[0])
+            .sum();
+        assert!(sol.tracks[j].tension * slip_x < 0.0, "track {j}");
     }
     // The CG stands cg_height above its foot along the plane normal.
+    let o = VehicleOverlay::new(&m, &look, &sol);
     let up = sub(o.cg, o.cg_ground);
     let h = m.vehicle.cg_height - GROUND_LIFT;
     assert!((0..3).all(|i| (up[i] - h * n[i]).abs() < 1e-9), "{up:?}");

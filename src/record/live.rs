@@ -4,11 +4,8 @@
 //! on `sim_time` (the solution's own time: 0 for steady states).
 
 use std::path::Path;
-use std::time::Instant;
 
-use rerun::RecordingStream;
-
-use super::{About, RecordError, blueprint, log, paths};
+use super::{About, Core, FileOptions, RecordError, Timeline, log};
 use crate::model::{Model, Solution};
 use crate::overlay::{GroundOverlay, Look};
 
@@ -17,13 +14,9 @@ pub const STEP: &str = "step";
 
 /// A session recording to a file.
 pub struct LiveRecorder {
-    rec: RecordingStream,
+    core: Core,
     model: Model,
-    look: Look,
     about: About,
-    steps: i64,
-    trajectory: log::Trajectory,
-    last_flush: Instant,
 }
 
 impl LiveRecorder {
@@ -33,23 +26,17 @@ impl LiveRecorder {
     /// [`RecordError::Create`] when the file cannot be created, [`RecordError::Log`] when
     /// the stream refuses data.
     pub fn create(path: &Path, model: &Model, about: About) -> Result<Self, RecordError> {
-        let rec = super::file_with_layout(path, blueprint::layout(STEP))?;
-        let look = Look::for_model(model);
-        log::statics(
-            &rec,
-            model,
-            &look,
-            &GroundOverlay::new(model, &look),
-            &about,
+        let rec = super::to_file(
+            path,
+            &FileOptions {
+                name: about.name.clone(),
+                log_time: false,
+            },
         )?;
         Ok(Self {
-            rec,
+            core: Core::new(rec, model, Timeline::Session, &about)?,
             model: model.clone(),
-            look,
             about,
-            steps: 0,
-            trajectory: log::Trajectory::default(),
-            last_flush: Instant::now(),
         })
     }
 
@@ -68,12 +55,12 @@ impl LiveRecorder {
     pub fn set_model(&mut self, model: &Model, about: About) -> Result<(), RecordError> {
         self.model = model.clone();
         self.about = about;
-        self.look = Look::for_model(model);
+        self.core.look = Look::for_model(model);
         log::statics(
-            &self.rec,
+            &self.core.rec,
             &self.model,
-            &self.look,
-            &GroundOverlay::new(&self.model, &self.look),
+            &self.core.look,
+            &GroundOverlay::new(&self.model, &self.core.look),
             &self.about,
         )
     }
@@ -84,32 +71,21 @@ impl LiveRecorder {
     /// # Errors
     /// [`RecordError`] when the stream refuses data or a flush fails.
     pub fn log(&mut self, sol: &Solution, transient: bool) -> Result<(), RecordError> {
-        self.rec.set_time_sequence(STEP, self.steps);
-        self.rec.set_duration_secs(paths::SIM_TIME, sol.time);
-        super::log_solution(
-            &self.rec,
-            &self.model,
-            &self.look,
-            sol,
-            transient.then_some(&mut self.trajectory),
-            &mut self.last_flush,
-        )?;
-        self.steps += 1;
-        Ok(())
+        self.core.log(&self.model, sol, transient)
     }
 
     /// Solutions logged so far.
     #[must_use]
     pub fn steps(&self) -> usize {
-        usize::try_from(self.steps).unwrap_or(0)
+        self.core.steps
     }
 
-    /// Flushes and finishes the file (footer written). Returns the solutions logged.
+    /// Sends the final layout, flushes and finishes the file (footer written). Returns the
+    /// solutions logged.
     ///
     /// # Errors
     /// [`RecordError::Flush`] when the data cannot be written.
     pub fn finish(self) -> Result<usize, RecordError> {
-        super::finish_stream(&self.rec)?;
-        Ok(self.steps())
+        self.core.finish()
     }
 }

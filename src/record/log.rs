@@ -1,16 +1,17 @@
 //! Logging the overlay: the static part once, then one step per solution. Plain arrays
 //! at the boundary (`f32`, as the viewer stores them).
 
-use rerun::components::FillMode;
+use rerun::components::{FillMode, MarkerShape};
 use rerun::{
     Arrows3D, Boxes3D, Clear, LineStrips3D, Points3D, Quaternion, RecordingStream, Scalars,
-    SeriesLines, TextDocument, Transform3D, ViewCoordinates,
+    SeriesLines, SeriesPoints, TextDocument, TextLog, Transform3D, ViewCoordinates,
 };
 
+use super::events::Event;
 use super::{About, RERUN_VERSION, RecordError, paths, plots};
 use crate::model::{LEFT, Model, RIGHT, Solution};
 use crate::overlay::{
-    self, Arrow, GroundOverlay, Look, OrientedBox, Readouts, VehicleOverlay, colour,
+    self, Arrow, GroundOverlay, Look, OrientedBox, Readouts, VehicleOverlay, palette,
 };
 
 /// `f64` metres to the viewer's `f32`.
@@ -56,23 +57,26 @@ pub fn statics(
     about: &About,
 ) -> Result<(), RecordError> {
     rec.log_static(paths::WORLD, &ViewCoordinates::RIGHT_HAND_Z_UP())?;
-    rec.log_static(paths::GROUND_PLANE, &boxes(&[ground.plane], colour::GROUND))?;
+    rec.log_static(
+        paths::GROUND_PLANE,
+        &boxes(&[ground.plane], palette::GROUND),
+    )?;
     rec.log_static(
         paths::GROUND_GRID,
         &LineStrips3D::new(ground.grid.iter().map(|l| [v3(l[0]), v3(l[1])]))
-            .with_colors([colour::GRID])
+            .with_colors([palette::GRID])
             .with_radii([0.03]),
     )?;
     if let Some(a) = &ground.up_slope {
         rec.log_static(
             paths::UP_SLOPE,
-            &arrows(&[*a], colour::GRID, 0.1).with_labels(["up-slope"]),
+            &arrows(&[*a], palette::UP_SLOPE, 0.1).with_labels(["up-slope"]),
         )?;
     }
     rec.log_static(
         paths::HULL,
         &Boxes3D::from_half_sizes([v3(overlay::hull_half_size(model, look))])
-            .with_colors([colour::HULL])
+            .with_colors([palette::HULL])
             .with_fill_mode(FillMode::Solid),
     )?;
     for s in &plots::SERIES {
@@ -83,13 +87,21 @@ pub fn statics(
                 .with_colors([s.colour]),
         )?;
     }
-    let grid_note = format!(
-        "Ground grid every {} m; slip arrows {} m per m/s; shear arrows and normal-stress bars 1 m at {:.1} kPa (one track's mean pressure); bar colour viridis up to {:.1} kPa.",
-        look.grid_spacing,
-        look.slip_m_per_m_per_s,
-        1e-3 / look.stress_m_per_pa,
-        1e-3 * look.stress_colour_max_pa,
-    );
+    for (j, path) in plots::MEASURED.iter().enumerate() {
+        rec.log_static(
+            *path,
+            &SeriesPoints::new()
+                .with_names([format!("{} measured (m/s)", paths::SIDE_NAMES[j])])
+                .with_colors([palette::SIDES[j]])
+                .with_markers([MarkerShape::Circle])
+                .with_marker_sizes([2.5]),
+        )?;
+    }
+    summary(
+        rec,
+        look,
+        "The run's summary is written when the recording is finished.",
+    )?;
     rec.log_static(
         paths::INFO_SCENE,
         &TextDocument::from_markdown(format!(
@@ -100,7 +112,7 @@ pub fn statics(
     rec.log_static(
         paths::INFO_PROGRAM,
         &TextDocument::from_markdown(format!(
-            "tracksteer {} (Rerun SDK {RERUN_VERSION})\n\n`{}`\n\n{grid_note}\n",
+            "tracksteer {} (Rerun SDK {RERUN_VERSION})\n\n`{}`\n",
             env!("CARGO_PKG_VERSION"),
             about.command,
         )),
@@ -120,14 +132,14 @@ pub fn step(
         paths::HULL,
         &Transform3D::from_translation_rotation(v3(o.hull.center), quat(o.hull.rotation)),
     )?;
-    rec.log(paths::CG, &point(o.cg, colour::CG, 0.1))?;
+    rec.log(paths::CG, &point(o.cg, palette::CG, 0.1))?;
     match (o.hull_icr, o.pivot_offset) {
         (Some(icr), Some([a, b])) => {
-            rec.log(paths::HULL_ICR, &point(icr, colour::HULL_ICR, 0.15))?;
+            rec.log(paths::HULL_ICR, &point(icr, palette::HULL_ICR, 0.15))?;
             rec.log(
                 paths::PIVOT_OFFSET,
                 &LineStrips3D::new([[v3(a), v3(b)]])
-                    .with_colors([colour::HULL_ICR])
+                    .with_colors([palette::PIVOT])
                     .with_radii([0.04]),
             )?;
         }
@@ -139,15 +151,15 @@ pub fn step(
     for j in [LEFT, RIGHT] {
         let t = &o.tracks[j];
         if let Some(b) = &t.belt {
-            rec.log(paths::track(j, "belt"), &boxes(&[*b], colour::TRACK))?;
+            rec.log(paths::track(j, "belt"), &boxes(&[*b], palette::TRACK))?;
         }
         rec.log(
             paths::track(j, "slip"),
-            &arrows(&t.slip, colour::SLIP, 0.01),
+            &arrows(&t.slip, palette::SLIP, 0.015),
         )?;
         rec.log(
             paths::track(j, "shear"),
-            &arrows(&t.shear, colour::SHEAR, 0.01),
+            &arrows(&t.shear, palette::SHEAR, 0.015),
         )?;
         rec.log(
             paths::track(j, "normal_stress"),
@@ -155,12 +167,19 @@ pub fn step(
                 .with_colors(t.normal_stress.iter().map(|b| b.colour))
                 .with_radii([0.015]),
         )?;
+        if let Some(a) = &t.resultant {
+            rec.log(
+                paths::track(j, "resultant"),
+                &arrows(std::slice::from_ref(a), palette::RESULTANT, 0.04),
+            )?;
+        }
         match t.icr {
-            Some(p) => rec.log(paths::track(j, "icr"), &point(p, colour::SIDES[j], 0.12))?,
+            Some(p) => rec.log(paths::track(j, "icr"), &point(p, palette::TRACK_ICR, 0.12))?,
             None => rec.log(paths::track(j, "icr"), &Clear::flat())?,
         }
     }
     let values = plots::values(&Readouts::new(model, sol), look);
+    debug_assert_eq!(values.len(), plots::SERIES.len());
     for (s, v) in plots::SERIES.iter().zip(values) {
         if let Some(v) = v {
             rec.log(s.path, &Scalars::single(v))?;
@@ -185,8 +204,8 @@ impl Trajectory {
         self.head.push(p);
         let strip = |pts: &[[f32; 3]]| {
             LineStrips3D::new([pts.to_vec()])
-                .with_colors([colour::TRAJECTORY])
-                .with_radii([0.05])
+                .with_colors([palette::TRAIL])
+                .with_radii([PATH_RADIUS])
         };
         if self.head.len() >= paths::TRAJECTORY_PART_POINTS {
             rec.log(paths::trajectory_part(self.parts), &strip(&self.head))?;
@@ -196,4 +215,95 @@ impl Trajectory {
         rec.log(paths::trajectory_head(), &strip(&self.head))?;
         Ok(())
     }
+}
+
+/// The text panel: `markdown` (the run's summary) followed by the drawing scales and the
+/// colours.
+pub fn summary(rec: &RecordingStream, look: &Look, markdown: &str) -> Result<(), RecordError> {
+    rec.log_static(
+        paths::INFO_SUMMARY,
+        &TextDocument::from_markdown(format!(
+            "{markdown}\n\n## Drawing scales\n\n{}\nCG white, turn centre (hull ICR) red, pivot offset P violet, track slip poles cyan, path yellow.\n",
+            look.scales_text()
+        )),
+    )?;
+    Ok(())
+}
+
+/// An event at the current time.
+pub fn event(rec: &RecordingStream, e: &Event) -> Result<(), RecordError> {
+    rec.log(
+        paths::EVENTS,
+        &TextLog::new(e.text.as_str()).with_level(e.level),
+    )?;
+    Ok(())
+}
+
+/// One lap of a steady turn: a static closed line strip.
+pub fn steady_lap(rec: &RecordingStream, lap: &[[f64; 3]]) -> Result<(), RecordError> {
+    rec.log_static(
+        paths::STEADY_CIRCLE,
+        &LineStrips3D::new([lap.iter().map(|p| v3(*p)).collect::<Vec<_>>()])
+            .with_colors([palette::TRAIL])
+            .with_radii([PATH_RADIUS]),
+    )?;
+    Ok(())
+}
+
+/// The CG path's line width: 2.5 screen points (a negative radius is in UI points), so it
+/// reads in the follow view and in a top view of a 100 m path alike.
+const PATH_RADIUS: f32 = -1.25;
+
+/// Measured track speeds on `sim_time` (the points of [`plots::MEASURED`]).
+pub fn measured(
+    rec: &RecordingStream,
+    times: &[f64],
+    speeds: [&[f64]; 2],
+    source: &str,
+) -> Result<(), RecordError> {
+    for (path, v) in plots::MEASURED.iter().zip(speeds) {
+        for (t, x) in times.iter().zip(v) {
+            rec.set_duration_secs(paths::SIM_TIME, *t);
+            rec.log(*path, &Scalars::single(*x))?;
+        }
+    }
+    rec.log_static(
+        "info/measured",
+        &TextDocument::from_markdown(format!(
+            "Measured track speeds from `{source}` ({} samples), drawn as points in the track-speed plot.",
+            times.len()
+        )),
+    )?;
+    Ok(())
+}
+
+/// A marker under the speed plot: `criterion` tripped at `speed` m/s (at the current step).
+pub fn tripped(rec: &RecordingStream, criterion: &str, speed: f64) -> Result<(), RecordError> {
+    let path = format!("{}/{}", plots::TRIPPED, crate::figure::slug(criterion));
+    rec.log_static(
+        path.as_str(),
+        &SeriesPoints::new()
+            .with_names([format!("{criterion} tripped")])
+            .with_colors([palette::TRIPPED])
+            .with_markers([MarkerShape::Diamond])
+            .with_marker_sizes([6.0]),
+    )?;
+    rec.log(path.as_str(), &Scalars::single(speed))?;
+    Ok(())
+}
+
+/// Markers on every series (a recording of one steady state: one point per plot draws no
+/// line).
+pub fn markers(rec: &RecordingStream) -> Result<(), RecordError> {
+    for s in &plots::SERIES {
+        rec.log_static(
+            s.path,
+            &SeriesPoints::new()
+                .with_names([s.name])
+                .with_colors([s.colour])
+                .with_markers([MarkerShape::Circle])
+                .with_marker_sizes([5.0]),
+        )?;
+    }
+    Ok(())
 }

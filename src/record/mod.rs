@@ -1,16 +1,19 @@
 //! Headless Rerun recordings (`.rrd`, feature `record`): the [`crate::overlay`] drawing
 //! of each model [`Solution`] and its [`crate::overlay::Readouts`], logged as they come,
-//! on the timeline `sim_time` (s) or, for a speed-limit sweep, `sweep_speed_mm_per_s`.
+//! on the timeline `sim_time` (s) or, for a speed-limit sweep, `sweep_step`.
 //!
 //! Nothing is computed here beyond converting to `f32` at the boundary: the geometry is
 //! the overlay's, the numbers the model's. The static part (view coordinates, ground,
-//! hull box, series names and colours, the scene text and the program version) is logged
-//! once when the [`Recorder`] is made; every step then logs the hull's `Transform3D`, the
-//! boxes, points, arrows, bars and the scalars. A file recording is flushed to disk at
-//! least every [`FLUSH_INTERVAL`] of wall time, so an interrupted run leaves a readable
-//! prefix.
+//! hull box, series names and colours, the scene text, the drawing scales and the program
+//! version) is logged once when the [`Recorder`] is made; every step then logs the hull's
+//! `Transform3D`, the boxes, points, arrows, bars, the scalars and the events. The default
+//! layout ([`blueprint`]) is sent with the first step (the views framing the start) and
+//! again when the recording is finished (the top view framing the whole path). A file
+//! recording is flushed to disk at least every [`FLUSH_INTERVAL`] of wall time, so an
+//! interrupted run leaves a readable prefix.
 
 pub mod blueprint;
+pub mod events;
 pub mod figures;
 pub mod live;
 mod log;
@@ -37,13 +40,14 @@ pub const FLUSH_INTERVAL: Duration = Duration::from_millis(500);
 /// A recording could not be written.
 #[derive(Debug, thiserror::Error)]
 pub enum RecordError {
-    /// The output file could not be created.
-    #[error("cannot create the recording {}: {source}", path.display())]
+    /// The output file could not be created (the cause as text, so that it is printed
+    /// once and not again as the error's source).
+    #[error("cannot create the recording {}: {reason}", path.display())]
     Create {
         /// The path asked for.
         path: PathBuf,
         /// Why.
-        source: rerun::RecordingStreamError,
+        reason: String,
     },
     /// Data could not be logged.
     #[error("cannot log to the recording: {0}")]
@@ -71,8 +75,10 @@ pub struct About {
 pub enum Timeline {
     /// `sim_time`, s: a transient run or one steady state (at its time, 0).
     SimTime,
-    /// `sweep_speed_mm_per_s`: a speed-limit sweep, one step per steady state.
-    SweepSpeed,
+    /// `sweep_step`: a speed-limit sweep, one step per steady state.
+    SweepStep,
+    /// `step` (a session recording): one step per solution shown.
+    Session,
 }
 
 impl Timeline {
@@ -81,55 +87,38 @@ impl Timeline {
     pub fn name(self) -> &'static str {
         match self {
             Self::SimTime => paths::SIM_TIME,
-            Self::SweepSpeed => paths::SWEEP_SPEED,
+            Self::SweepStep => paths::SWEEP_STEP,
+            Self::Session => live::STEP,
         }
     }
 }
 
-/// A recording stream to the file at `path`, with the default layout for `timeline`.
+/// How a recording file is opened.
+#[derive(Clone, Debug, Default)]
+pub struct FileOptions {
+    /// The recording's name in the viewer (the scene's name).
+    pub name: String,
+    /// Keep the SDK's wall-clock timeline `log_time` (off by default: it is the time of
+    /// writing, not of the model).
+    pub log_time: bool,
+}
+
+/// A recording stream to the file at `path` named `opts.name`. The layout is sent later
+/// (see [`Recorder`]), so the viewer shows it as soon as the first step is there.
 ///
 /// # Errors
 /// [`RecordError::Create`] when the file cannot be created.
-pub fn to_file(path: &Path, timeline: Timeline) -> Result<RecordingStream, RecordError> {
-    file_with_layout(path, blueprint::layout(timeline.name()))
-}
-
-/// A recording stream to the file at `path` that carries the default layout `layout`.
-///
-/// # Errors
-/// [`RecordError::Create`] when the file cannot be created.
-pub fn file_with_layout(
-    path: &Path,
-    layout: rerun::blueprint::Blueprint,
-) -> Result<RecordingStream, RecordError> {
-    RecordingStreamBuilder::new(APP_ID)
-        .with_default_blueprint(layout)
-        .save(path)
-        .map_err(|source| RecordError::Create {
-            path: path.to_path_buf(),
-            source,
-        })
-}
-
-/// Logs the drawing of one solution (and, with `trajectory`, extends the CG path), then
-/// flushes the stream if [`FLUSH_INTERVAL`] has passed since `last_flush`.
-fn log_solution(
-    rec: &RecordingStream,
-    model: &Model,
-    look: &Look,
-    sol: &Solution,
-    trajectory: Option<&mut log::Trajectory>,
-    last_flush: &mut Instant,
-) -> Result<(), RecordError> {
-    let o = log::step(rec, model, look, sol)?;
-    if let Some(t) = trajectory {
-        t.extend(rec, o.cg_ground)?;
+pub fn to_file(path: &Path, opts: &FileOptions) -> Result<RecordingStream, RecordError> {
+    let mut b = RecordingStreamBuilder::new(APP_ID);
+    if !opts.name.is_empty() {
+        b = b.recording_name(opts.name.clone());
     }
-    if last_flush.elapsed() >= FLUSH_INTERVAL {
-        rec.flush_blocking()?;
-        *last_flush = Instant::now();
-    }
-    Ok(())
+    let rec = b.save(path).map_err(|e| RecordError::Create {
+        path: path.to_path_buf(),
+        reason: e.to_string(),
+    })?;
+    rec.set_log_time_enabled(opts.log_time);
+    Ok(rec)
 }
 
 /// Flushes everything and finishes the file: its footer is written now, even if another
@@ -140,15 +129,131 @@ fn finish_stream(rec: &RecordingStream) -> Result<(), RecordError> {
     Ok(())
 }
 
-/// Logs solutions of one model to a recording stream.
-pub struct Recorder<'a> {
+/// What a recording of solutions keeps between steps, whatever owns the model: the drawing
+/// scales, the CG path, the events, the layout and its framing.
+struct Core {
     rec: RecordingStream,
-    model: &'a Model,
     look: Look,
     timeline: Timeline,
     steps: usize,
-    trajectory: log::Trajectory,
+    trajectory: Option<log::Trajectory>,
+    events: events::Events,
     last_flush: Instant,
+    /// The layout, once sent (with the first step).
+    layout: Option<blueprint::Layout>,
+    /// Bounds of what the top view should show (world x, y), m.
+    bounds: Option<([f64; 2], [f64; 2])>,
+    /// Where the hull started and its heading (the follow view's first framing).
+    start: Option<([f64; 3], f64)>,
+}
+
+/// Distance of the follow view's eye from the hull, m.
+const FOLLOW_DISTANCE: f64 = 8.0;
+
+/// Half-extent the top view shows at least, m.
+const TOP_MIN_HALF: f64 = 8.0;
+
+impl Core {
+    fn new(
+        rec: RecordingStream,
+        model: &Model,
+        timeline: Timeline,
+        about: &About,
+    ) -> Result<Self, RecordError> {
+        let look = Look::for_model(model);
+        log::statics(&rec, model, &look, &GroundOverlay::new(model, &look), about)?;
+        Ok(Self {
+            rec,
+            look,
+            timeline,
+            steps: 0,
+            trajectory: (timeline != Timeline::SweepStep).then(log::Trajectory::default),
+            events: events::Events::default(),
+            last_flush: Instant::now(),
+            layout: None,
+            bounds: None,
+            start: None,
+        })
+    }
+
+    fn include(&mut self, p: [f64; 3]) {
+        let (lo, hi) = self.bounds.get_or_insert(([p[0], p[1]], [p[0], p[1]]));
+        for k in 0..2 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+
+    fn root(&self) -> blueprint::Container {
+        let (hull, psi) = self.start.unwrap_or(([0.0; 3], 0.0));
+        let follow = blueprint::Eye::follow(hull, psi, FOLLOW_DISTANCE);
+        let (lo, hi) = self
+            .bounds
+            .unwrap_or(([hull[0], hull[1]], [hull[0], hull[1]]));
+        let top = blueprint::Eye::top(lo, hi, TOP_MIN_HALF);
+        blueprint::vehicle(
+            &follow,
+            &top,
+            &plots::tabs(self.timeline == Timeline::SweepStep),
+        )
+    }
+
+    fn log(&mut self, model: &Model, sol: &Solution, path: bool) -> Result<(), RecordError> {
+        match self.timeline {
+            Timeline::SimTime => self.rec.set_duration_secs(paths::SIM_TIME, sol.time),
+            Timeline::SweepStep | Timeline::Session => {
+                #[allow(clippy::cast_possible_wrap)]
+                self.rec
+                    .set_time_sequence(self.timeline.name(), self.steps as i64);
+                if self.timeline == Timeline::Session {
+                    self.rec.set_duration_secs(paths::SIM_TIME, sol.time);
+                }
+            }
+        }
+        let o = log::step(&self.rec, model, &self.look, sol)?;
+        if path && let Some(t) = &mut self.trajectory {
+            t.extend(&self.rec, o.cg_ground)?;
+        }
+        self.include(o.cg_ground);
+        for e in self.events.check(sol) {
+            log::event(&self.rec, &e)?;
+        }
+        if self.layout.is_none() {
+            log::event(
+                &self.rec,
+                &events::Event::info(format!(
+                    "recording starts; events: a track locks below {:.0} % of the mean track speed ({:.3} m/s here), reverses, lifts off (least normal stress < 0), the track speeds cross; rejected integrator steps; tripped criteria",
+                    100.0 * events::LOCK_FRACTION,
+                    self.events.lock_speed(sol) / events::LOCK_FRACTION
+                )),
+            )?;
+            self.start = Some((o.hull.center, sol.pose[2]));
+            let layout = blueprint::Layout::new(self.root(), Some(self.timeline.name()));
+            layout.send(&self.rec, 0)?;
+            self.layout = Some(layout);
+        }
+        if self.last_flush.elapsed() >= FLUSH_INTERVAL {
+            self.rec.flush_blocking()?;
+            self.last_flush = Instant::now();
+        }
+        self.steps += 1;
+        Ok(())
+    }
+
+    /// Sends the layout again with the top view framing everything drawn, then finishes.
+    fn finish(&self) -> Result<usize, RecordError> {
+        if let Some(l) = &self.layout {
+            l.replaced(self.root()).send(&self.rec, 1)?;
+        }
+        finish_stream(&self.rec)?;
+        Ok(self.steps)
+    }
+}
+
+/// Logs solutions of one model to a recording stream.
+pub struct Recorder<'a> {
+    core: Core,
+    model: &'a Model,
 }
 
 impl<'a> Recorder<'a> {
@@ -162,44 +267,77 @@ impl<'a> Recorder<'a> {
         timeline: Timeline,
         about: &About,
     ) -> Result<Self, RecordError> {
-        let look = Look::for_model(model);
-        log::statics(&rec, model, &look, &GroundOverlay::new(model, &look), about)?;
         Ok(Self {
-            rec,
+            core: Core::new(rec, model, timeline, about)?,
             model,
-            look,
-            timeline,
-            steps: 0,
-            trajectory: log::Trajectory::default(),
-            last_flush: Instant::now(),
         })
     }
 
+    /// The events of the steps to come are judged against a run whose mean track speed is
+    /// `mean` m/s (`None`: each step's own).
+    pub fn set_mean_track_speed(&mut self, mean: Option<f64>) {
+        self.core.events = events::Events::new(mean);
+    }
+
     /// Logs one solution: on `sim_time` at its time (extending the CG path), or on the
-    /// sweep timeline at its speed.
+    /// sweep timeline as the next step.
     ///
     /// # Errors
     /// [`RecordError`] when the stream refuses data or a flush fails.
     pub fn log(&mut self, sol: &Solution) -> Result<(), RecordError> {
-        match self.timeline {
-            Timeline::SimTime => self.rec.set_duration_secs(paths::SIM_TIME, sol.time),
-            Timeline::SweepSpeed => {
-                #[allow(clippy::cast_possible_truncation)]
-                let mm = (sol.speed() * 1e3).round() as i64;
-                self.rec.set_time_sequence(paths::SWEEP_SPEED, mm);
-            }
+        let path = self.core.timeline == Timeline::SimTime;
+        self.core.log(self.model, sol, path)
+    }
+
+    /// Logs an event at the current time of the timeline (after the last step logged).
+    ///
+    /// # Errors
+    /// [`RecordError::Log`] when the stream refuses data.
+    pub fn event(&self, e: &events::Event) -> Result<(), RecordError> {
+        log::event(&self.core.rec, e)
+    }
+
+    /// Draws every series with markers too (a recording of one state has one point per
+    /// plot, which a line does not show).
+    ///
+    /// # Errors
+    /// [`RecordError::Log`] when the stream refuses data.
+    pub fn with_markers(&self) -> Result<(), RecordError> {
+        log::markers(&self.core.rec)
+    }
+
+    /// Logs one lap of the steady turn (static, closed) and frames the top view on it.
+    ///
+    /// # Errors
+    /// [`RecordError::Log`] when the stream refuses data.
+    pub fn steady_lap(&mut self, lap: &[[f64; 3]]) -> Result<(), RecordError> {
+        log::steady_lap(&self.core.rec, lap)?;
+        for p in lap {
+            self.core.include(*p);
         }
-        let path = (self.timeline == Timeline::SimTime).then_some(&mut self.trajectory);
-        log_solution(
-            &self.rec,
-            self.model,
-            &self.look,
-            sol,
-            path,
-            &mut self.last_flush,
-        )?;
-        self.steps += 1;
         Ok(())
+    }
+
+    /// Logs measured track speeds `[left, right]` at `times` (s) on `sim_time`, as points
+    /// beside the drive's lines in the track-speed plot.
+    ///
+    /// # Errors
+    /// [`RecordError::Log`] when the stream refuses data.
+    pub fn measured(
+        &self,
+        times: &[f64],
+        speeds: [&[f64]; 2],
+        source: &str,
+    ) -> Result<(), RecordError> {
+        log::measured(&self.core.rec, times, speeds, source)
+    }
+
+    /// Marks, at the current step of a sweep, that `criterion` tripped at `speed` m/s.
+    ///
+    /// # Errors
+    /// [`RecordError::Log`] when the stream refuses data.
+    pub fn mark_tripped(&self, criterion: &str, speed: f64) -> Result<(), RecordError> {
+        log::tripped(&self.core.rec, criterion, speed)
     }
 
     /// Logs a static text document at `path` (markdown).
@@ -207,25 +345,46 @@ impl<'a> Recorder<'a> {
     /// # Errors
     /// [`RecordError::Log`] when the stream refuses data.
     pub fn note(&self, path: &str, markdown: &str) -> Result<(), RecordError> {
-        self.rec
+        self.core
+            .rec
             .log_static(path, &rerun::TextDocument::from_markdown(markdown))?;
         Ok(())
+    }
+
+    /// Replaces the text panel's summary with `markdown` (the drawing scales follow it).
+    ///
+    /// # Errors
+    /// [`RecordError::Log`] when the stream refuses data.
+    pub fn summary(&self, markdown: &str) -> Result<(), RecordError> {
+        log::summary(&self.core.rec, &self.core.look, markdown)
+    }
+
+    /// The drawing scales of the recording.
+    #[must_use]
+    pub fn look(&self) -> &Look {
+        &self.core.look
+    }
+
+    /// The model drawn.
+    #[must_use]
+    pub fn model(&self) -> &'a Model {
+        self.model
     }
 
     /// Steps logged so far.
     #[must_use]
     pub fn steps(&self) -> usize {
-        self.steps
+        self.core.steps
     }
 
-    /// Flushes everything to the sink and finishes a file (its footer is written now, even
-    /// if another clone of the stream, such as an interrupt handler's, lives on).
+    /// Sends the final layout (the top view framing the whole path), flushes everything to
+    /// the sink and finishes a file (its footer is written now, even if another clone of
+    /// the stream, such as an interrupt handler's, lives on).
     ///
     /// # Errors
     /// [`RecordError::Flush`] when the data cannot be written.
     pub fn finish(self) -> Result<usize, RecordError> {
-        finish_stream(&self.rec)?;
-        Ok(self.steps)
+        self.core.finish()
     }
 }
 

@@ -26,11 +26,21 @@ pub const INFO_SCENE: &str = "info/scene";
 pub const INFO_PROGRAM: &str = "info/program";
 /// The speed limit found by a sweep.
 pub const INFO_LIMIT: &str = "info/speed_limit";
+/// The run's summary and the drawing scales (the text panel of the layout).
+pub const INFO_SUMMARY: &str = "info/summary";
+/// The steady state's table (a steady recording).
+pub const INFO_STATE: &str = "info/state";
+/// Events on the timeline (a text log): locking, reversing, lift-off, crossing, rejected
+/// steps, tripped criteria.
+pub const EVENTS: &str = "events";
+/// One lap of a steady turn (a closed line strip, static).
+pub const STEADY_CIRCLE: &str = "world/trajectory/steady_lap";
 
 /// Timeline of a transient run or a steady state: simulated time, s.
 pub const SIM_TIME: &str = "sim_time";
-/// Timeline of a speed-limit sweep: speed of the steady turn in mm/s (a sequence).
-pub const SWEEP_SPEED: &str = "sweep_speed_mm_per_s";
+/// Timeline of a speed-limit sweep: the index of the step (a sequence; the speed of each
+/// step is the series `plots/speed`).
+pub const SWEEP_STEP: &str = "sweep_step";
 
 /// The name of track `j` in paths.
 pub const SIDE_NAMES: [&str; 2] = ["left", "right"];

@@ -7,8 +7,12 @@ use std::io::BufReader;
 use std::path::Path;
 
 use rerun::external::re_log_encoding::DecoderApp;
+use rerun::external::re_sdk_types::blueprint::archetypes::ViewBlueprint;
 use rerun::log::{Chunk, LogMsg};
-use rerun::{ComponentIdentifier, Scalars, StoreKind, TextDocument, TimelineName};
+use rerun::{
+    ComponentIdentifier, LineStrips2D, LineStrips3D, Points2D, Scalars, SeriesLines, SeriesPoints,
+    StoreKind, TextDocument, TextLog, TimelineName,
+};
 
 /// A recording could not be read back.
 #[derive(Debug, thiserror::Error)]
@@ -26,10 +30,11 @@ pub enum ReadError {
     Decode(String),
 }
 
-/// The recording store's chunks by entity path (the blueprint store left out).
+/// The recording store's chunks by entity path, and the blueprint store's (the layout).
 #[derive(Debug, Default)]
 pub struct Readback {
     chunks: BTreeMap<String, Vec<Chunk>>,
+    blueprint: BTreeMap<String, Vec<Chunk>>,
     /// Messages that failed to decode at the end of the data (an interrupted write); the
     /// messages before them are kept.
     pub truncated: bool,
@@ -77,14 +82,198 @@ impl Readback {
 
     fn add(&mut self, msg: &LogMsg) {
         if let LogMsg::ArrowMsg(store, arrow) = msg
-            && store.kind() == StoreKind::Recording
             && let Ok(chunk) = Chunk::from_arrow_msg(arrow)
         {
-            self.chunks
-                .entry(chunk.entity_path().to_string())
+            let map = match store.kind() {
+                StoreKind::Recording => &mut self.chunks,
+                StoreKind::Blueprint => &mut self.blueprint,
+            };
+            map.entry(chunk.entity_path().to_string())
                 .or_default()
                 .push(chunk);
         }
+    }
+
+    /// The views of the layout (the last one sent), in no particular order.
+    #[must_use]
+    pub fn views(&self) -> Vec<ViewInfo> {
+        let class = ViewBlueprint::descriptor_class_identifier().component;
+        let name = ViewBlueprint::descriptor_display_name().component;
+        let origin = ViewBlueprint::descriptor_space_origin().component;
+        self.blueprint
+            .iter()
+            .filter(|(path, _)| path.starts_with("/view/") && path.matches('/').count() == 2)
+            .filter_map(|(path, chunks)| {
+                let last = |id| last_string(chunks, id);
+                Some(ViewInfo {
+                    path: path.clone(),
+                    class: last(class)?,
+                    name: last(name).unwrap_or_default(),
+                    origin: last(origin).unwrap_or_default(),
+                })
+            })
+            .collect()
+    }
+
+    /// The last value of a string component `component` (`EyeControls3D:tracking_entity`)
+    /// of the blueprint entity `entity` (`/view/<id>/EyeControls3D`).
+    #[must_use]
+    pub fn blueprint_string(&self, entity: &str, component: &str) -> Option<String> {
+        let chunks = self.blueprint.get(&normalise(entity))?;
+        last_string(chunks, ComponentIdentifier::try_new(component).ok()?)
+    }
+
+    /// The last values of a `[f32; 3]` component of a blueprint entity (an eye's
+    /// `EyeControls3D:position`).
+    #[must_use]
+    pub fn blueprint_vec3(&self, entity: &str, component: &str) -> Option<[f32; 3]> {
+        let chunks = self.blueprint.get(&normalise(entity))?;
+        let id = ComponentIdentifier::try_new(component).ok()?;
+        chunks
+            .iter()
+            .flat_map(|c| {
+                c.iter_component::<rerun::components::Position3D>(id)
+                    .filter_map(|v| v.first().map(|p| [p.x(), p.y(), p.z()]))
+                    .collect::<Vec<_>>()
+            })
+            .next_back()
+    }
+
+    /// The last value of a string component of a recording entity (the recording's name:
+    /// `/__properties`, `RecordingInfo:name`).
+    #[must_use]
+    pub fn string(&self, entity: &str, component: &str) -> Option<String> {
+        last_string(
+            self.chunks(entity),
+            ComponentIdentifier::try_new(component).ok()?,
+        )
+    }
+
+    /// Timelines that hold data anywhere in the recording.
+    #[must_use]
+    pub fn timelines(&self) -> Vec<String> {
+        let mut v: Vec<String> = self
+            .chunks
+            .values()
+            .flatten()
+            .flat_map(|c| {
+                c.timelines()
+                    .keys()
+                    .map(ToString::to_string)
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        v.sort();
+        v.dedup();
+        v
+    }
+
+    /// Whether any entity at or under `origin` holds data (static or on a timeline).
+    #[must_use]
+    pub fn has_data_under(&self, origin: &str) -> bool {
+        let o = normalise(origin);
+        let prefix = format!("{}/", o.trim_end_matches('/'));
+        self.chunks
+            .iter()
+            .filter(|(p, _)| **p == o || p.starts_with(&prefix) || o == "/")
+            .any(|(_, c)| c.iter().any(|c| c.num_rows() > 0))
+    }
+
+    /// The text-log lines at `entity` with their raw time on `timeline`, by time.
+    #[must_use]
+    pub fn text_log(&self, entity: &str, timeline: &str) -> Vec<(i64, String)> {
+        let Ok(name) = TimelineName::try_new(timeline) else {
+            return Vec::new();
+        };
+        let id = TextLog::descriptor_text().component;
+        let mut out: Vec<(i64, String)> = self
+            .chunks(entity)
+            .iter()
+            .flat_map(|c| {
+                let times = c.iter_component_indices(name, id).map(|(t, _)| t.as_i64());
+                let texts = c.iter_component::<rerun::components::Text>(id);
+                times
+                    .zip(texts)
+                    .filter_map(|(t, v)| v.first().map(|s| (t, s.as_str().to_owned())))
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        out.sort_by_key(|(t, _)| *t);
+        out
+    }
+
+    /// The points of the line strips logged at `entity` (static or not), strip by strip.
+    #[must_use]
+    pub fn strips3d(&self, entity: &str) -> Vec<Vec<[f32; 3]>> {
+        let id = LineStrips3D::descriptor_strips().component;
+        self.chunks(entity)
+            .iter()
+            .flat_map(|c| {
+                c.iter_component::<rerun::components::LineStrip3D>(id)
+                    .flat_map(|s| {
+                        s.iter()
+                            .map(|l| l.0.iter().map(|p| [p.x(), p.y(), p.z()]).collect())
+                            .collect::<Vec<_>>()
+                    })
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    }
+
+    /// The positions of the 2D points logged at `entity`.
+    #[must_use]
+    pub fn points2d(&self, entity: &str) -> Vec<[f32; 2]> {
+        let id = Points2D::descriptor_positions().component;
+        self.chunks(entity)
+            .iter()
+            .flat_map(|c| {
+                c.iter_component::<rerun::components::Position2D>(id)
+                    .flat_map(|v| v.iter().map(|p| [p.x(), p.y()]).collect::<Vec<_>>())
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    }
+
+    /// The 2D line strips logged at `entity`, strip by strip.
+    #[must_use]
+    pub fn strips2d(&self, entity: &str) -> Vec<Vec<[f32; 2]>> {
+        let id = LineStrips2D::descriptor_strips().component;
+        self.chunks(entity)
+            .iter()
+            .flat_map(|c| {
+                c.iter_component::<rerun::components::LineStrip2D>(id)
+                    .flat_map(|s| {
+                        s.iter()
+                            .map(|l| l.0.iter().map(|p| [p.x(), p.y()]).collect())
+                            .collect::<Vec<_>>()
+                    })
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    }
+
+    /// The series colours (`SeriesLines:colors`, `SeriesPoints:colors`) logged under
+    /// `plots/`, by entity path.
+    #[must_use]
+    pub fn series_colours(&self) -> Vec<(String, [u8; 4])> {
+        let ids = [
+            SeriesLines::descriptor_colors().component,
+            SeriesPoints::descriptor_colors().component,
+        ];
+        let mut out = Vec::new();
+        for (path, chunks) in &self.chunks {
+            if !path.starts_with("/plots/") {
+                continue;
+            }
+            for c in chunks {
+                for id in ids {
+                    for v in c.iter_component::<rerun::components::Color>(id) {
+                        out.extend(v.iter().map(|c| (path.clone(), c.to_array())));
+                    }
+                }
+            }
+        }
+        out
     }
 
     /// Every entity path that holds data, sorted (`/world/vehicle/hull`, ...).
@@ -172,6 +361,30 @@ impl Readback {
             })
             .collect()
     }
+}
+
+/// A view of the layout.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct ViewInfo {
+    /// Its blueprint entity (`/view/<id>`).
+    pub path: String,
+    /// Its class (`3D`, `2D`, `TimeSeries`, `TextDocument`, `TextLog`).
+    pub class: String,
+    /// Its title.
+    pub name: String,
+    /// Its origin entity.
+    pub origin: String,
+}
+
+fn last_string(chunks: &[Chunk], id: ComponentIdentifier) -> Option<String> {
+    chunks
+        .iter()
+        .flat_map(|c| {
+            c.iter_component::<rerun::components::Text>(id)
+                .filter_map(|v| v.first().map(|s| s.as_str().to_owned()))
+                .collect::<Vec<_>>()
+        })
+        .next_back()
 }
 
 /// Entity paths are stored with a leading slash.

@@ -1,11 +1,12 @@
 //! What a recording records: a transient run as it is integrated, one steady state, or a
 //! speed-limit sweep. Each solution comes from the model's own solvers and is logged as is.
 
+use super::events::Event;
 use super::{RecordError, Recorder};
 use crate::model::drive::Drive;
 use crate::model::limits::{self, LimitError, LimitOptions, SpeedLimit};
 use crate::model::steady::{self, SteadyDrive};
-use crate::model::transient::{self, TransientError, TransientOptions};
+use crate::model::transient::{Integrator, TransientError, TransientOptions};
 use crate::model::{Solution, State, Turn};
 
 /// A transient run that could not be recorded to its end.
@@ -24,12 +25,43 @@ pub enum RunError {
 #[error("{0}")]
 pub struct NoSweep(pub String);
 
+/// A recorded transient run: the integrator's accepted and rejected steps, the samples
+/// (without their per-node data, for a summary), and the failure that stopped it early.
+#[derive(Debug, Default)]
+pub struct TransientRun {
+    /// Accepted integrator steps.
+    pub steps: usize,
+    /// Rejected integrator steps.
+    pub rejected: usize,
+    /// The samples logged, per-node data left out.
+    pub samples: Vec<Solution>,
+    /// Why the run stopped before its end (the samples before are recorded).
+    pub error: Option<TransientError>,
+}
+
+/// The time mean of `(|V_L| + |V_R|) / 2` of `drive` over `[t0, t0 + duration]`, m/s (the
+/// reference of the "track locked" event).
+#[must_use]
+pub fn mean_track_speed(drive: &Drive, t0: f64, duration: f64) -> f64 {
+    let n = 400;
+    let sum: f64 = (0..=n)
+        .map(|k| {
+            let t = t0 + duration * f64::from(k) / f64::from(n);
+            let [l, r] = drive.speeds(t);
+            0.5 * (l.abs() + r.abs())
+        })
+        .sum();
+    sum / f64::from(n + 1)
+}
+
 /// Records the transient run of `drive` from `initial` for `duration` s with a sample
 /// every `interval` s (each sample the integrator's full solution, per-node data included),
-/// calling `progress` after each. Returns the integrator's accepted and rejected steps.
+/// calling `progress` after each; integrator steps rejected between two samples are
+/// events. The same run as `transient::simulate_with`.
 ///
 /// # Errors
-/// The integrator's failure (the samples before it are recorded) or the recording's.
+/// Bad input to the integrator (nothing recorded) or the recording's failure; a failure
+/// of the integrator during the run is [`TransientRun::error`].
 #[allow(clippy::too_many_arguments)]
 pub fn transient(
     recorder: &mut Recorder<'_>,
@@ -39,21 +71,53 @@ pub fn transient(
     interval: f64,
     opts: &TransientOptions,
     mut progress: impl FnMut(),
-) -> Result<(usize, usize), RunError> {
-    let model = recorder.model;
-    let mut failed: Option<RecordError> = None;
-    let steps = transient::simulate_with(model, drive, initial, duration, interval, opts, |s| {
-        if failed.is_none()
-            && let Err(e) = recorder.log(s)
-        {
-            failed = Some(e);
+) -> Result<TransientRun, RunError> {
+    if !(duration.is_finite() && duration >= 0.0 && interval.is_finite() && interval > 0.0) {
+        return Err(TransientError::Input(format!(
+            "duration = {duration} s, output interval = {interval} s: need duration >= 0 and interval > 0"
+        ))
+        .into());
+    }
+    let model = recorder.model();
+    let mut it = Integrator::new(model, drive, initial, opts.clone())?;
+    recorder.set_mean_track_speed(Some(mean_track_speed(drive, initial.time, duration)));
+    let mut out = TransientRun::default();
+    let keep = |recorder: &mut Recorder<'_>, s: Solution| -> Result<Solution, RecordError> {
+        recorder.log(&s)?;
+        let mut s = s;
+        for t in &mut s.tracks {
+            t.nodes = Vec::new();
+        }
+        Ok(s)
+    };
+    out.samples.push(keep(recorder, it.solution())?);
+    progress();
+    let t0 = initial.time;
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let n = (duration / interval - 1e-9).ceil().max(0.0) as usize;
+    for k in 1..=n {
+        #[allow(clippy::cast_precision_loss)]
+        let t = (t0 + k as f64 * interval).min(t0 + duration);
+        let rejected = it.rejected;
+        if let Err(e) = it.advance_to(t) {
+            recorder.event(&Event::warn(format!(
+                "the run stopped before {t:.3} s: {e}"
+            )))?;
+            out.error = Some(e);
+            break;
+        }
+        out.samples.push(keep(recorder, it.solution())?);
+        if it.rejected > rejected {
+            recorder.event(&Event::warn(format!(
+                "{} integrator step(s) rejected by the error control before t = {t:.3} s",
+                it.rejected - rejected
+            )))?;
         }
         progress();
-    });
-    if let Some(e) = failed {
-        return Err(e.into());
     }
-    Ok(steps?)
+    out.steps = it.steps;
+    out.rejected = it.rejected;
+    Ok(out)
 }
 
 /// The turn a steady drive sweeps over speed: its radius, its steering ratio, or for track
@@ -116,7 +180,8 @@ impl Sweep {
     }
 }
 
-/// The speed limit of `sweep` (the model's search).
+/// The speed limit of `sweep` (the model's search, `limits::speed_limit_with`; the one
+/// place the recorder calls it).
 ///
 /// # Errors
 /// The search's failure (bad options, no steady state at the first speed).
@@ -131,10 +196,15 @@ pub fn speed_limit(
     }
 }
 
-/// Records the steady states of the sweep up to `limit` on the sweep timeline: every
-/// speed step below the limit (each continued from the previous state, as the search does;
-/// a step with no steady state is left out) and the state at the limit. Returns the states
-/// logged.
+/// Most steps a sweep recording holds (its timeline stays short enough to see whole).
+pub const MAX_SWEEP_STEPS: usize = 1000;
+
+/// Records the steady states of the sweep on the step timeline: every speed step below
+/// the limit (each continued from the previous state, as the search does; a step with no
+/// steady state is left out; every k-th step if there would be more than
+/// [`MAX_SWEEP_STEPS`]), the state at the limit, then the state at each further criterion
+/// that tripped in the last speed step, each marked where it tripped (a marker under the
+/// speed plot and an event). Returns the states logged.
 ///
 /// # Errors
 /// The recording's failure.
@@ -145,23 +215,55 @@ pub fn record_sweep(
     opts: &LimitOptions,
     mut progress: impl FnMut(),
 ) -> Result<usize, RecordError> {
-    let model = recorder.model;
+    let model = recorder.model();
+    recorder.set_mean_track_speed(None);
     let mut prev: Option<Solution> = None;
     let mut logged = 0;
-    let mut k = 0.0;
-    loop {
-        let v = opts.start_speed + k * opts.speed_step;
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let below = ((limit.speed - opts.start_speed) / opts.speed_step)
+        .ceil()
+        .max(0.0) as usize;
+    let room = MAX_SWEEP_STEPS - 1 - limit.tripped.len().min(MAX_SWEEP_STEPS / 2);
+    let stride = below.div_ceil(room).max(1);
+    for k in 0..below {
+        #[allow(clippy::cast_precision_loss)]
+        let v = opts.start_speed + k as f64 * opts.speed_step;
         if v >= limit.speed {
             break;
         }
         if let Ok(st) = steady::solve(model, &sweep.at(v), prev.as_ref()) {
-            recorder.log(&st.solution)?;
-            logged += 1;
+            if k % stride == 0 {
+                recorder.log(&st.solution)?;
+                logged += 1;
+            }
             prev = Some(st.solution);
         }
         progress();
-        k += 1.0;
     }
     recorder.log(&limit.state.solution)?;
-    Ok(logged + 1)
+    logged += 1;
+    let mut prev = limit.state.solution.clone();
+    for (i, &(c, v)) in limit.tripped.iter().enumerate() {
+        let at = if i == 0 || (v - limit.speed).abs() < 1e-9 {
+            None
+        } else {
+            steady::solve(model, &sweep.at(v), Some(&prev)).ok()
+        };
+        if let Some(st) = &at {
+            recorder.log(&st.solution)?;
+            logged += 1;
+            prev = st.solution.clone();
+        }
+        recorder.mark_tripped(c.name(), v)?;
+        let governs = if c == limit.governing {
+            " (governs)"
+        } else {
+            ""
+        };
+        recorder.event(&Event::warn(format!(
+            "criterion {} tripped at {v:.3} m/s{governs}",
+            c.name()
+        )))?;
+    }
+    Ok(logged)
 }

@@ -43,7 +43,7 @@ fn transient_recording_has_the_tree_one_row_per_sample_and_the_runs_last_speed()
     let mut r = Recorder::new(rec, &c.model, Timeline::SimTime, &about(&s)).expect("statics");
     let opts = TransientOptions::default();
     let mut samples = 0;
-    run::transient(
+    let done = run::transient(
         &mut r,
         &t.drive,
         &t.initial,
@@ -52,7 +52,8 @@ fn transient_recording_has_the_tree_one_row_per_sample_and_the_runs_last_speed()
         &opts,
         || samples += 1,
     )
-    .expect("the run completes");
+    .expect("the run starts");
+    assert!(done.error.is_none(), "the run completes");
     let steps = r.finish().expect("flush");
     let back = Readback::from_messages(storage.take());
 
@@ -61,6 +62,8 @@ fn transient_recording_has_the_tree_one_row_per_sample_and_the_runs_last_speed()
         .expect("the run completes");
     assert_eq!(steps, direct.samples.len());
     assert_eq!(samples, direct.samples.len());
+    assert_eq!(done.samples.len(), direct.samples.len());
+    assert_eq!((done.steps, done.rejected), (direct.steps, direct.rejected));
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let expected_rows = (SECONDS * RATE).round() as usize + 1;
     assert_eq!(steps, expected_rows);
@@ -185,7 +188,7 @@ fn steady_sweep_logs_each_state_at_its_speed_and_ends_at_the_limit() {
     let (rec, storage) = RecordingStreamBuilder::new(APP_ID)
         .memory()
         .expect("memory");
-    let mut r = Recorder::new(rec, &c.model, Timeline::SweepSpeed, &about(&s)).expect("statics");
+    let mut r = Recorder::new(rec, &c.model, Timeline::SweepStep, &about(&s)).expect("statics");
     let opts = LimitOptions::default();
     let limit = run::speed_limit(&c.model, sweep, &opts).expect("limit");
     let logged = run::record_sweep(&mut r, sweep, &limit, &opts, || {}).expect("sweep");
@@ -193,28 +196,67 @@ fn steady_sweep_logs_each_state_at_its_speed_and_ends_at_the_limit() {
     assert_eq!(logged, steps);
     let back = Readback::from_messages(storage.take());
 
-    // Every half-metre step from 1 m/s below the limit, plus the limit.
+    // Every half-metre step from 1 m/s below the limit, the limit, then one step per
+    // further criterion that tripped (and solved).
     #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let below = ((limit.speed - opts.start_speed) / opts.speed_step).ceil() as usize;
-    assert_eq!(steps, below + 1);
-    let speed = back.scalars("plots/speed", paths::SWEEP_SPEED);
+    assert!(steps > below && steps <= below + limit.tripped.len());
+    assert!(steps <= run::MAX_SWEEP_STEPS);
+    let speed = back.scalars("plots/speed", paths::SWEEP_STEP);
     assert_eq!(speed.len(), steps);
-    for (mm, v) in &speed {
+    // The step timeline counts 0, 1, 2, ...; the speed rises along it, by the search's
+    // step below the limit.
+    for (k, (step, v)) in speed.iter().enumerate() {
+        #[allow(clippy::cast_possible_wrap)]
+        let k = k as i64;
+        assert_eq!(*step, k);
         #[allow(clippy::cast_precision_loss)]
-        let key = *mm as f64 * 1e-3;
-        assert!((key - v).abs() <= 0.5e-3, "timeline {mm} mm/s vs speed {v}");
+        if (k as usize) < below {
+            let want = opts.start_speed + k as f64 * opts.speed_step;
+            assert!((v - want).abs() < 1e-6 * want, "step {k}: {v} vs {want}");
+        }
     }
-    let (_, v_max) = *speed.last().expect("values");
-    assert_eq!(v_max, limit.state.solution.speed());
+    assert!(speed.windows(2).all(|w| w[1].1 >= w[0].1 - 1e-9));
+    assert_eq!(speed[below].1, limit.state.solution.speed());
+    // The criteria lines: the available power and L/2 at every step.
+    let pav = back.scalars("plots/power/available", paths::SWEEP_STEP);
+    assert_eq!(pav.len(), steps);
+    assert!(
+        pav.iter()
+            .all(|(_, p)| (p - 1e-3 * c.model.vehicle.sprocket_power).abs() < 1e-9)
+    );
+    let front = back.scalars("plots/pivot_offset/front", paths::SWEEP_STEP);
+    assert!(
+        front
+            .iter()
+            .all(|(_, x)| (x - 0.5 * c.model.vehicle.contact_length).abs() < 1e-12)
+    );
+    // A marker for the governing criterion at the limit's step, at the limit's speed.
+    let gov = format!(
+        "{}/{}",
+        plots::TRIPPED,
+        crate::figure::slug(limit.governing.name())
+    );
+    assert_eq!(
+        back.scalars(&gov, paths::SWEEP_STEP),
+        [(below as i64, limit.speed)]
+    );
+    let events = back.text_log(paths::EVENTS, paths::SWEEP_STEP);
+    assert!(
+        events
+            .iter()
+            .any(|(_, e)| e.contains(limit.governing.name()) && e.contains("governs")),
+        "{events:?}"
+    );
     // On a steady turn of fixed radius the radius plot holds the radius.
     let SteadyDrive::Radius { radius, .. } = *d else {
         panic!("radius drive")
     };
-    for (_, r) in back.scalars("plots/radius", paths::SWEEP_SPEED) {
+    for (_, r) in back.scalars("plots/radius", paths::SWEEP_STEP) {
         assert!((r - radius).abs() < 1e-6 * radius, "{r} vs {radius}");
     }
     // No trajectory in a sweep (the vehicle stands at the origin).
-    assert!(back.rows("world/trajectory/head", paths::SWEEP_SPEED) == 0);
+    assert!(back.rows("world/trajectory/head", paths::SWEEP_STEP) == 0);
 }
 
 #[test]

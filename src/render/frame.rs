@@ -24,11 +24,11 @@ pub struct Show {
     pub resultants: bool,
     /// Multiplies the length of every arrow.
     pub arrow_scale: f64,
-    /// Multiplies the length of the slip arrows on top of `arrow_scale` (the overlay's
-    /// 0.25 m per m/s makes the slip of an ordinary turn a few centimetres).
+    /// Multiplies the length of the slip arrows on top of `arrow_scale` (1: the overlay's
+    /// scale, [`crate::overlay::SLIP_M_PER_M_PER_S`]).
     pub slip_scale: f64,
-    /// Multiplies the height of the normal-stress bars (the overlay's scale: 1 m at the
-    /// mean pressure of a track).
+    /// Multiplies the height of the normal-stress bars (1: the overlay's scale,
+    /// [`crate::overlay::BAR_M_AT_MEAN_PRESSURE`]).
     pub bar_scale: f64,
 }
 
@@ -42,43 +42,14 @@ impl Default for Show {
             trail: true,
             resultants: false,
             arrow_scale: 1.0,
-            slip_scale: 4.0,
-            bar_scale: 0.6,
+            slip_scale: 1.0,
+            bar_scale: 1.0,
         }
     }
 }
 
-/// The fixed colours of the drawing (sRGB bytes).
-pub mod palette {
-    /// Ground.
-    pub const GROUND: [u8; 4] = [146, 128, 98, 255];
-    /// Coarse grid lines.
-    pub const GRID: [u8; 4] = [98, 84, 62, 255];
-    /// Fine grid lines (1 m) about the vehicle.
-    pub const FINE_GRID: [u8; 4] = [124, 108, 82, 255];
-    /// Hull (olive drab).
-    pub const HULL: [u8; 4] = [96, 112, 58, 255];
-    /// Tracks.
-    pub const TRACK: [u8; 4] = [42, 42, 46, 255];
-    /// Centre of gravity.
-    pub const CG: [u8; 4] = [245, 245, 245, 255];
-    /// Hull instantaneous centre of rotation.
-    pub const HULL_ICR: [u8; 4] = [215, 38, 38, 255];
-    /// Track instantaneous centres of rotation.
-    pub const TRACK_ICR: [u8; 4] = [240, 150, 30, 255];
-    /// Pivot-offset dimension arrow.
-    pub const PIVOT: [u8; 4] = [190, 40, 200, 255];
-    /// Slip-velocity arrows.
-    pub const SLIP: [u8; 4] = [35, 105, 230, 255];
-    /// Shear-stress arrows.
-    pub const SHEAR: [u8; 4] = [235, 75, 25, 255];
-    /// Trajectory trail.
-    pub const TRAIL: [u8; 4] = [250, 215, 40, 255];
-    /// Resultant track forces.
-    pub const RESULTANT: [u8; 4] = [20, 20, 20, 255];
-    /// Up-slope arrow.
-    pub const UP_SLOPE: [u8; 4] = [255, 255, 255, 255];
-}
+/// The colours of the drawing: the overlay's one palette.
+pub use crate::overlay::palette;
 
 fn plain_box(d: &mut DrawList, b: &OrientedBox, color: [u8; 4]) {
     d.hexahedron(
@@ -166,8 +137,9 @@ pub fn frame(
         );
     }
     for k in 0..5 {
+        // Light and mid grey: both read on the dark ground.
         let color = if k % 2 == 0 {
-            [20, 20, 20, 255]
+            [120, 120, 120, 255]
         } else {
             [250, 250, 250, 255]
         };
@@ -203,15 +175,9 @@ pub fn frame(
     d.marker(v.cg_ground, 0.1, linear(palette::CG));
 
     let s = show.arrow_scale;
-    // Node overlays stand on the top of the belt, where they are not hidden by it.
-    let on_belt = of::scale(look.track_height + 0.02, up);
-    // Slip and shear are parallel (the stress follows the slip direction): draw the slip on
-    // the outer half of the belt and the shear on the inner half.
-    let quarter = 0.25 * model.vehicle.track_width;
-    for (j, t) in v.tracks.iter().enumerate() {
-        let outward = v
-            .world_from_body
-            .direction([0.0, crate::model::SIDE[j] * quarter, 0.0]);
+    // The overlay places the node arrows on the top of the belt, the slip on its outer
+    // half and the shear on its inner half, and the bars on its centre line.
+    for t in &v.tracks {
         if show.normal_stress {
             for b in &t.normal_stress {
                 let h = of::scale(
@@ -224,7 +190,7 @@ pub fn frame(
                 );
                 let height = (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt();
                 if height > 1e-4 {
-                    let center = of::add(of::add(b.base, on_belt), h);
+                    let center = of::add(b.base, h);
                     let half = [0.03, 0.6 * 0.5 * model.vehicle.track_width, height];
                     d.hexahedron(
                         &box_corners(center, half, v.world_from_body.rotation),
@@ -236,7 +202,7 @@ pub fn frame(
         if show.slip {
             for a in &t.slip {
                 d.arrow(
-                    of::add(of::add(a.origin, on_belt), outward),
+                    a.origin,
                     of::scale(s * show.slip_scale, a.vector),
                     0.018,
                     linear(palette::SLIP),
@@ -245,9 +211,8 @@ pub fn frame(
         }
         if show.shear {
             for a in &t.shear {
-                let inward = of::scale(-1.0, outward);
                 d.arrow(
-                    of::add(of::add(a.origin, on_belt), inward),
+                    a.origin,
                     of::scale(s, a.vector),
                     0.018,
                     linear(palette::SHEAR),
@@ -280,15 +245,13 @@ pub fn frame(
         }
     }
     if show.resultants {
-        // 3 m of arrow per half the weight, at the middle of each track.
-        let scale = 3.0 / (0.5 * model.vehicle.weight) * s;
-        for (j, t) in sol.tracks.iter().enumerate() {
-            let y = crate::model::SIDE[j] * 0.5 * model.vehicle.tread;
-            let at = v.world_from_body.apply([0.0, y, 0.9 * look.track_height]);
-            let f = v
-                .world_from_body
-                .direction([t.tension * scale, t.lateral_force * scale, 0.0]);
-            d.arrow(at, f, 0.05, linear(palette::RESULTANT));
+        for a in v.tracks.iter().filter_map(|t| t.resultant) {
+            d.arrow(
+                a.origin,
+                of::scale(s, a.vector),
+                0.05,
+                linear(palette::RESULTANT),
+            );
         }
     }
     if show.trail && trail.len() > 1 {

@@ -73,6 +73,33 @@ pub struct Compiled {
     pub rate: f64,
     /// Radii for a speed-limit table, m (`run.radii`).
     pub radii: Vec<f64>,
+    /// The measured track speeds a Fourier drive was fitted from (`drive.measured`).
+    pub measured: Option<Measured>,
+}
+
+/// Measured track speeds named by `drive.measured`.
+#[derive(Clone, Debug)]
+pub struct Measured {
+    /// The file, as found from the scene's folder.
+    pub path: std::path::PathBuf,
+    /// Its samples, times from its first sample (as `fourier-fit` measures them), s and m/s.
+    pub samples: table::SpeedSamples,
+}
+
+fn measured(c: &Ctx<'_>, d: &DriveSpec) -> Result<Option<Measured>, SceneError> {
+    let Some(rel) = d.measured.as_deref() else {
+        return Ok(None);
+    };
+    let path = c.base_dir.join(rel);
+    let mut samples = table::read_samples(&path, None).map_err(|e| {
+        c.origin
+            .error("drive.measured", ErrorKind::Table, e.to_string())
+    })?;
+    let t0 = samples.times.first().copied().unwrap_or(0.0);
+    for t in &mut samples.times {
+        *t -= t0;
+    }
+    Ok(Some(Measured { path, samples }))
 }
 
 /// A finite number > 0.
@@ -238,6 +265,7 @@ fn mode_keys(mode: DriveMode) -> (&'static [&'static str], &'static [&'static st
                 "duration",
                 "initial_speed",
                 "source",
+                "measured",
             ],
         ),
         DriveMode::Csv => (&["file"], &["units", "duration", "initial_speed", "source"]),
@@ -268,6 +296,7 @@ fn given(d: &DriveSpec) -> Vec<&'static str> {
         ("duration", d.duration.is_some()),
         ("initial_speed", d.initial_speed.is_some()),
         ("source", d.source.is_some()),
+        ("measured", d.measured.is_some()),
         ("steps", d.steps.is_some()),
     ];
     all.into_iter()
@@ -632,6 +661,7 @@ pub fn compile(spec: &SceneSpec, origin: &Origin, base_dir: &Path) -> Result<Com
         }
         radii.push(r);
     }
+    let measured = measured(&c, d)?;
     Ok(Compiled {
         model,
         drive,
@@ -639,5 +669,6 @@ pub fn compile(spec: &SceneSpec, origin: &Origin, base_dir: &Path) -> Result<Com
         initial_speed,
         rate,
         radii,
+        measured,
     })
 }

@@ -19,7 +19,7 @@ pub mod table;
 
 use std::path::{Path, PathBuf};
 
-pub use compile::{Compiled, DEFAULT_RAMP, DEFAULT_RATE, SceneDrive, TransientDrive};
+pub use compile::{Compiled, DEFAULT_RAMP, DEFAULT_RATE, Measured, SceneDrive, TransientDrive};
 pub use error::{ErrorKind, Place, SceneError};
 pub use quantity::Quantity;
 pub use source::Origin;

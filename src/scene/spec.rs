@@ -225,6 +225,11 @@ pub struct DriveSpec {
     /// Where the driving data come from (informational).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub source: Option<String>,
+    /// The measured track speeds the Fourier table was fitted from, a CSV path relative to
+    /// the scene file in the `csv` drive format (fourier; written by `fourier-fit -o`,
+    /// drawn beside the drive in recordings).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub measured: Option<String>,
     /// The steps, `[[drive.steps]]` (steps).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub steps: Option<Vec<StepSpec>>,

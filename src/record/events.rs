@@ -1,0 +1,222 @@
+//! Events found in a sequence of solutions, logged as a text log on the timeline: a track
+//! locking or released, a track reversing, a track lifting off or landing, the two track
+//! speeds crossing. Each is reported once, when it starts (edge-triggered); the thresholds
+//! are constants here and stated in README ("Recordings").
+
+use crate::model::Solution;
+use crate::record::paths::SIDE_NAMES;
+
+/// A track is locked below this fraction of the run's mean track speed.
+pub const LOCK_FRACTION: f64 = 0.01;
+
+/// One event: its level (`INFO`, `WARN`) and text.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Event {
+    /// `rerun::TextLogLevel` name.
+    pub level: &'static str,
+    /// What happened.
+    pub text: String,
+}
+
+impl Event {
+    /// An `INFO` event.
+    #[must_use]
+    pub fn info(text: impl Into<String>) -> Self {
+        Self {
+            level: "INFO",
+            text: text.into(),
+        }
+    }
+
+    /// A `WARN` event.
+    #[must_use]
+    pub fn warn(text: impl Into<String>) -> Self {
+        Self {
+            level: "WARN",
+            text: text.into(),
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Last {
+    locked: [bool; 2],
+    /// Sign of each track's speed when it last ran outside the locking band.
+    direction: [f64; 2],
+    lifted: [bool; 2],
+    /// Sign of `V_left - V_right` when last non-zero.
+    order: f64,
+}
+
+/// Watches solutions for events.
+#[derive(Clone, Debug, Default)]
+pub struct Events {
+    mean_track_speed: Option<f64>,
+    last: Option<Last>,
+}
+
+fn sign(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+impl Events {
+    /// Events of a run whose mean track speed (the time mean of `(|V_L| + |V_R|) / 2`) is
+    /// `mean_track_speed` m/s; `None` takes each solution's own mean track speed (a
+    /// steady state or a sweep step).
+    #[must_use]
+    pub fn new(mean_track_speed: Option<f64>) -> Self {
+        Self {
+            mean_track_speed,
+            last: None,
+        }
+    }
+
+    /// The speed below which a track counts as locked for `sol`, m/s.
+    #[must_use]
+    pub fn lock_speed(&self, sol: &Solution) -> f64 {
+        let own = 0.5 * (sol.tracks[0].speed.abs() + sol.tracks[1].speed.abs());
+        LOCK_FRACTION * self.mean_track_speed.unwrap_or(own)
+    }
+
+    /// The events that start at `sol` (the first solution reports the states it starts
+    /// in: a locked or lifted track).
+    pub fn check(&mut self, sol: &Solution) -> Vec<Event> {
+        let lock = self.lock_speed(sol);
+        let v = [sol.tracks[0].speed, sol.tracks[1].speed];
+        let locked = v.map(|x| x.abs() < lock);
+        let lifted = [0, 1].map(|j| sol.tracks[j].min_normal_stress < 0.0);
+        let mut out = Vec::new();
+        let prev = self.last.unwrap_or(Last {
+            locked: [false; 2],
+            direction: v.map(sign),
+            lifted: [false; 2],
+            order: sign(v[0] - v[1]),
+        });
+        let mut direction = prev.direction;
+        for j in 0..2 {
+            let side = SIDE_NAMES[j];
+            if locked[j] && !prev.locked[j] {
+                out.push(Event::warn(format!(
+                    "{side} track locked: |V| = {:.4} m/s, below {:.0} % of the mean track speed ({:.3} m/s)",
+                    v[j].abs(),
+                    100.0 * LOCK_FRACTION,
+                    lock / LOCK_FRACTION
+                )));
+            } else if !locked[j] && prev.locked[j] {
+                out.push(Event::info(format!(
+                    "{side} track released: V = {:.3} m/s",
+                    v[j]
+                )));
+            }
+            if !locked[j] {
+                let d = sign(v[j]);
+                if d != 0.0 && prev.direction[j] != 0.0 && d != prev.direction[j] {
+                    out.push(Event::warn(format!(
+                        "{side} track reverses: now running {} (V = {:.3} m/s)",
+                        if d > 0.0 { "forward" } else { "backward" },
+                        v[j]
+                    )));
+                }
+                if d != 0.0 {
+                    direction[j] = d;
+                }
+            }
+            if lifted[j] && !prev.lifted[j] {
+                out.push(Event::warn(format!(
+                    "{side} track lifts off: least normal stress {:.2} kPa < 0",
+                    1e-3 * sol.tracks[j].min_normal_stress
+                )));
+            } else if !lifted[j] && prev.lifted[j] {
+                out.push(Event::info(format!("{side} track back on the ground")));
+            }
+        }
+        let o = sign(v[0] - v[1]);
+        let mut order = prev.order;
+        if o != 0.0 {
+            if prev.order != 0.0 && o != prev.order {
+                out.push(Event::info(format!(
+                    "the track speeds cross: the {} track is now the faster (V_L = {:.3}, V_R = {:.3} m/s)",
+                    if o > 0.0 { "left" } else { "right" },
+                    v[0],
+                    v[1]
+                )));
+            }
+            order = o;
+        }
+        self.last = Some(Last {
+            locked,
+            direction,
+            lifted,
+            order,
+        });
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::TrackSolution;
+
+    fn sol(left: f64, right: f64, min_left: f64) -> Solution {
+        let mut s = Solution::default();
+        s.tracks[0] = TrackSolution {
+            speed: left,
+            min_normal_stress: min_left,
+            ..TrackSolution::default()
+        };
+        s.tracks[1] = TrackSolution {
+            speed: right,
+            min_normal_stress: 1.0,
+            ..TrackSolution::default()
+        };
+        s
+    }
+
+    #[test]
+    fn each_event_is_reported_once_when_it_starts() {
+        let mut e = Events::new(Some(4.0));
+        assert!(e.check(&sol(5.0, 3.0, 1.0)).is_empty());
+        // 0.03 m/s is below 1 % of 4 m/s: locked, once.
+        let ev = e.check(&sol(5.0, 0.03, 1.0));
+        assert_eq!(ev.len(), 1, "{ev:?}");
+        assert!(ev[0].text.starts_with("right track locked"), "{ev:?}");
+        assert!(e.check(&sol(5.0, 0.02, 1.0)).is_empty());
+        // Out of the band backwards: released and reversed.
+        let ev = e.check(&sol(5.0, -0.5, 1.0));
+        assert_eq!(ev.len(), 2, "{ev:?}");
+        assert!(
+            ev.iter()
+                .any(|x| x.text.starts_with("right track reverses"))
+        );
+        // 0.05 m/s is above the band (0.04 m/s): not locked.
+        let mut e = Events::new(Some(4.0));
+        e.check(&sol(5.0, 3.0, 1.0));
+        assert!(e.check(&sol(5.0, 0.05, 1.0)).is_empty());
+    }
+
+    #[test]
+    fn crossing_and_lift_off() {
+        let mut e = Events::new(None);
+        e.check(&sol(5.0, 3.0, 1.0));
+        let ev = e.check(&sol(3.0, 5.0, -10.0));
+        assert_eq!(ev.len(), 2, "{ev:?}");
+        assert!(ev.iter().any(|x| x.text.contains("cross")));
+        assert!(
+            ev.iter()
+                .any(|x| x.text.starts_with("left track lifts off"))
+        );
+        let ev = e.check(&sol(3.0, 5.0, 2.0));
+        assert_eq!(ev, [Event::info("left track back on the ground")]);
+        // Equal speeds do not count as a crossing; the next change of sign does.
+        assert!(e.check(&sol(4.0, 4.0, 2.0)).is_empty());
+        assert!(e.check(&sol(3.0, 5.0, 2.0)).is_empty());
+        assert_eq!(e.check(&sol(5.0, 3.0, 2.0)).len(), 1);
+    }
+}
