@@ -540,3 +540,54 @@ fn fit_soil_draws_every_figure_in_a_view_with_data() {
     assert!(back.timelines().is_empty(), "{:?}", back.timelines());
     let _ = std::fs::remove_file(&file);
 }
+
+#[test]
+fn measured_speeds_named_by_the_scene_stand_beside_the_drive() {
+    let file = out("measured.rrd");
+    let f = file.display().to_string();
+    let o = run(&[
+        "record",
+        &scene("test140_fourier.toml"),
+        "-o",
+        &f,
+        "--duration",
+        "2 s",
+        "--set",
+        "drive.measured=\"calibration/speeds_140.csv\"",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let back = Readback::from_file(&file).expect("decodes");
+    // The file's samples, read independently: times from the first, ft/s to m/s.
+    let text = std::fs::read_to_string(scene("calibration/speeds_140.csv")).expect("csv");
+    let rows: Vec<[f64; 3]> = text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.starts_with("time"))
+        .filter(|l| !l.trim().is_empty())
+        .map(|l| {
+            let v: Vec<f64> = l
+                .split(',')
+                .map(|c| c.trim().parse().expect("number"))
+                .collect();
+            [v[0], v[1], v[2]]
+        })
+        .collect();
+    let left = back.scalars("plots/track_speed/left_measured", paths::SIM_TIME);
+    assert_eq!(left.len(), rows.len());
+    let t0 = rows[0][0];
+    for (k, (t, v)) in left.iter().enumerate().step_by(97) {
+        #[allow(clippy::cast_precision_loss)]
+        let t = *t as f64 * 1e-9;
+        assert!((t - (rows[k][0] - t0)).abs() < 1e-6, "{t}");
+        assert!(
+            (v - rows[k][1] * 0.3048).abs() < 1e-9,
+            "{v} vs {}",
+            rows[k][1]
+        );
+    }
+    assert_eq!(
+        back.scalars("plots/track_speed/right_measured", paths::SIM_TIME)
+            .len(),
+        rows.len()
+    );
+    let _ = std::fs::remove_file(&file);
+}
