@@ -1,5 +1,6 @@
-//! Benchmarks of the three product requirements (BENCHMARKS.md): one steady solve, one
-//! speed-limit sweep on one radius, and a 60 s transient driven by test 140's Eq. 1 data.
+//! Benchmarks of the product requirements (BENCHMARKS.md): one steady solve (from scratch
+//! and continued), speed-limit sweeps on one radius (64 ft, and 83 ft where the search meets
+//! spin-out), and a 60 s transient driven by test 140's Eq. 1 data.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
@@ -47,6 +48,13 @@ fn benches(c: &mut Criterion) {
     c.bench_function("speed_limit_sweep_64ft", |b| {
         b.iter(|| {
             limits::speed_limit(black_box(&m), 64.0 * FT, Turn::Right, &opts).expect("limit")
+        });
+    });
+    // Issue 16: the search that meets spin-out (the branch folds just above the power
+    // limit) at 83 ft, 145 kW (the vehicle's sprocket power).
+    c.bench_function("speed_limit_sweep_83ft_145kw", |b| {
+        b.iter(|| {
+            limits::speed_limit(black_box(&m), 83.0 * FT, Turn::Right, &opts).expect("limit")
         });
     });
     // Test 140 as shipped: Eq. 1 with the recommended reading, T_t = 60 s, from the scene's

@@ -729,3 +729,123 @@ fn a_scene_alone_opens_the_sandbox_and_commands_stay_unambiguous() {
     assert_eq!(out.status.code(), Some(2));
     assert!(!String::from_utf8_lossy(&out.stderr).contains("no display"));
 }
+
+/// The warnings of a JSON state against the conditions computed here from the same JSON
+/// (issue 16): power against the available, the pivot against `L/2`, the least pressure
+/// without the tension relief, the CG speed against `2 max |V_j| + 1 m/s`.
+fn check_warnings(state: &Value, half_length: f64) {
+    let codes: Vec<&str> = state["warnings"]
+        .as_array()
+        .expect("warnings is a list")
+        .iter()
+        .map(|w| w["code"].as_str().expect("a code"))
+        .collect();
+    let has = |c: &str| codes.contains(&c);
+    assert_eq!(
+        has("power-over-available"),
+        f(state, "power_total") > f(state, "power_available"),
+        "{codes:?}"
+    );
+    let beyond = state["icr_x"]
+        .as_f64()
+        .is_some_and(|x| x.abs() > half_length);
+    assert_eq!(has("pivot-beyond-contact"), beyond, "{codes:?}");
+    let least =
+        f(state, "tracks.left.min_base_pressure").min(f(state, "tracks.right.min_base_pressure"));
+    assert_eq!(has("lift-off"), least < 0.0, "{codes:?}");
+    let vmax = f(state, "tracks.left.speed")
+        .abs()
+        .max(f(state, "tracks.right.speed").abs());
+    assert_eq!(
+        has("cg-faster-than-tracks"),
+        f(state, "speed") > 2.0 * vmax + 1.0,
+        "{codes:?}"
+    );
+    for w in state["warnings"].as_array().expect("list") {
+        assert!(!w["message"].as_str().expect("a message").is_empty());
+    }
+}
+
+#[test]
+fn steady_states_carry_their_warnings() {
+    let s = default_scene();
+    let half = 0.5 * 105.0 * 0.0254;
+    // An ordinary turn: no warnings.
+    let v = json(&run(&["steady", &s, "--json"]));
+    assert_eq!(v["warnings"], serde_json::json!([]));
+    check_warnings(&v, half);
+    // Issue 16: ratio 2.4 at 5 m/s converges to a spun-out state; it is printed with its
+    // flags (exit 0: it converged).
+    let out = run(&[
+        "steady", &s, "--ratio", "2.4", "--speed", "5", "--turn", "right", "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json(&out);
+    check_warnings(&v, half);
+    let codes = v["warnings"].to_string();
+    assert!(
+        codes.contains("power-over-available") && codes.contains("pivot-beyond-contact"),
+        "{codes}"
+    );
+    // Human output lists them.
+    let out = run(&[
+        "steady", &s, "--ratio", "2.4", "--speed", "5", "--turn", "right",
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("WARNING power-over-available"), "{text}");
+}
+
+/// Issue 16: the ratio sweep at 8 m/s follows one branch and ends at the spin-out fold;
+/// the ratios beyond it have no steady turn on this branch (exit 3 with the reason).
+#[test]
+fn ratio_sweep_ends_where_its_branch_ends() {
+    let s = default_scene();
+    let half = 0.5 * 105.0 * 0.0254;
+    let out = run(&[
+        "ratio-sweep",
+        &s,
+        "--ratios",
+        "1.1:2.4:0.1",
+        "--speed",
+        "8 m/s",
+        "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(3),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = json(&out);
+    let pts = v["points"].as_array().expect("points");
+    assert_eq!(pts.len(), 14);
+    let end = f(&v, "end.ratio");
+    assert_eq!(v["end"]["fold"], Value::Bool(true));
+    check_warnings(&v["end"]["state"], half);
+    for p in pts {
+        let ratio = f(p, "ratio");
+        if ratio < end {
+            assert_eq!(p["converged"], Value::Bool(true), "ratio {ratio}");
+            check_warnings(p, half);
+        } else {
+            assert_eq!(p["converged"], Value::Bool(false), "ratio {ratio}");
+            let e = p["error"].as_str().expect("a reason");
+            assert!(e.contains("no steady turn on this branch"), "{e}");
+        }
+    }
+    let out = run(&[
+        "ratio-sweep",
+        &s,
+        "--ratios",
+        "1.1:2.4:0.1",
+        "--speed",
+        "8 m/s",
+    ]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("the branch ends at ratio"), "{text}");
+}

@@ -2,6 +2,7 @@
 //! M113-like vehicle on soil 139-144 (the site-7B soil; series 107-111 is lost).
 
 use tracksteer::model::limits::{self, Criterion, LimitOptions};
+use tracksteer::model::steady::{self, SteadyDrive};
 use tracksteer::model::{Ground, Model, Options, Turn};
 use tracksteer::presets;
 use tracksteer::units::FT;
@@ -78,4 +79,94 @@ fn more_power_moves_radii_from_power_to_stability_never_back() {
             "R = {r} ft: ample power ends in a stability limit"
         );
     }
+}
+
+/// Issue 16: `ratio-sweep --ratios 1.1:2.4:0.1 --speed "8 m/s"` used to "converge" at every
+/// ratio from 1.4 on, the radius rising again from 8.6 m to 9.3 m with the pivot up to
+/// 8.5 m ahead of the contact and MW of power: a jump to another branch. The sweep now
+/// follows one branch: along it the pivot moves steadily forward and the power rises
+/// (no jump back), every state stays within the branch test, and the sweep ends at the fold
+/// where the steady turn ceases to exist (spin-out); every ratio beyond it has no steady
+/// turn on this branch.
+#[test]
+fn ratio_sweep_stays_on_one_branch_and_ends_at_the_spin_out_fold() {
+    use tracksteer::model::steady::SteadyError;
+    let m = model();
+    let ratios: Vec<f64> = (0..14).map(|k| 1.1 + 0.1 * f64::from(k)).collect();
+    let sweep = limits::ratio_sweep_branch(&m, 8.0, Turn::Right, &ratios);
+    let l = m.vehicle.contact_length;
+    let (mut last_pivot, mut last_power) = (f64::NEG_INFINITY, 0.0);
+    let mut last_ok = None;
+    let mut beyond = 0;
+    for (ratio, res) in &sweep.points {
+        match res {
+            Ok(st) => {
+                assert_eq!(beyond, 0, "a converged point after the end of the branch");
+                let sol = &st.solution;
+                let x_i = sol.centres.expect("a turn").hull[0];
+                let power = sol.power_total();
+                eprintln!(
+                    "ratio {ratio:.2}: R {:.3} m, X_I {x_i:.3} m, PT {:.1} kW",
+                    sol.radius().unwrap_or(f64::NAN),
+                    power / 1e3
+                );
+                assert!(x_i > last_pivot, "ratio {ratio}: the pivot moved back");
+                assert!(power > last_power, "ratio {ratio}: the power fell");
+                assert!(x_i.abs() <= 2.0 * l, "ratio {ratio}: pivot {x_i} m");
+                let bound = 2.0 * sol.tracks[0].speed.abs().max(sol.tracks[1].speed.abs()) + 1.0;
+                assert!(sol.speed() <= bound);
+                assert!(sol.warnings.iter().all(|w| w.code() != "off-branch"));
+                (last_pivot, last_power) = (x_i, power);
+                last_ok = Some(*ratio);
+            }
+            Err(SteadyError::BeyondBranch(b)) => {
+                beyond += 1;
+                assert!(b.fold, "the branch ends at a fold");
+            }
+            Err(e) => panic!("ratio {ratio}: {e}"),
+        }
+    }
+    let end = sweep.end.expect("the sweep ends at the spin-out fold");
+    let last_ok = last_ok.expect("some ratios have a steady turn");
+    eprintln!("branch ends at ratio {} ({beyond} beyond)", end.parameter);
+    assert!(beyond > 0, "the sweep reaches beyond the fold");
+    assert!(end.fold && end.parameter > last_ok && end.parameter < last_ok + 0.1 + 1e-9);
+    assert!(end.state.converged, "residual {}", end.state.residual);
+    let x_end = end.state.solution.centres.expect("a turn").hull[0];
+    assert!(x_end > last_pivot && end.state.solution.power_total() > last_power);
+    // Just below the fold a steady turn exists near the fold state; just above it Newton
+    // from the fold state finds none nearby.
+    let at = |ratio: f64| SteadyDrive::Ratio {
+        ratio,
+        speed: 8.0,
+        turn: Turn::Right,
+    };
+    let z = steady::unknowns_from(&m, &at(end.parameter), &end.state.solution);
+    let below = steady::solve_near(&m, &at(end.parameter - 1e-3), z, 30);
+    assert!(below.is_some(), "a steady turn just below the fold");
+    let above = steady::solve_near(&m, &at(end.parameter + 2e-3), z, 30);
+    let near = above.is_some_and(|st| {
+        let z2 = steady::unknowns_from(&m, &at(end.parameter + 2e-3), &st.solution);
+        z.iter().zip(z2).all(|(a, b)| (a - b).abs() < 0.1)
+    });
+    assert!(!near, "no steady turn just beyond the fold, near it");
+}
+
+/// The 83 ft search at 145 kW met spin-out with failing solves (about 100 ms of fallback
+/// homotopies); it follows the branch now and stays cheap.
+#[test]
+fn speed_limit_at_83_ft_is_cheap_and_unchanged() {
+    let m = model();
+    let l = limit(&m, 83.0, 145e3);
+    eprintln!(
+        "83 ft: {:.3} ft/s by {:?} ({:?}), {} solves",
+        l.speed / FT,
+        l.governing,
+        l.tripped,
+        l.solves
+    );
+    // README table (before the continuation): 14.15 m/s, power.
+    assert_eq!(l.governing, Criterion::Power);
+    assert!((l.speed - 14.15).abs() < 0.01, "{} m/s", l.speed);
+    assert!(l.solves < 150, "{} solves", l.solves);
 }

@@ -116,6 +116,7 @@ fn rigid_plastic_closed_forms() {
         accel: (0.0, 0.0),
         psi: 0.0,
         tension: [0.0; 2],
+        slip: None,
     };
     let res = forces::evaluate(&m, &inp, None);
     let x_i = -v_y / r;
@@ -162,6 +163,7 @@ fn rigid_plastic_closed_forms() {
         accel: (0.0, 0.0),
         psi: 0.0,
         tension: [0.0; 2],
+        slip: None,
     };
     let res = forces::evaluate(&m, &inp, None);
     let lateral_moment: f64 = res.tracks.iter().map(|t| t.moment + 0.0).sum::<f64>()
@@ -309,6 +311,7 @@ fn quadrature_converges() {
             accel: (s.acceleration[0], s.acceleration[1]),
             psi: 0.0,
             tension: [s.tracks[0].tension, s.tracks[1].tension],
+            slip: None,
         };
         let f8 = forces::evaluate(&m, &inp, None);
         let f16 = forces::evaluate(&fine, &inp, None);

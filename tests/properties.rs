@@ -1,10 +1,12 @@
-//! Property tests over wide ranges of valid vehicles, soils and speeds: mirror symmetry,
-//! the power identity, no NaN or panic, continuity as a track speed passes through zero.
+//! Property tests over wide ranges of valid vehicles, soils and speeds: mirror symmetry
+//! and straight running at equal speeds under every tension rule, the validity flags of
+//! every converged state, the power identity, no NaN or panic, continuity as a track speed
+//! passes through zero.
 
 use proptest::prelude::*;
 use tracksteer::model::forces::{self, Inputs};
 use tracksteer::model::steady::{self, SteadyDrive};
-use tracksteer::model::{Ground, Model, Options, Soil, TensionRule, Vehicle};
+use tracksteer::model::{Ground, Model, Options, Soil, Solution, TensionRule, Vehicle};
 use tracksteer::units::{DEG, PSI};
 
 fn vehicle() -> impl Strategy<Value = Vehicle> {
@@ -74,8 +76,109 @@ fn model(v: Vehicle, s: Soil, rule: TensionRule) -> Model {
     .expect("valid by construction")
 }
 
+/// The validity flags of a state against the conditions computed here from the state's
+/// own numbers (not through `model::validity`): power against the available, the hull ICR
+/// `X_I = C_X - v_y / r` against `L/2`, the least normal stress of the nodes, the CG speed
+/// against `2 max |V_j| + 1 m/s`.
+fn check_flags(m: &Model, sol: &Solution) -> Result<(), TestCaseError> {
+    let has = |code: &str| sol.warnings.iter().any(|w| w.code() == code);
+    let power = sol.tracks[0].power + sol.tracks[1].power;
+    prop_assert_eq!(
+        has("power-over-available"),
+        power > m.vehicle.sprocket_power,
+        "power {} W against {} W",
+        power,
+        m.vehicle.sprocket_power
+    );
+    let r = sol.yaw_rate;
+    let beyond = r.abs() >= 1e-9
+        && (m.vehicle.cg_offset - sol.velocity[1] / r).abs() > 0.5 * m.vehicle.contact_length;
+    prop_assert_eq!(
+        has("pivot-beyond-contact"),
+        beyond,
+        "pivot of {:?}",
+        sol.centres
+    );
+    // Least normal stress without the relief: A5 is linear in x, least at an end.
+    let (g, l) = (m.options.gravity, m.vehicle.contact_length);
+    let least = [1.0, -1.0]
+        .iter()
+        .flat_map(|&side| {
+            [-0.5, 0.5].map(|x| {
+                let q0 = m.vehicle.weight / (m.vehicle.track_width * l);
+                q0 * (0.5 + 6.0 * x * m.vehicle.cg_offset / l
+                    - side * (m.vehicle.cg_height / m.vehicle.tread) * sol.acceleration[1] / g
+                    - 6.0 * (m.vehicle.cg_height / l) * x * sol.acceleration[0] / g)
+            })
+        })
+        .fold(f64::INFINITY, f64::min);
+    let flagged = has("lift-off");
+    prop_assert!(
+        flagged == (least < 0.0) || least.abs() < 1e-9 * m.vehicle.weight,
+        "lift-off flag {} with least base stress {} Pa",
+        flagged,
+        least
+    );
+    let v = sol.velocity[0].hypot(sol.velocity[1]);
+    let bound = 2.0 * sol.tracks[0].speed.abs().max(sol.tracks[1].speed.abs()) + 1.0;
+    prop_assert_eq!(
+        has("cg-faster-than-tracks"),
+        v > bound,
+        "CG speed {} against {}",
+        v,
+        bound
+    );
+    Ok(())
+}
+
+/// Checks straight running: `r = 0`, `v_y = 0`, equal slips.
+fn check_straight(sol: &Solution, what: &str) -> Result<(), TestCaseError> {
+    prop_assert!(
+        sol.yaw_rate.abs() < 1e-12,
+        "{}: yaw rate {}",
+        what,
+        sol.yaw_rate
+    );
+    prop_assert!(
+        sol.velocity[1].abs() < 1e-12,
+        "{}: v_y {}",
+        what,
+        sol.velocity[1]
+    );
+    let (a, b) = (sol.tracks[0].slip_long, sol.tracks[1].slip_long);
+    prop_assert!(
+        (a - b).abs() <= 1e-12 * a.abs().max(1e-9),
+        "{}: slips {} {}",
+        what,
+        a,
+        b
+    );
+    // The CG moves with the tracks, less the (small) slip.
+    let v = sol.tracks[0].speed;
+    prop_assert!((sol.velocity[0] - (v - a)).abs() < 1e-9 * v.abs().max(1.0));
+    prop_assert!(
+        sol.velocity[0].abs() <= 2.0 * v.abs() + 1.0,
+        "{}: v_x {} at V {}",
+        what,
+        sol.velocity[0],
+        v
+    );
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    /// Equal track speeds on level ground run straight under every tension rule (the
+    /// paper's rule: on a tie both tracks take the outer track's form, MODEL.md section 4).
+    #[test]
+    fn equal_speeds_run_straight(v in vehicle(), s in soil(), rule in rule(), speed in -10.0..10.0f64) {
+        let m = model(v, s, rule);
+        let st = steady::solve(&m, &SteadyDrive::Tracks { left: speed, right: speed }, None);
+        let st = st.map_err(|e| TestCaseError::fail(format!("{rule} at {speed} m/s: {e}")))?;
+        check_straight(&st.solution, &format!("{rule} at {speed} m/s"))?;
+        check_flags(&m, &st.solution)?;
+    }
 
     /// Swapping the track speeds mirrors the motion (the paper's rule treats outer and inner
     /// differently but mirrors with them); every result is finite.
@@ -94,6 +197,7 @@ proptest! {
                 prop_assert!((p.velocity[1] + q.velocity[1]).abs() < 1e-6 * sc);
                 prop_assert!((p.yaw_rate + q.yaw_rate).abs() < 1e-6 * sc);
                 for sol in [&p, &q] {
+                    check_flags(&m, sol)?;
                     let res = tracksteer::model::power::identity_residual(&m, sol);
                     let scale = sol.tracks.iter().map(|t| t.sprocket_power.abs() + t.power.abs()).sum::<f64>().max(1.0);
                     prop_assert!(res.abs() < 1e-6 * scale, "power identity {} of {}", res, scale);
@@ -104,6 +208,10 @@ proptest! {
                         prop_assert_eq!(faster_left, sol.yaw_rate < 0.0);
                     }
                 }
+            }
+            (one, two) if one.is_ok() != two.is_ok() => {
+                prop_assert!(false, "a mirror pair where one side converges and the other not: {:?} / {:?}",
+                    one.map(|s| s.solution.velocity), two.map(|s| s.solution.velocity));
             }
             (Err(e), _) | (_, Err(e)) => {
                 // Allowed (no steady state for an extreme turn), but never NaN.
@@ -123,7 +231,7 @@ proptest! {
                                           other in -6.0..6.0f64, t in (-3e4..3e4f64, -3e4..3e4f64)) {
         let m = model(v, s, rule);
         let eval = |right: f64| {
-            let inp = Inputs { speed: [other, right], v_x: vx, v_y: vy, r, accel: (-r * vy, r * vx), psi: 0.0, tension: [t.0, t.1] };
+            let inp = Inputs { speed: [other, right], v_x: vx, v_y: vy, r, accel: (-r * vy, r * vx), psi: 0.0, tension: [t.0, t.1], slip: None };
             forces::evaluate(&m, &inp, None)
         };
         let (minus, zero, plus) = (eval(-1e-9), eval(0.0), eval(1e-9));
@@ -161,5 +269,112 @@ fn steady_continuous_through_locked_track() {
             b.yaw_rate
         );
         assert!((s.velocity[0] - b.velocity[0]).abs() < 1e-4 * b.velocity[0].abs());
+    }
+}
+
+/// The model of the default scene with `--set` overrides.
+fn scene_model(overrides: &[&str]) -> Model {
+    let sets: Vec<String> = overrides.iter().map(|s| (*s).to_owned()).collect();
+    tracksteer::scene::Scene::load(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/m113_redwood_7b.toml"),
+        &sets,
+    )
+    .and_then(|s| s.compile())
+    .expect("valid scene")
+    .model
+}
+
+/// Issue 16's reproducers: a heavy vehicle on a very soft soil at equal track speeds
+/// converged to `v_x = -175.9 m/s` under the belt rule; under the paper rule equal speeds of
+/// -0.884 m/s turned by themselves (yaw rate 0.156 rad/s). Both run straight now. At
+/// 9.3 m/s the soil's strength over the contact (about 22 kN) barely exceeds the rolling
+/// resistance (19 kN), so the only steady state has the tracks spinning at about 185 m/s of
+/// slip and the hull going backwards: it is flagged as no ordinary state (CG faster than
+/// the tracks can drive, off the branch), never shown as a plain answer.
+#[test]
+fn issue_16_equal_speed_reproducers_run_straight() {
+    let base = [
+        "vehicle.weight=235897.326",
+        "vehicle.contact_length=1.6941",
+        "vehicle.track_width=0.82357",
+        "vehicle.tread=3.41324",
+        "vehicle.road_wheel_spacing=0.24627",
+        "vehicle.cg_height=1.00197",
+        "soil.a=7979.11",
+        "soil.m=3439.55",
+        "soil.n=1.77664e-05",
+        "soil.c_d=0",
+        "soil.lambda=1140.3",
+        "soil.g=226891.4",
+    ];
+    for (rule, speed) in [
+        ("belt", 9.3),
+        ("paper", 9.3),
+        ("off", 9.3),
+        ("paper", -0.884),
+        ("belt", -0.884),
+    ] {
+        let tension = format!("solver.tension={rule}");
+        let mut sets: Vec<&str> = base.to_vec();
+        sets.push(&tension);
+        let m = scene_model(&sets);
+        let st = steady::solve(
+            &m,
+            &SteadyDrive::Tracks {
+                left: speed,
+                right: speed,
+            },
+            None,
+        )
+        .unwrap_or_else(|e| panic!("{rule} at {speed} m/s: {e}"));
+        let sol = &st.solution;
+        assert!(
+            sol.yaw_rate.abs() < 1e-12,
+            "{rule}: yaw rate {}",
+            sol.yaw_rate
+        );
+        assert!(
+            sol.velocity[1].abs() < 1e-12,
+            "{rule}: v_y {}",
+            sol.velocity[1]
+        );
+        let codes: Vec<&str> = sol.warnings.iter().map(|w| w.code()).collect();
+        let ordinary = (sol.velocity[0] - speed).abs() < 0.05 * speed.abs();
+        let too_fast = sol.speed() > 2.0 * speed.abs() + 1.0;
+        eprintln!("{rule} at {speed}: v_x {} {codes:?}", sol.velocity[0]);
+        assert!(
+            ordinary || too_fast,
+            "{rule} at {speed}: v_x = {}",
+            sol.velocity[0]
+        );
+        assert_eq!(too_fast, codes.contains(&"cg-faster-than-tracks"));
+        assert_eq!(too_fast, codes.contains(&"off-branch"));
+    }
+}
+
+/// Mirror pairs of the paper rule on the default vehicle, where one side used to converge
+/// after thousands of iterations to a spurious state: each pair mirrors to rounding.
+#[test]
+fn paper_rule_mirror_pairs_mirror() {
+    let m = scene_model(&["solver.tension=paper"]);
+    for (a, b) in [
+        (5.0, 4.0),
+        (3.0, -1.0),
+        (9.0, 8.99),
+        (-2.0, -3.0),
+        (0.5, 0.0),
+    ] {
+        let p = steady::solve(&m, &SteadyDrive::Tracks { left: a, right: b }, None)
+            .expect("converges")
+            .solution;
+        let q = steady::solve(&m, &SteadyDrive::Tracks { left: b, right: a }, None)
+            .expect("converges")
+            .solution;
+        assert!((p.velocity[0] - q.velocity[0]).abs() < 1e-9, "{a},{b}");
+        assert!((p.velocity[1] + q.velocity[1]).abs() < 1e-9, "{a},{b}");
+        assert!((p.yaw_rate + q.yaw_rate).abs() < 1e-9, "{a},{b}");
+        assert!((p.tracks[0].tension - q.tracks[1].tension).abs() < 1e-6 * m.vehicle.weight);
+        // A right turn for the faster left track.
+        assert!(p.yaw_rate < 0.0, "{a},{b}: yaw rate {}", p.yaw_rate);
     }
 }

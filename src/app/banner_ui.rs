@@ -23,6 +23,15 @@ pub fn banner_ui(ui: &mut egui::Ui, app: &mut App) {
     if let Some(t) = not_converged_text(app) {
         ui.colored_label(egui::Color32::from_rgb(230, 60, 40), t);
     }
+    // The model's validity flags of the state shown (model::validity), one line.
+    let flags = &app.sim.solution.warnings;
+    if !flags.is_empty() {
+        let text: Vec<String> = flags.iter().map(ToString::to_string).collect();
+        ui.colored_label(
+            egui::Color32::from_rgb(230, 60, 40),
+            format!("not an ordinary turn: {}", text.join("; ")),
+        );
+    }
     if app.sim.warnings.is_empty() {
         return;
     }

@@ -166,6 +166,7 @@ fn row_csv(model: &Model, power: f64, row: &Row) -> Value {
             "power_total",
             "lateral_accel_g",
             "pivot_offset",
+            "warnings",
         ] {
             let x = state
                 .as_ref()
@@ -186,6 +187,16 @@ fn row_csv(model: &Model, power: f64, row: &Row) -> Value {
         }
     }
     v
+}
+
+/// The warning codes of a state, `  [a, b]`, or nothing.
+fn warning_codes(sol: &tracksteer::model::Solution) -> String {
+    if sol.warnings.is_empty() {
+        String::new()
+    } else {
+        let codes: Vec<&str> = sol.warnings.iter().map(|w| w.code()).collect();
+        format!("  [{}]", codes.join(", "))
+    }
 }
 
 fn table(model: &Model, power: f64, rows: &[Row], sys: System) -> String {
@@ -234,10 +245,10 @@ fn table(model: &Model, power: f64, rows: &[Row], sys: System) -> String {
                         also.join(", ")
                     },
                     if l.state.converged {
-                        ""
+                        String::new()
                     } else {
-                        "  (NOT CONVERGED)"
-                    },
+                        "  (NOT CONVERGED)".to_owned()
+                    } + &warning_codes(sol),
                 ));
             }
             Err(e) => {
@@ -253,8 +264,19 @@ fn table(model: &Model, power: f64, rows: &[Row], sys: System) -> String {
 }
 
 pub fn run(a: &Args) -> Result<Outcome> {
-    let (scene, c) = a.common.load()?;
+    let (scene, mut c) = a.common.load()?;
     let opts = options(a)?;
+    if let Some(p) = opts.power {
+        // The states' power flag compares with the power of the search.
+        let vehicle = tracksteer::model::Vehicle {
+            sprocket_power: p,
+            ..c.model.vehicle.clone()
+        };
+        c.model = c
+            .model
+            .with_vehicle(vehicle)
+            .map_err(|e| anyhow::anyhow!("--power: {e}"))?;
+    }
     let scene_drive = c.drive.steady().copied();
     let turn = match (&a.turn, scene_drive) {
         (Some(t), _) => args::turn(t)?,

@@ -2,7 +2,7 @@
 
 use serde_json::{Map, Value, json};
 use tracksteer::model::steady::Steady;
-use tracksteer::model::{LEFT, Model, RIGHT, Solution, TrackSolution};
+use tracksteer::model::{LEFT, Model, RIGHT, Solution, TrackSolution, Warning};
 use tracksteer::units::{Dimension, System, tidy_number};
 
 /// A number for JSON: `null` when not finite (never NaN).
@@ -35,6 +35,7 @@ fn track_json(t: &TrackSolution) -> Value {
         "lateral_force": num(t.lateral_force),
         "normal_load": num(t.normal_load),
         "min_pressure": num(t.min_normal_stress),
+        "min_base_pressure": num(t.min_base_stress),
         "rolling_resistance": num(t.rolling_resistance),
         "dissipation": num(t.dissipation),
         "power": num(t.power),
@@ -78,7 +79,35 @@ pub fn solution_json(model: &Model, sol: &Solution) -> Map<String, Value> {
         "tracks",
         json!({ "left": track_json(&sol.tracks[LEFT]), "right": track_json(&sol.tracks[RIGHT]) }),
     );
+    put("warnings", warnings_json(&sol.warnings));
     m
+}
+
+/// The warnings of a state as JSON: `[{code, track, value, limit, message}]` (SI).
+pub fn warnings_json(warnings: &[Warning]) -> Value {
+    Value::Array(
+        warnings
+            .iter()
+            .map(|w| {
+                let (value, limit) = w.value_and_limit().unzip();
+                json!({
+                    "code": w.code(),
+                    "track": w.track().map(|t| if t == LEFT { "left" } else { "right" }),
+                    "value": opt(value),
+                    "limit": opt(limit),
+                    "message": w.to_string(),
+                })
+            })
+            .collect(),
+    )
+}
+
+/// The warnings of a state, one indented line each (empty when none).
+pub fn warnings_text(warnings: &[Warning]) -> String {
+    warnings
+        .iter()
+        .map(|w| format!("  WARNING {}: {w}\n", w.code()))
+        .collect()
 }
 
 /// A steady state as JSON: convergence first, then [`solution_json`].
@@ -105,6 +134,21 @@ pub fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
             }
         }
         Value::Null => out.push((prefix.to_owned(), String::new())),
+        // Lists (the warnings) in one cell: their codes, space-separated.
+        Value::Array(items) => {
+            let words: Vec<String> = items
+                .iter()
+                .map(|i| match i {
+                    Value::String(s) => s.clone(),
+                    Value::Object(o) => o
+                        .get("code")
+                        .and_then(Value::as_str)
+                        .map_or_else(|| i.to_string(), str::to_owned),
+                    other => other.to_string(),
+                })
+                .collect();
+            out.push((prefix.to_owned(), csv_cell(&words.join(" "))));
+        }
         Value::String(s) => out.push((prefix.to_owned(), csv_cell(s))),
         other => out.push((prefix.to_owned(), other.to_string())),
     }
@@ -260,17 +304,30 @@ pub fn solution_table(model: &Model, sol: &Solution, sys: System) -> String {
         show(model.vehicle.sprocket_power, D::Power, sys),
     );
     line("slip dissipation", show(sol.dissipation(), D::Power, sys));
+    line(
+        "warnings",
+        if sol.warnings.is_empty() {
+            "none".into()
+        } else {
+            sol.warnings
+                .iter()
+                .map(Warning::code)
+                .collect::<Vec<_>>()
+                .join(", ")
+        },
+    );
     s.push('\n');
     s.push_str(&format!(
         "  {:<22} {:>14} {:>14}\n",
         "track", "left", "right"
     ));
-    let rows: [TrackRow; 7] = [
+    let rows: [TrackRow; 8] = [
         ("speed", |t| t.speed, D::Speed),
         ("slip (long.)", |t| t.slip_long, D::Speed),
         ("tension", |t| t.tension, D::Force),
         ("normal load", |t| t.normal_load, D::Force),
         ("min pressure", |t| t.min_normal_stress, D::Pressure),
+        ("min, no relief", |t| t.min_base_stress, D::Pressure),
         ("power", |t| t.power, D::Power),
         ("sprocket power", |t| t.sprocket_power, D::Power),
     ];

@@ -50,7 +50,20 @@ pub fn run(a: &Args) -> Result<Outcome> {
         .validate()?;
     }
     // A steady solve takes milliseconds: no progress bar is needed here.
-    let results = limits::ratio_sweep(&c.model, speed, turn, &ratios);
+    let sweep = limits::ratio_sweep_branch(&c.model, speed, turn, &ratios);
+    let results = &sweep.points;
+    let end_json = sweep.end.as_ref().map_or(Value::Null, |e| {
+        json!({
+            "ratio": output::num(e.parameter),
+            "fold": e.fold,
+            "reason": if e.fold {
+                "the steady turn ceases to exist (the branch folds back): spin-out"
+            } else {
+                "the branch could not be followed further"
+            },
+            "state": Value::Object(output::steady_json(&c.model, &e.state)),
+        })
+    });
     let rows: Vec<Value> = results
         .iter()
         .map(|(ratio, res)| {
@@ -59,12 +72,15 @@ pub fn run(a: &Args) -> Result<Outcome> {
             let st = match res {
                 Ok(st) => Some(st),
                 Err(SteadyError::NotConverged(n)) => Some(n.best.as_ref()),
-                Err(SteadyError::Drive(_)) => None,
+                Err(SteadyError::Drive(_) | SteadyError::BeyondBranch(_)) => None,
             };
             if let Some(st) = st {
                 m.extend(output::steady_json(&c.model, st));
             } else {
                 m.insert("converged".into(), json!(false));
+            }
+            if let Err(e @ SteadyError::BeyondBranch(_)) = res {
+                m.insert("error".into(), json!(e.to_string()));
             }
             Value::Object(m)
         })
@@ -72,7 +88,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
     let all_ok = results.iter().all(|(_, r)| r.is_ok());
     match a.common.format() {
         Format::Json => {
-            let out = json!({"scene": scene.spec.name, "speed": speed, "turn": turn.as_str(), "points": rows});
+            let out = json!({"scene": scene.spec.name, "speed": speed, "turn": turn.as_str(), "points": rows, "end": end_json});
             outln!("{}", serde_json::to_string_pretty(&out)?);
         }
         Format::Csv => {
@@ -86,6 +102,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 "pivot_offset",
                 "lateral_accel_g",
                 "power_total",
+                "warnings",
             ];
             let flat: Vec<Value> = rows
                 .iter()
@@ -125,11 +142,25 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 "PT",
                 "lat g"
             );
-            for (ratio, res) in &results {
+            for (ratio, res) in results {
                 let (st, flag) = match res {
-                    Ok(st) => (Some(st), ""),
-                    Err(SteadyError::NotConverged(n)) => (Some(n.best.as_ref()), "NOT CONVERGED"),
-                    Err(SteadyError::Drive(_)) => (None, "out of range"),
+                    Ok(st) => (Some(st), String::new()),
+                    Err(SteadyError::NotConverged(n)) => {
+                        (Some(n.best.as_ref()), "NOT CONVERGED".to_owned())
+                    }
+                    Err(SteadyError::Drive(_)) => (None, "out of range".to_owned()),
+                    Err(SteadyError::BeyondBranch(_)) => (
+                        None,
+                        "beyond the end of the branch: no steady turn".to_owned(),
+                    ),
+                };
+                let flag = match st {
+                    Some(st) if !st.solution.warnings.is_empty() => {
+                        let codes: Vec<&str> =
+                            st.solution.warnings.iter().map(|w| w.code()).collect();
+                        format!("{flag} [{}]", codes.join(", "))
+                    }
+                    _ => flag,
                 };
                 let Some(st) = st else {
                     outln!("{:>8} {flag}", sig(*ratio));
@@ -145,6 +176,21 @@ pub fn run(a: &Args) -> Result<Outcome> {
                     show(sol.tracks[1 - o].speed, D::Speed, sys),
                     show(sol.power_total(), D::Power, sys),
                     sig(sol.lateral_accel_g(c.model.options.gravity)),
+                );
+            }
+            if let Some(e) = &sweep.end {
+                let sol = &e.state.solution;
+                outln!();
+                outln!(
+                    "the branch ends at ratio {} ({}), radius {}, PT {}",
+                    sig(e.parameter),
+                    if e.fold {
+                        "a fold: the steady turn ceases to exist, spin-out"
+                    } else {
+                        "the branch could not be followed further"
+                    },
+                    sol.radius().map_or("-".into(), |r| show(r, D::Length, sys)),
+                    show(sol.power_total(), D::Power, sys),
                 );
             }
         }

@@ -117,6 +117,21 @@ fn summary_table(s: &Summary, last: Option<&Solution>, sys: System) -> String {
     out
 }
 
+/// How many samples carry each warning code, one line each (nothing when none does).
+fn warning_counts(samples: &[Solution]) -> String {
+    let mut counts: Vec<(&'static str, usize)> = Vec::new();
+    for w in samples.iter().flat_map(|s| &s.warnings) {
+        match counts.iter_mut().find(|(c, _)| *c == w.code()) {
+            Some((_, n)) => *n += 1,
+            None => counts.push((w.code(), 1)),
+        }
+    }
+    counts
+        .iter()
+        .map(|(c, n)| format!("  WARNING {c} in {n} of {} samples\n", samples.len()))
+        .collect()
+}
+
 pub fn run(a: &Args) -> Result<Outcome> {
     let (scene, c) = a.common.load()?;
     let duration = match &a.duration {
@@ -194,6 +209,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
             }
             outln!();
             out!("{}", summary_table(&summary, samples.last(), sys));
+            out!("{}", warning_counts(&samples));
         }
     }
     Ok(if completed {

@@ -166,7 +166,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
     let (st, outcome) = match steady::solve(&c.model, &d, None) {
         Ok(st) => (st, Outcome::Done),
         Err(SteadyError::NotConverged(n)) => (*n.best, Outcome::NotConverged),
-        Err(e @ SteadyError::Drive(_)) => return Err(e.into()),
+        Err(e @ (SteadyError::Drive(_) | SteadyError::BeyondBranch(_))) => return Err(e.into()),
     };
     match a.common.format() {
         Format::Json => {
@@ -191,6 +191,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
             out!("{}", output::steady_header(&st));
             outln!();
             out!("{}", output::solution_table(&c.model, &st.solution, sys));
+            out!("{}", output::warnings_text(&st.solution.warnings));
         }
     }
     Ok(outcome)

@@ -41,6 +41,11 @@ pub struct Inputs<T> {
     pub psi: T,
     /// Track tensions `T_j` assumed for the relief, `[left, right]`, N.
     pub tension: [T; 2],
+    /// The longitudinal slips `w_x,j` (A37), m/s, when the caller has them more accurately
+    /// than `V_j - v_x + r s_j B/2` gives them (the steady solver's unknowns are the slips;
+    /// recomputing them loses `eps V` to rounding, which the saturated shear law amplifies
+    /// by `tau_M D L / w_eps`); `None` computes them from (A37).
+    pub slip: Option<[T; 2]>,
 }
 
 /// The stress resultants of one track.
@@ -62,6 +67,9 @@ pub struct TrackForces<T> {
     pub slip_long: T,
     /// Least normal stress before clamping, Pa.
     pub min_normal_stress: f64,
+    /// Least normal stress from load transfer and slope alone (A5 without the tension
+    /// relief), Pa: negative where the track lifts off by load transfer.
+    pub min_base_stress: f64,
 }
 
 /// The resultants of both tracks and the net generalised forces on the hull.
@@ -112,18 +120,22 @@ pub fn evaluate<T: Real>(
     let f = (inp.accel.0 / opt.gravity, inp.accel.1 / opt.gravity);
     let beta = veh.road_wheel_spacing / l;
 
-    let slip =
-        [0, 1].map(|j| super::slip::slip_long(inp.speed[j], inp.v_x, inp.r, SIDE[j], veh.tread));
+    let slip = inp.slip.unwrap_or_else(|| {
+        [0, 1].map(|j| super::slip::slip_long(inp.speed[j], inp.v_x, inp.r, SIDE[j], veh.tread))
+    });
 
     // Tension relief (A10–A24).
     let outer = outer_track(inp.r.re(), [inp.speed[0].re(), inp.speed[1].re()]);
     let inner_nonneg = slip[1 - outer].re() >= 0.0;
+    // A tie of the paper's rule: straight running at equal track speeds.
+    let tie = inp.r.re().abs() <= super::slip::STRAIGHT_YAW_RATE
+        && inp.speed[0].re() == inp.speed[1].re();
     let loads = tension::end_loads(
         opt.tension,
         inp.tension,
         veh.approach_angle.sin(),
         veh.departure_angle.sin(),
-        outer == super::LEFT,
+        (!tie).then_some(outer == super::LEFT),
         inner_nonneg,
     );
     let a_coef = tension::shared_slope(&loads, beta);
@@ -145,12 +157,14 @@ pub fn evaluate<T: Real>(
         rolling: T::cst(0.0),
         slip_long: T::cst(0.0),
         min_normal_stress: f64::INFINITY,
+        min_base_stress: f64::INFINITY,
     });
 
     for j in 0..2 {
         let side = SIDE[j];
         let base = normal::base_stress(q0, cos_eta, h, b, c_x, side, gravity, f);
         let rel = tension::relief(loads[j], a_coef, beta, q);
+        out[j].min_base_stress = base.c0.re() - 0.5 * base.c1.re().abs();
         let pieces: [Linear<T>; 3] = [0, 1, 2].map(|k| Linear {
             c0: base.c0 + rel[k].c0,
             c1: base.c1 + rel[k].c1,
@@ -330,7 +344,8 @@ pub fn evaluate<T: Real>(
 
 /// Evaluates the model at `inp` (values only) and collects everything each stage computed.
 ///
-/// `time`, `pose` (`x, y, psi`) and `yaw_accel` are carried into the solution as given.
+/// `time`, `pose` (`x, y, psi`) and `yaw_accel` are carried into the solution as given;
+/// its physical warnings are assessed here ([`super::validity::assess`]).
 #[must_use]
 pub fn solution(
     model: &Model,
@@ -354,6 +369,7 @@ pub fn solution(
             normal_load: t.normal_load,
             rolling_resistance: t.rolling,
             min_normal_stress: t.min_normal_stress,
+            min_base_stress: t.min_base_stress,
             dissipation: t.dissipation,
             power: power[j],
             sprocket_power: t.traction * inp.speed[j],
@@ -361,7 +377,7 @@ pub fn solution(
         }
     };
     let veh = &model.vehicle;
-    super::Solution {
+    let mut sol = super::Solution {
         time,
         velocity: [inp.v_x, inp.v_y],
         yaw_rate: inp.r,
@@ -378,5 +394,8 @@ pub fn solution(
             veh.cg_offset,
         ),
         tracks: [mk(0, nl), mk(1, nr)],
-    }
+        warnings: Vec::new(),
+    };
+    sol.warnings = super::validity::assess(model, &sol);
+    sol
 }

@@ -1,8 +1,11 @@
 //! Speed limits on a steady turn (report paragraph 14, Figures 107–112; MODEL.md section 9),
 //! and radius against steering ratio.
 //!
-//! The speed is raised along the turn, continuing the steady solution from step to step,
-//! until the first criterion trips; continuous criteria are then located by bisection.
+//! The speed is raised along the turn in steps, following one branch of steady states
+//! ([`super::branch`]: natural steps, pseudo-arclength continuation through folds), until
+//! the first criterion trips; continuous criteria are then located by secant-bisection,
+//! and spin-out is the fold where the branch turns back (no steady turn beyond it),
+//! located by the continuation.
 //!
 //! | criterion | rule | source |
 //! |---|---|---|
@@ -11,10 +14,11 @@
 //! | (b) pivot at front | hull ICR reaches the front edge, `X_I >= L/2` | paper |
 //! | (c) radius jump | same rule as (a) on the turning radius; only where the radius is an output (fixed steering ratio) | paper |
 //! | roll-over | the inner track's normal stress from load transfer alone (no tension relief) reaches zero | addition |
-//! | spin-out | no steady solution | addition |
+//! | spin-out | the branch of steady turns folds back: no steady turn on it beyond this speed | addition |
 
+use super::branch::{BranchEnd, Follower, Next};
 use super::normal;
-use super::steady::{self, Steady, SteadyDrive, SteadyError};
+use super::steady::{self, BeyondBranch, Steady, SteadyDrive, SteadyError};
 use super::{Model, Solution, Turn};
 
 /// A speed-limit criterion.
@@ -188,6 +192,26 @@ pub fn speed_limit_with(
     radius_is_output: bool,
     opts: &LimitOptions,
 ) -> Result<SpeedLimit, LimitError> {
+    speed_limit_observed(model, drive_at, radius_is_output, opts, |_, _| {})
+}
+
+/// [`speed_limit_with`], handing each state of the stepped sweep below the limit to
+/// `observe(speed, state)` as it is found (the first speed and every step the search
+/// accepts, in rising speed), so that a caller (the recorder) need not solve them again.
+///
+/// The sweep follows one branch ([`super::branch::Follower`]): natural steps of
+/// `speed_step`, pseudo-arclength continuation where a step fails or jumps; the fold where
+/// the steady turn ceases to exist is the spin-out limit, located to `resolution`.
+///
+/// # Errors
+/// As [`speed_limit_with`].
+pub fn speed_limit_observed(
+    model: &Model,
+    drive_at: impl Fn(f64) -> SteadyDrive,
+    radius_is_output: bool,
+    opts: &LimitOptions,
+    mut observe: impl FnMut(f64, &Steady),
+) -> Result<SpeedLimit, LimitError> {
     let ok = opts.start_speed > 0.0
         && opts.speed_step > 0.0
         && opts.max_speed > opts.start_speed
@@ -201,7 +225,6 @@ pub fn speed_limit_with(
         ));
     }
     let power = opts.power.unwrap_or(model.vehicle.sprocket_power);
-    let mut solves = 1;
     let first = steady::solve(model, &drive_at(opts.start_speed), None).map_err(|source| {
         LimitError::NoStart {
             speed: opts.start_speed,
@@ -220,43 +243,43 @@ pub fn speed_limit_with(
             governing: CONTINUOUS[k],
             state: prev,
             tripped: vec![(CONTINUOUS[k], v_prev)],
-            solves,
+            solves: 1,
         });
     }
+    observe(v_prev, &prev);
+    let mut follow = Follower::new(
+        model,
+        &drive_at,
+        v_prev,
+        &prev,
+        opts.speed_step,
+        opts.resolution,
+    );
+    let mut solves = 1;
     loop {
         let v = (v_prev + opts.speed_step).min(opts.max_speed);
-        solves += 1;
-        let next = match steady::solve(model, &drive_at(v), Some(&prev.solution)) {
-            Ok(s) => s,
-            Err(_) => {
-                // Spin-out: bisect on existence of a solution.
-                let (vs, st, n) =
-                    bisect_existence(model, &drive_at, v_prev, v, prev.clone(), opts.resolution);
-                solves += n;
-                // A continuous criterion may trip before the solution is lost.
+        let before = follow.solves;
+        let next = follow.to(v);
+        solves += follow.solves - before;
+        let next = match next {
+            Next::Reached(s) => s,
+            Next::Ended(end) => {
+                // Spin-out: the branch ends (at a fold) before v.
+                let (vs, st) = if end.parameter >= v_prev {
+                    (end.parameter, end.state)
+                } else {
+                    (v_prev, prev.clone())
+                };
                 let mut tripped = vec![(Criterion::SpinOut, vs, st.clone())];
-                let (more, n) = continuous_trips(
-                    model,
-                    &drive_at,
-                    power,
-                    &st.solution,
-                    (v_prev, vs),
-                    &prev,
-                    opts,
-                );
+                // A continuous criterion may trip before the branch ends.
+                let (more, n) =
+                    continuous_trips(model, &drive_at, power, (&prev, &st), (v_prev, vs), opts);
                 tripped.extend(more);
                 return Ok(conclude(tripped, solves + n));
             }
         };
-        let (mut tripped, n) = continuous_trips(
-            model,
-            &drive_at,
-            power,
-            &next.solution,
-            (v_prev, v),
-            &prev,
-            opts,
-        );
+        let (mut tripped, n) =
+            continuous_trips(model, &drive_at, power, (&prev, &next), (v_prev, v), opts);
         solves += n;
         // Rapid changes: slopes of the observed quantities against speed.
         let obs = observed(&next.solution);
@@ -283,6 +306,7 @@ pub fn speed_limit_with(
         if !tripped.is_empty() {
             return Ok(conclude(tripped, solves));
         }
+        observe(v, &next);
         slopes.push(slope);
         prev_obs = obs;
         prev = next;
@@ -299,32 +323,23 @@ pub fn speed_limit_with(
     }
 }
 
-/// The continuous criteria over their limit at `at`, each located by bisection in
-/// `bracket` starting from `start`; with the solves spent.
+/// The continuous criteria over their limit at the upper state of `states`, each located
+/// by secant-bisection in `bracket` (the speeds of the two states); with the solves spent.
 fn continuous_trips(
     model: &Model,
     drive_at: &impl Fn(f64) -> SteadyDrive,
     power: f64,
-    at: &Solution,
+    states: (&Steady, &Steady),
     bracket: (f64, f64),
-    start: &Steady,
     opts: &LimitOptions,
 ) -> (Vec<(Criterion, f64, Steady)>, usize) {
-    let mg = margins(model, power, at);
+    let mg = margins(model, power, &states.1.solution);
     let mut out = Vec::new();
     let mut solves = 0;
     for k in 0..3 {
         if mg[k] < 0.0 {
-            let (vc, st, n) = bisect_margin(
-                model,
-                drive_at,
-                power,
-                k,
-                bracket.0,
-                bracket.1,
-                start,
-                opts.resolution,
-            );
+            let (vc, st, n) =
+                bisect_margin(model, drive_at, power, k, bracket, states, opts.resolution);
             solves += n;
             out.push((CONTINUOUS[k], vc, st));
         }
@@ -352,22 +367,26 @@ fn observed(sol: &Solution) -> [f64; 3] {
     [w[0], w[1], sol.radius().unwrap_or(0.0)]
 }
 
-#[allow(clippy::too_many_arguments)]
+/// Secant-bisection on margin `k` between two states of the branch (margin positive at
+/// the lower, negative at the upper), each solve started from the unknowns interpolated
+/// between the states that bracket it. The highest admissible speed, its state and the
+/// solves spent.
 fn bisect_margin(
     model: &Model,
     drive_at: &impl Fn(f64) -> SteadyDrive,
     power: f64,
     k: usize,
-    mut lo: f64,
-    mut hi: f64,
-    start: &Steady,
+    (mut lo, mut hi): (f64, f64),
+    (start, end): (&Steady, &Steady),
     resolution: f64,
 ) -> (f64, Steady, usize) {
+    let z_of = |v: f64, st: &Steady| steady::unknowns_from(model, &drive_at(v), &st.solution);
     let mut best = start.clone();
+    let mut z_lo = z_of(lo, start);
+    let mut z_hi = z_of(hi, end);
     let mut n = 0;
-    // Secant-bisection on the margin (positive at lo, negative at hi).
     let mut m_lo = margins(model, power, &start.solution)[k];
-    let mut m_hi = f64::NAN;
+    let mut m_hi = margins(model, power, &end.solution)[k];
     while hi - lo > resolution && n < 60 {
         let mid = if m_hi.is_finite() && m_lo > 0.0 && m_hi < 0.0 {
             let s = lo + (hi - lo) * m_lo / (m_lo - m_hi);
@@ -376,43 +395,27 @@ fn bisect_margin(
             0.5 * (lo + hi)
         };
         n += 1;
-        match steady::solve(model, &drive_at(mid), Some(&best.solution)) {
-            Ok(s) => {
+        let t = (mid - lo) / (hi - lo);
+        let z0: [f64; 5] = std::array::from_fn(|i| z_lo[i] + t * (z_hi[i] - z_lo[i]));
+        let drive = drive_at(mid);
+        let found = steady::solve_near(model, &drive, z0, 20)
+            .or_else(|| steady::solve(model, &drive, Some(&best.solution)).ok());
+        match found {
+            Some(s) => {
                 let m = margins(model, power, &s.solution)[k];
+                let z = z_of(mid, &s);
                 if m >= 0.0 {
                     lo = mid;
                     m_lo = m;
+                    z_lo = z;
                     best = s;
                 } else {
                     hi = mid;
                     m_hi = m;
+                    z_hi = z;
                 }
             }
-            Err(_) => hi = mid,
-        }
-    }
-    (lo, best, n)
-}
-
-fn bisect_existence(
-    model: &Model,
-    drive_at: &impl Fn(f64) -> SteadyDrive,
-    mut lo: f64,
-    mut hi: f64,
-    start: Steady,
-    resolution: f64,
-) -> (f64, Steady, usize) {
-    let mut best = start;
-    let mut n = 0;
-    while hi - lo > resolution.max(1e-3) && n < 40 {
-        let mid = 0.5 * (lo + hi);
-        n += 1;
-        match steady::solve(model, &drive_at(mid), Some(&best.solution)) {
-            Ok(s) => {
-                lo = mid;
-                best = s;
-            }
-            Err(_) => hi = mid,
+            None => hi = mid,
         }
     }
     (lo, best, n)
@@ -473,8 +476,91 @@ pub fn speed_limit_at_ratio(
     )
 }
 
-/// Radius against steering ratio at a speed (Figure 107): one steady solve per ratio,
-/// continuing from the previous one.
+/// Radius against steering ratio at a speed (Figure 107) on one branch.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RatioSweep {
+    /// Each requested ratio (in the order given) with its steady state, or why there is
+    /// none (a ratio beyond the end of the branch: [`SteadyError::BeyondBranch`]).
+    pub points: Vec<(f64, Result<Steady, SteadyError>)>,
+    /// Where the branch ends, if it ends before the largest ratio requested: the fold of
+    /// the ratio (spin-out), with its state.
+    pub end: Option<BranchEnd>,
+}
+
+/// Radius against steering ratio at a speed (Figure 107): the ratios in rising order on one
+/// branch of steady turns, started from the kinematic guess at the smallest ratio and
+/// followed by [`super::branch::Follower`] (natural steps, pseudo-arclength through folds);
+/// ratios beyond the fold where the branch ends have no steady turn on this branch.
+#[must_use]
+pub fn ratio_sweep_branch(model: &Model, speed: f64, turn: Turn, ratios: &[f64]) -> RatioSweep {
+    let drive_at = move |ratio: f64| SteadyDrive::Ratio { ratio, speed, turn };
+    let mut order: Vec<usize> = (0..ratios.len()).collect();
+    order.sort_by(|&a, &b| ratios[a].total_cmp(&ratios[b]));
+    let mut results: Vec<Option<Result<Steady, SteadyError>>> = vec![None; ratios.len()];
+    let scale = ratios
+        .windows(2)
+        .map(|w| (w[1] - w[0]).abs())
+        .filter(|d| *d > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    let scale = if scale.is_finite() {
+        scale.min(0.1)
+    } else {
+        0.1
+    };
+    let mut follow: Option<Follower<'_, _>> = None;
+    let mut last: Option<(f64, Steady)> = None;
+    let mut end: Option<BranchEnd> = None;
+    for &i in &order {
+        let ratio = ratios[i];
+        if let Some((r, st)) = &last
+            && *r == ratio
+        {
+            results[i] = Some(Ok(st.clone()));
+            continue;
+        }
+        let res = if let Some(e) = &end {
+            Err(SteadyError::BeyondBranch(BeyondBranch {
+                parameter: "steering ratio",
+                end: e.parameter,
+                fold: e.fold,
+            }))
+        } else if let Some(f) = follow.as_mut() {
+            match f.to(ratio) {
+                Next::Reached(st) => Ok(st),
+                Next::Ended(e) => {
+                    let err = SteadyError::BeyondBranch(BeyondBranch {
+                        parameter: "steering ratio",
+                        end: e.parameter,
+                        fold: e.fold,
+                    });
+                    end = Some(e);
+                    Err(err)
+                }
+            }
+        } else {
+            let res = steady::solve(model, &drive_at(ratio), None);
+            if let Ok(st) = &res {
+                follow = Some(Follower::new(model, drive_at, ratio, st, scale, 1e-4));
+            }
+            res
+        };
+        if let Ok(st) = &res {
+            last = Some((ratio, st.clone()));
+        }
+        results[i] = Some(res);
+    }
+    RatioSweep {
+        points: ratios
+            .iter()
+            .zip(results)
+            .map(|(&r, res)| (r, res.expect("every ratio visited")))
+            .collect(),
+        end,
+    }
+}
+
+/// The points of [`ratio_sweep_branch`] (ratios beyond the end of the branch are
+/// [`SteadyError::BeyondBranch`]).
 #[must_use]
 pub fn ratio_sweep(
     model: &Model,
@@ -482,19 +568,5 @@ pub fn ratio_sweep(
     turn: Turn,
     ratios: &[f64],
 ) -> Vec<(f64, Result<Steady, SteadyError>)> {
-    let mut prev: Option<Solution> = None;
-    ratios
-        .iter()
-        .map(|&ratio| {
-            let res = steady::solve(
-                model,
-                &SteadyDrive::Ratio { ratio, speed, turn },
-                prev.as_ref(),
-            );
-            if let Ok(s) = &res {
-                prev = Some(s.solution.clone());
-            }
-            (ratio, res)
-        })
-        .collect()
+    ratio_sweep_branch(model, speed, turn, ratios).points
 }

@@ -18,6 +18,8 @@
 //! [`forces`], [`power`]) are plain functions named after the report's equations; a
 //! [`Solution`] holds what each stage computed, for the renderer, the recorder and the CLI.
 
+pub mod branch;
+pub mod continuation;
 pub mod drive;
 pub mod forces;
 pub mod limits;
@@ -34,10 +36,12 @@ mod solution;
 pub mod steady;
 pub mod tension;
 pub mod transient;
+pub mod validity;
 
 pub use params::{Ground, Options, ParamError, Soil, TensionRule, Vehicle};
 pub use real::{Dual, Real};
 pub use solution::{NodeSample, Solution, TrackSolution};
+pub use validity::Warning;
 
 /// Index of the left track in `[left, right]` arrays.
 pub const LEFT: usize = 0;

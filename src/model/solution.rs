@@ -62,6 +62,9 @@ pub struct TrackSolution {
     pub rolling_resistance: f64,
     /// Least normal stress along the track before clamping, Pa (negative: lift-off).
     pub min_normal_stress: f64,
+    /// Least normal stress from load transfer and slope alone (A5 without the tension
+    /// relief), Pa: negative where load transfer lifts the track off (roll-over onset).
+    pub min_base_stress: f64,
     /// Slip dissipation `D ∫ (tau_x w_x + tau_y w_y) dX`, W.
     pub dissipation: f64,
     /// Power `P_j` = slip dissipation + `f_r N_j |V_j|` (A59), W.
@@ -93,6 +96,10 @@ pub struct Solution {
     pub tracks: [TrackSolution; 2],
     /// Centres of rotation and pivot offset; `None` in straight running.
     pub centres: Option<Centres>,
+    /// Why this state is not an ordinary turn (power over the available, pivot beyond the
+    /// contact, lift-off, CG faster than the tracks, off the branch); empty when none
+    /// ([`super::validity`]).
+    pub warnings: Vec<super::Warning>,
 }
 
 impl Solution {
@@ -183,7 +190,8 @@ impl Solution {
 }
 
 /// The outer track of a motion: left when `r < 0`, right when `r > 0`; in straight running
-/// the faster track, left on a tie (MODEL.md section 4).
+/// the faster track, left on a tie (for display: the paper's tension rule treats a tie as
+/// both tracks outer, MODEL.md section 4, see `forces::evaluate`).
 #[must_use]
 pub fn outer_track(r: f64, speeds: [f64; 2]) -> usize {
     if r < -super::slip::STRAIGHT_YAW_RATE {

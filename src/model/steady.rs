@@ -11,7 +11,7 @@
 
 use super::forces::{self, Inputs};
 use super::newton::{self, NewtonReport};
-use super::{Model, Real, SIDE, Solution, Turn};
+use super::{Model, Real, SIDE, Solution, Turn, validity};
 
 /// Scaled residual (force / W, moment / (W L)) below which a steady state is converged.
 pub const TOLERANCE: f64 = 1e-10;
@@ -141,6 +141,22 @@ pub enum SteadyError {
     /// Newton did not converge.
     #[error(transparent)]
     NotConverged(#[from] NotConverged),
+    /// A sweep's point beyond the end of the branch it follows.
+    #[error(transparent)]
+    BeyondBranch(#[from] BeyondBranch),
+}
+
+/// A point of a sweep beyond the end of the branch the sweep follows: no steady turn on
+/// this branch (the branch folds back before it, or could not be followed).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("no steady turn on this branch: it ends at {parameter} = {end:.6} ({})", if *.fold { "a fold: the steady turn ceases to exist, spin-out" } else { "the branch could not be followed further" })]
+pub struct BeyondBranch {
+    /// The swept parameter's name (`"speed"` in m/s, `"steering ratio"`).
+    pub parameter: &'static str,
+    /// Where the branch ends (the parameter's value, SI).
+    pub end: f64,
+    /// Whether it ends at a located fold (otherwise the continuation failed there).
+    pub fold: bool,
 }
 
 impl SteadyError {
@@ -149,13 +165,19 @@ impl SteadyError {
     pub fn best(&self) -> Option<&Steady> {
         match self {
             Self::NotConverged(n) => Some(&n.best),
-            Self::Drive(_) => None,
+            Self::Drive(_) | Self::BeyondBranch(_) => None,
         }
     }
 }
 
 fn slip_scale(model: &Model) -> f64 {
     10.0 * model.options.slip_regularisation
+}
+
+/// The longitudinal slips `w_x,j = 10 w_eps sinh(q_j)` of the unknowns, m/s.
+fn slips<T: Real>(model: &Model, z: &[T; 5]) -> [T; 2] {
+    let s = slip_scale(model);
+    [z[0].sinh() * s, z[1].sinh() * s]
 }
 
 /// Track speeds and motion from the unknowns `z = (q_L, q_R, theta, T_L/W, T_R/W)`.
@@ -205,6 +227,7 @@ fn residual<T: Real>(drive: &SteadyDrive, model: &Model, z: &[T; 5]) -> [T; 5] {
         accel: (-(r * v_y), r * v_x),
         psi: T::cst(0.0),
         tension: [z[3] * weight, z[4] * weight],
+        slip: Some(slips(model, z)),
     };
     let res = forces::evaluate(model, &inp, None);
     let m = model.mass;
@@ -217,8 +240,11 @@ fn residual<T: Real>(drive: &SteadyDrive, model: &Model, z: &[T; 5]) -> [T; 5] {
     ]
 }
 
-/// The unknowns of `drive` that reproduce a previous solution (for continuation).
-fn unknowns_from(model: &Model, drive: &SteadyDrive, sol: &Solution) -> [f64; 5] {
+/// The unknowns `(q_L, q_R, theta, T_L/W, T_R/W)` of `drive` that reproduce a previous
+/// solution (for continuation): `w_x,j = 10 w_eps sinh(q_j)`, `theta` is `v_y` (m/s) for a
+/// track-speed drive and the side-slip angle (rad) otherwise.
+#[must_use]
+pub fn unknowns_from(model: &Model, drive: &SteadyDrive, sol: &Solution) -> [f64; 5] {
     let s = slip_scale(model);
     let theta = match drive {
         SteadyDrive::Tracks { .. } => sol.velocity[1],
@@ -237,6 +263,19 @@ fn unknowns_from(model: &Model, drive: &SteadyDrive, sol: &Solution) -> [f64; 5]
 /// Solves for the steady state of `drive`, from the no-slip kinematic guess or, for
 /// continuation along a sweep, from a previous solution `start` (of any drive).
 ///
+/// Where the physics is symmetric (level ground) the answer is unique by construction:
+/// a left turn (or a faster right track) is solved as its mirror image and mirrored back,
+/// so mirror pairs mirror each other to rounding; equal track speeds are solved first on the
+/// symmetric subspace (`r = 0`, `v_y = 0`, equal slips and tensions), so they run straight
+/// under every tension rule.
+///
+/// A solve from scratch whose converged state fails the branch test
+/// ([`validity::on_branch`]: CG speed within `2 max|V_j| + 1 m/s`, hull ICR within two
+/// contact lengths) is retried once from the no-slip kinematic guess with shorter Newton
+/// steps; if that fails too, the state found is returned flagged
+/// [`Warning::OffBranch`](super::Warning::OffBranch). Power over the available is a flag,
+/// never a reason to retry.
+///
 /// # Errors
 /// [`SteadyError::Drive`] for values out of range; [`SteadyError::NotConverged`] with the
 /// best state when Newton fails (never a NaN state).
@@ -246,35 +285,197 @@ pub fn solve(
     start: Option<&Solution>,
 ) -> Result<Steady, SteadyError> {
     drive.validate()?;
-    let mut tries: Vec<[f64; 5]> = Vec::with_capacity(3);
-    if let Some(sol) = start {
-        let z = unknowns_from(model, drive, sol);
-        if z.iter().all(|v| v.is_finite()) {
-            tries.push(z);
-        }
+    let start_z = start
+        .map(|sol| unknowns_from(model, drive, sol))
+        .filter(|z| z.iter().all(|v| v.is_finite()));
+    let level = model.ground.slope == 0.0;
+    let mirrored = level && needs_mirror(drive);
+    let (canonical, start_z) = if mirrored {
+        (mirror_drive(drive), start_z.map(mirror_z))
+    } else {
+        (*drive, start_z)
+    };
+    let found = solve_unknowns(model, &canonical, start_z, level);
+    let z = if mirrored {
+        mirror_z(found.rep.x)
+    } else {
+        found.rep.x
+    };
+    let rep = NewtonReport { x: z, ..found.rep };
+    let mut steady = finish(model, drive, &rep, found.iterations);
+    if rep.converged && !validity::on_branch(model, &steady.solution) {
+        steady.solution.warnings.push(super::Warning::OffBranch);
     }
-    tries.push(turning_guess(model, drive));
-    tries.push([0.0; 5]);
-    let (mut rep, mut total_iter) = attempt(model, drive, &tries);
-    if !rep.converged {
-        // Homotopy from an easy drive (straight running, low speed, ratio 1) to this one.
-        let (h, n) = homotopy(model, drive);
-        total_iter += n;
-        if h.converged || h.residual < rep.residual {
-            rep = h;
-        }
-    }
-    let steady = finish(model, drive, &rep, total_iter);
     if rep.converged {
         Ok(steady)
     } else {
         Err(NotConverged {
             residual: rep.residual,
-            iterations: total_iter,
+            iterations: found.iterations,
             best: Box::new(steady),
         }
         .into())
     }
+}
+
+/// Whether `drive` is solved as its mirror image on level ground: a left turn, or a right
+/// track faster than the left.
+fn needs_mirror(drive: &SteadyDrive) -> bool {
+    match *drive {
+        SteadyDrive::Tracks { left, right } => right > left,
+        SteadyDrive::Radius { turn, .. } | SteadyDrive::Ratio { turn, .. } => turn == Turn::Left,
+    }
+}
+
+/// The mirror image of a drive (left and right exchanged).
+fn mirror_drive(drive: &SteadyDrive) -> SteadyDrive {
+    let flip = |t: Turn| match t {
+        Turn::Left => Turn::Right,
+        Turn::Right => Turn::Left,
+    };
+    match *drive {
+        SteadyDrive::Tracks { left, right } => SteadyDrive::Tracks {
+            left: right,
+            right: left,
+        },
+        SteadyDrive::Radius {
+            radius,
+            speed,
+            turn,
+        } => SteadyDrive::Radius {
+            radius,
+            speed,
+            turn: flip(turn),
+        },
+        SteadyDrive::Ratio { ratio, speed, turn } => SteadyDrive::Ratio {
+            ratio,
+            speed,
+            turn: flip(turn),
+        },
+    }
+}
+
+/// The unknowns of the mirror image: slips and tensions exchanged, `v_y` (or `alpha`)
+/// negated.
+fn mirror_z(z: [f64; 5]) -> [f64; 5] {
+    [z[1], z[0], -z[2], z[4], z[3]]
+}
+
+/// What [`solve_unknowns`] found.
+struct Found {
+    rep: NewtonReport<5>,
+    iterations: usize,
+}
+
+/// The steady unknowns of `drive`: the symmetric subspace first for equal track speeds on
+/// level ground; then continuation from `start`, the turning guess and the kinematic guess;
+/// the branch test and its one retry for a solve from scratch; the homotopy last.
+fn solve_unknowns(
+    model: &Model,
+    drive: &SteadyDrive,
+    start: Option<[f64; 5]>,
+    level: bool,
+) -> Found {
+    let mut total = 0;
+    let mut symmetric = None;
+    if level
+        && let SteadyDrive::Tracks { left, right } = *drive
+        && left == right
+    {
+        let (rep, n) = straight(model, drive);
+        total += n;
+        if rep.converged && branch_ok(model, drive, &rep.x) {
+            return Found {
+                rep,
+                iterations: total,
+            };
+        }
+        // Off the branch test: look further, but keep the symmetric state if nothing better.
+        symmetric = rep.converged.then_some(rep);
+    }
+    let scratch = start.is_none();
+    let mut tries: Vec<[f64; 5]> = Vec::with_capacity(3);
+    tries.extend(start);
+    tries.push(turning_guess(model, drive));
+    tries.push([0.0; 5]);
+    let step = max_step(drive);
+    let (mut rep, n) = attempt(model, drive, &tries, step);
+    total += n;
+    if rep.converged && scratch && !branch_ok(model, drive, &rep.x) {
+        // Retry once nearer the kinematic guess: from no slip, with shorter steps.
+        let short = step.map(|s| 0.25 * s);
+        let (again, n) = attempt(model, drive, &[[0.0; 5]], short);
+        total += n;
+        if again.converged && branch_ok(model, drive, &again.x) {
+            rep = again;
+        }
+    }
+    if !rep.converged {
+        // Homotopy from an easy drive (straight running, low speed, ratio 1) to this one.
+        let (h, n) = homotopy(model, drive);
+        total += n;
+        if h.converged || h.residual < rep.residual {
+            rep = h;
+        }
+    }
+    if let Some(sym) = symmetric
+        && !(rep.converged && branch_ok(model, drive, &rep.x))
+    {
+        rep = sym;
+    }
+    Found {
+        rep,
+        iterations: total,
+    }
+}
+
+/// The branch test of [`validity::on_branch`] on the unknowns, without a force evaluation.
+fn branch_ok(model: &Model, drive: &SteadyDrive, z: &[f64; 5]) -> bool {
+    let (speed, v_x, v_y, r) = kinematics(drive, model, z);
+    let icr_x =
+        (r.abs() >= super::slip::STRAIGHT_YAW_RATE).then(|| model.vehicle.cg_offset - v_y / r);
+    validity::within_branch(model, speed, [v_x, v_y], icr_x)
+}
+
+/// Straight running at equal track speeds on the symmetric subspace: unknowns the common
+/// slip `q` and tension `T/W`, equations the longitudinal force and the tension fixed point
+/// (the lateral force and the yaw moment vanish by symmetry). The full unknowns and their
+/// full scaled residual.
+fn straight(model: &Model, drive: &SteadyDrive) -> (NewtonReport<5>, usize) {
+    struct Straight<'a> {
+        drive: &'a SteadyDrive,
+        model: &'a Model,
+    }
+    impl newton::System<2> for Straight<'_> {
+        fn eval<T: Real>(&self, x: &[T; 2]) -> [T; 2] {
+            let zero = T::cst(0.0);
+            let e = residual(self.drive, self.model, &[x[0], x[0], zero, x[1], x[1]]);
+            [e[0], e[3]]
+        }
+    }
+    let guess = [0.0, 0.5 * model.vehicle.rolling_resistance];
+    let step = max_step(drive);
+    let rep = newton::newton_system(
+        &Straight { drive, model },
+        guess,
+        [step[0], step[3]],
+        TOLERANCE,
+        MAX_ITER,
+    );
+    let z = [rep.x[0], rep.x[0], 0.0, rep.x[1], rep.x[1]];
+    let full: [f64; 5] = residual(drive, model, &z);
+    let r = full.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+    let r = if r.is_finite() { r } else { f64::INFINITY };
+    (
+        NewtonReport {
+            x: z,
+            residual: r,
+            iterations: rep.iterations,
+            converged: rep.converged && r <= TOLERANCE,
+            jacobian: [[0.0; 5]; 5],
+        },
+        rep.iterations,
+    )
 }
 
 /// A first guess for a turn, from the rigid-plastic picture of MODEL.md check 3 with a
@@ -331,7 +532,9 @@ fn turning_guess(model: &Model, drive: &SteadyDrive) -> [f64; 5] {
     z
 }
 
-fn max_step(drive: &SteadyDrive) -> [f64; 5] {
+/// Largest change of each unknown in one Newton step.
+#[must_use]
+pub fn max_step(drive: &SteadyDrive) -> [f64; 5] {
     let theta_step = match drive {
         SteadyDrive::Tracks { left, right } => 0.25 * (left.abs().max(right.abs()) + 0.1),
         _ => 0.2,
@@ -341,8 +544,12 @@ fn max_step(drive: &SteadyDrive) -> [f64; 5] {
 
 /// Newton from each start in turn until one converges; the best report and the total
 /// iterations.
-fn attempt(model: &Model, drive: &SteadyDrive, starts: &[[f64; 5]]) -> (NewtonReport<5>, usize) {
-    let step = max_step(drive);
+fn attempt(
+    model: &Model,
+    drive: &SteadyDrive,
+    starts: &[[f64; 5]],
+    step: [f64; 5],
+) -> (NewtonReport<5>, usize) {
     let mut best: Option<NewtonReport<5>> = None;
     let mut total = 0;
     for z0 in starts {
@@ -370,6 +577,65 @@ fn attempt(model: &Model, drive: &SteadyDrive, starts: &[[f64; 5]]) -> (NewtonRe
         jacobian: [[0.0; 5]; 5],
     };
     (best.unwrap_or(fallback), total)
+}
+
+/// Newton from `z0` alone (no other start, no homotopy) for at most `max_iter` iterations:
+/// the converged steady state, or `None`. For continuation, where a failure is cheap and
+/// the caller knows what to do next.
+#[must_use]
+pub fn solve_near(
+    model: &Model,
+    drive: &SteadyDrive,
+    z0: [f64; 5],
+    max_iter: usize,
+) -> Option<Steady> {
+    if drive.validate().is_err() || !z0.iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let rep = newton::newton_system(
+        &SteadySystem { drive, model },
+        z0,
+        max_step(drive),
+        TOLERANCE,
+        max_iter,
+    );
+    rep.converged
+        .then(|| finish(model, drive, &rep, rep.iterations))
+}
+
+/// The steady state at converged unknowns `z` of `drive` (from a continuation), with its
+/// residual and the iterations spent.
+#[must_use]
+pub fn steady_at(
+    model: &Model,
+    drive: &SteadyDrive,
+    z: [f64; 5],
+    residual: f64,
+    iterations: usize,
+) -> Steady {
+    let rep = NewtonReport {
+        x: z,
+        residual,
+        iterations,
+        converged: residual <= TOLERANCE,
+        jacobian: [[0.0; 5]; 5],
+    };
+    finish(model, drive, &rep, iterations)
+}
+
+/// The steady equations of a one-parameter family of drives `drive_at(p)` (speed along a
+/// radius, steering ratio at a speed, ...), for [`continuation`](super::continuation).
+pub struct DriveFamily<'a, D: Fn(f64) -> SteadyDrive> {
+    /// The model.
+    pub model: &'a Model,
+    /// The drive at parameter `p`.
+    pub drive_at: D,
+}
+
+impl<D: Fn(f64) -> SteadyDrive> super::continuation::Family<5> for DriveFamily<'_, D> {
+    fn residual<T: Real>(&self, z: &[T; 5], p: f64) -> [T; 5] {
+        residual(&(self.drive_at)(p), self.model, z)
+    }
 }
 
 struct SteadySystem<'a> {
@@ -413,7 +679,8 @@ fn partial(drive: &SteadyDrive, lambda: f64) -> SteadyDrive {
 /// Continuation in `lambda` from 0 to 1 with adaptive steps; the report at the furthest
 /// `lambda` reached (converged only if it reached 1).
 fn homotopy(model: &Model, drive: &SteadyDrive) -> (NewtonReport<5>, usize) {
-    let (mut rep, mut total) = attempt(model, &partial(drive, 0.0), &[[0.0; 5]]);
+    let d0 = partial(drive, 0.0);
+    let (mut rep, mut total) = attempt(model, &d0, &[[0.0; 5]], max_step(&d0));
     if !rep.converged {
         return (rep, total);
     }
@@ -421,7 +688,7 @@ fn homotopy(model: &Model, drive: &SteadyDrive) -> (NewtonReport<5>, usize) {
     while lambda < 1.0 && step > 1.0 / 4096.0 {
         let next = (lambda + step).min(1.0);
         let d = partial(drive, next);
-        let (r, n) = attempt(model, &d, &[rep.x]);
+        let (r, n) = attempt(model, &d, &[rep.x], max_step(&d));
         total += n;
         if r.converged {
             lambda = next;
@@ -433,7 +700,7 @@ fn homotopy(model: &Model, drive: &SteadyDrive) -> (NewtonReport<5>, usize) {
     }
     if lambda < 1.0 {
         // Report the best state of the target drive itself.
-        let (r, n) = attempt(model, drive, &[rep.x]);
+        let (r, n) = attempt(model, drive, &[rep.x], max_step(drive));
         return (r, total + n);
     }
     (rep, total)
@@ -450,6 +717,7 @@ fn finish(model: &Model, drive: &SteadyDrive, rep: &NewtonReport<5>, iterations:
         accel: (-r * v_y, r * v_x),
         psi: 0.0,
         tension: [rep.x[3] * weight, rep.x[4] * weight],
+        slip: Some(slips(model, &rep.x)),
     };
     let solution = forces::solution(model, &inp, 0.0, [0.0; 3], 0.0);
     Steady {

@@ -34,14 +34,17 @@ impl<T: Real> EndLoads<T> {
 /// (A10), N, under a rule.
 ///
 /// `outer_is_left` and `inner_slip_nonneg` (`xi_inner >= 0`) are needed by the paper's rule
-/// only (A11–A13). `sin_a`, `sin_d` are the sines of the approach and departure angles.
+/// only (A11–A13): `outer_is_left` is `None` on a tie (straight running at equal track
+/// speeds, no outer track), where both tracks take the outer track's form so that straight
+/// running stays symmetric (MODEL.md section 4). `sin_a`, `sin_d` are the sines of the
+/// approach and departure angles.
 #[must_use]
 pub fn end_loads<T: Real>(
     rule: TensionRule,
     tension: [T; 2],
     sin_a: f64,
     sin_d: f64,
-    outer_is_left: bool,
+    outer_is_left: Option<bool>,
     inner_slip_nonneg: bool,
 ) -> [EndLoads<T>; 2] {
     match rule {
@@ -60,6 +63,12 @@ pub fn end_loads<T: Real>(
             }
         }),
         TensionRule::Paper => {
+            let Some(outer_is_left) = outer_is_left else {
+                return tension.map(|t| EndLoads {
+                    front: T::cst(0.0),
+                    rear: t * sin_d,
+                });
+            };
             let (o, i) = if outer_is_left { (0, 1) } else { (1, 0) };
             let mut out = [EndLoads::zero(), EndLoads::zero()];
             out[o].rear = tension[o] * sin_d;
@@ -126,7 +135,7 @@ mod tests {
         let beta = 0.25;
         for rule in [TensionRule::Belt, TensionRule::Paper, TensionRule::Off] {
             for &(tl, tr) in &[(20e3, -11e3), (-5e3, 8e3), (3e3, 2e3), (-1e3, -4e3)] {
-                for outer_left in [true, false] {
+                for outer_left in [Some(true), Some(false), None] {
                     for inner_pos in [true, false] {
                         let loads = end_loads(rule, [tl, tr], 0.5, 0.42, outer_left, inner_pos);
                         let a = shared_slope(&loads, beta);
@@ -147,7 +156,14 @@ mod tests {
     #[test]
     fn relief_is_continuous_and_relieves_the_tight_end() {
         let beta = 0.25;
-        let loads = end_loads(TensionRule::Belt, [10e3, -10e3], 0.5, 0.42, false, false);
+        let loads = end_loads(
+            TensionRule::Belt,
+            [10e3, -10e3],
+            0.5,
+            0.42,
+            Some(false),
+            false,
+        );
         // Driving left track tight at the rear, braking right track tight at the front.
         assert!(loads[0].rear > 0.0 && loads[0].front == 0.0);
         assert!(loads[1].front > 0.0 && loads[1].rear == 0.0);

@@ -147,6 +147,7 @@ impl newton::System<5> for Stage<'_> {
             accel: (ax, ay),
             psi,
             tension: [z[3] * weight, z[4] * weight],
+            slip: None,
         };
         let res = forces::evaluate(model, &inp, None);
         [
@@ -611,6 +612,7 @@ impl<'a> Integrator<'a> {
             accel: (k[0] - r * vy, k[1] + r * vx),
             psi: y[2],
             tension,
+            slip: None,
         };
         forces::solution(&self.model, &inp, t, [y[0], y[1], y[2]], k[2])
     }

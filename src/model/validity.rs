@@ -1,0 +1,217 @@
+//! Validity of a state: the conditions under which a state that satisfies the equations is
+//! not an ordinary turn a vehicle can be in (MODEL.md section 9: "a steady solver must not
+//! present such a state as an ordinary turn").
+//!
+//! The physical flags are computed once, from the model and the [`Solution`], by
+//! [`assess`], which [`super::forces::solution`] calls for every solution it builds (steady
+//! and transient alike); the steady solver adds [`Warning::OffBranch`] when its state fails
+//! the branch test of [`on_branch`] even after its retry.
+//!
+//! | flag | condition |
+//! |---|---|
+//! | `power-over-available` | `PT` (A61) above the power available at the sprockets |
+//! | `pivot-beyond-contact` | the hull ICR outside the contact: `|X_I| > L/2` (from the contact centre) |
+//! | `lift-off` | a track's normal stress from load transfer and slope alone (A5 without the tension relief) below zero somewhere: the track lifts off by load transfer (roll-over onset) |
+//! | `cg-faster-than-tracks` | CG speed above what the tracks can drive: `v > 2 max_j |V_j| + 1 m/s` |
+//! | `off-branch` | (steady solver) the state is not on the branch continued from the kinematic guess |
+
+use std::fmt;
+
+use super::{LEFT, Model, Solution};
+
+/// Factor of the largest track speed in the bound on the CG speed (`cg-faster-than-tracks`
+/// and the branch test).
+pub const SPEED_FACTOR: f64 = 2.0;
+/// Margin of the bound on the CG speed, m/s.
+pub const SPEED_MARGIN: f64 = 1.0;
+/// The branch test's bound on the hull ICR's distance from the contact centre, in contact
+/// lengths.
+pub const BRANCH_PIVOT_LENGTHS: f64 = 2.0;
+
+/// One reason why a state is not an ordinary turn. Values are SI.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Warning {
+    /// `PT` (A61) exceeds the power available at the sprockets. A real state (the vehicle
+    /// cannot sustain it), never a reason to look for another solution.
+    PowerOverAvailable {
+        /// `PT`, W.
+        power: f64,
+        /// Power available at the sprockets, W.
+        available: f64,
+    },
+    /// The hull ICR lies outside the contact, `|X_I| > L/2` (X_I from the contact centre).
+    PivotBeyondContact {
+        /// `X_I`, m.
+        icr_x: f64,
+        /// `L/2`, m.
+        half_length: f64,
+    },
+    /// A track's normal stress from load transfer and slope alone (A5 without the tension
+    /// relief) is negative somewhere: load transfer lifts that track off the ground
+    /// (roll-over onset). The tension relief lifting the tight end of a track at low speed
+    /// (MODEL.md section 4) is an ordinary feature of the model and not flagged.
+    LiftOff {
+        /// The track, 0 left, 1 right.
+        track: usize,
+        /// Least normal stress from load transfer alone, Pa (negative).
+        min_stress: f64,
+    },
+    /// The CG moves faster than the tracks can drive it: `v > 2 max_j |V_j| + 1 m/s`.
+    CgFasterThanTracks {
+        /// CG speed, m/s.
+        speed: f64,
+        /// The bound `2 max_j |V_j| + 1 m/s`, m/s.
+        bound: f64,
+    },
+    /// The steady solver could not reach a state on the branch continued from the kinematic
+    /// guess (the branch test of [`on_branch`] failed after a retry); the state shown
+    /// belongs to another branch of solutions.
+    OffBranch,
+}
+
+impl Warning {
+    /// A stable short code (JSON `code`, recordings, the sandbox).
+    #[must_use]
+    pub fn code(&self) -> &'static str {
+        match self {
+            Self::PowerOverAvailable { .. } => "power-over-available",
+            Self::PivotBeyondContact { .. } => "pivot-beyond-contact",
+            Self::LiftOff { .. } => "lift-off",
+            Self::CgFasterThanTracks { .. } => "cg-faster-than-tracks",
+            Self::OffBranch => "off-branch",
+        }
+    }
+
+    /// The track concerned (`lift-off`), 0 left, 1 right.
+    #[must_use]
+    pub fn track(&self) -> Option<usize> {
+        match self {
+            Self::LiftOff { track, .. } => Some(*track),
+            _ => None,
+        }
+    }
+
+    /// The value that crossed its limit and the limit, SI (`None` for `off-branch`):
+    /// power and available power (W); `X_I` and `L/2` (m); least stress and zero (Pa); CG
+    /// speed and its bound (m/s).
+    #[must_use]
+    pub fn value_and_limit(&self) -> Option<(f64, f64)> {
+        match *self {
+            Self::PowerOverAvailable { power, available } => Some((power, available)),
+            Self::PivotBeyondContact { icr_x, half_length } => Some((icr_x, half_length)),
+            Self::LiftOff { min_stress, .. } => Some((min_stress, 0.0)),
+            Self::CgFasterThanTracks { speed, bound } => Some((speed, bound)),
+            Self::OffBranch => None,
+        }
+    }
+}
+
+impl fmt::Display for Warning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Self::PowerOverAvailable { power, available } => write!(
+                f,
+                "power PT {:.1} kW exceeds the {:.1} kW available at the sprockets",
+                power / 1e3,
+                available / 1e3
+            ),
+            Self::PivotBeyondContact { icr_x, half_length } => write!(
+                f,
+                "pivot (hull ICR) {icr_x:.3} m from the contact centre, beyond the contact (L/2 = {half_length:.3} m)"
+            ),
+            Self::LiftOff { track, min_stress } => write!(
+                f,
+                "{} track lifts off by load transfer (least normal stress without the tension relief {:.1} kPa)",
+                if track == LEFT { "left" } else { "right" },
+                min_stress / 1e3
+            ),
+            Self::CgFasterThanTracks { speed, bound } => write!(
+                f,
+                "CG speed {speed:.3} m/s beyond what the tracks can drive (2 x max |V_j| + 1 m/s = {bound:.3} m/s)"
+            ),
+            Self::OffBranch => write!(
+                f,
+                "not on the branch continued from the kinematic guess (a spun-out or spurious solution)"
+            ),
+        }
+    }
+}
+
+/// The bound on the CG speed the tracks can drive, m/s: `2 max_j |V_j| + 1 m/s`.
+#[must_use]
+pub fn speed_bound(sol: &Solution) -> f64 {
+    let v = sol.tracks[0].speed.abs().max(sol.tracks[1].speed.abs());
+    SPEED_FACTOR * v + SPEED_MARGIN
+}
+
+/// The physical flags of a solution (everything but [`Warning::OffBranch`]), in the order of
+/// the table above.
+#[must_use]
+pub fn assess(model: &Model, sol: &Solution) -> Vec<Warning> {
+    let mut out = Vec::new();
+    let available = model.vehicle.sprocket_power;
+    let power = sol.power_total();
+    if power > available {
+        out.push(Warning::PowerOverAvailable { power, available });
+    }
+    let half_length = 0.5 * model.vehicle.contact_length;
+    if let Some(c) = sol.centres
+        && c.hull[0].abs() > half_length
+    {
+        out.push(Warning::PivotBeyondContact {
+            icr_x: c.hull[0],
+            half_length,
+        });
+    }
+    for (track, t) in sol.tracks.iter().enumerate() {
+        if t.min_base_stress < 0.0 {
+            out.push(Warning::LiftOff {
+                track,
+                min_stress: t.min_base_stress,
+            });
+        }
+    }
+    let bound = speed_bound(sol);
+    if sol.speed() > bound {
+        out.push(Warning::CgFasterThanTracks {
+            speed: sol.speed(),
+            bound,
+        });
+    }
+    out
+}
+
+/// The steady solver's cheap branch test: the CG speed within the bound of
+/// [`speed_bound`] and the hull ICR within [`BRANCH_PIVOT_LENGTHS`] contact lengths of the
+/// contact centre. Power never enters it.
+#[must_use]
+pub fn on_branch(model: &Model, sol: &Solution) -> bool {
+    within_branch(
+        model,
+        [sol.tracks[0].speed, sol.tracks[1].speed],
+        sol.velocity,
+        sol.centres.map(|c| c.hull[0]),
+    )
+}
+
+/// The branch test of [`on_branch`] on the parts it needs: track speeds `V_j` (m/s), CG
+/// velocity `(v_x, v_y)` (m/s) and the hull ICR's `X_I` from the contact centre (m; `None`
+/// in straight running).
+#[must_use]
+pub fn within_branch(
+    model: &Model,
+    track_speeds: [f64; 2],
+    velocity: [f64; 2],
+    icr_x: Option<f64>,
+) -> bool {
+    let bound = SPEED_FACTOR * track_speeds[0].abs().max(track_speeds[1].abs()) + SPEED_MARGIN;
+    let pivot_ok =
+        icr_x.is_none_or(|x| x.abs() <= BRANCH_PIVOT_LENGTHS * model.vehicle.contact_length);
+    pivot_ok && velocity[0].hypot(velocity[1]) <= bound
+}
+
+/// Whether the solution carries a warning with this code.
+#[must_use]
+pub fn has(sol: &Solution, code: &str) -> bool {
+    sol.warnings.iter().any(|w| w.code() == code)
+}
