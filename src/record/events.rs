@@ -1,7 +1,10 @@
 //! Events found in a sequence of solutions, logged as a text log on the timeline: a track
-//! locking or released, a track reversing, a track lifting off or landing, the two track
-//! speeds crossing. Each is reported once, when it starts (edge-triggered); the thresholds
-//! are constants here and stated in README ("Recordings").
+//! locking or released, a track reversing, a track losing contact at an end or regaining
+//! it, the two track speeds crossing, and each validity flag of the model
+//! ([`crate::model::Warning`]: power over the available, pivot beyond the contact, lift-off
+//! by load transfer, CG faster than the tracks, off the branch) raised or cleared. Each is
+//! reported once, when it starts (edge-triggered); the thresholds are constants here and
+//! stated in README ("Recordings").
 
 use crate::model::Solution;
 use crate::record::paths::SIDE_NAMES;
@@ -53,6 +56,8 @@ struct Last {
 pub struct Events {
     mean_track_speed: Option<f64>,
     last: Option<Last>,
+    /// The codes of the validity flags of the last solution.
+    flags: Vec<&'static str>,
 }
 
 fn sign(x: f64) -> f64 {
@@ -74,6 +79,7 @@ impl Events {
         Self {
             mean_track_speed,
             last: None,
+            flags: Vec::new(),
         }
     }
 
@@ -129,11 +135,11 @@ impl Events {
             }
             if lifted[j] && !prev.lifted[j] {
                 out.push(Event::warn(format!(
-                    "{side} track lifts off: least normal stress {:.2} kPa < 0",
+                    "{side} track loses contact at an end: least normal stress {:.2} kPa < 0",
                     1e-3 * sol.tracks[j].min_normal_stress
                 )));
             } else if !lifted[j] && prev.lifted[j] {
-                out.push(Event::info(format!("{side} track back on the ground")));
+                out.push(Event::info(format!("{side} track in full contact again")));
             }
         }
         let o = sign(v[0] - v[1]);
@@ -155,6 +161,19 @@ impl Events {
             lifted,
             order,
         });
+        // The model's validity flags, raised and cleared.
+        let flags: Vec<&'static str> = sol.warnings.iter().map(|w| w.code()).collect();
+        for w in &sol.warnings {
+            if !self.flags.contains(&w.code()) {
+                out.push(Event::warn(format!("flag {}: {w}", w.code())));
+            }
+        }
+        for code in &self.flags {
+            if !flags.contains(code) {
+                out.push(Event::info(format!("flag {code} cleared")));
+            }
+        }
+        self.flags = flags;
         out
     }
 }
@@ -202,6 +221,30 @@ mod tests {
     }
 
     #[test]
+    fn validity_flags_are_reported_when_raised_and_cleared() {
+        use crate::model::Warning;
+        let mut e = Events::new(None);
+        let mut s = sol(5.0, 3.0, 1.0);
+        assert!(e.check(&s).is_empty());
+        s.warnings = vec![Warning::PowerOverAvailable {
+            power: 150e3,
+            available: 145e3,
+        }];
+        let ev = e.check(&s);
+        assert_eq!(ev.len(), 1, "{ev:?}");
+        assert!(
+            ev[0].text.starts_with("flag power-over-available"),
+            "{ev:?}"
+        );
+        assert!(e.check(&s).is_empty(), "reported once");
+        s.warnings.clear();
+        assert_eq!(
+            e.check(&s),
+            [Event::info("flag power-over-available cleared")]
+        );
+    }
+
+    #[test]
     fn crossing_and_lift_off() {
         let mut e = Events::new(None);
         e.check(&sol(5.0, 3.0, 1.0));
@@ -210,10 +253,10 @@ mod tests {
         assert!(ev.iter().any(|x| x.text.contains("cross")));
         assert!(
             ev.iter()
-                .any(|x| x.text.starts_with("left track lifts off"))
+                .any(|x| x.text.starts_with("left track loses contact"))
         );
         let ev = e.check(&sol(3.0, 5.0, 2.0));
-        assert_eq!(ev, [Event::info("left track back on the ground")]);
+        assert_eq!(ev, [Event::info("left track in full contact again")]);
         // Equal speeds do not count as a crossing; the next change of sign does.
         assert!(e.check(&sol(4.0, 4.0, 2.0)).is_empty());
         assert!(e.check(&sol(3.0, 5.0, 2.0)).is_empty());

@@ -222,7 +222,7 @@ impl Core {
             log::event(
                 &self.rec,
                 &events::Event::info(format!(
-                    "recording starts; events: a track locks below {:.0} % of the mean track speed ({:.3} m/s here), reverses, lifts off (least normal stress < 0), the track speeds cross; rejected integrator steps; tripped criteria",
+                    "recording starts; events: a track locks below {:.0} % of the mean track speed ({:.3} m/s here), reverses, loses contact at an end (least normal stress < 0), the track speeds cross; the model's validity flags; rejected integrator steps; tripped criteria",
                     100.0 * events::LOCK_FRACTION,
                     self.events.lock_speed(sol) / events::LOCK_FRACTION
                 )),
