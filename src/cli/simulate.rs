@@ -93,7 +93,7 @@ fn summary_json(s: &Summary) -> Value {
     })
 }
 
-fn summary_table(s: &Summary, last: Option<&Solution>, sys: System) -> String {
+pub fn summary_table(s: &Summary, last: Option<&Solution>, sys: System) -> String {
     use Dimension as D;
     let mut out = String::new();
     let mut line = |k: &str, v: String| out.push_str(&format!("  {k:<22} {v}\n"));
@@ -120,6 +120,21 @@ fn summary_table(s: &Summary, last: Option<&Solution>, sys: System) -> String {
         line("final speed", show(l.speed(), D::Speed, sys));
     }
     out
+}
+
+/// How many samples carry each warning code, one line each (nothing when none does).
+fn warning_counts(samples: &[Solution]) -> String {
+    let mut counts: Vec<(&'static str, usize)> = Vec::new();
+    for w in samples.iter().flat_map(|s| &s.warnings) {
+        match counts.iter_mut().find(|(c, _)| *c == w.code()) {
+            Some((_, n)) => *n += 1,
+            None => counts.push((w.code(), 1)),
+        }
+    }
+    counts
+        .iter()
+        .map(|(c, n)| format!("  WARNING {c} in {n} of {} samples\n", samples.len()))
+        .collect()
 }
 
 pub fn run(a: &Args) -> Result<Outcome> {
@@ -201,6 +216,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
             }
             outln!();
             out!("{}", summary_table(&summary, samples.last(), sys));
+            out!("{}", warning_counts(&samples));
         }
     }
     Ok(if completed {
