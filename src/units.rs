@@ -5,8 +5,6 @@
 //! `"105 in"`, `"6.5 psi"`, `"10 s/in"`; [`parse_quantity`] reads such a string for an
 //! expected [`Dimension`] and [`format_quantity`] writes an SI value back with a unit.
 
-use std::fmt;
-
 /// One inch, m.
 pub const IN: f64 = 0.0254;
 /// One foot, m.
@@ -28,42 +26,7 @@ pub const KM_PER_H: f64 = 1000.0 / 3600.0;
 /// One degree, rad.
 pub const DEG: f64 = std::f64::consts::PI / 180.0;
 
-/// The physical dimension a quantity must have, with the units accepted for it.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Dimension {
-    /// A pure number (plain number only, or `%`).
-    Dimensionless,
-    /// Length, m.
-    Length,
-    /// Force, N.
-    Force,
-    /// Mass, kg.
-    Mass,
-    /// Pressure or stress, Pa.
-    Pressure,
-    /// Inverse pressure, 1/Pa (the soil constant `N`).
-    InversePressure,
-    /// Speed, m/s.
-    Speed,
-    /// Time, s.
-    Time,
-    /// Rate constant, s/m (the soil constant `Lambda`).
-    RateConstant,
-    /// Stiffness per unit length, Pa/m (the soil constant `G`).
-    Stiffness,
-    /// Angle, rad.
-    Angle,
-    /// Power, W.
-    Power,
-    /// Moment of inertia, kg m^2.
-    Inertia,
-    /// Acceleration, m/s^2.
-    Acceleration,
-    /// Frequency, Hz (1/s).
-    Frequency,
-    /// Area, m^2 (a shear-box cross-section).
-    Area,
-}
+pub use crate::model::Dimension;
 
 /// One accepted unit: its spellings (the first is canonical) and its size in SI.
 struct UnitDef {
@@ -199,39 +162,6 @@ impl Dimension {
         }
     }
 
-    /// The name of the dimension in words ("length", "inverse pressure").
-    #[must_use]
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Dimensionless => "pure number",
-            Self::Length => "length",
-            Self::Force => "force",
-            Self::Mass => "mass",
-            Self::Pressure => "pressure",
-            Self::InversePressure => "inverse pressure",
-            Self::Speed => "speed",
-            Self::Time => "time",
-            Self::RateConstant => "rate constant",
-            Self::Stiffness => "stiffness",
-            Self::Angle => "angle",
-            Self::Power => "power",
-            Self::Inertia => "moment of inertia",
-            Self::Acceleration => "acceleration",
-            Self::Frequency => "frequency",
-            Self::Area => "area",
-        }
-    }
-
-    /// The SI unit that a plain number is taken in ("m", "Pa", "" for a pure number).
-    #[must_use]
-    pub fn si_unit(self) -> &'static str {
-        self.table()
-            .first()
-            .and_then(|d| d.spellings.first())
-            .copied()
-            .unwrap_or("")
-    }
-
     /// The unit the report (US customary) would use for this dimension.
     #[must_use]
     pub fn us_unit(self) -> &'static str {
@@ -309,12 +239,6 @@ impl Dimension {
             .iter()
             .find(|d| d.spellings.contains(&unit.as_str()))
             .map(|d| d.si)
-    }
-}
-
-impl fmt::Display for Dimension {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
     }
 }
 
@@ -538,6 +462,14 @@ mod tests {
 
     fn close(a: f64, b: f64) {
         assert!((a - b).abs() <= 1e-12 * b.abs().max(1.0), "{a} != {b}");
+    }
+
+    #[test]
+    fn the_cores_si_unit_is_the_first_accepted_unit() {
+        for d in ALL_DIMENSIONS {
+            assert_eq!(d.accepted().first().copied(), Some(d.si_unit()), "{d}");
+            assert_eq!(d.factor(d.si_unit()), Some(1.0), "{d}");
+        }
     }
 
     #[test]

@@ -786,3 +786,119 @@ fn hovering_the_view_picks_a_node_and_a_click_pins_it() {
     h.run();
     assert!(h.state().view.pick.pinned.is_none());
 }
+
+/// Every registry parameter shown in a panel: its row (found by the registry's label) sets
+/// the parameter its key names, and nothing else.
+#[test]
+fn every_parameter_row_sets_the_parameter_its_key_names() {
+    use tracksteer::model::registry::{Kind, PARAMS};
+    // The ground is set by the slope and heading sliders of the drive controls.
+    const NOT_IN_PANELS: [&str; 2] = ["ground.slope", "ground.aspect"];
+    let mut h = harness();
+    h.run();
+    open_section(&mut h, "Soil");
+    open_section(&mut h, "Vehicle");
+    open_section(&mut h, "Solver options");
+    for p in PARAMS.iter().filter(|p| !NOT_IN_PANELS.contains(&p.key)) {
+        let before = h.state().sim.model.parameters();
+        let old = (p.get)(&before);
+        // A nearby valid value: 2 % less (an integer one step up; 1 cm for a zero offset).
+        let new = match p.kind {
+            Kind::Integer => old + 1.0,
+            Kind::Real if old == 0.0 => 0.01,
+            Kind::Real => 0.98 * old,
+        };
+        let unit = p.dimension.factor(p.units.si).expect("a display unit");
+        scroll_to(&mut h, Role::SpinButton, p.label);
+        h.get_by_role_and_label(Role::SpinButton, p.label)
+            .set_value_accesskit(new / unit);
+        h.run();
+        let app = h.state();
+        assert!(
+            app.sim.warnings.is_empty(),
+            "{}: {:?}",
+            p.key,
+            app.sim.warnings
+        );
+        let after = app.sim.model.parameters();
+        let got = after.get(p.key).expect("a registry key");
+        assert!(
+            (got - new).abs() <= 1e-9 * new.abs(),
+            "row `{}` set {} to {got}, wanted {new}",
+            p.label,
+            p.key
+        );
+        for other in PARAMS.iter().filter(|o| o.key != p.key) {
+            let moved = (other.get)(&after) != (other.get)(&before);
+            // Delta_I = f_r L follows the vehicle while it is left to the model.
+            let follows = other.is_auto(&after)
+                && matches!(
+                    p.key,
+                    "vehicle.rolling_resistance" | "vehicle.contact_length"
+                );
+            assert!(
+                !moved || follows,
+                "row `{}` also moved {}",
+                p.label,
+                other.key
+            );
+        }
+    }
+}
+
+#[test]
+fn a_refused_value_marks_its_field_in_the_panel_until_a_good_value_is_set() {
+    let mut h = harness();
+    h.run();
+    open_section(&mut h, "Vehicle");
+    scroll_to(&mut h, Role::SpinButton, "tread B");
+    // Narrower than the tracks are wide: the model refuses it, the tread row is marked.
+    h.get_by_role_and_label(Role::SpinButton, "tread B")
+        .set_value_accesskit(0.2);
+    h.run();
+    let reason = h
+        .state()
+        .sim
+        .refusal("vehicle.tread")
+        .expect("the tread is marked refused")
+        .to_owned();
+    assert!(reason.contains("out of range"), "{reason}");
+    assert!(h.state().sim.refusal("vehicle.weight").is_none());
+    let mark = tracksteer::app::param_ui::refusal_mark(&reason);
+    scroll_to(&mut h, Role::SpinButton, "tread B");
+    let _ = h.get_by_label(&mark);
+    // A good value clears the mark.
+    h.get_by_role_and_label(Role::SpinButton, "tread B")
+        .set_value_accesskit(2.5);
+    h.run();
+    assert!(h.state().sim.refusal("vehicle.tread").is_none());
+    assert!(h.query_by_label(&mark).is_none());
+    h.render().expect("renders");
+}
+
+#[test]
+fn a_scene_that_does_not_load_marks_the_field_it_names() {
+    let text = tracksteer::app::sim::DEFAULT_SCENE
+        .replace("weight = \"18000 lbf\"", "weight = \"-18000 lbf\"");
+    assert_ne!(
+        text,
+        tracksteer::app::sim::DEFAULT_SCENE,
+        "the scene gives the weight so"
+    );
+    let dir = std::env::temp_dir().join(format!("tracksteer-sandbox-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let path = dir.join("bad.toml");
+    std::fs::write(&path, text).expect("writes");
+    let mut h = harness();
+    h.run();
+    let before = h.state().sim.scene_path.clone();
+    h.state_mut().push(Command::LoadScene(path.clone()));
+    h.run();
+    let sim = &h.state().sim;
+    assert_eq!(sim.scene_path, before, "the sandbox keeps its scene");
+    let mark = sim.refusal("vehicle.weight").expect("the weight is marked");
+    assert!(mark.starts_with(&format!("{}:", path.display())), "{mark}");
+    assert!(mark.contains("out of range"), "{mark}");
+    let e = Sim::load(&path).expect_err("does not load");
+    assert_eq!(e.field(), Some("vehicle.weight"));
+}

@@ -492,3 +492,64 @@ fn steps_and_csv_drives_compile_and_round_trip() {
         .expect_err("bad row");
     assert!(e.to_string().contains("run.csv:3:"), "{e}");
 }
+
+#[test]
+fn drive_values_out_of_range_are_placed_at_their_own_key() {
+    let r = "radius = \"-3 ft\"";
+    let (e, path, line, _) = broken("radius", "report_steady_R064ft.toml", "radius", r);
+    assert_eq!(e.kind, ErrorKind::Value, "{e}");
+    assert_place(
+        &e,
+        &path,
+        line,
+        r.find('"').expect("quote") + 1,
+        "drive.radius",
+    );
+    assert_eq!(e.field.as_deref(), Some("drive.radius"));
+    let path = scenes_dir().join("report_steady_R064ft.toml");
+    for (arg, key) in [
+        ("drive.speed=\"-1 ft/s\"", "drive.speed"),
+        ("drive.speed=\"1000 ft/s\"", "drive.speed"),
+    ] {
+        let e = Scene::load(&path, &[arg.to_owned()])
+            .and_then(|s| s.compile())
+            .expect_err(arg);
+        assert_eq!(e.field.as_deref(), Some(key), "{e}");
+        assert!(e.to_string().contains(&format!("--set {arg}")), "{e}");
+    }
+    let path = scenes_dir().join("m113_redwood_7b.toml");
+    let e = Scene::load(&path, &["drive.right=\"500 m/s\"".to_owned()])
+        .and_then(|s| s.compile())
+        .expect_err("too fast");
+    assert_eq!(e.field.as_deref(), Some("drive.right"), "{e}");
+}
+
+#[test]
+fn solver_options_are_read_as_the_registry_types_them() {
+    let path = scenes_dir().join("m113_redwood_7b.toml");
+    let load = |arg: &str| Scene::load(&path, &[arg.to_owned()]).and_then(|s| s.compile());
+    for (arg, kind, says) in [
+        ("solver.nodes_per_panel=-3", ErrorKind::Value, "[2, 32]"),
+        ("solver.nodes_per_panel=40", ErrorKind::Value, "[2, 32]"),
+        ("solver.nodes_per_panel=6.5", ErrorKind::Type, "integer"),
+        ("solver.tension=tight", ErrorKind::Type, "belt"),
+        ("solver.shear_box_correction=maybe", ErrorKind::Type, "bool"),
+        (
+            "solver.initial_displacement=\"-1 in\"",
+            ErrorKind::Value,
+            "auto",
+        ),
+    ] {
+        let e = load(arg).expect_err(arg);
+        assert_eq!(e.kind, kind, "{arg}: {e}");
+        let key = arg.split('=').next().unwrap_or("");
+        assert_eq!(e.field.as_deref(), Some(key), "{e}");
+        assert!(e.to_string().contains(says), "{arg}: {e}");
+    }
+    let c = load("solver.initial_displacement=auto").expect("auto");
+    assert_eq!(c.model.options.initial_displacement, None);
+    let c = load("solver.nodes_per_panel=8").expect("8 nodes");
+    assert_eq!(c.model.options.nodes_per_panel, 8);
+    let c = load("solver.shear_box_correction=false").expect("off");
+    assert!(!c.model.options.shear_box_correction);
+}

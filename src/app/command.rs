@@ -89,6 +89,23 @@ pub enum Command {
     SetVehicle(Vehicle),
     /// New solver options (MODEL.md sections 4 and 6); validated likewise.
     SetOptions(Options),
+    /// Set the registry parameter `key` to `value` (SI); validated like the others, a
+    /// refusal marks the field.
+    SetParam {
+        /// Dotted registry key (`vehicle.tread`).
+        key: &'static str,
+        /// New value, SI.
+        value: f64,
+    },
+    /// Input for the parameter `key` that a panel could not read (text that is not a
+    /// number, a unit of another dimension): warned about and the field marked; nothing
+    /// else changes.
+    Refuse {
+        /// Dotted registry key.
+        key: &'static str,
+        /// Why, in words.
+        reason: String,
+    },
     /// Show a warning (input the panels could not read, e.g. typed text that is not a
     /// number); nothing else changes.
     Warn(String),

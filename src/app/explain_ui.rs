@@ -5,6 +5,7 @@
 use super::overlays_ui::{Action, TOGGLES, key_label, key_of};
 use super::sandbox::App;
 use super::units_ui::show;
+use crate::model::registry;
 use crate::model::{LEFT, RIGHT};
 use crate::units::Dimension;
 
@@ -95,6 +96,15 @@ pub const EXPLANATIONS: [(&str, Option<usize>, &str); 8] = [
     ),
 ];
 
+/// The parameters the first explanation quotes (by registry key).
+const NOW_GEOMETRY: [&str; 5] = [
+    "vehicle.contact_length",
+    "vehicle.tread",
+    "vehicle.track_width",
+    "vehicle.cg_offset",
+    "vehicle.cg_height",
+];
+
 /// The current values behind explanation `k` (in [`EXPLANATIONS`] order), in the user's
 /// units.
 fn now(app: &App, k: usize) -> String {
@@ -109,14 +119,15 @@ fn now(app: &App, k: usize) -> String {
     };
     let force_digits = if u == crate::units::System::Si { 2 } else { 0 };
     match k {
-        0 => format!(
-            "now: L = {}, B = {}, D = {}, C_X = {}, H = {}",
-            len(v.contact_length),
-            len(v.tread),
-            len(v.track_width),
-            len(v.cg_offset),
-            len(v.cg_height)
-        ),
+        0 => {
+            let p = m.parameters();
+            let values: Vec<String> = NOW_GEOMETRY
+                .iter()
+                .filter_map(|k| registry::param(k))
+                .map(|e| format!("{} = {}", e.symbol, show(u, (e.get)(&p), e.dimension, 3)))
+                .collect();
+            format!("now: {}", values.join(", "))
+        }
         1 => s.centres.map_or_else(
             || "now: running straight (r = 0), no centre of rotation".to_owned(),
             |c| {

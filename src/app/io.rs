@@ -13,6 +13,7 @@ use super::limits_chart::{ChartCache, Key};
 use super::sandbox::App;
 use super::scene_file;
 use super::sim::Sim;
+use crate::render::offscreen::Image;
 
 /// How often the scene file's modification time is checked (at most).
 pub const POLL_INTERVAL: Duration = Duration::from_millis(250);
@@ -33,7 +34,7 @@ pub enum IoCommand {
 }
 
 /// Where a screenshot was written, or why not.
-type ShotResult = Result<PathBuf, String>;
+type ShotResult = Result<PathBuf, ShotError>;
 
 /// The scene file's state on disk: modification time and length.
 type Stamp = (SystemTime, u64);
@@ -251,26 +252,33 @@ pub fn default_name(sim: &Sim, ext: &str) -> PathBuf {
     ))
 }
 
-/// Writes an egui image as an 8-bit RGBA PNG.
+/// A screenshot that could not be written.
+#[derive(Debug, thiserror::Error)]
+#[error("screenshot not saved to {}: {source}", path.display())]
+pub struct ShotError {
+    /// The file it was to be written to.
+    pub path: PathBuf,
+    /// Why not.
+    pub source: std::io::Error,
+}
+
+/// Writes an egui image as an 8-bit RGBA PNG (through [`Image::write_png`]).
 ///
 /// # Errors
-/// The file cannot be created or written, as text naming it.
-pub fn write_png(path: &Path, image: &egui::ColorImage) -> Result<(), String> {
-    let err =
-        |e: &dyn std::fmt::Display| format!("screenshot not saved to {}: {e}", path.display());
-    let file = std::fs::File::create(path).map_err(|e| err(&e))?;
+/// The file cannot be created or written, naming it.
+pub fn write_png(path: &Path, image: &egui::ColorImage) -> Result<(), ShotError> {
+    let err = |source| ShotError {
+        path: path.to_path_buf(),
+        source,
+    };
     let [w, h] = image.size;
-    let (w, h) = (
-        u32::try_from(w).map_err(|e| err(&e))?,
-        u32::try_from(h).map_err(|e| err(&e))?,
-    );
-    let mut enc = png::Encoder::new(std::io::BufWriter::new(file), w, h);
-    enc.set_color(png::ColorType::Rgba);
-    enc.set_depth(png::BitDepth::Eight);
-    let mut writer = enc.write_header().map_err(|e| err(&e))?;
-    let bytes: Vec<u8> = image.pixels.iter().flat_map(|c| c.to_array()).collect();
-    writer.write_image_data(&bytes).map_err(|e| err(&e))?;
-    writer.finish().map_err(|e| err(&e))
+    let side = |n: usize| u32::try_from(n).map_err(|e| err(std::io::Error::other(e)));
+    let image = Image {
+        width: side(w)?,
+        height: side(h)?,
+        rgba: image.pixels.iter().flat_map(|c| c.to_array()).collect(),
+    };
+    image.write_png(path).map_err(err)
 }
 
 /// What a session recording says about the setup: the scene's name and description and
@@ -322,7 +330,7 @@ impl App {
             self.io.shots_pending = self.io.shots_pending.saturating_sub(1);
             match r {
                 Ok(p) => self.io.status = Some(format!("screenshot saved to {}", p.display())),
-                Err(e) => self.sim.warn(e),
+                Err(e) => self.sim.warn(e.to_string()),
             }
         }
         if self.io.charts_open {
@@ -346,7 +354,7 @@ impl App {
                         last_poll: Some(Instant::now()),
                     });
                 }
-                Err(e) => self.sim.warn(e),
+                Err(e) => self.sim.warn(e.to_string()),
             },
             IoCommand::ReloadScene => {
                 let path = self.sim.scene_path.clone();
@@ -383,10 +391,13 @@ impl App {
                 self.io.changed_on_disk = false;
                 self.io.status = Some(format!("reloaded {}", path.display()));
             }
-            Err(e) => self.sim.warn(format!(
-                "{} does not load; the sandbox keeps its state: {e}",
-                path.display()
-            )),
+            Err(e) => {
+                let what = format!(
+                    "{} does not load; the sandbox keeps its state",
+                    path.display()
+                );
+                self.sim.not_loaded(&e, &what);
+            }
         }
     }
 

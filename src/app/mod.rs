@@ -44,4 +44,4 @@ pub use help_ui::HELP_TITLE;
 pub use native::{NoDisplay, run};
 pub use sandbox::{App, ViewState};
 pub use scene_ui::find_scenes;
-pub use sim::{Convergence, Sim};
+pub use sim::{Convergence, LoadError, Sim};

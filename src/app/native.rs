@@ -46,10 +46,7 @@ pub fn run(scene: Option<&Path>) -> anyhow::Result<()> {
     // A scene given on the command line must load (before a window opens); without one,
     // the last scene of the previous run (eframe storage) if it still loads, else the
     // built-in default.
-    let given = scene
-        .map(Sim::load)
-        .transpose()
-        .map_err(anyhow::Error::msg)?;
+    let given = scene.map(Sim::load).transpose()?;
     let scenes = find_scenes(scene);
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()

@@ -5,56 +5,39 @@
 
 use std::cell::RefCell;
 
-use crate::units::{Dimension, System, UnitError, parse_quantity};
+use super::command::Command;
+use super::sim::Sim;
+use crate::model::Parameters;
+use crate::model::registry::Param;
+use crate::units::{System, UnitError, parse_quantity};
 
-/// The units a parameter is shown in: one for SI, one for US customary, each accepted by
-/// [`Dimension::factor`] for the parameter's dimension (e.g. kPa / psi for the soil's `A`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct Units {
-    /// Display unit in SI.
-    pub si: &'static str,
-    /// Display unit in US customary units.
-    pub us: &'static str,
-}
-
-impl Units {
-    /// The system's default display units of `dim` ([`System::unit`]).
-    #[must_use]
-    pub fn of(dim: Dimension) -> Self {
-        Self {
-            si: System::Si.unit(dim),
-            us: System::Us.unit(dim),
-        }
+/// The unit `p` is shown in in `system` (its registry display units).
+#[must_use]
+pub fn display_unit(p: &Param, system: System) -> &'static str {
+    match system {
+        System::Si => p.units.si,
+        System::Us => p.units.us,
     }
-
-    /// The unit shown in `system`.
-    #[must_use]
-    pub fn unit(self, system: System) -> &'static str {
-        match system {
-            System::Si => self.si,
-            System::Us => self.us,
-        }
-    }
-}
-
-/// An editable parameter: what it is called, what it means, where it is stored.
-#[derive(Clone, Copy, Debug)]
-pub struct Param {
-    /// Short label ("A", "contact length L").
-    pub label: &'static str,
-    /// Dotted name used in warnings and scene files (`soil.a`).
-    pub field: &'static str,
-    /// Meaning and the report's equation, shown as the tooltip.
-    pub tip: &'static str,
-    /// Physical dimension.
-    pub dim: Dimension,
-    /// Display units.
-    pub units: Units,
 }
 
 /// Size in SI of one display unit of `p` in `system` (1 if the unit were unknown).
 fn factor(p: &Param, system: System) -> f64 {
-    p.dim.factor(p.units.unit(system)).unwrap_or(1.0)
+    p.dimension.factor(display_unit(p, system)).unwrap_or(1.0)
+}
+
+/// The tooltip of `p`: symbol, meaning, the report's equation, the valid range with the
+/// limits the other parameters `params` set.
+#[must_use]
+pub fn tip(p: &Param, params: &Parameters) -> String {
+    let range = p.requirement(params);
+    format!(
+        "{}: {} ({}). {}{}.",
+        p.symbol,
+        p.description,
+        p.equation,
+        range.get(..1).unwrap_or("").to_uppercase(),
+        range.get(1..).unwrap_or("")
+    )
 }
 
 /// `v` with six significant digits, trailing zeros removed ("6.5", "0.0130537", "73290").
@@ -83,20 +66,20 @@ pub fn significant(v: f64) -> String {
 pub fn parse_display(text: &str, p: &Param, system: System) -> Result<f64, String> {
     let t = text.trim();
     let accepted = p
-        .dim
+        .dimension
         .accepted()
         .into_iter()
         .filter(|u| !u.is_empty())
         .collect::<Vec<_>>()
         .join(", ");
-    let shown = match p.units.unit(system) {
+    let shown = match display_unit(p, system) {
         "" => "a plain number".to_owned(),
         u => format!("a number in {u}"),
     };
     let si = match t.parse::<f64>() {
         Ok(v) if v.is_finite() => return Ok(v),
         Ok(_) => return Err(format!("`{t}` is not a finite number")),
-        Err(_) => parse_quantity(t, p.dim).map_err(|e| match e {
+        Err(_) => parse_quantity(t, p.dimension).map_err(|e| match e {
             UnitError::Syntax { .. } => {
                 format!("`{t}` is not a number; type {shown}, or a number with a unit ({accepted})")
             }
@@ -115,22 +98,30 @@ pub fn parse_display(text: &str, p: &Param, system: System) -> Result<f64, Strin
     Ok(si / factor(p, system))
 }
 
-/// One grid row (label, drag value) for the SI value `si` of `p`, shown in `system`.
-/// Returns the new SI value when the user changed what is shown; a typed text that cannot
-/// be read adds "refused: field: reason" to `refusals` and changes nothing.
+/// One grid row (label, drag value) for parameter `p` read from `params`, shown in
+/// `system`. Returns the new SI value when the user changed what is shown, or the reason
+/// a typed text cannot be read (nothing changes then). A field the simulation refused
+/// (`refused`, the reason) is marked: its label in the error colour and the reason in a
+/// row under it.
 pub fn param_row(
     ui: &mut egui::Ui,
     p: &Param,
-    si: f64,
+    params: &Parameters,
     system: System,
-    refusals: &mut Vec<String>,
-) -> Option<f64> {
+    refused: Option<&str>,
+) -> Option<Result<f64, String>> {
+    let si = (p.get)(params);
     let f = factor(p, system);
     let old = si / f;
     let mut shown = old;
     let error = RefCell::new(None::<String>);
-    let label = ui.label(p.label).on_hover_text(p.tip);
-    let unit = p.units.unit(system);
+    let tip = tip(p, params);
+    let mut text = egui::RichText::new(p.label);
+    if refused.is_some() {
+        text = text.color(ui.visuals().error_fg_color);
+    }
+    let label = ui.label(text).on_hover_text(&tip);
+    let unit = display_unit(p, system);
     let speed = if old == 0.0 { 0.01 } else { old.abs() * 0.005 };
     let response = ui
         .add(
@@ -153,16 +144,45 @@ pub fn param_row(
         )
         .labelled_by(label.id)
         .on_hover_text(format!(
-            "{}\n\ndrag, or click and type a value (a unit may be given: {})",
-            p.tip,
-            p.dim.accepted().join(", ")
+            "{tip}\n\ndrag, or click and type a value (a unit may be given: {})",
+            p.dimension.accepted().join(", ")
         ));
     ui.end_row();
-    if let Some(e) = error.into_inner() {
-        refusals.push(format!("refused: {}: {e}", p.field));
-        return None;
+    if let Some(reason) = refused {
+        ui.label("");
+        ui.colored_label(ui.visuals().error_fg_color, refusal_mark(reason));
+        ui.end_row();
     }
-    (response.changed() && significant(shown) != significant(old)).then_some(shown * f)
+    if let Some(e) = error.into_inner() {
+        return Some(Err(e));
+    }
+    (response.changed() && significant(shown) != significant(old)).then_some(Ok(shown * f))
+}
+
+/// The text that marks a refused field in its panel.
+#[must_use]
+pub fn refusal_mark(reason: &str) -> String {
+    format!("refused: {reason}")
+}
+
+/// Rows for `rows` (each read from `params`, shown in `system`, marked when `sim` refused
+/// it): an edit becomes a [`Command::SetParam`], text that cannot be read a
+/// [`Command::Refuse`].
+pub fn param_rows(
+    ui: &mut egui::Ui,
+    rows: impl Iterator<Item = &'static Param>,
+    params: &Parameters,
+    sim: &Sim,
+    system: System,
+    out: &mut Vec<Command>,
+) {
+    for p in rows {
+        match param_row(ui, p, params, system, sim.refusal(p.key)) {
+            Some(Ok(value)) => out.push(Command::SetParam { key: p.key, value }),
+            Some(Err(reason)) => out.push(Command::Refuse { key: p.key, reason }),
+            None => {}
+        }
+    }
 }
 
 #[cfg(test)]
@@ -170,29 +190,22 @@ pub fn param_row(
 mod tests {
     use super::*;
 
-    const A: Param = Param {
-        label: "A",
-        field: "soil.a",
-        tip: "",
-        dim: Dimension::Pressure,
-        units: Units {
-            si: "kPa",
-            us: "psi",
-        },
-    };
+    fn a() -> &'static Param {
+        crate::model::registry::param("soil.a").unwrap()
+    }
 
     #[test]
     fn typed_text_is_read_in_the_unit_shown_or_the_unit_given() {
-        assert_eq!(parse_display("6.5", &A, System::Us), Ok(6.5));
-        let v = parse_display("6.5 psi", &A, System::Si).unwrap_or(f64::NAN);
+        assert_eq!(parse_display("6.5", a(), System::Us), Ok(6.5));
+        let v = parse_display("6.5 psi", a(), System::Si).unwrap_or(f64::NAN);
         assert!((v - 44.815_922).abs() < 1e-5, "{v}");
-        assert!(parse_display("NaN", &A, System::Si).is_err());
-        assert!(parse_display("inf", &A, System::Si).is_err());
-        let e = parse_display("5 ft", &A, System::Si).unwrap_err();
+        assert!(parse_display("NaN", a(), System::Si).is_err());
+        assert!(parse_display("inf", a(), System::Si).is_err());
+        let e = parse_display("5 ft", a(), System::Si).unwrap_err();
         assert!(e.contains("length") && e.contains("psi"), "{e}");
-        let e = parse_display("abc", &A, System::Us).unwrap_err();
+        let e = parse_display("abc", a(), System::Us).unwrap_err();
         assert!(e.contains("a number in psi"), "{e}");
-        let e = parse_display("5 furlongs", &A, System::Us).unwrap_err();
+        let e = parse_display("5 furlongs", a(), System::Us).unwrap_err();
         assert!(e.contains("unknown unit `furlongs`"), "{e}");
     }
 

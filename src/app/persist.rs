@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 
 use super::command::Command;
 use super::sandbox::App;
-use super::sim::{DEFAULT_SCENE_PATH, Sim};
+use super::sim::{DEFAULT_SCENE_PATH, LoadError, Sim};
 use crate::render::Show;
 use crate::units::System;
 
@@ -91,7 +91,7 @@ impl Settings {
     ///
     /// # Errors
     /// Only if the built-in scene does not load (a test checks that it does).
-    pub fn start_scene(settings: Option<&Self>) -> Result<Sim, String> {
+    pub fn start_scene(settings: Option<&Self>) -> Result<Sim, LoadError> {
         let Some(last) = settings.and_then(|s| s.last_scene.as_deref()) else {
             return Sim::default_scene();
         };

@@ -13,9 +13,10 @@ use std::path::{Path, PathBuf};
 
 use super::command::Control;
 use super::sim::Sim;
-use crate::model::{Model, TensionRule, Turn};
-use crate::scene::spec::{DriveMode, DriveSpec, SceneSpec, Side, TensionSpec};
-use crate::scene::{Quantity, Scene};
+use crate::model::registry::{self, Absent, Kind, Param};
+use crate::model::{Model, Parameters, Turn};
+use crate::scene::spec::{DriveMode, DriveSpec, SceneSpec, Side, Value};
+use crate::scene::{Quantity, Scene, SceneError};
 use crate::units::{self, Dimension};
 
 /// `si` as a quantity: `old` itself when it already says `si` (exactly), else `si` in the
@@ -70,75 +71,52 @@ fn side(turn: Turn) -> Side {
     }
 }
 
-fn tension_spec(t: TensionRule) -> TensionSpec {
-    match t {
-        TensionRule::Belt => TensionSpec::Belt,
-        TensionRule::Paper => TensionSpec::Paper,
-        TensionRule::Off => TensionSpec::Off,
+/// What to write for parameter `e` whose value in the model is `p`'s, given what the
+/// scene wrote (`old`): unchanged text stays, a changed value keeps its unit, a default
+/// that was not written stays unwritten.
+fn param_value(e: &Param, old: Option<&Value>, p: &Parameters) -> Option<Value> {
+    let old_q = old.and_then(Value::quantity);
+    if e.is_auto(p) {
+        return old.map(|_| Value::Quantity(Quantity::from("auto")));
     }
-}
-
-/// `base` with the model's parameters written over it (vehicle, soil, ground, solver).
-fn with_model(base: &SceneSpec, m: &Model) -> SceneSpec {
-    use Dimension as D;
-    let mut s = base.clone();
-    let (v, sv) = (&m.vehicle, &mut s.vehicle);
-    let q = |old: &Quantity, si, dim| quantity(Some(old), si, dim);
-    sv.weight = q(&sv.weight, v.weight, D::Force);
-    sv.contact_length = q(&sv.contact_length, v.contact_length, D::Length);
-    sv.track_width = q(&sv.track_width, v.track_width, D::Length);
-    sv.tread = q(&sv.tread, v.tread, D::Length);
-    sv.road_wheel_spacing = q(&sv.road_wheel_spacing, v.road_wheel_spacing, D::Length);
-    sv.cg_height = q(&sv.cg_height, v.cg_height, D::Length);
-    sv.cg_offset = optional(sv.cg_offset.as_ref(), v.cg_offset, D::Length, 0.0);
-    sv.yaw_inertia = q(&sv.yaw_inertia, v.yaw_inertia, D::Inertia);
-    sv.approach_angle = q(&sv.approach_angle, v.approach_angle, D::Angle);
-    sv.departure_angle = q(&sv.departure_angle, v.departure_angle, D::Angle);
-    sv.sprocket_power = q(&sv.sprocket_power, v.sprocket_power, D::Power);
-    sv.rolling_resistance = q(
-        &sv.rolling_resistance,
-        v.rolling_resistance,
-        D::Dimensionless,
-    );
-    let (so, ss) = (&m.soil, &mut s.soil);
-    ss.a = q(&ss.a, so.a, D::Pressure);
-    ss.m = q(&ss.m, so.m, D::Pressure);
-    ss.n = q(&ss.n, so.n, D::InversePressure);
-    ss.c_d = q(&ss.c_d, so.c_d, D::Pressure);
-    ss.lambda = q(&ss.lambda, so.lambda, D::RateConstant);
-    ss.g = q(&ss.g, so.g, D::Stiffness);
-    let g = &mut s.ground;
-    g.slope = optional(g.slope.as_ref(), m.ground.slope, D::Angle, 0.0);
-    g.aspect = optional(g.aspect.as_ref(), m.ground.aspect, D::Angle, 0.0);
-    let (o, so) = (&m.options, &mut s.solver);
-    let d = crate::model::Options::default();
-    if so.tension.is_some() || o.tension != d.tension {
-        so.tension = Some(tension_spec(o.tension));
+    let x = (e.get)(p);
+    if e.kind == Kind::Integer {
+        let default = matches!(e.absent, Absent::Default(d) if d == x);
+        #[allow(clippy::cast_possible_truncation)]
+        return (old.is_some() || !default).then_some(Value::Integer(x as i64));
     }
-    so.slip_regularisation = optional(
-        so.slip_regularisation.as_ref(),
-        o.slip_regularisation,
-        D::Speed,
-        d.slip_regularisation,
-    );
-    so.initial_displacement = match o.initial_displacement {
-        None if so.initial_displacement.is_none() => None,
-        None => Some(Quantity::from("auto")),
-        Some(x) => Some(quantity(
-            so.initial_displacement
-                .as_ref()
-                .filter(|q| !q.is_word("auto")),
+    let q = match e.absent {
+        Absent::Required => Some(quantity(old_q, x, e.dimension)),
+        Absent::Default(d) => optional(old_q, x, e.dimension, d),
+        Absent::Auto(a) => Some(quantity(
+            old_q.filter(|q| !q.is_word(a.word)),
             x,
-            D::Length,
+            e.dimension,
         )),
     };
-    if so.nodes_per_panel.is_some() || o.nodes_per_panel != d.nodes_per_panel {
-        so.nodes_per_panel = i64::try_from(o.nodes_per_panel).ok();
+    q.map(Value::Quantity)
+}
+
+/// `base` with the model's parameters written over it (every registry entry).
+fn with_model(base: &SceneSpec, m: &Model) -> SceneSpec {
+    let mut s = base.clone();
+    let p = m.parameters();
+    for e in &registry::PARAMS {
+        let v = param_value(e, base.value(e.key), &p);
+        s.put(e.key, v);
     }
-    if so.shear_box_correction.is_some() || o.shear_box_correction != d.shear_box_correction {
-        so.shear_box_correction = Some(o.shear_box_correction);
+    for c in &registry::CHOICES {
+        let w = (c.get)(&p);
+        if base.value(c.key).is_some() || c.values.first() != Some(&w) {
+            s.put(c.key, Some(Value::Word(w)));
+        }
     }
-    so.gravity = optional(so.gravity.as_ref(), o.gravity, D::Acceleration, d.gravity);
+    for f in &registry::FLAGS {
+        let b = (f.get)(&p);
+        if base.value(f.key).is_some() || b != f.default {
+            s.put(f.key, Some(Value::Flag(b)));
+        }
+    }
     s
 }
 
@@ -319,17 +297,36 @@ pub fn unsaved(sim: &Sim) -> Vec<String> {
     changed_keys(&sim.scene.spec, &spec_of(sim, &sim.scene.base_dir))
 }
 
+/// Why the setup was not saved.
+#[derive(Debug, thiserror::Error)]
+pub enum SaveError {
+    /// The scene writer failed (not expected).
+    #[error("not saved: {0}")]
+    Writer(SceneError),
+    /// The written text would not read back as a scene (not expected).
+    #[error("not saved: the written scene would not read back: {0}")]
+    ReadBack(SceneError),
+    /// The file cannot be written.
+    #[error("not saved: cannot write {}: {source}", path.display())]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// Why not.
+        source: std::io::Error,
+    },
+}
+
 /// The current setup as scene text for the file `path`, with a provenance header (where
 /// it was saved from and what changed).
 ///
 /// # Errors
-/// The scene writer's error, as text.
-pub fn text_of(sim: &Sim, path: &Path) -> Result<String, String> {
+/// The scene writer's error.
+pub fn text_of(sim: &Sim, path: &Path) -> Result<String, SaveError> {
     let dir = path.parent().unwrap_or(Path::new(""));
     let spec = spec_of(sim, dir);
     let changed = changed_keys(&sim.scene.spec, &spec);
     let scene = Scene::from_spec(spec, &path.display().to_string(), dir);
-    let body = scene.to_toml().map_err(|e| e.to_string())?;
+    let body = scene.to_toml().map_err(SaveError::Writer)?;
     let changed = if changed.is_empty() {
         "nothing".to_owned()
     } else {
@@ -345,14 +342,14 @@ pub fn text_of(sim: &Sim, path: &Path) -> Result<String, String> {
 /// (and watches). The file is checked by reading it back before the sandbox switches.
 ///
 /// # Errors
-/// The file cannot be written, or (not expected) does not read back; as text naming the
-/// file.
-pub fn save(sim: &mut Sim, path: &Path) -> Result<PathBuf, String> {
+/// The file cannot be written, or (not expected) does not read back; naming the file.
+pub fn save(sim: &mut Sim, path: &Path) -> Result<PathBuf, SaveError> {
     let text = text_of(sim, path)?;
-    let back = Scene::parse(&text, path, &[])
-        .map_err(|e| format!("not saved: the written scene would not read back: {e}"))?;
-    std::fs::write(path, &text)
-        .map_err(|e| format!("not saved: cannot write {}: {e}", path.display()))?;
+    let back = Scene::parse(&text, path, &[]).map_err(SaveError::ReadBack)?;
+    std::fs::write(path, &text).map_err(|source| SaveError::Write {
+        path: path.to_path_buf(),
+        source,
+    })?;
     sim.scene = back;
     sim.scene_path = path.to_path_buf();
     sim.scene_name.clone_from(&sim.scene.spec.name);

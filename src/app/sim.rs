@@ -12,7 +12,7 @@ use crate::model::transient::{Integrator, TransientError, TransientOptions};
 use crate::model::{Ground, Model, Solution, State, TensionRule, Turn};
 use crate::overlay::Look;
 use crate::render::trail;
-use crate::scene::{Scene, SceneDrive, TransientDrive};
+use crate::scene::{Scene, SceneDrive, SceneError, TransientDrive};
 
 /// The default scene, built into the binary so that the sandbox starts from any folder.
 pub const DEFAULT_SCENE: &str = include_str!("../../scenes/m113_redwood_7b.toml");
@@ -111,6 +111,8 @@ pub struct Sim {
     /// over); `None` until the next advance rebuilds it from the model, the drive and
     /// `transient.state` (after a command changed one of them).
     integrator: Option<Integrator<'static>>,
+    /// Fields whose last value was refused, with the reason (marked in their panels).
+    refusals: Vec<(&'static str, String)>,
 }
 
 /// Options of the sandbox's transient runs (the defaults with a per-frame step budget).
@@ -154,23 +156,45 @@ impl Control {
     }
 }
 
+/// Why a scene did not become a simulation.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum LoadError {
+    /// The scene does not read or compile: the scene's own error, placed at its file,
+    /// line, column and field.
+    #[error("{0}")]
+    Scene(#[from] SceneError),
+    /// A radius scene whose turn has no steady state at all (the solver's message).
+    #[error("{0}")]
+    NoSteadyState(String),
+}
+
+impl LoadError {
+    /// The dotted field the error concerns, if any (`vehicle.weight`).
+    #[must_use]
+    pub fn field(&self) -> Option<&str> {
+        match self {
+            Self::Scene(e) => e.field.as_deref(),
+            Self::NoSteadyState(_) => Some("drive.radius"),
+        }
+    }
+}
+
 impl Sim {
     /// The built-in default scene.
     ///
     /// # Errors
     /// Only if the built-in scene does not load (a test checks that it does).
-    pub fn default_scene() -> Result<Self, String> {
-        let scene = Scene::parse(DEFAULT_SCENE, Path::new(DEFAULT_SCENE_PATH), &[])
-            .map_err(|e| e.to_string())?;
+    pub fn default_scene() -> Result<Self, LoadError> {
+        let scene = Scene::parse(DEFAULT_SCENE, Path::new(DEFAULT_SCENE_PATH), &[])?;
         Self::from_scene(&scene, PathBuf::from(DEFAULT_SCENE_PATH))
     }
 
     /// A scene file.
     ///
     /// # Errors
-    /// The scene's own error (file, line, column, field) as text.
-    pub fn load(path: &Path) -> Result<Self, String> {
-        let scene = Scene::load(path, &[]).map_err(|e| e.to_string())?;
+    /// The scene's own error (file, line, column, field).
+    pub fn load(path: &Path) -> Result<Self, LoadError> {
+        let scene = Scene::load(path, &[])?;
         Self::from_scene(&scene, path.to_path_buf())
     }
 
@@ -180,8 +204,8 @@ impl Sim {
     ///
     /// # Errors
     /// The scene does not compile, or a radius scene has no steady state at all.
-    pub fn from_scene(scene: &Scene, path: PathBuf) -> Result<Self, String> {
-        let c = scene.compile().map_err(|e| e.to_string())?;
+    pub fn from_scene(scene: &Scene, path: PathBuf) -> Result<Self, LoadError> {
+        let c = scene.compile()?;
         let model = c.model;
         let mut seed = None;
         let (control, mode, scene_drive) = match &c.drive {
@@ -214,7 +238,8 @@ impl Sim {
                 match steady::solve(&model, d, None) {
                     Ok(s) => seed = Some(s),
                     Err(e) => {
-                        e.best().ok_or_else(|| e.to_string())?;
+                        e.best()
+                            .ok_or_else(|| LoadError::NoSteadyState(e.to_string()))?;
                     }
                 }
                 (
@@ -269,6 +294,7 @@ impl Sim {
             scene: scene.clone(),
             scene_control: control,
             integrator: None,
+            refusals: Vec::new(),
         };
         sim.solve_steady();
         if mode == Mode::Transient {
@@ -306,7 +332,7 @@ impl Sim {
                 };
                 match self.model.with_ground(ground) {
                     Ok(m) => self.set_model(m),
-                    Err(e) => self.warn(format!("refused: {e}")),
+                    Err(e) => self.refuse(e.field, e.message()),
                 }
             }
             Command::SetTension(rule) => {
@@ -316,7 +342,7 @@ impl Sim {
                 };
                 match self.model.with_options(opts) {
                     Ok(m) => self.set_model(m),
-                    Err(e) => self.warn(format!("refused: {e}")),
+                    Err(e) => self.refuse(e.field, e.message()),
                 }
             }
             Command::SetMode(Mode::Steady) => {
@@ -361,47 +387,96 @@ impl Sim {
             }
             Command::LoadScene(path) => match Self::load(&path) {
                 Ok(s) => *self = s,
-                Err(e) => self.warn(format!("scene not loaded: {e}")),
+                Err(e) => self.not_loaded(&e, "scene not loaded"),
             },
             Command::LoadDefaultScene => match Self::default_scene() {
                 Ok(s) => *self = s,
-                Err(e) => self.warn(format!("scene not loaded: {e}")),
+                Err(e) => self.not_loaded(&e, "scene not loaded"),
             },
-            Command::DismissWarnings => self.warnings.clear(),
+            Command::DismissWarnings => {
+                self.warnings.clear();
+                self.refusals.clear();
+            }
             Command::SetSoil(soil) => {
                 let m = self.model.with_soil(soil);
-                self.rebuild(m);
+                if self.rebuild(m) {
+                    self.refusals.clear();
+                }
             }
             Command::SetVehicle(vehicle) => {
                 let m = self.model.with_vehicle(vehicle);
-                self.rebuild(m);
+                if self.rebuild(m) {
+                    self.refusals.clear();
+                }
             }
             Command::SetOptions(options) => {
                 let m = self.model.with_options(options);
-                self.rebuild(m);
+                if self.rebuild(m) {
+                    self.refusals.clear();
+                }
             }
+            Command::SetParam { key, value } => {
+                let mut p = self.model.parameters();
+                if p.set(key, value) {
+                    if self.rebuild(Model::from_parameters(p)) {
+                        self.refusals.retain(|(k, _)| *k != key);
+                    }
+                } else {
+                    self.warn(format!("refused: {key}: not a parameter"));
+                }
+            }
+            Command::Refuse { key, reason } => self.refuse(key, reason),
             Command::Warn(w) => self.warn(w),
         }
     }
 
-    /// Uses a rebuilt model, or keeps the last good one and says which field was refused
-    /// and why ("refused: soil.a: -1 Pa: must be a finite number > 0"). A transient run
-    /// shows the current state under the new model at once (paused or not).
-    fn rebuild(&mut self, m: Result<Model, crate::model::ParamError>) {
+    /// A scene that did not load: warns "`what`: error" and, when the error names a
+    /// parameter, marks that field in its panel with the scene's message (file, line).
+    pub(crate) fn not_loaded(&mut self, e: &LoadError, what: &str) {
+        self.warn(format!("{what}: {e}"));
+        let key = e.field().and_then(crate::model::registry::key);
+        if let Some(key) = key {
+            self.mark(key, e.to_string());
+        }
+    }
+
+    fn mark(&mut self, key: &'static str, reason: String) {
+        self.refusals.retain(|(k, _)| *k != key);
+        self.refusals.push((key, reason));
+    }
+
+    /// Warns "refused: key: reason" and marks the field `key` until it is set again.
+    fn refuse(&mut self, key: &'static str, reason: String) {
+        self.warn(format!("refused: {key}: {reason}"));
+        self.mark(key, reason);
+    }
+
+    /// Why the last value given for parameter `key` was refused, while it is marked.
+    #[must_use]
+    pub fn refusal(&self, key: &str) -> Option<&str> {
+        self.refusals
+            .iter()
+            .find(|(k, _)| *k == key)
+            .map(|(_, r)| r.as_str())
+    }
+
+    /// Uses a rebuilt model, or keeps the last good one, says which field was refused and
+    /// why ("refused: soil.a: -1 Pa is out of range: must be > 0 Pa") and marks it. A
+    /// transient run shows the current state under the new model at once (paused or not).
+    /// Whether the model was accepted.
+    fn rebuild(&mut self, m: Result<Model, crate::model::ParamError>) -> bool {
         match m {
             Ok(m) => {
                 self.set_model(m);
                 if self.mode == Mode::Transient {
                     self.advance(0.0);
                 }
+                true
             }
-            Err(e) => self.warn(format!(
-                "refused: {}: {} {}: {}",
-                e.field,
-                crate::units::tidy_number(e.value),
-                e.unit,
-                e.requirement
-            )),
+            Err(e) => {
+                self.refuse(e.field, e.message());
+                false
+            }
         }
     }
 

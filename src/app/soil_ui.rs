@@ -4,11 +4,12 @@
 //! a [`Command::SetSoil`]; the model refuses a constant out of range with the reason.
 
 use super::command::Command;
-use super::param_ui::{Param, Units, param_row, significant};
+use super::param_ui::{param_rows, significant};
 use super::sandbox::App;
 use crate::model::Soil;
+use crate::model::registry::{self, Parameters, Section};
 use crate::presets;
-use crate::units::{Dimension, PSI, System};
+use crate::units::{PSI, System};
 
 /// A soil offered in the preset menu.
 pub struct SoilPreset {
@@ -71,17 +72,15 @@ pub const SOIL_PRESETS: [SoilPreset; 5] = [
 
 /// Whether two soils have the same constants (to 1e-9 relative).
 fn same(a: &Soil, b: &Soil) -> bool {
-    let pairs = [
-        (a.a, b.a),
-        (a.m, b.m),
-        (a.n, b.n),
-        (a.c_d, b.c_d),
-        (a.lambda, b.lambda),
-        (a.g, b.g),
-    ];
-    pairs
-        .iter()
-        .all(|(x, y)| (x - y).abs() <= 1e-9 * x.abs().max(y.abs()))
+    let with = |s: &Soil| Parameters {
+        soil: s.clone(),
+        ..Parameters::blank()
+    };
+    let (a, b) = (with(a), with(b));
+    registry::section(Section::Soil).all(|p| {
+        let (x, y) = ((p.get)(&a), (p.get)(&b));
+        (x - y).abs() <= 1e-9 * x.abs().max(y.abs())
+    })
 }
 
 /// The preset the soil is, if any.
@@ -90,94 +89,13 @@ pub fn matching_preset(soil: &Soil) -> Option<&'static SoilPreset> {
     SOIL_PRESETS.iter().find(|p| same(&(p.soil)(), soil))
 }
 
-const STRESS: Units = Units {
-    si: "kPa",
-    us: "psi",
-};
-
-/// The six constants: label, field, tooltip, dimension, units.
-pub const SOIL_PARAMS: [Param; 6] = [
-    Param {
-        label: "A",
-        field: "soil.a",
-        tip: "A: the soil's shear strength at large normal stress (asymptote of the static \
-              envelope tau_M = A - M exp(-N sigma), Eq. A1). Must be > 0.",
-        dim: Dimension::Pressure,
-        units: STRESS,
-    },
-    Param {
-        label: "M",
-        field: "soil.m",
-        tip: "M: A - M is the static cohesion C, the strength at zero normal stress (Eq. A1). \
-              M = A is a cohesionless soil. Must be in [0, A].",
-        dim: Dimension::Pressure,
-        units: STRESS,
-    },
-    Param {
-        label: "N",
-        field: "soil.n",
-        tip: "N: how fast the static strength rises with normal stress, the curvature of \
-              the envelope (Eq. A1). N = 0 is a purely cohesive soil. Must be >= 0.",
-        dim: Dimension::InversePressure,
-        units: Units {
-            si: "1/kPa",
-            us: "1/psi",
-        },
-    },
-    Param {
-        label: "C_d",
-        field: "soil.c_d",
-        tip: "C_d: the gain in strength at high rates of shearing, the dynamic cohesion \
-              C_d [1 - exp(-Lambda w)] of Eq. A2. Must be >= 0.",
-        dim: Dimension::Pressure,
-        units: STRESS,
-    },
-    Param {
-        label: "Lambda",
-        field: "soil.lambda",
-        tip: "Lambda: rate constant of the dynamic cohesion (Eq. A2); w is the slip speed. \
-              Lambda = 0 gives the static criterion A1. Must be >= 0.",
-        dim: Dimension::RateConstant,
-        units: Units {
-            si: "s/m",
-            us: "s/in",
-        },
-    },
-    Param {
-        label: "G",
-        field: "soil.g",
-        tip: "G: initial shear stiffness of Kondner's hyperbolic law \
-              tau = G tau_M Delta / (tau_M + G |Delta|) (Eqs. A3, A4), as measured in the \
-              4 in shear box; the model uses G_e = G x 4 in / L (footnote to A7). Must be > 0.",
-        dim: Dimension::Stiffness,
-        units: Units {
-            si: "MPa/m",
-            us: "psi/in",
-        },
-    },
-];
-
-fn value(s: &Soil, k: usize) -> f64 {
-    [s.a, s.m, s.n, s.c_d, s.lambda, s.g][k]
-}
-
-fn set(s: &mut Soil, k: usize, v: f64) {
-    *[
-        &mut s.a,
-        &mut s.m,
-        &mut s.n,
-        &mut s.c_d,
-        &mut s.lambda,
-        &mut s.g,
-    ][k] = v;
-}
-
 /// The soil panel (inside a collapsing section of the left panel).
 pub fn soil_ui(ui: &mut egui::Ui, app: &mut App) {
     let system = app.view.units;
-    let soil = app.sim.model.soil.clone();
+    let params = app.sim.model.parameters();
+    let soil = &params.soil;
     let mut out = Vec::new();
-    let current = matching_preset(&soil);
+    let current = matching_preset(soil);
     let name = current.map_or("custom (edited, or the scene's own)", |p| p.name);
     egui::ComboBox::from_id_salt("soil preset")
         .selected_text(name)
@@ -199,17 +117,11 @@ pub fn soil_ui(ui: &mut egui::Ui, app: &mut App) {
     if let Some(p) = current {
         ui.weak(p.provenance);
     }
-    let mut refusals = Vec::new();
     egui::Grid::new("soil constants")
         .num_columns(2)
         .show(ui, |ui| {
-            for (k, p) in SOIL_PARAMS.iter().enumerate() {
-                if let Some(v) = param_row(ui, p, value(&soil, k), system, &mut refusals) {
-                    let mut s = soil.clone();
-                    set(&mut s, k, v);
-                    out.push(Command::SetSoil(s));
-                }
-            }
+            let rows = registry::section(Section::Soil);
+            param_rows(ui, rows, &params, &app.sim, system, &mut out);
         });
     let c = soil.cohesion();
     let cohesion = match system {
@@ -218,7 +130,6 @@ pub fn soil_ui(ui: &mut egui::Ui, app: &mut App) {
     };
     ui.weak(format!("static cohesion C = A - M = {cohesion}"))
         .on_hover_text("the strength of the soil at zero normal stress (Eq. A1)");
-    out.extend(refusals.into_iter().map(Command::Warn));
     app.queue().extend(out);
 }
 
@@ -233,18 +144,8 @@ mod tests {
             assert!(s.validate().is_ok(), "{}", p.name);
             assert_eq!(matching_preset(&s).map(|m| m.name), Some(p.name));
         }
-        for k in 0..6 {
-            let mut s = presets::soil_139_144();
-            set(&mut s, k, 1.0);
-            assert!((value(&s, k) - 1.0).abs() < 1e-15);
-        }
-    }
-
-    #[test]
-    fn every_constant_has_units_of_its_dimension() {
-        for p in &SOIL_PARAMS {
-            assert!(p.dim.factor(p.units.si).is_some(), "{}", p.field);
-            assert!(p.dim.factor(p.units.us).is_some(), "{}", p.field);
-        }
+        let mut edited = presets::soil_139_144();
+        edited.g *= 1.01;
+        assert!(matching_preset(&edited).is_none());
     }
 }

@@ -18,6 +18,7 @@
 //! [`forces`], [`power`]) are plain functions named after the report's equations; a
 //! [`Solution`] holds what each stage computed, for the renderer, the recorder and the CLI.
 
+pub mod dimension;
 pub mod drive;
 pub mod forces;
 pub mod limits;
@@ -27,6 +28,7 @@ pub mod params;
 pub mod power;
 pub mod quad;
 pub mod real;
+pub mod registry;
 pub mod shear;
 pub mod slip;
 pub mod soil;
@@ -35,9 +37,68 @@ pub mod steady;
 pub mod tension;
 pub mod transient;
 
+pub use dimension::Dimension;
 pub use params::{Ground, Options, ParamError, Soil, TensionRule, Vehicle};
 pub use real::{Dual, Real};
+pub use registry::Parameters;
 pub use solution::{NodeSample, Solution, TrackSolution};
+
+/// One of the two tracks: its index into `[left, right]` arrays, its lateral sign `s_j`
+/// and its name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Side {
+    /// The left track (`y = +B/2`).
+    Left,
+    /// The right track (`y = -B/2`).
+    Right,
+}
+
+impl Side {
+    /// Both tracks, in array order.
+    pub const BOTH: [Self; 2] = [Self::Left, Self::Right];
+
+    /// Index into `[left, right]` arrays: 0 left, 1 right.
+    #[must_use]
+    pub const fn index(self) -> usize {
+        match self {
+            Self::Left => 0,
+            Self::Right => 1,
+        }
+    }
+
+    /// The track at index `j` of a `[left, right]` array (0 left, any other right).
+    #[must_use]
+    pub const fn of(j: usize) -> Self {
+        if j == 0 { Self::Left } else { Self::Right }
+    }
+
+    /// Lateral sign `s_j`: +1 left, -1 right (the track lies at `y = s_j B/2`).
+    #[must_use]
+    pub const fn sign(self) -> f64 {
+        match self {
+            Self::Left => 1.0,
+            Self::Right => -1.0,
+        }
+    }
+
+    /// The name used in scenes, output and recordings (`left`, `right`).
+    #[must_use]
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Left => "left",
+            Self::Right => "right",
+        }
+    }
+
+    /// The other track.
+    #[must_use]
+    pub const fn other(self) -> Self {
+        match self {
+            Self::Left => Self::Right,
+            Self::Right => Self::Left,
+        }
+    }
+}
 
 /// Index of the left track in `[left, right]` arrays.
 pub const LEFT: usize = 0;
@@ -45,6 +106,19 @@ pub const LEFT: usize = 0;
 pub const RIGHT: usize = 1;
 /// Lateral sign `s_j` of each track: +1 left, -1 right.
 pub const SIDE: [f64; 2] = [1.0, -1.0];
+
+impl<T> std::ops::Index<Side> for [T; 2] {
+    type Output = T;
+    fn index(&self, side: Side) -> &T {
+        &self[side.index()]
+    }
+}
+
+impl<T> std::ops::IndexMut<Side> for [T; 2] {
+    fn index_mut(&mut self, side: Side) -> &mut T {
+        &mut self[side.index()]
+    }
+}
 
 /// Turn direction of a steady turn.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -67,9 +141,15 @@ impl Turn {
     /// Index of the outer track.
     #[must_use]
     pub fn outer(self) -> usize {
+        self.outer_side().index()
+    }
+
+    /// The outer track.
+    #[must_use]
+    pub fn outer_side(self) -> Side {
         match self {
-            Self::Left => RIGHT,
-            Self::Right => LEFT,
+            Self::Left => Side::Right,
+            Self::Right => Side::Left,
         }
     }
     /// The spelling used on the command line and in scenes.
@@ -116,10 +196,19 @@ impl Model {
         ground: Ground,
         options: Options,
     ) -> Result<Self, ParamError> {
-        vehicle.validate()?;
-        soil.validate()?;
-        ground.validate()?;
-        options.validate()?;
+        let p = Parameters {
+            vehicle,
+            soil,
+            ground,
+            options,
+        };
+        p.validate()?;
+        let Parameters {
+            vehicle,
+            soil,
+            ground,
+            options,
+        } = p;
         let mass = vehicle.weight / options.gravity;
         let g_e = if options.shear_box_correction {
             soil.g * params::SHEAR_BOX_LENGTH / vehicle.contact_length
@@ -141,6 +230,25 @@ impl Model {
             gl_x,
             gl_w,
         })
+    }
+
+    /// A model from a parameter snapshot (validated), as [`Model::new`].
+    ///
+    /// # Errors
+    /// The first parameter out of its valid range.
+    pub fn from_parameters(p: Parameters) -> Result<Self, ParamError> {
+        Self::new(p.vehicle, p.soil, p.ground, p.options)
+    }
+
+    /// The model's parameters (a copy), for reading or changing by registry key.
+    #[must_use]
+    pub fn parameters(&self) -> Parameters {
+        Parameters {
+            vehicle: self.vehicle.clone(),
+            soil: self.soil.clone(),
+            ground: self.ground.clone(),
+            options: self.options.clone(),
+        }
     }
 
     /// The same model with other options (validated).

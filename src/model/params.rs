@@ -5,6 +5,9 @@
 
 use std::fmt;
 
+use super::dimension::Dimension;
+use super::registry::{self, Parameters, Section};
+
 /// Standard gravity, m/s^2.
 pub const STANDARD_GRAVITY: f64 = 9.80665;
 /// Length of the direct-shear box (4 in), m: the `G` correction of the footnote to (A7).
@@ -79,6 +82,14 @@ pub enum TensionRule {
 }
 
 impl TensionRule {
+    /// The rule spelled `word` in scene files, if any.
+    #[must_use]
+    pub fn parse(word: &str) -> Option<Self> {
+        [Self::Belt, Self::Paper, Self::Off]
+            .into_iter()
+            .find(|t| t.as_str() == word)
+    }
+
     /// The spelling used in scene files.
     #[must_use]
     pub fn as_str(self) -> &'static str {
@@ -126,149 +137,48 @@ impl Default for Options {
     }
 }
 
-/// A parameter outside its valid range.
+/// A parameter outside its valid range. [`ParamError::message`] words it (the one
+/// wording, used by `Display`, the scene compiler and the sandbox).
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("{field} = {value} {unit} is out of range: {requirement}")]
+#[error("{field} = {}", self.message())]
 pub struct ParamError {
-    /// Dotted name of the parameter, as in scene files (`vehicle.contact_length`).
+    /// Dotted key of the parameter, as in scene files (`vehicle.contact_length`).
     pub field: &'static str,
     /// The offending value, SI.
     pub value: f64,
-    /// Its SI unit.
-    pub unit: &'static str,
-    /// The valid range, in words.
+    /// Its dimension.
+    pub dimension: Dimension,
+    /// The valid range, in words (from the registry's [`super::registry::Range`]).
     pub requirement: String,
 }
 
-fn check(
-    field: &'static str,
-    value: f64,
-    unit: &'static str,
-    ok: bool,
-    requirement: impl Into<String>,
-) -> Result<(), ParamError> {
-    if ok && value.is_finite() {
-        Ok(())
-    } else {
-        Err(ParamError {
-            field,
-            value,
-            unit,
-            requirement: requirement.into(),
-        })
-    }
-}
-
-fn positive(field: &'static str, value: f64, unit: &'static str) -> Result<(), ParamError> {
-    check(
-        field,
-        value,
-        unit,
-        value > 0.0,
-        "must be a finite number > 0",
-    )
+/// The parameters of `f` put together with placeholders for the other sections, for
+/// checking one section alone.
+fn alone(f: impl FnOnce(&mut Parameters)) -> Parameters {
+    let mut p = Parameters::blank();
+    f(&mut p);
+    p
 }
 
 impl Vehicle {
-    /// Checks every field for physical sense.
+    /// Checks every field against its range in the registry.
     ///
     /// # Errors
     /// The first parameter out of range, with the range in words.
     pub fn validate(&self) -> Result<(), ParamError> {
-        positive("vehicle.weight", self.weight, "N")?;
-        positive("vehicle.contact_length", self.contact_length, "m")?;
-        positive("vehicle.track_width", self.track_width, "m")?;
-        check(
-            "vehicle.tread",
-            self.tread,
-            "m",
-            self.tread > self.track_width,
-            format!(
-                "must exceed the track width ({} m) so the tracks do not overlap",
-                self.track_width
-            ),
-        )?;
-        check(
-            "vehicle.road_wheel_spacing",
-            self.road_wheel_spacing,
-            "m",
-            self.road_wheel_spacing > 0.0 && self.road_wheel_spacing <= 0.5 * self.contact_length,
-            format!(
-                "must be > 0 and at most half the contact length ({} m)",
-                0.5 * self.contact_length
-            ),
-        )?;
-        check(
-            "vehicle.cg_height",
-            self.cg_height,
-            "m",
-            self.cg_height >= 0.0,
-            "must be >= 0",
-        )?;
-        check(
-            "vehicle.cg_offset",
-            self.cg_offset,
-            "m",
-            self.cg_offset.abs() < 0.5 * self.contact_length,
-            format!(
-                "must lie within the contact, |C_X| < L/2 = {} m",
-                0.5 * self.contact_length
-            ),
-        )?;
-        positive("vehicle.yaw_inertia", self.yaw_inertia, "kg m^2")?;
-        let right = std::f64::consts::FRAC_PI_2;
-        check(
-            "vehicle.approach_angle",
-            self.approach_angle,
-            "rad",
-            (0.0..right).contains(&self.approach_angle),
-            "must be in [0, 90) deg",
-        )?;
-        check(
-            "vehicle.departure_angle",
-            self.departure_angle,
-            "rad",
-            (0.0..right).contains(&self.departure_angle),
-            "must be in [0, 90) deg",
-        )?;
-        positive("vehicle.sprocket_power", self.sprocket_power, "W")?;
-        check(
-            "vehicle.rolling_resistance",
-            self.rolling_resistance,
-            "",
-            (0.0..1.0).contains(&self.rolling_resistance),
-            "must be in [0, 1)",
-        )
+        let p = alone(|p| p.vehicle = self.clone());
+        registry::validate_section(Section::Vehicle, &p)
     }
 }
 
 impl Soil {
-    /// Checks the constants: all non-negative, `A >= M`, `G > 0`.
+    /// Checks the constants: all non-negative, `A >= M`, `G > 0` (the registry's ranges).
     ///
     /// # Errors
     /// The first constant out of range.
     pub fn validate(&self) -> Result<(), ParamError> {
-        positive("soil.a", self.a, "Pa")?;
-        check(
-            "soil.m",
-            self.m,
-            "Pa",
-            self.m >= 0.0 && self.m <= self.a,
-            format!(
-                "must be in [0, A] = [0, {} Pa] (the static cohesion A - M cannot be negative)",
-                self.a
-            ),
-        )?;
-        check("soil.n", self.n, "1/Pa", self.n >= 0.0, "must be >= 0")?;
-        check("soil.c_d", self.c_d, "Pa", self.c_d >= 0.0, "must be >= 0")?;
-        check(
-            "soil.lambda",
-            self.lambda,
-            "s/m",
-            self.lambda >= 0.0,
-            "must be >= 0",
-        )?;
-        positive("soil.g", self.g, "Pa/m")
+        let p = alone(|p| p.soil = self.clone());
+        registry::validate_section(Section::Soil, &p)
     }
 
     /// Static cohesion `C = A - M`, Pa.
@@ -284,14 +194,8 @@ impl Ground {
     /// # Errors
     /// The slope or aspect out of range.
     pub fn validate(&self) -> Result<(), ParamError> {
-        check(
-            "ground.slope",
-            self.slope,
-            "rad",
-            (0.0..std::f64::consts::FRAC_PI_3).contains(&self.slope),
-            "must be in [0, 60) deg",
-        )?;
-        check("ground.aspect", self.aspect, "rad", true, "must be finite")
+        let p = alone(|p| p.ground = self.clone());
+        registry::validate_section(Section::Ground, &p)
     }
 }
 
@@ -301,37 +205,7 @@ impl Options {
     /// # Errors
     /// The first option out of range.
     pub fn validate(&self) -> Result<(), ParamError> {
-        check(
-            "solver.slip_regularisation",
-            self.slip_regularisation,
-            "m/s",
-            self.slip_regularisation > 0.0 && self.slip_regularisation <= 0.1,
-            "must be in (0, 0.1] m/s",
-        )?;
-        if let Some(d) = self.initial_displacement {
-            check(
-                "solver.initial_displacement",
-                d,
-                "m",
-                d >= 0.0,
-                "must be >= 0 (or \"auto\")",
-            )?;
-        }
-        check(
-            "solver.gravity",
-            self.gravity,
-            "m/s^2",
-            self.gravity > 0.0,
-            "must be > 0",
-        )?;
-        #[allow(clippy::cast_precision_loss)]
-        let n = self.nodes_per_panel as f64;
-        check(
-            "solver.nodes_per_panel",
-            n,
-            "",
-            (2..=32).contains(&self.nodes_per_panel),
-            "must be an integer in [2, 32]",
-        )
+        let p = alone(|p| p.options = self.clone());
+        registry::validate_section(Section::Solver, &p)
     }
 }

@@ -53,7 +53,9 @@ pub enum SteadyDrive {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error("{parameter} = {value} is out of range: {requirement}")]
 pub struct DriveError {
-    /// The parameter.
+    /// Its key in a scene's `[drive]` (`drive.left`, `drive.radius`).
+    pub key: &'static str,
+    /// The parameter, in words.
     pub parameter: &'static str,
     /// Its value (SI).
     pub value: f64,
@@ -67,8 +69,9 @@ impl SteadyDrive {
     /// # Errors
     /// The first value out of range.
     pub fn validate(&self) -> Result<(), DriveError> {
-        let err = |parameter, value, requirement| {
+        let err = |key, parameter, value, requirement| {
             Err(DriveError {
+                key,
                 parameter,
                 value,
                 requirement,
@@ -76,30 +79,39 @@ impl SteadyDrive {
         };
         match *self {
             Self::Tracks { left, right } => {
-                for (p, v) in [("left track speed", left), ("right track speed", right)] {
+                for (k, p, v) in [
+                    ("drive.left", "left track speed", left),
+                    ("drive.right", "right track speed", right),
+                ] {
                     if !v.is_finite() || v.abs() > 100.0 {
-                        return err(p, v, "must be finite, |V| <= 100 m/s");
+                        return err(k, p, v, "must be finite, |V| <= 100 m/s");
                     }
                 }
             }
             Self::Radius { radius, speed, .. } => {
                 if !(radius.is_finite() && radius > 0.0) {
-                    return err("radius", radius, "must be a finite number > 0 m");
+                    return err(
+                        "drive.radius",
+                        "radius",
+                        radius,
+                        "must be a finite number > 0 m",
+                    );
                 }
                 if !(speed.is_finite() && speed > 0.0 && speed <= 100.0) {
-                    return err("speed", speed, "must be in (0, 100] m/s");
+                    return err("drive.speed", "speed", speed, "must be in (0, 100] m/s");
                 }
             }
             Self::Ratio { ratio, speed, .. } => {
                 if !(ratio.is_finite() && (1.0..=1e3).contains(&ratio)) {
                     return err(
+                        "drive.ratio",
                         "steering ratio",
                         ratio,
                         "must be in [1, 1000] (outer over inner track speed; for counter-rotating tracks drive by track speeds)",
                     );
                 }
                 if !(speed.is_finite() && speed > 0.0 && speed <= 100.0) {
-                    return err("speed", speed, "must be in (0, 100] m/s");
+                    return err("drive.speed", "speed", speed, "must be in (0, 100] m/s");
                 }
             }
         }

@@ -7,11 +7,12 @@ use std::path::Path;
 use super::error::{ErrorKind, SceneError};
 use super::quantity::Quantity;
 use super::source::Origin;
-use super::spec::{DriveMode, DriveSpec, SceneSpec, StepSpec};
+use super::spec::{DriveMode, DriveSpec, SceneSpec, StepSpec, Value};
 use super::table;
 use crate::model::drive::{Drive, FourierSeries, History, Samples, Steps};
+use crate::model::registry::{self, Absent};
 use crate::model::steady::SteadyDrive;
-use crate::model::{Ground, Model, Options, ParamError, Soil, State, Vehicle};
+use crate::model::{Model, ParamError, Parameters, State};
 use crate::units::{Dimension, tidy_number};
 
 /// Output rate of time histories when `[run] rate` is absent, Hz.
@@ -125,102 +126,55 @@ impl Ctx<'_> {
     }
 
     fn param(&self, e: &ParamError) -> SceneError {
-        let value = tidy_number(e.value);
-        let unit = if e.unit.is_empty() {
-            String::new()
-        } else {
-            format!(" {}", e.unit)
-        };
-        self.origin.error(
-            e.field,
-            ErrorKind::Value,
-            format!("{value}{unit} is out of range: {}", e.requirement),
-        )
+        self.origin.error(e.field, ErrorKind::Value, e.message())
     }
 }
 
-fn vehicle(c: &Ctx<'_>, s: &SceneSpec) -> Result<Vehicle, SceneError> {
-    let v = &s.vehicle;
-    use Dimension as D;
-    Ok(Vehicle {
-        weight: c.q("vehicle.weight", &v.weight, D::Force)?,
-        contact_length: c.q("vehicle.contact_length", &v.contact_length, D::Length)?,
-        track_width: c.q("vehicle.track_width", &v.track_width, D::Length)?,
-        tread: c.q("vehicle.tread", &v.tread, D::Length)?,
-        road_wheel_spacing: c.q(
-            "vehicle.road_wheel_spacing",
-            &v.road_wheel_spacing,
-            D::Length,
-        )?,
-        cg_height: c.q("vehicle.cg_height", &v.cg_height, D::Length)?,
-        cg_offset: c
-            .opt("vehicle.cg_offset", v.cg_offset.as_ref(), D::Length)?
-            .unwrap_or(0.0),
-        yaw_inertia: c.q("vehicle.yaw_inertia", &v.yaw_inertia, D::Inertia)?,
-        approach_angle: c.q("vehicle.approach_angle", &v.approach_angle, D::Angle)?,
-        departure_angle: c.q("vehicle.departure_angle", &v.departure_angle, D::Angle)?,
-        sprocket_power: c.q("vehicle.sprocket_power", &v.sprocket_power, D::Power)?,
-        rolling_resistance: c.q(
-            "vehicle.rolling_resistance",
-            &v.rolling_resistance,
-            D::Dimensionless,
-        )?,
-    })
-}
-
-fn soil(c: &Ctx<'_>, s: &SceneSpec) -> Result<Soil, SceneError> {
-    let v = &s.soil;
-    use Dimension as D;
-    Ok(Soil {
-        a: c.q("soil.a", &v.a, D::Pressure)?,
-        m: c.q("soil.m", &v.m, D::Pressure)?,
-        n: c.q("soil.n", &v.n, D::InversePressure)?,
-        c_d: c.q("soil.c_d", &v.c_d, D::Pressure)?,
-        lambda: c.q("soil.lambda", &v.lambda, D::RateConstant)?,
-        g: c.q("soil.g", &v.g, D::Stiffness)?,
-    })
-}
-
-fn options(c: &Ctx<'_>, s: &SceneSpec) -> Result<Options, SceneError> {
-    let v = &s.solver;
-    let mut o = Options::default();
-    if let Some(t) = v.tension {
-        o.tension = t.into();
+/// The model's parameters from the scene: every registry entry converted from what the
+/// scene wrote, or its default when absent.
+fn parameters(c: &Ctx<'_>, s: &SceneSpec) -> Result<Parameters, SceneError> {
+    let mut p = Parameters::blank();
+    for e in &registry::PARAMS {
+        let key = e.key;
+        match (s.value(key), e.absent) {
+            (None, Absent::Default(x)) => (e.set)(&mut p, x),
+            (None, Absent::Auto(a)) => (a.set_auto)(&mut p),
+            (None, Absent::Required) => {
+                let message = format!("missing key `{}`", e.name());
+                return Err(c.origin.error(key, ErrorKind::MissingKey, message));
+            }
+            (Some(Value::Quantity(q)), Absent::Auto(a)) if q.is_word(a.word) => {
+                (a.set_auto)(&mut p);
+            }
+            (Some(Value::Quantity(q)), _) => (e.set)(&mut p, c.q(key, q, e.dimension)?),
+            (Some(Value::Integer(n)), _) => {
+                #[allow(clippy::cast_precision_loss)]
+                let x = *n as f64;
+                // Checked before it is stored as a count (a negative count cannot be).
+                e.check(x, &p).map_err(|err| c.param(&err))?;
+                (e.set)(&mut p, x);
+            }
+            (Some(other), _) => {
+                return Err(c.origin.error(
+                    key,
+                    ErrorKind::Type,
+                    format!("expected a number, got {other:?}"),
+                ));
+            }
+        }
     }
-    if let Some(w) = c.opt(
-        "solver.slip_regularisation",
-        v.slip_regularisation.as_ref(),
-        Dimension::Speed,
-    )? {
-        o.slip_regularisation = w;
+    for ch in &registry::CHOICES {
+        if let Some(Value::Word(w)) = s.value(ch.key) {
+            (ch.set)(&mut p, w);
+        }
     }
-    if let Some(d) = &v.initial_displacement {
-        o.initial_displacement = if d.is_word("auto") {
-            None
-        } else {
-            Some(c.q("solver.initial_displacement", d, Dimension::Length)?)
-        };
+    for f in &registry::FLAGS {
+        match s.value(f.key) {
+            Some(Value::Flag(b)) => (f.set)(&mut p, *b),
+            _ => (f.set)(&mut p, f.default),
+        }
     }
-    if let Some(n) = v.nodes_per_panel {
-        o.nodes_per_panel = usize::try_from(n).map_err(|_| {
-            c.origin.error(
-                "solver.nodes_per_panel",
-                ErrorKind::Value,
-                format!("{n} is out of range: must be an integer in [2, 32]"),
-            )
-        })?;
-    }
-    if let Some(b) = v.shear_box_correction {
-        o.shear_box_correction = b;
-    }
-    if let Some(g) = c.opt(
-        "solver.gravity",
-        v.gravity.as_ref(),
-        Dimension::Acceleration,
-    )? {
-        o.gravity = g;
-    }
-    Ok(o)
+    Ok(p)
 }
 
 /// The keys a drive mode takes (beyond `mode`), required first.
@@ -306,15 +260,8 @@ fn check_mode_keys(c: &Ctx<'_>, d: &DriveSpec) -> Result<(), SceneError> {
 }
 
 fn steady_error(c: &Ctx<'_>, e: &crate::model::steady::DriveError) -> SceneError {
-    let field = match e.parameter {
-        "left track speed" => "drive.left",
-        "right track speed" => "drive.right",
-        "radius" => "drive.radius",
-        "steering ratio" => "drive.ratio",
-        _ => "drive.speed",
-    };
     c.origin.error(
-        field,
+        e.key,
         ErrorKind::Value,
         format!(
             "{} is out of range: {}",
@@ -504,22 +451,7 @@ fn steps(c: &Ctx<'_>, d: &DriveSpec) -> Result<Drive, SceneError> {
 /// key), a drive key the mode does not use or lacks, or a data file that cannot be read.
 pub fn compile(spec: &SceneSpec, origin: &Origin, base_dir: &Path) -> Result<Compiled, SceneError> {
     let c = Ctx { origin, base_dir };
-    let vehicle = vehicle(&c, spec)?;
-    let soil = soil(&c, spec)?;
-    let ground = Ground {
-        slope: c
-            .opt("ground.slope", spec.ground.slope.as_ref(), Dimension::Angle)?
-            .unwrap_or(0.0),
-        aspect: c
-            .opt(
-                "ground.aspect",
-                spec.ground.aspect.as_ref(),
-                Dimension::Angle,
-            )?
-            .unwrap_or(0.0),
-    };
-    let options = options(&c, spec)?;
-    let model = Model::new(vehicle, soil, ground, options).map_err(|e| c.param(&e))?;
+    let model = Model::from_parameters(parameters(&c, spec)?).map_err(|e| c.param(&e))?;
 
     let d = &spec.drive;
     check_mode_keys(&c, d)?;

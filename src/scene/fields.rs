@@ -6,9 +6,9 @@ use std::fmt;
 use serde::Deserialize;
 use serde::de::{self, Visitor};
 
-use super::spec::{
-    DriveSpec, GroundSpec, RunSpec, SceneSpec, SoilSpec, SolverSpec, StepSpec, VehicleSpec,
-};
+use super::section::text_keys;
+use super::spec::{DriveSpec, RunSpec, SceneSpec, StepSpec};
+use crate::model::registry::{self, Section};
 
 /// A deserializer that only records the field names a derived `Deserialize` asks for.
 struct Capture {
@@ -70,19 +70,24 @@ pub fn top_level() -> &'static [&'static str] {
 }
 
 /// The keys accepted in section `name` (`"vehicle"`, ..., `"drive.steps"` for the entries of
-/// `[[drive.steps]]`); `None` for a name that is not a section.
+/// `[[drive.steps]]`); `None` for a name that is not a section. The parameter sections'
+/// keys are the registry's.
 #[must_use]
-pub fn section(name: &str) -> Option<&'static [&'static str]> {
-    Some(match name {
-        "vehicle" => fields_of::<VehicleSpec>(),
-        "soil" => fields_of::<SoilSpec>(),
-        "ground" => fields_of::<GroundSpec>(),
-        "drive" => fields_of::<DriveSpec>(),
-        "solver" => fields_of::<SolverSpec>(),
-        "run" => fields_of::<RunSpec>(),
-        "drive.steps" => fields_of::<StepSpec>(),
-        _ => return None,
-    })
+pub fn section(name: &str) -> Option<Vec<&'static str>> {
+    if let Some(s) = Section::of(name) {
+        let mut keys = text_keys(s).to_vec();
+        keys.extend(registry::keys(s));
+        return Some(keys);
+    }
+    Some(
+        match name {
+            "drive" => fields_of::<DriveSpec>(),
+            "run" => fields_of::<RunSpec>(),
+            "drive.steps" => fields_of::<StepSpec>(),
+            _ => return None,
+        }
+        .to_vec(),
+    )
 }
 
 #[cfg(test)]
@@ -92,9 +97,12 @@ mod tests {
     #[test]
     fn field_lists_come_from_the_structs() {
         assert!(top_level().contains(&"vehicle") && top_level().contains(&"name"));
-        let v = section("vehicle").unwrap_or(&[]);
+        let v = section("vehicle").unwrap_or_default();
         assert!(v.contains(&"contact_length") && v.contains(&"sprocket_power"));
-        assert!(section("drive.steps").unwrap_or(&[]).contains(&"at"));
+        assert!(v.contains(&"name") && !v.contains(&"source"));
+        let s = section("solver").unwrap_or_default();
+        assert!(s.contains(&"tension") && s.contains(&"shear_box_correction"));
+        assert!(section("drive.steps").unwrap_or_default().contains(&"at"));
         assert!(section("nonsense").is_none());
     }
 }

@@ -12,6 +12,7 @@ pub mod csv;
 pub mod error;
 mod fields;
 mod quantity;
+mod section;
 pub mod shear;
 mod source;
 pub mod spec;

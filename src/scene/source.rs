@@ -200,7 +200,7 @@ fn walk(
         match value.get_ref() {
             DeValue::Table(inner) => {
                 if let Some(keys) = fields::section(&path) {
-                    walk(origin, inner, &path, keys, errors);
+                    walk(origin, inner, &path, &keys, errors);
                 }
             }
             DeValue::Array(items) => {
@@ -210,7 +210,7 @@ fn walk(
                     origin
                         .spans
                         .insert(item_path.clone(), (item.span(), item.span()));
-                    if let (DeValue::Table(inner), Some(keys)) = (item.get_ref(), item_keys) {
+                    if let (DeValue::Table(inner), Some(keys)) = (item.get_ref(), &item_keys) {
                         walk(origin, inner, &path, keys, errors);
                         // Entries of an array of tables are also recorded by index.
                         for (k, v) in inner {
@@ -293,7 +293,7 @@ fn apply_overrides<'a>(
                     ));
                 };
                 if !valid.contains(key) {
-                    let hint = nearest(key, valid).map_or_else(
+                    let hint = nearest(key, &valid).map_or_else(
                         || format!("; valid keys: {}", valid.join(", ")),
                         |s| format!("; did you mean `{s}`?"),
                     );
@@ -348,6 +348,7 @@ fn readable(msg: &str) -> String {
         out = out.replace(&format!("struct {name}"), "a table");
     }
     out.replace(" as i128, expected i64", ", expected an integer")
+        .replace("expected i64", "expected an integer")
 }
 
 /// Parses a scene's text with overrides into its spec and origin.

@@ -4,7 +4,9 @@
 use serde::{Deserialize, Serialize};
 
 use super::quantity::Quantity;
-use crate::model::{TensionRule, Turn};
+pub use super::section::{GroundKeys, Params, SoilKeys, SolverKeys, Value, VehicleKeys};
+use crate::model::Turn;
+use crate::model::registry::Section;
 
 /// A whole scene file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -32,75 +34,44 @@ pub struct SceneSpec {
     pub run: RunSpec,
 }
 
-/// `[vehicle]`: the quantities of [`crate::model::Vehicle`].
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct VehicleSpec {
-    /// Name of the vehicle.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub name: Option<String>,
-    /// Weight `W` (force).
-    pub weight: Quantity,
-    /// Track–ground contact length `L` (length).
-    pub contact_length: Quantity,
-    /// Track width `D` (length).
-    pub track_width: Quantity,
-    /// Tread `B`, centre to centre of the tracks (length).
-    pub tread: Quantity,
-    /// Road-wheel spacing (length).
-    pub road_wheel_spacing: Quantity,
-    /// CG height `H` (length).
-    pub cg_height: Quantity,
-    /// CG offset `C_X` forward of the contact centre (length); 0 if absent.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub cg_offset: Option<Quantity>,
-    /// Yaw moment of inertia `I_z` (kg m^2).
-    pub yaw_inertia: Quantity,
-    /// Approach angle (angle).
-    pub approach_angle: Quantity,
-    /// Departure angle (angle).
-    pub departure_angle: Quantity,
-    /// Power available at the sprockets, both tracks (power).
-    pub sprocket_power: Quantity,
-    /// Rolling-resistance coefficient `f_r` (pure number).
-    pub rolling_resistance: Quantity,
-}
+/// `[vehicle]`: the parameters of [`crate::model::Vehicle`] (keys from the registry) and
+/// `name`.
+pub type VehicleSpec = Params<VehicleKeys>;
+/// `[soil]`: the six constants of (A1)-(A4) (keys from the registry), `name` and `source`.
+pub type SoilSpec = Params<SoilKeys>;
+/// `[ground]`: the ground plane (keys from the registry; each 0 if absent).
+pub type GroundSpec = Params<GroundKeys>;
+/// `[solver]`: the choices the report leaves open (keys from the registry); each defaults
+/// to [`crate::model::Options::default`].
+pub type SolverSpec = Params<SolverKeys>;
 
-/// `[soil]`: the six constants of (A1)–(A4).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SoilSpec {
-    /// Name of the soil.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub name: Option<String>,
-    /// Where the constants come from.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub source: Option<String>,
-    /// `A` (pressure).
-    pub a: Quantity,
-    /// `M` (pressure).
-    pub m: Quantity,
-    /// `N` (inverse pressure).
-    pub n: Quantity,
-    /// `C_d` (pressure).
-    pub c_d: Quantity,
-    /// `Lambda` (rate constant, s/m).
-    pub lambda: Quantity,
-    /// `G` as measured in the 4 in shear box (stiffness, Pa/m).
-    pub g: Quantity,
-}
+impl SceneSpec {
+    /// The value written for the registry key `key` (`vehicle.weight`), if given.
+    #[must_use]
+    pub fn value(&self, key: &str) -> Option<&Value> {
+        let (section, name) = key.split_once('.')?;
+        match Section::of(section)? {
+            Section::Vehicle => self.vehicle.get(name),
+            Section::Soil => self.soil.get(name),
+            Section::Ground => self.ground.get(name),
+            Section::Solver => self.solver.get(name),
+        }
+    }
 
-/// `[ground]`: the ground plane.
-#[derive(Clone, Debug, PartialEq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct GroundSpec {
-    /// Slope `eta` (angle); 0 if absent.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub slope: Option<Quantity>,
-    /// Aspect `chi_0`, counter-clockwise from up-slope to the vehicle's x axis (angle); 0 if
-    /// absent.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub aspect: Option<Quantity>,
+    /// Sets (or with `None` removes) the value of registry key `key`; `false` for a key
+    /// that is not a parameter.
+    pub fn put(&mut self, key: &str, value: Option<Value>) -> bool {
+        let Some((section, name)) = key.split_once('.') else {
+            return false;
+        };
+        match Section::of(section) {
+            Some(Section::Vehicle) => self.vehicle.put(name, value),
+            Some(Section::Soil) => self.soil.put(name, value),
+            Some(Section::Ground) => self.ground.put(name, value),
+            Some(Section::Solver) => self.solver.put(name, value),
+            None => false,
+        }
+    }
 }
 
 /// How the vehicle is driven.
@@ -242,53 +213,6 @@ pub struct StepSpec {
     /// New right track speed (speed); unchanged if absent.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub right: Option<Quantity>,
-}
-
-/// Tension relief rule, as spelled in scenes.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum TensionSpec {
-    /// [`TensionRule::Belt`].
-    Belt,
-    /// [`TensionRule::Paper`].
-    Paper,
-    /// [`TensionRule::Off`].
-    Off,
-}
-
-impl From<TensionSpec> for TensionRule {
-    fn from(t: TensionSpec) -> Self {
-        match t {
-            TensionSpec::Belt => Self::Belt,
-            TensionSpec::Paper => Self::Paper,
-            TensionSpec::Off => Self::Off,
-        }
-    }
-}
-
-/// `[solver]`: the choices the report leaves open; each defaults to
-/// [`crate::model::Options::default`].
-#[derive(Clone, Debug, PartialEq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SolverSpec {
-    /// Tension relief rule.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub tension: Option<TensionSpec>,
-    /// Slip-direction regularisation `w_eps` (speed).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub slip_regularisation: Option<Quantity>,
-    /// Initial shear displacement `Delta_I` (length), or `"auto"` for `f_r L`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub initial_displacement: Option<Quantity>,
-    /// Gauss–Legendre nodes per quadrature panel, 2..=32.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub nodes_per_panel: Option<i64>,
-    /// Apply the shear-box correction `G_e = G * 4 in / L`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub shear_box_correction: Option<bool>,
-    /// Gravitational acceleration (acceleration).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub gravity: Option<Quantity>,
 }
 
 /// `[run]`: output of transient runs and sweeps.
