@@ -724,7 +724,7 @@ fn hovering_the_view_picks_a_node_and_a_click_pins_it() {
     let rect = app.view.pick.view_rect.expect("the view was drawn");
     let sol = &app.sim.solution;
     let m = &app.sim.model;
-    let right = 1;
+    let right = tracksteer::model::Side::Right;
     let nodes = &sol.tracks[right].nodes;
     let i = nodes.len() / 2;
     let x = nodes[i].x;

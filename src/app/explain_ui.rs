@@ -5,8 +5,8 @@
 use super::overlays_ui::{Action, TOGGLES, key_label, key_of};
 use super::sandbox::App;
 use super::units_ui::show;
+use crate::model::Side;
 use crate::model::registry;
-use crate::model::{LEFT, RIGHT};
 use crate::units::Dimension;
 
 /// Title of the window.
@@ -135,14 +135,19 @@ fn now(app: &App, k: usize) -> String {
                     "now: P = {} (p = P/L = {:.3}); C left / right = {} / {}",
                     len(c.pivot_offset),
                     c.pivot_offset / v.contact_length,
-                    len(c.icr_offset[LEFT]),
-                    len(c.icr_offset[RIGHT])
+                    len(c.icr_offset[Side::Left]),
+                    len(c.icr_offset[Side::Right])
                 )
             },
         ),
         2 => format!(
             "now: longitudinal slip w_x left / right = {}",
-            pair(Dimension::Speed, t[LEFT].slip_long, t[RIGHT].slip_long, 3)
+            pair(
+                Dimension::Speed,
+                t[Side::Left].slip_long,
+                t[Side::Right].slip_long,
+                3
+            )
         ),
         3 => {
             let strengths = t
@@ -168,14 +173,14 @@ fn now(app: &App, k: usize) -> String {
              (negative: lifted off); colour bar 0 to {}",
             pair(
                 Dimension::Force,
-                t[LEFT].normal_load,
-                t[RIGHT].normal_load,
+                t[Side::Left].normal_load,
+                t[Side::Right].normal_load,
                 force_digits
             ),
             pair(
                 Dimension::Pressure,
-                t[LEFT].min_normal_stress,
-                t[RIGHT].min_normal_stress,
+                t[Side::Left].min_normal_stress,
+                t[Side::Right].min_normal_stress,
                 2
             ),
             show(u, app.sim.look.stress_colour_max_pa, Dimension::Pressure, 1)
@@ -188,14 +193,14 @@ fn now(app: &App, k: usize) -> String {
             "now: traction T left / right = {}; lateral force = {}",
             pair(
                 Dimension::Force,
-                t[LEFT].tension,
-                t[RIGHT].tension,
+                t[Side::Left].tension,
+                t[Side::Right].tension,
                 force_digits
             ),
             pair(
                 Dimension::Force,
-                t[LEFT].lateral_force,
-                t[RIGHT].lateral_force,
+                t[Side::Left].lateral_force,
+                t[Side::Right].lateral_force,
                 force_digits
             )
         ),

@@ -3,7 +3,7 @@
 use super::sandbox::App;
 use super::sim::Convergence;
 use super::units_ui::show;
-use crate::model::{LEFT, RIGHT};
+use crate::model::Side;
 use crate::units::{Dimension, System};
 
 fn opt(v: Option<f64>, digits: usize, unit: &str) -> String {
@@ -23,8 +23,8 @@ fn opt_in(system: System, v: Option<f64>, dim: Dimension, digits: usize) -> Stri
 
 /// A left / right pair "a / b unit" in `system`.
 fn pair(system: System, v: [f64; 2], dim: Dimension, digits: usize) -> String {
-    let a = show(system, v[LEFT], dim, digits);
-    let b = show(system, v[RIGHT], dim, digits);
+    let a = show(system, v[Side::Left], dim, digits);
+    let b = show(system, v[Side::Right], dim, digits);
     // "1.00 ft/s / 2.00 ft/s" reads as "1.00 / 2.00 ft/s".
     let unit = system.unit(dim);
     match a.strip_suffix(unit) {
@@ -69,8 +69,8 @@ pub fn info_ui(ui: &mut egui::Ui, app: &mut App) {
             row(ui, "pivot offset P", opt_in(u, p, Dimension::Length, 3));
             row(ui, "p = P/L", opt(p.map(|p| p / l), 3, ""));
             let xi = s.xi(l);
-            row(ui, "xi left", opt(xi.map(|x| x[LEFT]), 3, ""));
-            row(ui, "xi right", opt(xi.map(|x| x[RIGHT]), 3, ""));
+            row(ui, "xi left", opt(xi.map(|x| x[Side::Left]), 3, ""));
+            row(ui, "xi right", opt(xi.map(|x| x[Side::Right]), 3, ""));
             row(
                 ui,
                 "steering ratio",
@@ -85,12 +85,22 @@ pub fn info_ui(ui: &mut egui::Ui, app: &mut App) {
             row(
                 ui,
                 "track speed L / R",
-                pair(u, [tr[LEFT].speed, tr[RIGHT].speed], Dimension::Speed, 3),
+                pair(
+                    u,
+                    [tr[Side::Left].speed, tr[Side::Right].speed],
+                    Dimension::Speed,
+                    3,
+                ),
             );
             row(
                 ui,
                 "power L / R",
-                pair(u, [tr[LEFT].power, tr[RIGHT].power], Dimension::Power, 1),
+                pair(
+                    u,
+                    [tr[Side::Left].power, tr[Side::Right].power],
+                    Dimension::Power,
+                    1,
+                ),
             );
             row(
                 ui,
@@ -107,7 +117,7 @@ pub fn info_ui(ui: &mut egui::Ui, app: &mut App) {
                 "tension L / R",
                 pair(
                     u,
-                    [tr[LEFT].tension, tr[RIGHT].tension],
+                    [tr[Side::Left].tension, tr[Side::Right].tension],
                     Dimension::Force,
                     f,
                 ),
@@ -117,7 +127,7 @@ pub fn info_ui(ui: &mut egui::Ui, app: &mut App) {
                 "normal load L / R",
                 pair(
                     u,
-                    [tr[LEFT].normal_load, tr[RIGHT].normal_load],
+                    [tr[Side::Left].normal_load, tr[Side::Right].normal_load],
                     Dimension::Force,
                     f,
                 ),

@@ -13,7 +13,7 @@ use parry3d::math::Pose;
 use parry3d::query::{Ray, RayCast};
 use parry3d::shape::{Cuboid, HalfSpace};
 
-use crate::model::{LEFT, Model, RIGHT, Solution};
+use crate::model::{Model, Side, Solution};
 use crate::overlay::{Look, OrientedBox, VehicleOverlay, frame};
 use crate::render::Camera;
 
@@ -91,8 +91,8 @@ pub enum Hit {
 /// A hit on a track belt.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TrackHit {
-    /// [`LEFT`] or [`RIGHT`].
-    pub track: usize,
+    /// [`Side::Left`] or [`Side::Right`].
+    pub track: Side,
     /// Index of the nearest node in `Solution::tracks[track].nodes`.
     pub node: usize,
     /// Body-frame X of that node from the centre of the contact (forward positive), m.
@@ -157,11 +157,11 @@ impl PickShapes {
             origin,
             world_from_body: overlay.world_from_body,
             belts: [
-                belt(&overlay.tracks[LEFT].belt),
-                belt(&overlay.tracks[RIGHT].belt),
+                belt(&overlay.tracks[Side::Left].belt),
+                belt(&overlay.tracks[Side::Right].belt),
             ],
             ground,
-            node_x: [LEFT, RIGHT].map(|j| sol.tracks[j].nodes.iter().map(|n| n.x).collect()),
+            node_x: Side::BOTH.map(|j| sol.tracks[j].nodes.iter().map(|n| n.x).collect()),
         }
     }
 
@@ -188,7 +188,7 @@ impl PickShapes {
             [0, 1, 2].map(|i| ray.origin[i] + t * ray.dir[i])
         };
         let mut best: Option<(f32, Hit)> = None;
-        for j in [LEFT, RIGHT] {
+        for j in Side::BOTH {
             let Some((pose, cuboid)) = &self.belts[j] else {
                 continue;
             };
@@ -238,20 +238,20 @@ fn nearest(xs: &[f64], x: f64) -> Option<(usize, f64)> {
 #[must_use]
 pub fn node_near(
     sol: &Solution,
-    track: usize,
+    track: Side,
     x: f64,
 ) -> Option<(usize, &crate::model::NodeSample)> {
-    let nodes = &sol.tracks.get(track)?.nodes;
+    let nodes = &sol.tracks[track].nodes;
     let xs: Vec<f64> = nodes.iter().map(|n| n.x).collect();
     nearest(&xs, x).map(|(i, _)| (i, &nodes[i]))
 }
 
 /// The world position of the point at body X `x` (m) on the ground under track `track`.
 #[must_use]
-pub fn track_point(model: &Model, sol: &Solution, track: usize, x: f64) -> [f64; 3] {
+pub fn track_point(model: &Model, sol: &Solution, track: Side, x: f64) -> [f64; 3] {
     let v = &model.vehicle;
     let body = frame::world_from_body(&model.ground, sol.pose, v.cg_offset);
-    body.apply([x, crate::model::SIDE[track] * 0.5 * v.tread, 0.0])
+    body.apply([x, track.sign() * 0.5 * v.tread, 0.0])
 }
 
 #[cfg(test)]
@@ -259,7 +259,7 @@ pub fn track_point(model: &Model, sol: &Solution, track: usize, x: f64) -> [f64;
 mod tests {
     use super::*;
     use crate::model::steady::{self, SteadyDrive};
-    use crate::model::{Ground, SIDE};
+    use crate::model::{Ground, Side};
     use crate::render::default_camera;
 
     const SIZE: [f32; 2] = [1280.0, 720.0];
@@ -282,7 +282,7 @@ mod tests {
         (model, look, sol)
     }
 
-    fn spacing(sol: &Solution, j: usize, i: usize) -> f64 {
+    fn spacing(sol: &Solution, j: Side, i: usize) -> f64 {
         let n = &sol.tracks[j].nodes;
         let lo = if i > 0 { n[i].x - n[i - 1].x } else { 0.0 };
         let hi = if i + 1 < n.len() {
@@ -315,12 +315,12 @@ mod tests {
         let shapes = PickShapes::new(model, look, sol);
         let v = &model.vehicle;
         let body = frame::world_from_body(&model.ground, sol.pose, v.cg_offset);
-        for j in [LEFT, RIGHT] {
+        for j in Side::BOTH {
             let nodes = &sol.tracks[j].nodes;
             for i in [nodes.len() / 5, nodes.len() / 2, 4 * nodes.len() / 5] {
                 let n = nodes[i];
                 // The top face of the belt above the node.
-                let p = body.apply([n.x, SIDE[j] * 0.5 * v.tread, look.track_height * 0.999]);
+                let p = body.apply([n.x, j.sign() * 0.5 * v.tread, look.track_height * 0.999]);
                 #[allow(clippy::cast_possible_truncation)]
                 let px = cam
                     .project(v3(p), SIZE[0] as u32, SIZE[1] as u32)
@@ -397,12 +397,11 @@ mod tests {
     #[test]
     fn a_pinned_place_follows_the_nearest_node() {
         let (model, _, sol) = scene(Ground::default());
-        let nodes = &sol.tracks[RIGHT].nodes;
-        let (i, n) = node_near(&sol, RIGHT, nodes[7].x + 1e-4).expect("a node");
+        let nodes = &sol.tracks[Side::Right].nodes;
+        let (i, n) = node_near(&sol, Side::Right, nodes[7].x + 1e-4).expect("a node");
         assert_eq!(i, 7);
         assert_eq!(n.x, nodes[7].x);
-        assert!(node_near(&sol, 5, 0.0).is_none());
-        let p = track_point(&model, &sol, RIGHT, n.x);
+        let p = track_point(&model, &sol, Side::Right, n.x);
         let shapes = PickShapes::new(&model, &Look::for_model(&model), &sol);
         let b = shapes.to_body(p);
         assert!((b[0] - n.x).abs() < 1e-9 && (b[1] + 0.5 * model.vehicle.tread).abs() < 1e-9);

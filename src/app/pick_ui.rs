@@ -12,7 +12,7 @@ use egui::{Color32, Pos2, Rect, Stroke, Vec2};
 use super::pick::{Hit, PickShapes, camera_ray, node_near, project, track_point};
 use super::sandbox::App;
 use super::units_ui::show;
-use crate::model::{LEFT, Model, NodeSample, Solution};
+use crate::model::{Model, NodeSample, Side, Solution};
 use crate::units::{Dimension, System};
 
 /// Readout lines: (name, value shown).
@@ -31,10 +31,10 @@ pub struct Pinned {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Place {
     /// A place on a track: the node nearest to body X `x` (m, forward from the centre of
-    /// the contact) of `track` ([`LEFT`] or [`RIGHT`]), in whatever solution is shown.
+    /// the contact) of `track` ([`Side::Left`] or [`Side::Right`]), in whatever solution is shown.
     Track {
-        /// [`LEFT`] or [`RIGHT`].
-        track: usize,
+        /// The track.
+        track: Side,
         /// Body-frame X, m.
         x: f64,
     },
@@ -56,10 +56,6 @@ pub struct PickState {
     pub view_rect: Option<Rect>,
 }
 
-fn side(track: usize) -> &'static str {
-    if track == LEFT { "left" } else { "right" }
-}
-
 /// What the directions of the readout mean.
 pub const DIRECTIONS: &str = "directions: deg from the vehicle's forward axis, counter-clockwise";
 
@@ -77,19 +73,19 @@ fn direction(v: [f64; 2]) -> String {
 #[must_use]
 pub fn node_lines(
     sol: &Solution,
-    track: usize,
+    track: Side,
     node: usize,
     n: &NodeSample,
     units: System,
 ) -> Lines {
-    let count = sol.tracks.get(track).map_or(0, |t| t.nodes.len());
+    let count = sol.tracks[track].nodes.len();
     let len = Dimension::Length;
     let p = Dimension::Pressure;
     let slip = n.slip[0].hypot(n.slip[1]);
     vec![
         (
             "track".into(),
-            format!("{} (node {} of {count})", side(track), node + 1),
+            format!("{} (node {} of {count})", track.name(), node + 1),
         ),
         ("position (fwd +)".into(), show(units, n.x, len, 3)),
         ("normal stress".into(), show(units, n.normal_stress, p, 2)),
@@ -316,7 +312,7 @@ mod tests {
         };
         let mut sol = Solution::default();
         sol.tracks[1].nodes = vec![n; 3];
-        let si = node_lines(&sol, 1, 2, &n, System::Si);
+        let si = node_lines(&sol, Side::Right, 2, &n, System::Si);
         let get = |lines: &Lines, k: &str| {
             lines
                 .iter()
@@ -330,7 +326,7 @@ mod tests {
         assert_eq!(get(&si, "shear stress"), "3.00 kPa @ 180 deg");
         assert_eq!(get(&si, "slip velocity"), "0.200 m/s @ -90 deg");
         assert_eq!(get(&si, "shear displacement"), "- (locked track)");
-        let us = node_lines(&sol, 1, 2, &n, System::Us);
+        let us = node_lines(&sol, Side::Right, 2, &n, System::Us);
         assert!(get(&us, "normal stress").ends_with("psi"), "{us:?}");
         assert!(get(&us, "slip velocity").contains("ft/s"), "{us:?}");
     }

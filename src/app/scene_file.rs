@@ -14,8 +14,8 @@ use std::path::{Path, PathBuf};
 use super::command::Control;
 use super::sim::Sim;
 use crate::model::registry::{self, Absent, Kind, Param};
-use crate::model::{Model, Parameters, Turn};
-use crate::scene::spec::{DriveMode, DriveSpec, SceneSpec, Side, Value};
+use crate::model::{Model, Parameters};
+use crate::scene::spec::{DriveMode, DriveSpec, SceneSpec, Value};
 use crate::scene::{Quantity, Scene, SceneError};
 use crate::units::{self, Dimension};
 
@@ -61,13 +61,6 @@ fn optional(old: Option<&Quantity>, si: f64, dim: Dimension, absent: f64) -> Opt
         None
     } else {
         Some(quantity(old, si, dim))
-    }
-}
-
-fn side(turn: Turn) -> Side {
-    match turn {
-        Turn::Left => Side::Left,
-        Turn::Right => Side::Right,
     }
 }
 
@@ -169,7 +162,7 @@ fn drive_of(old: &DriveSpec, control: Control) -> DriveSpec {
             d.mode = DriveMode::Ratio;
             d.ratio = Some(quantity(old.ratio.as_ref(), ratio, D::Dimensionless));
             d.speed = speed(v);
-            d.turn = Some(side(turn));
+            d.turn = Some(turn);
         }
         Control::Radius {
             radius,
@@ -179,7 +172,7 @@ fn drive_of(old: &DriveSpec, control: Control) -> DriveSpec {
             d.mode = DriveMode::Radius;
             d.radius = Some(quantity(old.radius.as_ref(), radius, D::Length));
             d.speed = speed(v);
-            d.turn = Some(side(turn));
+            d.turn = Some(turn);
         }
     }
     d

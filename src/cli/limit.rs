@@ -4,7 +4,7 @@ use anyhow::{Result, bail};
 use serde_json::{Value, json};
 use tracksteer::model::limits::{self, Criterion, LimitError, LimitOptions, SpeedLimit};
 use tracksteer::model::steady::SteadyDrive;
-use tracksteer::model::{LEFT, Model, Turn};
+use tracksteer::model::{Model, Side, Turn};
 use tracksteer::units::{Dimension, System};
 
 use super::Outcome;
@@ -75,11 +75,7 @@ struct Row {
 fn label(c: Criterion) -> String {
     match c {
         Criterion::SlipJump { track } => {
-            format!(
-                "{} ({})",
-                c.name(),
-                if track == LEFT { "left" } else { "right" }
-            )
+            format!("{} ({})", c.name(), Side::of(track).name())
         }
         other => other.name().to_owned(),
     }
@@ -97,7 +93,7 @@ fn row_json(model: &Model, power: f64, row: &Row) -> Value {
             m.insert("governing".into(), json!(l.governing.name()));
             let track = |c: Criterion| match c {
                 Criterion::SlipJump { track } => {
-                    json!(if track == LEFT { "left" } else { "right" })
+                    json!(Side::of(track).name())
                 }
                 _ => Value::Null,
             };

@@ -2,7 +2,7 @@
 
 use serde_json::{Map, Value, json};
 use tracksteer::model::steady::Steady;
-use tracksteer::model::{LEFT, Model, RIGHT, Solution, TrackSolution};
+use tracksteer::model::{Model, Side, Solution, TrackSolution};
 use tracksteer::units::{Dimension, System, tidy_number};
 
 /// A number for JSON: `null` when not finite (never NaN).
@@ -76,7 +76,7 @@ pub fn solution_json(model: &Model, sol: &Solution) -> Map<String, Value> {
     put("power_available", num(model.vehicle.sprocket_power));
     put(
         "tracks",
-        json!({ "left": track_json(&sol.tracks[LEFT]), "right": track_json(&sol.tracks[RIGHT]) }),
+        json!({ "left": track_json(&sol.tracks[Side::Left]), "right": track_json(&sol.tracks[Side::Right]) }),
     );
     m
 }
@@ -277,8 +277,8 @@ pub fn solution_table(model: &Model, sol: &Solution, sys: System) -> String {
     for (name, f, dim) in rows {
         s.push_str(&format!(
             "  {name:<22} {:>14} {:>14}\n",
-            show(f(&sol.tracks[LEFT]), dim, sys),
-            show(f(&sol.tracks[RIGHT]), dim, sys)
+            show(f(&sol.tracks[Side::Left]), dim, sys),
+            show(f(&sol.tracks[Side::Right]), dim, sys)
         ));
     }
     s

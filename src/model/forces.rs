@@ -14,7 +14,7 @@ use super::shear;
 use super::soil;
 use super::solution::outer_track;
 use super::tension;
-use super::{Model, NodeSample, Real, SIDE};
+use super::{Model, NodeSample, Real, Side};
 
 /// Ratio of successive panel sizes in the grading about the hull ICR.
 const GRADING: f64 = 4.0;
@@ -112,8 +112,9 @@ pub fn evaluate<T: Real>(
     let f = (inp.accel.0 / opt.gravity, inp.accel.1 / opt.gravity);
     let beta = veh.road_wheel_spacing / l;
 
-    let slip =
-        [0, 1].map(|j| super::slip::slip_long(inp.speed[j], inp.v_x, inp.r, SIDE[j], veh.tread));
+    let slip = [0, 1].map(|j| {
+        super::slip::slip_long(inp.speed[j], inp.v_x, inp.r, Side::of(j).sign(), veh.tread)
+    });
 
     // Tension relief (A10–A24).
     let outer = outer_track(inp.r.re(), [inp.speed[0].re(), inp.speed[1].re()]);
@@ -123,7 +124,7 @@ pub fn evaluate<T: Real>(
         inp.tension,
         veh.approach_angle.sin(),
         veh.departure_angle.sin(),
-        outer == super::LEFT,
+        outer == super::Side::Left.index(),
         inner_nonneg,
     );
     let a_coef = tension::shared_slope(&loads, beta);
@@ -148,7 +149,7 @@ pub fn evaluate<T: Real>(
     });
 
     for j in 0..2 {
-        let side = SIDE[j];
+        let side = Side::of(j).sign();
         let base = normal::base_stress(q0, cos_eta, h, b, c_x, side, gravity, f);
         let rel = tension::relief(loads[j], a_coef, beta, q);
         let pieces: [Linear<T>; 3] = [0, 1, 2].map(|k| Linear {

@@ -145,7 +145,7 @@ pub fn inner_base_min_stress(model: &Model, sol: &Solution) -> f64 {
     let l = veh.contact_length;
     let g = model.options.gravity;
     let inner = 1 - sol.outer();
-    let side = super::SIDE[inner];
+    let side = super::Side::of(inner).sign();
     let base = normal::base_stress(
         veh.weight / (veh.track_width * l),
         model.ground.slope.cos(),

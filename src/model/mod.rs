@@ -100,12 +100,11 @@ impl Side {
     }
 }
 
-/// Index of the left track in `[left, right]` arrays.
-pub const LEFT: usize = 0;
-/// Index of the right track in `[left, right]` arrays.
-pub const RIGHT: usize = 1;
-/// Lateral sign `s_j` of each track: +1 left, -1 right.
-pub const SIDE: [f64; 2] = [1.0, -1.0];
+impl std::fmt::Display for Side {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
 
 impl<T> std::ops::Index<Side> for [T; 2] {
     type Output = T;

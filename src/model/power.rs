@@ -40,7 +40,7 @@ pub fn identity_residual(model: &Model, sol: &Solution) -> f64 {
     let mut rhs = 0.0;
     for (j, t) in sol.tracks.iter().enumerate() {
         lhs += t.tension * t.speed;
-        let side = super::SIDE[j];
+        let side = super::Side::of(j).sign();
         rhs += t.dissipation + t.rolling_resistance * (vx - r * side * 0.5 * veh.tread);
     }
     let [gx, gy] = sol.slope_gravity;

@@ -10,7 +10,7 @@
 //! Slip velocities stay finite through straight running; the quantities that divide by `r`
 //! are display quantities and are `None` there.
 
-use super::{Real, SIDE};
+use super::{Real, Side};
 
 /// Below this |yaw rate| (rad/s) the motion counts as straight for display quantities.
 pub const STRAIGHT_YAW_RATE: f64 = 1e-9;
@@ -59,7 +59,7 @@ pub fn centres(
     // Track point (X, s B/2) has ground velocity u_x = v_x - r s B/2 - V (belt) = -w_x; the
     // belt's instantaneous centre lies where u_x vanishes: y = y_j + w_x / r... measured
     // from the belt velocity field u_x(y) = -w_x - r (y - y_j).
-    let tracks = [0, 1].map(|j| [x_i, SIDE[j] * 0.5 * tread - slip[j] / r]);
+    let tracks = [0, 1].map(|j| [x_i, Side::of(j).sign() * 0.5 * tread - slip[j] / r]);
     Some(Centres {
         hull: [x_i, y_i],
         pivot_offset: x_i - cg_offset,

@@ -187,10 +187,10 @@ impl Solution {
 #[must_use]
 pub fn outer_track(r: f64, speeds: [f64; 2]) -> usize {
     if r < -super::slip::STRAIGHT_YAW_RATE {
-        super::LEFT
+        super::Side::Left.index()
     } else if r > super::slip::STRAIGHT_YAW_RATE || speeds[1] > speeds[0] {
-        super::RIGHT
+        super::Side::Right.index()
     } else {
-        super::LEFT
+        super::Side::Left.index()
     }
 }

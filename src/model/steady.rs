@@ -11,7 +11,7 @@
 
 use super::forces::{self, Inputs};
 use super::newton::{self, NewtonReport};
-use super::{Model, Real, SIDE, Solution, Turn};
+use super::{Model, Real, Side, Solution, Turn};
 
 /// Scaled residual (force / W, moment / (W L)) below which a steady state is converged.
 pub const TOLERANCE: f64 = 1e-10;
@@ -190,7 +190,7 @@ fn kinematics<T: Real>(drive: &SteadyDrive, model: &Model, z: &[T; 5]) -> ([T; 2
             let v_x = z[2].cos() * speed;
             let v_y = z[2].sin() * speed;
             let r = T::cst(turn.sign() * speed / radius);
-            let v = [0, 1].map(|j| w[j] + v_x - r * (SIDE[j] * 0.5 * b));
+            let v = [0, 1].map(|j| w[j] + v_x - r * (Side::of(j).sign() * 0.5 * b));
             (v, v_x, v_y, r)
         }
         SteadyDrive::Ratio { ratio, speed, turn } => {
@@ -198,8 +198,9 @@ fn kinematics<T: Real>(drive: &SteadyDrive, model: &Model, z: &[T; 5]) -> ([T; 2
             let v_y = z[2].sin() * speed;
             let o = turn.outer();
             let i = 1 - o;
-            let r = (w[o] + v_x - (w[i] + v_x) * ratio) / (0.5 * b * (SIDE[o] - ratio * SIDE[i]));
-            let v = [0, 1].map(|j| w[j] + v_x - r * (SIDE[j] * 0.5 * b));
+            let r = (w[o] + v_x - (w[i] + v_x) * ratio)
+                / (0.5 * b * (Side::of(o).sign() - ratio * Side::of(i).sign()));
+            let v = [0, 1].map(|j| w[j] + v_x - r * (Side::of(j).sign() * 0.5 * b));
             (v, v_x, v_y, r)
         }
     }

@@ -15,7 +15,7 @@ pub mod colour;
 pub mod frame;
 mod readouts;
 
-use crate::model::{LEFT, Model, RIGHT, SIDE, Solution};
+use crate::model::{Model, Side, Solution};
 pub use colour::Rgba;
 pub use frame::{Pose, Quat};
 pub use readouts::Readouts;
@@ -169,8 +169,8 @@ impl VehicleOverlay {
             half_size: hull_half_size(model, look),
             rotation: body.rotation,
         };
-        let tracks = [LEFT, RIGHT].map(|j| {
-            let y = SIDE[j] * 0.5 * v.tread;
+        let tracks = Side::BOTH.map(|j| {
+            let y = j.sign() * 0.5 * v.tread;
             let t = &sol.tracks[j];
             let mut o = TrackOverlay {
                 belt: Some(OrientedBox {

@@ -59,7 +59,7 @@ fn bars_integrate_to_the_track_normal_loads() {
     let look = Look::for_model(&m);
     let sol = turn(&m);
     let o = VehicleOverlay::new(&m, &look, &sol);
-    for j in [LEFT, RIGHT] {
+    for j in Side::BOTH {
         let nodes = &sol.tracks[j].nodes;
         assert_eq!(o.tracks[j].normal_stress.len(), nodes.len());
         let load: f64 = o.tracks[j]
@@ -92,7 +92,7 @@ fn shear_arrows_integrate_to_the_track_forces() {
     let sol = turn(&m);
     let o = VehicleOverlay::new(&m, &look, &sol);
     let body_from_world = inverse(o.world_from_body.rotation);
-    for j in [LEFT, RIGHT] {
+    for j in Side::BOTH {
         let nodes = &sol.tracks[j].nodes;
         let mut f = [0.0; 3];
         for (a, n) in o.tracks[j].shear.iter().zip(nodes) {
@@ -117,7 +117,7 @@ fn nodes_lie_on_the_tilted_ground_under_their_track() {
     let n = rotate(frame::world_from_plane(&m.ground), [0.0, 0.0, 1.0]);
     assert!(n[2] < 1.0 - 1e-3, "the plane is tilted");
     let body_from_world = inverse(o.world_from_body.rotation);
-    for j in [LEFT, RIGHT] {
+    for j in Side::BOTH {
         for a in &o.tracks[j].slip {
             assert!((dot(a.origin, n) - GROUND_LIFT).abs() < 1e-9);
             assert!(dot(a.vector, n).abs() < 1e-12, "slip lies in the plane");
@@ -125,7 +125,7 @@ fn nodes_lie_on_the_tilted_ground_under_their_track() {
                 body_from_world,
                 sub(a.origin, o.world_from_body.translation),
             );
-            assert!((local[1] - SIDE[j] * 0.5 * m.vehicle.tread).abs() < 1e-9);
+            assert!((local[1] - j.sign() * 0.5 * m.vehicle.tread).abs() < 1e-9);
             assert!(local[0].abs() <= 0.5 * m.vehicle.contact_length + 1e-9);
         }
     }
@@ -162,7 +162,7 @@ fn track_centres_are_where_each_belt_is_at_rest_on_the_ground() {
     let sol = turn(&m);
     let o = VehicleOverlay::new(&m, &look, &sol);
     let r = sol.yaw_rate;
-    for j in [LEFT, RIGHT] {
+    for j in Side::BOTH {
         let icr = o.tracks[j].icr.expect("a turn has track centres");
         let d = rotate(inverse(o.world_from_body.rotation), sub(icr, o.cg_ground));
         // A belt point moves over the ground at the hull's velocity there minus the belt

@@ -8,7 +8,7 @@ use rerun::{
 };
 
 use super::{About, RERUN_VERSION, RecordError, paths, plots};
-use crate::model::{LEFT, Model, RIGHT, Solution};
+use crate::model::{Model, Side, Solution};
 use crate::overlay::{
     self, Arrow, GroundOverlay, Look, OrientedBox, Readouts, VehicleOverlay, colour,
 };
@@ -136,7 +136,7 @@ pub fn step(
             rec.log(paths::PIVOT_OFFSET, &Clear::flat())?;
         }
     }
-    for j in [LEFT, RIGHT] {
+    for j in Side::BOTH {
         let t = &o.tracks[j];
         if let Some(b) = &t.belt {
             rec.log(paths::track(j, "belt"), &boxes(&[*b], colour::TRACK))?;

@@ -1,5 +1,7 @@
 //! The entity-path tree of a recording (documented in README, "Recordings").
 
+use crate::model::Side;
+
 /// View coordinates (z up) and the root of the 3D view.
 pub const WORLD: &str = "world";
 /// The ground plane (static box, tilted by the slope).
@@ -32,13 +34,10 @@ pub const SIM_TIME: &str = "sim_time";
 /// Timeline of a speed-limit sweep: speed of the steady turn in mm/s (a sequence).
 pub const SWEEP_SPEED: &str = "sweep_speed_mm_per_s";
 
-/// The name of track `j` in paths.
-pub const SIDE_NAMES: [&str; 2] = ["left", "right"];
-
 /// `world/vehicle/tracks/<side>/<what>`: `belt`, `slip`, `shear`, `normal_stress`, `icr`.
 #[must_use]
-pub fn track(j: usize, what: &str) -> String {
-    format!("world/vehicle/tracks/{}/{what}", SIDE_NAMES[j])
+pub fn track(side: Side, what: &str) -> String {
+    format!("world/vehicle/tracks/{}/{what}", side.name())
 }
 
 /// `world/trajectory/<k>`: a completed part, or `head` for the growing one.

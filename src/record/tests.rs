@@ -106,7 +106,10 @@ fn transient_recording_has_the_tree_one_row_per_sample_and_the_runs_last_speed()
         "{hull:?}"
     );
     assert_eq!(
-        back.rows(&paths::track(1, "shear"), paths::SIM_TIME),
+        back.rows(
+            &paths::track(crate::model::Side::Right, "shear"),
+            paths::SIM_TIME
+        ),
         expected_rows
     );
 

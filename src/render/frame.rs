@@ -209,9 +209,9 @@ pub fn frame(
     // the outer half of the belt and the shear on the inner half.
     let quarter = 0.25 * model.vehicle.track_width;
     for (j, t) in v.tracks.iter().enumerate() {
-        let outward = v
-            .world_from_body
-            .direction([0.0, crate::model::SIDE[j] * quarter, 0.0]);
+        let outward =
+            v.world_from_body
+                .direction([0.0, crate::model::Side::of(j).sign() * quarter, 0.0]);
         if show.normal_stress {
             for b in &t.normal_stress {
                 let h = of::scale(
@@ -283,7 +283,7 @@ pub fn frame(
         // 3 m of arrow per half the weight, at the middle of each track.
         let scale = 3.0 / (0.5 * model.vehicle.weight) * s;
         for (j, t) in sol.tracks.iter().enumerate() {
-            let y = crate::model::SIDE[j] * 0.5 * model.vehicle.tread;
+            let y = crate::model::Side::of(j).sign() * 0.5 * model.vehicle.tread;
             let at = v.world_from_body.apply([0.0, y, 0.9 * look.track_height]);
             let f = v
                 .world_from_body

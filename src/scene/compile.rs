@@ -341,7 +341,7 @@ fn fourier(c: &Ctx<'_>, d: &DriveSpec) -> Result<Drive, SceneError> {
     let inner_s = FourierSeries::from_table(&t.inner_a, &t.inner_b, unit, period)
         .ok_or_else(|| bad("inner columns unusable"))?;
     let (o, i) = (History::Fourier(outer_s), History::Fourier(inner_s));
-    let tracks = if outer.index() == crate::model::LEFT {
+    let tracks = if outer == crate::model::Side::Left {
         [o, i]
     } else {
         [i, o]
@@ -476,11 +476,7 @@ pub fn compile(spec: &SceneSpec, origin: &Origin, base_dir: &Path) -> Result<Com
             Dimension::Speed,
         )
     };
-    let turn = || {
-        d.turn
-            .map(super::spec::Side::turn)
-            .ok_or_else(|| c.missing("drive.turn", mode))
-    };
+    let turn = || d.turn.ok_or_else(|| c.missing("drive.turn", mode));
     let transient = |drive: Drive| {
         let v0 =
             initial_speed.unwrap_or_else(|| 0.5 * (drive.speeds(0.0)[0] + drive.speeds(0.0)[1]));

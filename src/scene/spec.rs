@@ -1,12 +1,15 @@
 //! The scene as the user writes it (serde): the shape of a scene file. Values are kept as
 //! written ([`Quantity`]); [`super::Scene::compile`] converts and validates them.
 
-use serde::{Deserialize, Serialize};
+use std::fmt;
+
+use serde::de;
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use super::quantity::Quantity;
 pub use super::section::{GroundKeys, Params, SoilKeys, SolverKeys, Value, VehicleKeys};
-use crate::model::Turn;
 use crate::model::registry::Section;
+use crate::model::{Side, Turn};
 
 /// A whole scene file.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -107,32 +110,57 @@ impl DriveMode {
     }
 }
 
-/// A side of the vehicle, or a turn direction.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Side {
-    /// Left (a left turn: counter-clockwise seen from above).
-    Left,
-    /// Right (a right turn: clockwise seen from above).
-    Right,
+/// Reads one of `words` (the derive's "unknown variant" message otherwise) and maps it.
+struct Words<T: 'static> {
+    words: &'static [&'static str],
+    values: &'static [T],
 }
 
-impl Side {
-    /// As a turn direction.
-    #[must_use]
-    pub fn turn(self) -> Turn {
-        match self {
-            Self::Left => Turn::Left,
-            Self::Right => Turn::Right,
-        }
+impl<T: Copy> de::Visitor<'_> for Words<T> {
+    type Value = T;
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "one of {}", self.words.join(", "))
     }
-    /// Index into `[left, right]` arrays.
-    #[must_use]
-    pub fn index(self) -> usize {
-        match self {
-            Self::Left => crate::model::LEFT,
-            Self::Right => crate::model::RIGHT,
-        }
+
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<T, E> {
+        self.words
+            .iter()
+            .position(|w| *w == v)
+            .and_then(|i| self.values.get(i).copied())
+            .ok_or_else(|| E::unknown_variant(v, self.words))
+    }
+}
+
+/// A track in scenes (`drive.outer`): `"left"` or `"right"` ([`Side::name`]).
+impl Serialize for Side {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
+impl<'de> Deserialize<'de> for Side {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_str(Words {
+            words: &["left", "right"],
+            values: &Side::BOTH,
+        })
+    }
+}
+
+/// A turn direction in scenes (`drive.turn`): `"left"` or `"right"` ([`Turn::as_str`]).
+impl Serialize for Turn {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.as_str())
+    }
+}
+
+impl<'de> Deserialize<'de> for Turn {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        d.deserialize_str(Words {
+            words: &["left", "right"],
+            values: &[Turn::Left, Turn::Right],
+        })
     }
 }
 
@@ -159,7 +187,7 @@ pub struct DriveSpec {
     pub speed: Option<Quantity>,
     /// Turn direction (radius, ratio).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub turn: Option<Side>,
+    pub turn: Option<Turn>,
     /// Fourier coefficient table, a CSV path relative to the scene file (fourier).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub table: Option<String>,
