@@ -19,7 +19,7 @@ use tracksteer::app::{App, Command, Control, Convergence, Mode, Sim, find_scenes
 use tracksteer::model::Turn;
 
 fn finite(app: &App) -> bool {
-    let s = &app.sim.solution;
+    let s = app.sim.solution();
     s.yaw_rate.is_finite()
         && s.velocity.iter().all(|v| v.is_finite())
         && s.tracks.iter().all(|t| t.power.is_finite())
@@ -29,30 +29,30 @@ fn finite(app: &App) -> bool {
 fn moving_the_left_track_slider_changes_the_solved_yaw_rate() {
     let mut h = harness();
     h.run();
-    let r0 = h.state().sim.solution.yaw_rate;
+    let r0 = h.state().sim.solution().yaw_rate;
     assert!(r0 < 0.0, "5 / 4 m/s turns right: {r0}");
     h.get_by_role_and_label(Role::Slider, "left track")
         .set_value_accesskit(7.0);
     h.run();
     let app = h.state();
     assert_eq!(
-        app.sim.control,
+        app.sim.control(),
         Control::Tracks {
             left: 7.0,
             right: 4.0
         }
     );
-    let r1 = app.sim.solution.yaw_rate;
+    let r1 = app.sim.solution().yaw_rate;
     // A faster outer track turns the vehicle harder to the right.
     assert!(r1 < r0 - 0.05, "{r0} -> {r1}");
-    assert!(matches!(app.sim.convergence, Convergence::Steady { .. }));
+    assert!(matches!(app.sim.convergence(), Convergence::Steady { .. }));
     // The same through the queue, and back.
     h.state_mut().push(Command::SetControl(Control::Tracks {
         left: 5.0,
         right: 4.0,
     }));
     h.run();
-    assert!((h.state().sim.solution.yaw_rate - r0).abs() < 1e-9);
+    assert!((h.state().sim.solution().yaw_rate - r0).abs() < 1e-9);
     h.render().expect("the layout renders");
 }
 
@@ -61,20 +61,20 @@ fn transient_mode_steps_and_plays_forward_in_time() {
     let mut h = harness();
     h.state_mut().push(Command::SetMode(Mode::Transient));
     h.run();
-    assert_eq!(h.state().sim.mode, Mode::Transient);
+    assert_eq!(h.state().sim.mode(), Mode::Transient);
     assert_eq!(h.state().sim.time(), 0.0);
     h.get_by_label("step").click();
     h.run();
     let t1 = h.state().sim.time();
     assert!((t1 - 0.05).abs() < 1e-12, "{t1}");
-    assert!(!h.state().sim.transient.playing);
+    assert!(!h.state().sim.transient().playing);
     // The run starts in the steady turn: one step later it is still turning right.
-    assert!(h.state().sim.solution.yaw_rate < -0.1);
+    assert!(h.state().sim.solution().yaw_rate < -0.1);
     h.state_mut().push(Command::Play);
     h.run_steps(10);
     let t2 = h.state().sim.time();
     assert!(t2 > t1 + 0.05, "{t1} -> {t2}");
-    assert!(h.state().sim.history.len() >= 10);
+    assert!(h.state().sim.history().len() >= 10);
     h.state_mut().push(Command::Reset);
     h.run();
     assert_eq!(h.state().sim.time(), 0.0);
@@ -92,18 +92,22 @@ fn every_shipped_scene_loads() {
         h.state_mut().push(Command::LoadScene(p.clone()));
         h.run();
         let app = h.state();
-        assert_eq!(app.sim.scene_path, p, "{:?}", app.sim.warnings);
-        assert!(app.sim.warnings.is_empty(), "{p:?}: {:?}", app.sim.warnings);
+        assert_eq!(app.sim.scene_path(), p, "{:?}", app.sim.warnings());
+        assert!(
+            app.sim.warnings().is_empty(),
+            "{p:?}: {:?}",
+            app.sim.warnings()
+        );
         assert!(finite(app), "{p:?}");
         let transient = std::fs::read_to_string(&p)
             .expect("readable")
             .contains("mode = \"fourier\"");
-        assert_eq!(app.sim.mode == Mode::Transient, transient, "{p:?}");
+        assert_eq!(app.sim.mode() == Mode::Transient, transient, "{p:?}");
     }
     h.state_mut().push(Command::LoadDefaultScene);
     h.run();
     assert_eq!(
-        h.state().sim.control,
+        h.state().sim.control(),
         Control::Tracks {
             left: 5.0,
             right: 4.0
@@ -115,20 +119,20 @@ fn every_shipped_scene_loads() {
 fn nonsensical_values_warn_and_keep_the_last_state() {
     let mut h = harness();
     h.run();
-    let before = h.state().sim.solution.clone();
+    let before = h.state().sim.solution().clone();
     h.get_by_role_and_label(Role::Slider, "left track")
         .set_value_accesskit(500.0);
     h.run();
     assert!(
         h.state()
             .sim
-            .warnings
+            .warnings()
             .iter()
             .any(|w| w.contains("left track speed")),
         "{:?}",
-        h.state().sim.warnings
+        h.state().sim.warnings()
     );
-    assert_eq!(h.state().sim.solution, before);
+    assert_eq!(*h.state().sim.solution(), before);
     // The warning is on screen.
     let _ = h.get_by_label_contains("left track speed = 500");
     for c in [
@@ -147,15 +151,15 @@ fn nonsensical_values_warn_and_keep_the_last_state() {
         h.run();
     }
     assert_eq!(
-        h.state().sim.warnings.len(),
+        h.state().sim.warnings().len(),
         5,
         "{:?}",
-        h.state().sim.warnings
+        h.state().sim.warnings()
     );
-    assert_eq!(h.state().sim.solution, before);
+    assert_eq!(*h.state().sim.solution(), before);
     h.get_by_label("dismiss").click();
     h.run();
-    assert!(h.state().sim.warnings.is_empty());
+    assert!(h.state().sim.warnings().is_empty());
     h.render().expect("renders");
 }
 
@@ -171,9 +175,9 @@ fn a_steady_state_that_does_not_converge_shows_a_banner_and_the_best_state() {
     h.run();
     let app = h.state();
     assert!(
-        matches!(app.sim.convergence, Convergence::NotConverged { .. }),
+        matches!(app.sim.convergence(), Convergence::NotConverged { .. }),
         "{:?}",
-        app.sim.convergence
+        app.sim.convergence()
     );
     assert!(finite(app));
     let _ = h.get_by_label_contains("NOT converged: scaled residual");
@@ -219,21 +223,21 @@ fn a_soil_constant_set_in_the_panel_changes_the_solution() {
     let mut h = harness();
     h.run();
     open_section(&mut h, "Soil");
-    let before = h.state().sim.solution.clone();
+    let before = h.state().sim.solution().clone();
     let _ = h.get_by_label_contains("Table 2, series 139-144");
     // A is shown in kPa (SI): 6.5 psi = 44.8 kPa; a stronger soil.
     h.get_by_role_and_label(Role::SpinButton, "A")
         .set_value_accesskit(60.0);
     h.run();
     let app = h.state();
-    assert!(app.sim.warnings.is_empty(), "{:?}", app.sim.warnings);
+    assert!(app.sim.warnings().is_empty(), "{:?}", app.sim.warnings());
     assert!(
-        (app.sim.model.soil.a - 60e3).abs() < 1e-6,
+        (app.sim.model().soil.a - 60e3).abs() < 1e-6,
         "{}",
-        app.sim.model.soil.a
+        app.sim.model().soil.a
     );
-    assert!(matches!(app.sim.convergence, Convergence::Steady { .. }));
-    let after = &app.sim.solution;
+    assert!(matches!(app.sim.convergence(), Convergence::Steady { .. }));
+    let after = app.sim.solution();
     assert!(
         (after.yaw_rate - before.yaw_rate).abs() > 1e-4
             || (after.tracks[0].tension - before.tracks[0].tension).abs() > 1.0,
@@ -251,11 +255,11 @@ fn a_soil_constant_set_in_the_panel_changes_the_solution() {
     h.key_press(egui::Key::Enter);
     h.run();
     let app = h.state();
-    assert!(app.sim.warnings.is_empty(), "{:?}", app.sim.warnings);
+    assert!(app.sim.warnings().is_empty(), "{:?}", app.sim.warnings());
     assert!(
-        (app.sim.model.soil.a - 6.5 * tracksteer::units::PSI).abs() < 1e-6,
+        (app.sim.model().soil.a - 6.5 * tracksteer::units::PSI).abs() < 1e-6,
         "{}",
-        app.sim.model.soil.a
+        app.sim.model().soil.a
     );
     // The soil is the preset again; another preset from the menu.
     h.get_by_value("Redwood site 7B, series 139-144 (CH clay, natural)")
@@ -265,7 +269,7 @@ fn a_soil_constant_set_in_the_panel_changes_the_solution() {
         .click();
     h.run();
     assert_eq!(
-        h.state().sim.model.soil,
+        h.state().sim.model().soil,
         tracksteer::presets::soil_157_159()
     );
     assert!(finite(h.state()));
@@ -278,8 +282,8 @@ fn nonsensical_soil_and_vehicle_values_are_refused_with_the_reason() {
     h.run();
     open_section(&mut h, "Soil");
     open_section(&mut h, "Vehicle");
-    let before = h.state().sim.solution.clone();
-    let model_before = h.state().sim.model.clone();
+    let before = h.state().sim.solution().clone();
+    let model_before = h.state().sim.model().clone();
     h.get_by_role_and_label(Role::SpinButton, "A")
         .set_value_accesskit(-5.0);
     h.run();
@@ -295,7 +299,7 @@ fn nonsensical_soil_and_vehicle_values_are_refused_with_the_reason() {
         .type_text("NaN");
     h.key_press(egui::Key::Enter);
     h.run();
-    let w = h.state().sim.warnings.clone();
+    let w = h.state().sim.warnings().to_vec();
     assert!(
         w.iter().any(|w| w.starts_with("refused: soil.a: ")),
         "{w:?}"
@@ -321,23 +325,23 @@ fn nonsensical_soil_and_vehicle_values_are_refused_with_the_reason() {
     let app = h.state();
     assert!(
         app.sim
-            .warnings
+            .warnings()
             .iter()
             .any(|w| w.starts_with("refused: soil.n: NaN")),
         "{:?}",
-        app.sim.warnings
+        app.sim.warnings()
     );
     assert!(
         app.sim
-            .warnings
+            .warnings()
             .iter()
             .any(|w| w.starts_with("refused: vehicle.weight: inf")),
         "{:?}",
-        app.sim.warnings
+        app.sim.warnings()
     );
-    assert_eq!(app.sim.solution, before);
-    assert_eq!(app.sim.model.soil, model_before.soil);
-    assert_eq!(app.sim.model.vehicle, model_before.vehicle);
+    assert_eq!(*app.sim.solution(), before);
+    assert_eq!(app.sim.model().soil, model_before.soil);
+    assert_eq!(app.sim.model().vehicle, model_before.vehicle);
     assert!(finite(app));
     // The warnings are on screen.
     let _ = h.get_by_label_contains("refused: vehicle.contact_length");
@@ -349,31 +353,31 @@ fn a_vehicle_parameter_set_in_the_panel_changes_the_solution() {
     let mut h = harness();
     h.run();
     open_section(&mut h, "Vehicle");
-    let r0 = h.state().sim.solution.yaw_rate;
+    let r0 = h.state().sim.solution().yaw_rate;
     // Tread 85 in = 2.159 m; a wider vehicle turns less at the same track speeds.
     scroll_to(&mut h, Role::SpinButton, "tread B");
     h.get_by_role_and_label(Role::SpinButton, "tread B")
         .set_value_accesskit(2.6);
     h.run();
     let app = h.state();
-    assert!(app.sim.warnings.is_empty(), "{:?}", app.sim.warnings);
-    assert!((app.sim.model.vehicle.tread - 2.6).abs() < 1e-12);
-    let r1 = app.sim.solution.yaw_rate;
+    assert!(app.sim.warnings().is_empty(), "{:?}", app.sim.warnings());
+    assert!((app.sim.model().vehicle.tread - 2.6).abs() < 1e-12);
+    let r1 = app.sim.solution().yaw_rate;
     assert!(r1.abs() < r0.abs() - 1e-3, "{r0} -> {r1}");
     // In a paused transient run the state is shown under the new model at once.
     h.state_mut().push(Command::SetMode(Mode::Transient));
     h.run();
-    let (t, before) = (h.state().sim.time(), h.state().sim.solution.clone());
-    let mut soil = h.state().sim.model.soil.clone();
+    let (t, before) = (h.state().sim.time(), h.state().sim.solution().clone());
+    let mut soil = h.state().sim.model().soil.clone();
     soil.a *= 1.5;
     h.state_mut().push(Command::SetSoil(soil));
     h.run();
     assert_eq!(h.state().sim.time(), t);
     assert!(
-        (h.state().sim.solution.tracks[0].tension - before.tracks[0].tension).abs() > 1.0,
+        (h.state().sim.solution().tracks[0].tension - before.tracks[0].tension).abs() > 1.0,
         "{} -> {}",
         before.tracks[0].tension,
-        h.state().sim.solution.tracks[0].tension
+        h.state().sim.solution().tracks[0].tension
     );
     open_section(&mut h, "Solver options");
     let corr = "shear-box correction G_e = G x 4 in / L";
@@ -381,7 +385,7 @@ fn a_vehicle_parameter_set_in_the_panel_changes_the_solution() {
     h.run();
     h.get_by_label(corr).click();
     h.run();
-    assert!(!h.state().sim.model.options.shear_box_correction);
+    assert!(!h.state().sim.model().options.shear_box_correction);
     assert!(finite(h.state()));
 }
 
@@ -427,7 +431,7 @@ fn the_unit_switch_shows_us_units_and_sliders_convert_back_to_si() {
     h.get_by_role_and_label(Role::Slider, "left track")
         .set_value_accesskit(10.0);
     h.run();
-    match h.state().sim.control {
+    match h.state().sim.control() {
         Control::Tracks { left, right } => {
             assert!((left - 3.048).abs() < 1e-12, "{left}");
             assert!((right - 4.0).abs() < 1e-12, "{right}");
@@ -445,7 +449,7 @@ fn the_unit_switch_shows_us_units_and_sliders_convert_back_to_si() {
 fn extreme_but_valid_parameters_leave_a_usable_finite_state() {
     let mut h = harness();
     h.run();
-    let base = h.state().sim.model.clone();
+    let base = h.state().sim.model().clone();
     let soils = [
         tracksteer::model::Soil {
             a: 1e-3,
@@ -509,7 +513,7 @@ fn the_keys_of_the_help_table_do_what_it_says() {
     h.key_press(egui::Key::ArrowUp);
     h.run();
     assert_eq!(
-        h.state().sim.control,
+        h.state().sim.control(),
         Control::Tracks {
             left: 5.25,
             right: 4.25
@@ -522,12 +526,12 @@ fn the_keys_of_the_help_table_do_what_it_says() {
     h.run();
     h.key_press(egui::Key::Plus);
     h.run();
-    assert_eq!(h.state().sim.transient.rate, 2.0);
+    assert_eq!(h.state().sim.transient().rate, 2.0);
     h.key_press(egui::Key::Minus);
     h.run();
     h.key_press(egui::Key::Minus);
     h.run();
-    assert_eq!(h.state().sim.transient.rate, 0.5);
+    assert_eq!(h.state().sim.transient().rate, 0.5);
     h.key_press(egui::Key::Period);
     h.run();
     assert!((h.state().sim.time() - 0.05).abs() < 1e-12);
@@ -554,19 +558,19 @@ fn a_played_run_is_the_simulated_run() {
     for name in ["test140_fourier.toml", "m113_redwood_7b.toml"] {
         let mut sim = Sim::load(&scene_path(name)).expect("loads");
         sim.apply(Command::SetMode(Mode::Transient));
-        let start = sim.transient.start;
+        let start = sim.transient().start;
         let drive = sim.drive();
         sim.apply(Command::Play);
         let mut played = Vec::new();
         for _ in 0..frames {
             sim.tick(frame);
-            played.push(sim.solution.clone());
+            played.push(sim.solution().clone());
         }
-        assert!(sim.warnings.is_empty(), "{name}: {:?}", sim.warnings);
+        assert!(sim.warnings().is_empty(), "{name}: {:?}", sim.warnings());
         #[allow(clippy::cast_precision_loss)]
         let duration = frames as f64 * frame;
         let run = simulate(
-            &sim.model,
+            sim.model(),
             &drive,
             &start,
             duration,
@@ -595,8 +599,8 @@ fn a_played_run_is_the_simulated_run() {
                 );
             }
         }
-        let Convergence::Transient { steps, rejected } = sim.convergence else {
-            panic!("{:?}", sim.convergence);
+        let &Convergence::Transient { steps, rejected } = sim.convergence() else {
+            panic!("{:?}", sim.convergence());
         };
         assert_eq!((steps, rejected), (run.steps, run.rejected), "{name}");
     }
@@ -605,15 +609,15 @@ fn a_played_run_is_the_simulated_run() {
 #[test]
 fn step_and_reset_work_with_the_kept_integrator() {
     let mut sim = Sim::load(&scene_path("test140_fourier.toml")).expect("loads");
-    assert_eq!(sim.mode, Mode::Transient);
+    assert_eq!(sim.mode(), Mode::Transient);
     sim.apply(Command::Play);
     let mut first = Vec::new();
     for _ in 0..20 {
         sim.tick(1.0 / 30.0);
-        first.push(sim.transient.state);
+        first.push(sim.transient().state);
     }
     sim.apply(Command::Step);
-    assert!(!sim.transient.playing);
+    assert!(!sim.transient().playing);
     let t = sim.time();
     assert!((t - (20.0 / 30.0 + 0.05)).abs() < 1e-9, "{t}");
     sim.apply(Command::Reset);
@@ -622,7 +626,7 @@ fn step_and_reset_work_with_the_kept_integrator() {
     let mut again = Vec::new();
     for _ in 0..20 {
         sim.tick(1.0 / 30.0);
-        again.push(sim.transient.state);
+        again.push(sim.transient().state);
     }
     // Reset rebuilds the integrator: the replay is the same run, bit for bit.
     assert_eq!(first, again);
@@ -632,11 +636,11 @@ fn step_and_reset_work_with_the_kept_integrator() {
         left: 3.0,
         right: 3.0,
     }));
-    assert!(!sim.transient.scene_drive);
+    assert!(!sim.transient().scene_drive);
     sim.tick(0.1);
     assert!((sim.time() - t0 - 0.1).abs() < 1e-9);
     assert_eq!(sim.drive().speeds(sim.time()), [3.0, 3.0]);
-    assert!(sim.warnings.is_empty(), "{:?}", sim.warnings);
+    assert!(sim.warnings().is_empty(), "{:?}", sim.warnings());
 }
 
 #[test]
@@ -646,9 +650,9 @@ fn the_radius_control_solves_the_turn_and_drives_the_run() {
     h.get_by_role_and_label(Role::RadioButton, "radius").click();
     h.run();
     assert!(
-        matches!(h.state().sim.control, Control::Radius { .. }),
+        matches!(h.state().sim.control(), Control::Radius { .. }),
         "{:?}",
-        h.state().sim.control
+        h.state().sim.control()
     );
     h.get_by_role_and_label(Role::Slider, "radius")
         .set_value_accesskit(25.0);
@@ -658,28 +662,28 @@ fn the_radius_control_solves_the_turn_and_drives_the_run() {
         radius,
         speed,
         turn,
-    } = app.sim.control
+    } = app.sim.control()
     else {
-        panic!("{:?}", app.sim.control);
+        panic!("{:?}", app.sim.control());
     };
     assert!((radius - 25.0).abs() < 1e-9, "{radius}");
     assert_eq!(turn, Turn::Right, "the 5 / 4 m/s turn is to the right");
-    assert!(matches!(app.sim.convergence, Convergence::Steady { .. }));
-    let r = app.sim.solution.radius().expect("turning");
+    assert!(matches!(app.sim.convergence(), Convergence::Steady { .. }));
+    let r = app.sim.solution().radius().expect("turning");
     assert!((r - 25.0).abs() < 1e-3 * 25.0, "{r}");
-    assert!((app.sim.solution.speed() - speed).abs() < 1e-6 * speed);
+    assert!((app.sim.solution().speed() - speed).abs() < 1e-6 * speed);
     // In the report's units the slider is in feet.
     h.state_mut().view.units = tracksteer::units::System::Us;
     h.run();
     h.get_by_role_and_label(Role::Slider, "radius")
         .set_value_accesskit(100.0);
     h.run();
-    let Control::Radius { radius, .. } = h.state().sim.control else {
+    let Control::Radius { radius, .. } = h.state().sim.control() else {
         panic!();
     };
     assert!((radius - 30.48).abs() < 1e-9, "{radius}");
     // A radius <= 0 is refused with the reason; the last state stays.
-    let before = h.state().sim.solution.clone();
+    let before = h.state().sim.solution().clone();
     for bad in [0.0, -3.0, f64::NAN] {
         h.state_mut().push(Command::SetControl(Control::Radius {
             radius: bad,
@@ -690,12 +694,12 @@ fn the_radius_control_solves_the_turn_and_drives_the_run() {
     }
     let app = h.state();
     assert!(
-        app.sim.warnings.iter().any(|w| w.contains("radius = 0")),
+        app.sim.warnings().iter().any(|w| w.contains("radius = 0")),
         "{:?}",
-        app.sim.warnings
+        app.sim.warnings()
     );
-    assert!(app.sim.warnings.iter().any(|w| w.contains("radius = -3")));
-    assert_eq!(app.sim.solution, before);
+    assert!(app.sim.warnings().iter().any(|w| w.contains("radius = -3")));
+    assert_eq!(*app.sim.solution(), before);
     // The transient run is driven by the steady turn's track speeds: it stays on it.
     let speeds = [before.tracks[0].speed, before.tracks[1].speed];
     h.state_mut().push(Command::DismissWarnings);
@@ -707,8 +711,8 @@ fn the_radius_control_solves_the_turn_and_drives_the_run() {
         h.run();
     }
     let app = h.state();
-    assert!(app.sim.warnings.is_empty(), "{:?}", app.sim.warnings);
-    let r = app.sim.solution.radius().expect("turning");
+    assert!(app.sim.warnings().is_empty(), "{:?}", app.sim.warnings());
+    let r = app.sim.solution().radius().expect("turning");
     assert!((r - 30.48).abs() < 0.01 * 30.48, "{r}");
     h.render().expect("renders");
 }
@@ -722,14 +726,14 @@ fn hovering_the_view_picks_a_node_and_a_click_pins_it() {
     h.run();
     let app = h.state();
     let rect = app.view.pick.view_rect.expect("the view was drawn");
-    let sol = &app.sim.solution;
-    let m = &app.sim.model;
+    let sol = app.sim.solution();
+    let m = app.sim.model();
     let right = tracksteer::model::Side::Right;
     let nodes = &sol.tracks[right].nodes;
     let i = nodes.len() / 2;
     let x = nodes[i].x;
     let p = tracksteer::app::pick::track_point(m, sol, right, x);
-    let p = [p[0], p[1], p[2] + 0.99 * app.sim.look.track_height];
+    let p = [p[0], p[1], p[2] + 0.99 * app.sim.look().track_height];
     let s = project(&app.view.camera, p, [rect.width(), rect.height()]).expect("visible");
     let pos = rect.min + egui::vec2(s[0], s[1]);
     // The mean node spacing (the nodes are graded, densest about the centre of rotation;
@@ -800,7 +804,7 @@ fn every_parameter_row_sets_the_parameter_its_key_names() {
     open_section(&mut h, "Vehicle");
     open_section(&mut h, "Solver options");
     for p in PARAMS.iter().filter(|p| !NOT_IN_PANELS.contains(&p.key)) {
-        let before = h.state().sim.model.parameters();
+        let before = h.state().sim.model().parameters();
         let old = (p.get)(&before);
         // A nearby valid value: 2 % less (an integer one step up; 1 cm for a zero offset).
         let new = match p.kind {
@@ -815,12 +819,12 @@ fn every_parameter_row_sets_the_parameter_its_key_names() {
         h.run();
         let app = h.state();
         assert!(
-            app.sim.warnings.is_empty(),
+            app.sim.warnings().is_empty(),
             "{}: {:?}",
             p.key,
-            app.sim.warnings
+            app.sim.warnings()
         );
-        let after = app.sim.model.parameters();
+        let after = app.sim.model().parameters();
         let got = after.get(p.key).expect("a registry key");
         assert!(
             (got - new).abs() <= 1e-9 * new.abs(),
@@ -864,7 +868,7 @@ fn a_refused_value_marks_its_field_in_the_panel_until_a_good_value_is_set() {
         .to_owned();
     assert!(reason.contains("out of range"), "{reason}");
     assert!(h.state().sim.refusal("vehicle.weight").is_none());
-    let mark = tracksteer::app::param_ui::refusal_mark(&reason);
+    let mark = tracksteer::app::ui::widgets::refusal_mark(&reason);
     scroll_to(&mut h, Role::SpinButton, "tread B");
     let _ = h.get_by_label(&mark);
     // A good value clears the mark.
@@ -891,11 +895,11 @@ fn a_scene_that_does_not_load_marks_the_field_it_names() {
     std::fs::write(&path, text).expect("writes");
     let mut h = harness();
     h.run();
-    let before = h.state().sim.scene_path.clone();
+    let before = h.state().sim.scene_path().to_path_buf();
     h.state_mut().push(Command::LoadScene(path.clone()));
     h.run();
     let sim = &h.state().sim;
-    assert_eq!(sim.scene_path, before, "the sandbox keeps its scene");
+    assert_eq!(sim.scene_path(), before, "the sandbox keeps its scene");
     let mark = sim.refusal("vehicle.weight").expect("the weight is marked");
     assert!(mark.starts_with(&format!("{}:", path.display())), "{mark}");
     assert!(mark.contains("out of range"), "{mark}");

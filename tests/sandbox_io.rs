@@ -92,27 +92,31 @@ fn a_saved_setup_loads_back_to_the_same_model_and_steady_solution() {
     h.state_mut().io.push(IoCommand::SaveScene(path.clone()));
     h.run();
     let app = h.state();
-    assert!(app.sim.warnings.is_empty(), "{:?}", app.sim.warnings);
+    assert!(app.sim.warnings().is_empty(), "{:?}", app.sim.warnings());
     assert!(app.io.unsaved.is_empty(), "saved: {:?}", app.io.unsaved);
-    assert_eq!(app.sim.scene_path, path);
+    assert_eq!(app.sim.scene_path(), path);
     let text = std::fs::read_to_string(&path).expect("written");
     // Units kept: the unchanged values as written, the slope in degrees.
     assert!(text.contains("contact_length = \"105 in\""), "{text}");
     assert!(text.contains("slope = \"7 deg\""), "{text}");
     assert!(text.contains("Changed in the sandbox"), "{text}");
     let back = Sim::load(&path).expect("the saved scene loads");
-    assert_eq!(back.model.vehicle, app.sim.model.vehicle);
-    assert_eq!(back.model.soil, app.sim.model.soil);
-    assert_eq!(back.model.options, app.sim.model.options);
-    close(back.model.ground.slope, app.sim.model.ground.slope, "slope");
+    assert_eq!(back.model().vehicle, app.sim.model().vehicle);
+    assert_eq!(back.model().soil, app.sim.model().soil);
+    assert_eq!(back.model().options, app.sim.model().options);
     close(
-        back.model.ground.aspect,
-        app.sim.model.ground.aspect,
+        back.model().ground.slope,
+        app.sim.model().ground.slope,
+        "slope",
+    );
+    close(
+        back.model().ground.aspect,
+        app.sim.model().ground.aspect,
         "aspect",
     );
-    assert_eq!(back.control, app.sim.control);
-    assert_eq!(back.mode, Mode::Steady);
-    same_solution(&back.solution, &app.sim.solution);
+    assert_eq!(back.control(), app.sim.control());
+    assert_eq!(back.mode(), Mode::Steady);
+    same_solution(back.solution(), app.sim.solution());
 }
 
 #[test]
@@ -128,18 +132,18 @@ fn a_transient_scene_saved_elsewhere_keeps_its_histories() {
     h.state_mut().io.push(IoCommand::SaveScene(path.clone()));
     h.run();
     assert!(
-        h.state().sim.warnings.is_empty(),
+        h.state().sim.warnings().is_empty(),
         "{:?}",
-        h.state().sim.warnings
+        h.state().sim.warnings()
     );
     let back = Sim::load(&path).expect("the saved transient scene loads from another folder");
     let app = h.state();
-    assert_eq!(back.mode, Mode::Transient);
-    assert_eq!(back.model.options.tension, TensionRule::Off);
+    assert_eq!(back.mode(), Mode::Transient);
+    assert_eq!(back.model().options.tension, TensionRule::Off);
     for t in [0.0, 3.0, 17.5] {
         assert_eq!(back.drive().speeds(t), app.sim.drive().speeds(t), "t = {t}");
     }
-    same_solution(&back.solution, &app.sim.solution);
+    same_solution(back.solution(), app.sim.solution());
 }
 
 #[test]
@@ -154,14 +158,14 @@ fn saving_to_an_unwritable_path_warns_and_keeps_everything() {
     let app = h.state();
     assert!(
         app.sim
-            .warnings
+            .warnings()
             .iter()
             .any(|w| w.contains("/no/such/folder/scene.toml")),
         "{:?}",
-        app.sim.warnings
+        app.sim.warnings()
     );
     assert!(!app.io.unsaved.is_empty(), "the changes are still unsaved");
-    assert_eq!(app.sim.model.options.tension, TensionRule::Off);
+    assert_eq!(app.sim.model().options.tension, TensionRule::Off);
 }
 
 fn touch_later(path: &Path, secs: u64) {
@@ -182,10 +186,10 @@ fn a_scene_that_changes_on_disk_is_reloaded_and_a_broken_one_is_refused() {
     let mut h = harness();
     h.state_mut().push(Command::LoadScene(path.clone()));
     h.run();
-    assert_eq!(h.state().sim.scene_path, path);
-    let p0 = h.state().sim.model.vehicle.sprocket_power;
+    assert_eq!(h.state().sim.scene_path(), path);
+    let p0 = h.state().sim.model().vehicle.sprocket_power;
     assert!((p0 - 145e3).abs() < 1e-6);
-    let yaw0 = h.state().sim.solution.yaw_rate;
+    let yaw0 = h.state().sim.solution().yaw_rate;
 
     let changed = original.replace("left = \"5 m/s\"", "left = \"6 m/s\"");
     assert_ne!(changed, original);
@@ -195,19 +199,19 @@ fn a_scene_that_changes_on_disk_is_reloaded_and_a_broken_one_is_refused() {
     h.run();
     let app = h.state();
     assert_eq!(
-        app.sim.control,
+        app.sim.control(),
         Control::Tracks {
             left: 6.0,
             right: 4.0
         },
         "{:?}",
-        app.sim.warnings
+        app.sim.warnings()
     );
-    assert!(app.sim.solution.yaw_rate < yaw0, "a harder right turn");
-    assert!(app.sim.warnings.is_empty(), "{:?}", app.sim.warnings);
+    assert!(app.sim.solution().yaw_rate < yaw0, "a harder right turn");
+    assert!(app.sim.warnings().is_empty(), "{:?}", app.sim.warnings());
 
     // A broken file: the error is placed (file:line:column) and nothing changes.
-    let before = h.state().sim.solution.clone();
+    let before = h.state().sim.solution().clone();
     let broken = changed.replace("tread = \"85 in\"", "tread = \"85 parsecs\"");
     std::fs::write(&path, &broken).expect("writes");
     touch_later(&path, 20);
@@ -222,15 +226,15 @@ fn a_scene_that_changes_on_disk_is_reloaded_and_a_broken_one_is_refused() {
     let place = format!("{}:{line}:", path.display());
     assert!(
         app.sim
-            .warnings
+            .warnings()
             .iter()
             .any(|w| w.contains(&place) && w.contains("keeps its state")),
         "{place} in {:?}",
-        app.sim.warnings
+        app.sim.warnings()
     );
-    assert_eq!(app.sim.solution, before);
+    assert_eq!(*app.sim.solution(), before);
     assert_eq!(
-        app.sim.control,
+        app.sim.control(),
         Control::Tracks {
             left: 6.0,
             right: 4.0
@@ -254,22 +258,22 @@ fn unsaved_changes_are_not_replaced_by_a_file_that_changed() {
     std::thread::sleep(POLL_INTERVAL + Duration::from_millis(50));
     h.run();
     let app = h.state();
-    assert_eq!(app.sim.model.options.tension, TensionRule::Off, "kept");
+    assert_eq!(app.sim.model().options.tension, TensionRule::Off, "kept");
     assert!(app.io.changed_on_disk);
     assert!(
         app.sim
-            .warnings
+            .warnings()
             .iter()
             .any(|w| w.contains("changed on disk")),
         "{:?}",
-        app.sim.warnings
+        app.sim.warnings()
     );
     // "reload" takes the file.
     h.state_mut().io.push(IoCommand::ReloadScene);
     h.run();
     let app = h.state();
-    assert!((app.sim.model.vehicle.sprocket_power - 120e3).abs() < 1e-6);
-    assert_eq!(app.sim.model.options.tension, TensionRule::Belt);
+    assert!((app.sim.model().vehicle.sprocket_power - 120e3).abs() < 1e-6);
+    assert_eq!(app.sim.model().options.tension, TensionRule::Belt);
 }
 
 /// eframe's storage in memory.
@@ -331,13 +335,13 @@ fn settings_and_the_last_scene_survive_a_restart() {
     assert!(app.view.top && !app.view.follow);
     assert_eq!(app.view.units, System::Us);
     assert!(app.io.charts_open);
-    assert!((app.sim.transient.rate - 0.25).abs() < 1e-12);
+    assert!((app.sim.transient().rate - 0.25).abs() < 1e-12);
     assert_eq!(Settings::of(app), stored);
     // The last scene is opened when it loads, else the default with a warning.
     assert_eq!(
         Settings::start_scene(Some(&stored))
             .expect("opens")
-            .scene_path,
+            .scene_path(),
         stored.last_scene.clone().expect("a scene")
     );
     let gone = Settings {
@@ -346,18 +350,20 @@ fn settings_and_the_last_scene_survive_a_restart() {
     };
     let s = Settings::start_scene(Some(&gone)).expect("the default opens");
     assert_eq!(
-        s.scene_name,
-        Sim::default_scene().expect("loads").scene_name
+        s.scene_name(),
+        Sim::default_scene().expect("loads").scene_name()
     );
     assert!(
-        s.warnings.iter().any(|w| w.contains("/no/such/last.toml")),
+        s.warnings()
+            .iter()
+            .any(|w| w.contains("/no/such/last.toml")),
         "{:?}",
-        s.warnings
+        s.warnings()
     );
     assert!(
         Settings::start_scene(None)
             .expect("opens")
-            .warnings
+            .warnings()
             .is_empty()
     );
     // Unreadable storage gives nothing (the defaults), not a panic.
@@ -406,7 +412,7 @@ fn a_recording_started_in_the_gui_logs_every_solution_shown() {
     h.run();
     let app = h.state();
     assert!(app.io.recording().is_none());
-    assert!(app.sim.warnings.is_empty(), "{:?}", app.sim.warnings);
+    assert!(app.sim.warnings().is_empty(), "{:?}", app.sim.warnings());
     assert!(
         app.io
             .status
@@ -434,7 +440,7 @@ fn a_recording_started_in_the_gui_logs_every_solution_shown() {
     let speed = back.scalars("plots/speed", STEP);
     assert_eq!(speed.len(), n);
     let last = speed.last().expect("values").1;
-    close(last, h.state().sim.solution.speed(), "last speed");
+    close(last, h.state().sim.solution().speed(), "last speed");
     // The static part was logged again for the new scene's model.
     assert_eq!(back.static_rows(paths::GROUND_PLANE), 2);
     let texts = back.texts(paths::INFO_SCENE);
@@ -462,7 +468,7 @@ fn a_screenshot_writes_the_window_as_png() {
         }
     }
     let app = h.state();
-    assert!(app.sim.warnings.is_empty(), "{:?}", app.sim.warnings);
+    assert!(app.sim.warnings().is_empty(), "{:?}", app.sim.warnings());
     assert_eq!(
         app.io.status.as_deref(),
         Some(format!("screenshot saved to {}", path.display()).as_str())
@@ -514,7 +520,7 @@ fn the_limits_charts_show_the_speed_limit_rising_with_radius() {
     // Same model: nothing is computed again.
     let computed = c;
     h.run();
-    let model = h.state().sim.model.clone();
+    let model = h.state().sim.model().clone();
     assert!(!h.state_mut().io.charts.update(&model, computed.key.clone()));
     assert_eq!(h.state().io.charts.charts.as_ref(), Some(&computed));
     // Only the speed changes: the limits are reused, the sweep is new.
@@ -553,8 +559,8 @@ fn a_radius_scene_keeps_its_radius_until_the_model_or_the_controls_change() {
     assert!(text.contains("mode = \"radius\""), "{text}");
     assert!(text.contains("Changed in the sandbox: nothing."), "{text}");
     same_solution(
-        &Sim::load(&same).expect("loads").solution,
-        &h.state().sim.solution,
+        Sim::load(&same).expect("loads").solution(),
+        h.state().sim.solution(),
     );
     // A slope changes the scene: the radius control (radius, speed, turn) and the slope
     // are what is saved, and they load back to the same turn.
@@ -582,14 +588,14 @@ fn a_radius_scene_keeps_its_radius_until_the_model_or_the_controls_change() {
             speed: d,
             ..
         },
-    ) = (back.control, h.state().sim.control)
+    ) = (back.control(), h.state().sim.control())
     else {
-        panic!("radius controls: {:?}", back.control);
+        panic!("radius controls: {:?}", back.control());
     };
     close(a, c, "radius");
     close(b, d, "speed");
-    close(back.model.ground.slope, 5f64.to_radians(), "slope");
-    same_solution(&back.solution, &h.state().sim.solution);
+    close(back.model().ground.slope, 5f64.to_radians(), "slope");
+    same_solution(back.solution(), h.state().sim.solution());
 }
 
 #[test]
@@ -604,7 +610,7 @@ fn another_scene_or_a_reloaded_one_is_drawn_anew() {
     assert!(
         !std::sync::Arc::ptr_eq(&d0, &d1),
         "the new scene's draw list (revision {})",
-        h.state().sim.revision
+        h.state().sim.revision()
     );
     h.state_mut().io.push(IoCommand::ReloadScene);
     h.run();
@@ -628,11 +634,11 @@ fn without_the_recorder_the_record_button_says_so() {
     assert!(app.io.recording().is_none());
     assert!(
         app.sim
-            .warnings
+            .warnings()
             .iter()
             .any(|w| w.contains("feature `record`")),
         "{:?}",
-        app.sim.warnings
+        app.sim.warnings()
     );
     assert!(!path.exists());
 }
@@ -642,7 +648,7 @@ fn soil_vehicle_and_option_edits_are_saved_in_their_units() {
     let dir = scratch("save-edits");
     let mut h = harness();
     h.run();
-    let m = h.state().sim.model.clone();
+    let m = h.state().sim.model().clone();
     let mut soil = m.soil.clone();
     soil.a = 7.0 * 6_894.757_293_168;
     let mut vehicle = m.vehicle.clone();
@@ -658,9 +664,9 @@ fn soil_vehicle_and_option_edits_are_saved_in_their_units() {
     }
     h.run();
     assert!(
-        h.state().sim.warnings.is_empty(),
+        h.state().sim.warnings().is_empty(),
         "{:?}",
-        h.state().sim.warnings
+        h.state().sim.warnings()
     );
     let path = dir.join("edited.toml");
     h.state_mut().io.push(IoCommand::SaveScene(path.clone()));
@@ -671,8 +677,12 @@ fn soil_vehicle_and_option_edits_are_saved_in_their_units() {
     assert!(text.contains("nodes_per_panel = 8"), "{text}");
     let back = Sim::load(&path).expect("loads");
     let app = h.state();
-    close(back.model.soil.a, app.sim.model.soil.a, "A");
-    close(back.model.vehicle.weight, app.sim.model.vehicle.weight, "W");
-    assert_eq!(back.model.options, app.sim.model.options);
-    same_solution(&back.solution, &app.sim.solution);
+    close(back.model().soil.a, app.sim.model().soil.a, "A");
+    close(
+        back.model().vehicle.weight,
+        app.sim.model().vehicle.weight,
+        "W",
+    );
+    assert_eq!(back.model().options, app.sim.model().options);
+    same_solution(back.solution(), app.sim.solution());
 }

@@ -78,7 +78,7 @@ impl eframe::App for Timed {
             .map_or(f64::NAN, |l| 1e3 * t0.duration_since(l).as_secs_f64());
         self.last = Some(t0);
         let sim = &self.app.sim;
-        let mode = match sim.mode {
+        let mode = match sim.mode() {
             Mode::Steady => "steady",
             Mode::Transient => "transient",
         };
@@ -91,7 +91,7 @@ impl eframe::App for Timed {
             interval_ms,
             1e3 * self.logic_s,
             1e3 * ui_s,
-            sim.transient.playing,
+            sim.transient().playing,
             sim.time()
         );
         self.frame += 1;

@@ -54,8 +54,8 @@ struct Watch {
 struct Recording {
     rec: crate::record::live::LiveRecorder,
     path: PathBuf,
-    revision: u64,
-    scene: PathBuf,
+    /// The (generation, revision) of the simulation last logged.
+    seen: (u64, u64),
 }
 
 /// File state of the sandbox (not simulation).
@@ -90,12 +90,7 @@ pub struct Io {
 /// What the unsaved-changes marker depends on.
 #[derive(Clone, Debug, PartialEq)]
 struct UnsavedKey {
-    params: (
-        crate::model::Vehicle,
-        crate::model::Soil,
-        crate::model::Ground,
-        crate::model::Options,
-    ),
+    params: crate::model::Parameters,
     control: super::command::Control,
     scene_drive: bool,
     scene_path: PathBuf,
@@ -104,18 +99,12 @@ struct UnsavedKey {
 
 impl UnsavedKey {
     fn of(sim: &Sim) -> Self {
-        let m = &sim.model;
         Self {
-            params: (
-                m.vehicle.clone(),
-                m.soil.clone(),
-                m.ground.clone(),
-                m.options.clone(),
-            ),
-            control: sim.control,
-            scene_drive: sim.transient.scene_drive,
-            scene_path: sim.scene_path.clone(),
-            spec: sim.scene.spec.clone(),
+            params: sim.model().parameters(),
+            control: sim.control(),
+            scene_drive: sim.transient().scene_drive,
+            scene_path: sim.scene_path().to_path_buf(),
+            spec: sim.scene().spec.clone(),
         }
     }
 }
@@ -242,8 +231,8 @@ pub fn timestamp(t: SystemTime) -> String {
 /// `tracksteer-<scene file stem>-<UTC time>.<ext>` in the working folder.
 #[must_use]
 pub fn default_name(sim: &Sim, ext: &str) -> PathBuf {
-    let stem = sim.scene_path.file_stem().map_or_else(
-        || file_stem(&sim.scene_name),
+    let stem = sim.scene_path().file_stem().map_or_else(
+        || file_stem(sim.scene_name()),
         |s| file_stem(&s.to_string_lossy()),
     );
     PathBuf::from(format!(
@@ -286,10 +275,10 @@ pub fn write_png(path: &Path, image: &egui::ColorImage) -> Result<(), ShotError>
 #[cfg(feature = "record")]
 fn about(sim: &Sim) -> crate::record::About {
     crate::record::About {
-        name: sim.scene_name.clone(),
-        description: sim.scene.spec.description.clone().unwrap_or_default(),
-        scene_toml: scene_file::text_of(sim, &sim.scene_path).unwrap_or_default(),
-        command: format!("tracksteer sandbox {}", sim.scene_path.display()),
+        name: sim.scene_name().to_owned(),
+        description: sim.scene().spec.description.clone().unwrap_or_default(),
+        scene_toml: scene_file::text_of(sim, sim.scene_path()).unwrap_or_default(),
+        command: format!("tracksteer sandbox {}", sim.scene_path().display()),
     }
 }
 
@@ -301,17 +290,17 @@ impl App {
             self.io_command(ctx, c);
         }
         self.poll_scene_file();
-        let path = &self.sim.scene_path;
+        let path = self.sim.scene_path();
         match &self.io.waker {
             Some(w) => {
                 if let Ok(mut p) = w.lock()
                     && *p != *path
                 {
-                    p.clone_from(path);
+                    *p = path.to_path_buf();
                 }
             }
             None => {
-                let w = Arc::new(Mutex::new(path.clone()));
+                let w = Arc::new(Mutex::new(path.to_path_buf()));
                 wake_on_change(ctx.clone(), Arc::downgrade(&w));
                 self.io.waker = Some(w);
             }
@@ -335,8 +324,8 @@ impl App {
         }
         if self.io.charts_open {
             let s = &self.sim;
-            let key = Key::new(&s.model, s.turn(), s.solution.speed());
-            if self.io.charts.update(&s.model, key) {
+            let key = Key::new(s.model(), s.turn(), s.solution().speed());
+            if self.io.charts.update(s.model(), key) {
                 ctx.request_repaint_after(Duration::from_millis(100));
             }
         }
@@ -357,7 +346,7 @@ impl App {
                 Err(e) => self.sim.warn(e.to_string()),
             },
             IoCommand::ReloadScene => {
-                let path = self.sim.scene_path.clone();
+                let path = self.sim.scene_path().to_path_buf();
                 self.reload(&path);
             }
             IoCommand::StartRecording(path) => self.start_recording(path),
@@ -383,11 +372,8 @@ impl App {
     fn reload(&mut self, path: &Path) {
         match Sim::load(path) {
             Ok(mut s) => {
-                s.transient.rate = self.sim.transient.rate;
-                // Revisions go on counting, so that caches keyed by them (the draw list,
-                // the recording) see the new solution.
-                s.revision = self.sim.revision.wrapping_add(1 + s.revision);
-                self.sim = s;
+                s.keep_rate(self.sim.transient().rate);
+                self.replace_sim(s);
                 self.io.changed_on_disk = false;
                 self.io.status = Some(format!("reloaded {}", path.display()));
             }
@@ -404,7 +390,7 @@ impl App {
     /// Reloads the scene when its file changed on disk (checked every [`POLL_INTERVAL`]);
     /// with unsaved changes in the sandbox it only says so.
     fn poll_scene_file(&mut self) {
-        let path = self.sim.scene_path.clone();
+        let path = self.sim.scene_path().to_path_buf();
         let now = Instant::now();
         let w = match &mut self.io.watch {
             Some(w) if w.path == path => w,
@@ -447,13 +433,12 @@ impl App {
             self.stop_recording();
         }
         let about = about(&self.sim);
-        match crate::record::live::LiveRecorder::create(&path, &self.sim.model, about) {
+        match crate::record::live::LiveRecorder::create(&path, self.sim.model(), about) {
             Ok(rec) => {
                 self.io.recording = Some(Recording {
                     rec,
                     path: path.clone(),
-                    revision: self.sim.revision.wrapping_sub(1),
-                    scene: self.sim.scene_path.clone(),
+                    seen: (self.sim.generation(), self.sim.revision().wrapping_sub(1)),
                 });
                 self.io.status = Some(format!("recording to {}", path.display()));
                 self.log_recording();
@@ -495,24 +480,21 @@ impl App {
         let Some(r) = &mut self.io.recording else {
             return;
         };
-        let (m, n) = (r.rec.model(), &self.sim.model);
-        let changed = m.vehicle != n.vehicle
-            || m.soil != n.soil
-            || m.ground != n.ground
-            || m.options != n.options;
-        // A loaded scene is a new `Sim` whose revisions count from 0 again.
-        if r.revision == self.sim.revision && !changed && r.scene == self.sim.scene_path {
+        let n = self.sim.model();
+        let changed = r.rec.model().parameters() != n.parameters();
+        // A loaded scene is a new generation whose revisions count from 0 again.
+        let now = (self.sim.generation(), self.sim.revision());
+        if r.seen == now && !changed {
             return;
         }
-        r.scene.clone_from(&self.sim.scene_path);
-        let transient = self.sim.mode == super::command::Mode::Transient;
+        let transient = self.sim.mode() == super::command::Mode::Transient;
         let res = if changed {
             r.rec.set_model(n, about(&self.sim))
         } else {
             Ok(())
         }
-        .and_then(|()| r.rec.log(&self.sim.solution, transient));
-        r.revision = self.sim.revision;
+        .and_then(|()| r.rec.log(self.sim.solution(), transient));
+        r.seen = now;
         if let Err(e) = res {
             let path = r.path.display().to_string();
             self.io.recording = None;

@@ -8,7 +8,7 @@ use std::sync::mpsc::{Receiver, TryRecvError, channel};
 use std::time::Instant;
 
 use crate::model::limits::{self, Criterion, LimitOptions};
-use crate::model::{Ground, Model, Options, Soil, Turn, Vehicle};
+use crate::model::{Model, Parameters, Turn};
 
 /// Radii of the speed-limit chart: this many, geometrically spaced between
 /// [`RADIUS_MIN`] and [`RADIUS_MAX`].
@@ -26,7 +26,7 @@ pub const RATIO_MAX: f64 = 2.5;
 #[derive(Clone, Debug, PartialEq)]
 pub struct Key {
     /// The model's parameters (validated, so finite and comparable).
-    params: (Vehicle, Soil, Ground, Options),
+    params: Parameters,
     /// Direction of the turns.
     pub turn: Turn,
     /// Speed of the ratio sweep, m/s.
@@ -38,12 +38,7 @@ impl Key {
     #[must_use]
     pub fn new(model: &Model, turn: Turn, speed: f64) -> Self {
         Self {
-            params: (
-                model.vehicle.clone(),
-                model.soil.clone(),
-                model.ground.clone(),
-                model.options.clone(),
-            ),
+            params: model.parameters(),
             turn,
             speed: (speed.abs() / 0.05).round() * 0.05,
         }

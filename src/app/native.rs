@@ -4,8 +4,8 @@ use std::path::Path;
 
 use super::persist::Settings;
 use super::sandbox::App;
-use super::scene_ui::find_scenes;
 use super::sim::Sim;
+use super::ui::scene_ui::find_scenes;
 use crate::render::egui_view::ViewResources;
 
 /// Environment variable that sets the 3D view's MSAA samples (1 or 4; default 4 on a GPU,

@@ -56,15 +56,15 @@ impl Settings {
     /// The settings of `app` now.
     #[must_use]
     pub fn of(app: &App) -> Self {
-        let p = &app.sim.scene_path;
+        let p = app.sim.scene_path();
         let last_scene = (p.as_os_str() != DEFAULT_SCENE_PATH || p.is_file())
-            .then(|| std::fs::canonicalize(p).unwrap_or_else(|_| p.clone()));
+            .then(|| std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf()));
         Self {
             show: app.view.show.clone(),
             top: app.view.top,
             follow: app.view.follow,
             units: app.view.units,
-            rate: app.sim.transient.rate,
+            rate: app.sim.transient().rate,
             charts_open: app.io.charts_open,
             last_scene,
         }
@@ -81,7 +81,7 @@ impl Settings {
             app.view.top = self.top;
             app.reset_camera();
         }
-        if self.rate != app.sim.transient.rate {
+        if self.rate != app.sim.transient().rate {
             app.push(Command::SetRate(self.rate));
         }
     }
@@ -99,7 +99,7 @@ impl Settings {
             Ok(s) => Ok(s),
             Err(e) => {
                 let mut s = Sim::default_scene()?;
-                s.warnings.push(format!(
+                s.warn(format!(
                     "the last scene, {}, was not opened (the built-in default is shown): {e}",
                     last.display()
                 ));

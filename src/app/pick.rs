@@ -267,7 +267,7 @@ mod tests {
     /// The default scene (M113 on Redwood, 5 / 4 m/s) on `ground`.
     fn scene(ground: Ground) -> (Model, Look, Solution) {
         let sim = crate::app::Sim::default_scene().expect("the built-in scene");
-        let model = sim.model.with_ground(ground).expect("a valid ground");
+        let model = sim.model().with_ground(ground).expect("a valid ground");
         let sol = steady::solve(
             &model,
             &SteadyDrive::Tracks {

@@ -1,6 +1,8 @@
 //! The app: the simulation, the view settings and the command queue. `run_logic` applies
 //! the queued commands and lets time pass (eframe's `App::logic`); `show` draws the panels
-//! (eframe's `App::ui`), which only read the simulation and push commands.
+//! (eframe's `App::ui`) through a [`Panel`] context: the simulation read-only, the view
+//! and I/O state, a command sink. Every new simulation arrives through
+//! [`App::replace_sim`].
 
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -8,7 +10,12 @@ use std::time::Instant;
 
 use super::command::{Command, Mode};
 use super::sim::Sim;
-use crate::render::{Camera, DrawList, Show, default_camera, frame};
+use super::ui::Panel;
+use crate::render::{Camera, DrawList, Show, default_camera};
+
+/// The cached draw list: the (generation, revision) of the solution it shows, the
+/// toggles, the list.
+pub(crate) type DrawCache = Option<((u64, u64), Show, Arc<DrawList>)>;
 
 /// What is looked at and how; changed directly by the view's widgets (it is not part of
 /// the simulation).
@@ -29,12 +36,13 @@ pub struct ViewState {
     /// The "what am I looking at" window (F2) is open.
     pub explain: bool,
     /// Picking: the hovered point and the pinned pick.
-    pub pick: super::pick_ui::PickState,
+    pub pick: super::ui::pick_ui::PickState,
 }
 
 /// The sandbox.
 pub struct App {
-    /// The simulation (changed only through commands and time).
+    /// The simulation (changed only through commands and time; replaced only by
+    /// [`App::replace_sim`]).
     pub sim: Sim,
     /// View settings.
     pub view: ViewState,
@@ -45,7 +53,7 @@ pub struct App {
     pub open_text: String,
     /// Whether the 3D view's GPU resources are installed.
     pub has_view: bool,
-    draw: Option<(u64, Show, Arc<DrawList>)>,
+    draw: DrawCache,
     last_logic: Option<(Instant, f64)>,
     /// Files: save as, reload on change, recording, screenshots, the limits charts.
     pub io: super::io::Io,
@@ -56,7 +64,7 @@ impl App {
     /// render state (otherwise the 3D view says it cannot draw).
     #[must_use]
     pub fn new(sim: Sim, scenes: Vec<PathBuf>, has_view: bool) -> Self {
-        let camera = default_camera(&sim.model, &sim.look, &sim.solution, false);
+        let camera = default_camera(sim.model(), sim.look(), sim.solution(), false);
         Self {
             sim,
             view: ViewState {
@@ -67,7 +75,7 @@ impl App {
                 units: crate::units::System::Si,
                 help: false,
                 explain: false,
-                pick: super::pick_ui::PickState::default(),
+                pick: super::ui::pick_ui::PickState::default(),
             },
             queue: Vec::new(),
             scenes,
@@ -84,133 +92,139 @@ impl App {
         self.queue.push(c);
     }
 
-    /// The queue, for the panels.
-    pub(crate) fn queue(&mut self) -> &mut Vec<Command> {
-        &mut self.queue
-    }
-
     /// Applies the queued commands, then lets the frame's time pass (eframe's `logic`).
+    /// Loading a scene is the app's (a new simulation replaces the old one); every other
+    /// command is the simulation's.
     pub fn run_logic(&mut self, ctx: &egui::Context) {
-        let scene_before = self.sim.scene_path.clone();
         for c in std::mem::take(&mut self.queue) {
-            let switches_camera = matches!(c, Command::LoadScene(_) | Command::LoadDefaultScene);
-            self.sim.apply(c);
-            if switches_camera || self.sim.scene_path != scene_before {
-                self.reset_camera();
-                // A new `Sim` counts revisions from 0 again: the cached drawing is stale.
-                self.draw = None;
+            match c {
+                Command::LoadScene(path) => match Sim::load(&path) {
+                    Ok(s) => {
+                        self.replace_sim(s);
+                        self.reset_camera();
+                    }
+                    Err(e) => self.sim.not_loaded(&e, "scene not loaded"),
+                },
+                Command::LoadDefaultScene => match Sim::default_scene() {
+                    Ok(s) => {
+                        self.replace_sim(s);
+                        self.reset_camera();
+                    }
+                    Err(e) => self.sim.not_loaded(&e, "scene not loaded"),
+                },
+                c => self.sim.apply(c),
             }
         }
         let dt = f64::from(ctx.input(|i| i.unstable_dt));
         self.sim.tick(dt);
         self.measure_rate();
         self.run_io(ctx);
-        if self.sim.mode == Mode::Transient && self.sim.transient.playing {
+        if self.sim.mode() == Mode::Transient && self.sim.transient().playing {
             ctx.request_repaint();
         }
+    }
+
+    /// The one way a new simulation arrives (a scene loaded, reloaded, the default): it
+    /// takes the next generation, so that caches keyed by (generation, revision) (the draw
+    /// list, the recording, the unsaved-changes marker) see it as new, and the cached
+    /// drawing is dropped. (A scene chosen in the menu also resets the camera; a reload of
+    /// the file keeps it.)
+    pub fn replace_sim(&mut self, mut sim: Sim) {
+        sim.set_generation(self.sim.generation().wrapping_add(1));
+        self.sim = sim;
+        self.draw = None;
     }
 
     fn measure_rate(&mut self) {
         let now = Instant::now();
         let t = self.sim.time();
-        if !(self.sim.mode == Mode::Transient && self.sim.transient.playing) {
+        if !(self.sim.mode() == Mode::Transient && self.sim.transient().playing) {
             self.last_logic = None;
             return;
         }
         if let Some((then, t0)) = self.last_logic {
             let wall = now.duration_since(then).as_secs_f64();
             if wall > 1e-4 {
-                let r = (t - t0) / wall;
-                let a = &mut self.sim.transient.achieved_rate;
-                *a = Some(a.map_or(r, |old| 0.9 * old + 0.1 * r));
+                self.sim.measured_rate((t - t0) / wall);
             }
         }
         self.last_logic = Some((now, t));
     }
 
+    /// The panels' context for this frame.
+    fn panel(&mut self) -> Panel<'_> {
+        Panel {
+            sim: &self.sim,
+            view: &mut self.view,
+            io: &mut self.io,
+            scenes: &self.scenes,
+            open_text: &mut self.open_text,
+            has_view: self.has_view,
+            commands: &mut self.queue,
+            draw: &mut self.draw,
+        }
+    }
+
     /// Back to the default camera of the current view kind.
     pub fn reset_camera(&mut self) {
-        self.view.camera = default_camera(
-            &self.sim.model,
-            &self.sim.look,
-            &self.sim.solution,
-            self.view.top,
-        );
+        self.panel().reset_camera();
     }
 
     /// The draw list of the current solution and toggles (rebuilt only when they change).
     pub fn draw_list(&mut self) -> Arc<DrawList> {
-        if let Some((rev, show, d)) = &self.draw
-            && *rev == self.sim.revision
-            && *show == self.view.show
-        {
-            return d.clone();
-        }
-        let s = &self.sim;
-        let d = Arc::new(frame(
-            &s.model,
-            &s.look,
-            &s.solution,
-            &s.trail,
-            &self.view.show,
-        ));
-        self.draw = Some((s.revision, self.view.show.clone(), d.clone()));
-        d
-    }
-
-    /// Moves the camera's target with the vehicle.
-    pub fn follow(&mut self) {
-        if self.view.follow {
-            let s = &self.sim;
-            self.view.camera.target =
-                default_camera(&s.model, &s.look, &s.solution, self.view.top).target;
-        }
+        self.panel().draw_list()
     }
 
     /// Draws every panel (eframe's `ui`).
     pub fn show(&mut self, ui: &mut egui::Ui) {
-        super::overlays_ui::hotkeys(ui.ctx(), self);
+        use super::ui::{
+            banner_ui, charts_ui, controls_ui, explain_ui, file_ui, help_ui, info_ui, overlays_ui,
+            pick_ui, plots_ui, scene_ui, soil_ui, transport_ui, vehicle_ui, view_ui,
+        };
+        let transient = self.sim.mode() == Mode::Transient;
+        let mut cx = self.panel();
+        overlays_ui::hotkeys(ui.ctx(), &mut cx);
         egui::Panel::top("top").show(ui, |ui| {
-            super::scene_ui::scene_ui(ui, self);
-            super::file_ui::file_ui(ui, self);
-            super::help_ui::top_bar_ui(ui, self);
-            super::banner_ui::banner_ui(ui, self);
+            scene_ui::scene_ui(ui, &mut cx);
+            file_ui::file_ui(ui, &mut cx);
+            help_ui::top_bar_ui(ui, &mut cx);
+            banner_ui::banner_ui(ui, &mut cx);
         });
         egui::Panel::left("controls")
             .default_size(290.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
-                    super::controls_ui::controls_ui(ui, self);
+                    controls_ui::controls_ui(ui, &mut cx);
                     ui.separator();
-                    super::transport_ui::transport_ui(ui, self);
+                    transport_ui::transport_ui(ui, &mut cx);
                     ui.separator();
-                    super::overlays_ui::overlays_ui(ui, self);
+                    overlays_ui::overlays_ui(ui, &mut cx);
                     ui.separator();
                     egui::CollapsingHeader::new("Soil")
-                        .show(ui, |ui| super::soil_ui::soil_ui(ui, self));
+                        .show(ui, |ui| soil_ui::soil_ui(ui, &mut cx));
                     egui::CollapsingHeader::new("Vehicle")
-                        .show(ui, |ui| super::vehicle_ui::vehicle_ui(ui, self));
+                        .show(ui, |ui| vehicle_ui::vehicle_ui(ui, &mut cx));
                     egui::CollapsingHeader::new("Solver options")
-                        .show(ui, |ui| super::vehicle_ui::options_ui(ui, self));
+                        .show(ui, |ui| vehicle_ui::options_ui(ui, &mut cx));
                 });
             });
         egui::Panel::right("info")
             .default_size(270.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
-                    super::info_ui::info_ui(ui, self);
-                    super::pick_ui::pinned_ui(ui, self);
+                    info_ui::info_ui(ui, &mut cx);
+                    pick_ui::pinned_ui(ui, &mut cx);
                 });
             });
-        if self.sim.mode == Mode::Transient {
+        if transient {
             egui::Panel::bottom("plots")
                 .default_size(200.0)
-                .show(ui, |ui| super::plots_ui::plots_ui(ui, self));
+                .show(ui, |ui| plots_ui::plots_ui(ui, &mut cx));
         }
-        egui::CentralPanel::no_frame().show(ui, |ui| super::view_ui::view_ui(ui, self));
-        super::charts_ui::charts_window(ui.ctx(), self);
-        super::help_ui::help_window(ui.ctx(), self);
-        super::explain_ui::explain_window(ui.ctx(), self);
+        egui::CentralPanel::no_frame().show(ui, |ui| view_ui::view_ui(ui, &mut cx));
+        charts_ui::charts_window(ui.ctx(), &mut cx);
+        help_ui::help_window(ui.ctx(), &mut cx);
+        explain_ui::explain_window(ui.ctx(), &mut cx);
     }
 }
 

@@ -207,9 +207,9 @@ fn same_dir(a: &Path, b: &Path) -> bool {
 /// Whether the scene's own transient drive (its histories) still drives the run.
 #[must_use]
 pub fn scene_drive_active(sim: &Sim) -> bool {
-    sim.transient.scene_drive
+    sim.transient().scene_drive
         && matches!(
-            sim.scene.spec.drive.mode,
+            &sim.scene().spec.drive.mode,
             DriveMode::Fourier | DriveMode::Csv | DriveMode::Steps
         )
 }
@@ -218,8 +218,8 @@ pub fn scene_drive_active(sim: &Sim) -> bool {
 /// rewritten for it).
 #[must_use]
 pub fn spec_of(sim: &Sim, dir: &Path) -> SceneSpec {
-    let base = &sim.scene.spec;
-    let mut s = with_model(base, &sim.model);
+    let base = &sim.scene().spec;
+    let mut s = with_model(base, sim.model());
     let model_unchanged = s.vehicle == base.vehicle
         && s.soil == base.soil
         && s.ground == base.ground
@@ -227,13 +227,13 @@ pub fn spec_of(sim: &Sim, dir: &Path) -> SceneSpec {
     if scene_drive_active(sim) {
         let d = &mut s.drive;
         if let Some(t) = &d.table {
-            d.table = Some(rebase(t, &sim.scene.base_dir, dir));
+            d.table = Some(rebase(t, &sim.scene().base_dir, dir));
         }
         if let Some(f) = &d.file {
-            d.file = Some(rebase(f, &sim.scene.base_dir, dir));
+            d.file = Some(rebase(f, &sim.scene().base_dir, dir));
         }
     } else if !(model_unchanged
-        && sim.control == sim.scene_control
+        && sim.control() == sim.scene_control()
         && matches!(
             base.drive.mode,
             DriveMode::Tracks | DriveMode::Radius | DriveMode::Ratio
@@ -241,7 +241,7 @@ pub fn spec_of(sim: &Sim, dir: &Path) -> SceneSpec {
     {
         // A scene's own steady drive is kept while neither the model nor the controls
         // changed (its text and units stay as written); otherwise the controls are written.
-        s.drive = drive_of(&base.drive, sim.control);
+        s.drive = drive_of(&base.drive, sim.control());
     }
     s
 }
@@ -287,7 +287,7 @@ pub fn changed_keys(old: &SceneSpec, new: &SceneSpec) -> Vec<String> {
 /// save).
 #[must_use]
 pub fn unsaved(sim: &Sim) -> Vec<String> {
-    changed_keys(&sim.scene.spec, &spec_of(sim, &sim.scene.base_dir))
+    changed_keys(&sim.scene().spec, &spec_of(sim, &sim.scene().base_dir))
 }
 
 /// Why the setup was not saved.
@@ -317,7 +317,7 @@ pub enum SaveError {
 pub fn text_of(sim: &Sim, path: &Path) -> Result<String, SaveError> {
     let dir = path.parent().unwrap_or(Path::new(""));
     let spec = spec_of(sim, dir);
-    let changed = changed_keys(&sim.scene.spec, &spec);
+    let changed = changed_keys(&sim.scene().spec, &spec);
     let scene = Scene::from_spec(spec, &path.display().to_string(), dir);
     let body = scene.to_toml().map_err(SaveError::Writer)?;
     let changed = if changed.is_empty() {
@@ -327,7 +327,7 @@ pub fn text_of(sim: &Sim, path: &Path) -> Result<String, SaveError> {
     };
     Ok(format!(
         "# Saved from the tracksteer sandbox; based on {} (comments there are not kept).\n# Changed in the sandbox: {changed}.\n{body}",
-        sim.scene_path.display()
+        sim.scene_path().display()
     ))
 }
 
@@ -343,12 +343,8 @@ pub fn save(sim: &mut Sim, path: &Path) -> Result<PathBuf, SaveError> {
         path: path.to_path_buf(),
         source,
     })?;
-    sim.scene = back;
-    sim.scene_path = path.to_path_buf();
-    sim.scene_name.clone_from(&sim.scene.spec.name);
-    if !scene_drive_active(sim) {
-        sim.scene_control = sim.control;
-    }
+    let active = scene_drive_active(sim);
+    sim.saved_as(back, path.to_path_buf(), active);
     Ok(path.to_path_buf())
 }
 

@@ -72,41 +72,44 @@ pub struct Transient {
 #[derive(Clone, Debug)]
 pub struct Sim {
     /// Scene name (from the file).
-    pub scene_name: String,
+    scene_name: String,
     /// Scene file (the default scene's name when built in).
-    pub scene_path: PathBuf,
+    scene_path: PathBuf,
     /// The model in use (the scene's, with the current ground and tension rule).
-    pub model: Model,
+    model: Model,
     /// Sizes and scales of the drawing.
-    pub look: Look,
+    look: Look,
     /// Drive controls.
-    pub control: Control,
+    control: Control,
     /// Steady or transient.
-    pub mode: Mode,
+    mode: Mode,
     scene_drive: Option<TransientDrive>,
     /// Track speeds of the controls (for ratio controls, of their steady state), m/s.
-    pub drive_speeds: [f64; 2],
+    drive_speeds: [f64; 2],
     /// The last steady result (converged, or the best state), for continuation.
-    pub steady: Option<Steady>,
+    steady: Option<Steady>,
     /// What is shown.
-    pub solution: Solution,
+    solution: Solution,
     /// How `solution` was found.
-    pub convergence: Convergence,
+    convergence: Convergence,
     /// The transient run.
-    pub transient: Transient,
+    transient: Transient,
     /// CG path, world, m.
-    pub trail: Vec<[f64; 3]>,
+    trail: Vec<[f64; 3]>,
     /// Time histories (transient).
-    pub history: History,
+    history: History,
     /// Messages for the user (bad values, solver failures); the state stays usable.
-    pub warnings: Vec<String>,
+    warnings: Vec<String>,
     /// Bumped whenever `solution` changes.
-    pub revision: u64,
+    revision: u64,
+    /// Bumped by `App::replace_sim` whenever a new simulation replaces this one (caches
+    /// key on generation and revision).
+    generation: u64,
     /// The scene as loaded (or last saved): the base that "save as" writes over and the
     /// unsaved-changes marker compares with.
-    pub scene: Scene,
+    scene: Scene,
     /// The controls the scene started with.
-    pub scene_control: Control,
+    scene_control: Control,
     /// The transient integrator, kept between frames (its step size and last step carry
     /// over); `None` until the next advance rebuilds it from the model, the drive and
     /// `transient.state` (after a command changed one of them).
@@ -291,6 +294,7 @@ impl Sim {
             history: History::default(),
             warnings: Vec::new(),
             revision: 0,
+            generation: 0,
             scene: scene.clone(),
             scene_control: control,
             integrator: None,
@@ -309,6 +313,142 @@ impl Sim {
         let m = message.into();
         if !self.warnings.contains(&m) {
             self.warnings.push(m);
+        }
+    }
+
+    /// Scene name (from the file).
+    #[must_use]
+    pub fn scene_name(&self) -> &str {
+        &self.scene_name
+    }
+
+    /// Scene file (the default scene's name when built in).
+    #[must_use]
+    pub fn scene_path(&self) -> &Path {
+        &self.scene_path
+    }
+
+    /// The model in use (the scene's, with the current ground and tension rule).
+    #[must_use]
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// Sizes and scales of the drawing.
+    #[must_use]
+    pub fn look(&self) -> &Look {
+        &self.look
+    }
+
+    /// Drive controls.
+    #[must_use]
+    pub fn control(&self) -> Control {
+        self.control
+    }
+
+    /// Steady or transient.
+    #[must_use]
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    /// Track speeds of the controls (for ratio controls, of their steady state), m/s.
+    #[must_use]
+    pub fn drive_speeds(&self) -> [f64; 2] {
+        self.drive_speeds
+    }
+
+    /// The last steady result (converged, or the best state), for continuation.
+    #[must_use]
+    pub fn steady(&self) -> Option<&Steady> {
+        self.steady.as_ref()
+    }
+
+    /// What is shown.
+    #[must_use]
+    pub fn solution(&self) -> &Solution {
+        &self.solution
+    }
+
+    /// How the solution shown was found.
+    #[must_use]
+    pub fn convergence(&self) -> &Convergence {
+        &self.convergence
+    }
+
+    /// The transient run.
+    #[must_use]
+    pub fn transient(&self) -> &Transient {
+        &self.transient
+    }
+
+    /// CG path, world, m.
+    #[must_use]
+    pub fn trail(&self) -> &[[f64; 3]] {
+        &self.trail
+    }
+
+    /// Time histories (transient).
+    #[must_use]
+    pub fn history(&self) -> &History {
+        &self.history
+    }
+
+    /// Messages for the user (bad values, solver failures); the state stays usable.
+    #[must_use]
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// Bumped whenever the solution changes.
+    #[must_use]
+    pub fn revision(&self) -> u64 {
+        self.revision
+    }
+
+    /// Which simulation this is since the app started (`App::replace_sim` counts).
+    #[must_use]
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    pub(crate) fn set_generation(&mut self, g: u64) {
+        self.generation = g;
+    }
+
+    /// The scene as loaded (or last saved): the base that "save as" writes over and the
+    /// unsaved-changes marker compares with.
+    #[must_use]
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+
+    /// The controls the scene started with.
+    #[must_use]
+    pub fn scene_control(&self) -> Control {
+        self.scene_control
+    }
+
+    /// Folds a measured simulated-per-real-time rate into the smoothed one shown.
+    pub(crate) fn measured_rate(&mut self, r: f64) {
+        let a = &mut self.transient.achieved_rate;
+        *a = Some(a.map_or(r, |old| 0.9 * old + 0.1 * r));
+    }
+
+    /// Uses `rate` simulated seconds per real second (a reloaded scene keeps the rate the
+    /// user chose).
+    pub(crate) fn keep_rate(&mut self, rate: f64) {
+        self.transient.rate = rate;
+    }
+
+    /// The setup was saved as `scene` in `path`: it becomes the scene compared with (and
+    /// watched); a steady setup's controls become the scene's.
+    pub(crate) fn saved_as(&mut self, scene: Scene, path: PathBuf, scene_drive_active: bool) {
+        self.scene = scene;
+        self.scene_path = path;
+        self.scene_name.clone_from(&self.scene.spec.name);
+        if !scene_drive_active {
+            self.scene_control = self.control;
         }
     }
 

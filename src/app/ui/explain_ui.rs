@@ -2,9 +2,9 @@
 //! student, in a few sentences each, naming the report equation (GL-82-4 Appendix A, as
 //! numbered in `shared/MODEL.md`) or the MODEL.md section it comes from.
 
+use super::Panel;
 use super::overlays_ui::{Action, TOGGLES, key_label, key_of};
-use super::sandbox::App;
-use super::units_ui::show;
+use super::widgets::show;
 use crate::model::Side;
 use crate::model::registry;
 use crate::units::Dimension;
@@ -107,11 +107,11 @@ const NOW_GEOMETRY: [&str; 5] = [
 
 /// The current values behind explanation `k` (in [`EXPLANATIONS`] order), in the user's
 /// units.
-fn now(app: &App, k: usize) -> String {
-    let u = app.view.units;
-    let m = &app.sim.model;
+fn now(cx: &Panel<'_>, k: usize) -> String {
+    let u = cx.view.units;
+    let m = cx.sim.model();
     let v = &m.vehicle;
-    let s = &app.sim.solution;
+    let s = cx.sim.solution();
     let t = &s.tracks;
     let len = |x: f64| show(u, x, Dimension::Length, 3);
     let pair = |d: Dimension, a: f64, b: f64, digits: usize| {
@@ -183,7 +183,12 @@ fn now(app: &App, k: usize) -> String {
                 t[Side::Right].min_normal_stress,
                 2
             ),
-            show(u, app.sim.look.stress_colour_max_pa, Dimension::Pressure, 1)
+            show(
+                u,
+                cx.sim.look().stress_colour_max_pa,
+                Dimension::Pressure,
+                1
+            )
         ),
         5 => s.radius().map_or_else(
             || "now: running straight".to_owned(),
@@ -213,8 +218,8 @@ fn now(app: &App, k: usize) -> String {
 }
 
 /// The window (toggled by its button and F2).
-pub fn explain_window(ctx: &egui::Context, app: &mut App) {
-    let mut open = app.view.explain;
+pub fn explain_window(ctx: &egui::Context, cx: &mut Panel<'_>) {
+    let mut open = cx.view.explain;
     // Over the right part of the 3D view, so that the help window (left) does not hide it.
     let r = ctx.content_rect();
     egui::Window::new(EXPLAIN_TITLE)
@@ -236,10 +241,10 @@ pub fn explain_window(ctx: &egui::Context, app: &mut App) {
                     None => ui.strong(title),
                 };
                 ui.label(text);
-                ui.weak(now(app, k));
+                ui.weak(now(cx, k));
             }
         });
-    app.view.explain = open;
+    cx.view.explain = open;
 }
 
 #[cfg(test)]

@@ -2,26 +2,26 @@
 //! help window. The help lists the keys from the same tables the keyboard handler and the
 //! checkboxes use ([`TOGGLES`], [`HOTKEYS`], [`MOUSE`]), so it cannot go stale.
 
+use super::Panel;
 use super::overlays_ui::{Action, HOTKEYS, MOUSE, TOGGLES, key_label, key_of};
-use super::sandbox::App;
 use crate::units::System;
 
 /// Title of the help window.
 pub const HELP_TITLE: &str = "Help: keys and mouse";
 
 /// The row under the scene menu: SI / US, help, explanations.
-pub fn top_bar_ui(ui: &mut egui::Ui, app: &mut App) {
+pub fn top_bar_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     ui.horizontal(|ui| {
         ui.label("units");
         let k = key_of(Action::Units);
-        ui.selectable_value(&mut app.view.units, System::Si, "SI")
+        ui.selectable_value(&mut cx.view.units, System::Si, "SI")
             .on_hover_text(format!("m, m/s, kN, kPa, kW (key {k})"));
-        ui.selectable_value(&mut app.view.units, System::Us, "US")
+        ui.selectable_value(&mut cx.view.units, System::Us, "US")
             .on_hover_text(format!("the report's ft, ft/s, lbf, psi, hp (key {k})"));
         ui.separator();
-        ui.toggle_value(&mut app.view.help, "help")
+        ui.toggle_value(&mut cx.view.help, "help")
             .on_hover_text(format!("keys and mouse ({})", key_of(Action::Help)));
-        ui.toggle_value(&mut app.view.explain, "what am I looking at?")
+        ui.toggle_value(&mut cx.view.explain, "what am I looking at?")
             .on_hover_text(format!(
                 "each overlay explained, with its report equation ({})",
                 key_of(Action::Explain)
@@ -30,8 +30,8 @@ pub fn top_bar_ui(ui: &mut egui::Ui, app: &mut App) {
 }
 
 /// The help window (F1): every key and mouse control.
-pub fn help_window(ctx: &egui::Context, app: &mut App) {
-    let mut open = app.view.help;
+pub fn help_window(ctx: &egui::Context, cx: &mut Panel<'_>) {
+    let mut open = cx.view.help;
     egui::Window::new(HELP_TITLE)
         .open(&mut open)
         .resizable(false)
@@ -70,5 +70,5 @@ pub fn help_window(ctx: &egui::Context, app: &mut App) {
                 });
             ui.weak("keys do nothing while a text field is being edited");
         });
-    app.view.help = open;
+    cx.view.help = open;
 }

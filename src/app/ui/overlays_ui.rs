@@ -2,8 +2,8 @@
 
 use egui::Key;
 
-use super::command::{Command, Control, Mode, RATES};
-use super::sandbox::App;
+use super::Panel;
+use crate::app::command::{Command, Control, Mode, RATES};
 use crate::render::Show;
 use crate::units::System;
 
@@ -156,11 +156,10 @@ pub fn key_of(action: Action) -> &'static str {
 }
 
 /// The overlay and camera panel.
-pub fn overlays_ui(ui: &mut egui::Ui, app: &mut App) {
+pub fn overlays_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     ui.heading("Overlays");
     egui::Grid::new("toggles").num_columns(2).show(ui, |ui| {
-        for ((label, key, flag), (_, _, tip)) in
-            toggles(&mut app.view.show).into_iter().zip(TOGGLES)
+        for ((label, key, flag), (_, _, tip)) in toggles(&mut cx.view.show).into_iter().zip(TOGGLES)
         {
             ui.checkbox(flag, label)
                 .on_hover_text(format!("{tip} (key {})", key_label(key)));
@@ -169,24 +168,24 @@ pub fn overlays_ui(ui: &mut egui::Ui, app: &mut App) {
         }
     });
     ui.add(
-        egui::Slider::new(&mut app.view.show.arrow_scale, 0.1..=10.0)
+        egui::Slider::new(&mut cx.view.show.arrow_scale, 0.1..=10.0)
             .logarithmic(true)
             .text("arrow scale"),
     );
     ui.separator();
     ui.heading("Camera");
     ui.horizontal(|ui| {
-        let before = app.view.top;
-        ui.radio_value(&mut app.view.top, false, "orbit");
-        ui.radio_value(&mut app.view.top, true, "top");
+        let before = cx.view.top;
+        ui.radio_value(&mut cx.view.top, false, "orbit");
+        ui.radio_value(&mut cx.view.top, true, "top");
         ui.weak(key_of(Action::Camera));
-        if app.view.top != before {
-            app.reset_camera();
+        if cx.view.top != before {
+            cx.reset_camera();
         }
     });
-    ui.checkbox(&mut app.view.follow, "follow the vehicle");
+    ui.checkbox(&mut cx.view.follow, "follow the vehicle");
     if ui.button("reset view").clicked() {
-        app.reset_camera();
+        cx.reset_camera();
     }
     ui.weak(
         MOUSE
@@ -199,20 +198,20 @@ pub fn overlays_ui(ui: &mut egui::Ui, app: &mut App) {
 
 /// Keyboard: overlay toggles, camera, time and driving. Nothing while a text field has
 /// the keyboard.
-pub fn hotkeys(ctx: &egui::Context, app: &mut App) {
+pub fn hotkeys(ctx: &egui::Context, cx: &mut Panel<'_>) {
     if ctx.egui_wants_keyboard_input() {
         return;
     }
     let pressed = |k: Key| ctx.input(|i| i.key_pressed(k));
-    for (_, key, flag) in toggles(&mut app.view.show) {
+    for (_, key, flag) in toggles(&mut cx.view.show) {
         if pressed(key) {
             *flag = !*flag;
         }
     }
-    let sim = &app.sim;
+    let sim = cx.sim;
     let mut out = Vec::new();
-    let rate = RATES.iter().position(|r| *r == sim.transient.rate);
-    let transient = sim.mode == Mode::Transient;
+    let rate = RATES.iter().position(|r| *r == sim.transient().rate);
+    let transient = sim.mode() == Mode::Transient;
     let mut camera = false;
     let mut screenshot = false;
     // One action once per frame, even if two of its keys fired (`+` and `=`).
@@ -224,7 +223,7 @@ pub fn hotkeys(ctx: &egui::Context, app: &mut App) {
         done.push(action);
         match action {
             Action::Camera => camera = true,
-            Action::PlayPause if transient => out.push(if sim.transient.playing {
+            Action::PlayPause if transient => out.push(if sim.transient().playing {
                 Command::Pause
             } else {
                 Command::Play
@@ -242,7 +241,7 @@ pub fn hotkeys(ctx: &egui::Context, app: &mut App) {
                 }
             }
             Action::Drive([dl, dr]) => {
-                if let Control::Tracks { left, right } = sim.control {
+                if let Control::Tracks { left, right } = sim.control() {
                     out.push(Command::SetControl(Control::Tracks {
                         left: left + dl,
                         right: right + dr,
@@ -250,24 +249,24 @@ pub fn hotkeys(ctx: &egui::Context, app: &mut App) {
                 }
             }
             Action::Units => {
-                app.view.units = match app.view.units {
+                cx.view.units = match cx.view.units {
                     System::Si => System::Us,
                     System::Us => System::Si,
                 };
             }
-            Action::Help => app.view.help = !app.view.help,
-            Action::Explain => app.view.explain = !app.view.explain,
+            Action::Help => cx.view.help = !cx.view.help,
+            Action::Explain => cx.view.explain = !cx.view.explain,
             Action::Screenshot => screenshot = true,
             _ => {}
         }
     }
     if camera {
-        app.view.top = !app.view.top;
-        app.reset_camera();
+        cx.view.top = !cx.view.top;
+        cx.reset_camera();
     }
     if screenshot {
-        let path = super::io::default_name(&app.sim, "png");
-        app.io.push(super::io::IoCommand::Screenshot(path));
+        let path = crate::app::io::default_name(cx.sim, "png");
+        cx.io.push(crate::app::io::IoCommand::Screenshot(path));
     }
-    app.queue().extend(out);
+    cx.extend(out);
 }

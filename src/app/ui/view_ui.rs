@@ -2,28 +2,28 @@
 
 use egui::{Color32, Pos2, Rect, Sense, Shape, Vec2};
 
-use super::sandbox::App;
+use super::Panel;
 use crate::overlay::colour::viridis;
 use crate::render::egui_view::ViewCallback;
 
 /// The central view.
-pub fn view_ui(ui: &mut egui::Ui, app: &mut App) {
+pub fn view_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     let rect = ui.available_rect_before_wrap();
     let response = ui.allocate_rect(rect, Sense::click_and_drag());
     if response.dragged() {
         let d = response.drag_delta();
-        app.view.camera.drag(d.x, d.y);
+        cx.view.camera.drag(d.x, d.y);
     }
     if response.hovered() {
         let scroll = ui.input(|i| i.smooth_scroll_delta.y);
         if scroll != 0.0 {
-            app.view.camera.zoom((-scroll * 0.002).exp());
+            cx.view.camera.zoom((-scroll * 0.002).exp());
         }
     }
-    app.follow();
-    if app.has_view {
-        let draw = app.draw_list();
-        ViewCallback::show(ui, rect, draw, app.view.camera);
+    cx.follow();
+    if cx.has_view {
+        let draw = cx.draw_list();
+        ViewCallback::show(ui, rect, draw, cx.view.camera);
     } else {
         ui.painter().text(
             rect.center(),
@@ -33,17 +33,17 @@ pub fn view_ui(ui: &mut egui::Ui, app: &mut App) {
             Color32::LIGHT_RED,
         );
     }
-    if app.view.show.normal_stress {
-        legend(ui, rect, app.sim.look.stress_colour_max_pa, app.view.units);
+    if cx.view.show.normal_stress {
+        legend(ui, rect, cx.sim.look().stress_colour_max_pa, cx.view.units);
     }
-    super::pick_ui::view_pick(ui, app, rect, &response);
+    super::pick_ui::view_pick(ui, cx, rect, &response);
 }
 
 /// The normal-stress colour bar (viridis, 0 to `max_pa`, Pa) in the view's lower-left
 /// corner, labelled in `units` (kPa or psi).
 fn legend(ui: &egui::Ui, view: Rect, max_pa: f64, units: crate::units::System) {
     let p = crate::units::Dimension::Pressure;
-    let max = super::units_ui::to_display(units, max_pa, p);
+    let max = super::widgets::to_display(units, max_pa, p);
     let digits = if max < 100.0 { 1 } else { 0 };
     let painter = ui.painter_at(view);
     let size = Vec2::new(220.0, 14.0);

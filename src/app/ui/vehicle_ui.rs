@@ -5,9 +5,9 @@
 //! value out of range with the field and the reason, the field is marked, and the last
 //! good model stays.
 
-use super::command::Command;
-use super::param_ui::{param_rows, significant};
-use super::sandbox::App;
+use super::Panel;
+use super::widgets::{param_rows, significant};
+use crate::app::command::Command;
 use crate::model::Options;
 use crate::model::registry::{self, Section};
 use crate::units::System;
@@ -23,25 +23,25 @@ const GROUPS: [&str; 5] = [
 ];
 
 /// The vehicle panel (inside a collapsing section of the left panel).
-pub fn vehicle_ui(ui: &mut egui::Ui, app: &mut App) {
-    let system = app.view.units;
-    let params = app.sim.model.parameters();
+pub fn vehicle_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
+    let system = cx.view.units;
+    let params = cx.sim.model().parameters();
     let mut out = Vec::new();
     egui::Grid::new("vehicle").num_columns(2).show(ui, |ui| {
         for heading in GROUPS {
             ui.strong(heading);
             ui.end_row();
             let members = registry::section(Section::Vehicle).filter(|p| p.group == heading);
-            param_rows(ui, members, &params, &app.sim, system, &mut out);
+            param_rows(ui, members, &params, cx.sim, system, &mut out);
         }
     });
-    let mass = app.sim.model.mass;
+    let mass = cx.sim.model().mass;
     let shown = match system {
         System::Si => format!("{} kg", significant(mass)),
         System::Us => format!("{} lb", significant(mass / crate::units::LB)),
     };
     ui.weak(format!("mass m = W / g = {shown}"));
-    app.queue().extend(out);
+    cx.extend(out);
 }
 
 /// The solver options the panel shows as rows, in order (the tension rule is with the
@@ -55,20 +55,20 @@ const OPTION_ROWS: [&str; 3] = [
 /// The solver options panel: slip regularisation, initial displacement (auto = `f_r L`),
 /// shear-box correction, nodes per panel, gravity. The tension rule is with the drive
 /// controls.
-pub fn options_ui(ui: &mut egui::Ui, app: &mut App) {
-    let system = app.view.units;
-    let params = app.sim.model.parameters();
-    let opts = app.sim.model.options.clone();
+pub fn options_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
+    let system = cx.view.units;
+    let params = cx.sim.model().parameters();
+    let opts = cx.sim.model().options.clone();
     let mut out = Vec::new();
     egui::Grid::new("solver options")
         .num_columns(2)
         .show(ui, |ui| {
             let rows = OPTION_ROWS.iter().filter_map(|k| registry::param(k));
-            param_rows(ui, rows, &params, &app.sim, system, &mut out);
+            param_rows(ui, rows, &params, cx.sim, system, &mut out);
             if let Some(p) = registry::param("solver.nodes_per_panel") {
                 let label = ui
                     .label(p.label)
-                    .on_hover_text(super::param_ui::tip(p, &params));
+                    .on_hover_text(super::widgets::tip(p, &params));
                 let mut n = opts.nodes_per_panel;
                 if ui
                     .add(egui::DragValue::new(&mut n).range(2..=32).speed(0.1))
@@ -94,7 +94,7 @@ pub fn options_ui(ui: &mut egui::Ui, app: &mut App) {
             initial_displacement: if auto {
                 None
             } else {
-                Some(app.sim.model.delta_i)
+                Some(cx.sim.model().delta_i)
             },
             ..opts.clone()
         }));
@@ -111,7 +111,7 @@ pub fn options_ui(ui: &mut egui::Ui, app: &mut App) {
             out.push(Command::SetOptions(p.options));
         }
     }
-    app.queue().extend(out);
+    cx.extend(out);
 }
 
 #[cfg(test)]

@@ -4,30 +4,30 @@
 
 use std::path::PathBuf;
 
-use super::io::{IoCommand, default_name};
-use super::sandbox::App;
+use super::Panel;
+use crate::app::io::{IoCommand, default_name};
 
 /// The file row.
-pub fn file_ui(ui: &mut egui::Ui, app: &mut App) {
+pub fn file_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     let mut out = Vec::new();
     ui.horizontal(|ui| {
-        if app.io.unsaved.is_empty() {
+        if cx.io.unsaved.is_empty() {
             ui.label("saved")
                 .on_hover_text("no changes since the scene was loaded or saved");
         } else {
             ui.colored_label(ui.visuals().warn_fg_color, "unsaved changes")
                 .on_hover_text(format!(
                     "changed in the sandbox: {}",
-                    app.io.unsaved.join(", ")
+                    cx.io.unsaved.join(", ")
                 ));
         }
         ui.label("save as");
         let r = ui.add(
-            egui::TextEdit::singleline(&mut app.io.save_text)
+            egui::TextEdit::singleline(&mut cx.io.save_text)
                 .hint_text("path/to/new_scene.toml")
                 .desired_width(200.0),
         );
-        let path = app.io.save_text.trim();
+        let path = cx.io.save_text.trim();
         let exists = !path.is_empty() && std::path::Path::new(path).exists();
         let label = if exists { "overwrite" } else { "save" };
         let enter = r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
@@ -46,30 +46,30 @@ pub fn file_ui(ui: &mut egui::Ui, app: &mut App) {
             out.push(IoCommand::ReloadScene);
         }
         ui.separator();
-        record_ui(ui, app, &mut out);
+        record_ui(ui, cx, &mut out);
         ui.separator();
         if ui
             .button("screenshot")
             .on_hover_text("save the window as a PNG in the working folder (F12)")
             .clicked()
         {
-            out.push(IoCommand::Screenshot(default_name(&app.sim, "png")));
+            out.push(IoCommand::Screenshot(default_name(cx.sim, "png")));
         }
-        ui.toggle_value(&mut app.io.charts_open, "limits")
+        ui.toggle_value(&mut cx.io.charts_open, "limits")
             .on_hover_text("speed limit against radius, radius against steering ratio");
-        if let Some(s) = &app.io.status {
+        if let Some(s) = &cx.io.status {
             ui.label(s);
         }
     });
     for c in out {
-        app.io.push(c);
+        cx.io.push(c);
     }
 }
 
 #[cfg(feature = "record")]
-fn record_ui(ui: &mut egui::Ui, app: &mut App, out: &mut Vec<IoCommand>) {
-    if app.io.recording().is_some() {
-        let n = app.io.recorded_steps();
+fn record_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>, out: &mut Vec<IoCommand>) {
+    if cx.io.recording().is_some() {
+        let n = cx.io.recorded_steps();
         if ui
             .button(format!("stop recording ({n})"))
             .on_hover_text("finish the .rrd file")
@@ -79,7 +79,7 @@ fn record_ui(ui: &mut egui::Ui, app: &mut App, out: &mut Vec<IoCommand>) {
         }
     } else {
         ui.add(
-            egui::TextEdit::singleline(&mut app.io.record_text)
+            egui::TextEdit::singleline(&mut cx.io.record_text)
                 .hint_text("file.rrd (or auto)")
                 .desired_width(130.0),
         )
@@ -89,9 +89,9 @@ fn record_ui(ui: &mut egui::Ui, app: &mut App, out: &mut Vec<IoCommand>) {
             .on_hover_text("record every solution shown to a Rerun .rrd file until stopped")
             .clicked()
         {
-            let t = app.io.record_text.trim();
+            let t = cx.io.record_text.trim();
             let path = if t.is_empty() {
-                default_name(&app.sim, "rrd")
+                default_name(cx.sim, "rrd")
             } else {
                 PathBuf::from(t)
             };
@@ -101,7 +101,7 @@ fn record_ui(ui: &mut egui::Ui, app: &mut App, out: &mut Vec<IoCommand>) {
 }
 
 #[cfg(not(feature = "record"))]
-fn record_ui(ui: &mut egui::Ui, _app: &mut App, _out: &mut Vec<IoCommand>) {
+fn record_ui(ui: &mut egui::Ui, _app: &mut Panel<'_>, _out: &mut Vec<IoCommand>) {
     ui.add_enabled(false, egui::Button::new("record"))
         .on_disabled_hover_text("this build has no recorder: build with the feature `record`");
     ui.label("(no recorder in this build)");

@@ -3,9 +3,9 @@
 //! 1/kPa, s/m, MPa/m; US: psi, 1/psi, s/in, psi/in as in the report's Table 2). A change is
 //! a [`Command::SetSoil`]; the model refuses a constant out of range with the reason.
 
-use super::command::Command;
-use super::param_ui::{param_rows, significant};
-use super::sandbox::App;
+use super::Panel;
+use super::widgets::{param_rows, significant};
+use crate::app::command::Command;
 use crate::model::Soil;
 use crate::model::registry::{self, Parameters, Section};
 use crate::presets;
@@ -90,9 +90,9 @@ pub fn matching_preset(soil: &Soil) -> Option<&'static SoilPreset> {
 }
 
 /// The soil panel (inside a collapsing section of the left panel).
-pub fn soil_ui(ui: &mut egui::Ui, app: &mut App) {
-    let system = app.view.units;
-    let params = app.sim.model.parameters();
+pub fn soil_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
+    let system = cx.view.units;
+    let params = cx.sim.model().parameters();
     let soil = &params.soil;
     let mut out = Vec::new();
     let current = matching_preset(soil);
@@ -121,7 +121,7 @@ pub fn soil_ui(ui: &mut egui::Ui, app: &mut App) {
         .num_columns(2)
         .show(ui, |ui| {
             let rows = registry::section(Section::Soil);
-            param_rows(ui, rows, &params, &app.sim, system, &mut out);
+            param_rows(ui, rows, &params, cx.sim, system, &mut out);
         });
     let c = soil.cohesion();
     let cohesion = match system {
@@ -130,7 +130,7 @@ pub fn soil_ui(ui: &mut egui::Ui, app: &mut App) {
     };
     ui.weak(format!("static cohesion C = A - M = {cohesion}"))
         .on_hover_text("the strength of the soil at zero normal stress (Eq. A1)");
-    app.queue().extend(out);
+    cx.extend(out);
 }
 
 #[cfg(test)]

@@ -5,9 +5,9 @@
 
 use egui::{Slider, SliderClamping};
 
-use super::command::{Command, Control, Mode};
-use super::sandbox::App;
-use super::units_ui::{from_display, suffix, to_display};
+use super::Panel;
+use super::widgets::{from_display, suffix, to_display};
+use crate::app::command::{Command, Control, Mode};
 use crate::model::{TensionRule, Turn};
 use crate::units::{Dimension, System};
 
@@ -64,38 +64,38 @@ fn slider<'a>(
 }
 
 /// The drive panel.
-pub fn controls_ui(ui: &mut egui::Ui, app: &mut App) {
-    let sim = &app.sim;
-    let system = app.view.units;
+pub fn controls_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
+    let sim = &cx.sim;
+    let system = cx.view.units;
     let mut out = Vec::new();
     ui.heading("Drive");
     ui.horizontal(|ui| {
-        let mut mode = sim.mode;
+        let mut mode = sim.mode();
         ui.radio_value(&mut mode, Mode::Steady, "steady")
             .on_hover_text("solve for the steady turn on every change");
         ui.radio_value(&mut mode, Mode::Transient, "transient")
             .on_hover_text("integrate the equations of motion in time");
-        if mode != sim.mode {
+        if mode != sim.mode() {
             out.push(Command::SetMode(mode));
         }
     });
-    if sim.mode == Mode::Transient && sim.transient.scene_drive {
+    if sim.mode() == Mode::Transient && sim.transient().scene_drive {
         ui.label("driven by the scene's track-speed histories (moving a control takes over)");
     }
-    let is_tracks = matches!(sim.control, Control::Tracks { .. });
-    let is_ratio = matches!(sim.control, Control::Ratio { .. });
+    let is_tracks = matches!(sim.control(), Control::Tracks { .. });
+    let is_ratio = matches!(sim.control(), Control::Ratio { .. });
     ui.horizontal(|ui| {
         if ui.radio(is_tracks, "track speeds").clicked() && !is_tracks {
-            let [left, right] = sim.drive_speeds;
+            let [left, right] = sim.drive_speeds();
             out.push(Command::SetControl(Control::Tracks { left, right }));
         }
         if ui.radio(is_ratio, "steering ratio").clicked() && !is_ratio {
             let ratio = sim
-                .solution
+                .solution()
                 .steering_ratio()
                 .filter(|e| *e >= 1.0)
                 .unwrap_or(1.25);
-            let speed = sim.solution.speed().max(0.5);
+            let speed = sim.solution().speed().max(0.5);
             out.push(Command::SetControl(Control::Ratio {
                 ratio,
                 speed,
@@ -106,7 +106,7 @@ pub fn controls_ui(ui: &mut egui::Ui, app: &mut App) {
             out.push(Command::SetControl(c));
         }
     });
-    match sim.control {
+    match sim.control() {
         Control::Tracks { left, right } => {
             let a = speed_slider(ui, left, -5.0..=20.0, "left track", system);
             let b = speed_slider(ui, right, -5.0..=20.0, "right track", system);
@@ -135,7 +135,7 @@ pub fn controls_ui(ui: &mut egui::Ui, app: &mut App) {
             }
         }
         Control::Radius { .. } => {
-            out.extend(super::radius_ui::radius_sliders(ui, sim, app.view.units));
+            out.extend(super::radius_ui::radius_sliders(ui, sim, cx.view.units));
         }
     }
     ui.separator();
@@ -175,5 +175,5 @@ pub fn controls_ui(ui: &mut egui::Ui, app: &mut App) {
             out.push(Command::SetTension(rule));
         }
     });
-    app.queue().extend(out);
+    cx.extend(out);
 }

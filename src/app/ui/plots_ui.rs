@@ -2,8 +2,8 @@
 
 use egui_plot::{Line, Plot, PlotPoint, PlotPoints};
 
-use super::sandbox::App;
-use super::units_ui::to_display;
+use super::Panel;
+use super::widgets::to_display;
 use crate::units::Dimension;
 
 /// `(t, v)` samples with `v` multiplied by `f`: the series itself (borrowed) when `f` is 1,
@@ -18,9 +18,9 @@ fn scaled(data: &[PlotPoint], f: f64) -> PlotPoints<'_> {
 }
 
 /// Four plots side by side: speed, lateral acceleration, power, radius.
-pub fn plots_ui(ui: &mut egui::Ui, app: &mut App) {
-    let h = &app.sim.history;
-    let u = app.view.units;
+pub fn plots_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
+    let h = cx.sim.history();
+    let u = cx.view.units;
     let series: [(&str, &str, PlotPoints<'_>); 4] = [
         (
             "speed",

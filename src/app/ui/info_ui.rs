@@ -1,8 +1,8 @@
 //! The numbers of the solution shown, in the user's units (SI or US).
 
-use super::sandbox::App;
-use super::sim::Convergence;
-use super::units_ui::show;
+use super::Panel;
+use super::widgets::show;
+use crate::app::sim::Convergence;
 use crate::model::Side;
 use crate::units::{Dimension, System};
 
@@ -40,18 +40,18 @@ fn row(ui: &mut egui::Ui, name: &str, value: String) {
 }
 
 /// The info panel.
-pub fn info_ui(ui: &mut egui::Ui, app: &mut App) {
-    let sim = &app.sim;
-    let m = &sim.model;
-    let s = &sim.solution;
+pub fn info_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
+    let sim = &cx.sim;
+    let m = sim.model();
+    let s = sim.solution();
     let l = m.vehicle.contact_length;
     ui.heading("Solution");
-    ui.label(&sim.scene_name);
+    ui.label(sim.scene_name());
     egui::Grid::new("info")
         .num_columns(2)
         .striped(true)
         .show(ui, |ui| {
-            let u = app.view.units;
+            let u = cx.view.units;
             let tr = &s.tracks;
             row(ui, "time", format!("{:.2} s", s.time));
             row(ui, "speed", show(u, s.speed(), Dimension::Speed, 3));
@@ -132,7 +132,7 @@ pub fn info_ui(ui: &mut egui::Ui, app: &mut App) {
                     f,
                 ),
             );
-            let conv = match &sim.convergence {
+            let conv = match sim.convergence() {
                 Convergence::Steady {
                     iterations,
                     residual,

@@ -2,13 +2,13 @@
 //! vehicle, one marker shape and colour per governing criterion (names from
 //! [`crate::model::limits::Criterion::name`]), and the turn radius against steering ratio
 //! at the current speed; the operating point marked on both. Reads the data computed in
-//! the logic ([`super::limits_chart`]); values in the user's units.
+//! the logic ([`crate::app::limits_chart`]); values in the user's units.
 
 use egui::Color32;
 use egui_plot::{Corner, Legend, Line, MarkerShape, Plot, Points};
 
-use super::sandbox::App;
-use super::units_ui::{show, suffix, to_display};
+use super::Panel;
+use super::widgets::{show, suffix, to_display};
 use crate::model::limits::Criterion;
 use crate::units::Dimension;
 
@@ -26,24 +26,24 @@ fn style(c: Criterion) -> (MarkerShape, Color32) {
 }
 
 /// The window (when open).
-pub fn charts_window(ctx: &egui::Context, app: &mut App) {
-    let mut open = app.io.charts_open;
+pub fn charts_window(ctx: &egui::Context, cx: &mut Panel<'_>) {
+    let mut open = cx.io.charts_open;
     egui::Window::new("Limits")
         .open(&mut open)
         .default_pos([300.0, 70.0])
         .default_size([560.0, 620.0])
-        .show(ctx, |ui| charts_ui(ui, app));
-    app.io.charts_open = open;
+        .show(ctx, |ui| charts_ui(ui, cx));
+    cx.io.charts_open = open;
 }
 
-fn charts_ui(ui: &mut egui::Ui, app: &App) {
+fn charts_ui(ui: &mut egui::Ui, cx: &Panel<'_>) {
     let mark = ui.visuals().strong_text_color();
-    let units = app.view.units;
+    let units = cx.view.units;
     let (len, spd) = (Dimension::Length, Dimension::Speed);
-    let sol = &app.sim.solution;
+    let sol = cx.sim.solution();
     let here_r = sol.radius().filter(|r| r.is_finite());
     let here_v = sol.speed();
-    let Some(c) = &app.io.charts.charts else {
+    let Some(c) = &cx.io.charts.charts else {
         ui.spinner();
         ui.label("computing the speed limits...");
         return;
@@ -56,7 +56,7 @@ fn charts_ui(ui: &mut egui::Ui, app: &App) {
             c.ratios.len(),
             c.elapsed_s
         ));
-        if app.io.charts.pending() {
+        if cx.io.charts.pending() {
             ui.spinner();
             ui.label("updating for the changed model...");
         }

@@ -2,16 +2,16 @@
 //! (track, place along it, normal and shear stress, slip velocity, shear displacement, or
 //! the ground point), a click pins it (its readout in the info panel, following the same
 //! place on the track as the solution changes, until cleared or the scene changes), and a
-//! marker in the view. The geometry is [`super::pick`]. View state, not simulation: edited
+//! marker in the view. The geometry is [`crate::app::pick`]. View state, not simulation: edited
 //! directly.
 
 use std::path::PathBuf;
 
 use egui::{Color32, Pos2, Rect, Stroke, Vec2};
 
-use super::pick::{Hit, PickShapes, camera_ray, node_near, project, track_point};
-use super::sandbox::App;
-use super::units_ui::show;
+use super::Panel;
+use super::widgets::show;
+use crate::app::pick::{Hit, PickShapes, camera_ray, node_near, project, track_point};
 use crate::model::{Model, NodeSample, Side, Solution};
 use crate::units::{Dimension, System};
 
@@ -162,30 +162,30 @@ fn place_of(hit: &Hit) -> Place {
 
 /// Picking in the view: the hovered readout and marker, a click pins. Called by the view
 /// after drawing, with its rectangle and response.
-pub fn view_pick(ui: &egui::Ui, app: &mut App, rect: Rect, response: &egui::Response) {
-    let units = app.view.units;
-    let st = &mut app.view.pick;
+pub fn view_pick(ui: &egui::Ui, cx: &mut Panel<'_>, rect: Rect, response: &egui::Response) {
+    let units = cx.view.units;
+    let st = &mut cx.view.pick;
     st.view_rect = Some(rect);
     if st
         .pinned
         .as_ref()
-        .is_some_and(|p| p.scene_path != app.sim.scene_path)
+        .is_some_and(|p| p.scene_path != cx.sim.scene_path())
     {
         st.pinned = None;
     }
-    let sim = &app.sim;
+    let sim = &cx.sim;
     let size = [rect.width(), rect.height()];
-    let camera = app.view.camera;
+    let camera = cx.view.camera;
     let hover_pos = response.hover_pos().filter(|p| rect.contains(*p));
     st.hover = hover_pos.and_then(|p| {
         let ray = camera_ray(&camera, [p.x - rect.min.x, p.y - rect.min.y], size)?;
-        PickShapes::new(&sim.model, &sim.look, &sim.solution).cast(&ray)
+        PickShapes::new(sim.model(), sim.look(), sim.solution()).cast(&ray)
     });
     if response.clicked()
         && let Some(h) = &st.hover
     {
         st.pinned = Some(Pinned {
-            scene_path: sim.scene_path.clone(),
+            scene_path: sim.scene_path().to_path_buf(),
             place: place_of(h),
         });
     }
@@ -193,7 +193,7 @@ pub fn view_pick(ui: &egui::Ui, app: &mut App, rect: Rect, response: &egui::Resp
     let to_screen =
         |p: [f64; 3]| project(&camera, p, size).map(|[x, y]| rect.min + Vec2::new(x, y));
     if let Some(p) = &st.pinned
-        && let Some((_, w)) = place_lines(&sim.model, &sim.solution, p.place, units)
+        && let Some((_, w)) = place_lines(sim.model(), sim.solution(), p.place, units)
         && let Some(s) = to_screen(w)
     {
         painter.circle_stroke(s, 7.0, Stroke::new(4.5, Color32::BLACK));
@@ -203,7 +203,7 @@ pub fn view_pick(ui: &egui::Ui, app: &mut App, rect: Rect, response: &egui::Resp
     let Some((hit, pos)) = st.hover.as_ref().zip(hover_pos) else {
         return;
     };
-    if let Some((lines, w)) = place_lines(&sim.model, &sim.solution, place_of(hit), units) {
+    if let Some((lines, w)) = place_lines(sim.model(), sim.solution(), place_of(hit), units) {
         if let Some(s) = to_screen(w) {
             painter.circle_stroke(s, 5.0, Stroke::new(4.0, Color32::BLACK));
             painter.circle_stroke(s, 5.0, Stroke::new(2.0, Color32::YELLOW));
@@ -252,20 +252,20 @@ fn readout_box(painter: &egui::Painter, view: Rect, cursor: Pos2, lines: &[(Stri
 }
 
 /// The pinned pick in the info panel, with "clear pick".
-pub fn pinned_ui(ui: &mut egui::Ui, app: &mut App) {
-    let Some(p) = &app.view.pick.pinned else {
+pub fn pinned_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
+    let Some(p) = &cx.view.pick.pinned else {
         ui.separator();
         ui.weak("hover the view for the stresses at a point; click to pin");
         return;
     };
-    if p.scene_path != app.sim.scene_path {
-        app.view.pick.pinned = None;
+    if p.scene_path != cx.sim.scene_path() {
+        cx.view.pick.pinned = None;
         return;
     }
     ui.separator();
     ui.heading("Pinned pick");
-    let sim = &app.sim;
-    match place_lines(&sim.model, &sim.solution, p.place, app.view.units) {
+    let sim = &cx.sim;
+    match place_lines(sim.model(), sim.solution(), p.place, cx.view.units) {
         Some((lines, _)) => {
             egui::Grid::new("pinned pick")
                 .num_columns(2)
@@ -286,7 +286,7 @@ pub fn pinned_ui(ui: &mut egui::Ui, app: &mut App) {
         ui.weak(DIRECTIONS);
     }
     if ui.button("clear pick").clicked() {
-        app.view.pick.pinned = None;
+        cx.view.pick.pinned = None;
     }
 }
 

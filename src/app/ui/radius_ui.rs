@@ -1,9 +1,9 @@
 //! The radius + speed drive controls (the report's steady-state runs): a CG path radius,
-//! a CG speed and a turn direction, shown in the user's units ([`super::units_ui`]).
+//! a CG speed and a turn direction, shown in the user's units ([`super::widgets`]).
 
-use super::command::{Command, Control};
 use super::controls_ui::{quantity_slider, turn_radio};
-use super::sim::Sim;
+use crate::app::command::{Command, Control};
+use crate::app::sim::Sim;
 use crate::units::{Dimension, System};
 
 /// Radius offered when switching to these controls from a straight run, m.
@@ -16,18 +16,18 @@ const SPEED_RANGE_MS: (f64, f64) = (0.1, 20.0);
 /// The radio button "radius + speed": when clicked while another control is in use, the
 /// radius controls starting at the shown solution's radius and speed.
 pub fn radius_radio(ui: &mut egui::Ui, sim: &Sim) -> Option<Control> {
-    let on = matches!(sim.control, Control::Radius { .. });
+    let on = matches!(sim.control(), Control::Radius { .. });
     let clicked = ui
         .radio(on, "radius")
         .on_hover_text("drive by the radius of the CG path and the CG speed")
         .clicked();
     (clicked && !on).then(|| Control::Radius {
         radius: sim
-            .solution
+            .solution()
             .radius()
             .filter(|r| r.is_finite() && *r > 0.0 && *r < 1e4)
             .unwrap_or(DEFAULT_RADIUS_M),
-        speed: sim.solution.speed().max(0.5),
+        speed: sim.solution().speed().max(0.5),
         turn: sim.turn(),
     })
 }
@@ -40,7 +40,7 @@ pub fn radius_sliders(ui: &mut egui::Ui, sim: &Sim, units: System) -> Vec<Comman
         radius,
         speed,
         mut turn,
-    } = sim.control
+    } = sim.control()
     else {
         return Vec::new();
     };

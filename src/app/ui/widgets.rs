@@ -1,15 +1,19 @@
-//! One editable physical parameter: a drag value shown in the user's units (SI or US) that
-//! also takes typed text with or without a unit ("6.5 psi", "105 in"; a plain number is in
-//! the unit shown). Text that is not a finite quantity of the right dimension is refused
-//! with the reason (a warning naming the field); the value is then left as it was.
+//! The widgets the panels share. Numbers in the user's system of units (SI or US,
+//! `ViewState::units`): every panel formats through [`show`] and converts slider values
+//! through [`to_display`] and [`from_display`], so that the switch changes every number at
+//! once (the simulation stays in SI). One editable registry parameter ([`param_row`]): a
+//! drag value shown in the user's units that also takes typed text with or without a unit
+//! ("6.5 psi", "105 in"; a plain number is in the unit shown). Text that is not a finite
+//! quantity of the right dimension is refused with the reason (a warning naming the field,
+//! the field marked); the value is then left as it was.
 
 use std::cell::RefCell;
 
-use super::command::Command;
-use super::sim::Sim;
+use crate::app::command::Command;
+use crate::app::sim::Sim;
 use crate::model::Parameters;
 use crate::model::registry::Param;
-use crate::units::{System, UnitError, parse_quantity};
+use crate::units::{Dimension, System, UnitError, parse_quantity};
 
 /// The unit `p` is shown in in `system` (its registry display units).
 #[must_use]
@@ -185,6 +189,45 @@ pub fn param_rows(
     }
 }
 
+/// `si` (an SI value of dimension `dim`) as "value unit" in `system`, with `digits`
+/// decimals; a non-finite value shows as "-".
+#[must_use]
+pub fn show(system: System, si: f64, dim: Dimension, digits: usize) -> String {
+    let v = system.value(si, dim);
+    if !v.is_finite() {
+        return "-".to_owned();
+    }
+    let unit = system.unit(dim);
+    if unit.is_empty() {
+        format!("{v:.digits$}")
+    } else {
+        format!("{v:.digits$} {unit}")
+    }
+}
+
+/// `si` in the display unit of `dim` (for sliders and drag values).
+#[must_use]
+pub fn to_display(system: System, si: f64, dim: Dimension) -> f64 {
+    system.value(si, dim)
+}
+
+/// A display value back in SI.
+#[must_use]
+pub fn from_display(system: System, shown: f64, dim: Dimension) -> f64 {
+    shown * dim.factor(system.unit(dim)).unwrap_or(1.0)
+}
+
+/// The display unit of `dim` with a leading space (for slider suffixes), or "".
+#[must_use]
+pub fn suffix(system: System, dim: Dimension) -> String {
+    let u = system.unit(dim);
+    if u.is_empty() {
+        String::new()
+    } else {
+        format!(" {u}")
+    }
+}
+
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
 mod tests {
@@ -217,5 +260,30 @@ mod tests {
         assert_eq!(significant(0.0), "0");
         assert_eq!(significant(-2.5), "-2.5");
         assert_eq!(significant(f64::NAN), "-");
+    }
+}
+
+#[cfg(test)]
+mod unit_tests {
+    use super::*;
+
+    #[test]
+    fn display_round_trips_and_names_the_unit() {
+        for sys in [System::Si, System::Us] {
+            for dim in [
+                Dimension::Speed,
+                Dimension::Length,
+                Dimension::Pressure,
+                Dimension::Power,
+                Dimension::Force,
+            ] {
+                let si = 1234.5;
+                let back = from_display(sys, to_display(sys, si, dim), dim);
+                assert!((back - si).abs() < 1e-9 * si, "{sys:?} {dim:?}");
+            }
+        }
+        assert_eq!(show(System::Us, 0.3048, Dimension::Speed, 2), "1.00 ft/s");
+        assert_eq!(show(System::Si, 1500.0, Dimension::Power, 1), "1.5 kW");
+        assert_eq!(show(System::Si, f64::NAN, Dimension::Power, 1), "-");
     }
 }

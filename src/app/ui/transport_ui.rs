@@ -1,19 +1,19 @@
 //! Time controls of a transient run: play, pause, step, reset, the rate ladder.
 
-use super::command::{Command, Mode, RATES};
+use super::Panel;
 use super::overlays_ui::{Action, key_of};
-use super::sandbox::App;
-use super::sim::STEP_S;
+use crate::app::command::{Command, Mode, RATES};
+use crate::app::sim::STEP_S;
 
 /// The transport panel (transient mode only).
-pub fn transport_ui(ui: &mut egui::Ui, app: &mut App) {
-    let sim = &app.sim;
-    if sim.mode != Mode::Transient {
+pub fn transport_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
+    let sim = &cx.sim;
+    if sim.mode() != Mode::Transient {
         ui.weak("time controls: switch to transient");
         return;
     }
     let mut out = Vec::new();
-    let tr = &sim.transient;
+    let tr = sim.transient();
     ui.heading("Time");
     ui.label(format!("t = {:.2} s", sim.time()));
     ui.horizontal(|ui| {
@@ -67,5 +67,5 @@ pub fn transport_ui(ui: &mut egui::Ui, app: &mut App) {
         .achieved_rate
         .map_or_else(|| "-".to_owned(), |a| format!("{a:.2}x"));
     ui.label(format!("requested {}x, achieved {achieved}", tr.rate));
-    app.queue().extend(out);
+    cx.extend(out);
 }

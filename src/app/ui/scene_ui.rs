@@ -2,15 +2,15 @@
 
 use std::path::PathBuf;
 
-use super::command::Command;
-use super::sandbox::App;
+use super::Panel;
+use crate::app::command::Command;
 
 /// The scene row at the top.
-pub fn scene_ui(ui: &mut egui::Ui, app: &mut App) {
+pub fn scene_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     let mut out = Vec::new();
     ui.horizontal(|ui| {
         ui.strong("tracksteer");
-        let current = app.sim.scene_path.display().to_string();
+        let current = cx.sim.scene_path().display().to_string();
         egui::ComboBox::from_label("scene")
             .selected_text(&current)
             .width(320.0)
@@ -18,7 +18,7 @@ pub fn scene_ui(ui: &mut egui::Ui, app: &mut App) {
                 if ui.selectable_label(false, "built-in default").clicked() {
                     out.push(Command::LoadDefaultScene);
                 }
-                for p in &app.scenes {
+                for p in cx.scenes {
                     let name = p.display().to_string();
                     if ui.selectable_label(name == current, &name).clicked() {
                         out.push(Command::LoadScene(p.clone()));
@@ -27,16 +27,16 @@ pub fn scene_ui(ui: &mut egui::Ui, app: &mut App) {
             });
         ui.label("open");
         let r = ui.add(
-            egui::TextEdit::singleline(&mut app.open_text)
+            egui::TextEdit::singleline(&mut *cx.open_text)
                 .hint_text("path/to/scene.toml")
                 .desired_width(220.0),
         );
         let enter = r.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
-        if (ui.button("load").clicked() || enter) && !app.open_text.trim().is_empty() {
-            out.push(Command::LoadScene(PathBuf::from(app.open_text.trim())));
+        if (ui.button("load").clicked() || enter) && !cx.open_text.trim().is_empty() {
+            out.push(Command::LoadScene(PathBuf::from(cx.open_text.trim())));
         }
     });
-    app.queue().extend(out);
+    cx.extend(out);
 }
 
 /// The shipped scenes: `*.toml` in `scenes/` of the working folder and in the folder of

@@ -1,14 +1,14 @@
 //! Warnings and the not-converged banner.
 
-use super::command::Command;
-use super::sandbox::App;
-use super::sim::Convergence;
+use super::Panel;
+use crate::app::command::Command;
+use crate::app::sim::{Convergence, Sim};
 
 /// Text of the not-converged banner, if the solution shown did not converge.
 #[must_use]
-pub fn not_converged_text(app: &App) -> Option<String> {
-    match app.sim.convergence {
-        Convergence::NotConverged {
+pub fn not_converged_text(sim: &Sim) -> Option<String> {
+    match sim.convergence() {
+        &Convergence::NotConverged {
             residual,
             iterations,
         } => Some(format!(
@@ -19,11 +19,11 @@ pub fn not_converged_text(app: &App) -> Option<String> {
 }
 
 /// The banner lines under the scene row.
-pub fn banner_ui(ui: &mut egui::Ui, app: &mut App) {
-    if let Some(t) = not_converged_text(app) {
+pub fn banner_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
+    if let Some(t) = not_converged_text(cx.sim) {
         ui.colored_label(egui::Color32::from_rgb(230, 60, 40), t);
     }
-    if app.sim.warnings.is_empty() {
+    if cx.sim.warnings().is_empty() {
         return;
     }
     let mut dismiss = false;
@@ -31,10 +31,10 @@ pub fn banner_ui(ui: &mut egui::Ui, app: &mut App) {
         ui.colored_label(egui::Color32::from_rgb(230, 160, 20), "warning");
         dismiss = ui.small_button("dismiss").clicked();
     });
-    for w in &app.sim.warnings {
+    for w in cx.sim.warnings() {
         ui.colored_label(egui::Color32::from_rgb(230, 160, 20), w);
     }
     if dismiss {
-        app.push(Command::DismissWarnings);
+        cx.push(Command::DismissWarnings);
     }
 }
