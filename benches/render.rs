@@ -6,7 +6,8 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use tracksteer::model::steady::{self, SteadyDrive};
 use tracksteer::model::{Ground, Model, Options};
 use tracksteer::overlay::Look;
-use tracksteer::render::{self, Offscreen, Show, trail};
+use tracksteer::overlay::trail;
+use tracksteer::render::{self, Offscreen, Show};
 
 fn benches(c: &mut Criterion) {
     let m = Model::new(

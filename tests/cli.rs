@@ -1,42 +1,15 @@
 //! The command-line tool end to end: happy paths, JSON shape, `--set`, bad input (exit 2
 //! with the place named) and no steady state (exit 3 with the best state).
 
+#[path = "common/cli.rs"]
+mod cli;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
 use serde_json::Value;
 
-fn scene(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenes")
-        .join(name)
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tracksteer"))
-        .args(args)
-        .output()
-        .expect("runs")
-}
-
-fn json(out: &Output) -> Value {
-    serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
-        panic!(
-            "stdout is not JSON ({e}):\n{}\nstderr:\n{}",
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr)
-        )
-    })
-}
-
-fn f(v: &Value, path: &str) -> f64 {
-    let mut x = v;
-    for k in path.split('.') {
-        x = &x[k];
-    }
-    x.as_f64()
-        .unwrap_or_else(|| panic!("{path} is not a number: {x}"))
-}
+use cli::{f, run, scene, stdout_json as json};
 
 fn default_scene() -> String {
     scene("m113_redwood_7b.toml").display().to_string()
@@ -235,7 +208,7 @@ fn set_overrides_reach_the_model() {
 
 /// Writes `text` to a fresh scratch folder and returns the scene path.
 fn scratch_scene(name: &str, text: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("tracksteer-cli-{}-{name}", std::process::id()));
+    let dir = cli::scratch("cli", name);
     std::fs::create_dir_all(dir.join("fourier")).expect("dir");
     let p = dir.join("scene.toml");
     std::fs::write(&p, text).expect("write");

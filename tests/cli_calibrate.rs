@@ -3,25 +3,19 @@
 //! shape, the written `[soil]` / `[drive]` sections read back by the scene loader, plots,
 //! and bad input (exit 2 naming file:line and column).
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+#[path = "common/cli.rs"]
+mod cli;
 
+use std::path::PathBuf;
+use std::process::Output;
+
+use cli::{f, root, run};
 use serde_json::Value;
 use tracksteer::model::drive::History;
 use tracksteer::scene::Scene;
 use tracksteer::units::{FT, IN, PSI};
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tracksteer"))
-        .args(args)
-        .output()
-        .expect("runs")
-}
-
+/// Stdout as JSON of a run that succeeded.
 fn json(out: &Output) -> Value {
     assert_eq!(
         out.status.code(),
@@ -29,21 +23,11 @@ fn json(out: &Output) -> Value {
         "stderr: {}",
         String::from_utf8_lossy(&out.stderr)
     );
-    serde_json::from_slice(&out.stdout).expect("JSON on stdout")
-}
-
-fn f(v: &Value, path: &str) -> f64 {
-    let mut x = v;
-    for k in path.split('.') {
-        x = &x[k];
-    }
-    x.as_f64().unwrap_or_else(|| panic!("{path}: {x}"))
+    cli::stdout_json(out)
 }
 
 fn temp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("tracksteer-cli-cal-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&d).expect("temp dir");
-    d
+    cli::scratch("cli-cal", name)
 }
 
 /// The default scene's text with one section replaced by `section` (a whole `[name]` block).

@@ -9,8 +9,9 @@ use egui_kittest::wgpu::{WgpuTestRenderer, create_render_state, default_wgpu_set
 use tracksteer::model::steady::{self, SteadyDrive};
 use tracksteer::model::{Ground, Model, Options};
 use tracksteer::overlay::Look;
+use tracksteer::overlay::trail;
 use tracksteer::render::egui_view::{ViewCallback, ViewResources};
-use tracksteer::render::{self, Offscreen, Show, trail};
+use tracksteer::render::{self, Offscreen, Show};
 
 #[test]
 fn the_view_inside_egui_matches_the_offscreen_image() {

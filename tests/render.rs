@@ -9,8 +9,9 @@ use glam::Vec3;
 use std::path::PathBuf;
 use tracksteer::model::steady::{self, SteadyDrive};
 use tracksteer::model::{Ground, Model, Options, Solution};
+use tracksteer::overlay::trail;
 use tracksteer::overlay::{Look, VehicleOverlay};
-use tracksteer::render::{self, Camera, Image, Offscreen, RenderError, Show, trail};
+use tracksteer::render::{self, Camera, Image, Offscreen, RenderError, Show};
 
 fn model(ground: Ground) -> Model {
     Model::new(

@@ -4,38 +4,12 @@
 
 use std::path::PathBuf;
 
-use crate::model::{Options, Soil, TensionRule, Turn, Vehicle};
+use crate::model::steady::SteadyDrive;
+use crate::model::{Options, Soil, TensionRule, Vehicle};
 
-/// How the steady turn (and the transient drive) is set.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Control {
-    /// Left and right track speeds, m/s.
-    Tracks {
-        /// Left track speed, m/s.
-        left: f64,
-        /// Right track speed, m/s.
-        right: f64,
-    },
-    /// Steering ratio (outer / inner track speed), CG speed (m/s) and direction.
-    Ratio {
-        /// Outer over inner track speed, >= 1.
-        ratio: f64,
-        /// CG speed, m/s.
-        speed: f64,
-        /// Direction of the turn.
-        turn: Turn,
-    },
-    /// Radius of the CG path (m), CG speed (m/s) and direction (the report's steady-state
-    /// runs; `SteadyDrive::Radius`, unknowns the two track speeds and the slip angle).
-    Radius {
-        /// Radius of the CG path, m, > 0.
-        radius: f64,
-        /// CG speed, m/s.
-        speed: f64,
-        /// Direction of the turn.
-        turn: Turn,
-    },
-}
+/// How the steady turn (and the transient drive) is set: the model's own steady drive
+/// (track speeds; steering ratio, CG speed and direction; radius, CG speed and direction).
+pub type Control = SteadyDrive;
 
 /// Steady state (solved at once) or transient (time runs).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -24,7 +24,7 @@ pub mod sim;
 pub mod ui;
 
 pub use command::{Command, Control, Mode, RATES};
-pub use native::{NoDisplay, run};
+pub use native::{NoDisplay, RunError, run};
 pub use sandbox::{App, ViewState};
 pub use sim::{Convergence, LoadError, Sim};
 pub use ui::banner_ui::not_converged_text;

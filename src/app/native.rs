@@ -4,7 +4,7 @@ use std::path::Path;
 
 use super::persist::Settings;
 use super::sandbox::App;
-use super::sim::Sim;
+use super::sim::{LoadError, Sim};
 use super::ui::scene_ui::find_scenes;
 use crate::render::egui_view::ViewResources;
 
@@ -22,6 +22,17 @@ pub struct NoDisplay {
     pub reason: String,
 }
 
+/// Why the sandbox did not run.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    /// No window can be opened.
+    #[error(transparent)]
+    NoDisplay(#[from] NoDisplay),
+    /// The scene given does not load.
+    #[error(transparent)]
+    Scene(#[from] LoadError),
+}
+
 fn display_present() -> bool {
     if cfg!(target_os = "linux") || cfg!(target_os = "freebsd") {
         let set = |v: &str| std::env::var_os(v).is_some_and(|s| !s.is_empty());
@@ -36,7 +47,7 @@ fn display_present() -> bool {
 ///
 /// # Errors
 /// [`NoDisplay`] when no window can be opened; the scene's error when it does not load.
-pub fn run(scene: Option<&Path>) -> anyhow::Result<()> {
+pub fn run(scene: Option<&Path>) -> Result<(), RunError> {
     if !display_present() {
         return Err(NoDisplay {
             reason: "no display: neither DISPLAY nor WAYLAND_DISPLAY is set".into(),

@@ -11,7 +11,7 @@ use crate::model::steady::{self, Steady, SteadyDrive, SteadyError};
 use crate::model::transient::{Integrator, TransientError, TransientOptions};
 use crate::model::{Ground, Model, Solution, State, TensionRule, Turn};
 use crate::overlay::Look;
-use crate::render::trail;
+use crate::overlay::trail;
 use crate::scene::{Scene, SceneDrive, SceneError, TransientDrive};
 
 /// The default scene, built into the binary so that the sandbox starts from any folder.
@@ -137,26 +137,6 @@ fn finite(sol: &Solution) -> bool {
             .tracks
             .iter()
             .all(|t| t.power.is_finite() && t.tension.is_finite() && t.normal_load.is_finite())
-}
-
-impl Control {
-    /// The steady drive these controls ask for.
-    #[must_use]
-    pub fn steady_drive(&self) -> SteadyDrive {
-        match *self {
-            Self::Tracks { left, right } => SteadyDrive::Tracks { left, right },
-            Self::Ratio { ratio, speed, turn } => SteadyDrive::Ratio { ratio, speed, turn },
-            Self::Radius {
-                radius,
-                speed,
-                turn,
-            } => SteadyDrive::Radius {
-                radius,
-                speed,
-                turn,
-            },
-        }
-    }
 }
 
 /// Why a scene did not become a simulation.
@@ -621,7 +601,7 @@ impl Sim {
     }
 
     fn set_control(&mut self, c: Control) {
-        if let Err(e) = c.steady_drive().validate() {
+        if let Err(e) = c.validate() {
             self.warn(format!("refused: {e}"));
             return;
         }
@@ -644,7 +624,7 @@ impl Sim {
         if let Control::Tracks { left, right } = self.control {
             self.drive_speeds = [left, right];
         }
-        let drive = self.control.steady_drive();
+        let drive = self.control;
         let start = self.steady.as_ref().map(|s| &s.solution);
         let (sol, conv, keep) = match steady::solve(&self.model, &drive, start) {
             Ok(s) => {

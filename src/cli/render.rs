@@ -6,7 +6,8 @@ use anyhow::{Context, Result, bail};
 use tracksteer::model::steady;
 use tracksteer::model::transient::{self, TransientOptions};
 use tracksteer::overlay::Look;
-use tracksteer::render::{self, Offscreen, Show, trail};
+use tracksteer::overlay::trail;
+use tracksteer::render::{self, Offscreen, Show};
 use tracksteer::scene::{Scene, SceneDrive};
 use tracksteer::units::Dimension;
 

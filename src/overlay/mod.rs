@@ -14,6 +14,7 @@
 pub mod colour;
 pub mod frame;
 mod readouts;
+pub mod trail;
 
 use crate::model::{Model, Side, Solution};
 pub use colour::Rgba;

@@ -197,19 +197,7 @@ pub fn box_corners(center: [f64; 3], half: [f64; 3], q: [f64; 4]) -> [[f64; 3]; 
     })
 }
 
-/// `v` rotated by the unit quaternion `q = [x, y, z, w]`.
-#[must_use]
-pub fn rotate(q: [f64; 4], v: [f64; 3]) -> [f64; 3] {
-    let u = [q[0], q[1], q[2]];
-    let w = q[3];
-    let t = cross(u, v).map(|x| 2.0 * x);
-    let c = cross(u, t);
-    [
-        v[0] + w * t[0] + c[0],
-        v[1] + w * t[1] + c[1],
-        v[2] + w * t[2] + c[2],
-    ]
-}
+pub use crate::overlay::frame::rotate;
 
 /// The unit arrow mesh of `arrow.wgsl`: `(cx, cy, t, part)` per vertex, triangle list.
 #[must_use]

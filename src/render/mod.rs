@@ -14,7 +14,6 @@ pub mod gpu;
 pub mod offscreen;
 pub mod renderer;
 pub mod target;
-pub mod trail;
 
 pub use camera::{Camera, Projection};
 pub use draw::DrawList;

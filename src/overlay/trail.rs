@@ -1,7 +1,7 @@
 //! The CG's path for drawing: of a steady turn in closed form, of a run from its samples.
 
+use super::frame as of;
 use crate::model::{Model, Solution};
-use crate::overlay::frame as of;
 
 /// The CG's ground points (world, m) over the `seconds` before a steady state `sol` (whose
 /// pose is where the path ends), `n` points: in steady state the body velocity and yaw rate
