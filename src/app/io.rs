@@ -13,6 +13,7 @@ use super::limits_chart::{ChartCache, Key};
 use super::sandbox::App;
 use super::scene_file;
 use super::sim::Sim;
+use crate::render::offscreen::Image;
 
 /// How often the scene file's modification time is checked (at most).
 pub const POLL_INTERVAL: Duration = Duration::from_millis(250);
@@ -33,7 +34,7 @@ pub enum IoCommand {
 }
 
 /// Where a screenshot was written, or why not.
-type ShotResult = Result<PathBuf, String>;
+type ShotResult = Result<PathBuf, ShotError>;
 
 /// The scene file's state on disk: modification time and length.
 type Stamp = (SystemTime, u64);
@@ -53,8 +54,8 @@ struct Watch {
 struct Recording {
     rec: crate::record::live::LiveRecorder,
     path: PathBuf,
-    revision: u64,
-    scene: PathBuf,
+    /// The (generation, revision) of the simulation last logged.
+    seen: (u64, u64),
 }
 
 /// File state of the sandbox (not simulation).
@@ -89,12 +90,7 @@ pub struct Io {
 /// What the unsaved-changes marker depends on.
 #[derive(Clone, Debug, PartialEq)]
 struct UnsavedKey {
-    params: (
-        crate::model::Vehicle,
-        crate::model::Soil,
-        crate::model::Ground,
-        crate::model::Options,
-    ),
+    params: crate::model::Parameters,
     control: super::command::Control,
     scene_drive: bool,
     scene_path: PathBuf,
@@ -103,18 +99,12 @@ struct UnsavedKey {
 
 impl UnsavedKey {
     fn of(sim: &Sim) -> Self {
-        let m = &sim.model;
         Self {
-            params: (
-                m.vehicle.clone(),
-                m.soil.clone(),
-                m.ground.clone(),
-                m.options.clone(),
-            ),
-            control: sim.control,
-            scene_drive: sim.transient.scene_drive,
-            scene_path: sim.scene_path.clone(),
-            spec: sim.scene.spec.clone(),
+            params: sim.model().parameters(),
+            control: sim.control(),
+            scene_drive: sim.transient().scene_drive,
+            scene_path: sim.scene_path().to_path_buf(),
+            spec: sim.scene().spec.clone(),
         }
     }
 }
@@ -241,8 +231,8 @@ pub fn timestamp(t: SystemTime) -> String {
 /// `tracksteer-<scene file stem>-<UTC time>.<ext>` in the working folder.
 #[must_use]
 pub fn default_name(sim: &Sim, ext: &str) -> PathBuf {
-    let stem = sim.scene_path.file_stem().map_or_else(
-        || file_stem(&sim.scene_name),
+    let stem = sim.scene_path().file_stem().map_or_else(
+        || file_stem(sim.scene_name()),
         |s| file_stem(&s.to_string_lossy()),
     );
     PathBuf::from(format!(
@@ -251,26 +241,33 @@ pub fn default_name(sim: &Sim, ext: &str) -> PathBuf {
     ))
 }
 
-/// Writes an egui image as an 8-bit RGBA PNG.
+/// A screenshot that could not be written.
+#[derive(Debug, thiserror::Error)]
+#[error("screenshot not saved to {}: {source}", path.display())]
+pub struct ShotError {
+    /// The file it was to be written to.
+    pub path: PathBuf,
+    /// Why not.
+    pub source: std::io::Error,
+}
+
+/// Writes an egui image as an 8-bit RGBA PNG (through [`Image::write_png`]).
 ///
 /// # Errors
-/// The file cannot be created or written, as text naming it.
-pub fn write_png(path: &Path, image: &egui::ColorImage) -> Result<(), String> {
-    let err =
-        |e: &dyn std::fmt::Display| format!("screenshot not saved to {}: {e}", path.display());
-    let file = std::fs::File::create(path).map_err(|e| err(&e))?;
+/// The file cannot be created or written, naming it.
+pub fn write_png(path: &Path, image: &egui::ColorImage) -> Result<(), ShotError> {
+    let err = |source| ShotError {
+        path: path.to_path_buf(),
+        source,
+    };
     let [w, h] = image.size;
-    let (w, h) = (
-        u32::try_from(w).map_err(|e| err(&e))?,
-        u32::try_from(h).map_err(|e| err(&e))?,
-    );
-    let mut enc = png::Encoder::new(std::io::BufWriter::new(file), w, h);
-    enc.set_color(png::ColorType::Rgba);
-    enc.set_depth(png::BitDepth::Eight);
-    let mut writer = enc.write_header().map_err(|e| err(&e))?;
-    let bytes: Vec<u8> = image.pixels.iter().flat_map(|c| c.to_array()).collect();
-    writer.write_image_data(&bytes).map_err(|e| err(&e))?;
-    writer.finish().map_err(|e| err(&e))
+    let side = |n: usize| u32::try_from(n).map_err(|e| err(std::io::Error::other(e)));
+    let image = Image {
+        width: side(w)?,
+        height: side(h)?,
+        rgba: image.pixels.iter().flat_map(|c| c.to_array()).collect(),
+    };
+    image.write_png(path).map_err(err)
 }
 
 /// What a session recording says about the setup: the scene's name and description and
@@ -278,10 +275,10 @@ pub fn write_png(path: &Path, image: &egui::ColorImage) -> Result<(), String> {
 #[cfg(feature = "record")]
 fn about(sim: &Sim) -> crate::record::About {
     crate::record::About {
-        name: sim.scene_name.clone(),
-        description: sim.scene.spec.description.clone().unwrap_or_default(),
-        scene_toml: scene_file::text_of(sim, &sim.scene_path).unwrap_or_default(),
-        command: format!("tracksteer sandbox {}", sim.scene_path.display()),
+        name: sim.scene_name().to_owned(),
+        description: sim.scene().spec.description.clone().unwrap_or_default(),
+        scene_toml: scene_file::text_of(sim, sim.scene_path()).unwrap_or_default(),
+        command: format!("tracksteer sandbox {}", sim.scene_path().display()),
     }
 }
 
@@ -293,17 +290,17 @@ impl App {
             self.io_command(ctx, c);
         }
         self.poll_scene_file();
-        let path = &self.sim.scene_path;
+        let path = self.sim.scene_path();
         match &self.io.waker {
             Some(w) => {
                 if let Ok(mut p) = w.lock()
                     && *p != *path
                 {
-                    p.clone_from(path);
+                    *p = path.to_path_buf();
                 }
             }
             None => {
-                let w = Arc::new(Mutex::new(path.clone()));
+                let w = Arc::new(Mutex::new(path.to_path_buf()));
                 wake_on_change(ctx.clone(), Arc::downgrade(&w));
                 self.io.waker = Some(w);
             }
@@ -322,13 +319,13 @@ impl App {
             self.io.shots_pending = self.io.shots_pending.saturating_sub(1);
             match r {
                 Ok(p) => self.io.status = Some(format!("screenshot saved to {}", p.display())),
-                Err(e) => self.sim.warn(e),
+                Err(e) => self.sim.warn(e.to_string()),
             }
         }
         if self.io.charts_open {
             let s = &self.sim;
-            let key = Key::new(&s.model, s.turn(), s.solution.speed());
-            if self.io.charts.update(&s.model, key) {
+            let key = Key::new(s.model(), s.turn(), s.solution().speed());
+            if self.io.charts.update(s.model(), key) {
                 ctx.request_repaint_after(Duration::from_millis(100));
             }
         }
@@ -346,10 +343,10 @@ impl App {
                         last_poll: Some(Instant::now()),
                     });
                 }
-                Err(e) => self.sim.warn(e),
+                Err(e) => self.sim.warn(e.to_string()),
             },
             IoCommand::ReloadScene => {
-                let path = self.sim.scene_path.clone();
+                let path = self.sim.scene_path().to_path_buf();
                 self.reload(&path);
             }
             IoCommand::StartRecording(path) => self.start_recording(path),
@@ -375,25 +372,25 @@ impl App {
     fn reload(&mut self, path: &Path) {
         match Sim::load(path) {
             Ok(mut s) => {
-                s.transient.rate = self.sim.transient.rate;
-                // Revisions go on counting, so that caches keyed by them (the draw list,
-                // the recording) see the new solution.
-                s.revision = self.sim.revision.wrapping_add(1 + s.revision);
-                self.sim = s;
+                s.keep_rate(self.sim.transient().rate);
+                self.replace_sim(s);
                 self.io.changed_on_disk = false;
                 self.io.status = Some(format!("reloaded {}", path.display()));
             }
-            Err(e) => self.sim.warn(format!(
-                "{} does not load; the sandbox keeps its state: {e}",
-                path.display()
-            )),
+            Err(e) => {
+                let what = format!(
+                    "{} does not load; the sandbox keeps its state",
+                    path.display()
+                );
+                self.sim.not_loaded(&e, &what);
+            }
         }
     }
 
     /// Reloads the scene when its file changed on disk (checked every [`POLL_INTERVAL`]);
     /// with unsaved changes in the sandbox it only says so.
     fn poll_scene_file(&mut self) {
-        let path = self.sim.scene_path.clone();
+        let path = self.sim.scene_path().to_path_buf();
         let now = Instant::now();
         let w = match &mut self.io.watch {
             Some(w) if w.path == path => w,
@@ -436,13 +433,12 @@ impl App {
             self.stop_recording();
         }
         let about = about(&self.sim);
-        match crate::record::live::LiveRecorder::create(&path, &self.sim.model, about) {
+        match crate::record::live::LiveRecorder::create(&path, self.sim.model(), about) {
             Ok(rec) => {
                 self.io.recording = Some(Recording {
                     rec,
                     path: path.clone(),
-                    revision: self.sim.revision.wrapping_sub(1),
-                    scene: self.sim.scene_path.clone(),
+                    seen: (self.sim.generation(), self.sim.revision().wrapping_sub(1)),
                 });
                 self.io.status = Some(format!("recording to {}", path.display()));
                 self.log_recording();
@@ -484,24 +480,21 @@ impl App {
         let Some(r) = &mut self.io.recording else {
             return;
         };
-        let (m, n) = (r.rec.model(), &self.sim.model);
-        let changed = m.vehicle != n.vehicle
-            || m.soil != n.soil
-            || m.ground != n.ground
-            || m.options != n.options;
-        // A loaded scene is a new `Sim` whose revisions count from 0 again.
-        if r.revision == self.sim.revision && !changed && r.scene == self.sim.scene_path {
+        let n = self.sim.model();
+        let changed = r.rec.model().parameters() != n.parameters();
+        // A loaded scene is a new generation whose revisions count from 0 again.
+        let now = (self.sim.generation(), self.sim.revision());
+        if r.seen == now && !changed {
             return;
         }
-        r.scene.clone_from(&self.sim.scene_path);
-        let transient = self.sim.mode == super::command::Mode::Transient;
+        let transient = self.sim.mode() == super::command::Mode::Transient;
         let res = if changed {
             r.rec.set_model(n, about(&self.sim))
         } else {
             Ok(())
         }
-        .and_then(|()| r.rec.log(&self.sim.solution, transient));
-        r.revision = self.sim.revision;
+        .and_then(|()| r.rec.log(self.sim.solution(), transient));
+        r.seen = now;
         if let Err(e) = res {
             let path = r.path.display().to_string();
             self.io.recording = None;

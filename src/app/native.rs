@@ -4,8 +4,8 @@ use std::path::Path;
 
 use super::persist::Settings;
 use super::sandbox::App;
-use super::scene_ui::find_scenes;
-use super::sim::Sim;
+use super::sim::{LoadError, Sim};
+use super::ui::scene_ui::find_scenes;
 use crate::render::egui_view::ViewResources;
 
 /// Environment variable that sets the 3D view's MSAA samples (1 or 4; default 4 on a GPU,
@@ -31,6 +31,17 @@ pub struct NoDisplay {
     pub reason: String,
 }
 
+/// Why the sandbox did not run.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    /// No window can be opened.
+    #[error(transparent)]
+    NoDisplay(#[from] NoDisplay),
+    /// The scene given does not load.
+    #[error(transparent)]
+    Scene(#[from] LoadError),
+}
+
 fn display_present() -> bool {
     if cfg!(target_os = "linux") || cfg!(target_os = "freebsd") {
         let set = |v: &str| std::env::var_os(v).is_some_and(|s| !s.is_empty());
@@ -45,7 +56,7 @@ fn display_present() -> bool {
 ///
 /// # Errors
 /// [`NoDisplay`] when no window can be opened; the scene's error when it does not load.
-pub fn run(scene: Option<&Path>) -> anyhow::Result<()> {
+pub fn run(scene: Option<&Path>) -> Result<(), RunError> {
     if !display_present() {
         return Err(NoDisplay {
             reason: "no display: neither DISPLAY nor WAYLAND_DISPLAY is set".into(),
@@ -55,10 +66,7 @@ pub fn run(scene: Option<&Path>) -> anyhow::Result<()> {
     // A scene given on the command line must load (before a window opens); without one,
     // the last scene of the previous run (eframe storage) if it still loads, else the
     // built-in default.
-    let given = scene
-        .map(Sim::load)
-        .transpose()
-        .map_err(anyhow::Error::msg)?;
+    let given = scene.map(Sim::load).transpose()?;
     let scenes = find_scenes(scene);
     let mut viewport = egui::ViewportBuilder::default()
         .with_title("tracksteer sandbox")

@@ -11,8 +11,8 @@ use crate::model::steady::{self, Steady, SteadyDrive, SteadyError};
 use crate::model::transient::{Integrator, TransientError, TransientOptions};
 use crate::model::{Ground, Model, Solution, State, TensionRule, Turn};
 use crate::overlay::Look;
-use crate::render::trail;
-use crate::scene::{Scene, SceneDrive, TransientDrive};
+use crate::overlay::trail;
+use crate::scene::{Scene, SceneDrive, SceneError, TransientDrive};
 
 /// The default scene, built into the binary so that the sandbox starts from any folder.
 pub const DEFAULT_SCENE: &str = include_str!("../../scenes/m113_redwood_7b.toml");
@@ -72,45 +72,50 @@ pub struct Transient {
 #[derive(Clone, Debug)]
 pub struct Sim {
     /// Scene name (from the file).
-    pub scene_name: String,
+    scene_name: String,
     /// Scene file (the default scene's name when built in).
-    pub scene_path: PathBuf,
+    scene_path: PathBuf,
     /// The model in use (the scene's, with the current ground and tension rule).
-    pub model: Model,
+    model: Model,
     /// Sizes and scales of the drawing.
-    pub look: Look,
+    look: Look,
     /// Drive controls.
-    pub control: Control,
+    control: Control,
     /// Steady or transient.
-    pub mode: Mode,
+    mode: Mode,
     scene_drive: Option<TransientDrive>,
     /// Track speeds of the controls (for ratio controls, of their steady state), m/s.
-    pub drive_speeds: [f64; 2],
+    drive_speeds: [f64; 2],
     /// The last steady result (converged, or the best state), for continuation.
-    pub steady: Option<Steady>,
+    steady: Option<Steady>,
     /// What is shown.
-    pub solution: Solution,
+    solution: Solution,
     /// How `solution` was found.
-    pub convergence: Convergence,
+    convergence: Convergence,
     /// The transient run.
-    pub transient: Transient,
+    transient: Transient,
     /// CG path, world, m.
-    pub trail: Vec<[f64; 3]>,
+    trail: Vec<[f64; 3]>,
     /// Time histories (transient).
-    pub history: History,
+    history: History,
     /// Messages for the user (bad values, solver failures); the state stays usable.
-    pub warnings: Vec<String>,
+    warnings: Vec<String>,
     /// Bumped whenever `solution` changes.
-    pub revision: u64,
+    revision: u64,
+    /// Bumped by `App::replace_sim` whenever a new simulation replaces this one (caches
+    /// key on generation and revision).
+    generation: u64,
     /// The scene as loaded (or last saved): the base that "save as" writes over and the
     /// unsaved-changes marker compares with.
-    pub scene: Scene,
+    scene: Scene,
     /// The controls the scene started with.
-    pub scene_control: Control,
+    scene_control: Control,
     /// The transient integrator, kept between frames (its step size and last step carry
     /// over); `None` until the next advance rebuilds it from the model, the drive and
     /// `transient.state` (after a command changed one of them).
     integrator: Option<Integrator<'static>>,
+    /// Fields whose last value was refused, with the reason (marked in their panels).
+    refusals: Vec<(&'static str, String)>,
 }
 
 /// Options of the sandbox's transient runs (the defaults with a per-frame step budget).
@@ -134,22 +139,25 @@ fn finite(sol: &Solution) -> bool {
             .all(|t| t.power.is_finite() && t.tension.is_finite() && t.normal_load.is_finite())
 }
 
-impl Control {
-    /// The steady drive these controls ask for.
+/// Why a scene did not become a simulation.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum LoadError {
+    /// The scene does not read or compile: the scene's own error, placed at its file,
+    /// line, column and field.
+    #[error("{0}")]
+    Scene(#[from] SceneError),
+    /// A radius scene whose turn has no steady state at all (the solver's message).
+    #[error("{0}")]
+    NoSteadyState(String),
+}
+
+impl LoadError {
+    /// The dotted field the error concerns, if any (`vehicle.weight`).
     #[must_use]
-    pub fn steady_drive(&self) -> SteadyDrive {
-        match *self {
-            Self::Tracks { left, right } => SteadyDrive::Tracks { left, right },
-            Self::Ratio { ratio, speed, turn } => SteadyDrive::Ratio { ratio, speed, turn },
-            Self::Radius {
-                radius,
-                speed,
-                turn,
-            } => SteadyDrive::Radius {
-                radius,
-                speed,
-                turn,
-            },
+    pub fn field(&self) -> Option<&str> {
+        match self {
+            Self::Scene(e) => e.field.as_deref(),
+            Self::NoSteadyState(_) => Some("drive.radius"),
         }
     }
 }
@@ -159,18 +167,17 @@ impl Sim {
     ///
     /// # Errors
     /// Only if the built-in scene does not load (a test checks that it does).
-    pub fn default_scene() -> Result<Self, String> {
-        let scene = Scene::parse(DEFAULT_SCENE, Path::new(DEFAULT_SCENE_PATH), &[])
-            .map_err(|e| e.to_string())?;
+    pub fn default_scene() -> Result<Self, LoadError> {
+        let scene = Scene::parse(DEFAULT_SCENE, Path::new(DEFAULT_SCENE_PATH), &[])?;
         Self::from_scene(&scene, PathBuf::from(DEFAULT_SCENE_PATH))
     }
 
     /// A scene file.
     ///
     /// # Errors
-    /// The scene's own error (file, line, column, field) as text.
-    pub fn load(path: &Path) -> Result<Self, String> {
-        let scene = Scene::load(path, &[]).map_err(|e| e.to_string())?;
+    /// The scene's own error (file, line, column, field).
+    pub fn load(path: &Path) -> Result<Self, LoadError> {
+        let scene = Scene::load(path, &[])?;
         Self::from_scene(&scene, path.to_path_buf())
     }
 
@@ -180,8 +187,8 @@ impl Sim {
     ///
     /// # Errors
     /// The scene does not compile, or a radius scene has no steady state at all.
-    pub fn from_scene(scene: &Scene, path: PathBuf) -> Result<Self, String> {
-        let c = scene.compile().map_err(|e| e.to_string())?;
+    pub fn from_scene(scene: &Scene, path: PathBuf) -> Result<Self, LoadError> {
+        let c = scene.compile()?;
         let model = c.model;
         let mut seed = None;
         let (control, mode, scene_drive) = match &c.drive {
@@ -214,7 +221,8 @@ impl Sim {
                 match steady::solve(&model, d, None) {
                     Ok(s) => seed = Some(s),
                     Err(e) => {
-                        e.best().ok_or_else(|| e.to_string())?;
+                        e.best()
+                            .ok_or_else(|| LoadError::NoSteadyState(e.to_string()))?;
                     }
                 }
                 (
@@ -266,9 +274,11 @@ impl Sim {
             history: History::default(),
             warnings: Vec::new(),
             revision: 0,
+            generation: 0,
             scene: scene.clone(),
             scene_control: control,
             integrator: None,
+            refusals: Vec::new(),
         };
         sim.solve_steady();
         if mode == Mode::Transient {
@@ -283,6 +293,142 @@ impl Sim {
         let m = message.into();
         if !self.warnings.contains(&m) {
             self.warnings.push(m);
+        }
+    }
+
+    /// Scene name (from the file).
+    #[must_use]
+    pub fn scene_name(&self) -> &str {
+        &self.scene_name
+    }
+
+    /// Scene file (the default scene's name when built in).
+    #[must_use]
+    pub fn scene_path(&self) -> &Path {
+        &self.scene_path
+    }
+
+    /// The model in use (the scene's, with the current ground and tension rule).
+    #[must_use]
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// Sizes and scales of the drawing.
+    #[must_use]
+    pub fn look(&self) -> &Look {
+        &self.look
+    }
+
+    /// Drive controls.
+    #[must_use]
+    pub fn control(&self) -> Control {
+        self.control
+    }
+
+    /// Steady or transient.
+    #[must_use]
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    /// Track speeds of the controls (for ratio controls, of their steady state), m/s.
+    #[must_use]
+    pub fn drive_speeds(&self) -> [f64; 2] {
+        self.drive_speeds
+    }
+
+    /// The last steady result (converged, or the best state), for continuation.
+    #[must_use]
+    pub fn steady(&self) -> Option<&Steady> {
+        self.steady.as_ref()
+    }
+
+    /// What is shown.
+    #[must_use]
+    pub fn solution(&self) -> &Solution {
+        &self.solution
+    }
+
+    /// How the solution shown was found.
+    #[must_use]
+    pub fn convergence(&self) -> &Convergence {
+        &self.convergence
+    }
+
+    /// The transient run.
+    #[must_use]
+    pub fn transient(&self) -> &Transient {
+        &self.transient
+    }
+
+    /// CG path, world, m.
+    #[must_use]
+    pub fn trail(&self) -> &[[f64; 3]] {
+        &self.trail
+    }
+
+    /// Time histories (transient).
+    #[must_use]
+    pub fn history(&self) -> &History {
+        &self.history
+    }
+
+    /// Messages for the user (bad values, solver failures); the state stays usable.
+    #[must_use]
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// Bumped whenever the solution changes.
+    #[must_use]
+    pub fn revision(&self) -> u64 {
+        self.revision
+    }
+
+    /// Which simulation this is since the app started (`App::replace_sim` counts).
+    #[must_use]
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    pub(crate) fn set_generation(&mut self, g: u64) {
+        self.generation = g;
+    }
+
+    /// The scene as loaded (or last saved): the base that "save as" writes over and the
+    /// unsaved-changes marker compares with.
+    #[must_use]
+    pub fn scene(&self) -> &Scene {
+        &self.scene
+    }
+
+    /// The controls the scene started with.
+    #[must_use]
+    pub fn scene_control(&self) -> Control {
+        self.scene_control
+    }
+
+    /// Folds a measured simulated-per-real-time rate into the smoothed one shown.
+    pub(crate) fn measured_rate(&mut self, r: f64) {
+        let a = &mut self.transient.achieved_rate;
+        *a = Some(a.map_or(r, |old| 0.9 * old + 0.1 * r));
+    }
+
+    /// Uses `rate` simulated seconds per real second (a reloaded scene keeps the rate the
+    /// user chose).
+    pub(crate) fn keep_rate(&mut self, rate: f64) {
+        self.transient.rate = rate;
+    }
+
+    /// The setup was saved as `scene` in `path`: it becomes the scene compared with (and
+    /// watched); a steady setup's controls become the scene's.
+    pub(crate) fn saved_as(&mut self, scene: Scene, path: PathBuf, scene_drive_active: bool) {
+        self.scene = scene;
+        self.scene_path = path;
+        self.scene_name.clone_from(&self.scene.spec.name);
+        if !scene_drive_active {
+            self.scene_control = self.control;
         }
     }
 
@@ -306,7 +452,7 @@ impl Sim {
                 };
                 match self.model.with_ground(ground) {
                     Ok(m) => self.set_model(m),
-                    Err(e) => self.warn(format!("refused: {e}")),
+                    Err(e) => self.refuse(e.field, e.message()),
                 }
             }
             Command::SetTension(rule) => {
@@ -316,7 +462,7 @@ impl Sim {
                 };
                 match self.model.with_options(opts) {
                     Ok(m) => self.set_model(m),
-                    Err(e) => self.warn(format!("refused: {e}")),
+                    Err(e) => self.refuse(e.field, e.message()),
                 }
             }
             Command::SetMode(Mode::Steady) => {
@@ -361,52 +507,101 @@ impl Sim {
             }
             Command::LoadScene(path) => match Self::load(&path) {
                 Ok(s) => *self = s,
-                Err(e) => self.warn(format!("scene not loaded: {e}")),
+                Err(e) => self.not_loaded(&e, "scene not loaded"),
             },
             Command::LoadDefaultScene => match Self::default_scene() {
                 Ok(s) => *self = s,
-                Err(e) => self.warn(format!("scene not loaded: {e}")),
+                Err(e) => self.not_loaded(&e, "scene not loaded"),
             },
-            Command::DismissWarnings => self.warnings.clear(),
+            Command::DismissWarnings => {
+                self.warnings.clear();
+                self.refusals.clear();
+            }
             Command::SetSoil(soil) => {
                 let m = self.model.with_soil(soil);
-                self.rebuild(m);
+                if self.rebuild(m) {
+                    self.refusals.clear();
+                }
             }
             Command::SetVehicle(vehicle) => {
                 let m = self.model.with_vehicle(vehicle);
-                self.rebuild(m);
+                if self.rebuild(m) {
+                    self.refusals.clear();
+                }
             }
             Command::SetOptions(options) => {
                 let m = self.model.with_options(options);
-                self.rebuild(m);
+                if self.rebuild(m) {
+                    self.refusals.clear();
+                }
             }
+            Command::SetParam { key, value } => {
+                let mut p = self.model.parameters();
+                if p.set(key, value) {
+                    if self.rebuild(Model::from_parameters(p)) {
+                        self.refusals.retain(|(k, _)| *k != key);
+                    }
+                } else {
+                    self.warn(format!("refused: {key}: not a parameter"));
+                }
+            }
+            Command::Refuse { key, reason } => self.refuse(key, reason),
             Command::Warn(w) => self.warn(w),
         }
     }
 
-    /// Uses a rebuilt model, or keeps the last good one and says which field was refused
-    /// and why ("refused: soil.a: -1 Pa: must be a finite number > 0"). A transient run
-    /// shows the current state under the new model at once (paused or not).
-    fn rebuild(&mut self, m: Result<Model, crate::model::ParamError>) {
+    /// A scene that did not load: warns "`what`: error" and, when the error names a
+    /// parameter, marks that field in its panel with the scene's message (file, line).
+    pub(crate) fn not_loaded(&mut self, e: &LoadError, what: &str) {
+        self.warn(format!("{what}: {e}"));
+        let key = e.field().and_then(crate::model::registry::key);
+        if let Some(key) = key {
+            self.mark(key, e.to_string());
+        }
+    }
+
+    fn mark(&mut self, key: &'static str, reason: String) {
+        self.refusals.retain(|(k, _)| *k != key);
+        self.refusals.push((key, reason));
+    }
+
+    /// Warns "refused: key: reason" and marks the field `key` until it is set again.
+    fn refuse(&mut self, key: &'static str, reason: String) {
+        self.warn(format!("refused: {key}: {reason}"));
+        self.mark(key, reason);
+    }
+
+    /// Why the last value given for parameter `key` was refused, while it is marked.
+    #[must_use]
+    pub fn refusal(&self, key: &str) -> Option<&str> {
+        self.refusals
+            .iter()
+            .find(|(k, _)| *k == key)
+            .map(|(_, r)| r.as_str())
+    }
+
+    /// Uses a rebuilt model, or keeps the last good one, says which field was refused and
+    /// why ("refused: soil.a: -1 Pa is out of range: must be > 0 Pa") and marks it. A
+    /// transient run shows the current state under the new model at once (paused or not).
+    /// Whether the model was accepted.
+    fn rebuild(&mut self, m: Result<Model, crate::model::ParamError>) -> bool {
         match m {
             Ok(m) => {
                 self.set_model(m);
                 if self.mode == Mode::Transient {
                     self.advance(0.0);
                 }
+                true
             }
-            Err(e) => self.warn(format!(
-                "refused: {}: {} {}: {}",
-                e.field,
-                crate::units::tidy_number(e.value),
-                e.unit,
-                e.requirement
-            )),
+            Err(e) => {
+                self.refuse(e.field, e.message());
+                false
+            }
         }
     }
 
     fn set_control(&mut self, c: Control) {
-        if let Err(e) = c.steady_drive().validate() {
+        if let Err(e) = c.validate() {
             self.warn(format!("refused: {e}"));
             return;
         }
@@ -429,7 +624,7 @@ impl Sim {
         if let Control::Tracks { left, right } = self.control {
             self.drive_speeds = [left, right];
         }
-        let drive = self.control.steady_drive();
+        let drive = self.control;
         let start = self.steady.as_ref().map(|s| &s.solution);
         let (sol, conv, keep) = match steady::solve(&self.model, &drive, start) {
             Ok(s) => {

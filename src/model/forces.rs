@@ -14,7 +14,7 @@ use super::shear;
 use super::soil;
 use super::solution::outer_track;
 use super::tension;
-use super::{Model, NodeSample, Real, SIDE};
+use super::{Model, NodeSample, Real, Side};
 
 /// Ratio of successive panel sizes in the grading about the hull ICR.
 const GRADING: f64 = 4.0;
@@ -121,7 +121,9 @@ pub fn evaluate<T: Real>(
     let beta = veh.road_wheel_spacing / l;
 
     let slip = inp.slip.unwrap_or_else(|| {
-        [0, 1].map(|j| super::slip::slip_long(inp.speed[j], inp.v_x, inp.r, SIDE[j], veh.tread))
+        [0, 1].map(|j| {
+            super::slip::slip_long(inp.speed[j], inp.v_x, inp.r, Side::of(j).sign(), veh.tread)
+        })
     });
 
     // Tension relief (A10–A24).
@@ -135,7 +137,7 @@ pub fn evaluate<T: Real>(
         inp.tension,
         veh.approach_angle.sin(),
         veh.departure_angle.sin(),
-        (!tie).then_some(outer == super::LEFT),
+        (!tie).then_some(outer == super::Side::Left.index()),
         inner_nonneg,
     );
     let a_coef = tension::shared_slope(&loads, beta);
@@ -161,7 +163,7 @@ pub fn evaluate<T: Real>(
     });
 
     for j in 0..2 {
-        let side = SIDE[j];
+        let side = Side::of(j).sign();
         let base = normal::base_stress(q0, cos_eta, h, b, c_x, side, gravity, f);
         let rel = tension::relief(loads[j], a_coef, beta, q);
         out[j].min_base_stress = base.c0.re() - 0.5 * base.c1.re().abs();

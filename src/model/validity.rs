@@ -17,7 +17,7 @@
 
 use std::fmt;
 
-use super::{LEFT, Model, Solution};
+use super::{Model, Side, Solution};
 
 /// Factor of the largest track speed in the bound on the CG speed (`cg-faster-than-tracks`
 /// and the branch test).
@@ -122,7 +122,7 @@ impl fmt::Display for Warning {
             Self::LiftOff { track, min_stress } => write!(
                 f,
                 "{} track lifts off by load transfer (least normal stress without the tension relief {:.1} kPa)",
-                if track == LEFT { "left" } else { "right" },
+                Side::of(track).name(),
                 min_stress / 1e3
             ),
             Self::CgFasterThanTracks { speed, bound } => write!(

@@ -17,7 +17,7 @@ pub mod palette;
 mod readouts;
 pub mod trail;
 
-use crate::model::{LEFT, Model, RIGHT, SIDE, Solution};
+use crate::model::{Model, Side, Solution};
 pub use colour::Rgba;
 pub use frame::{Pose, Quat};
 pub use readouts::Readouts;
@@ -236,8 +236,8 @@ impl VehicleOverlay {
             half_size: hull_half_size(model, look),
             rotation: body.rotation,
         };
-        let tracks = [LEFT, RIGHT].map(|j| {
-            let y = SIDE[j] * 0.5 * v.tread;
+        let tracks = Side::BOTH.map(|j| {
+            let y = j.sign() * 0.5 * v.tread;
             let t = &sol.tracks[j];
             let mut o = TrackOverlay {
                 belt: Some(OrientedBox {
@@ -254,7 +254,7 @@ impl VehicleOverlay {
                     .map(|c| on_ground(c.tracks[j][0], c.tracks[j][1])),
                 ..TrackOverlay::default()
             };
-            let across = look.arrow_offset * v.track_width * SIDE[j];
+            let across = look.arrow_offset * v.track_width * j.sign();
             let on_belt = |x: f64, dy: f64| body.apply([x, y + dy, look.node_lift]);
             for n in &t.nodes {
                 let foot = on_belt(n.x, 0.0);

@@ -59,7 +59,7 @@ fn bars_integrate_to_the_track_normal_loads() {
     let look = Look::for_model(&m);
     let sol = turn(&m);
     let o = VehicleOverlay::new(&m, &look, &sol);
-    for j in [LEFT, RIGHT] {
+    for j in Side::BOTH {
         let nodes = &sol.tracks[j].nodes;
         assert_eq!(o.tracks[j].normal_stress.len(), nodes.len());
         let load: f64 = o.tracks[j]
@@ -92,7 +92,7 @@ fn shear_arrows_integrate_to_the_track_forces() {
     let sol = turn(&m);
     let o = VehicleOverlay::new(&m, &look, &sol);
     let body_from_world = inverse(o.world_from_body.rotation);
-    for j in [LEFT, RIGHT] {
+    for j in Side::BOTH {
         let nodes = &sol.tracks[j].nodes;
         let mut f = [0.0; 3];
         for (a, n) in o.tracks[j].shear.iter().zip(nodes) {
@@ -119,8 +119,9 @@ fn node_arrows_lie_on_the_belt_top_slip_outward_shear_inward() {
     let body_from_world = inverse(o.world_from_body.rotation);
     let local = |p: [f64; 3]| rotate(body_from_world, sub(p, o.world_from_body.translation));
     let across = look.arrow_offset * m.vehicle.track_width;
-    for j in [LEFT, RIGHT] {
-        let centre = SIDE[j] * 0.5 * m.vehicle.tread;
+    for side in Side::BOTH {
+        let j = side.index();
+        let centre = side.sign() * 0.5 * m.vehicle.tread;
         for (k, (s, t)) in o.tracks[j].slip.iter().zip(&o.tracks[j].shear).enumerate() {
             for a in [s, t] {
                 assert!((dot(a.origin, n) - look.node_lift).abs() < 1e-9);
@@ -128,8 +129,8 @@ fn node_arrows_lie_on_the_belt_top_slip_outward_shear_inward() {
                 assert!(local(a.origin)[0].abs() <= 0.5 * m.vehicle.contact_length + 1e-9);
             }
             // The slip starts on the outer half of the belt, the shear on the inner half.
-            assert!((local(s.origin)[1] - (centre + SIDE[j] * across)).abs() < 1e-9);
-            assert!((local(t.origin)[1] - (centre - SIDE[j] * across)).abs() < 1e-9);
+            assert!((local(s.origin)[1] - (centre + side.sign() * across)).abs() < 1e-9);
+            assert!((local(t.origin)[1] - (centre - side.sign() * across)).abs() < 1e-9);
             // The slip arrow is the belt's velocity over the ground, -w; the soil's shear
             // on the belt opposes it (they are antiparallel where both are drawn).
             let node = &sol.tracks[j].nodes[k];
@@ -191,7 +192,7 @@ fn track_centres_are_where_each_belt_is_at_rest_on_the_ground() {
     let sol = turn(&m);
     let o = VehicleOverlay::new(&m, &look, &sol);
     let r = sol.yaw_rate;
-    for j in [LEFT, RIGHT] {
+    for j in Side::BOTH {
         let icr = o.tracks[j].icr.expect("a turn has track centres");
         let d = rotate(inverse(o.world_from_body.rotation), sub(icr, o.cg_ground));
         // A belt point moves over the ground at the hull's velocity there minus the belt

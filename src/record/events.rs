@@ -6,8 +6,8 @@
 //! reported once, when it starts (edge-triggered); the thresholds are constants here and
 //! stated in README ("Recordings").
 
+use crate::model::Side;
 use crate::model::Solution;
-use crate::record::paths::SIDE_NAMES;
 
 /// A track is locked below this fraction of the run's mean track speed.
 pub const LOCK_FRACTION: f64 = 0.01;
@@ -106,7 +106,7 @@ impl Events {
         });
         let mut direction = prev.direction;
         for j in 0..2 {
-            let side = SIDE_NAMES[j];
+            let side = Side::of(j).name();
             if locked[j] && !prev.locked[j] {
                 out.push(Event::warn(format!(
                     "{side} track locked: |V| = {:.4} m/s, below {:.0} % of the mean track speed ({:.3} m/s)",

@@ -9,7 +9,7 @@ use rerun::{
 
 use super::events::Event;
 use super::{About, RERUN_VERSION, RecordError, paths, plots};
-use crate::model::{LEFT, Model, RIGHT, Solution};
+use crate::model::{Model, Side, Solution};
 use crate::overlay::{
     self, Arrow, GroundOverlay, Look, OrientedBox, Readouts, VehicleOverlay, palette,
 };
@@ -91,7 +91,10 @@ pub fn statics(
         rec.log_static(
             *path,
             &SeriesPoints::new()
-                .with_names([format!("{} measured (m/s)", paths::SIDE_NAMES[j])])
+                .with_names([format!(
+                    "{} measured (m/s)",
+                    crate::model::Side::of(j).name()
+                )])
                 .with_colors([palette::SIDES[j]])
                 .with_markers([MarkerShape::Circle])
                 .with_marker_sizes([2.5]),
@@ -148,7 +151,7 @@ pub fn step(
             rec.log(paths::PIVOT_OFFSET, &Clear::flat())?;
         }
     }
-    for j in [LEFT, RIGHT] {
+    for j in Side::BOTH {
         let t = &o.tracks[j];
         if let Some(b) = &t.belt {
             rec.log(paths::track(j, "belt"), &boxes(&[*b], palette::TRACK))?;

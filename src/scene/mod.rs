@@ -13,6 +13,7 @@ pub mod error;
 mod fields;
 mod quantity;
 pub mod read;
+mod section;
 pub mod shear;
 mod source;
 pub mod spec;

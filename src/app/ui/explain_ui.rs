@@ -2,10 +2,11 @@
 //! student, in a few sentences each, naming the report equation (GL-82-4 Appendix A, as
 //! numbered in `docs/model.md`) or the docs/model.md section it comes from.
 
+use super::Panel;
 use super::overlays_ui::{Action, TOGGLES, key_label, key_of};
-use super::sandbox::App;
-use super::units_ui::show;
-use crate::model::{LEFT, RIGHT};
+use super::widgets::show;
+use crate::model::Side;
+use crate::model::registry;
 use crate::units::Dimension;
 
 /// Title of the window.
@@ -95,13 +96,22 @@ pub const EXPLANATIONS: [(&str, Option<usize>, &str); 8] = [
     ),
 ];
 
+/// The parameters the first explanation quotes (by registry key).
+const NOW_GEOMETRY: [&str; 5] = [
+    "vehicle.contact_length",
+    "vehicle.tread",
+    "vehicle.track_width",
+    "vehicle.cg_offset",
+    "vehicle.cg_height",
+];
+
 /// The current values behind explanation `k` (in [`EXPLANATIONS`] order), in the user's
 /// units.
-fn now(app: &App, k: usize) -> String {
-    let u = app.view.units;
-    let m = &app.sim.model;
+fn now(cx: &Panel<'_>, k: usize) -> String {
+    let u = cx.view.units;
+    let m = cx.sim.model();
     let v = &m.vehicle;
-    let s = &app.sim.solution;
+    let s = cx.sim.solution();
     let t = &s.tracks;
     let len = |x: f64| show(u, x, Dimension::Length, 3);
     let pair = |d: Dimension, a: f64, b: f64, digits: usize| {
@@ -109,14 +119,15 @@ fn now(app: &App, k: usize) -> String {
     };
     let force_digits = if u == crate::units::System::Si { 2 } else { 0 };
     match k {
-        0 => format!(
-            "now: L = {}, B = {}, D = {}, C_X = {}, H = {}",
-            len(v.contact_length),
-            len(v.tread),
-            len(v.track_width),
-            len(v.cg_offset),
-            len(v.cg_height)
-        ),
+        0 => {
+            let p = m.parameters();
+            let values: Vec<String> = NOW_GEOMETRY
+                .iter()
+                .filter_map(|k| registry::param(k))
+                .map(|e| format!("{} = {}", e.symbol, show(u, (e.get)(&p), e.dimension, 3)))
+                .collect();
+            format!("now: {}", values.join(", "))
+        }
         1 => s.centres.map_or_else(
             || "now: running straight (r = 0), no centre of rotation".to_owned(),
             |c| {
@@ -124,14 +135,19 @@ fn now(app: &App, k: usize) -> String {
                     "now: P = {} (p = P/L = {:.3}); C left / right = {} / {}",
                     len(c.pivot_offset),
                     c.pivot_offset / v.contact_length,
-                    len(c.icr_offset[LEFT]),
-                    len(c.icr_offset[RIGHT])
+                    len(c.icr_offset[Side::Left]),
+                    len(c.icr_offset[Side::Right])
                 )
             },
         ),
         2 => format!(
             "now: longitudinal slip w_x left / right = {}",
-            pair(Dimension::Speed, t[LEFT].slip_long, t[RIGHT].slip_long, 3)
+            pair(
+                Dimension::Speed,
+                t[Side::Left].slip_long,
+                t[Side::Right].slip_long,
+                3
+            )
         ),
         3 => {
             let strengths = t
@@ -157,17 +173,22 @@ fn now(app: &App, k: usize) -> String {
              (negative: lifted off); colour bar 0 to {}",
             pair(
                 Dimension::Force,
-                t[LEFT].normal_load,
-                t[RIGHT].normal_load,
+                t[Side::Left].normal_load,
+                t[Side::Right].normal_load,
                 force_digits
             ),
             pair(
                 Dimension::Pressure,
-                t[LEFT].min_normal_stress,
-                t[RIGHT].min_normal_stress,
+                t[Side::Left].min_normal_stress,
+                t[Side::Right].min_normal_stress,
                 2
             ),
-            show(u, app.sim.look.stress_colour_max_pa, Dimension::Pressure, 1)
+            show(
+                u,
+                cx.sim.look().stress_colour_max_pa,
+                Dimension::Pressure,
+                1
+            )
         ),
         5 => s.radius().map_or_else(
             || "now: running straight".to_owned(),
@@ -177,14 +198,14 @@ fn now(app: &App, k: usize) -> String {
             "now: traction T left / right = {}; lateral force = {}",
             pair(
                 Dimension::Force,
-                t[LEFT].tension,
-                t[RIGHT].tension,
+                t[Side::Left].tension,
+                t[Side::Right].tension,
                 force_digits
             ),
             pair(
                 Dimension::Force,
-                t[LEFT].lateral_force,
-                t[RIGHT].lateral_force,
+                t[Side::Left].lateral_force,
+                t[Side::Right].lateral_force,
                 force_digits
             )
         ),
@@ -197,8 +218,8 @@ fn now(app: &App, k: usize) -> String {
 }
 
 /// The window (toggled by its button and F2).
-pub fn explain_window(ctx: &egui::Context, app: &mut App) {
-    let mut open = app.view.explain;
+pub fn explain_window(ctx: &egui::Context, cx: &mut Panel<'_>) {
+    let mut open = cx.view.explain;
     // Over the right part of the 3D view, so that the help window (left) does not hide it.
     let r = ctx.content_rect();
     egui::Window::new(EXPLAIN_TITLE)
@@ -220,10 +241,10 @@ pub fn explain_window(ctx: &egui::Context, app: &mut App) {
                     None => ui.strong(title),
                 };
                 ui.label(text);
-                ui.weak(now(app, k));
+                ui.weak(now(cx, k));
             }
         });
-    app.view.explain = open;
+    cx.view.explain = open;
 }
 
 #[cfg(test)]
