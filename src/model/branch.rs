@@ -103,8 +103,9 @@ impl<'a, D: Fn(f64) -> SteadyDrive> Follower<'a, D> {
     fn natural(&mut self, p: f64, z0: [f64; 5], reach: f64) -> Option<Steady> {
         let model = self.family.model;
         self.solves += 1;
-        let st = steady::solve_near(model, &(self.family.drive_at)(p), z0, NATURAL_ITER)?;
-        let z = steady::unknowns_from(model, &(self.family.drive_at)(p), &st.solution);
+        let drive = (self.family.drive_at)(p);
+        let st = steady::solve_near(model, &drive, z0, NATURAL_ITER)?;
+        let z = steady::unknowns_from(model, &drive, &st.solution);
         (validity::on_branch(model, &st.solution) && dist(&z, &z0) <= reach).then_some(st)
     }
 

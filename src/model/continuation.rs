@@ -64,7 +64,9 @@ fn linearise<const N: usize, F: Family<N>>(
 ) -> ([f64; N], [[f64; N]; N], [f64; N]) {
     let lifted: [Dual<N>; N] = std::array::from_fn(|k| Dual::var(z[k], k));
     let e = f.residual(&lifted, p);
-    let fz: [f64; N] = std::array::from_fn(|i| e[i].re);
+    // The value of a dual evaluation may be approximate (a coarser quadrature for
+    // Jacobians): the residual itself in f64.
+    let fz: [f64; N] = f.residual(z, p);
     let jac: [[f64; N]; N] = std::array::from_fn(|i| e[i].du);
     let h = 1e-6 * p.abs().max(1e-3);
     let up: [f64; N] = f.residual(z, p + h);

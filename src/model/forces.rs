@@ -97,16 +97,40 @@ pub fn rolling_sign<T: Real>(speed: T, w_eps: f64) -> T {
     speed / (speed * speed + v0 * v0).sqrt()
 }
 
+/// The quadrature rule on each panel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Rule {
+    /// `solver.nodes_per_panel` Gauss–Legendre nodes: the forces.
+    Fine,
+    /// About half as many nodes: for Newton Jacobians (dual numbers), which need only be
+    /// close (the residual Newton drives to zero is the fine rule's).
+    Jacobian,
+}
+
 /// Evaluates the stress field of both tracks and its resultants.
 ///
 /// When `sink` is given, the per-node data of each track are appended to it
 /// (`sink[j]`, rear to front), in `f64`.
-#[allow(clippy::too_many_lines)]
 pub fn evaluate<T: Real>(
     model: &Model,
     inp: &Inputs<T>,
-    mut sink: Option<&mut [Vec<NodeSample>; 2]>,
+    sink: Option<&mut [Vec<NodeSample>; 2]>,
 ) -> Resultants<T> {
+    evaluate_with(model, inp, sink, Rule::Fine)
+}
+
+/// [`evaluate`] with a choice of quadrature [`Rule`].
+#[allow(clippy::too_many_lines)]
+pub fn evaluate_with<T: Real>(
+    model: &Model,
+    inp: &Inputs<T>,
+    mut sink: Option<&mut [Vec<NodeSample>; 2]>,
+    rule: Rule,
+) -> Resultants<T> {
+    let (gl_x, gl_w) = match rule {
+        Rule::Fine => (&model.gl_x, &model.gl_w),
+        Rule::Jacobian => (&model.gl_coarse.0, &model.gl_coarse.1),
+    };
     let veh = &model.vehicle;
     let opt = &model.options;
     let l = veh.contact_length;
@@ -254,7 +278,7 @@ pub fn evaluate<T: Real>(
                 1
             };
             let piece = pieces[seg];
-            for (t, wgt) in model.gl_x.iter().zip(&model.gl_w) {
+            for (t, wgt) in gl_x.iter().zip(gl_w) {
                 let x = mid + hw * *t;
                 let sigma = piece.at(x / l);
                 let wy = super::slip::slip_lat(inp.v_y, inp.r, x, veh.cg_offset);
@@ -354,7 +378,8 @@ pub fn solution(
     pose: [f64; 3],
     yaw_accel: f64,
 ) -> super::Solution {
-    let mut nodes = [Vec::new(), Vec::new()];
+    let cap = MAX_BREAKS * model.gl_x.len();
+    let mut nodes = [Vec::with_capacity(cap), Vec::with_capacity(cap)];
     let res = evaluate(model, inp, Some(&mut nodes));
     let power = super::power::track_power(model, &res, inp.speed);
     let [nl, nr] = nodes;

@@ -107,6 +107,10 @@ pub struct Model {
     pub(crate) gl_x: Vec<f64>,
     /// Gauss–Legendre weights.
     pub(crate) gl_w: Vec<f64>,
+    /// A coarser Gauss–Legendre rule (nodes, weights) on `[-1, 1]` for Newton Jacobians
+    /// ([`forces::Rule::Jacobian`]): a Jacobian need only be close for Newton to converge,
+    /// the residual it drives to zero is the fine rule's.
+    pub(crate) gl_coarse: (Vec<f64>, Vec<f64>),
 }
 
 impl Model {
@@ -134,6 +138,7 @@ impl Model {
             .initial_displacement
             .unwrap_or(vehicle.rolling_resistance * vehicle.contact_length);
         let (gl_x, gl_w) = quad::gauss_legendre(options.nodes_per_panel);
+        let gl_coarse = quad::gauss_legendre(options.nodes_per_panel.div_ceil(2).max(2));
         Ok(Self {
             vehicle,
             soil,
@@ -144,6 +149,7 @@ impl Model {
             delta_i,
             gl_x,
             gl_w,
+            gl_coarse,
         })
     }
 

@@ -60,6 +60,12 @@ pub fn solve_linear<const N: usize>(mut a: [[f64; N]; N], mut b: [f64; N]) -> Op
 pub trait System<const N: usize> {
     /// The residual at `x`.
     fn eval<T: Real>(&self, x: &[T; N]) -> [T; N];
+    /// Whether the value part of a dual evaluation is the residual itself (otherwise the
+    /// dual evaluation only approximates it, e.g. with a coarser quadrature, and the
+    /// residual is evaluated in `f64` beside it).
+    fn dual_values_exact(&self) -> bool {
+        true
+    }
 }
 
 fn norm_f<const N: usize>(e: &[f64; N]) -> f64 {
@@ -87,17 +93,40 @@ pub fn newton_system<const N: usize, S: System<N>>(
     tol: f64,
     max_iter: usize,
 ) -> NewtonReport<N> {
+    newton_system_with(sys, x0, None, max_step, tol, max_iter)
+}
+
+/// [`newton_system`] starting from a Jacobian `jac0` (e.g. the last one of a neighbouring
+/// solve) instead of evaluating one at `x0`; it is treated like a Broyden-updated one (a
+/// step that fails with it refreshes it).
+pub fn newton_system_with<const N: usize, S: System<N>>(
+    sys: &S,
+    x0: [f64; N],
+    jac0: Option<[[f64; N]; N]>,
+    max_step: [f64; N],
+    tol: f64,
+    max_iter: usize,
+) -> NewtonReport<N> {
     let lift = |x: &[f64; N]| -> [Dual<N>; N] { std::array::from_fn(|k| Dual::var(x[k], k)) };
     let jacobian = |x: &[f64; N]| {
         let e = sys.eval(&lift(x));
         let jac: [[f64; N]; N] = std::array::from_fn(|i| e[i].du);
-        let f: [f64; N] = std::array::from_fn(|i| e[i].re);
+        let f: [f64; N] = if sys.dual_values_exact() {
+            std::array::from_fn(|i| e[i].re)
+        } else {
+            sys.eval(x)
+        };
         (f, jac)
     };
     let mut x = x0;
-    let (mut fx, mut jac) = jacobian(&x);
+    let (mut fx, mut jac, mut fresh) = match jac0 {
+        Some(j) if j.iter().flatten().all(|v| v.is_finite()) => (sys.eval(&x), j, false),
+        _ => {
+            let (f, j) = jacobian(&x);
+            (f, j, true)
+        }
+    };
     let mut r = norm_f(&fx);
-    let mut fresh = true;
     let mut iterations = 0;
     while r > tol && iterations < max_iter {
         iterations += 1;

@@ -29,6 +29,11 @@ pub trait Real:
 {
     /// A constant (zero derivative).
     fn cst(x: f64) -> Self;
+    /// Whether this scalar carries derivatives (a [`Dual`]): evaluations for Jacobians may
+    /// then use a coarser quadrature (`forces::Rule::Jacobian`).
+    fn carries_derivatives() -> bool {
+        false
+    }
     /// The value part.
     fn re(self) -> f64;
     /// Square root.
@@ -250,6 +255,10 @@ impl<const N: usize> SubAssign for Dual<N> {
 }
 
 impl<const N: usize> Real for Dual<N> {
+    #[inline]
+    fn carries_derivatives() -> bool {
+        true
+    }
     #[inline]
     fn cst(x: f64) -> Self {
         Self {

@@ -229,7 +229,13 @@ fn residual<T: Real>(drive: &SteadyDrive, model: &Model, z: &[T; 5]) -> [T; 5] {
         tension: [z[3] * weight, z[4] * weight],
         slip: Some(slips(model, z)),
     };
-    let res = forces::evaluate(model, &inp, None);
+    // Jacobians (dual numbers) with the coarser rule: Newton needs them close, not exact.
+    let rule = if T::carries_derivatives() {
+        forces::Rule::Jacobian
+    } else {
+        forces::Rule::Fine
+    };
+    let res = forces::evaluate_with(model, &inp, None, rule);
     let m = model.mass;
     [
         (res.force_x - inp.accel.0 * m) / weight,
@@ -452,6 +458,9 @@ fn straight(model: &Model, drive: &SteadyDrive) -> (NewtonReport<5>, usize) {
             let e = residual(self.drive, self.model, &[x[0], x[0], zero, x[1], x[1]]);
             [e[0], e[3]]
         }
+        fn dual_values_exact(&self) -> bool {
+            false
+        }
     }
     let guess = [0.0, 0.5 * model.vehicle.rolling_resistance];
     let step = max_step(drive);
@@ -646,6 +655,9 @@ struct SteadySystem<'a> {
 impl newton::System<5> for SteadySystem<'_> {
     fn eval<T: Real>(&self, x: &[T; 5]) -> [T; 5] {
         residual(self.drive, self.model, x)
+    }
+    fn dual_values_exact(&self) -> bool {
+        false
     }
 }
 

@@ -149,7 +149,13 @@ impl newton::System<5> for Stage<'_> {
             tension: [z[3] * weight, z[4] * weight],
             slip: None,
         };
-        let res = forces::evaluate(model, &inp, None);
+        // Jacobians (dual numbers) with the coarser rule: Newton needs them close only.
+        let rule = if T::carries_derivatives() {
+            forces::Rule::Jacobian
+        } else {
+            forces::Rule::Fine
+        };
+        let res = forces::evaluate_with(model, &inp, None, rule);
         [
             (res.force_x - ax * model.mass) / weight,
             (res.force_y - ay * model.mass) / weight,
@@ -158,6 +164,9 @@ impl newton::System<5> for Stage<'_> {
             z[3] - res.tracks[0].traction / weight,
             z[4] - res.tracks[1].traction / weight,
         ]
+    }
+    fn dual_values_exact(&self) -> bool {
+        false
     }
 }
 
@@ -174,6 +183,7 @@ fn solve_stage(
     hd: f64,
     guess_k: [f64; 3],
     guess_t: [f64; 2],
+    jac0: Option<[[f64; 5]; 5]>,
 ) -> StageSolve {
     let weight = model.vehicle.weight;
     let sys = Stage {
@@ -192,7 +202,14 @@ fn solve_stage(
         guess_t[1] / weight,
     ];
     let big = 1e3;
-    let rep = newton::newton_system(&sys, x0, [big, big, big, 1.0, 1.0], NEWTON_TOL, NEWTON_MAX);
+    let rep = newton::newton_system_with(
+        &sys,
+        x0,
+        jac0,
+        [big, big, big, 1.0, 1.0],
+        NEWTON_TOL,
+        NEWTON_MAX,
+    );
     StageSolve {
         k: [rep.x[0], rep.x[1], rep.x[2]],
         tension: [rep.x[3] * weight, rep.x[4] * weight],
@@ -238,6 +255,9 @@ pub struct Integrator<'a> {
     /// Rejected steps so far.
     pub rejected: usize,
     prev: Option<(f64, Vec6, Vec6)>,
+    /// The last accepted step's stage Jacobian and its `h d`, to start the next step's
+    /// first stage.
+    jac: Option<([[f64; 5]; 5], f64)>,
 }
 
 impl<'a> Integrator<'a> {
@@ -287,6 +307,7 @@ impl<'a> Integrator<'a> {
             steps: self.steps,
             rejected: self.rejected,
             prev: self.prev,
+            jac: self.jac,
         }
     }
 
@@ -344,6 +365,7 @@ impl<'a> Integrator<'a> {
             0.0,
             [0.0; 3],
             initial.tension,
+            None,
         );
         if !s.converged {
             return Err(TransientError::NoSolution {
@@ -369,6 +391,7 @@ impl<'a> Integrator<'a> {
             steps: 0,
             rejected: 0,
             prev: None,
+            jac: None,
         })
     }
 
@@ -409,10 +432,23 @@ impl<'a> Integrator<'a> {
 
     /// Attempts one step of size `h`; returns the new state, derivative, tension and error
     /// norm, or `None` when a stage's Newton iteration failed.
-    fn try_step(&self, h: f64) -> Option<(Vec6, Vec6, [f64; 2], f64)> {
+    #[allow(clippy::type_complexity)]
+    fn try_step(&self, h: f64) -> Option<(Vec6, Vec6, [f64; 2], f64, [[f64; 5]; 5])> {
         let (t, y, k1) = (self.t, self.y, self.f);
         let hd = h * D;
-        // Stage 2 at t + gamma h.
+        // Stage 2 at t + gamma h, predicted from the derivative's change over the last step,
+        // with the last step's Jacobian when the step size is nearly the same.
+        let k2_guess: [f64; 3] = match self.prev {
+            Some((t0, _, f0)) if self.t > t0 => {
+                let c = C2 * h / (self.t - t0);
+                std::array::from_fn(|i| k1[3 + i] + c * (k1[3 + i] - f0[3 + i]))
+            }
+            _ => [k1[3], k1[4], k1[5]],
+        };
+        let jac0 = self
+            .jac
+            .filter(|(_, hd0)| (hd / hd0 - 1.0).abs() < 0.25)
+            .map(|(j, _)| j);
         let z2: Vec6 = std::array::from_fn(|i| y[i] + hd * k1[i]);
         let s2 = solve_stage(
             &self.model,
@@ -421,8 +457,9 @@ impl<'a> Integrator<'a> {
             z2[2],
             z2[5],
             hd,
-            [k1[3], k1[4], k1[5]],
+            k2_guess,
             self.tension,
+            jac0,
         );
         if !s2.converged {
             return None;
@@ -444,8 +481,11 @@ impl<'a> Integrator<'a> {
             z3[2],
             z3[5],
             hd,
-            s2.k,
-            s2.tension,
+            // Linear extrapolation from the step's start through stage 2 to its end.
+            std::array::from_fn(|i| k1[3 + i] + (s2.k[i] - k1[3 + i]) / C2),
+            std::array::from_fn(|j| self.tension[j] + (s2.tension[j] - self.tension[j]) / C2),
+            // The same step size as stage 2: its Jacobian (in k) is close.
+            Some(s2.jac),
         );
         if !s3.converged {
             return None;
@@ -482,7 +522,7 @@ impl<'a> Integrator<'a> {
             e[5] = fe[2];
         }
         let err = self.err_norm(&y1, &e);
-        Some((y1, k3, s3.tension, err))
+        Some((y1, k3, s3.tension, err, s3.jac))
     }
 
     /// Advances to exactly `t_end` (landing on every break of the drive histories on the
@@ -514,7 +554,8 @@ impl<'a> Integrator<'a> {
                 h = limit - self.t;
             }
             match self.try_step(h) {
-                Some((y1, f1, tension, err)) if err <= 1.0 => {
+                Some((y1, f1, tension, err, jac)) if err <= 1.0 => {
+                    self.jac = Some((jac, h * D));
                     self.prev = Some((self.t, self.y, self.f));
                     self.t = if landing { limit } else { self.t + h };
                     self.y = y1;
@@ -530,7 +571,7 @@ impl<'a> Integrator<'a> {
                     // Keep the proposal when a landing step was forced short.
                     self.h = if landing { h_new.max(self.h) } else { h_new };
                 }
-                Some((_, _, _, err)) => {
+                Some((_, _, _, err, _)) => {
                     self.rejected += 1;
                     self.h = h * (0.9 * err.powf(-1.0 / 3.0)).clamp(0.1, 0.5);
                 }
@@ -549,6 +590,7 @@ impl<'a> Integrator<'a> {
                     0.0,
                     [self.f[3], self.f[4], self.f[5]],
                     self.tension,
+                    None,
                 );
                 return Err(TransientError::NoSolution {
                     time: self.t,
@@ -600,6 +642,7 @@ impl<'a> Integrator<'a> {
                 0.0,
                 [self.f[3], self.f[4], self.f[5]],
                 self.tension,
+                None,
             );
             (y, s.k, s.tension)
         };
