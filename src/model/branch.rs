@@ -47,6 +47,7 @@ pub struct Follower<'a, D: Fn(f64) -> SteadyDrive> {
     set: Settings<5>,
     p_tol: f64,
     last: (f64, [f64; 5]),
+    last_state: Steady,
     before: Option<(f64, [f64; 5])>,
     ended: Option<BranchEnd>,
     /// Steady solves and continuation steps spent so far.
@@ -85,6 +86,7 @@ impl<'a, D: Fn(f64) -> SteadyDrive> Follower<'a, D> {
             set,
             p_tol,
             last: (p0, z),
+            last_state: first.clone(),
             before: None,
             ended: None,
             solves: 0,
@@ -96,6 +98,7 @@ impl<'a, D: Fn(f64) -> SteadyDrive> Follower<'a, D> {
         let z = steady::unknowns_from(self.family.model, &drive, &st.solution);
         self.before = Some(self.last);
         self.last = (p, z);
+        self.last_state = st.clone();
     }
 
     /// A natural step to `p` from the prediction `z0`, accepted only on the branch and near
@@ -127,7 +130,27 @@ impl<'a, D: Fn(f64) -> SteadyDrive> Follower<'a, D> {
             self.accept(p, &st);
             return Next::Reached(st);
         }
-        self.arclength(p)
+        match self.arclength(p) {
+            Next::Ended(end) if !end.fold => self.full_solve(p).unwrap_or(Next::Ended(end)),
+            next => next,
+        }
+    }
+
+    /// Where the continuation could not proceed (the paper's tension rule jumps where the
+    /// inner track's slip changes sign, for example): the full steady solver from the last
+    /// state, accepted only on the branch test and near it.
+    fn full_solve(&mut self, p: f64) -> Option<Next> {
+        let model = self.family.model;
+        let drive = (self.family.drive_at)(p);
+        self.solves += 1;
+        let st = steady::solve(model, &drive, Some(&self.last_state.solution)).ok()?;
+        let z = steady::unknowns_from(model, &drive, &st.solution);
+        let near = dist(&z, &self.last.1) <= 2.0;
+        (near && validity::on_branch(model, &st.solution)).then(|| {
+            self.ended = None;
+            self.accept(p, &st);
+            Next::Reached(st)
+        })
     }
 
     fn end_at(&mut self, p: f64, z: [f64; 5], residual: f64, fold: bool) -> Next {
