@@ -880,7 +880,7 @@ pub const PARAMS: [Param; 24] = [
         label: "slip smoothing w_eps",
         equation: "A7-A9",
         description: "the shear stress points along the slip, \
-                      tau (w_x, w_y) / sqrt(w^2 + w_eps^2) (MODEL.md section 6); in \
+                      tau (w_x, w_y) / sqrt(w^2 + w_eps^2) (docs/model.md section 6); in \
                       straight running it sets the predicted slip.",
         group: "",
         dimension: Dimension::Speed,
@@ -941,7 +941,7 @@ pub const PARAMS: [Param; 24] = [
         key: "solver.nodes_per_panel",
         symbol: "n",
         label: "nodes per panel",
-        equation: "MODEL.md section 8",
+        equation: "docs/model.md section 8",
         description: "Gauss-Legendre nodes per quadrature panel along each track; more \
                       nodes, smoother stress fields, slower solves.",
         group: "",
@@ -964,7 +964,7 @@ pub const CHOICES: [Choice; 1] = [Choice {
     label: "tension relief",
     equation: "A10-A24",
     description: "how track tension relieves the normal stress at the track ends \
-                  (MODEL.md section 4): belt (a driving track is tight at the rear), paper \
+                  (docs/model.md section 4): belt (a driving track is tight at the rear), paper \
                   (the rule as printed), off.",
     values: &["belt", "paper", "off"],
     get: |p| p.options.tension.as_str(),

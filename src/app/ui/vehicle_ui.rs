@@ -1,6 +1,6 @@
 //! The vehicle panel: every vehicle parameter of the registry, grouped (mass, running gear,
 //! centre of gravity, track ends, power and resistance), in the user's units; and the
-//! solver options a user would change (MODEL.md sections 4 and 6). A change is a
+//! solver options a user would change (docs/model.md sections 4 and 6). A change is a
 //! [`Command::SetParam`] (or [`Command::SetOptions`] for the switches); the model refuses a
 //! value out of range with the field and the reason, the field is marked, and the last
 //! good model stays.
