@@ -851,7 +851,9 @@ pub const PARAMS: [Param; 24] = [
         units: DEGREES,
         range: range(
             End::Closed(ZERO),
-            End::Open(Limit::Value(std::f64::consts::FRAC_PI_3)),
+            // 60 deg as a scene's "60 deg" reads (60 x pi/180, which is one ulp below
+            // FRAC_PI_3), so that the open end refuses it.
+            End::Open(Limit::Value(60.0 * (std::f64::consts::PI / 180.0))),
         ),
         kind: Kind::Real,
         absent: Absent::Default(0.0),
