@@ -463,7 +463,11 @@ fn fit_soil_with_constants_the_model_refuses_is_exit_3() {
 #[test]
 fn a_slope_of_60_degrees_is_refused_as_documented() {
     let s = scene("m113_redwood_7b.toml");
-    expect(&["steady", &s, "--set", "ground.slope=\"60 deg\""], 2, &["ground.slope", "60"]);
+    expect(
+        &["steady", &s, "--set", "ground.slope=\"60 deg\""],
+        2,
+        &["ground.slope", "60"],
+    );
     // Just below the edge is valid input (the M113 slides down it: exit 3, not 2).
     let r = run(&["steady", &s, "--set", "ground.slope=\"59.9 deg\""]);
     assert!(matches!(r.code, Some(0 | 3)), "{:?}: {}", r.code, r.stderr);
