@@ -97,7 +97,7 @@ pub const SERIES: [(&str, Rgba); 6] = [
 const STRESS_MAP_START: f64 = 0.35;
 
 /// The colour of normal stress `value` on `[0, max]` Pa (clamped): viridis from
-/// [`STRESS_MAP_START`] (teal-blue, low) to its end (yellow, high).
+/// `STRESS_MAP_START` (teal-blue, low) to its end (yellow, high).
 #[must_use]
 pub fn normal_stress(value: f64, max: f64) -> Rgba {
     let t = if max > 0.0 && value.is_finite() {
