@@ -4,6 +4,9 @@
 //! of hanging CI. Exit codes: 0 done, 2 the input is wrong (or the environment cannot serve
 //! it), 3 valid input but no solution or an early stop.
 
+#[path = "common/cli.rs"]
+mod cli;
+
 use std::io::Read as _;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -15,12 +18,9 @@ const HANG: Duration = Duration::from_secs(240);
 /// Address-space limit of the child, bytes (a run that grows without bound hits it).
 const MEMORY: u64 = 4 << 30;
 
+/// A shipped scene's path as an argument.
 fn scene(name: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenes")
-        .join(name)
-        .display()
-        .to_string()
+    cli::scene(name).display().to_string()
 }
 
 struct Ran {
