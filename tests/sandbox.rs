@@ -199,6 +199,9 @@ fn the_default_layout_matches_its_snapshot() {
     // in the drive row differs by about 1000 pixels and fails (checked), hence 400.
     let mut h = harness();
     h.run();
+    // The speed-limit readout is searched on a thread: its result, not "searching...".
+    h.state_mut().io.limit.wait();
+    h.run();
     let options = egui_kittest::SnapshotOptions::new()
         .threshold(1.0)
         .max_failed_pixels(400);

@@ -49,6 +49,21 @@ pub enum Command {
     Step,
     /// Back to the start of the transient run.
     Reset,
+    /// Show the run as it was at this simulated time, s (the scrubber): the nearest kept
+    /// sample at or before it. Playing, stepping or changing anything from there discards
+    /// the later part of the run.
+    Seek(f64),
+    /// Show the kept sample [`STEP_S`](super::sim::STEP_S) before the one shown (step back).
+    StepBack,
+    /// Undo the last change of model, drive, ground, options, control mode, tension rule
+    /// or scene (the app's; restores the earlier simulation exactly).
+    Undo,
+    /// Redo what was undone.
+    Redo,
+    /// Load the scene the user was asked about (unsaved changes discarded).
+    ConfirmLoad,
+    /// Keep the unsaved changes: do not load the scene asked about.
+    CancelLoad,
     /// Requested simulated seconds per real second.
     SetRate(f64),
     /// Load a scene file from disk.

@@ -56,6 +56,18 @@ impl History {
         }
     }
 
+    /// Drops the samples after time `t`, s (a run continued from a moment scrubbed back to).
+    pub fn truncate_after(&mut self, t: f64) {
+        for s in [
+            &mut self.speed,
+            &mut self.lateral_g,
+            &mut self.power_kw,
+            &mut self.radius,
+        ] {
+            s.retain(|p| p.x <= t);
+        }
+    }
+
     /// Number of samples in the speed series.
     #[must_use]
     pub fn len(&self) -> usize {

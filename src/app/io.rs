@@ -72,10 +72,14 @@ pub struct Io {
     pub changed_on_disk: bool,
     /// The keys changed since the scene was loaded or saved (the unsaved-changes marker).
     pub unsaved: Vec<String>,
+    /// A scene load waiting for the user's answer: the sandbox has unsaved changes.
+    pub discard_prompt: Option<super::command::Command>,
     /// The "Limits" window is open.
     pub charts_open: bool,
     /// The charts' data.
     pub charts: ChartCache,
+    /// The speed limit on the current radius (searched in the background).
+    pub limit: super::limit_readout::LimitReadout,
     watch: Option<Watch>,
     #[cfg(feature = "record")]
     recording: Option<Recording>,
@@ -142,7 +146,9 @@ impl Default for Io {
             changed_on_disk: false,
             unsaved: Vec::new(),
             charts_open: false,
+            discard_prompt: None,
             charts: ChartCache::default(),
+            limit: super::limit_readout::LimitReadout::default(),
             watch: None,
             #[cfg(feature = "record")]
             recording: None,
@@ -321,6 +327,11 @@ impl App {
                 Ok(p) => self.io.status = Some(format!("screenshot saved to {}", p.display())),
                 Err(e) => self.sim.warn(e.to_string()),
             }
+        }
+        let key = super::limit_readout::current(&self.sim)
+            .and_then(|(r, t)| super::limit_readout::Key::new(self.sim.model(), r, t));
+        if self.io.limit.update(self.sim.model(), key) {
+            ctx.request_repaint_after(Duration::from_millis(100));
         }
         if self.io.charts_open {
             let s = &self.sim;

@@ -11,9 +11,11 @@
 //! (`native`, `frame_log`) live beside `ui/`.
 
 pub mod command;
+pub mod compare;
 pub mod frame_log;
 pub mod history;
 pub mod io;
+pub mod limit_readout;
 pub mod limits_chart;
 mod native;
 pub mod persist;
@@ -22,8 +24,10 @@ pub mod sandbox;
 pub mod scene_file;
 pub mod sim;
 pub mod ui;
+pub mod undo;
 
 pub use command::{Command, Control, Mode, RATES};
+pub use compare::Reference;
 pub use native::{NoDisplay, RunError, run};
 pub use sandbox::{App, ViewState};
 pub use sim::{Convergence, LoadError, Sim};

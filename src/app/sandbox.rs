@@ -57,6 +57,9 @@ pub struct App {
     last_logic: Option<(Instant, f64)>,
     /// Files: save as, reload on change, recording, screenshots, the limits charts.
     pub io: super::io::Io,
+    /// The pinned A/B reference, if any.
+    pub reference: Option<super::compare::Reference>,
+    undo: super::undo::Undo,
 }
 
 impl App {
@@ -84,6 +87,8 @@ impl App {
             draw: None,
             last_logic: None,
             io: super::io::Io::default(),
+            reference: None,
+            undo: super::undo::Undo::default(),
         }
     }
 
@@ -96,24 +101,10 @@ impl App {
     /// Loading a scene is the app's (a new simulation replaces the old one); every other
     /// command is the simulation's.
     pub fn run_logic(&mut self, ctx: &egui::Context) {
+        let held = ctx.input(|i| i.pointer.any_down() || !i.keys_down.is_empty());
+        self.undo.frame(held);
         for c in std::mem::take(&mut self.queue) {
-            match c {
-                Command::LoadScene(path) => match Sim::load(&path) {
-                    Ok(s) => {
-                        self.replace_sim(s);
-                        self.reset_camera();
-                    }
-                    Err(e) => self.sim.not_loaded(&e, "scene not loaded"),
-                },
-                Command::LoadDefaultScene => match Sim::default_scene() {
-                    Ok(s) => {
-                        self.replace_sim(s);
-                        self.reset_camera();
-                    }
-                    Err(e) => self.sim.not_loaded(&e, "scene not loaded"),
-                },
-                c => self.sim.apply(c),
-            }
+            self.apply(c);
         }
         let dt = f64::from(ctx.input(|i| i.unstable_dt));
         self.sim.tick(dt);
@@ -122,6 +113,80 @@ impl App {
         if self.sim.mode() == Mode::Transient && self.sim.transient().playing {
             ctx.request_repaint();
         }
+    }
+
+    /// Applies one command: undo and redo, loading a scene (asking first when there are
+    /// unsaved changes), or the simulation's; every undoable change is recorded.
+    fn apply(&mut self, c: Command) {
+        match c {
+            Command::Undo => {
+                if let Some(s) = self.undo.undo(&self.sim) {
+                    self.restore(s);
+                }
+            }
+            Command::Redo => {
+                if let Some(s) = self.undo.redo(&self.sim) {
+                    self.restore(s);
+                }
+            }
+            Command::LoadScene(_) | Command::LoadDefaultScene if !self.io.unsaved.is_empty() => {
+                self.io.discard_prompt = Some(c);
+            }
+            Command::CancelLoad => self.io.discard_prompt = None,
+            Command::ConfirmLoad => {
+                if let Some(c) = self.io.discard_prompt.take() {
+                    self.load(c);
+                }
+            }
+            c @ (Command::LoadScene(_) | Command::LoadDefaultScene) => self.load(c),
+            c => match super::undo::kind(&c) {
+                Some(kind) => self.undo.record(&mut self.sim, kind, |s| s.apply(c)),
+                None => self.sim.apply(c),
+            },
+        }
+    }
+
+    /// Loads the scene of a `LoadScene` / `LoadDefaultScene` (an undoable step): a new
+    /// simulation, the default camera, the "save as" path cleared.
+    fn load(&mut self, c: Command) {
+        let loaded = match &c {
+            Command::LoadScene(path) => Sim::load(path),
+            _ => Sim::default_scene(),
+        };
+        match loaded {
+            Ok(s) => {
+                let mut next = Some(s);
+                let mut replaced = false;
+                let mut undo = std::mem::take(&mut self.undo);
+                undo.record(&mut self.sim, "scene".to_owned(), |sim| {
+                    if let Some(mut s) = next.take() {
+                        s.set_generation(sim.generation().wrapping_add(1));
+                        *sim = s;
+                        replaced = true;
+                    }
+                });
+                self.undo = undo;
+                if replaced {
+                    self.draw = None;
+                    self.io.save_text.clear();
+                    self.reset_camera();
+                }
+            }
+            Err(e) => self.sim.not_loaded(&e, "scene not loaded"),
+        }
+    }
+
+    /// Puts an undone (or redone) simulation back, paused, as a new generation for the
+    /// caches; its solution is the one it had.
+    fn restore(&mut self, mut s: Sim) {
+        s.pause();
+        self.replace_sim(s);
+    }
+
+    /// Steps that can be undone and redone.
+    #[must_use]
+    pub fn undo_depth(&self) -> [usize; 2] {
+        self.undo.depth()
     }
 
     /// The one way a new simulation arrives (a scene loaded, reloaded, the default): it
@@ -162,6 +227,8 @@ impl App {
             has_view: self.has_view,
             commands: &mut self.queue,
             draw: &mut self.draw,
+            reference: &mut self.reference,
+            undo_depth: self.undo.depth(),
         }
     }
 
@@ -218,15 +285,58 @@ impl App {
             });
         if transient {
             egui::Panel::bottom("plots")
+                .resizable(true)
                 .default_size(200.0)
+                .min_size(120.0)
+                .max_size(480.0)
                 .show(ui, |ui| plots_ui::plots_ui(ui, &mut cx));
         }
-        egui::CentralPanel::no_frame().show(ui, |ui| view_ui::view_ui(ui, &mut cx));
+        egui::CentralPanel::no_frame().show(ui, |ui| {
+            view_ui::view_ui(ui, &mut cx);
+            not_a_solution_wash(ui, cx.sim);
+        });
         charts_ui::charts_window(ui.ctx(), &mut cx);
+        file_ui::discard_window(ui.ctx(), &mut cx);
         help_ui::help_window(ui.ctx(), &mut cx);
         explain_ui::explain_window(ui.ctx(), &mut cx);
     }
 }
+
+/// Over the 3D view of a state that is not a solution (the steady solver did not
+/// converge): a red wash and the words, so that the best state found is never taken for a
+/// turn.
+fn not_a_solution_wash(ui: &egui::Ui, sim: &Sim) {
+    if !matches!(
+        sim.convergence(),
+        super::sim::Convergence::NotConverged { .. }
+    ) {
+        return;
+    }
+    let rect = ui.max_rect();
+    let p = ui.painter();
+    p.rect_filled(
+        rect,
+        0.0,
+        egui::Color32::from_rgba_unmultiplied(200, 30, 20, 40),
+    );
+    p.rect_stroke(
+        rect.shrink(3.0),
+        0.0,
+        egui::Stroke::new(6.0, super::ui::banner_ui::NOT_A_SOLUTION),
+        egui::StrokeKind::Inside,
+    );
+    p.text(
+        rect.center_top() + egui::vec2(0.0, 40.0),
+        egui::Align2::CENTER_CENTER,
+        NOT_A_SOLUTION_TEXT,
+        egui::FontId::proportional(22.0),
+        super::ui::banner_ui::NOT_A_SOLUTION,
+    );
+}
+
+/// The words over the view of a state that is not a solution.
+pub const NOT_A_SOLUTION_TEXT: &str =
+    "NOT A SOLUTION: the steady solver did not converge; the best state found is drawn";
 
 impl eframe::App for App {
     fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {

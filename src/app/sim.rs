@@ -21,7 +21,21 @@ pub const DEFAULT_SCENE_PATH: &str = "scenes/m113_redwood_7b.toml";
 /// Simulated time of one "step", s.
 pub const STEP_S: f64 = 0.05;
 /// Longest real frame time turned into simulated time (a stalled frame does not jump), s.
-const MAX_FRAME_S: f64 = 0.1;
+/// Software rendering draws a frame in 0.1-0.3 s; the model costs well under 1 ms per
+/// frame, so playback keeps real time up to this frame time.
+pub const MAX_FRAME_S: f64 = 0.5;
+/// Simulated time of the run kept for the scrubber, s (10 minutes; older samples are
+/// dropped).
+pub const SCRUB_KEEP_S: f64 = 600.0;
+
+/// One kept moment of a transient run (for the scrubber and step back).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// The state at that moment.
+    pub state: State,
+    /// Trail points up to it.
+    trail_len: usize,
+}
 /// At most this many trail points are kept.
 const MAX_TRAIL: usize = 20_000;
 
@@ -116,6 +130,13 @@ pub struct Sim {
     integrator: Option<Integrator<'static>>,
     /// Fields whose last value was refused, with the reason (marked in their panels).
     refusals: Vec<(&'static str, String)>,
+    /// Length of a run (the scene's `drive.duration`, or its Fourier period), s: a run
+    /// stops there, as `simulate` does; `None` runs on.
+    duration: Option<f64>,
+    /// The kept moments of the run (the last [`SCRUB_KEEP_S`] of simulated time).
+    samples: Vec<Sample>,
+    /// The sample shown while scrubbed back (`None`: the live end of the run).
+    scrub: Option<usize>,
 }
 
 /// Options of the sandbox's transient runs (the defaults with a per-frame step budget).
@@ -189,6 +210,7 @@ impl Sim {
     /// The scene does not compile, or a radius scene has no steady state at all.
     pub fn from_scene(scene: &Scene, path: PathBuf) -> Result<Self, LoadError> {
         let c = scene.compile()?;
+        let duration = c.duration.filter(|d| d.is_finite() && *d > 0.0);
         let model = c.model;
         let mut seed = None;
         let (control, mode, scene_drive) = match &c.drive {
@@ -279,6 +301,9 @@ impl Sim {
             scene_control: control,
             integrator: None,
             refusals: Vec::new(),
+            duration,
+            samples: Vec::new(),
+            scrub: None,
         };
         sim.solve_steady();
         if mode == Mode::Transient {
@@ -365,7 +390,34 @@ impl Sim {
     /// CG path, world, m.
     #[must_use]
     pub fn trail(&self) -> &[[f64; 3]] {
-        &self.trail
+        match self.scrub.and_then(|i| self.samples.get(i)) {
+            Some(s) => &self.trail[..s.trail_len.min(self.trail.len())],
+            None => &self.trail,
+        }
+    }
+
+    /// Length of a run, s (the scene's), if it has one.
+    #[must_use]
+    pub fn duration(&self) -> Option<f64> {
+        self.duration
+    }
+
+    /// The end time of the run, s (start + duration), if it has one.
+    #[must_use]
+    pub fn end_time(&self) -> Option<f64> {
+        self.duration.map(|d| self.transient.start.time + d)
+    }
+
+    /// The kept moments of the run (the scrubber's range).
+    #[must_use]
+    pub fn samples(&self) -> &[Sample] {
+        &self.samples
+    }
+
+    /// The sample shown while scrubbed back, `None` at the live end.
+    #[must_use]
+    pub fn scrubbed(&self) -> Option<usize> {
+        self.scrub
     }
 
     /// Time histories (transient).
@@ -407,6 +459,12 @@ impl Sim {
     #[must_use]
     pub fn scene_control(&self) -> Control {
         self.scene_control
+    }
+
+    /// Stops time (an undone state is shown paused).
+    pub(crate) fn pause(&mut self) {
+        self.transient.playing = false;
+        self.transient.achieved_rate = None;
     }
 
     /// Folds a measured simulated-per-real-time rate into the smoothed one shown.
@@ -478,9 +536,23 @@ impl Sim {
             }
             Command::Play => {
                 if self.mode == Mode::Transient {
+                    if self.at_end() {
+                        // A run that reached its duration starts again.
+                        self.restart_transient();
+                    }
                     self.transient.playing = true;
                 }
             }
+            Command::Seek(t) => self.seek(t),
+            Command::StepBack => {
+                if self.mode == Mode::Transient {
+                    self.transient.playing = false;
+                    self.transient.achieved_rate = None;
+                    self.seek(self.time() - STEP_S);
+                }
+            }
+            // The app's own (undo, the discard prompt); nothing for the simulation.
+            Command::Undo | Command::Redo | Command::ConfirmLoad | Command::CancelLoad => {}
             Command::Pause => {
                 self.transient.playing = false;
                 self.transient.achieved_rate = None;
@@ -489,7 +561,9 @@ impl Sim {
                 if self.mode == Mode::Transient {
                     self.transient.playing = false;
                     self.transient.achieved_rate = None;
-                    self.advance(STEP_S);
+                    if !self.at_end() {
+                        self.advance(STEP_S);
+                    }
                 }
             }
             Command::Reset => {
@@ -605,6 +679,8 @@ impl Sim {
             self.warn(format!("refused: {e}"));
             return;
         }
+        self.commit_scrub();
+        self.refusals.retain(|(k, _)| !k.starts_with("drive."));
         self.control = c;
         self.transient.scene_drive = false;
         self.integrator = None;
@@ -612,6 +688,8 @@ impl Sim {
     }
 
     fn set_model(&mut self, m: Model) {
+        self.commit_scrub();
+        self.refusals.retain(|(k, _)| !k.starts_with("ground."));
         self.look = Look::for_model(&m);
         self.model = m;
         self.integrator = None;
@@ -694,6 +772,8 @@ impl Sim {
     }
 
     fn restart_transient(&mut self) {
+        self.scrub = None;
+        self.samples.clear();
         self.integrator = None;
         self.transient.state = self.transient.start;
         self.transient.achieved_rate = None;
@@ -711,6 +791,11 @@ impl Sim {
     /// when a command changed the model, the drive or the state). A failure pauses the run,
     /// keeps the last good state and says why.
     fn advance(&mut self, dt: f64) {
+        self.commit_scrub();
+        let mut dt = dt;
+        if let Some(end) = self.end_time() {
+            dt = dt.min(end - self.transient.state.time).max(0.0);
+        }
         let stale = self
             .integrator
             .as_ref()
@@ -765,8 +850,13 @@ impl Sim {
                 }
                 self.history
                     .push(&self.model, &sol, self.look.plot_radius_max);
+                self.keep_sample(next);
                 self.solution = sol;
                 self.revision += 1;
+                if self.at_end() && self.transient.playing {
+                    self.transient.playing = false;
+                    self.transient.achieved_rate = None;
+                }
             }
             Ok(_) => {
                 self.integrator = None;
@@ -784,8 +874,84 @@ impl Sim {
         }
     }
 
+    /// Whether the run reached its duration (a run without one never does).
+    #[must_use]
+    pub fn at_end(&self) -> bool {
+        self.mode == Mode::Transient
+            && self
+                .end_time()
+                .is_some_and(|end| self.transient.state.time >= end - 1e-9)
+    }
+
+    /// Keeps `state` for the scrubber (drops what is older than [`SCRUB_KEEP_S`]).
+    fn keep_sample(&mut self, state: State) {
+        if self
+            .samples
+            .last()
+            .is_some_and(|s| s.state.time >= state.time)
+        {
+            return;
+        }
+        self.samples.push(Sample {
+            state,
+            trail_len: self.trail.len(),
+        });
+        let oldest = state.time - SCRUB_KEEP_S;
+        let drop = self
+            .samples
+            .iter()
+            .take_while(|s| s.state.time < oldest)
+            .count();
+        if drop > self.samples.len() / 10 {
+            self.samples.drain(..drop);
+        }
+    }
+
+    /// Shows the run at the kept sample nearest before `t` (s), paused.
+    fn seek(&mut self, t: f64) {
+        if self.mode != Mode::Transient || self.samples.is_empty() {
+            return;
+        }
+        let i = self
+            .samples
+            .iter()
+            .rposition(|s| s.state.time <= t + 1e-9)
+            .unwrap_or(0);
+        let state = self.samples[i].state;
+        match Integrator::owned(
+            self.model.clone(),
+            self.drive(),
+            &state,
+            transient_options(),
+        ) {
+            Ok(integ) => {
+                self.transient.playing = false;
+                self.transient.achieved_rate = None;
+                self.solution = integ.solution();
+                self.transient.state = state;
+                self.integrator = Some(integ);
+                self.revision += 1;
+                self.scrub = (i + 1 < self.samples.len()).then_some(i);
+            }
+            Err(e) => self.warn(format!("cannot show t = {t:.2} s: {e}")),
+        }
+    }
+
+    /// Continuing from a scrubbed-back moment: the later part of the run is discarded.
+    fn commit_scrub(&mut self) {
+        let Some(i) = self.scrub.take() else {
+            return;
+        };
+        let Some(s) = self.samples.get(i).copied() else {
+            return;
+        };
+        self.samples.truncate(i + 1);
+        self.trail.truncate(s.trail_len);
+        self.history.truncate_after(s.state.time);
+    }
+
     /// Lets `frame_s` real seconds pass: a playing run advances by `frame_s x rate`
-    /// (`frame_s` capped at 0.1 s).
+    /// (`frame_s` capped at [`MAX_FRAME_S`]).
     pub fn tick(&mut self, frame_s: f64) {
         if self.mode == Mode::Transient && self.transient.playing && frame_s > 0.0 {
             self.advance(frame_s.min(MAX_FRAME_S) * self.transient.rate);

@@ -3,43 +3,146 @@
 //! tension rule. Values may be typed beyond the sliders' ranges; the model refuses what
 //! it cannot take, with the reason, and the last good state stays.
 
+use std::cell::RefCell;
+
 use egui::{Slider, SliderClamping};
 
 use super::Panel;
-use super::widgets::{from_display, suffix, to_display};
+use super::widgets::{from_display, parse_typed, suffix, to_display};
 use crate::app::command::{Command, Control, Mode};
 use crate::model::{TensionRule, Turn};
 use crate::units::{Dimension, System};
 
-/// A speed slider in the user's units: the SI value `si` and range (m/s) are shown in
-/// `system`; returns the new SI value when the slider moved.
-fn speed_slider(
-    ui: &mut egui::Ui,
-    si: f64,
-    range_si: std::ops::RangeInclusive<f64>,
-    text: &str,
-    system: System,
-) -> Option<f64> {
-    quantity_slider(ui, si, range_si, text, system, Dimension::Speed, false)
+/// One drive slider: the field's dotted key (as in scenes, `drive.left`), its label,
+/// dimension and slider range (SI), logarithmic or not.
+pub(super) struct Field {
+    /// Dotted key of the scene field (`drive.speed`), named when typed text is refused.
+    pub key: &'static str,
+    /// The slider's label.
+    pub label: &'static str,
+    /// Dimension of the value.
+    pub dim: Dimension,
+    /// Slider range, SI (values may be typed beyond it).
+    pub range: std::ops::RangeInclusive<f64>,
+    /// Logarithmic slider.
+    pub log: bool,
 }
 
-/// A slider of an SI value of dimension `dim` shown in `system`'s unit (logarithmic if
-/// `log`); the new SI value when it was moved or typed.
+/// What a drive slider gave this frame: a new SI value, or typed text refused with the
+/// field's name and the reason.
+pub(super) enum Edit {
+    /// The new value, SI.
+    Value(f64),
+    /// Typed text that is not a quantity of the field's dimension (a [`Command::Refuse`]).
+    Refused(Command),
+}
+
+/// A slider of the SI value `si` of `field`, shown in `system`'s unit. Its value box takes
+/// typed text with or without a unit ("64 ft", "20 ft/s"; a plain number is in the unit
+/// shown); text of another dimension is refused naming the field. Holding Shift while
+/// dragging moves it a tenth as fast (fine drag).
 pub(super) fn quantity_slider(
     ui: &mut egui::Ui,
     si: f64,
-    range_si: std::ops::RangeInclusive<f64>,
-    text: &str,
+    field: &Field,
     system: System,
-    dim: Dimension,
-    log: bool,
-) -> Option<f64> {
-    let mut v = to_display(system, si, dim);
+) -> Option<Edit> {
+    let dim = field.dim;
+    let old = to_display(system, si, dim);
+    let mut v = old;
     let range =
-        to_display(system, *range_si.start(), dim)..=to_display(system, *range_si.end(), dim);
-    let r = ui.add(slider(&mut v, range, text, &suffix(system, dim)).logarithmic(log));
-    r.changed().then(|| from_display(system, v, dim))
+        to_display(system, *field.range.start(), dim)..=to_display(system, *field.range.end(), dim);
+    let unit = system.unit(dim);
+    let error = RefCell::new(None::<String>);
+    let r = ui.add(
+        slider(&mut v, range, field.label, &suffix(system, dim))
+            .logarithmic(field.log)
+            .custom_parser(|t| match parse_typed(t, dim, unit) {
+                Ok(v) => Some(v),
+                Err(e) => {
+                    *error.borrow_mut() = Some(e);
+                    None
+                }
+            }),
+    );
+    let r = r.on_hover_text(format!(
+        "{} ({}): drag (hold Shift for a fine drag), or click the value and type it with or without a unit ({})",
+        field.label,
+        field.key,
+        dim.accepted().into_iter().filter(|u| !u.is_empty()).collect::<Vec<_>>().join(", ")
+    ));
+    if let Some(e) = error.into_inner() {
+        return Some(Edit::Refused(Command::Refuse {
+            key: field.key,
+            reason: format!("{}: {e}", field.label),
+        }));
+    }
+    if !r.changed() {
+        return None;
+    }
+    if r.dragged() && ui.input(|i| i.modifiers.shift) {
+        v = old + (v - old) * FINE_DRAG;
+    }
+    Some(Edit::Value(from_display(system, v, dim)))
 }
+
+/// Fraction of the pointer's motion a speed slider follows while Shift is held.
+pub const FINE_DRAG: f64 = 0.1;
+
+/// Splits slider edits: the new values (`None` where unchanged) and the refusals go to `out`.
+pub(super) fn values<const N: usize>(
+    edits: [Option<Edit>; N],
+    out: &mut Vec<Command>,
+) -> [Option<f64>; N] {
+    edits.map(|e| match e {
+        Some(Edit::Value(v)) => Some(v),
+        Some(Edit::Refused(c)) => {
+            out.push(c);
+            None
+        }
+        None => None,
+    })
+}
+
+const LEFT: Field = Field {
+    key: "drive.left",
+    label: "left track",
+    dim: Dimension::Speed,
+    range: -5.0..=20.0,
+    log: false,
+};
+const RIGHT: Field = Field {
+    key: "drive.right",
+    label: "right track",
+    ..LEFT
+};
+const RATIO: Field = Field {
+    key: "drive.ratio",
+    label: "steering ratio",
+    dim: Dimension::Dimensionless,
+    range: 1.0..=4.0,
+    log: false,
+};
+const SPEED: Field = Field {
+    key: "drive.speed",
+    label: "speed",
+    range: 0.1..=20.0,
+    ..LEFT
+};
+const SLOPE: Field = Field {
+    key: "ground.slope",
+    label: "slope",
+    dim: Dimension::Angle,
+    range: 0.0..=(40.0 * std::f64::consts::PI / 180.0),
+    log: false,
+};
+const HEADING: Field = Field {
+    key: "ground.aspect",
+    label: "heading from up-slope",
+    dim: Dimension::Angle,
+    range: -std::f64::consts::PI..=std::f64::consts::PI,
+    log: false,
+};
 
 /// "left turn" / "right turn" radio buttons; whether the choice changed.
 pub(super) fn turn_radio(ui: &mut egui::Ui, turn: &mut Turn) -> bool {
@@ -61,6 +164,18 @@ fn slider<'a>(
         .text(text.to_owned())
         .suffix(unit.to_owned())
         .clamping(SliderClamping::Never)
+}
+
+/// The track speeds the sliders show: while a transient scene's own histories drive the
+/// run, their speeds at the current time (the sliders follow the drive), else the
+/// controls'.
+fn shown_tracks(sim: &crate::app::sim::Sim, left: f64, right: f64) -> (f64, f64) {
+    if sim.mode() == Mode::Transient && sim.transient().scene_drive {
+        let [l, r] = sim.drive().speeds(sim.time());
+        (l, r)
+    } else {
+        (left, right)
+    }
 }
 
 /// The drive panel.
@@ -108,8 +223,14 @@ pub fn controls_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     });
     match sim.control() {
         Control::Tracks { left, right } => {
-            let a = speed_slider(ui, left, -5.0..=20.0, "left track", system);
-            let b = speed_slider(ui, right, -5.0..=20.0, "right track", system);
+            let (left, right) = shown_tracks(sim, left, right);
+            let [a, b] = values(
+                [
+                    quantity_slider(ui, left, &LEFT, system),
+                    quantity_slider(ui, right, &RIGHT, system),
+                ],
+                &mut out,
+            );
             if a.is_some() || b.is_some() {
                 out.push(Command::SetControl(Control::Tracks {
                     left: a.unwrap_or(left),
@@ -119,16 +240,21 @@ pub fn controls_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
             ui.weak("arrow keys: up/down faster/slower, left/right steer");
         }
         Control::Ratio {
-            mut ratio,
+            ratio,
             speed,
             mut turn,
         } => {
-            let a = ui.add(slider(&mut ratio, 1.0..=4.0, "steering ratio", ""));
-            let b = speed_slider(ui, speed, 0.1..=20.0, "speed", system);
+            let [a, b] = values(
+                [
+                    quantity_slider(ui, ratio, &RATIO, system),
+                    quantity_slider(ui, speed, &SPEED, system),
+                ],
+                &mut out,
+            );
             let c = turn_radio(ui, &mut turn);
-            if a.changed() || b.is_some() || c {
+            if a.is_some() || b.is_some() || c {
                 out.push(Command::SetControl(Control::Ratio {
-                    ratio,
+                    ratio: a.unwrap_or(ratio),
                     speed: b.unwrap_or(speed),
                     turn,
                 }));
@@ -141,15 +267,17 @@ pub fn controls_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     ui.separator();
     ui.heading("Ground");
     let g = sim.ground();
-    let (mut slope, mut heading) = (g.slope.to_degrees(), g.aspect.to_degrees());
-    let a = ui.add(slider(&mut slope, 0.0..=40.0, "slope", " deg"));
-    let b = ui
-        .add(slider(&mut heading, -180.0..=180.0, "heading", " deg"))
-        .on_hover_text("the vehicle's heading at the start, counter-clockwise from up-slope");
-    if a.changed() || b.changed() {
+    let [a, b] = values(
+        [
+            quantity_slider(ui, g.slope, &SLOPE, system),
+            quantity_slider(ui, g.aspect, &HEADING, system),
+        ],
+        &mut out,
+    );
+    if a.is_some() || b.is_some() {
         out.push(Command::SetGround {
-            slope_rad: slope.to_radians(),
-            heading_rad: heading.to_radians(),
+            slope_rad: a.unwrap_or(g.slope),
+            heading_rad: b.unwrap_or(g.aspect),
         });
     }
     ui.separator();

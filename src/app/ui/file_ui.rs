@@ -106,3 +106,37 @@ fn record_ui(ui: &mut egui::Ui, _app: &mut Panel<'_>, _out: &mut Vec<IoCommand>)
         .on_disabled_hover_text("this build has no recorder: build with the feature `record`");
     ui.label("(no recorder in this build)");
 }
+
+/// Title of the window that asks before unsaved changes are discarded.
+pub const DISCARD_TITLE: &str = "Discard unsaved changes?";
+
+/// The question asked before a scene load discards unsaved changes (a modal window).
+pub fn discard_window(ctx: &egui::Context, cx: &mut Panel<'_>) {
+    let Some(c) = &cx.io.discard_prompt else {
+        return;
+    };
+    let what = match c {
+        crate::app::command::Command::LoadScene(p) => p.display().to_string(),
+        _ => "the built-in default scene".to_owned(),
+    };
+    let mut answer = None;
+    egui::Modal::new(egui::Id::unique("discard prompt")).show(ctx, |ui| {
+        ui.heading(DISCARD_TITLE);
+        ui.label(format!(
+            "Loading {what} discards the changes made here: {}.",
+            cx.io.unsaved.join(", ")
+        ));
+        ui.label("(Undo, Ctrl+Z, brings them back after a load.)");
+        ui.horizontal(|ui| {
+            if ui.button("discard and load").clicked() {
+                answer = Some(crate::app::command::Command::ConfirmLoad);
+            }
+            if ui.button("cancel").clicked() {
+                answer = Some(crate::app::command::Command::CancelLoad);
+            }
+        });
+    });
+    if let Some(a) = answer {
+        cx.push(a);
+    }
+}

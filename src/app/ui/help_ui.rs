@@ -12,6 +12,22 @@ pub const HELP_TITLE: &str = "Help: keys and mouse";
 /// The row under the scene menu: SI / US, help, explanations.
 pub fn top_bar_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     ui.horizontal(|ui| {
+        let [u, r] = cx.undo_depth;
+        if ui
+            .add_enabled(u > 0, egui::Button::new("undo"))
+            .on_hover_text(format!("undo the last change (Ctrl+Z); {u} steps"))
+            .clicked()
+        {
+            cx.push(crate::app::command::Command::Undo);
+        }
+        if ui
+            .add_enabled(r > 0, egui::Button::new("redo"))
+            .on_hover_text(format!("redo (Ctrl+Shift+Z); {r} steps"))
+            .clicked()
+        {
+            cx.push(crate::app::command::Command::Redo);
+        }
+        ui.separator();
         ui.label("units");
         let k = key_of(Action::Units);
         ui.selectable_value(&mut cx.view.units, System::Si, "SI")

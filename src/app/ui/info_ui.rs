@@ -1,150 +1,407 @@
-//! The numbers of the solution shown, in the user's units (SI or US).
+//! The numbers of the solution shown, in the user's units (SI or US): each value with the
+//! model's validity flag in place (`model::validity`: power over the available, pivot
+//! beyond the contact, lift-off, CG faster than the tracks, off the branch, not
+//! converged), "straight" for a path of radius above [`STRAIGHT_TREADS`] treads, the
+//! background speed limit on the current radius, and beside a pinned reference (A/B) the
+//! reference's value and the difference.
 
 use super::Panel;
 use super::widgets::show;
+use crate::app::compare::Reference;
+use crate::app::limit_readout::{self, Key};
 use crate::app::sim::Convergence;
-use crate::model::Side;
+use crate::model::{Model, Side, Solution, Warning};
 use crate::units::{Dimension, System};
 
-fn opt(v: Option<f64>, digits: usize, unit: &str) -> String {
-    match v {
-        Some(x) if x.is_finite() => format!("{x:.digits$} {unit}").trim_end().to_owned(),
-        _ => "- (straight)".to_owned(),
+/// A path whose radius exceeds this many treads is shown as "straight" (radius, pivot
+/// offset, `p`, `xi` are then numerically meaningless; the JSON output keeps its own rule).
+pub const STRAIGHT_TREADS: f64 = 1000.0;
+
+/// Whether a CG path of radius `radius` (m, `None` when the model says straight) counts as
+/// straight for the display: `|R| > 1000 B`.
+#[must_use]
+pub fn is_straight(model: &Model, radius: Option<f64>) -> bool {
+    radius.is_none_or(|r| !r.is_finite() || r.abs() > STRAIGHT_TREADS * model.vehicle.tread)
+}
+
+/// One shown value: numbers in the display unit (so that a difference can be taken), or
+/// text.
+#[derive(Clone, Debug, PartialEq)]
+enum Cell {
+    /// Values (one, or left / right) in `unit`, with `digits` decimals.
+    Num {
+        v: Vec<f64>,
+        unit: String,
+        digits: usize,
+    },
+    /// Text without a difference ("straight", "converged, 5 it.").
+    Text(String),
+}
+
+impl Cell {
+    fn num(system: System, si: f64, dim: Dimension, digits: usize) -> Self {
+        Self::Num {
+            v: vec![system.value(si, dim)],
+            unit: system.unit(dim).to_owned(),
+            digits,
+        }
+    }
+
+    fn pair(system: System, si: [f64; 2], dim: Dimension, digits: usize) -> Self {
+        Self::Num {
+            v: si.iter().map(|x| system.value(*x, dim)).collect(),
+            unit: system.unit(dim).to_owned(),
+            digits,
+        }
+    }
+
+    fn plain(v: f64, unit: &str, digits: usize) -> Self {
+        Self::Num {
+            v: vec![v],
+            unit: unit.to_owned(),
+            digits,
+        }
+    }
+
+    fn text(&self) -> String {
+        match self {
+            Self::Text(t) => t.clone(),
+            Self::Num { v, unit, digits } => {
+                let d = *digits;
+                let nums: Vec<String> = v
+                    .iter()
+                    .map(|x| {
+                        if x.is_finite() {
+                            format!("{x:.d$}")
+                        } else {
+                            "-".to_owned()
+                        }
+                    })
+                    .collect();
+                let n = nums.join(" / ");
+                if unit.is_empty() {
+                    n
+                } else {
+                    format!("{n} {unit}")
+                }
+            }
+        }
+    }
+
+    /// `self - other` when both are numbers of the same shape and unit.
+    fn minus(&self, other: &Self) -> Option<Self> {
+        match (self, other) {
+            (Self::Num { v, unit, digits }, Self::Num { v: w, unit: u2, .. })
+                if unit == u2 && v.len() == w.len() =>
+            {
+                let d: Vec<f64> = v.iter().zip(w).map(|(a, b)| a - b).collect();
+                let mut c = Self::Num {
+                    v: d,
+                    unit: unit.clone(),
+                    digits: *digits,
+                };
+                if let Self::Num { v, .. } = &mut c {
+                    for x in v.iter_mut() {
+                        // "-0.000" reads as a change; a difference below the digits shown is 0.
+                        #[allow(clippy::cast_possible_truncation, clippy::cast_possible_wrap)]
+                        let q = 10f64.powi(*digits as i32);
+                        if (*x * q).round() == 0.0 {
+                            *x = 0.0;
+                        }
+                    }
+                }
+                Some(c)
+            }
+            _ => None,
+        }
     }
 }
 
-/// An optional SI value in `system` ("- (straight)" when undefined).
-fn opt_in(system: System, v: Option<f64>, dim: Dimension, digits: usize) -> String {
-    match v {
-        Some(x) if x.is_finite() => show(system, x, dim, digits),
-        _ => "- (straight)".to_owned(),
+/// One row: name, cell, the flag that concerns it (its text), if any.
+struct Row {
+    name: &'static str,
+    cell: Cell,
+    flag: Option<String>,
+}
+
+fn flag_of(s: &Solution, pred: impl Fn(&Warning) -> bool) -> Option<String> {
+    let t: Vec<String> = s
+        .warnings
+        .iter()
+        .filter(|w| pred(w))
+        .map(ToString::to_string)
+        .collect();
+    (!t.is_empty()).then(|| t.join("; "))
+}
+
+/// The rows of `s` (under `m`) in `u`; `conv` the convergence text and its flag.
+#[allow(clippy::too_many_lines)]
+fn rows(m: &Model, s: &Solution, u: System, conv: (String, Option<String>)) -> Vec<Row> {
+    let l = m.vehicle.contact_length;
+    let tr = &s.tracks;
+    let straight = is_straight(m, s.radius());
+    let st = || Cell::Text("straight".to_owned());
+    let f = if u == System::Si { 2 } else { 0 };
+    let mut out = vec![
+        Row {
+            name: "time",
+            cell: Cell::plain(s.time, "s", 2),
+            flag: None,
+        },
+        Row {
+            name: "speed",
+            cell: Cell::num(u, s.speed(), Dimension::Speed, 3),
+            flag: flag_of(s, |w| matches!(w, Warning::CgFasterThanTracks { .. })),
+        },
+        Row {
+            name: "side-slip angle",
+            cell: Cell::plain(s.side_slip().to_degrees(), "deg", 2),
+            flag: None,
+        },
+        Row {
+            name: "yaw rate",
+            cell: Cell::plain(s.yaw_rate.to_degrees(), "deg/s", 2),
+            flag: None,
+        },
+    ];
+    let pivot_flag = flag_of(s, |w| matches!(w, Warning::PivotBeyondContact { .. }));
+    let p = s.centres.map(|c| c.pivot_offset);
+    let xi = s.xi(l);
+    let geometric = [
+        (
+            "radius",
+            s.radius().map(|r| Cell::num(u, r, Dimension::Length, 2)),
+            None,
+        ),
+        (
+            "pivot offset P",
+            p.map(|p| Cell::num(u, p, Dimension::Length, 3)),
+            pivot_flag.clone(),
+        ),
+        ("p = P/L", p.map(|p| Cell::plain(p / l, "", 3)), pivot_flag),
+        (
+            "xi left",
+            xi.map(|x| Cell::plain(x[Side::Left], "", 3)),
+            None,
+        ),
+        (
+            "xi right",
+            xi.map(|x| Cell::plain(x[Side::Right], "", 3)),
+            None,
+        ),
+    ];
+    for (name, cell, flag) in geometric {
+        out.push(Row {
+            name,
+            cell: match cell {
+                Some(c) if !straight => c,
+                _ => st(),
+            },
+            flag: if straight { None } else { flag },
+        });
+    }
+    out.extend([
+        Row {
+            name: "steering ratio",
+            cell: s.steering_ratio().map_or_else(
+                || Cell::Text("- (inner locked)".to_owned()),
+                |e| Cell::plain(e, "", 3),
+            ),
+            flag: None,
+        },
+        Row {
+            name: "lateral accel",
+            cell: Cell::plain(s.lateral_accel_g(m.options.gravity), "g", 3),
+            flag: None,
+        },
+        Row {
+            name: "track speed L / R",
+            cell: Cell::pair(u, [tr[0].speed, tr[1].speed], Dimension::Speed, 3),
+            flag: None,
+        },
+        Row {
+            name: "power L / R",
+            cell: Cell::pair(u, [tr[0].power, tr[1].power], Dimension::Power, 1),
+            flag: None,
+        },
+        Row {
+            name: "power total",
+            cell: Cell::num(u, s.power_total(), Dimension::Power, 1),
+            flag: flag_of(s, |w| matches!(w, Warning::PowerOverAvailable { .. })),
+        },
+        Row {
+            name: "power available",
+            cell: Cell::num(u, m.vehicle.sprocket_power, Dimension::Power, 0),
+            flag: None,
+        },
+        Row {
+            name: "tension L / R",
+            cell: Cell::pair(u, [tr[0].tension, tr[1].tension], Dimension::Force, f),
+            flag: None,
+        },
+        Row {
+            name: "normal load L / R",
+            cell: Cell::pair(
+                u,
+                [tr[0].normal_load, tr[1].normal_load],
+                Dimension::Force,
+                f,
+            ),
+            flag: flag_of(s, |w| matches!(w, Warning::LiftOff { .. })),
+        },
+        Row {
+            name: "convergence",
+            cell: Cell::Text(conv.0),
+            flag: conv
+                .1
+                .or_else(|| flag_of(s, |w| matches!(w, Warning::OffBranch))),
+        },
+    ]);
+    out
+}
+
+/// The convergence text of the state shown and, when it is not a solution, why.
+fn convergence(c: &Convergence) -> (String, Option<String>) {
+    match c {
+        Convergence::Steady {
+            iterations,
+            residual,
+        } => (
+            format!("converged, {iterations} it., residual {residual:.1e}"),
+            None,
+        ),
+        Convergence::NotConverged {
+            iterations,
+            residual,
+        } => (
+            format!("NOT converged, {iterations} it., residual {residual:.1e}"),
+            Some("not converged: the best state found, not a solution".to_owned()),
+        ),
+        Convergence::Transient { steps, rejected } => (
+            format!("transient, {steps} steps ({rejected} rejected)"),
+            None,
+        ),
     }
 }
 
-/// A left / right pair "a / b unit" in `system`.
-fn pair(system: System, v: [f64; 2], dim: Dimension, digits: usize) -> String {
-    let a = show(system, v[Side::Left], dim, digits);
-    let b = show(system, v[Side::Right], dim, digits);
-    // "1.00 ft/s / 2.00 ft/s" reads as "1.00 / 2.00 ft/s".
-    let unit = system.unit(dim);
-    match a.strip_suffix(unit) {
-        Some(a) if !unit.is_empty() => format!("{}/ {b}", a),
-        _ => format!("{a} / {b}"),
+/// The text a flagged value carries on screen: the value and a warning sign.
+#[must_use]
+pub fn flagged(value: &str) -> String {
+    format!("{value} (!)")
+}
+
+fn value_label(ui: &mut egui::Ui, text: String, flag: Option<&String>) {
+    match flag {
+        Some(f) => {
+            ui.label(
+                egui::RichText::new(flagged(&text))
+                    .monospace()
+                    .color(super::banner_ui::NOT_A_SOLUTION),
+            )
+            .on_hover_text(f);
+        }
+        None => {
+            ui.monospace(text);
+        }
     }
 }
 
-fn row(ui: &mut egui::Ui, name: &str, value: String) {
-    ui.label(name);
-    ui.monospace(value);
-    ui.end_row();
+/// The speed-limit readout line for the current turn.
+fn limit_text(cx: &Panel<'_>) -> String {
+    let sim = cx.sim;
+    let key = limit_readout::current(sim).and_then(|(r, t)| Key::new(sim.model(), r, t));
+    let u = cx.view.units;
+    let Some(k) = &key else {
+        return "speed limit on this radius: - (straight)".to_owned();
+    };
+    let radius = show(u, k.radius, Dimension::Length, 1);
+    match cx.io.limit.for_key(key.as_ref()) {
+        None => format!("speed limit on R = {radius}: searching..."),
+        Some(Err(e)) => format!("speed limit on R = {radius}: none found ({e})"),
+        Some(Ok((v, c))) => {
+            let margin = v - sim.solution().speed();
+            format!(
+                "speed limit on R = {radius}: {} ({}), margin {}",
+                show(u, *v, Dimension::Speed, 2),
+                c.name(),
+                show(u, margin, Dimension::Speed, 2)
+            )
+        }
+    }
 }
 
 /// The info panel.
 pub fn info_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
-    let sim = &cx.sim;
-    let m = sim.model();
-    let s = sim.solution();
-    let l = m.vehicle.contact_length;
-    ui.heading("Solution");
+    let sim = cx.sim;
+    let u = cx.view.units;
+    let conv = convergence(sim.convergence());
+    let not_solution = conv.1.is_some();
+    if not_solution {
+        ui.heading(
+            egui::RichText::new("Best state: NOT a solution")
+                .color(super::banner_ui::NOT_A_SOLUTION),
+        );
+    } else {
+        ui.heading("Solution");
+    }
     ui.label(sim.scene_name());
+    let now = rows(sim.model(), sim.solution(), u, conv);
+    let reference: Option<Vec<Row>> = cx
+        .reference
+        .as_ref()
+        .map(|r: &Reference| rows(&r.model, &r.solution, u, (String::new(), None)));
+    let columns = if reference.is_some() { 4 } else { 2 };
     egui::Grid::new("info")
-        .num_columns(2)
+        .num_columns(columns)
         .striped(true)
         .show(ui, |ui| {
-            let u = cx.view.units;
-            let tr = &s.tracks;
-            row(ui, "time", format!("{:.2} s", s.time));
-            row(ui, "speed", show(u, s.speed(), Dimension::Speed, 3));
-            row(
-                ui,
-                "yaw rate",
-                format!(
-                    "{:.4} rad/s ({:.2} deg/s)",
-                    s.yaw_rate,
-                    s.yaw_rate.to_degrees()
-                ),
-            );
-            row(ui, "radius", opt_in(u, s.radius(), Dimension::Length, 2));
-            let p = s.centres.map(|c| c.pivot_offset);
-            row(ui, "pivot offset P", opt_in(u, p, Dimension::Length, 3));
-            row(ui, "p = P/L", opt(p.map(|p| p / l), 3, ""));
-            let xi = s.xi(l);
-            row(ui, "xi left", opt(xi.map(|x| x[Side::Left]), 3, ""));
-            row(ui, "xi right", opt(xi.map(|x| x[Side::Right]), 3, ""));
-            row(
-                ui,
-                "steering ratio",
-                s.steering_ratio()
-                    .map_or_else(|| "- (inner locked)".to_owned(), |e| format!("{e:.3}")),
-            );
-            row(
-                ui,
-                "lateral accel",
-                format!("{:.3} g", s.lateral_accel_g(m.options.gravity)),
-            );
-            row(
-                ui,
-                "track speed L / R",
-                pair(
-                    u,
-                    [tr[Side::Left].speed, tr[Side::Right].speed],
-                    Dimension::Speed,
-                    3,
-                ),
-            );
-            row(
-                ui,
-                "power L / R",
-                pair(
-                    u,
-                    [tr[Side::Left].power, tr[Side::Right].power],
-                    Dimension::Power,
-                    1,
-                ),
-            );
-            row(
-                ui,
-                "power total",
-                format!(
-                    "{} of {}",
-                    show(u, s.power_total(), Dimension::Power, 1),
-                    show(u, m.vehicle.sprocket_power, Dimension::Power, 0)
-                ),
-            );
-            let f = if u == System::Si { 2 } else { 0 };
-            row(
-                ui,
-                "tension L / R",
-                pair(
-                    u,
-                    [tr[Side::Left].tension, tr[Side::Right].tension],
-                    Dimension::Force,
-                    f,
-                ),
-            );
-            row(
-                ui,
-                "normal load L / R",
-                pair(
-                    u,
-                    [tr[Side::Left].normal_load, tr[Side::Right].normal_load],
-                    Dimension::Force,
-                    f,
-                ),
-            );
-            let conv = match sim.convergence() {
-                Convergence::Steady {
-                    iterations,
-                    residual,
-                } => format!("converged, {iterations} it., residual {residual:.1e}"),
-                Convergence::NotConverged {
-                    iterations,
-                    residual,
-                } => format!("NOT converged, {iterations} it., residual {residual:.1e}"),
-                Convergence::Transient { steps, rejected } => {
-                    format!("transient, {steps} steps ({rejected} rejected)")
+            if reference.is_some() {
+                ui.label("");
+                ui.strong("now");
+                ui.strong("reference");
+                ui.strong("difference");
+                ui.end_row();
+            }
+            for (i, r) in now.iter().enumerate() {
+                ui.label(r.name);
+                value_label(ui, r.cell.text(), r.flag.as_ref());
+                if let Some(refs) = &reference {
+                    let other = &refs[i];
+                    if r.name == "convergence" || r.name == "time" {
+                        ui.label("");
+                        ui.label("");
+                    } else {
+                        value_label(ui, other.cell.text(), other.flag.as_ref());
+                        match r.cell.minus(&other.cell) {
+                            Some(d) => ui.monospace(d.text()),
+                            None => ui.monospace("-"),
+                        };
+                    }
                 }
-            };
-            row(ui, "convergence", conv);
+                ui.end_row();
+            }
         });
+    ui.label(limit_text(cx))
+        .on_hover_text("searched in the background for the current radius and model (the criteria of the Limits charts); margin = limit - current speed");
+    super::compare_ui::compare_ui(ui, cx);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_difference_is_taken_in_the_unit_shown_and_tidied() {
+        let a = Cell::pair(System::Si, [2.0, 3.0], Dimension::Speed, 3);
+        let b = Cell::pair(System::Si, [1.5, 3.0], Dimension::Speed, 3);
+        assert_eq!(
+            a.minus(&b).map(|c| c.text()),
+            Some("0.500 / 0.000 m/s".to_owned())
+        );
+        assert_eq!(
+            b.minus(&a).map(|c| c.text()),
+            Some("-0.500 / 0.000 m/s".to_owned())
+        );
+        assert!(Cell::Text("straight".into()).minus(&a).is_none());
+    }
 }

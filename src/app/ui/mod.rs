@@ -8,6 +8,7 @@
 
 pub mod banner_ui;
 pub mod charts_ui;
+pub mod compare_ui;
 pub mod controls_ui;
 pub mod explain_ui;
 pub mod file_ui;
@@ -52,6 +53,10 @@ pub struct Panel<'a> {
     pub(crate) commands: &'a mut Vec<Command>,
     /// The app's cached draw list (`Panel::draw_list`).
     pub(crate) draw: &'a mut DrawCache,
+    /// The pinned A/B reference (view state).
+    pub reference: &'a mut Option<super::compare::Reference>,
+    /// Steps that can be undone and redone.
+    pub undo_depth: [usize; 2],
 }
 
 impl<'a> Panel<'a> {

@@ -202,6 +202,15 @@ pub fn hotkeys(ctx: &egui::Context, cx: &mut Panel<'_>) {
     if ctx.egui_wants_keyboard_input() {
         return;
     }
+    // Ctrl+Shift+Z first: Ctrl+Z would match it too (shortcuts match extra Shift).
+    let redo =
+        egui::KeyboardShortcut::new(egui::Modifiers::COMMAND | egui::Modifiers::SHIFT, Key::Z);
+    let undo = egui::KeyboardShortcut::new(egui::Modifiers::COMMAND, Key::Z);
+    if ctx.input_mut(|i| i.consume_shortcut(&redo)) {
+        cx.push(Command::Redo);
+    } else if ctx.input_mut(|i| i.consume_shortcut(&undo)) {
+        cx.push(Command::Undo);
+    }
     let pressed = |k: Key| ctx.input(|i| i.key_pressed(k));
     for (_, key, flag) in toggles(&mut cx.view.show) {
         if pressed(key) {

@@ -40,15 +40,19 @@ pub fn plots_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
         ),
     ];
     let height = (ui.available_height() - 8.0).max(80.0);
+    let now = cx.sim.time();
     ui.columns(series.len(), |cols| {
         for (ui, (name, unit, data)) in cols.iter_mut().zip(series) {
             Plot::new(name)
                 .height(height)
+                .y_axis_min_width(48.0)
                 .x_axis_label("t (s)")
                 .y_axis_label(format!("{name} ({unit})"))
                 .allow_scroll(false)
                 .show(ui, |p| {
                     p.line(Line::new(name, data));
+                    // Where the run is shown (the scrubber's time).
+                    p.vline(egui_plot::VLine::new("now", now).color(egui::Color32::GRAY));
                 });
         }
     });

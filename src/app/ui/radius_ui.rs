@@ -1,17 +1,29 @@
 //! The radius + speed drive controls (the report's steady-state runs): a CG path radius,
 //! a CG speed and a turn direction, shown in the user's units ([`super::widgets`]).
 
-use super::controls_ui::{quantity_slider, turn_radio};
+use super::controls_ui::{Field, quantity_slider, turn_radio, values};
 use crate::app::command::{Command, Control};
 use crate::app::sim::Sim;
 use crate::units::{Dimension, System};
 
 /// Radius offered when switching to these controls from a straight run, m.
 const DEFAULT_RADIUS_M: f64 = 20.0;
-/// Slider range of the radius, m (values may be typed beyond it).
-const RADIUS_RANGE_M: (f64, f64) = (2.0, 200.0);
-/// Slider range of the CG speed, m/s.
-const SPEED_RANGE_MS: (f64, f64) = (0.1, 20.0);
+/// The radius slider (range m; values may be typed beyond it, with a unit: "64 ft").
+const RADIUS: Field = Field {
+    key: "drive.radius",
+    label: "radius",
+    dim: Dimension::Length,
+    range: 2.0..=200.0,
+    log: true,
+};
+/// The CG speed slider (range m/s).
+const SPEED: Field = Field {
+    key: "drive.speed",
+    label: "speed",
+    dim: Dimension::Speed,
+    range: 0.1..=20.0,
+    log: false,
+};
 
 /// The radio button "radius + speed": when clicked while another control is in use, the
 /// radius controls starting at the shown solution's radius and speed.
@@ -44,33 +56,22 @@ pub fn radius_sliders(ui: &mut egui::Ui, sim: &Sim, units: System) -> Vec<Comman
     else {
         return Vec::new();
     };
-    let r = quantity_slider(
-        ui,
-        radius,
-        RADIUS_RANGE_M.0..=RADIUS_RANGE_M.1,
-        "radius",
-        units,
-        Dimension::Length,
-        true,
-    );
-    let v = quantity_slider(
-        ui,
-        speed,
-        SPEED_RANGE_MS.0..=SPEED_RANGE_MS.1,
-        "speed",
-        units,
-        Dimension::Speed,
-        false,
+    let mut out = Vec::new();
+    let [r, v] = values(
+        [
+            quantity_slider(ui, radius, &RADIUS, units),
+            quantity_slider(ui, speed, &SPEED, units),
+        ],
+        &mut out,
     );
     let c = turn_radio(ui, &mut turn);
     ui.weak("the track speeds of this steady turn drive a transient run");
     if r.is_some() || v.is_some() || c {
-        vec![Command::SetControl(Control::Radius {
+        out.push(Command::SetControl(Control::Radius {
             radius: r.unwrap_or(radius),
             speed: v.unwrap_or(speed),
             turn,
-        })]
-    } else {
-        Vec::new()
+        }));
     }
+    out
 }

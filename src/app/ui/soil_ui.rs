@@ -118,7 +118,7 @@ pub fn soil_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
         ui.weak(p.provenance);
     }
     egui::Grid::new("soil constants")
-        .num_columns(2)
+        .num_columns(3)
         .show(ui, |ui| {
             let rows = registry::section(Section::Soil);
             param_rows(ui, rows, &params, cx.sim, system, &mut out);

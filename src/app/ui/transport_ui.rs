@@ -15,7 +15,17 @@ pub fn transport_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     let mut out = Vec::new();
     let tr = sim.transient();
     ui.heading("Time");
-    ui.label(format!("t = {:.2} s", sim.time()));
+    let end = sim
+        .end_time()
+        .map_or_else(|| "no end".to_owned(), |e| format!("ends at {e:.2} s"));
+    let state = if sim.at_end() {
+        " (ended: play restarts)"
+    } else if sim.scrubbed().is_some() {
+        " (scrubbed back)"
+    } else {
+        ""
+    };
+    ui.label(format!("t = {:.2} s, {end}{state}", sim.time()));
     ui.horizontal(|ui| {
         let (label, cmd) = if tr.playing {
             ("pause", Command::Pause)
@@ -28,6 +38,13 @@ pub fn transport_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
             .clicked()
         {
             out.push(cmd);
+        }
+        if ui
+            .add_enabled(!sim.samples().is_empty(), egui::Button::new("step back"))
+            .on_hover_text(format!("show the run {STEP_S} s earlier (kept history)"))
+            .clicked()
+        {
+            out.push(Command::StepBack);
         }
         if ui
             .button("step")
@@ -63,9 +80,39 @@ pub fn transport_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
             }
         }
     });
+    scrubber(ui, sim, &mut out);
     let achieved = tr
         .achieved_rate
         .map_or_else(|| "-".to_owned(), |a| format!("{a:.2}x"));
     ui.label(format!("requested {}x, achieved {achieved}", tr.rate));
     cx.extend(out);
+}
+
+/// Label of the time scrubber.
+pub const SCRUBBER: &str = "run time";
+
+/// The time scrubber over the kept part of the run: dragging it shows the run as it was
+/// then (paused); playing, stepping or changing anything from there discards the later part.
+fn scrubber(ui: &mut egui::Ui, sim: &crate::app::sim::Sim, out: &mut Vec<Command>) {
+    let samples = sim.samples();
+    let (Some(first), Some(last)) = (samples.first(), samples.last()) else {
+        return;
+    };
+    let (t0, t1) = (first.state.time, last.state.time);
+    let mut t = sim.time();
+    let r = ui
+        .add_enabled(
+            t1 > t0,
+            egui::Slider::new(&mut t, t0..=t1.max(t0 + 1e-6))
+                .text(SCRUBBER)
+                .suffix(" s")
+                .fixed_decimals(2),
+        )
+        .on_hover_text(format!(
+            "drag to look back over the run (the last {:.0} min of simulated time are kept); playing or changing a control from an earlier time discards what came after it",
+            crate::app::sim::SCRUB_KEEP_S / 60.0
+        ));
+    if r.changed() {
+        out.push(Command::Seek(t));
+    }
 }

@@ -27,7 +27,7 @@ pub fn vehicle_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     let system = cx.view.units;
     let params = cx.sim.model().parameters();
     let mut out = Vec::new();
-    egui::Grid::new("vehicle").num_columns(2).show(ui, |ui| {
+    egui::Grid::new("vehicle").num_columns(3).show(ui, |ui| {
         for heading in GROUPS {
             ui.strong(heading);
             ui.end_row();
@@ -61,7 +61,7 @@ pub fn options_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     let opts = cx.sim.model().options.clone();
     let mut out = Vec::new();
     egui::Grid::new("solver options")
-        .num_columns(2)
+        .num_columns(3)
         .show(ui, |ui| {
             let rows = OPTION_ROWS.iter().filter_map(|k| registry::param(k));
             param_rows(ui, rows, &params, cx.sim, system, &mut out);

@@ -68,24 +68,36 @@ pub fn significant(v: f64) -> String {
 /// The reason in words: not a number, not finite, a unit of another dimension, an unknown
 /// unit.
 pub fn parse_display(text: &str, p: &Param, system: System) -> Result<f64, String> {
+    parse_typed(text, p.dimension, display_unit(p, system))
+}
+
+/// Reads typed text for a field of dimension `dim` shown in the unit `shown` ("" for a
+/// plain number): a plain number is in `shown`, a number with a unit is converted from any
+/// unit of `dim`. Returns the value in `shown`.
+///
+/// # Errors
+/// The reason in words: not a number, not finite, a unit of another dimension (naming
+/// both), an unknown unit; each with the units accepted.
+pub fn parse_typed(text: &str, dim: Dimension, shown: &str) -> Result<f64, String> {
     let t = text.trim();
-    let accepted = p
-        .dimension
+    let accepted = dim
         .accepted()
         .into_iter()
         .filter(|u| !u.is_empty())
         .collect::<Vec<_>>()
         .join(", ");
-    let shown = match display_unit(p, system) {
+    let shown_words = match shown {
         "" => "a plain number".to_owned(),
         u => format!("a number in {u}"),
     };
     let si = match t.parse::<f64>() {
         Ok(v) if v.is_finite() => return Ok(v),
         Ok(_) => return Err(format!("`{t}` is not a finite number")),
-        Err(_) => parse_quantity(t, p.dimension).map_err(|e| match e {
+        Err(_) => parse_quantity(t, dim).map_err(|e| match e {
             UnitError::Syntax { .. } => {
-                format!("`{t}` is not a number; type {shown}, or a number with a unit ({accepted})")
+                format!(
+                    "`{t}` is not a number; type {shown_words}, or a number with a unit ({accepted})"
+                )
             }
             UnitError::NotFinite { .. } => format!("`{t}` is not a finite number"),
             UnitError::WrongDimension {
@@ -99,14 +111,15 @@ pub fn parse_display(text: &str, p: &Param, system: System) -> Result<f64, Strin
             }
         })?,
     };
-    Ok(si / factor(p, system))
+    Ok(si / dim.factor(shown).unwrap_or(1.0))
 }
 
 /// One grid row (label, drag value) for parameter `p` read from `params`, shown in
 /// `system`. Returns the new SI value when the user changed what is shown, or the reason
 /// a typed text cannot be read (nothing changes then). A field the simulation refused
-/// (`refused`, the reason) is marked: its label in the error colour and the reason in a
-/// row under it.
+/// (`refused`, the reason) is marked in place: its label in the error colour and a warning
+/// sign in the row's third cell (a fixed-size cell, so that nothing moves), the reason on
+/// hover.
 pub fn param_row(
     ui: &mut egui::Ui,
     p: &Param,
@@ -151,16 +164,39 @@ pub fn param_row(
             "{tip}\n\ndrag, or click and type a value (a unit may be given: {})",
             p.dimension.accepted().join(", ")
         ));
+    refusal_cell(ui, refused);
     ui.end_row();
-    if let Some(reason) = refused {
-        ui.label("");
-        ui.colored_label(ui.visuals().error_fg_color, refusal_mark(reason));
-        ui.end_row();
-    }
     if let Some(e) = error.into_inner() {
         return Some(Err(e));
     }
     (response.changed() && significant(shown) != significant(old)).then_some(Ok(shown * f))
+}
+
+/// Width of the cell that marks a refused field, points.
+pub const MARK_WIDTH: f64 = 16.0;
+
+/// The third cell of a parameter row: always the same size (so that a refusal moves no
+/// widget), a warning sign when the field was refused, its reason on hover (and as its
+/// accessible name, [`refusal_mark`]).
+pub fn refusal_cell(ui: &mut egui::Ui, refused: Option<&str>) {
+    #[allow(clippy::cast_possible_truncation)]
+    let size = egui::vec2(MARK_WIDTH as f32, ui.spacing().interact_size.y);
+    let (rect, response) = ui.allocate_exact_size(size, egui::Sense::hover());
+    let Some(reason) = refused else {
+        return;
+    };
+    let color = ui.visuals().error_fg_color;
+    ui.painter().text(
+        rect.center(),
+        egui::Align2::CENTER_CENTER,
+        "!",
+        egui::TextStyle::Body.resolve(ui.style()),
+        color,
+    );
+    let mark = refusal_mark(reason);
+    response
+        .on_hover_text(&mark)
+        .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &mark));
 }
 
 /// The text that marks a refused field in its panel.
