@@ -1,0 +1,372 @@
+//! The sandbox as a teacher uses it (issue 12): typed units in the drive fields, a layout
+//! that messages do not move, the model's flags in place, "straight", undo and redo, the
+//! A/B comparison, fine drag and the arrow keys.
+#![cfg(feature = "gui")]
+
+mod common;
+use common::harness;
+
+use egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use tracksteer::app::{App, Command, Control, Convergence, Mode};
+use tracksteer::model::Turn;
+use tracksteer::units::FT;
+
+/// The value box of the slider labelled `slider`: the spin button on the slider's row,
+/// to its right.
+fn value_box_rect(h: &Harness<'static, App>, slider: &str) -> egui::Rect {
+    let s = h.get_by_role_and_label(Role::Slider, slider).rect();
+    h.query_all_by_role(Role::SpinButton)
+        .map(|n| n.rect())
+        .filter(|r| (r.center().y - s.center().y).abs() < 4.0 && r.left() >= s.right() - 1.0)
+        .min_by(|a, b| a.left().total_cmp(&b.left()))
+        .unwrap_or_else(|| panic!("no value box beside the slider {slider}"))
+}
+
+/// Clicks the value box of `slider`, types `text` and presses Enter.
+fn type_into(h: &mut Harness<'static, App>, slider: &str, text: &str) {
+    let r = value_box_rect(h, slider);
+    // A click on a drag value starts editing its text.
+    h.get_by_role_and_label(Role::Slider, slider).scroll_to_me();
+    h.run();
+    h.drag_at(r.center());
+    h.run();
+    h.drop_at(r.center());
+    h.run();
+    h.event(egui::Event::Key {
+        key: egui::Key::A,
+        physical_key: None,
+        pressed: true,
+        repeat: false,
+        modifiers: egui::Modifiers::COMMAND,
+    });
+    h.run();
+    h.event(egui::Event::Text(text.to_owned()));
+    h.key_press(egui::Key::Enter);
+    h.run();
+}
+
+fn radius_control(h: &Harness<'static, App>) -> (f64, f64) {
+    match h.state().sim.control() {
+        Control::Radius { radius, speed, .. } => (radius, speed),
+        c => panic!("not the radius controls: {c:?}"),
+    }
+}
+
+#[test]
+fn typed_units_in_the_drive_fields_are_read_and_a_wrong_dimension_is_refused_by_name() {
+    let mut h = harness();
+    h.state_mut().push(Command::SetControl(Control::Radius {
+        radius: 20.0,
+        speed: 3.0,
+        turn: Turn::Right,
+    }));
+    h.run();
+    type_into(&mut h, "radius", "64 ft");
+    let (r, _) = radius_control(&h);
+    assert!((r - 64.0 * FT).abs() < 1e-9, "64 ft = 19.507 m, got {r}");
+    type_into(&mut h, "speed", "20 ft/s");
+    let (_, v) = radius_control(&h);
+    assert!((v - 20.0 * FT).abs() < 1e-9, "20 ft/s = 6.096 m/s, got {v}");
+    // A plain number is in the unit shown (m/s in SI).
+    type_into(&mut h, "speed", "5");
+    let (_, v) = radius_control(&h);
+    assert!((v - 5.0).abs() < 1e-12, "{v}");
+    // The wrong dimension: refused naming the field, nothing changes.
+    let before = h.state().sim.control();
+    type_into(&mut h, "speed", "5 kg");
+    assert_eq!(h.state().sim.control(), before);
+    let w = h.state().sim.warnings().to_vec();
+    assert!(
+        w.iter()
+            .any(|w| w.starts_with("refused: drive.speed: speed: `kg` is a unit of mass")),
+        "{w:?}"
+    );
+    let _ = h.get_by_label_contains("refused: drive.speed");
+    // Track speeds and the ground take units, too.
+    h.state_mut().push(Command::SetControl(Control::Tracks {
+        left: 5.0,
+        right: 4.0,
+    }));
+    h.run();
+    type_into(&mut h, "left track", "10 ft/s");
+    assert_eq!(
+        h.state().sim.control(),
+        Control::Tracks {
+            left: 10.0 * FT,
+            right: 4.0
+        }
+    );
+    type_into(&mut h, "slope", "0.1 rad");
+    assert!((h.state().sim.ground().slope - 0.1).abs() < 1e-12);
+    type_into(&mut h, "slope", "3 ft");
+    assert!(
+        h.state()
+            .sim
+            .warnings()
+            .iter()
+            .any(|w| w.starts_with("refused: ground.slope: slope: `ft` is a unit of length")),
+        "{:?}",
+        h.state().sim.warnings()
+    );
+    assert!((h.state().sim.ground().slope - 0.1).abs() < 1e-12);
+}
+
+/// The rectangles of widgets on every part of the window.
+fn rects(h: &Harness<'static, App>) -> Vec<(String, egui::Rect)> {
+    let mut out = Vec::new();
+    for (role, label) in [
+        (Role::Slider, "left track"),
+        (Role::Slider, "right track"),
+        (Role::Slider, "slope"),
+        (Role::SpinButton, "A"),
+        (Role::SpinButton, "M"),
+        (Role::SpinButton, "C_d"),
+        (Role::Button, "reload"),
+        (Role::Button, "dismiss"),
+        (Role::CheckBox, "trail"),
+    ] {
+        out.push((
+            label.to_owned(),
+            h.get_by_role_and_label(role, label).rect(),
+        ));
+    }
+    out
+}
+
+#[test]
+fn messages_and_refusals_move_no_widget() {
+    let mut h = harness();
+    h.run();
+    h.get_by_label("Soil").click();
+    h.run();
+    let before = rects(&h);
+    // A message, a refused soil constant (its row is marked) and a not-converged state.
+    h.state_mut().push(Command::Warn(
+        "a long message that would have pushed every panel down by a row".into(),
+    ));
+    h.state_mut().push(Command::SetParam {
+        key: "soil.m",
+        value: -1.0,
+    });
+    h.run();
+    assert!(h.state().sim.refusal("soil.m").is_some());
+    assert_eq!(rects(&h), before, "a message moved a widget");
+    // The not-converged banner neither: `steady --ratio 3 --speed 15` does not converge.
+    h.state_mut().push(Command::SetControl(Control::Ratio {
+        ratio: 1.25,
+        speed: 5.0,
+        turn: Turn::Right,
+    }));
+    h.run();
+    let ratio = h.get_by_role_and_label(Role::Slider, "speed").rect();
+    let m = h.get_by_role_and_label(Role::SpinButton, "M").rect();
+    h.state_mut().push(Command::SetControl(Control::Ratio {
+        ratio: 3.0,
+        speed: 15.0,
+        turn: Turn::Right,
+    }));
+    h.run();
+    assert!(matches!(
+        h.state().sim.convergence(),
+        Convergence::NotConverged { .. }
+    ));
+    assert_eq!(h.get_by_role_and_label(Role::Slider, "speed").rect(), ratio);
+    assert_eq!(h.get_by_role_and_label(Role::SpinButton, "M").rect(), m);
+    // The best state is said not to be a solution, in the numbers and the status line.
+    let _ = h.get_by_label("Best state: NOT a solution");
+    let _ = h.get_by_label_contains("NOT converged: scaled residual");
+    common::render(&mut h, "a state that is not a solution");
+}
+
+#[test]
+fn the_models_flags_are_shown_in_place_with_the_speed_limit_of_this_radius() {
+    use tracksteer::app::ui::info_ui::flagged;
+    use tracksteer::app::ui::widgets::show;
+    use tracksteer::units::{Dimension, System};
+    let mut h = harness();
+    h.run();
+    let p = h.state().sim.solution().power_total();
+    let total = show(System::Si, p, Dimension::Power, 1);
+    assert!(h.query_by_label(&flagged(&total)).is_none());
+    let _ = h.get_by_label(&total);
+    // Less power available than the turn takes: the state is flagged, the value marked.
+    h.state_mut().push(Command::SetParam {
+        key: "vehicle.sprocket_power",
+        value: 0.5 * p,
+    });
+    h.run();
+    let w = &h.state().sim.solution().warnings;
+    assert!(
+        w.iter().any(|w| w.code() == "power-over-available"),
+        "{w:?}"
+    );
+    let _ = h.get_by_label(&flagged(&total));
+    let _ = h.get_by_label_contains("not an ordinary turn: power PT");
+    // The speed limit on this radius, searched in the background.
+    h.state_mut().push(Command::SetParam {
+        key: "vehicle.sprocket_power",
+        value: 145e3,
+    });
+    h.run();
+    h.state_mut().io.limit.wait();
+    h.run();
+    let sim = &h.state().sim;
+    let r = sim.solution().radius().expect("a turn");
+    let lim = tracksteer::model::limits::speed_limit(
+        sim.model(),
+        r,
+        Turn::Right,
+        &tracksteer::model::limits::LimitOptions::default(),
+    )
+    .expect("a limit");
+    let node = h.get_by_label_contains("speed limit on R = ");
+    let text = format!("{node:?}");
+    assert!(
+        text.contains(&format!("({})", lim.governing.name())),
+        "{text}"
+    );
+    let margin = lim.speed - sim.solution().speed();
+    assert!(margin > 0.0);
+    // Within the rounding of the radius to three digits.
+    let shown: f64 = text
+        .split("margin ")
+        .nth(1)
+        .and_then(|m| m.split(' ').next())
+        .and_then(|m| m.parse().ok())
+        .expect("a margin");
+    assert!((shown - margin).abs() < 0.05, "{text} vs {margin}");
+}
+
+#[test]
+fn a_near_straight_path_reads_straight_and_the_side_slip_is_shown() {
+    let mut h = harness();
+    let dir = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("scenes");
+    h.state_mut()
+        .push(Command::LoadScene(dir.join("teach_slope_traverse.toml")));
+    h.run();
+    let sim = &h.state().sim;
+    let s = sim.solution();
+    let r = s.radius().unwrap_or(f64::INFINITY);
+    assert!(r > 1000.0 * sim.model().vehicle.tread, "{r}");
+    // The radius, pivot offset, p and xi rows read "straight".
+    let n = h.query_all_by_label("straight").count();
+    assert!(n >= 5, "{n}");
+    let slip = format!("{:.2} deg", s.side_slip().to_degrees());
+    let _ = h.get_by_label("side-slip angle");
+    let _ = h.get_by_label(&slip);
+    // A turn shows its radius.
+    h.state_mut().push(Command::SetControl(Control::Tracks {
+        left: 5.0,
+        right: 4.0,
+    }));
+    h.run();
+    assert_eq!(h.query_all_by_label("straight").count(), 0);
+}
+
+#[test]
+fn undo_restores_the_earlier_state_exactly_and_one_drag_is_one_step() {
+    let mut h = harness();
+    h.run();
+    let s0 = h.state().sim.solution().clone();
+    let p0 = h.state().sim.model().parameters();
+    // A drag of the left-track slider over several frames.
+    let r = h.get_by_role_and_label(Role::Slider, "left track").rect();
+    h.drag_at(r.center());
+    h.run();
+    for k in 1..=5 {
+        h.hover_at(r.center() + egui::vec2(4.0 * k as f32, 0.0));
+        h.run();
+    }
+    h.drop_at(r.center() + egui::vec2(20.0, 0.0));
+    h.run();
+    h.run();
+    let dragged = h.state().sim.control();
+    assert_ne!(
+        dragged,
+        Control::Tracks {
+            left: 5.0,
+            right: 4.0
+        }
+    );
+    // A model edit and the tension rule.
+    h.state_mut().push(Command::SetParam {
+        key: "soil.a",
+        value: 60e3,
+    });
+    h.run();
+    h.state_mut()
+        .push(Command::SetTension(tracksteer::model::TensionRule::Off));
+    h.run();
+    assert_eq!(h.state().undo_depth(), [3, 0]);
+    let s3 = h.state().sim.solution().clone();
+    // Ctrl+Z three times: back to the start, the stored solution itself.
+    for _ in 0..3 {
+        h.key_press_modifiers(egui::Modifiers::COMMAND, egui::Key::Z);
+        h.run();
+    }
+    assert_eq!(*h.state().sim.solution(), s0);
+    assert_eq!(h.state().sim.model().parameters(), p0);
+    assert_eq!(h.state().undo_depth(), [0, 3]);
+    // Redo (Ctrl+Shift+Z) twice and the button once: the edits again.
+    h.key_press_modifiers(
+        egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+        egui::Key::Z,
+    );
+    h.run();
+    assert_eq!(h.state().sim.control(), dragged);
+    h.key_press_modifiers(
+        egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+        egui::Key::Z,
+    );
+    h.run();
+    h.get_by_label("redo").click();
+    h.run();
+    assert_eq!(*h.state().sim.solution(), s3);
+    // A refused value leaves no step; a scene load is one.
+    h.state_mut().push(Command::SetParam {
+        key: "soil.a",
+        value: -1.0,
+    });
+    h.run();
+    assert_eq!(h.state().undo_depth(), [3, 0]);
+    h.state_mut().push(Command::SetMode(Mode::Transient));
+    h.run();
+    assert_eq!(h.state().undo_depth(), [4, 0]);
+    h.get_by_label("undo").click();
+    h.run();
+    assert_eq!(h.state().sim.mode(), Mode::Steady);
+    assert_eq!(*h.state().sim.solution(), s3);
+}
+
+#[test]
+fn a_pinned_reference_shows_beside_the_state_with_the_difference() {
+    use tracksteer::app::ui::compare_ui::{CLEAR, PIN};
+    let mut h = harness();
+    h.run();
+    assert!(h.query_by_label("difference").is_none());
+    h.get_by_label(PIN).click();
+    h.run();
+    // Sand against clay in spirit: a weaker soil, the same drive.
+    h.state_mut().push(Command::SetControl(Control::Tracks {
+        left: 6.0,
+        right: 4.0,
+    }));
+    h.run();
+    let _ = h.get_by_label("reference");
+    let _ = h.get_by_label("difference");
+    let now = h.state().sim.solution().tracks.clone();
+    let reference = h.state().reference.as_ref().expect("pinned");
+    let was = reference.solution.tracks.clone();
+    // The difference of the left track speed: 6 - 5 = +1.000 m/s, right 0.
+    assert!((now[0].speed - was[0].speed - 1.0).abs() < 1e-12);
+    let _ = h.get_by_label("1.000 / 0.000 m/s");
+    let _ = h.get_by_label("5.000 / 4.000 m/s");
+    let _ = h.get_by_label("6.000 / 4.000 m/s");
+    common::render(&mut h, "the A/B comparison");
+    h.get_by_label(CLEAR).click();
+    h.run();
+    assert!(h.query_by_label("difference").is_none());
+    assert!(h.state().reference.is_none());
+}
