@@ -108,11 +108,12 @@ fn scrubber(ui: &mut egui::Ui, sim: &crate::app::sim::Sim, out: &mut Vec<Command
                 .suffix(" s")
                 .fixed_decimals(2),
         )
-        .on_hover_text(format!(
-            "drag to look back over the run (the last {:.0} min of simulated time are kept); playing or changing a control from an earlier time discards what came after it",
-            crate::app::sim::SCRUB_KEEP_S / 60.0
-        ));
+        .on_hover_text("drag to look back over the run; playing or changing a control from an earlier time discards what came after it");
     if r.changed() {
         out.push(Command::Seek(t));
     }
+    ui.weak(format!(
+        "the scrubber keeps the last {:.0} min of simulated time",
+        crate::app::sim::SCRUB_KEEP_S / 60.0
+    ));
 }
