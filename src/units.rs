@@ -242,12 +242,21 @@ impl Dimension {
     }
 }
 
+/// The dimension's name with its indefinite article ("a length", "an angle").
+#[must_use]
+pub fn with_article(d: Dimension) -> String {
+    let name = d.name();
+    let an = name.starts_with(['a', 'e', 'i', 'o', 'u']);
+    format!("{} {name}", if an { "an" } else { "a" })
+}
+
 /// A quantity that could not be read.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum UnitError {
     /// No number at the start of the text.
     #[error(
-        "`{text}` is not a number with a unit (e.g. \"105 in\"); accepted units for a {dimension}: {accepted}"
+        "`{text}` is not a number with a unit (e.g. \"105 in\"); accepted units for {}: {accepted}",
+        with_article(*.dimension)
     )]
     Syntax {
         /// The text as given.
@@ -265,7 +274,8 @@ pub enum UnitError {
     },
     /// The unit is a unit of another dimension.
     #[error(
-        "`{unit}` is a unit of {found}, but a {expected} is expected; accepted units: {accepted}"
+        "`{unit}` is a unit of {found}, but {} is expected; accepted units: {accepted}",
+        with_article(*.expected)
     )]
     WrongDimension {
         /// The unit as given.
@@ -278,7 +288,7 @@ pub enum UnitError {
         accepted: String,
     },
     /// The unit is not known at all.
-    #[error("unknown unit `{unit}` for a {expected}; accepted units: {accepted}")]
+    #[error("unknown unit `{unit}` for {}; accepted units: {accepted}", with_article(*.expected))]
     UnknownUnit {
         /// The unit as given.
         unit: String,

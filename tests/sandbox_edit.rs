@@ -253,6 +253,14 @@ fn a_near_straight_path_reads_straight_and_the_side_slip_is_shown() {
     // The radius, pivot offset, p and xi rows read "straight".
     let n = h.query_all_by_label("straight").count();
     assert!(n >= 5, "{n}");
+    // The scene's comment: the slope falls away to the vehicle's left, so the left track
+    // is the lower one and carries more (A54-A55).
+    assert!(
+        s.tracks[0].normal_load > s.tracks[1].normal_load,
+        "{} vs {}",
+        s.tracks[0].normal_load,
+        s.tracks[1].normal_load
+    );
     let slip = format!("{:.2} deg", s.side_slip().to_degrees());
     let _ = h.get_by_label("side-slip angle");
     let _ = h.get_by_label(&slip);
@@ -369,4 +377,98 @@ fn a_pinned_reference_shows_beside_the_state_with_the_difference() {
     h.run();
     assert!(h.query_by_label("difference").is_none());
     assert!(h.state().reference.is_none());
+}
+
+#[test]
+fn arrow_keys_step_the_ratio_and_radius_controls_and_shift_drags_finely() {
+    let mut h = harness();
+    h.state_mut().push(Command::SetControl(Control::Ratio {
+        ratio: 1.25,
+        speed: 5.0,
+        turn: Turn::Right,
+    }));
+    h.run();
+    h.key_press(egui::Key::ArrowRight);
+    h.run();
+    h.key_press(egui::Key::ArrowUp);
+    h.run();
+    let Control::Ratio { ratio, speed, .. } = h.state().sim.control() else {
+        panic!("ratio controls");
+    };
+    assert!((ratio - 1.30).abs() < 1e-12, "{ratio}");
+    assert!((speed - 5.25).abs() < 1e-12, "{speed}");
+    let _ = h.get_by_label_contains("left/right ratio");
+    h.state_mut().push(Command::SetControl(Control::Radius {
+        radius: 20.0,
+        speed: 3.0,
+        turn: Turn::Left,
+    }));
+    h.run();
+    h.key_press(egui::Key::ArrowRight);
+    h.run();
+    let (r, _) = radius_control(&h);
+    assert!(
+        (r - 19.0).abs() < 1e-12,
+        "Right tightens the turn by 5 %: {r}"
+    );
+    // A drag with Shift held moves the speed a tenth as far as one without.
+    let drag = |h: &mut Harness<'static, App>, mods: egui::Modifiers| -> f64 {
+        h.state_mut().push(Command::SetControl(Control::Radius {
+            radius: 20.0,
+            speed: 3.0,
+            turn: Turn::Left,
+        }));
+        h.run();
+        let rect = h.get_by_role_and_label(Role::Slider, "speed").rect();
+        let from = rect.center();
+        // Shift held through the whole drag.
+        h.event(egui::Event::ModifiersChanged(mods));
+        h.event(egui::Event::PointerButton {
+            pos: from,
+            button: egui::PointerButton::Primary,
+            pressed: true,
+            modifiers: mods,
+        });
+        h.run();
+        // The press itself jumps the slider to the pointer: measure from there.
+        let (_, v0) = radius_control(h);
+        h.event(egui::Event::PointerMoved(from + egui::vec2(20.0, 0.0)));
+        h.run();
+        h.event(egui::Event::PointerButton {
+            pos: from + egui::vec2(20.0, 0.0),
+            button: egui::PointerButton::Primary,
+            pressed: false,
+            modifiers: mods,
+        });
+        h.run();
+        h.event(egui::Event::ModifiersChanged(egui::Modifiers::NONE));
+        h.run();
+        let (_, v1) = radius_control(h);
+        v1 - v0
+    };
+    let coarse = drag(&mut h, egui::Modifiers::NONE);
+    let fine = drag(&mut h, egui::Modifiers::SHIFT);
+    assert!(coarse > 0.5, "{coarse}");
+    assert!(
+        fine > 0.0 && fine < 0.2 * coarse,
+        "fine {fine}, coarse {coarse}"
+    );
+}
+
+#[test]
+fn the_explanations_say_what_the_arrows_show() {
+    let mut h = harness();
+    h.run();
+    h.key_press(egui::Key::F2);
+    h.run();
+    let _ = h.get_by_label_contains("velocity of each belt element over the ground");
+    let _ = h.get_by_label_contains("the soil's force on the belt");
+    assert!(
+        h.query_by_label_contains("pivots ahead of its CG")
+            .is_none()
+    );
+    // A unit error reads "for an angle".
+    let e = tracksteer::units::parse_quantity("5 furlongs", tracksteer::units::Dimension::Angle)
+        .expect_err("not an angle");
+    assert!(e.to_string().contains("for an angle"), "{e}");
 }

@@ -78,6 +78,9 @@ pub struct Io {
     pub charts_open: bool,
     /// The charts' data.
     pub charts: ChartCache,
+    /// The (units, simulation generation) the charts' bounds were last fitted for: a unit
+    /// switch or a new scene fits them again.
+    pub charts_bounds: Option<(crate::units::System, u64)>,
     /// The speed limit on the current radius (searched in the background).
     pub limit: super::limit_readout::LimitReadout,
     watch: Option<Watch>,
@@ -148,6 +151,7 @@ impl Default for Io {
             charts_open: false,
             discard_prompt: None,
             charts: ChartCache::default(),
+            charts_bounds: None,
             limit: super::limit_readout::LimitReadout::default(),
             watch: None,
             #[cfg(feature = "record")]
@@ -346,6 +350,10 @@ impl App {
         match c {
             IoCommand::SaveScene(path) => match scene_file::save(&mut self.sim, &path) {
                 Ok(p) => {
+                    // The pinned pick stays: the scene is the same, only its file changed.
+                    if let Some(pin) = &mut self.view.pick.pinned {
+                        pin.scene_path.clone_from(&p);
+                    }
                     self.io.status = Some(format!("saved to {}", p.display()));
                     self.io.changed_on_disk = false;
                     self.io.watch = Some(Watch {

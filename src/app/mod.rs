@@ -13,6 +13,7 @@
 pub mod command;
 pub mod compare;
 pub mod frame_log;
+pub mod ghost;
 pub mod history;
 pub mod io;
 pub mod limit_readout;

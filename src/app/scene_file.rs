@@ -179,30 +179,53 @@ fn drive_of(old: &DriveSpec, control: Control) -> DriveSpec {
     d
 }
 
-/// `rel` (relative to `from`) as a path usable from `to`: unchanged when the folders
-/// agree, else absolute.
+/// `rel` (relative to the folder `from`) as a path usable from the folder `to`: unchanged
+/// when the folders agree or `rel` is absolute, else relative to `to` ("../scenes/x.csv");
+/// absolute only when no relative path exists (another drive).
 fn rebase(rel: &str, from: &Path, to: &Path) -> String {
     let p = Path::new(rel);
     if p.is_absolute() || same_dir(from, to) {
         return rel.to_owned();
     }
-    let abs = from.join(p);
-    std::fs::canonicalize(&abs)
-        .unwrap_or(abs)
-        .display()
-        .to_string()
+    let abs = absolute(&from.join(p));
+    let base = absolute(to);
+    relative(&abs, &base).map_or_else(
+        || abs.display().to_string(),
+        |r| r.to_string_lossy().replace('\\', "/"),
+    )
 }
 
 fn same_dir(a: &Path, b: &Path) -> bool {
-    let norm = |p: &Path| {
-        let p = if p.as_os_str().is_empty() {
-            Path::new(".")
-        } else {
-            p
-        };
-        std::fs::canonicalize(p).unwrap_or_else(|_| p.to_path_buf())
+    absolute(a) == absolute(b)
+}
+
+/// `p` absolute and without `.` or `..` (canonical where it exists).
+fn absolute(p: &Path) -> PathBuf {
+    let p = if p.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        p
     };
-    norm(a) == norm(b)
+    std::fs::canonicalize(p)
+        .unwrap_or_else(|_| std::path::absolute(p).unwrap_or_else(|_| p.to_path_buf()))
+}
+
+/// The path of `target` relative to the folder `base` (both absolute), if they share a root.
+fn relative(target: &Path, base: &Path) -> Option<PathBuf> {
+    let t: Vec<_> = target.components().collect();
+    let b: Vec<_> = base.components().collect();
+    if t.first() != b.first() {
+        return None;
+    }
+    let common = t.iter().zip(&b).take_while(|(x, y)| x == y).count();
+    let mut out = PathBuf::new();
+    for _ in common..b.len() {
+        out.push("..");
+    }
+    for c in &t[common..] {
+        out.push(c);
+    }
+    Some(out)
 }
 
 /// Whether the scene's own transient drive (its histories) still drives the run.
@@ -226,13 +249,7 @@ pub fn spec_of(sim: &Sim, dir: &Path) -> SceneSpec {
         && s.ground == base.ground
         && s.solver == base.solver;
     if scene_drive_active(sim) {
-        let d = &mut s.drive;
-        if let Some(t) = &d.table {
-            d.table = Some(rebase(t, &sim.scene().base_dir, dir));
-        }
-        if let Some(f) = &d.file {
-            d.file = Some(rebase(f, &sim.scene().base_dir, dir));
-        }
+        rebase_drive(&mut s.drive, &sim.scene().base_dir, dir);
     } else if !(model_unchanged
         && sim.control() == sim.scene_control()
         && matches!(
@@ -245,6 +262,16 @@ pub fn spec_of(sim: &Sim, dir: &Path) -> SceneSpec {
         s.drive = drive_of(&base.drive, sim.control());
     }
     s
+}
+
+/// The drive's data-file paths (table, file), relative to `from`, rewritten for `to`.
+fn rebase_drive(d: &mut DriveSpec, from: &Path, to: &Path) {
+    if let Some(t) = &d.table {
+        d.table = Some(rebase(t, from, to));
+    }
+    if let Some(f) = &d.file {
+        d.file = Some(rebase(f, from, to));
+    }
 }
 
 /// The dotted keys whose values differ between two specs (for the file's header and the
@@ -310,26 +337,145 @@ pub enum SaveError {
     },
 }
 
-/// The current setup as scene text for the file `path`, with a provenance header (where
-/// it was saved from and what changed).
+/// The first line of the provenance header a save writes (one header: a later save
+/// replaces it).
+pub const HEADER: &str = "# Saved from the tracksteer sandbox";
+/// The comment a value changed in the sandbox gets.
+pub const CHANGED: &str = "# changed in the sandbox";
+/// What a saved scene's description ends with when something was changed.
+pub const MODIFIED: &str = "(modified)";
+
+/// The current setup as scene text for the file `path`, with one provenance header (where
+/// it was saved from, what changed). Saved over a scene the user wrote, the text is that
+/// file's own with the changed values written in (`toml_edit`): its comments, order and
+/// layout stay, each changed value gets [`CHANGED`], an earlier provenance header is
+/// replaced, and the description gets [`MODIFIED`].
 ///
 /// # Errors
 /// The scene writer's error.
 pub fn text_of(sim: &Sim, path: &Path) -> Result<String, SaveError> {
     let dir = path.parent().unwrap_or(Path::new(""));
-    let spec = spec_of(sim, dir);
-    let changed = changed_keys(&sim.scene().spec, &spec);
+    let mut spec = spec_of(sim, dir);
+    // The scene as loaded, its data paths seen from the new folder: a path that names the
+    // same file is no change.
+    let mut base = sim.scene().spec.clone();
+    rebase_drive(&mut base.drive, &sim.scene().base_dir, dir);
+    let mut changed = changed_keys(&base, &spec);
+    if !changed.is_empty()
+        && let Some(d) = &spec.description
+        && !d.ends_with(MODIFIED)
+    {
+        spec.description = Some(format!("{d} {MODIFIED}"));
+        changed.push("description".to_owned());
+        changed.sort();
+        changed.dedup();
+    }
     let scene = Scene::from_spec(spec, &path.display().to_string(), dir);
     let body = scene.to_toml().map_err(SaveError::Writer)?;
-    let changed = if changed.is_empty() {
+    // Data paths rewritten for the new folder are written in, not marked as changes.
+    let mut keys: Vec<(String, bool)> = changed.iter().map(|k| (k.clone(), true)).collect();
+    for k in ["drive.table", "drive.file"] {
+        if !changed.iter().any(|c| c == k) {
+            keys.push((k.to_owned(), false));
+        }
+    }
+    let body = original_text(sim)
+        .and_then(|o| merge(&o, &body, &keys))
+        .unwrap_or(body);
+    let listed: Vec<&String> = changed.iter().filter(|k| *k != "description").collect();
+    let listed = if listed.is_empty() {
         "nothing".to_owned()
     } else {
-        changed.join(", ")
+        listed
+            .iter()
+            .map(|k| k.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
     };
     Ok(format!(
-        "# Saved from the tracksteer sandbox; based on {} (comments there are not kept).\n# Changed in the sandbox: {changed}.\n{body}",
+        "{HEADER}; based on {}.\n# Changed in the sandbox: {listed}.\n{body}",
         sim.scene_path().display()
     ))
+}
+
+/// The text of the scene file the setup came from (the built-in scene's own text), if
+/// it can be read.
+fn original_text(sim: &Sim) -> Option<String> {
+    std::fs::read_to_string(sim.scene_path()).ok().or_else(|| {
+        (sim.scene_path() == Path::new(super::sim::DEFAULT_SCENE_PATH))
+            .then(|| super::sim::DEFAULT_SCENE.to_owned())
+    })
+}
+
+/// `original` without a provenance header of an earlier save (its first lines).
+fn without_header(original: &str) -> &str {
+    let mut rest = original;
+    while let Some(line) = rest.lines().next() {
+        if line.starts_with(HEADER) || line.starts_with("# Changed in the sandbox:") {
+            rest = rest[line.len()..].trim_start_matches(['\r', '\n']);
+        } else {
+            break;
+        }
+    }
+    rest
+}
+
+/// The user's file `original` with the values of `keys` (dotted keys, and whether each is
+/// a change to mark) taken from `new_body` (the writer's text of the new spec): each value
+/// keeps its line's decoration and comment, a changed one gets [`CHANGED`]; a key the new
+/// text lacks is removed, a new one added. `None` when either text does not parse (the
+/// writer's text is used then).
+fn merge(original: &str, new_body: &str, keys: &[(String, bool)]) -> Option<String> {
+    use toml_edit::{DocumentMut, Item, TableLike};
+    let mut doc: DocumentMut = without_header(original).parse().ok()?;
+    let new: DocumentMut = new_body.parse().ok()?;
+    for (k, mark) in keys {
+        let (section, key) = match k.split_once('.') {
+            Some((s, k)) => (Some(s), k),
+            None => (None, k.as_str()),
+        };
+        let item = match section {
+            Some(s) => new.get(s).and_then(|t| t.get(key)),
+            None => new.get(key),
+        };
+        let table: &mut dyn TableLike = match section {
+            Some(s) => {
+                if doc.get(s).is_none() {
+                    if item.is_none() {
+                        continue;
+                    }
+                    doc[s] = toml_edit::table();
+                }
+                doc.get_mut(s)?.as_table_like_mut()?
+            }
+            None => doc.as_table_mut(),
+        };
+        let Some(item) = item else {
+            table.remove(key);
+            continue;
+        };
+        let mut item: Item = item.clone();
+        if let (Some(old), Some(v)) = (table.get(key).and_then(Item::as_value), item.as_value_mut())
+        {
+            let suffix = old.decor().suffix().and_then(|s| s.as_str()).unwrap_or("");
+            let prefix = old.decor().prefix().and_then(|s| s.as_str()).unwrap_or(" ");
+            let suffix = if suffix.contains(CHANGED) || !mark {
+                suffix.to_owned()
+            } else if suffix.trim().is_empty() {
+                format!("  {CHANGED}")
+            } else {
+                format!("{}  {CHANGED}", suffix.trim_end())
+            };
+            v.decor_mut().set_prefix(prefix.to_owned());
+            v.decor_mut().set_suffix(suffix);
+        } else if let Some(v) = item.as_value_mut()
+            && *mark
+        {
+            v.decor_mut().set_suffix(format!("  {CHANGED}"));
+        }
+        table.insert(key, item);
+    }
+    Some(doc.to_string())
 }
 
 /// Writes the current setup to `path` and makes it the scene the sandbox compares with

@@ -5,7 +5,7 @@
 //! the logic ([`crate::app::limits_chart`]); values in the user's units.
 
 use egui::Color32;
-use egui_plot::{Corner, Legend, Line, MarkerShape, Plot, Points};
+use egui_plot::{Corner, HoverPosition, Legend, Line, MarkerShape, Plot, Points};
 
 use super::Panel;
 use super::widgets::{show, suffix, to_display};
@@ -36,7 +36,41 @@ pub fn charts_window(ctx: &egui::Context, cx: &mut Panel<'_>) {
     cx.io.charts_open = open;
 }
 
-fn charts_ui(ui: &mut egui::Ui, cx: &Panel<'_>) {
+/// Label of the button that resets both charts' bounds.
+pub const RESET: &str = "reset zoom";
+
+/// The hover text of a chart: near a point its name and both values with their units
+/// (`x_name`, `y_name` and their unit suffixes), elsewhere nothing.
+#[must_use]
+pub fn point_label(pos: &HoverPosition<'_>, x: (&str, &str), y: (&str, &str)) -> Option<String> {
+    match pos {
+        HoverPosition::NearDataPoint {
+            plot_name,
+            position,
+            ..
+        } => Some(format!(
+            "{plot_name}\n{} {:.3}{}\n{} {:.3}{}",
+            x.0, position.x, x.1, y.0, position.y, y.1
+        )),
+        HoverPosition::Elsewhere { .. } => None,
+    }
+}
+
+/// The names of the missing points, for the header of their list ("radius 10.4 m, ratio
+/// 2.45"): each reason's text up to its colon.
+#[must_use]
+pub fn missing_names<'a>(reasons: impl Iterator<Item = &'a String>) -> String {
+    reasons
+        .map(|m| m.split(':').next().unwrap_or(m).trim().to_owned())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn charts_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
+    // The bounds follow the data again after "reset zoom", a unit switch or a new scene.
+    let now = (cx.view.units, cx.sim.generation());
+    let mut reset = cx.io.charts_bounds != Some(now);
+    cx.io.charts_bounds = Some(now);
     let mark = ui.visuals().strong_text_color();
     let units = cx.view.units;
     let (len, spd) = (Dimension::Length, Dimension::Speed);
@@ -60,11 +94,24 @@ fn charts_ui(ui: &mut egui::Ui, cx: &Panel<'_>) {
             ui.spinner();
             ui.label("updating for the changed model...");
         }
+        if ui
+            .button(RESET)
+            .on_hover_text("fit both charts to their data again (also: double-click a chart)")
+            .clicked()
+        {
+            reset = true;
+        }
     });
+    let (ru, su) = (suffix(units, len), suffix(units, spd));
     let height = ((ui.available_height() - 60.0) / 2.0).max(150.0);
     ui.strong("speed limit against turn radius");
-    Plot::new("limit_vs_radius")
+    let mut limit_plot = Plot::new("limit_vs_radius")
         .height(height)
+        .label_formatter(|p| point_label(p, ("radius", &ru), ("speed limit", &su)));
+    if reset {
+        limit_plot = limit_plot.reset();
+    }
+    limit_plot
         .legend(Legend::default().position(Corner::RightBottom))
         .x_axis_label(format!("radius{}", suffix(units, len)))
         .y_axis_label(format!("speed limit{}", suffix(units, spd)))
@@ -129,8 +176,13 @@ fn charts_ui(ui: &mut egui::Ui, cx: &Panel<'_>) {
         "turn radius against steering ratio at {}",
         show(units, c.key.speed, spd, 2)
     ));
-    Plot::new("radius_vs_ratio")
+    let mut ratio_plot = Plot::new("radius_vs_ratio")
         .height(height)
+        .label_formatter(|p| point_label(p, ("steering ratio", ""), ("radius", &ru)));
+    if reset {
+        ratio_plot = ratio_plot.reset();
+    }
+    ratio_plot
         .legend(Legend::default())
         .x_axis_label("steering ratio (outer / inner)")
         .y_axis_label(format!("radius{}", suffix(units, len)))
@@ -154,10 +206,13 @@ fn charts_ui(ui: &mut egui::Ui, cx: &Panel<'_>) {
         });
     let missing = c.missing().count();
     if missing > 0 {
-        ui.collapsing(format!("{missing} points missing"), |ui| {
-            for m in c.missing() {
-                ui.label(m);
-            }
-        });
+        ui.collapsing(
+            format!("{missing} points missing: {}", missing_names(c.missing())),
+            |ui| {
+                for m in c.missing() {
+                    ui.label(m);
+                }
+            },
+        );
     }
 }

@@ -17,12 +17,14 @@ pub fn compare_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
             .clicked()
         {
             *cx.reference = Some(Reference::of(cx.sim));
+            *cx.draw = None;
         }
         if ui
             .add_enabled(cx.reference.is_some(), egui::Button::new(CLEAR))
             .clicked()
         {
             *cx.reference = None;
+            *cx.draw = None;
         }
     });
     if let Some(r) = cx.reference.as_ref() {

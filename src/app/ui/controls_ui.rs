@@ -77,11 +77,27 @@ pub(super) fn quantity_slider(
             reason: format!("{}: {e}", field.label),
         }));
     }
+    // Fine drag: with Shift the value follows the pointer's motion at a tenth of the
+    // slider's scale (and does not jump to the pointer when the drag starts).
+    let dragging = r.dragged() || r.drag_started() || r.drag_stopped();
+    if !field.log && dragging && ui.input(|i| i.modifiers.shift) {
+        let span = to_display(system, *field.range.end(), dim)
+            - to_display(system, *field.range.start(), dim);
+        let dx = if r.drag_started() || r.drag_stopped() {
+            0.0
+        } else {
+            f64::from(r.drag_delta().x)
+        };
+        let width = f64::from(r.rect.width().max(1.0));
+        v = old + dx * span / width * FINE_DRAG;
+        #[allow(clippy::float_cmp)]
+        if v == old {
+            return None;
+        }
+        return Some(Edit::Value(from_display(system, v, dim)));
+    }
     if !r.changed() {
         return None;
-    }
-    if r.dragged() && ui.input(|i| i.modifiers.shift) {
-        v = old + (v - old) * FINE_DRAG;
     }
     Some(Edit::Value(from_display(system, v, dim)))
 }
@@ -252,6 +268,7 @@ pub fn controls_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
                 &mut out,
             );
             let c = turn_radio(ui, &mut turn);
+            ui.weak("arrow keys: up/down speed, left/right ratio -/+ 0.05");
             if a.is_some() || b.is_some() || c {
                 out.push(Command::SetControl(Control::Ratio {
                     ratio: a.unwrap_or(ratio),

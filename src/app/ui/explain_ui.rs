@@ -34,14 +34,17 @@ pub const EXPLANATIONS: [(&str, Option<usize>, &str); 8] = [
          rotation, where a belt's velocity over the ground vanishes: level with the hull's \
          ICR, offset sideways from each track's centre line by C_j = w_x,j / |r| (A33, A38) \
          because the belt slips. The magenta arrow is the pivot offset \
-         P = X_I - C_X (A31): a turning hull pivots ahead of its CG, and a pivot at the front \
-         of the contact (X_I >= L/2) is one of the report's stability limits (paragraph 14).",
+         P = X_I - C_X (A31), the distance of the pivot ahead of the CG: usually ahead in a \
+         turn on level ground, but it can lie behind the CG (P < 0, e.g. on a slope \
+         traverse). A pivot at the front of the contact (X_I >= L/2) is one of the report's \
+         stability limits (paragraph 14).",
     ),
     (
         "Slip velocity",
         Some(0),
-        "The blue arrows show how each belt element slides over the soil (the slip \
-         velocity, taken as minus the belt's velocity over the ground). Its longitudinal part \
+        "The blue arrows show the velocity of each belt element over the ground: how the \
+         belt slides over the soil. They point opposite to the report's slip velocity w, \
+         which is minus the belt's velocity over the ground. The longitudinal part of w \
          is the track speed minus the hull's speed at that track, w_x,j = V_j - (v_x - r s_j \
          B/2) (A37); its lateral part w_y = -r (X - X_I) grows with the distance from the ICR \
          and changes sign there (A34, A36); the slip speed is w = sqrt(w_x^2 + w_y^2) (A39).",
@@ -49,8 +52,9 @@ pub const EXPLANATIONS: [(&str, Option<usize>, &str); 8] = [
     (
         "Shear stress",
         Some(1),
-        "The orange arrows are the shear stress the soil puts on the track, along the slip \
-         velocity (A7-A9; the direction is smoothed over w_eps, docs/model.md section 6). Its size \
+        "The orange arrows are the shear stress of the soil on the belt: the soil's force \
+         on the belt, opposite to the belt's motion over the ground (so opposite to the blue \
+         arrows, along the slip velocity w; A7-A9; the direction is smoothed over w_eps, docs/model.md section 6). Its size \
          follows Kondner's hyperbolic law tau = G_e tau_M Delta / (tau_M + G_e |Delta|) \
          (A3, A4): it grows with the shear displacement Delta a belt element has collected \
          since it entered the contact (A40), up to the soil strength \

@@ -85,8 +85,9 @@ impl<'a> Panel<'a> {
         }
     }
 
-    /// The draw list of the current solution and toggles (rebuilt only when they change;
-    /// keyed by the simulation's generation and revision).
+    /// The draw list of the current solution and toggles, with the A/B reference's ghost
+    /// (rebuilt only when they change; keyed by the simulation's generation and revision;
+    /// pinning or clearing the reference drops the cache).
     pub fn draw_list(&mut self) -> Arc<DrawList> {
         let s = self.sim;
         let key = (s.generation(), s.revision());
@@ -96,13 +97,17 @@ impl<'a> Panel<'a> {
         {
             return d.clone();
         }
-        let d = Arc::new(frame(
+        let mut d = frame(
             s.model(),
             s.look(),
             s.solution(),
             s.trail(),
             &self.view.show,
-        ));
+        );
+        if let Some(r) = self.reference.as_ref() {
+            super::ghost::add(&mut d, r);
+        }
+        let d = Arc::new(d);
         *self.draw = Some((key, self.view.show.clone(), d.clone()));
         d
     }

@@ -84,7 +84,7 @@ pub const HOTKEYS: [(Key, Action, &str); 15] = [
     (
         Key::ArrowUp,
         Action::Drive([SPEED_STEP, SPEED_STEP]),
-        "both tracks 0.25 m/s faster (track-speed controls)",
+        "both tracks 0.25 m/s faster (ratio, radius controls: the speed)",
     ),
     (
         Key::ArrowDown,
@@ -94,12 +94,12 @@ pub const HOTKEYS: [(Key, Action, &str); 15] = [
     (
         Key::ArrowLeft,
         Action::Drive([-SPEED_STEP, SPEED_STEP]),
-        "steer left: left track 0.25 m/s slower, right faster",
+        "steer left: left track 0.25 m/s slower, right faster (ratio -0.05, radius +5 %)",
     ),
     (
         Key::ArrowRight,
         Action::Drive([SPEED_STEP, -SPEED_STEP]),
-        "steer right: left track 0.25 m/s faster, right slower",
+        "steer right: left track 0.25 m/s faster, right slower (ratio +0.05, radius -5 %)",
     ),
     (Key::Space, Action::PlayPause, "play or pause (transient)"),
     (
@@ -129,6 +129,41 @@ pub const HOTKEYS: [(Key, Action, &str); 15] = [
         "save the window as a PNG in the working folder",
     ),
 ];
+
+/// Steering-ratio change per Left / Right key press (ratio controls).
+pub const RATIO_STEP: f64 = 0.05;
+/// Radius factor per Left / Right key press (radius controls): Right tightens the turn.
+pub const RADIUS_STEP: f64 = 0.05;
+
+/// The controls `c` after an arrow key that changes the track speeds by `[dl, dr]` (m/s):
+/// track speeds as given; ratio and radius controls take the mean as a change of speed
+/// (Up / Down) and the difference as a step of the ratio (Right: +[`RATIO_STEP`]) or of the
+/// radius (Right: x (1 - [`RADIUS_STEP`]), a tighter turn).
+#[must_use]
+pub fn stepped(c: Control, [dl, dr]: [f64; 2]) -> Control {
+    let dv = 0.5 * (dl + dr);
+    let steer = (dl - dr).signum() * f64::from(u8::from(dl != dr));
+    match c {
+        Control::Tracks { left, right } => Control::Tracks {
+            left: left + dl,
+            right: right + dr,
+        },
+        Control::Ratio { ratio, speed, turn } => Control::Ratio {
+            ratio: (ratio + steer * RATIO_STEP).max(1.0),
+            speed: (speed + dv).max(0.0),
+            turn,
+        },
+        Control::Radius {
+            radius,
+            speed,
+            turn,
+        } => Control::Radius {
+            radius: radius * (1.0 - steer * RADIUS_STEP),
+            speed: (speed + dv).max(0.0),
+            turn,
+        },
+    }
+}
 
 /// Mouse controls of the 3D view: gesture, effect.
 pub const MOUSE: [(&str, &str); 2] = [("drag", "rotate the orbit camera"), ("wheel", "zoom")];
@@ -249,14 +284,7 @@ pub fn hotkeys(ctx: &egui::Context, cx: &mut Panel<'_>) {
                     out.push(Command::SetRate(RATES[k + 1]));
                 }
             }
-            Action::Drive([dl, dr]) => {
-                if let Control::Tracks { left, right } = sim.control() {
-                    out.push(Command::SetControl(Control::Tracks {
-                        left: left + dl,
-                        right: right + dr,
-                    }));
-                }
-            }
+            Action::Drive(d) => out.push(Command::SetControl(stepped(sim.control(), d))),
             Action::Units => {
                 cx.view.units = match cx.view.units {
                     System::Si => System::Us,

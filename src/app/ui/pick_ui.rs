@@ -56,6 +56,10 @@ pub struct PickState {
     pub view_rect: Option<Rect>,
 }
 
+/// The readout's name of the belt's velocity over the ground (the blue slip arrow; minus
+/// the report's slip velocity w).
+pub const BELT_OVER_GROUND: &str = "belt velocity over ground";
+
 /// What the directions of the readout mean.
 pub const DIRECTIONS: &str = "directions: deg from the vehicle's forward axis, counter-clockwise";
 
@@ -90,7 +94,7 @@ pub fn node_lines(
         ("position (fwd +)".into(), show(units, n.x, len, 3)),
         ("normal stress".into(), show(units, n.normal_stress, p, 2)),
         (
-            "shear stress".into(),
+            "shear stress on the belt".into(),
             format!(
                 "{}{}",
                 show(units, n.shear_magnitude(), p, 2),
@@ -99,11 +103,13 @@ pub fn node_lines(
         ),
         ("shear strength".into(), show(units, n.strength, p, 2)),
         (
-            "slip velocity".into(),
+            // What the blue arrow shows: the belt's velocity over the ground, minus the
+            // report's slip velocity w.
+            BELT_OVER_GROUND.into(),
             format!(
                 "{}{}",
                 show(units, slip, Dimension::Speed, 3),
-                direction(n.slip)
+                direction([-n.slip[0], -n.slip[1]])
             ),
         ),
         (
@@ -330,10 +336,11 @@ mod tests {
         assert_eq!(get(&si, "position (fwd +)"), "-0.500 m");
         assert_eq!(get(&si, "normal stress"), "41.40 kPa");
         assert_eq!(get(&si, "shear stress"), "3.00 kPa @ 180 deg");
-        assert_eq!(get(&si, "slip velocity"), "0.200 m/s @ -90 deg");
+        // The belt moves over the ground opposite to the slip velocity w.
+        assert_eq!(get(&si, BELT_OVER_GROUND), "0.200 m/s @ 90 deg");
         assert_eq!(get(&si, "shear displacement"), "- (locked track)");
         let us = node_lines(&sol, Side::Right, 2, &n, System::Us);
         assert!(get(&us, "normal stress").ends_with("psi"), "{us:?}");
-        assert!(get(&us, "slip velocity").contains("ft/s"), "{us:?}");
+        assert!(get(&us, BELT_OVER_GROUND).contains("ft/s"), "{us:?}");
     }
 }

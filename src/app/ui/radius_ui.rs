@@ -65,6 +65,7 @@ pub fn radius_sliders(ui: &mut egui::Ui, sim: &Sim, units: System) -> Vec<Comman
         &mut out,
     );
     let c = turn_radio(ui, &mut turn);
+    ui.weak("arrow keys: up/down speed, left/right radius +/- 5 %");
     ui.weak("the track speeds of this steady turn drive a transient run");
     if r.is_some() || v.is_some() || c {
         out.push(Command::SetControl(Control::Radius {

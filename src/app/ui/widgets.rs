@@ -107,7 +107,10 @@ pub fn parse_typed(text: &str, dim: Dimension, shown: &str) -> Result<f64, Strin
                 ..
             } => format!("`{unit}` is a unit of {found}, not of {expected}; accepted: {accepted}"),
             UnitError::UnknownUnit { unit, expected, .. } => {
-                format!("unknown unit `{unit}` for a {expected}; accepted: {accepted}")
+                format!(
+                    "unknown unit `{unit}` for {}; accepted: {accepted}",
+                    crate::units::with_article(expected)
+                )
             }
         })?,
     };

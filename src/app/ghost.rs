@@ -1,0 +1,32 @@
+//! The A/B reference drawn into the 3D view: a translucent ghost of its hull and belts at
+//! its own pose (on its own ground tilt, since the pose is the model's own world frame) and
+//! its CG trail, in one colour, added to the current frame's draw list. Built from the
+//! public overlay geometry and draw-list primitives; the renderer is not changed.
+
+use super::compare::Reference;
+use crate::overlay::{Look, VehicleOverlay};
+use crate::render::DrawList;
+use crate::render::draw::{box_corners, linear};
+
+/// The ghost's colour (a pale violet, translucent).
+pub const GHOST: [u8; 4] = [190, 150, 255, 90];
+
+/// Adds the ghost of `r` to `d`.
+pub fn add(d: &mut DrawList, r: &Reference) {
+    let look = Look::for_model(&r.model);
+    let v = VehicleOverlay::new(&r.model, &look, &r.solution);
+    let color = linear(GHOST);
+    let first = d.triangles.len();
+    let b = &v.hull;
+    d.hexahedron(&box_corners(b.center, b.half_size, b.rotation), color);
+    for t in &v.tracks {
+        if let Some(b) = &t.belt {
+            d.hexahedron(&box_corners(b.center, b.half_size, b.rotation), color);
+        }
+    }
+    d.make_translucent(first);
+    let line = linear([GHOST[0], GHOST[1], GHOST[2], 255]);
+    for w in r.trail.windows(2) {
+        d.line(w[0], w[1], line);
+    }
+}

@@ -1,0 +1,176 @@
+//! The sandbox's files (issue 12, item 7): asking before unsaved changes are discarded, the
+//! "save as" path cleared on a new scene, relative data paths, the pick kept, and a save
+//! over the user's scene that keeps its comments and layout.
+#![cfg(feature = "gui")]
+
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use egui_kittest::kittest::Queryable;
+use tracksteer::app::io::IoCommand;
+use tracksteer::app::scene_file::{CHANGED, HEADER, MODIFIED};
+use tracksteer::app::ui::file_ui::DISCARD_TITLE;
+use tracksteer::app::{Command, Sim};
+
+fn scene(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("scenes")
+        .join(name)
+}
+
+fn temp_dir(what: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("tracksteer-files-{what}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).expect("temp dir");
+    d
+}
+
+#[test]
+fn loading_a_scene_over_unsaved_changes_asks_first_and_clears_the_save_path() {
+    let mut h = common::harness();
+    h.run();
+    h.state_mut().push(Command::SetParam {
+        key: "soil.a",
+        value: 60e3,
+    });
+    h.run();
+    assert!(!h.state().io.unsaved.is_empty());
+    h.state_mut().io.save_text = "my_scene.toml".into();
+    let before = h.state().sim.scene_path().to_path_buf();
+    let target = scene("teach_sand.toml");
+    h.state_mut().push(Command::LoadScene(target.clone()));
+    h.run();
+    // Asked, not loaded.
+    let _ = h.get_by_label(DISCARD_TITLE);
+    assert_eq!(h.state().sim.scene_path(), before);
+    h.get_by_label("cancel").click();
+    h.run();
+    assert!(h.query_by_label(DISCARD_TITLE).is_none());
+    assert_eq!(h.state().sim.scene_path(), before);
+    assert!((h.state().sim.model().soil.a - 60e3).abs() < 1e-9);
+    // Asked again; discarding loads it and clears the path typed for the old scene.
+    h.state_mut().push(Command::LoadScene(target.clone()));
+    h.run();
+    h.get_by_label("discard and load").click();
+    h.run();
+    assert_eq!(h.state().sim.scene_path(), target);
+    assert!(h.state().io.save_text.is_empty());
+    // Nothing unsaved: no question.
+    h.state_mut().push(Command::LoadDefaultScene);
+    h.run();
+    assert!(h.query_by_label(DISCARD_TITLE).is_none());
+    assert_eq!(
+        h.state().sim.scene_path(),
+        Path::new(tracksteer::app::sim::DEFAULT_SCENE_PATH)
+    );
+}
+
+#[test]
+fn saving_over_the_users_scene_keeps_its_comments_and_marks_what_changed() {
+    let dir = temp_dir("comments");
+    let path = dir.join("mine.toml");
+    let original = tracksteer::app::sim::DEFAULT_SCENE;
+    std::fs::write(&path, original).expect("writes");
+    let mut h = common::harness_with(Sim::load(&path).expect("loads"));
+    h.run();
+    h.state_mut().push(Command::SetParam {
+        key: "vehicle.tread",
+        value: 2.2,
+    });
+    h.run();
+    h.state_mut().io.push(IoCommand::SaveScene(path.clone()));
+    h.run();
+    assert!(
+        h.state().sim.warnings().is_empty(),
+        "{:?}",
+        h.state().sim.warnings()
+    );
+    let text = std::fs::read_to_string(&path).expect("written");
+    // Every comment line of the user's file is still there.
+    for line in original.lines().filter(|l| l.trim_start().starts_with('#')) {
+        assert!(text.contains(line), "lost comment {line:?} in\n{text}");
+    }
+    // The changed value keeps its own comment and is marked.
+    let tread = text
+        .lines()
+        .find(|l| l.starts_with("tread"))
+        .expect("a tread line");
+    let old = original
+        .lines()
+        .find(|l| l.starts_with("tread"))
+        .expect("the scene gives the tread");
+    let comment = &old[old.find('#').expect("commented")..];
+    assert!(tread.contains(comment), "{tread}");
+    assert!(tread.contains(CHANGED), "{tread}");
+    assert!(!tread.contains("85 in"), "{tread}");
+    // Unchanged lines as they were.
+    let weight = original
+        .lines()
+        .find(|l| l.starts_with("weight"))
+        .expect("weight");
+    assert!(text.lines().any(|l| l == weight), "{text}");
+    assert!(text.contains(MODIFIED));
+    assert_eq!(text.matches(HEADER).count(), 1);
+    // A second save: one header, one mark, "(modified)" once.
+    h.state_mut().push(Command::SetParam {
+        key: "vehicle.tread",
+        value: 2.3,
+    });
+    h.run();
+    h.state_mut().io.push(IoCommand::SaveScene(path.clone()));
+    h.run();
+    let text2 = std::fs::read_to_string(&path).expect("written");
+    assert_eq!(text2.matches(HEADER).count(), 1, "{text2}");
+    assert_eq!(text2.matches(MODIFIED).count(), 1, "{text2}");
+    let tread = text2
+        .lines()
+        .find(|l| l.starts_with("tread"))
+        .expect("tread");
+    assert_eq!(tread.matches(CHANGED).count(), 1, "{tread}");
+    let back = Sim::load(&path).expect("loads");
+    assert!((back.model().vehicle.tread - 2.3).abs() < 1e-9);
+}
+
+#[test]
+fn a_saved_transient_scene_keeps_a_relative_table_path_and_the_pick() {
+    use tracksteer::app::ui::pick_ui::{Pinned, Place};
+    let src = scene("test140_fourier.toml");
+    let mut h = common::harness_with(Sim::load(&src).expect("loads"));
+    h.run();
+    h.state_mut().view.pick.pinned = Some(Pinned {
+        scene_path: src.clone(),
+        place: Place::Ground {
+            point: [1.0, 2.0, 0.0],
+        },
+    });
+    let dir = temp_dir("relative").join("sub");
+    std::fs::create_dir_all(&dir).expect("dir");
+    let path = dir.join("t140.toml");
+    h.state_mut().io.push(IoCommand::SaveScene(path.clone()));
+    h.run();
+    assert!(
+        h.state().sim.warnings().is_empty(),
+        "{:?}",
+        h.state().sim.warnings()
+    );
+    let text = std::fs::read_to_string(&path).expect("written");
+    let table = text
+        .lines()
+        .find(|l| l.starts_with("table"))
+        .expect("a table line");
+    let value = table.split('"').nth(1).expect("quoted");
+    assert!(!Path::new(value).is_absolute(), "{table}");
+    assert!(value.ends_with("fourier/test140.csv"), "{table}");
+    assert!(dir.join(value).exists(), "{value} from {}", dir.display());
+    // The same file under another name is no change.
+    let changed = text
+        .lines()
+        .find(|l| l.starts_with("# Changed in the sandbox:"))
+        .expect("header");
+    assert!(!changed.contains("drive.table"), "{changed}");
+    assert!(Sim::load(&path).is_ok());
+    // The pick stays pinned (on the scene under its new name).
+    h.run();
+    let pin = h.state().view.pick.pinned.as_ref().expect("still pinned");
+    assert_eq!(pin.scene_path, path);
+}
