@@ -371,12 +371,18 @@ fn a_pinned_reference_shows_beside_the_state_with_the_difference() {
     assert!((now[0].speed - was[0].speed - 1.0).abs() < 1e-12);
     let _ = h.get_by_label("1.000 / 0.000 m/s");
     let _ = h.get_by_label("5.000 / 4.000 m/s");
-    let _ = h.get_by_label("6.000 / 4.000 m/s");
+    // Now: in the numbers and in the window's "now" column.
+    assert_eq!(h.query_all_by_label("6.000 / 4.000 m/s").count(), 2);
+    let _ = h.get_by_label(tracksteer::app::ui::info_ui::COMPARE_TITLE);
     common::render(&mut h, "the A/B comparison");
     h.get_by_label(CLEAR).click();
     h.run();
     assert!(h.query_by_label("difference").is_none());
     assert!(h.state().reference.is_none());
+    assert!(
+        h.query_by_label(tracksteer::app::ui::info_ui::COMPARE_TITLE)
+            .is_none()
+    );
 }
 
 #[test]

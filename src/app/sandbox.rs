@@ -275,10 +275,14 @@ impl App {
                         .show(ui, |ui| vehicle_ui::options_ui(ui, &mut cx));
                 });
             });
+        // The numbers never take more than a third of the window (with a reference they
+        // need four columns; they scroll sideways then).
+        let max_info = (ui.available_width() / 3.0).max(270.0);
         egui::Panel::right("info")
             .default_size(270.0)
+            .max_size(max_info)
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
+                egui::ScrollArea::both().show(ui, |ui| {
                     info_ui::info_ui(ui, &mut cx);
                     pick_ui::pinned_ui(ui, &mut cx);
                 });
@@ -297,6 +301,7 @@ impl App {
         });
         charts_ui::charts_window(ui.ctx(), &mut cx);
         file_ui::discard_window(ui.ctx(), &mut cx);
+        info_ui::compare_window(ui.ctx(), &mut cx);
         help_ui::help_window(ui.ctx(), &mut cx);
         explain_ui::explain_window(ui.ctx(), &mut cx);
     }
@@ -325,18 +330,29 @@ fn not_a_solution_wash(ui: &egui::Ui, sim: &Sim) {
         egui::Stroke::new(6.0, super::ui::banner_ui::NOT_A_SOLUTION),
         egui::StrokeKind::Inside,
     );
+    let red = super::ui::banner_ui::NOT_A_SOLUTION;
+    let top = rect.center_top();
     p.text(
-        rect.center_top() + egui::vec2(0.0, 40.0),
+        top + egui::vec2(0.0, 36.0),
         egui::Align2::CENTER_CENTER,
         NOT_A_SOLUTION_TEXT,
-        egui::FontId::proportional(22.0),
-        super::ui::banner_ui::NOT_A_SOLUTION,
+        egui::FontId::proportional(26.0),
+        red,
+    );
+    p.text(
+        top + egui::vec2(0.0, 64.0),
+        egui::Align2::CENTER_CENTER,
+        NOT_A_SOLUTION_WHY,
+        egui::FontId::proportional(14.0),
+        red,
     );
 }
 
 /// The words over the view of a state that is not a solution.
-pub const NOT_A_SOLUTION_TEXT: &str =
-    "NOT A SOLUTION: the steady solver did not converge; the best state found is drawn";
+pub const NOT_A_SOLUTION_TEXT: &str = "NOT A SOLUTION";
+/// ... and why, under them.
+pub const NOT_A_SOLUTION_WHY: &str =
+    "the steady solver did not converge: the best state found is drawn";
 
 impl eframe::App for App {
     fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {

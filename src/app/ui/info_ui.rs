@@ -2,12 +2,11 @@
 //! model's validity flag in place (`model::validity`: power over the available, pivot
 //! beyond the contact, lift-off, CG faster than the tracks, off the branch, not
 //! converged), "straight" for a path of radius above [`STRAIGHT_TREADS`] treads, the
-//! background speed limit on the current radius, and beside a pinned reference (A/B) the
-//! reference's value and the difference.
+//! background speed limit on the current radius; and the A/B window: beside a pinned
+//! reference each value, the reference's and the difference.
 
 use super::Panel;
 use super::widgets::show;
-use crate::app::compare::Reference;
 use crate::app::limit_readout::{self, Key};
 use crate::app::sim::Convergence;
 use crate::model::{Model, Side, Solution, Warning};
@@ -346,44 +345,76 @@ pub fn info_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     }
     ui.label(sim.scene_name());
     let now = rows(sim.model(), sim.solution(), u, conv);
-    let reference: Option<Vec<Row>> = cx
-        .reference
-        .as_ref()
-        .map(|r: &Reference| rows(&r.model, &r.solution, u, (String::new(), None)));
-    let columns = if reference.is_some() { 4 } else { 2 };
     egui::Grid::new("info")
-        .num_columns(columns)
+        .num_columns(2)
         .striped(true)
         .show(ui, |ui| {
-            if reference.is_some() {
-                ui.label("");
-                ui.strong("now");
-                ui.strong("reference");
-                ui.strong("difference");
-                ui.end_row();
-            }
-            for (i, r) in now.iter().enumerate() {
+            for r in &now {
                 ui.label(r.name);
                 value_label(ui, r.cell.text(), r.flag.as_ref());
-                if let Some(refs) = &reference {
-                    let other = &refs[i];
-                    if r.name == "convergence" || r.name == "time" {
-                        ui.label("");
-                        ui.label("");
-                    } else {
-                        value_label(ui, other.cell.text(), other.flag.as_ref());
-                        match r.cell.minus(&other.cell) {
-                            Some(d) => ui.monospace(d.text()),
-                            None => ui.monospace("-"),
-                        };
-                    }
-                }
                 ui.end_row();
             }
         });
     ui.label(limit_text(cx))
         .on_hover_text("searched in the background for the current radius and model (the criteria of the Limits charts); margin = limit - current speed");
     super::compare_ui::compare_ui(ui, cx);
+}
+
+/// Title of the A/B window.
+pub const COMPARE_TITLE: &str = "Compare (A/B)";
+
+/// The A/B window while a reference is pinned: each value now, the reference's, and the
+/// difference (now minus reference, in the units shown). A floating window, so that the
+/// panels keep their size.
+pub fn compare_window(ctx: &egui::Context, cx: &mut Panel<'_>) {
+    let Some(r) = cx.reference.as_ref() else {
+        return;
+    };
+    let u = cx.view.units;
+    let sim = cx.sim;
+    let now = rows(
+        sim.model(),
+        sim.solution(),
+        u,
+        convergence(sim.convergence()),
+    );
+    let refs = rows(&r.model, &r.solution, u, (String::new(), None));
+    let label = r.label.clone();
+    let mut open = true;
+    egui::Window::new(COMPARE_TITLE)
+        .open(&mut open)
+        .default_pos([340.0, 110.0])
+        .resizable(false)
+        .show(ctx, |ui| {
+            ui.weak(format!("reference: {label}"));
+            egui::Grid::new("compare")
+                .num_columns(4)
+                .striped(true)
+                .show(ui, |ui| {
+                    ui.label("");
+                    ui.strong("now");
+                    ui.strong("reference");
+                    ui.strong("difference");
+                    ui.end_row();
+                    for (a, b) in now.iter().zip(&refs) {
+                        if a.name == "convergence" || a.name == "time" {
+                            continue;
+                        }
+                        ui.label(a.name);
+                        value_label(ui, a.cell.text(), a.flag.as_ref());
+                        value_label(ui, b.cell.text(), b.flag.as_ref());
+                        match a.cell.minus(&b.cell) {
+                            Some(d) => ui.monospace(d.text()),
+                            None => ui.monospace("-"),
+                        };
+                        ui.end_row();
+                    }
+                });
+        });
+    if !open {
+        *cx.reference = None;
+        *cx.draw = None;
+    }
 }
 
 #[cfg(test)]

@@ -39,15 +39,19 @@ pub fn plots_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
             scaled(&h.radius, to_display(u, 1.0, Dimension::Length)),
         ),
     ];
-    let height = (ui.available_height() - 8.0).max(80.0);
+    // The name above each plot and only the unit on its y axis, so that no label is cut
+    // however low the strip is.
+    let height =
+        (ui.available_height() - 8.0 - ui.text_style_height(&egui::TextStyle::Body)).max(60.0);
     let now = cx.sim.time();
     ui.columns(series.len(), |cols| {
         for (ui, (name, unit, data)) in cols.iter_mut().zip(series) {
+            ui.label(format!("{name} ({unit})"));
             Plot::new(name)
                 .height(height)
-                .y_axis_min_width(48.0)
+                .y_axis_min_width(40.0)
                 .x_axis_label("t (s)")
-                .y_axis_label(format!("{name} ({unit})"))
+                .y_axis_label(unit)
                 .allow_scroll(false)
                 .show(ui, |p| {
                     p.line(Line::new(name, data));
