@@ -210,8 +210,14 @@ fn the_models_flags_are_shown_in_place_with_the_speed_limit_of_this_radius() {
         value: 145e3,
     });
     h.run();
-    h.state_mut().io.limit.wait();
-    h.run();
+    // A search for the earlier model may still run: wait until the current one is done.
+    for _ in 0..10 {
+        h.state_mut().io.limit.wait();
+        h.run();
+        if !h.state().io.limit.pending() {
+            break;
+        }
+    }
     let sim = &h.state().sim;
     let r = sim.solution().radius().expect("a turn");
     let lim = tracksteer::model::limits::speed_limit(

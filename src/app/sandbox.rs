@@ -275,14 +275,10 @@ impl App {
                         .show(ui, |ui| vehicle_ui::options_ui(ui, &mut cx));
                 });
             });
-        // The numbers never take more than a third of the window (with a reference they
-        // need four columns; they scroll sideways then).
-        let max_info = (ui.available_width() / 3.0).max(270.0);
         egui::Panel::right("info")
             .default_size(270.0)
-            .max_size(max_info)
             .show(ui, |ui| {
-                egui::ScrollArea::both().show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
                     info_ui::info_ui(ui, &mut cx);
                     pick_ui::pinned_ui(ui, &mut cx);
                 });
