@@ -484,3 +484,28 @@ fn the_explanations_say_what_the_arrows_show() {
         .expect_err("not an angle");
     assert!(e.to_string().contains("for an angle"), "{e}");
 }
+
+#[test]
+fn the_limits_charts_have_a_reset_button_and_refit_on_a_unit_switch() {
+    use tracksteer::app::ui::charts_ui::RESET;
+    let mut h = harness();
+    h.run_steps(2);
+    h.state_mut().io.charts_open = true;
+    h.run_steps(2);
+    h.state_mut().io.charts.wait();
+    h.run_steps(2);
+    let g = h.state().sim.generation();
+    assert_eq!(
+        h.state().io.charts_bounds,
+        Some((tracksteer::units::System::Si, g))
+    );
+    h.get_by_label(RESET).click();
+    h.run_steps(2);
+    // A unit switch (key U) fits the charts again for the new units.
+    h.key_press(egui::Key::U);
+    h.run_steps(2);
+    assert_eq!(
+        h.state().io.charts_bounds,
+        Some((tracksteer::units::System::Us, g))
+    );
+}

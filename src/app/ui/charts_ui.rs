@@ -216,3 +216,30 @@ fn charts_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
         );
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_hovered_point_gives_its_name_and_values_and_missing_points_are_named() {
+        let near = HoverPosition::NearDataPoint {
+            plot_name: "power",
+            position: egui_plot::PlotPoint::new(25.4, 7.25),
+            index: 3,
+        };
+        assert_eq!(
+            point_label(&near, ("radius", " m"), ("speed limit", " m/s")).as_deref(),
+            Some("power\nradius 25.400 m\nspeed limit 7.250 m/s")
+        );
+        let away = HoverPosition::Elsewhere {
+            position: egui_plot::PlotPoint::new(1.0, 2.0),
+        };
+        assert!(point_label(&away, ("radius", " m"), ("speed limit", " m/s")).is_none());
+        let reasons = [
+            "radius 10.4 m: no steady state at the starting speed".to_owned(),
+            "ratio 2.45: beyond the end of the branch".to_owned(),
+        ];
+        assert_eq!(missing_names(reasons.iter()), "radius 10.4 m, ratio 2.45");
+    }
+}
