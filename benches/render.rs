@@ -35,11 +35,11 @@ fn benches(c: &mut Criterion) {
     let mut g = c.benchmark_group("render");
     g.sample_size(20);
     g.bench_function("frame_build_draw_list", |b| {
-        b.iter(|| render::frame(&m, &look, &sol, &path, &Show::default()))
+        b.iter(|| render::frame(&m, &look, &sol, &path, &Show::default()));
     });
     let list = render::frame(&m, &look, &sol, &path, &Show::default());
     g.bench_function("frame_1280x720_offscreen", |b| {
-        b.iter(|| gpu.render(&list, &cam, 1280, 720).expect("renders"))
+        b.iter(|| gpu.render(&list, &cam, 1280, 720).expect("renders"));
     });
     g.finish();
 }

@@ -13,7 +13,7 @@ use tracksteer::units::FT;
 
 const T: f64 = 60.0;
 
-/// (A_1..A_n, B_1..B_n) of one track of test 140, ft/s and ft.
+/// (`A_1..A_n`, `B_1..B_n`) of one track of test 140, ft/s and ft.
 fn table(outer: bool) -> (Vec<f64>, Vec<f64>) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/fourier/test140.csv");
     let t = read_fourier(&path).expect("test 140 table");
@@ -34,7 +34,7 @@ fn eq1(a: &[f64], b: &[f64], t: f64) -> f64 {
     v
 }
 
-/// The fitted integral: A_1 t + Σ A_i cos + B_i sin (its own constant), ft.
+/// The fitted integral: `A_1` t + Σ `A_i` cos + `B_i` sin (its own constant), ft.
 fn distance(a: &[f64], b: &[f64], t: f64) -> f64 {
     let mut x = a[0] * t;
     for i in 2..=a.len() {
@@ -49,7 +49,7 @@ fn times(rate: f64) -> Vec<f64> {
     (0..=n).map(|k| k as f64 / rate).collect()
 }
 
-/// SplitMix64 + Box–Muller.
+/// `SplitMix64` + Box–Muller.
 struct Gauss(u64);
 impl Gauss {
     fn normal(&mut self) -> f64 {

@@ -9,7 +9,7 @@ use tracksteer::calibrate::CalibrateError;
 use tracksteer::calibrate::soil::{FitOptions, Rate, ShearTest, fit_soil};
 use tracksteer::units::{IN, PSI};
 
-/// SplitMix64 and Box–Muller: a seeded standard normal stream.
+/// `SplitMix64` and Box–Muller: a seeded standard normal stream.
 struct Gauss(u64);
 impl Gauss {
     fn uniform(&mut self) -> f64 {
@@ -18,7 +18,6 @@ impl Gauss {
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
         z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
         z ^= z >> 31;
-        #[allow(clippy::cast_precision_loss)]
         let u = (z >> 11) as f64 / (1u64 << 53) as f64;
         u.max(1e-300)
     }
@@ -91,7 +90,6 @@ fn synth(t: &Truth, p: &Plan) -> Vec<ShearTest> {
                 // Curve to 0.6 in (15 % strain), A3 with the measured G.
                 let curve: Vec<(f64, f64)> = (1..=p.curve_points)
                     .map(|j| {
-                        #[allow(clippy::cast_precision_loss)]
                         let d = 0.6 * j as f64 / p.curve_points as f64;
                         let tau = t.g * tm * d / (tm + t.g * d) + p.noise_psi * rng.normal();
                         (d * IN, tau.max(0.0) * PSI)
@@ -214,7 +212,6 @@ fn the_envelope_uncertainty_is_calibrated() {
         }
     }
     for (k, n) in inside.iter().enumerate() {
-        #[allow(clippy::cast_precision_loss)]
         let frac = *n as f64 / runs as f64;
         // Binomial(200, 0.68) has sd 0.033; nonlinearity widens it a little.
         assert!((0.55..0.82).contains(&frac), "parameter {k}: {frac}");

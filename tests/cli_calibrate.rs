@@ -1,11 +1,12 @@
 //! `fit-soil` and `fourier-fit` end to end: happy paths on the synthetic example data of
 //! `scenes/calibration` (made from Table 2 and the test-140 table, see their headers), JSON
 //! shape, the written `[soil]` / `[drive]` sections read back by the scene loader, plots,
-//! and bad input (exit 2 naming file:line and column).
+//! and bad input (exit 2 naming <file:line> and column).
 
 #[path = "common/cli.rs"]
 mod cli;
 
+use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::process::Output;
 
@@ -170,7 +171,7 @@ fn fit_soil_bad_input_exits_2_with_the_place() {
     bad(&["fit-soil", &p], &["nocol.csv:1", "normal_stress"]);
     let mut one = String::from(head);
     for (k, rate) in ["slow", "slow", "fast", "fast"].iter().enumerate() {
-        one.push_str(&format!("{k},{rate},4.11,{}\n", 3.0 + k as f64 * 0.1));
+        _ = writeln!(one, "{k},{rate},4.11,{}", 3.0 + k as f64 * 0.1);
     }
     let p = write("one.csv", &one);
     bad(
@@ -179,7 +180,7 @@ fn fit_soil_bad_input_exits_2_with_the_place() {
     );
     let mut slow = String::from(head);
     for (k, s) in [0.54, 2.29, 4.11, 7.67].iter().enumerate() {
-        slow.push_str(&format!("{k},slow,{s},{}\n", 1.7 + s * 0.3));
+        _ = writeln!(slow, "{k},slow,{s},{}", 1.7 + s * 0.3);
     }
     let p = write("slow.csv", &slow);
     bad(&["fit-soil", &p], &["slow.csv", "no fast tests"]);
@@ -395,7 +396,6 @@ fn fourier_fit_writes_its_figure_to_a_recording() {
         assert!(fl.len() >= 500, "{side}");
         // The filtered history stays near the measured one on average (within 3 % of the
         // figure's height).
-        #[allow(clippy::cast_precision_loss)]
         let mean = |s: &[[f32; 2]]| s.iter().map(|p| f64::from(p[1])).sum::<f64>() / s.len() as f64;
         assert!((mean(&m) - mean(&fl)).abs() < 3.0, "{side}");
     }

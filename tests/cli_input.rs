@@ -14,7 +14,7 @@ use std::time::{Duration, Instant};
 
 /// Wall time one reproducer may take before it counts as a hang, s (generous: debug
 /// builds on a loaded 2-core machine).
-const HANG: Duration = Duration::from_secs(240);
+const HANG: Duration = Duration::from_mins(4);
 /// Address-space limit of the child, bytes (a run that grows without bound hits it).
 const MEMORY: u64 = 4 << 30;
 
@@ -275,12 +275,12 @@ fn non_finite_results_are_exit_3_naming_the_quantity_never_null() {
             r.code,
             r.stderr
         );
-        if !r.stdout.trim().is_empty() {
+        if r.stdout.trim().is_empty() {
+            assert!(!r.stderr.is_empty(), "{args:?}: silent");
+        } else {
             let v: serde_json::Value = serde_json::from_str(&r.stdout)
                 .unwrap_or_else(|e| panic!("{args:?}: not JSON ({e}): {}", r.stdout));
             assert_no_unexpected_null(&v, "", args);
-        } else {
-            assert!(!r.stderr.is_empty(), "{args:?}: silent");
         }
         if r.code == Some(3) && r.stdout.trim().is_empty() {
             assert!(r.stderr.contains("not finite"), "{args:?}: {}", r.stderr);

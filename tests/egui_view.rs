@@ -62,7 +62,6 @@ fn the_view_inside_egui_matches_the_offscreen_image() {
     harness.run();
     let img = harness.render().expect("egui renders");
     let rect = shown.lock().expect("lock").expect("the view was shown");
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let (x0, y0, w, h) = (
         rect.min.x as u32,
         rect.min.y as u32,

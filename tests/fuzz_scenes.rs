@@ -126,7 +126,6 @@ fn mutate(text: &str, rng: &mut Rng) -> Vec<u8> {
             let mut bytes = joined.into_bytes();
             let at = rng.below(bytes.len());
             for _ in 0..=rng.below(4) {
-                #[allow(clippy::cast_possible_truncation)]
                 bytes.insert(at, rng.next() as u8);
             }
             return bytes;

@@ -241,7 +241,7 @@ fn power_identity_transient() {
 }
 
 /// Check 5: the tension redistribution conserves each track's load and the pitch moment,
-/// seen in the solved stress field (the raw stress integrates to N_j).
+/// seen in the solved stress field (the raw stress integrates to `N_j`).
 #[test]
 fn tension_relief_conserves_load() {
     for rule in [TensionRule::Belt, TensionRule::Paper] {

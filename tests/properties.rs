@@ -338,7 +338,11 @@ fn issue_16_equal_speed_reproducers_run_straight() {
             "{rule}: v_y {}",
             sol.velocity[1]
         );
-        let codes: Vec<&str> = sol.warnings.iter().map(|w| w.code()).collect();
+        let codes: Vec<&str> = sol
+            .warnings
+            .iter()
+            .map(tracksteer::model::Warning::code)
+            .collect();
         let ordinary = (sol.velocity[0] - speed).abs() < 0.05 * speed.abs();
         let too_fast = sol.speed() > 2.0 * speed.abs() + 1.0;
         eprintln!("{rule} at {speed}: v_x {} {codes:?}", sol.velocity[0]);

@@ -196,7 +196,7 @@ fn long_run(file: &Path) -> std::process::Child {
             return child;
         }
         assert!(
-            start.elapsed() < Duration::from_secs(120),
+            start.elapsed() < Duration::from_mins(2),
             "the recording did not grow (size {len} B)"
         );
         assert!(child.try_wait().expect("status").is_none(), "exited early");
@@ -393,7 +393,6 @@ fn a_steady_recording_holds_one_closed_lap_and_the_state() {
     let v: Value = serde_json::from_slice(&st.stdout).expect("json");
     let radius = v["radius"].as_f64().expect("a turn");
     let n = lap.len() - 1;
-    #[allow(clippy::cast_precision_loss)]
     let c = lap[..n].iter().fold([0.0f64; 2], |a, p| {
         [
             a[0] + f64::from(p[0]) / n as f64,
@@ -575,7 +574,6 @@ fn measured_speeds_named_by_the_scene_stand_beside_the_drive() {
     assert_eq!(left.len(), rows.len());
     let t0 = rows[0][0];
     for (k, (t, v)) in left.iter().enumerate().step_by(97) {
-        #[allow(clippy::cast_precision_loss)]
         let t = *t as f64 * 1e-9;
         assert!((t - (rows[k][0] - t0)).abs() < 1e-6, "{t}");
         assert!(

@@ -2,6 +2,11 @@
 //! independent implementation of docs/model.md, as golden values (1e-4 relative; absolute
 //! floors for quantities that are tiny or set by `w_eps`).
 
+#![expect(
+    clippy::unreadable_literal,
+    reason = "golden values kept digit for digit as docs/data/reference_steady.md prints them"
+)]
+
 use tracksteer::model::steady::{self, SteadyDrive};
 use tracksteer::model::{Ground, Model, Options, Soil, TensionRule, Turn};
 use tracksteer::presets;

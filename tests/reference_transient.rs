@@ -1,6 +1,11 @@
 //! The reference step-steer transient of `docs/data/reference_steady.md` (Radau IIA,
 //! rtol 1e-6, by an independent implementation of docs/model.md).
 
+#![expect(
+    clippy::unreadable_literal,
+    reason = "golden values kept digit for digit as docs/data/reference_steady.md prints them"
+)]
+
 use tracksteer::model::drive::{Drive, History, Steps};
 use tracksteer::model::steady::{self, SteadyDrive};
 use tracksteer::model::transient::{self, TransientOptions};

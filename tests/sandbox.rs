@@ -1,4 +1,4 @@
-//! The sandbox driven through egui_kittest with the wgpu renderer (lavapipe in CI): widgets
+//! The sandbox driven through `egui_kittest` with the wgpu renderer (lavapipe in CI): widgets
 //! and the command queue change the simulation only in `App::run_logic`.
 //!
 //! `the_default_layout_matches_its_snapshot` compares the window with
@@ -570,7 +570,6 @@ fn a_played_run_is_the_simulated_run() {
             played.push(sim.solution().clone());
         }
         assert!(sim.warnings().is_empty(), "{name}: {:?}", sim.warnings());
-        #[allow(clippy::cast_precision_loss)]
         let duration = frames as f64 * frame;
         let run = simulate(
             sim.model(),
@@ -741,7 +740,6 @@ fn hovering_the_view_picks_a_node_and_a_click_pins_it() {
     let pos = rect.min + egui::vec2(s[0], s[1]);
     // The mean node spacing (the nodes are graded, densest about the centre of rotation;
     // the pointer's position is rounded to the screen's pixels).
-    #[allow(clippy::cast_precision_loss)]
     let spacing = m.vehicle.contact_length / nodes.len() as f64;
     h.hover_at(pos);
     h.run();

@@ -1,4 +1,4 @@
-//! The sandbox's files under egui_kittest (wgpu on lavapipe): saving the setup as a scene
+//! The sandbox's files under `egui_kittest` (wgpu on lavapipe): saving the setup as a scene
 //! and loading it back, reloading a scene that changed on disk, settings kept between runs,
 //! recording the session to `.rrd`, window screenshots, and the "Limits" charts.
 #![cfg(feature = "gui")]

@@ -426,16 +426,16 @@ fn coefficients(path: &Path) -> Vec<([f64; 5], String)> {
 
 /// Each shipped Fourier table against what docs/data.md quotes: 21 rows, the mean speeds
 /// `A_1` of Tables 5, 10 and 12 (also in docs/data/tests.toml), the column sums, `B_1 = 0`,
-/// and no difference from the table as printed (docs/data/fourier/as_printed) but those its
+/// and no difference from the table as printed (`docs/data/fourier/as_printed`) but those its
 /// last column lists.
 #[test]
 fn fourier_tables_are_the_documented_readings() {
+    const COLUMNS: [&str; 5] = ["i", "outer_A", "outer_B", "inner_A", "inner_B"];
     let doc = std::fs::read_to_string(docs_dir().join("data.md")).expect("docs/data.md");
     let tests: toml::Table = toml::from_str(
         &std::fs::read_to_string(docs_dir().join("data/tests.toml")).expect("tests.toml"),
     )
     .expect("tests.toml parses");
-    const COLUMNS: [&str; 5] = ["i", "outer_A", "outer_B", "inner_A", "inner_B"];
     for n in FOURIER_TESTS {
         let name = format!("test{n:03}");
         let ours = coefficients(&scenes_dir().join(format!("fourier/{name}.csv")));

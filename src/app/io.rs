@@ -265,7 +265,11 @@ pub fn write_png(path: &Path, image: &egui::ColorImage) -> Result<(), ShotError>
     let image = Image {
         width: side(w)?,
         height: side(h)?,
-        rgba: image.pixels.iter().flat_map(|c| c.to_array()).collect(),
+        rgba: image
+            .pixels
+            .iter()
+            .flat_map(egui::Color32::to_array)
+            .collect(),
     };
     image.write_png(path).map_err(err)
 }
@@ -291,19 +295,16 @@ impl App {
         }
         self.poll_scene_file();
         let path = self.sim.scene_path();
-        match &self.io.waker {
-            Some(w) => {
-                if let Ok(mut p) = w.lock()
-                    && *p != *path
-                {
-                    *p = path.to_path_buf();
-                }
+        if let Some(w) = &self.io.waker {
+            if let Ok(mut p) = w.lock()
+                && *p != *path
+            {
+                *p = path.to_path_buf();
             }
-            None => {
-                let w = Arc::new(Mutex::new(path.to_path_buf()));
-                wake_on_change(ctx.clone(), Arc::downgrade(&w));
-                self.io.waker = Some(w);
-            }
+        } else {
+            let w = Arc::new(Mutex::new(path.to_path_buf()));
+            wake_on_change(ctx.clone(), Arc::downgrade(&w));
+            self.io.waker = Some(w);
         }
         // The check costs ~0.1 ms (a spec built and compared); only when its inputs change.
         let key = UnsavedKey::of(&self.sim);
@@ -435,12 +436,12 @@ impl App {
         let about = about(&self.sim);
         match crate::record::live::LiveRecorder::create(&path, self.sim.model(), about) {
             Ok(rec) => {
+                self.io.status = Some(format!("recording to {}", path.display()));
                 self.io.recording = Some(Recording {
                     rec,
-                    path: path.clone(),
+                    path,
                     seen: (self.sim.generation(), self.sim.revision().wrapping_sub(1)),
                 });
-                self.io.status = Some(format!("recording to {}", path.display()));
                 self.log_recording();
             }
             Err(e) => self.sim.warn(format!("not recording: {e}")),
@@ -448,6 +449,10 @@ impl App {
     }
 
     #[cfg(not(feature = "record"))]
+    #[expect(
+        clippy::needless_pass_by_value,
+        reason = "the same signature as the recording build's version"
+    )]
     fn start_recording(&mut self, path: PathBuf) {
         self.sim.warn(format!(
             "not recording to {}: this build has no recorder (feature `record`)",
@@ -471,7 +476,10 @@ impl App {
     }
 
     #[cfg(not(feature = "record"))]
-    #[allow(clippy::unused_self)]
+    #[expect(
+        clippy::unused_self,
+        reason = "the same signature as the recording build's version"
+    )]
     fn stop_recording(&mut self) {}
 
     /// Logs the solution shown when it changed since the last one logged.
@@ -503,7 +511,10 @@ impl App {
     }
 
     #[cfg(not(feature = "record"))]
-    #[allow(clippy::unused_self)]
+    #[expect(
+        clippy::unused_self,
+        reason = "the same signature as the recording build's version"
+    )]
     fn log_recording(&mut self) {}
 }
 

@@ -85,11 +85,9 @@ impl Charts {
 /// The radii of the speed-limit chart, m.
 #[must_use]
 pub fn radii() -> Vec<f64> {
-    #[allow(clippy::cast_precision_loss)]
     let n = (RADII - 1) as f64;
     (0..RADII)
         .map(|i| {
-            #[allow(clippy::cast_precision_loss)]
             let f = i as f64 / n;
             RADIUS_MIN * (RADIUS_MAX / RADIUS_MIN).powf(f)
         })
@@ -223,7 +221,6 @@ impl ChartCache {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

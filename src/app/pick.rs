@@ -115,12 +115,10 @@ pub struct PickShapes {
     node_x: [Vec<f64>; 2],
 }
 
-#[allow(clippy::cast_possible_truncation)]
 fn v3(p: [f64; 3]) -> Vec3 {
     Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32)
 }
 
-#[allow(clippy::cast_possible_truncation)]
 fn quat(q: frame::Quat) -> Quat {
     Quat::from_xyzw(q[0] as f32, q[1] as f32, q[2] as f32, q[3] as f32).normalize()
 }
@@ -181,7 +179,6 @@ impl PickShapes {
     pub fn cast(&self, ray: &WorldRay) -> Option<Hit> {
         let o = sub(ray.origin, self.origin);
         let r = Ray::new(v3(o), v3(ray.dir));
-        #[allow(clippy::cast_possible_truncation)]
         let max = MAX_PICK_DISTANCE_M as f32;
         let at = |t: f32| {
             let t = f64::from(t);
@@ -255,7 +252,6 @@ pub fn track_point(model: &Model, sol: &Solution, track: Side, x: f64) -> [f64; 
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used, clippy::expect_used)]
 mod tests {
     use super::*;
     use crate::model::steady::{self, SteadyDrive};
@@ -321,7 +317,6 @@ mod tests {
                 let n = nodes[i];
                 // The top face of the belt above the node.
                 let p = body.apply([n.x, j.sign() * 0.5 * v.tread, look.track_height * 0.999]);
-                #[allow(clippy::cast_possible_truncation)]
                 let px = cam
                     .project(v3(p), SIZE[0] as u32, SIZE[1] as u32)
                     .expect("in front of the camera");

@@ -20,6 +20,10 @@ pub(crate) type DrawCache = Option<((u64, u64), Show, Arc<DrawList>)>;
 /// What is looked at and how; changed directly by the view's widgets (it is not part of
 /// the simulation).
 #[derive(Clone, Debug, PartialEq)]
+#[expect(
+    clippy::struct_excessive_bools,
+    reason = "independent view toggles (top view, follow, help, ...), one widget each"
+)]
 pub struct ViewState {
     /// Overlay toggles and scales.
     pub show: Show,

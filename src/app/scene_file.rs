@@ -75,7 +75,6 @@ fn param_value(e: &Param, old: Option<&Value>, p: &Parameters) -> Option<Value> 
     let x = (e.get)(p);
     if e.kind == Kind::Integer {
         let default = matches!(e.absent, Absent::Default(d) if d == x);
-        #[allow(clippy::cast_possible_truncation)]
         return (old.is_some() || !default).then_some(Value::Integer(x as i64));
     }
     let q = match e.absent {
@@ -350,7 +349,6 @@ pub fn save(sim: &mut Sim, path: &Path) -> Result<PathBuf, SaveError> {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

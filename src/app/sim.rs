@@ -439,6 +439,10 @@ impl Sim {
     }
 
     /// Applies one command.
+    #[expect(
+        clippy::too_many_lines,
+        reason = "one match arm per command; the arms are the list of what a command does"
+    )]
     pub fn apply(&mut self, cmd: Command) {
         match cmd {
             Command::SetControl(c) => self.set_control(c),

@@ -14,6 +14,7 @@ use super::{CalibrateError, Estimate};
 use crate::model::Real;
 use crate::model::params::Soil;
 use crate::model::soil::{kondner, strength};
+use std::fmt::Write as _;
 
 /// Kondner's hyperbola fitted to one curve.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -124,7 +125,6 @@ pub fn g_at_pressure(slopes: &[(f64, f64)], p: f64) -> Result<Estimate, Calibrat
             "initial slopes must be positive".into(),
         ));
     }
-    #[allow(clippy::cast_precision_loss)]
     let n = slopes.len() as f64;
     let sigma: Vec<f64> = slopes.iter().map(|s| s.0).collect();
     if distinct(&sigma) < 2 {
@@ -250,7 +250,6 @@ pub fn lambda_from_curves(
     let p = at(c_d);
     let sd = c_d_std.unwrap_or(0.0);
     let low = at(c_d - 1.96 * sd);
-    #[allow(clippy::cast_precision_loss)]
     let rms = (p.ssr / rows.len() as f64).sqrt();
     let bounded = |q: &super::profile::Profile| q.lower.is_some() && q.upper.is_some();
     if bounded(&p) && bounded(&low) {
@@ -290,11 +289,12 @@ pub fn lambda_from_curves(
         "A4 on the fast-test curves",
     );
     if bounded(&p) {
-        out.method.push_str(&format!(
+        _ = write!(
+            out.method,
             "; at the fitted C_d alone the curves would give {:.3} s/in, but C_d - 1.96 sd \
              puts them on the rate plateau",
             p.best * 0.0254
-        ));
+        );
     }
     Ok(out)
 }

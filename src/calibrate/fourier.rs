@@ -121,7 +121,6 @@ pub fn fit_distance(
             r.push(1.0);
             r.push(t / period);
             for k in 1..terms {
-                #[allow(clippy::cast_precision_loss)]
                 let (s, c) = (w0 * k as f64 * t).sin_cos();
                 r.push(c);
                 r.push(s);
@@ -148,7 +147,6 @@ pub fn fit_distance(
             (1..terms).map(|k| s[2 * k + 1]).collect(),
         )
     });
-    #[allow(clippy::cast_precision_loss)]
     let m = times.len() as f64;
     Ok(FourierFit {
         series: FourierSeries { mean, a, b, period },
@@ -178,7 +176,6 @@ pub fn filter(
     let period = period.unwrap_or(span);
     let x = integrate(times, speeds);
     let mut fit = fit_distance(times, &x, terms, period)?;
-    #[allow(clippy::cast_precision_loss)]
     let m = times.len() as f64;
     fit.rms_speed = (times
         .iter()
@@ -221,7 +218,6 @@ pub fn filtered_crossings(
     points: usize,
 ) -> Vec<f64> {
     let n = points.max(2);
-    #[allow(clippy::cast_precision_loss)]
     let grid: Vec<(f64, f64, f64)> = (0..n)
         .map(|k| {
             let t = start + (end - start) * k as f64 / (n - 1) as f64;

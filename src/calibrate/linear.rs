@@ -74,7 +74,6 @@ pub fn least_squares(rows: &[Vec<f64>], y: &[f64]) -> Option<LinearFit> {
     }
     let ssr: f64 = b[p..].iter().map(|v| v * v).sum();
     let std = (m > p).then(|| {
-        #[allow(clippy::cast_precision_loss)]
         let s2 = ssr / (m - p) as f64;
         // diag((R^T R)^-1) = row norms squared of R^-1.
         let mut rinv = vec![vec![0.0; p]; p];

@@ -38,7 +38,6 @@ impl<const P: usize> LsqFit<P> {
         if m == 0 {
             0.0
         } else {
-            #[allow(clippy::cast_precision_loss)]
             let m = m as f64;
             (self.ssr / m).sqrt()
         }
@@ -151,7 +150,6 @@ pub fn levenberg_marquardt<const P: usize, R: Residuals<P>>(
     }
     let m = sys.count();
     let dof = m.saturating_sub(P);
-    #[allow(clippy::cast_precision_loss)]
     let s2 = if dof > 0 { ssr / dof as f64 } else { f64::NAN };
     LsqFit {
         params: p,

@@ -35,7 +35,6 @@ pub fn profile(
     floor: f64,
 ) -> Profile {
     let n = n.max(3);
-    #[allow(clippy::cast_precision_loss)]
     let grid: Vec<f64> = (0..n)
         .map(|k| lo * (hi / lo).powf(k as f64 / (n - 1) as f64))
         .collect();
@@ -93,7 +92,6 @@ pub fn profile(
             upper: None,
         };
     }
-    #[allow(clippy::cast_precision_loss)]
     let threshold = smin + (CHI2_95_1 * smin / dof as f64).max(floor);
     let crossing = |j: usize, i: usize| {
         // Log-linear interpolation between grid points j (inside) and i (outside).

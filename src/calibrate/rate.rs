@@ -51,7 +51,6 @@ pub fn cd_by_shift(slow: &Envelope, fast: &[(f64, f64)]) -> Result<Estimate, Cal
             "no fast tests: C_d and Lambda need tests with rate = fast".into(),
         ));
     }
-    #[allow(clippy::cast_precision_loss)]
     let n = fast.len() as f64;
     let d: Vec<f64> = fast.iter().map(|&(s, t)| t - slow.strength(s)).collect();
     let mean = d.iter().sum::<f64>() / n;
@@ -155,7 +154,6 @@ pub fn fit_rate_law(
     let floor = 1e-12 * d.iter().map(|x| x * x).sum::<f64>();
     let p = profile(ssr, LAMBDA_GRID.0, LAMBDA_GRID.1, LAMBDA_POINTS, dof, floor);
     let identified = p.lower.is_some() && p.upper.is_some();
-    #[allow(clippy::cast_precision_loss)]
     let rms = (p.ssr / fast.len() as f64).sqrt();
     let sys = RateLaw {
         v: &v,

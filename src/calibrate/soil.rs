@@ -134,6 +134,10 @@ fn check(tests: &[ShearTest]) -> Result<(), CalibrateError> {
 /// # Errors
 /// No slow or no fast tests; fewer than three normal stresses among the slow tests; no
 /// initial slopes (neither a column nor curves); a bad value; see the step functions.
+#[expect(
+    clippy::too_many_lines,
+    reason = "the fit's steps in the report's order (paragraphs 5-8), each a few lines"
+)]
 pub fn fit_soil(tests: &[ShearTest], opts: &FitOptions) -> Result<SoilFit, CalibrateError> {
     check(tests)?;
     let mut notes = Vec::new();

@@ -1,6 +1,7 @@
 //! Arguments shared by every command: the scene, `--set`, output format, units; and
 //! reading quantities with units from the command line.
 
+use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
@@ -10,6 +11,10 @@ use tracksteer::units::{Dimension, System, parse_quantity};
 
 /// The scene and how to print.
 #[derive(Debug, clap::Args)]
+#[expect(
+    clippy::doc_markdown,
+    reason = "clap prints these doc comments as the --help text, where backticks would show"
+)]
 pub struct Common {
     /// The scene file (TOML; see scenes/).
     pub scene: PathBuf,
@@ -100,9 +105,7 @@ pub fn list_or_range(flag: &str, text: &str, dim: Dimension) -> Result<Vec<f64>>
             if n > 10_000.0 {
                 bail!("{flag} {text}: more than 10000 values");
             }
-            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
             let n = n as usize;
-            #[allow(clippy::cast_precision_loss)]
             Ok((0..=n).map(|k| a + k as f64 * h).collect())
         }
         [_] => quantities(flag, text, dim),
@@ -135,7 +138,6 @@ pub fn output_samples(duration: f64, rate: f64) -> Result<u64> {
             super::output::sig(MAX_SAMPLES)
         );
     }
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     Ok(n as u64)
 }
 
@@ -153,7 +155,7 @@ pub fn shorten(message: &str) -> String {
         if n > LONG_WORD {
             let head: String = word.chars().take(40).collect();
             let tail: String = word.chars().skip(n - 10).collect();
-            out.push_str(&format!("{head}…[{} characters]…{tail}", n - 50));
+            _ = write!(out, "{head}…[{} characters]…{tail}", n - 50);
         } else {
             out.push_str(word);
         }

@@ -22,6 +22,10 @@ use tracksteer::figure::XAxis;
 
 /// Options of `fit-soil`.
 #[derive(Debug, clap::Args)]
+#[expect(
+    clippy::doc_markdown,
+    reason = "clap prints these doc comments as the --help text, where backticks would show"
+)]
 pub struct Args {
     /// Direct-shear tests, one row per test (CSV; see README, "Calibration").
     pub tests: PathBuf,
@@ -80,7 +84,6 @@ fn digits(v: f64, n: i32) -> String {
         return "0".into();
     }
     let mag = v.abs().log10().floor();
-    #[allow(clippy::cast_possible_truncation)]
     let decimals = (f64::from(n - 1) - mag).max(0.0) as usize;
     let s = format!("{v:.decimals$}");
     if s.contains('.') {
@@ -234,6 +237,10 @@ fn toml_string(s: &str) -> String {
 
 /// The figures a user looks at: the failure envelopes with the tests, and the fast tests'
 /// stress-deformation curves with Eq. A4 (when the file has curves).
+#[expect(
+    clippy::too_many_lines,
+    reason = "one block per figure, in the order they are written"
+)]
 fn figures(fit: &SoilFit, tests: &[ShearTest], fast_velocity: f64) -> Vec<Figure> {
     let soil = fit.soil();
     let mut figs = Vec::new();

@@ -20,6 +20,10 @@ use tracksteer::figure::XAxis;
 
 /// Options of `fourier-fit`.
 #[derive(Debug, clap::Args)]
+#[expect(
+    clippy::doc_markdown,
+    reason = "clap prints these doc comments as the --help text, where backticks would show"
+)]
 pub struct Args {
     /// Measured track speeds: CSV `time (s),left (ft/s),right (ft/s)` (a column without a
     /// unit is in s or m/s).
@@ -53,7 +57,6 @@ fn table_rows(outer: &FourierFit, inner: &FourierFit, u: f64) -> Vec<[f64; 5]> {
     let n = outer.series.a.len() + 1;
     (1..=n)
         .map(|i| {
-            #[allow(clippy::cast_precision_loss)]
             let fi = i as f64;
             if i == 1 {
                 [fi, outer.series.mean / u, 0.0, inner.series.mean / u, 0.0]
@@ -85,6 +88,10 @@ fn track_json(f: &FourierFit) -> Value {
     })
 }
 
+#[expect(
+    clippy::too_many_lines,
+    reason = "the command from reading to writing, one output after the other"
+)]
 pub fn run(a: &Args) -> Result<Outcome> {
     let u =
         unit_factor(&a.units, Dimension::Speed).with_context(|| format!("--units {}", a.units))?;
@@ -139,19 +146,18 @@ pub fn run(a: &Args) -> Result<Outcome> {
         None => Vec::new(),
     };
     if let Some(rrd) = &a.rrd {
-        let text: String = rows
-            .iter()
-            .map(|r| {
-                format!(
-                    "| {} | {} | {} | {} | {} |\n",
-                    r[0],
-                    sig(r[1]),
-                    sig(r[2]),
-                    sig(r[3]),
-                    sig(r[4])
-                )
-            })
-            .collect();
+        let mut text = String::new();
+        for r in &rows {
+            _ = writeln!(
+                text,
+                "| {} | {} | {} | {} | {} |",
+                r[0],
+                sig(r[1]),
+                sig(r[2]),
+                sig(r[3]),
+                sig(r[4])
+            );
+        }
         let table = format!(
             "Eq. 1, {} terms, T_t = {} s, outer track {side}; A_1 in {u_name}, A_i and B_i in its length.\n\n| i | outer A | outer B | inner A | inner B |\n|---|---|---|---|---|\n{text}\nCrossings of the two tracks: measured {n_measured}, filtered {}.",
             a.terms,
@@ -316,7 +322,6 @@ fn relative_to(scene: &Path, file: &Path) -> Option<String> {
     Some(parts.join("/"))
 }
 
-#[allow(clippy::too_many_arguments)]
 fn figure(
     t: &[f64],
     left: &[f64],
@@ -328,7 +333,6 @@ fn figure(
 ) -> Figure {
     let n = (t.len() * 4).clamp(500, 20_000);
     let (t0, t1) = (t[0], t[t.len() - 1]);
-    #[allow(clippy::cast_precision_loss)]
     let line = |f: &FourierFit| -> Vec<(f64, f64)> {
         (0..n)
             .map(|k| {

@@ -2,6 +2,7 @@
 
 use anyhow::{Result, bail};
 use serde_json::{Value, json};
+use std::fmt::Write as _;
 use tracksteer::model::limits::{self, Criterion, LimitError, LimitOptions, SpeedLimit};
 use tracksteer::model::steady::SteadyDrive;
 use tracksteer::model::{Model, Side, Turn};
@@ -14,6 +15,10 @@ use super::progress;
 
 /// Options of `limit`.
 #[derive(Debug, clap::Args)]
+#[expect(
+    clippy::doc_markdown,
+    reason = "clap prints these doc comments as the --help text, where backticks would show"
+)]
 pub struct Args {
     #[command(flatten)]
     pub common: Common,
@@ -240,7 +245,11 @@ fn warning_codes(sol: &tracksteer::model::Solution) -> String {
     if sol.warnings.is_empty() {
         String::new()
     } else {
-        let codes: Vec<&str> = sol.warnings.iter().map(|w| w.code()).collect();
+        let codes: Vec<&str> = sol
+            .warnings
+            .iter()
+            .map(tracksteer::model::Warning::code)
+            .collect();
         format!("  [{}]", codes.join(", "))
     }
 }
@@ -272,8 +281,9 @@ fn table(model: &Model, power: f64, rows: &[Row], sys: System) -> String {
                     .filter(|(c, _)| *c != l.governing)
                     .map(|(c, v)| format!("{} at {}", label(*c), show(*v, D::Speed, sys)))
                     .collect();
-                s.push_str(&format!(
-                    "{:>10} {:>8} {:>12} {:<16} {:>10} {:>8} {:>8} {:>10} {:>12} {:>12}  {}{}\n",
+                _ = writeln!(
+                    s,
+                    "{:>10} {:>8} {:>12} {:<16} {:>10} {:>8} {:>8} {:>10} {:>12} {:>12}  {}{}",
                     sol.radius().map_or("-".into(), |r| show(r, D::Length, sys)),
                     sol.steering_ratio().map_or("-".into(), sig),
                     show(l.speed, D::Speed, sys),
@@ -295,20 +305,24 @@ fn table(model: &Model, power: f64, rows: &[Row], sys: System) -> String {
                     } else {
                         "  (NOT CONVERGED)".to_owned()
                     } + &warning_codes(sol),
-                ));
+                );
             }
             Err(e) => {
                 let what = row.radius.map_or_else(
                     || format!("ratio {}", row.ratio.map_or("-".into(), sig)),
                     |r| format!("radius {}", show(r, D::Length, sys)),
                 );
-                s.push_str(&format!("{what}: no limit found: {e}\n"));
+                _ = writeln!(s, "{what}: no limit found: {e}");
             }
         }
     }
     s
 }
 
+#[expect(
+    clippy::too_many_lines,
+    reason = "the command from reading to writing, one output after the other"
+)]
 pub fn run(a: &Args) -> Result<Outcome> {
     let (scene, mut c) = a.common.load()?;
     let opts = options(a)?;

@@ -74,6 +74,10 @@ struct Cli {
 }
 
 #[derive(Debug, Subcommand)]
+#[expect(
+    clippy::doc_markdown,
+    reason = "clap prints these doc comments as the --help text, where backticks would show"
+)]
 enum Command {
     /// The interactive sandbox (a window): the live model, controls, 3D view and plots.
     #[cfg(feature = "gui")]
@@ -172,7 +176,7 @@ fn finish(result: anyhow::Result<Outcome>) -> ExitCode {
         Ok(Outcome::NotConverged) => ExitCode::from(EXIT_NOT_CONVERGED),
         Err(e) => {
             eprintln!("error: {}", args::shorten(&format!("{e:#}")));
-            if e.chain().any(|c| c.is::<Unsolved>()) {
+            if e.chain().any(<dyn std::error::Error>::is::<Unsolved>) {
                 ExitCode::from(EXIT_NOT_CONVERGED)
             } else {
                 ExitCode::from(EXIT_BAD_INPUT)

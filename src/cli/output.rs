@@ -1,6 +1,7 @@
 //! Steady states as JSON (SI), CSV (SI) and readable tables (SI or US units).
 
 use serde_json::{Map, Value, json};
+use std::fmt::Write as _;
 use tracksteer::model::steady::Steady;
 use tracksteer::model::{Model, Side, Solution, TrackSolution, Warning};
 use tracksteer::units::{Dimension, System, tidy_number};
@@ -154,10 +155,11 @@ pub fn warnings_json(warnings: &[Warning]) -> Value {
 
 /// The warnings of a state, one indented line each (empty when none).
 pub fn warnings_text(warnings: &[Warning]) -> String {
-    warnings
-        .iter()
-        .map(|w| format!("  WARNING {}: {w}\n", w.code()))
-        .collect()
+    let mut s = String::new();
+    for w in warnings {
+        _ = writeln!(s, "  WARNING {}: {w}", w.code());
+    }
+    s
 }
 
 /// A steady state as JSON: convergence first, then [`solution_json`].
@@ -268,7 +270,6 @@ pub fn sig(v: f64) -> String {
     if !(-4.0..7.0).contains(&mag) {
         return format!("{v:.3e}");
     }
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let decimals = (3.0 - mag).max(0.0) as usize;
     format!("{v:.decimals$}")
 }
@@ -286,6 +287,10 @@ fn opt_show(x: Option<f64>, dim: Dimension, sys: System) -> String {
 type TrackRow = (&'static str, fn(&TrackSolution) -> f64, Dimension);
 
 /// A readable table of one solution.
+#[expect(
+    clippy::too_many_lines,
+    reason = "one line per row of the table, in the order printed"
+)]
 pub fn solution_table(model: &Model, sol: &Solution, sys: System) -> String {
     use Dimension as D;
     let o = sol.outer();
@@ -295,7 +300,7 @@ pub fn solution_table(model: &Model, sol: &Solution, sys: System) -> String {
     let g = model.options.gravity;
     let mut s = String::new();
     let mut line = |k: &str, v: String| {
-        s.push_str(&format!("  {k:<22} {v}\n"));
+        _ = writeln!(s, "  {k:<22} {v}");
     };
     line("speed", show(sol.speed(), D::Speed, sys));
     line(
@@ -373,10 +378,7 @@ pub fn solution_table(model: &Model, sol: &Solution, sys: System) -> String {
         },
     );
     s.push('\n');
-    s.push_str(&format!(
-        "  {:<22} {:>14} {:>14}\n",
-        "track", "left", "right"
-    ));
+    _ = writeln!(s, "  {:<22} {:>14} {:>14}", "track", "left", "right");
     let rows: [TrackRow; 8] = [
         ("speed", |t| t.speed, D::Speed),
         ("slip (long.)", |t| t.slip_long, D::Speed),
@@ -388,11 +390,12 @@ pub fn solution_table(model: &Model, sol: &Solution, sys: System) -> String {
         ("sprocket power", |t| t.sprocket_power, D::Power),
     ];
     for (name, f, dim) in rows {
-        s.push_str(&format!(
-            "  {name:<22} {:>14} {:>14}\n",
+        _ = writeln!(
+            s,
+            "  {name:<22} {:>14} {:>14}",
             show(f(&sol.tracks[Side::Left]), dim, sys),
             show(f(&sol.tracks[Side::Right]), dim, sys)
-        ));
+        );
     }
     s
 }

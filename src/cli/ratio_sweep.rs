@@ -32,6 +32,10 @@ pub struct Args {
     pub turn: Option<String>,
 }
 
+#[expect(
+    clippy::too_many_lines,
+    reason = "the command from reading to writing, one output after the other"
+)]
 pub fn run(a: &Args) -> Result<Outcome> {
     let (scene, c) = a.common.load()?;
     let ratios = args::list_or_range("--ratios", &a.ratios, Dimension::Dimensionless)?;
@@ -161,8 +165,12 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 };
                 let flag = match st {
                     Some(st) if !st.solution.warnings.is_empty() => {
-                        let codes: Vec<&str> =
-                            st.solution.warnings.iter().map(|w| w.code()).collect();
+                        let codes: Vec<&str> = st
+                            .solution
+                            .warnings
+                            .iter()
+                            .map(tracksteer::model::Warning::code)
+                            .collect();
                         format!("{flag} [{}]", codes.join(", "))
                     }
                     _ => flag,

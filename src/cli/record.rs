@@ -5,6 +5,7 @@
 //! scene, the options, the start of the run), so bad input leaves no file behind. Ctrl-C
 //! closes the file properly (exit 130).
 
+use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
@@ -24,6 +25,10 @@ use super::{args, progress};
 
 /// Options of `record`.
 #[derive(Debug, clap::Args)]
+#[expect(
+    clippy::doc_markdown,
+    reason = "clap prints these doc comments as the --help text, where backticks would show"
+)]
 pub struct Args {
     /// The scene file (TOML; see scenes/).
     pub scene: PathBuf,
@@ -89,7 +94,6 @@ fn file_size(path: &std::path::Path) -> String {
     std::fs::metadata(path).map_or_else(
         |_| "size unknown".into(),
         |m| {
-            #[allow(clippy::cast_precision_loss)]
             let mb = m.len() as f64 / 1e6;
             format!("{mb:.2} MB")
         },
@@ -217,7 +221,6 @@ fn transient(a: &Args, scene: &Scene, c: &Compiled, about: &About) -> Result<Out
             &m.path.display().to_string(),
         )?;
     }
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let n = (duration * rate).ceil() as u64 + 1;
     let pb = progress::bar(n, "recording");
     let result = run::transient(
@@ -246,7 +249,7 @@ fn transient(a: &Args, scene: &Scene, c: &Compiled, about: &About) -> Result<Out
         simulate::summary_table(&summary, done.samples.last(), System::Si)
     );
     if let Some(e) = &done.error {
-        text.push_str(&format!("\n**Stopped early:** {e}\n"));
+        _ = write!(text, "\n**Stopped early:** {e}\n");
     }
     r.summary(&text)?;
     let steps = r.finish()?;
@@ -305,15 +308,16 @@ fn limit_text(model: &Model, limit: &tracksteer::model::limits::SpeedLimit) -> S
     );
     s.push_str("| criterion | tripped at (m/s) |\n|---|---|\n");
     for (cr, v) in &limit.tripped {
-        s.push_str(&format!("| {} | {v:.3} |\n", cr.name()));
+        _ = writeln!(s, "| {} | {v:.3} |", cr.name());
     }
-    s.push_str(&format!(
+    _ = write!(
+        s,
         "\nAt the limit: PT = {:.1} kW of Pav = {:.1} kW available; radius {}; {} steady solves.\n",
         1e-3 * sol.power_total(),
         1e-3 * model.vehicle.sprocket_power,
         sol.radius()
             .map_or_else(|| "- (straight)".into(), |r| format!("{r:.2} m")),
         limit.solves
-    ));
+    );
     s
 }

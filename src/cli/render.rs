@@ -16,6 +16,10 @@ use super::args;
 
 /// Options of `render`.
 #[derive(Debug, clap::Args)]
+#[expect(
+    clippy::doc_markdown,
+    reason = "clap prints these doc comments as the --help text, where backticks would show"
+)]
 pub struct Args {
     /// The scene file (TOML; see scenes/).
     pub scene: PathBuf,

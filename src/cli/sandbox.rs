@@ -8,6 +8,10 @@ use super::Outcome;
 
 /// Options of `sandbox`.
 #[derive(Debug, clap::Args)]
+#[expect(
+    clippy::doc_markdown,
+    reason = "clap prints these doc comments as the --help text, where backticks would show"
+)]
 pub struct Args {
     /// The scene to open (default: the built-in scenes/m113_redwood_7b.toml).
     pub scene: Option<PathBuf>,

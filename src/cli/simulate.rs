@@ -2,6 +2,7 @@
 
 use anyhow::{Context as _, Result, bail};
 use serde_json::{Value, json};
+use std::fmt::Write as _;
 use tracksteer::model::drive::{Drive, History};
 use tracksteer::model::steady::{self, SteadyDrive, SteadyError};
 use tracksteer::model::transient::{self, Summary, TransientError, TransientOptions};
@@ -96,7 +97,7 @@ fn summary_json(s: &Summary) -> Value {
 pub fn summary_table(s: &Summary, last: Option<&Solution>, sys: System) -> String {
     use Dimension as D;
     let mut out = String::new();
-    let mut line = |k: &str, v: String| out.push_str(&format!("  {k:<22} {v}\n"));
+    let mut line = |k: &str, v: String| _ = writeln!(out, "  {k:<22} {v}");
     line("duration", show(s.duration, D::Time, sys));
     line("mean speed", show(s.mean_speed, D::Speed, sys));
     line("distance", show(s.distance, D::Length, sys));
@@ -131,10 +132,11 @@ fn warning_counts(samples: &[Solution]) -> String {
             None => counts.push((w.code(), 1)),
         }
     }
-    counts
-        .iter()
-        .map(|(c, n)| format!("  WARNING {c} in {n} of {} samples\n", samples.len()))
-        .collect()
+    let mut s = String::new();
+    for (c, n) in counts {
+        _ = writeln!(s, "  WARNING {c} in {n} of {} samples", samples.len());
+    }
+    s
 }
 
 pub fn run(a: &Args) -> Result<Outcome> {

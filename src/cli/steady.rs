@@ -14,6 +14,10 @@ use super::output;
 
 /// Options of `steady`.
 #[derive(Debug, clap::Args)]
+#[expect(
+    clippy::doc_markdown,
+    reason = "clap prints these doc comments as the --help text, where backticks would show"
+)]
 pub struct Args {
     #[command(flatten)]
     pub common: Common,

@@ -87,7 +87,6 @@ fn norm<const N: usize>(e: &[f64; N]) -> f64 {
 
 /// Solves the bordered system `[[J, fp], [tz^T, tp]] (dz, dp) = (bf, bg)` by Gaussian
 /// elimination with partial pivoting on the `(N+1)`-square matrix.
-#[allow(clippy::many_single_char_names)]
 fn solve_bordered<const N: usize>(
     jac: &[[f64; N]; N],
     fp: &[f64; N],

@@ -132,7 +132,6 @@ impl FourierSeries {
         let w0 = std::f64::consts::TAU / self.period;
         let mut v = self.mean;
         for (k, (a, b)) in self.a.iter().zip(&self.b).enumerate() {
-            #[allow(clippy::cast_precision_loss)]
             let w = w0 * (k + 1) as f64;
             let (s, c) = (w * t).sin_cos();
             v += w * (b * c - a * s);
@@ -146,7 +145,6 @@ impl FourierSeries {
         let w0 = std::f64::consts::TAU / self.period;
         let mut x = self.mean * t;
         for (k, (a, b)) in self.a.iter().zip(&self.b).enumerate() {
-            #[allow(clippy::cast_precision_loss)]
             let w = w0 * (k + 1) as f64;
             let (s, c) = (w * t).sin_cos();
             x += a * (c - 1.0) + b * s;

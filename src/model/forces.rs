@@ -120,7 +120,10 @@ pub fn evaluate<T: Real>(
 }
 
 /// [`evaluate`] with a choice of quadrature [`Rule`].
-#[allow(clippy::too_many_lines)]
+#[expect(
+    clippy::too_many_lines,
+    reason = "one pass over the nodes of both tracks, summing every resultant; split, each part would walk them again"
+)]
 pub fn evaluate_with<T: Real>(
     model: &Model,
     inp: &Inputs<T>,

@@ -205,6 +205,10 @@ pub fn speed_limit_with(
 ///
 /// # Errors
 /// As [`speed_limit_with`].
+#[expect(
+    clippy::too_many_lines,
+    reason = "the search loop with its criteria checked in one place"
+)]
 pub fn speed_limit_observed(
     model: &Model,
     drive_at: impl Fn(f64) -> SteadyDrive,
@@ -286,7 +290,6 @@ pub fn speed_limit_observed(
         let slope: [f64; 3] =
             std::array::from_fn(|i| ((obs[i] - prev_obs[i]) / (v - v_prev)).abs());
         if slopes.len() >= opts.slip_jump_warmup {
-            #[allow(clippy::cast_precision_loss)]
             let n = slopes.len() as f64;
             for i in 0..3 {
                 if i == 2 && !radius_is_output {
@@ -496,7 +499,8 @@ pub fn ratio_sweep_branch(model: &Model, speed: f64, turn: Turn, ratios: &[f64])
     let drive_at = move |ratio: f64| SteadyDrive::Ratio { ratio, speed, turn };
     let mut order: Vec<usize> = (0..ratios.len()).collect();
     order.sort_by(|&a, &b| ratios[a].total_cmp(&ratios[b]));
-    let mut results: Vec<Option<Result<Steady, SteadyError>>> = vec![None; ratios.len()];
+    // (index into `ratios`, result), in the order visited.
+    let mut results: Vec<(usize, Result<Steady, SteadyError>)> = Vec::with_capacity(ratios.len());
     let scale = ratios
         .windows(2)
         .map(|w| (w[1] - w[0]).abs())
@@ -515,7 +519,7 @@ pub fn ratio_sweep_branch(model: &Model, speed: f64, turn: Turn, ratios: &[f64])
         if let Some((r, st)) = &last
             && *r == ratio
         {
-            results[i] = Some(Ok(st.clone()));
+            results.push((i, Ok(st.clone())));
             continue;
         }
         let res = if let Some(e) = &end {
@@ -547,13 +551,13 @@ pub fn ratio_sweep_branch(model: &Model, speed: f64, turn: Turn, ratios: &[f64])
         if let Ok(st) = &res {
             last = Some((ratio, st.clone()));
         }
-        results[i] = Some(res);
+        results.push((i, res));
     }
+    results.sort_by_key(|(i, _)| *i);
     RatioSweep {
-        points: ratios
-            .iter()
-            .zip(results)
-            .map(|(&r, res)| (r, res.expect("every ratio visited")))
+        points: results
+            .into_iter()
+            .map(|(i, res)| (ratios[i], res))
             .collect(),
         end,
     }

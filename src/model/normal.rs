@@ -38,7 +38,10 @@ pub fn slope_gravity<T: Real>(slope: f64, chi: T) -> (T, T) {
 /// The base (tension-free) normal stress of track `j` (A5, A6), Pa, as a linear function of
 /// `x`; `q0 = W / (D L)`, `side = s_j` (+1 left, -1 right).
 #[inline]
-#[allow(clippy::too_many_arguments)]
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the terms of Eq. A5 as scalars, inlined per quadrature node"
+)]
 pub fn base_stress<T: Real>(
     q0: f64,
     cos_slope: f64,

@@ -23,8 +23,10 @@ pub fn track_power(model: &Model, res: &Resultants<f64>, speed: [f64; 2]) -> [f6
 
 /// Residual of the power identity of docs/model.md section 8, W:
 ///
-/// `Σ T_j V_j - [Σ D ∫ tau·w + f_r Σ N_j sgn(V_j)(v_x - r s_j B/2) - W (g_x v_x + g_y v_y)
-///   + m (v_x dv_x/dt + v_y dv_y/dt) + I_z r dr/dt]`.
+/// ```text
+/// Σ T_j V_j - [Σ D ∫ tau·w + f_r Σ N_j sgn(V_j)(v_x - r s_j B/2) - W (g_x v_x + g_y v_y)
+///   + m (v_x dv_x/dt + v_y dv_y/dt) + I_z r dr/dt]
+/// ```
 ///
 /// It vanishes whenever the three equations of motion hold, whatever the stress model: a
 /// check of the bookkeeping of forces, moments and power.

@@ -6,16 +6,13 @@
 pub fn gauss_legendre(n: usize) -> (Vec<f64>, Vec<f64>) {
     let mut x = vec![0.0; n];
     let mut w = vec![0.0; n];
-    #[allow(clippy::cast_precision_loss)]
     let nf = n as f64;
     for i in 0..n.div_ceil(2) {
-        #[allow(clippy::cast_precision_loss)]
         let mut z = (std::f64::consts::PI * (i as f64 + 0.75) / (nf + 0.5)).cos();
         let mut dp = 1.0;
         for _ in 0..100 {
             let (mut p0, mut p1) = (1.0, z);
             for k in 2..=n {
-                #[allow(clippy::cast_precision_loss)]
                 let kf = k as f64;
                 let p2 = ((2.0 * kf - 1.0) * z * p1 - (kf - 1.0) * p0) / kf;
                 p0 = p1;
@@ -63,7 +60,7 @@ mod tests {
                 let q: f64 = x
                     .iter()
                     .zip(&w)
-                    .map(|(xi, wi)| wi * xi.powi(deg as i32))
+                    .map(|(xi, wi)| wi * xi.powi(i32::try_from(deg).expect("a small degree")))
                     .sum();
                 assert!((q - exact).abs() < 1e-13, "n={n} deg={deg}: {q} vs {exact}");
             }

@@ -31,32 +31,42 @@ pub trait Real:
     fn cst(x: f64) -> Self;
     /// Whether this scalar carries derivatives (a [`Dual`]): evaluations for Jacobians may
     /// then use a coarser quadrature (`forces::Rule::Jacobian`).
+    #[must_use]
     fn carries_derivatives() -> bool {
         false
     }
     /// The value part.
     fn re(self) -> f64;
     /// Square root.
+    #[must_use]
     fn sqrt(self) -> Self;
     /// Exponential.
+    #[must_use]
     fn exp(self) -> Self;
     /// Inverse hyperbolic sine.
+    #[must_use]
     fn asinh(self) -> Self;
     /// Hyperbolic sine.
+    #[must_use]
     fn sinh(self) -> Self;
     /// Sine.
+    #[must_use]
     fn sin(self) -> Self;
     /// Cosine.
+    #[must_use]
     fn cos(self) -> Self;
     /// Absolute value (derivative `sgn(x)`, zero at zero).
+    #[must_use]
     fn abs(self) -> Self {
         if self.re() < 0.0 { -self } else { self }
     }
     /// The larger of `self` and a constant.
+    #[must_use]
     fn max_c(self, c: f64) -> Self {
         if self.re() < c { Self::cst(c) } else { self }
     }
     /// `asinh(x) / x`, exact at `x = 0` (value 1).
+    #[must_use]
     fn asinhc(self) -> Self {
         let x = self.re();
         if x.abs() < 1e-4 {

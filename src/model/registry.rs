@@ -513,14 +513,12 @@ const fn length(
     }
 }
 
-#[allow(clippy::cast_precision_loss)]
 fn nodes_get(p: &Parameters) -> f64 {
     p.options.nodes_per_panel as f64
 }
 
 /// Rounds to the nearest count (negative values to 0); validation refuses a value that is
 /// not a whole number in range before it is set.
-#[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
 fn nodes_set(p: &mut Parameters, x: f64) {
     p.options.nodes_per_panel = x.round().max(0.0) as usize;
 }
@@ -1052,7 +1050,6 @@ pub fn validate(p: &Parameters) -> Result<(), ParamError> {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

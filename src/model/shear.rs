@@ -37,7 +37,10 @@ pub fn mean_slip_speed<T: Real>(a2: T, y1: T, w1: T, y2: T, w2: T) -> T {
 /// The element enters at the front (`X = L/2`) when `V_j >= 0` and at the rear when
 /// `V_j < 0`. `entry_y`, `entry_w` are `w_y` and `w` at the entry point.
 #[inline]
-#[allow(clippy::too_many_arguments)]
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the terms of the displacement-rate equation as scalars, inlined per quadrature node"
+)]
 pub fn displacement_rate<T: Real>(
     speed: T,
     delta_i: f64,

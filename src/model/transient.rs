@@ -117,6 +117,9 @@ const B_HAT: [f64; 3] = [(1.0 - W) / 3.0, (3.0 * W + 1.0) / 3.0, D / 3.0];
 const C2: f64 = GAMMA;
 
 type Vec6 = [f64; 6];
+/// One attempted step: the new state, its derivative, the belt tensions, the error norm and
+/// the last stage's Jacobian.
+type StepTry = (Vec6, Vec6, [f64; 2], f64, [[f64; 5]; 5]);
 
 /// Position rates from velocities and yaw angle.
 fn position_rates(v_x: f64, v_y: f64, psi: f64, r: f64) -> [f64; 3] {
@@ -194,7 +197,10 @@ impl newton::System<5> for Stage<'_> {
 /// Solves the equations of motion for `(k, T)` at the stage state
 /// `v = v0 + hd k`, `psi = psi0 + hd (r0 + hd k_r)` (with `hd = 0` this is a plain
 /// consistent solve at `(v0, psi0)`).
-#[allow(clippy::too_many_arguments)]
+#[expect(
+    clippy::too_many_arguments,
+    reason = "the stage equation's own inputs; a struct would only be unpacked again"
+)]
 fn solve_stage(
     model: &Model,
     speed: [f64; 2],
@@ -458,8 +464,7 @@ impl<'a> Integrator<'a> {
 
     /// Attempts one step of size `h`; returns the new state, derivative, tension and error
     /// norm, or `None` when a stage's Newton iteration failed.
-    #[allow(clippy::type_complexity)]
-    fn try_step(&self, h: f64) -> Option<(Vec6, Vec6, [f64; 2], f64, [[f64; 5]; 5])> {
+    fn try_step(&self, h: f64) -> Option<StepTry> {
         let (t, y, k1) = (self.t, self.y, self.f);
         let hd = h * D;
         // Stage 2 at t + gamma h, predicted from the derivative's change over the last step,
@@ -559,11 +564,9 @@ impl<'a> Integrator<'a> {
     /// keeps its last good state.
     pub fn advance_to(&mut self, t_end: f64) -> Result<(), TransientError> {
         let mut budget = self.opts.max_steps;
-        #[allow(clippy::cast_precision_loss)]
         let run_budget = self.opts.budget_steps as f64
             + self.opts.budget_steps_per_second * (t_end - self.t_start).max(0.0);
         while self.t < t_end - 1e-12 {
-            #[allow(clippy::cast_precision_loss)]
             let spent = (self.steps + self.rejected) as f64;
             if budget == 0 || spent >= run_budget {
                 return Err(TransientError::TooManySteps {
@@ -726,10 +729,8 @@ pub fn simulate_with(
     let mut it = Integrator::new(model, drive, initial, opts.clone())?;
     let t0 = initial.time;
     sink(&it.solution());
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let n = (duration / interval - 1e-9).ceil().max(0.0) as usize;
     for k in 1..=n {
-        #[allow(clippy::cast_precision_loss)]
         let t = (t0 + k as f64 * interval).min(t0 + duration);
         it.advance_to(t)?;
         sink(&it.solution());
@@ -840,7 +841,6 @@ pub fn fit_circle(points: &[[f64; 2]]) -> Option<f64> {
     if points.len() < 3 {
         return None;
     }
-    #[allow(clippy::cast_precision_loss)]
     let n = points.len() as f64;
     let (mx, my) = points
         .iter()
@@ -866,7 +866,6 @@ pub fn fit_circle(points: &[[f64; 2]]) -> Option<f64> {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used, clippy::expect_used)]
 mod tests {
     use super::*;
     use crate::model::drive::{History, Steps};

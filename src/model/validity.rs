@@ -39,7 +39,7 @@ pub enum Warning {
         /// Power available at the sprockets, W.
         available: f64,
     },
-    /// The hull ICR lies outside the contact, `|X_I| > L/2` (X_I from the contact centre).
+    /// The hull ICR lies outside the contact, `|X_I| > L/2` (`X_I` from the contact centre).
     PivotBeyondContact {
         /// `X_I`, m.
         icr_x: f64,

@@ -24,15 +24,12 @@ pub fn viridis(value: f64, max: f64) -> Rgba {
         0.0
     };
     let x = t * 4.0;
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let i = (x.floor() as usize).min(3);
-    #[allow(clippy::cast_precision_loss)]
     let f = x - i as f64;
     let c = |k: usize| {
         let v = VIRIDIS[i][k] + f * (VIRIDIS[i + 1][k] - VIRIDIS[i][k]);
-        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
-        let b = v.round().clamp(0.0, 255.0) as u8;
-        b
+
+        v.round().clamp(0.0, 255.0) as u8
     };
     [c(0), c(1), c(2), 255]
 }

@@ -327,10 +327,8 @@ impl GroundOverlay {
         };
         let mut grid = Vec::new();
         let step = look.grid_spacing;
-        #[allow(clippy::cast_possible_truncation)]
         let n = (h / step).floor() as i64;
         for k in -n..=n {
-            #[allow(clippy::cast_precision_loss)]
             let c = k as f64 * step;
             grid.push([[c, -h, 0.005], [c, h, 0.005]].map(|p| frame::rotate(tilt, p)));
             grid.push([[-h, c, 0.005], [h, c, 0.005]].map(|p| frame::rotate(tilt, p)));

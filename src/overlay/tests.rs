@@ -227,7 +227,6 @@ fn ground_grid_spans_the_plane_and_up_slope_rises() {
     let m = model(sloped());
     let look = Look::for_model(&m);
     let g = GroundOverlay::new(&m, &look);
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let per_axis = (2.0 * look.ground_half_extent / look.grid_spacing).floor() as usize + 1;
     assert_eq!(g.grid.len(), 2 * per_axis);
     let up = g.up_slope.expect("sloped ground");

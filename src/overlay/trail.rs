@@ -15,7 +15,6 @@ pub fn steady_trail(model: &Model, sol: &Solution, seconds: f64, n: usize) -> Ve
     let n = n.max(2);
     (0..n)
         .map(|k| {
-            #[allow(clippy::cast_precision_loss)]
             let t = -seconds * (1.0 - k as f64 / (n - 1) as f64);
             // Displacement in the body frame at the end, then rotated into the plane.
             let (bx, by) = if r.abs() > 1e-9 {

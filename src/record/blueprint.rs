@@ -18,6 +18,7 @@ use rerun::external::re_sdk_types::blueprint::components::{
     IncludedContent, PanelState, QueryExpression, RootContainer, RowShare, TimelineName, ViewClass,
 };
 use rerun::{AsComponents, RecordingStream, RecordingStreamBuilder, SerializedComponentBatch};
+use std::fmt::Write as _;
 
 use super::{APP_ID, RecordError, paths};
 
@@ -163,7 +164,6 @@ pub struct Eye {
     pub tracking: Option<&'static str>,
 }
 
-#[allow(clippy::cast_possible_truncation)]
 fn f32x3(a: [f64; 3]) -> [f32; 3] {
     [a[0] as f32, a[1] as f32, a[2] as f32]
 }
@@ -241,7 +241,10 @@ fn uuid(base: u64, n: u64) -> [u8; 16] {
 }
 
 fn uuid_text(b: [u8; 16]) -> String {
-    let h: String = b.iter().map(|x| format!("{x:02x}")).collect();
+    let mut h = String::with_capacity(32);
+    for x in b {
+        _ = write!(h, "{x:02x}");
+    }
     format!(
         "{}-{}-{}-{}-{}",
         &h[0..8],
@@ -258,7 +261,6 @@ fn fresh_id() -> u64 {
     let t = std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .map_or(0, |d| d.as_nanos());
-    #[allow(clippy::cast_possible_truncation)]
     let t = t as u64;
     t ^ (u64::from(std::process::id()) << 40)
 }

@@ -162,7 +162,11 @@ impl Events {
             order,
         });
         // The model's validity flags, raised and cleared.
-        let flags: Vec<&'static str> = sol.warnings.iter().map(|w| w.code()).collect();
+        let flags: Vec<&'static str> = sol
+            .warnings
+            .iter()
+            .map(crate::model::Warning::code)
+            .collect();
         for w in &sol.warnings {
             if !self.flags.contains(&w.code()) {
                 out.push(Event::warn(format!("flag {}: {w}", w.code())));

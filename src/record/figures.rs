@@ -76,7 +76,6 @@ fn axis(values: impl Iterator<Item = f64>) -> (f64, f64, f64) {
 }
 
 fn tick_label(v: f64, step: f64) -> String {
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let decimals = if step >= 1.0 {
         0
     } else {
@@ -101,7 +100,6 @@ impl Frame {
         }
     }
 
-    #[allow(clippy::cast_possible_truncation)]
     fn at(&self, x: f64, y: f64) -> [f32; 2] {
         let u = (x - self.x.0) / (self.x.1 - self.x.0) * BOX_W;
         let v = BOX_H - (y - self.y.0) / (self.y.1 - self.y.0) * BOX_H;
@@ -110,9 +108,7 @@ impl Frame {
 
     fn ticks(range: (f64, f64, f64)) -> Vec<f64> {
         let (lo, hi, step) = range;
-        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
         let n = ((hi - lo) / step).round() as usize;
-        #[allow(clippy::cast_precision_loss)]
         (0..=n).map(|k| lo + k as f64 * step).collect()
     }
 }
@@ -125,7 +121,6 @@ fn axis_colour() -> Color {
     Color::from_rgb(200, 200, 200)
 }
 
-#[allow(clippy::cast_possible_truncation)]
 fn log_figure(rec: &RecordingStream, f: &Figure) -> Result<usize, RecordError> {
     let fr = Frame::new(f);
     let root = format!("{FIGURES}/{}", f.slug);
@@ -214,7 +209,6 @@ fn log_figure(rec: &RecordingStream, f: &Figure) -> Result<usize, RecordError> {
 
 /// The 2D view of one figure, framing its box, ticks, labels and legend.
 fn figure_view(f: &Figure) -> View {
-    #[allow(clippy::cast_possible_truncation)]
     let bounds = VisualBounds2D::new(rerun::datatypes::Range2D {
         x_range: [-24.0, BOX_W + 100.0].into(),
         y_range: [-16.0, BOX_H + 22.0].into(),
@@ -240,7 +234,6 @@ fn layout(figs: &[Figure], with_images: bool, notes: &[(&str, String)]) -> Layou
         }));
     }
     let n = plots.len().max(1);
-    #[allow(clippy::cast_precision_loss)]
     let shares = vec![1.0; n];
     let root = Container::horizontal(
         vec![

@@ -15,12 +15,10 @@ use crate::overlay::{
 };
 
 /// `f64` metres to the viewer's `f32`.
-#[allow(clippy::cast_possible_truncation)]
 fn v3(a: [f64; 3]) -> [f32; 3] {
     [a[0] as f32, a[1] as f32, a[2] as f32]
 }
 
-#[allow(clippy::cast_possible_truncation)]
 fn quat(q: [f64; 4]) -> Quaternion {
     Quaternion::from_xyzw([q[0] as f32, q[1] as f32, q[2] as f32, q[3] as f32])
 }
@@ -136,20 +134,17 @@ pub fn step(
         &Transform3D::from_translation_rotation(v3(o.hull.center), quat(o.hull.rotation)),
     )?;
     rec.log(paths::CG, &point(o.cg, palette::CG, 0.1))?;
-    match (o.hull_icr, o.pivot_offset) {
-        (Some(icr), Some([a, b])) => {
-            rec.log(paths::HULL_ICR, &point(icr, palette::HULL_ICR, 0.15))?;
-            rec.log(
-                paths::PIVOT_OFFSET,
-                &LineStrips3D::new([[v3(a), v3(b)]])
-                    .with_colors([palette::PIVOT])
-                    .with_radii([0.04]),
-            )?;
-        }
-        _ => {
-            rec.log(paths::HULL_ICR, &Clear::flat())?;
-            rec.log(paths::PIVOT_OFFSET, &Clear::flat())?;
-        }
+    if let (Some(icr), Some([a, b])) = (o.hull_icr, o.pivot_offset) {
+        rec.log(paths::HULL_ICR, &point(icr, palette::HULL_ICR, 0.15))?;
+        rec.log(
+            paths::PIVOT_OFFSET,
+            &LineStrips3D::new([[v3(a), v3(b)]])
+                .with_colors([palette::PIVOT])
+                .with_radii([0.04]),
+        )?;
+    } else {
+        rec.log(paths::HULL_ICR, &Clear::flat())?;
+        rec.log(paths::PIVOT_OFFSET, &Clear::flat())?;
     }
     for j in Side::BOTH {
         let t = &o.tracks[j];

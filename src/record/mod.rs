@@ -202,9 +202,8 @@ impl Core {
         match self.timeline {
             Timeline::SimTime => self.rec.set_duration_secs(paths::SIM_TIME, sol.time),
             Timeline::SweepStep | Timeline::Session => {
-                #[allow(clippy::cast_possible_wrap)]
-                self.rec
-                    .set_time_sequence(self.timeline.name(), self.steps as i64);
+                let step = i64::try_from(self.steps).unwrap_or(i64::MAX);
+                self.rec.set_time_sequence(self.timeline.name(), step);
                 if self.timeline == Timeline::Session {
                     self.rec.set_duration_secs(paths::SIM_TIME, sol.time);
                 }

@@ -68,12 +68,11 @@ impl Readback {
             .map_err(|e| ReadError::Decode(e.to_string()))?;
         let mut out = Self::default();
         for msg in decoder.by_ref() {
-            match msg {
-                Ok(msg) => out.add(&msg),
-                Err(_) => {
-                    out.truncated = true;
-                    break;
-                }
+            if let Ok(msg) = msg {
+                out.add(&msg);
+            } else {
+                out.truncated = true;
+                break;
             }
         }
         out.footers = decoder.rrd_manifests().map_or(0, |m| m.len());

@@ -62,7 +62,6 @@ pub fn mean_track_speed(drive: &Drive, t0: f64, duration: f64) -> f64 {
 /// # Errors
 /// Bad input to the integrator (nothing recorded) or the recording's failure; a failure
 /// of the integrator during the run is [`TransientRun::error`].
-#[allow(clippy::too_many_arguments)]
 pub fn transient(
     recorder: &mut Recorder<'_>,
     drive: &Drive,
@@ -93,10 +92,8 @@ pub fn transient(
     out.samples.push(keep(recorder, it.solution())?);
     progress();
     let t0 = initial.time;
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let n = (duration / interval - 1e-9).ceil().max(0.0) as usize;
     for k in 1..=n {
-        #[allow(clippy::cast_precision_loss)]
         let t = (t0 + k as f64 * interval).min(t0 + duration);
         let rejected = it.rejected;
         if let Err(e) = it.advance_to(t) {
@@ -219,14 +216,12 @@ pub fn record_sweep(
     recorder.set_mean_track_speed(None);
     let mut prev: Option<Solution> = None;
     let mut logged = 0;
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let below = ((limit.speed - opts.start_speed) / opts.speed_step)
         .ceil()
         .max(0.0) as usize;
     let room = MAX_SWEEP_STEPS - 1 - limit.tripped.len().min(MAX_SWEEP_STEPS / 2);
     let stride = below.div_ceil(room).max(1);
     for k in 0..below {
-        #[allow(clippy::cast_precision_loss)]
         let v = opts.start_speed + k as f64 * opts.speed_step;
         if v >= limit.speed {
             break;

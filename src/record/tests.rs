@@ -64,7 +64,6 @@ fn transient_recording_has_the_tree_one_row_per_sample_and_the_runs_last_speed()
     assert_eq!(samples, direct.samples.len());
     assert_eq!(done.samples.len(), direct.samples.len());
     assert_eq!((done.steps, done.rejected), (direct.steps, direct.rejected));
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let expected_rows = (SECONDS * RATE).round() as usize + 1;
     assert_eq!(steps, expected_rows);
 
@@ -123,7 +122,6 @@ fn transient_recording_has_the_tree_one_row_per_sample_and_the_runs_last_speed()
     let (t_last, v_last) = *speed.last().expect("values");
     let last = direct.samples.last().expect("samples");
     assert_eq!(v_last, last.speed());
-    #[allow(clippy::cast_possible_truncation)]
     let t_ns = (last.time * 1e9).round() as i64;
     assert_eq!(t_last, t_ns);
     // Power is plotted in kW.
@@ -201,7 +199,6 @@ fn steady_sweep_logs_each_state_at_its_speed_and_ends_at_the_limit() {
 
     // Every half-metre step from 1 m/s below the limit, the limit, then one step per
     // further criterion that tripped (and solved).
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let below = ((limit.speed - opts.start_speed) / opts.speed_step).ceil() as usize;
     assert!(steps > below && steps <= below + limit.tripped.len());
     assert!(steps <= run::MAX_SWEEP_STEPS);
@@ -210,11 +207,8 @@ fn steady_sweep_logs_each_state_at_its_speed_and_ends_at_the_limit() {
     // The step timeline counts 0, 1, 2, ...; the speed rises along it, by the search's
     // step below the limit.
     for (k, (step, v)) in speed.iter().enumerate() {
-        #[allow(clippy::cast_possible_wrap)]
-        let k = k as i64;
-        assert_eq!(*step, k);
-        #[allow(clippy::cast_precision_loss)]
-        if (k as usize) < below {
+        assert_eq!(*step, i64::try_from(k).expect("a step count fits i64"));
+        if k < below {
             let want = opts.start_speed + k as f64 * opts.speed_step;
             assert!((v - want).abs() < 1e-6 * want, "step {k}: {v} vs {want}");
         }
@@ -242,7 +236,10 @@ fn steady_sweep_logs_each_state_at_its_speed_and_ends_at_the_limit() {
     );
     assert_eq!(
         back.scalars(&gov, paths::SWEEP_STEP),
-        [(below as i64, limit.speed)]
+        [(
+            i64::try_from(below).expect("a step count fits i64"),
+            limit.speed
+        )]
     );
     let events = back.text_log(paths::EVENTS, paths::SWEEP_STEP);
     assert!(

@@ -108,7 +108,6 @@ impl Camera {
     /// in a `width` x `height` image; `None` behind the camera.
     #[must_use]
     pub fn project(&self, p: Vec3, width: u32, height: u32) -> Option<[f32; 2]> {
-        #[allow(clippy::cast_precision_loss)]
         let (w, h) = (width as f32, height as f32);
         let c = self.view_proj(w / h) * Vec4::new(p.x, p.y, p.z, 1.0);
         if c.w <= 0.0 {
@@ -130,10 +129,10 @@ impl Camera {
     pub fn zoom(&mut self, factor: f32) {
         match &mut self.projection {
             Projection::Orbit { distance, .. } => {
-                *distance = (*distance * factor).clamp(2.0, 2000.0)
+                *distance = (*distance * factor).clamp(2.0, 2000.0);
             }
             Projection::Top { half_height } => {
-                *half_height = (*half_height * factor).clamp(1.0, 2000.0)
+                *half_height = (*half_height * factor).clamp(1.0, 2000.0);
             }
         }
     }

@@ -70,7 +70,6 @@ pub struct DrawList {
 }
 
 fn v3(p: [f64; 3]) -> [f32; 3] {
-    #[allow(clippy::cast_possible_truncation)]
     p.map(|x| x as f32)
 }
 
@@ -157,7 +156,6 @@ impl DrawList {
 
     /// An arrow from `start` along `vector` with shaft radius `radius` (m).
     pub fn arrow(&mut self, start: [f64; 3], vector: [f64; 3], radius: f64, color: [f32; 4]) {
-        #[allow(clippy::cast_possible_truncation)]
         self.arrows.push(ArrowInstance {
             start: v3(start),
             vector: v3(vector),
@@ -203,7 +201,6 @@ pub use crate::overlay::frame::rotate;
 #[must_use]
 pub fn unit_arrow(segments: usize) -> Vec<[f32; 4]> {
     let mut v = Vec::with_capacity(segments * 12);
-    #[allow(clippy::cast_precision_loss)]
     let ang = |k: usize| std::f32::consts::TAU * (k % segments) as f32 / segments as f32;
     for k in 0..segments {
         let (s0, c0) = ang(k).sin_cos();

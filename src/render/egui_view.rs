@@ -181,7 +181,6 @@ impl ViewCallback {
     /// Adds the view to `ui` filling `rect` (points).
     pub fn show(ui: &egui::Ui, rect: egui::Rect, draw: Arc<DrawList>, camera: Camera) {
         let ppp = ui.ctx().pixels_per_point();
-        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
         let size_px = [
             (rect.width() * ppp).round().max(1.0) as u32,
             (rect.height() * ppp).round().max(1.0) as u32,
@@ -217,7 +216,6 @@ impl egui_wgpu::CallbackTrait for ViewCallback {
             return Vec::new();
         }
         res.ensure_target(device, w, h);
-        #[allow(clippy::cast_precision_loss)]
         let aspect = w as f32 / h as f32;
         res.renderer.prepare(
             device,

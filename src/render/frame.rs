@@ -8,7 +8,10 @@ use crate::overlay::{GroundOverlay, Look, OrientedBox, VehicleOverlay, frame as 
 /// Which overlays to draw.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
-#[allow(clippy::struct_excessive_bools)]
+#[expect(
+    clippy::struct_excessive_bools,
+    reason = "independent on/off toggles of the overlays, one checkbox each"
+)]
 pub struct Show {
     /// Slip-velocity arrows at the nodes.
     pub slip: bool,
@@ -101,6 +104,10 @@ fn ground_strip(
 /// Everything one frame shows: ground, vehicle and the chosen overlays. `trail` holds
 /// the CG's ground points so far (world, m).
 #[must_use]
+#[expect(
+    clippy::too_many_lines,
+    reason = "one block per overlay, in drawing order"
+)]
 pub fn frame(
     model: &Model,
     look: &Look,
@@ -120,9 +127,7 @@ pub fn frame(
     }
     let (cx, cy) = (sol.pose[0].round(), sol.pose[1].round());
     let reach = 15.0;
-    #[allow(clippy::cast_possible_truncation)]
     for k in -(reach as i64)..=(reach as i64) {
-        #[allow(clippy::cast_precision_loss)]
         let c = k as f64;
         let lift = 0.004;
         d.line(
@@ -143,8 +148,7 @@ pub fn frame(
         } else {
             [250, 250, 250, 255]
         };
-        #[allow(clippy::cast_precision_loss)]
-        let x0 = cx - 2.5 + k as f64;
+        let x0 = cx - 2.5 + f64::from(k);
         ground_strip(
             &mut d,
             tilt,
@@ -269,7 +273,6 @@ pub fn frame(
 #[must_use]
 pub fn default_camera(model: &Model, look: &Look, sol: &Solution, top: bool) -> super::Camera {
     let v = VehicleOverlay::new(model, look, sol);
-    #[allow(clippy::cast_possible_truncation)]
     let target = glam::Vec3::new(
         v.cg_ground[0] as f32,
         v.cg_ground[1] as f32,
@@ -282,15 +285,12 @@ pub fn default_camera(model: &Model, look: &Look, sol: &Solution, top: bool) -> 
             Some(p) if (p[0] - v.cg_ground[0]).hypot(p[1] - v.cg_ground[1]) < 25.0 => {
                 let d = [p[0] - v.cg_ground[0], p[1] - v.cg_ground[1]];
                 let reach = d[0].hypot(d[1]);
-                #[allow(clippy::cast_possible_truncation)]
                 let shift = glam::Vec3::new((d[0] / 3.0) as f32, (d[1] / 3.0) as f32, 0.0);
-                #[allow(clippy::cast_possible_truncation)]
                 super::Camera::top(target + shift, (0.8 * reach).max(7.0) as f32)
             }
             _ => super::Camera::top(target, 7.0),
         }
     } else {
-        #[allow(clippy::cast_possible_truncation)]
         super::Camera::orbit_behind(target + glam::Vec3::new(0.0, 0.0, 0.6), sol.pose[2] as f32)
     }
 }

@@ -137,7 +137,6 @@ impl Offscreen {
             self.renderer.samples,
             wgpu::TextureUsages::COPY_SRC,
         );
-        #[allow(clippy::cast_precision_loss)]
         let aspect = width as f32 / height as f32;
         self.renderer
             .prepare(device, queue, draw, camera.view_proj(aspect), camera.eye());

@@ -94,6 +94,10 @@ impl Renderer {
     /// Pipelines for a target of `format` with `samples` MSAA samples and a
     /// [`DEPTH_FORMAT`] depth buffer.
     #[must_use]
+    #[expect(
+        clippy::too_many_lines,
+        reason = "the pipeline descriptors wgpu needs, one after the other"
+    )]
     pub fn new(device: &wgpu::Device, format: wgpu::TextureFormat, samples: u32) -> Self {
         let globals = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("globals"),
@@ -237,7 +241,6 @@ impl Renderer {
             globals,
             bind_group,
             unit_arrow,
-            #[allow(clippy::cast_possible_truncation)]
             unit_arrow_vertices: unit.len() as u32,
             triangles: Growing::new(device, "triangles", wgpu::BufferUsages::VERTEX),
             translucent: Growing::new(device, "translucent", wgpu::BufferUsages::VERTEX),
@@ -274,7 +277,6 @@ impl Renderer {
             .upload(device, queue, bytemuck::cast_slice(&draw.lines));
         self.arrows
             .upload(device, queue, bytemuck::cast_slice(&draw.arrows));
-        #[allow(clippy::cast_possible_truncation)]
         {
             self.counts = [
                 draw.triangles.len() as u32,

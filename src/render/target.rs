@@ -28,7 +28,7 @@ pub struct Target {
 
 impl Target {
     /// Textures for a `width` x `height` view drawn with `samples` MSAA samples; the
-    /// resolved texture also gets `usage` (COPY_SRC to read back, TEXTURE_BINDING to sample).
+    /// resolved texture also gets `usage` (`COPY_SRC` to read back, `TEXTURE_BINDING` to sample).
     #[must_use]
     pub fn new(
         device: &wgpu::Device,

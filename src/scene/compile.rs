@@ -175,7 +175,6 @@ fn parameters(c: &Ctx<'_>, s: &SceneSpec) -> Result<Parameters, SceneError> {
             }
             (Some(Value::Quantity(q)), _) => (e.set)(&mut p, c.q(key, q, e.dimension)?),
             (Some(Value::Integer(n)), _) => {
-                #[allow(clippy::cast_precision_loss)]
                 let x = *n as f64;
                 // Checked before it is stored as a count (a negative count cannot be).
                 e.check(x, &p).map_err(|err| c.param(&err))?;
@@ -478,6 +477,10 @@ fn steps(c: &Ctx<'_>, d: &DriveSpec) -> Result<Drive, SceneError> {
 /// # Errors
 /// The first quantity that cannot be read, the first value out of range (placed at its
 /// key), a drive key the mode does not use or lacks, or a data file that cannot be read.
+#[expect(
+    clippy::too_many_lines,
+    reason = "one block per scene section, each validated in place"
+)]
 pub fn compile(spec: &SceneSpec, origin: &Origin, base_dir: &Path) -> Result<Compiled, SceneError> {
     let c = Ctx { origin, base_dir };
     let model = Model::from_parameters(parameters(&c, spec)?).map_err(|e| c.param(&e))?;

@@ -88,12 +88,10 @@ impl Visitor<'_> for QuantityVisitor {
         Ok(Quantity::Number(v))
     }
 
-    #[allow(clippy::cast_precision_loss)]
     fn visit_i64<E: de::Error>(self, v: i64) -> Result<Quantity, E> {
         Ok(Quantity::Number(v as f64))
     }
 
-    #[allow(clippy::cast_precision_loss)]
     fn visit_u64<E: de::Error>(self, v: u64) -> Result<Quantity, E> {
         Ok(Quantity::Number(v as f64))
     }

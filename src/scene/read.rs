@@ -31,7 +31,7 @@ pub fn read_text(path: &Path) -> Result<String, String> {
         let bytes = e.as_bytes();
         let at = e.utf8_error().valid_up_to();
         let before = bytes.get(..at).unwrap_or_default();
-        let line = before.iter().filter(|&&b| b == b'\n').count() + 1;
+        let line = before.split(|&b| b == b'\n').count();
         let line_start = before.iter().rposition(|&b| b == b'\n').map_or(0, |p| p + 1);
         format!(
             "not UTF-8 text: line {line}, byte {} of the line (byte {} of the file) is not valid UTF-8",

@@ -101,6 +101,10 @@ pub fn read_curve(path: &Path, area: f64) -> Result<Vec<(f64, f64)>, TableError>
 /// # Errors
 /// A missing column or value, a bad, non-finite or negative number, an unknown rate, an
 /// unreadable curve file; each placed by file, line and column.
+#[expect(
+    clippy::too_many_lines,
+    reason = "one check per column and row rule, each with its own located error"
+)]
 pub fn read_shear_tests(path: &Path, default_area: f64) -> Result<Vec<ShearTest>, TableError> {
     let csv = CsvFile::read(path, EXPECTED)?;
     let here = Some(csv.header_line);

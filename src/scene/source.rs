@@ -112,7 +112,7 @@ fn split_override(arg: &str) -> Option<(&str, &str)> {
 }
 
 /// Moves every span of a parsed value by `by` bytes.
-fn shift<'a>(value: Spanned<DeValue<'a>>, by: usize) -> Spanned<DeValue<'a>> {
+fn shift(value: Spanned<DeValue<'_>>, by: usize) -> Spanned<DeValue<'_>> {
     let span = value.span();
     let moved = match value.into_inner() {
         DeValue::Array(mut items) => {
@@ -331,7 +331,7 @@ fn apply_overrides<'a>(
     Ok(())
 }
 
-/// A serde message without the Rust type names: "expected struct VehicleSpec" becomes
+/// A serde message without the Rust type names: "expected struct `VehicleSpec`" becomes
 /// "expected a table".
 fn readable(msg: &str) -> String {
     let mut out = msg.to_owned();

@@ -58,7 +58,6 @@ pub fn read_fourier(path: &Path) -> Result<FourierTable, TableError> {
             *v = csv.number(row, col)?;
         }
         let [i, oa, ob, ia, ib] = values;
-        #[allow(clippy::cast_precision_loss)]
         let expected = (table.outer_a.len() + 1) as f64;
         if (i - expected).abs() > 0.0 {
             return Err(csv.error(

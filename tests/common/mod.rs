@@ -1,4 +1,4 @@
-//! The sandbox under egui_kittest, shared by `tests/sandbox.rs` and `tests/sandbox_io.rs`:
+//! The sandbox under `egui_kittest`, shared by `tests/sandbox.rs` and `tests/sandbox_io.rs`:
 //! a 1280 x 720 harness whose frame is the app's own `run_logic` then `show`.
 //!
 //! The wgpu renderer (lavapipe in CI) is created lazily, at the first `render`, snapshot

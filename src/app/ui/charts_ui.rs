@@ -36,6 +36,10 @@ pub fn charts_window(ctx: &egui::Context, cx: &mut Panel<'_>) {
     cx.io.charts_open = open;
 }
 
+#[expect(
+    clippy::too_many_lines,
+    reason = "the panel top to bottom as it appears, one chart after the other"
+)]
 fn charts_ui(ui: &mut egui::Ui, cx: &Panel<'_>) {
     let mark = ui.visuals().strong_text_color();
     let units = cx.view.units;

@@ -64,6 +64,10 @@ fn slider<'a>(
 }
 
 /// The drive panel.
+#[expect(
+    clippy::too_many_lines,
+    reason = "the panel top to bottom as it appears, one control group after the other"
+)]
 pub fn controls_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     let sim = &cx.sim;
     let system = cx.view.units;

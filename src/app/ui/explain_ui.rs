@@ -107,6 +107,10 @@ const NOW_GEOMETRY: [&str; 5] = [
 
 /// The current values behind explanation `k` (in [`EXPLANATIONS`] order), in the user's
 /// units.
+#[expect(
+    clippy::too_many_lines,
+    reason = "one match arm per explained quantity, each its own short text"
+)]
 fn now(cx: &Panel<'_>, k: usize) -> String {
     let u = cx.view.units;
     let m = cx.sim.model();

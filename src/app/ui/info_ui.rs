@@ -28,7 +28,7 @@ fn pair(system: System, v: [f64; 2], dim: Dimension, digits: usize) -> String {
     // "1.00 ft/s / 2.00 ft/s" reads as "1.00 / 2.00 ft/s".
     let unit = system.unit(dim);
     match a.strip_suffix(unit) {
-        Some(a) if !unit.is_empty() => format!("{}/ {b}", a),
+        Some(a) if !unit.is_empty() => format!("{a}/ {b}"),
         _ => format!("{a} / {b}"),
     }
 }
@@ -40,6 +40,10 @@ fn row(ui: &mut egui::Ui, name: &str, value: String) {
 }
 
 /// The info panel.
+#[expect(
+    clippy::too_many_lines,
+    reason = "the panel top to bottom as it appears, one row group after the other"
+)]
 pub fn info_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     let sim = &cx.sim;
     let m = sim.model();

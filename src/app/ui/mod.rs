@@ -54,7 +54,7 @@ pub struct Panel<'a> {
     pub(crate) draw: &'a mut DrawCache,
 }
 
-impl<'a> Panel<'a> {
+impl Panel<'_> {
     /// Queues a command for the next `run_logic`.
     pub fn push(&mut self, c: Command) {
         self.commands.push(c);

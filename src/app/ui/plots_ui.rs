@@ -1,4 +1,4 @@
-//! Live time histories of a transient run (egui_plot), in the user's units.
+//! Live time histories of a transient run (`egui_plot`), in the user's units.
 
 use egui_plot::{Line, Plot, PlotPoint, PlotPoints};
 
@@ -9,7 +9,6 @@ use crate::units::Dimension;
 /// `(t, v)` samples with `v` multiplied by `f`: the series itself (borrowed) when `f` is 1,
 /// as in SI, else a scaled copy.
 fn scaled(data: &[PlotPoint], f: f64) -> PlotPoints<'_> {
-    #[allow(clippy::float_cmp)]
     if f == 1.0 {
         PlotPoints::Borrowed(data)
     } else {

@@ -76,7 +76,6 @@ pub fn options_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
                     .changed()
                     && n != opts.nodes_per_panel
                 {
-                    #[allow(clippy::cast_precision_loss)]
                     out.push(Command::SetParam {
                         key: p.key,
                         value: n as f64,

@@ -44,7 +44,7 @@ pub fn view_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
 fn legend(ui: &egui::Ui, view: Rect, max_pa: f64, units: crate::units::System) {
     let p = crate::units::Dimension::Pressure;
     let max = super::widgets::to_display(units, max_pa, p);
-    let digits = if max < 100.0 { 1 } else { 0 };
+    let digits = usize::from(max < 100.0);
     let painter = ui.painter_at(view);
     let size = Vec2::new(220.0, 14.0);
     let min = view.left_bottom() + Vec2::new(16.0, -44.0);
@@ -59,7 +59,6 @@ fn legend(ui: &egui::Ui, view: Rect, max_pa: f64, units: crate::units::System) {
     for k in 0..=n {
         let t = f64::from(k) / f64::from(n);
         let [r, g, b, _] = palette::normal_stress(t, 1.0);
-        #[allow(clippy::cast_possible_truncation)]
         let x = bar.min.x + size.x * t as f32;
         let c = Color32::from_rgb(r, g, b);
         mesh.colored_vertex(Pos2::new(x, bar.min.y), c);

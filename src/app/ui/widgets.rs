@@ -50,7 +50,6 @@ pub fn significant(v: f64) -> String {
     if v == 0.0 || !v.is_finite() {
         return if v == 0.0 { "0".into() } else { "-".into() };
     }
-    #[allow(clippy::cast_possible_truncation)]
     let magnitude = v.abs().log10().floor() as i32;
     let decimals = usize::try_from((5 - magnitude).clamp(0, 12)).unwrap_or(0);
     let s = format!("{v:.decimals$}");
@@ -229,7 +228,6 @@ pub fn suffix(system: System, dim: Dimension) -> String {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
