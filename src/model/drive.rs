@@ -131,10 +131,9 @@ impl FourierSeries {
     pub fn speed(&self, t: f64) -> f64 {
         let w0 = std::f64::consts::TAU / self.period;
         let mut v = self.mean;
-        for (k, (a, b)) in self.a.iter().zip(&self.b).enumerate() {
+        for (k, (s, c)) in Harmonics::new(w0 * t).take(self.a.len()).enumerate() {
             let w = w0 * (k + 1) as f64;
-            let (s, c) = (w * t).sin_cos();
-            v += w * (b * c - a * s);
+            v += w * (self.b[k] * c - self.a[k] * s);
         }
         v
     }
@@ -144,12 +143,50 @@ impl FourierSeries {
     pub fn distance(&self, t: f64) -> f64 {
         let w0 = std::f64::consts::TAU / self.period;
         let mut x = self.mean * t;
-        for (k, (a, b)) in self.a.iter().zip(&self.b).enumerate() {
-            let w = w0 * (k + 1) as f64;
-            let (s, c) = (w * t).sin_cos();
-            x += a * (c - 1.0) + b * s;
+        for (k, (s, c)) in Harmonics::new(w0 * t).take(self.a.len()).enumerate() {
+            x += self.a[k] * (c - 1.0) + self.b[k] * s;
         }
         x
+    }
+}
+
+/// `(sin k theta, cos k theta)` for `k = 1, 2, ...` by the angle-addition recurrence from
+/// one `sin_cos`, re-anchored with a fresh `sin_cos` every [`Harmonics::REANCHOR`] terms
+/// so that the rounding error (growing about linearly in `k`) stays below 1e-14.
+struct Harmonics {
+    theta: f64,
+    first: (f64, f64),
+    current: (f64, f64),
+    k: usize,
+}
+
+impl Harmonics {
+    const REANCHOR: usize = 16;
+
+    fn new(theta: f64) -> Self {
+        let first = theta.sin_cos();
+        Self {
+            theta,
+            first,
+            current: (0.0, 1.0),
+            k: 0,
+        }
+    }
+}
+
+impl Iterator for Harmonics {
+    type Item = (f64, f64);
+
+    fn next(&mut self) -> Option<(f64, f64)> {
+        self.k += 1;
+        self.current = if self.k.is_multiple_of(Self::REANCHOR) {
+            (self.theta * self.k as f64).sin_cos()
+        } else {
+            let (s, c) = self.current;
+            let (s1, c1) = self.first;
+            (s * c1 + c * s1, c * c1 - s * s1)
+        };
+        Some(self.current)
     }
 }
 
@@ -267,5 +304,22 @@ mod tests {
         assert_eq!(s.speed(9.0), 0.0);
         assert!(Samples::new(vec![0.0, 0.0], vec![1.0, 1.0]).is_none());
         assert!(Samples::new(vec![0.0, f64::NAN], vec![1.0, 1.0]).is_none());
+    }
+
+    #[test]
+    fn harmonics_match_direct_sin_cos() {
+        // Angles of a whole event (up to 2 pi (n - 1) for n = 60 terms) and beyond. The
+        // direct value carries the rounding of `k theta` itself (about 2e-13 at
+        // k theta = 1600), so the two agree to a few 1e-13.
+        for theta in [1e-3, 0.37, 2.0, 6.2, 31.4, 377.0] {
+            for (k, (s, c)) in Harmonics::new(theta).take(60).enumerate() {
+                let (s0, c0) = (theta * (k + 1) as f64).sin_cos();
+                assert!(
+                    (s - s0).abs() < 1e-12 && (c - c0).abs() < 1e-12,
+                    "theta {theta}, k {}: ({s}, {c}) vs ({s0}, {c0})",
+                    k + 1
+                );
+            }
+        }
     }
 }

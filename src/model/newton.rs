@@ -107,6 +107,36 @@ pub fn newton_system_with<const N: usize, S: System<N>>(
     tol: f64,
     max_iter: usize,
 ) -> NewtonReport<N> {
+    iterate(sys, x0, jac0, max_step, tol, max_iter, false)
+}
+
+/// [`newton_system_with`] that skips the evaluation confirming convergence when it can
+/// predict it: after an accepted full step that reduced the residual by the factor
+/// `theta < 1`, a next full step from residual `r` with `theta r <= tol` is taken without
+/// evaluating its end point (the iteration converges at least linearly at that rate near
+/// the root, and a fresh Jacobian's quadratic rate only does better). The report's
+/// `residual` is then that estimate, `theta r`. For stage equations inside an error-
+/// controlled integrator, which check every step's result by their own error estimate.
+pub fn newton_system_predicted<const N: usize, S: System<N>>(
+    sys: &S,
+    x0: [f64; N],
+    jac0: Option<[[f64; N]; N]>,
+    max_step: [f64; N],
+    tol: f64,
+    max_iter: usize,
+) -> NewtonReport<N> {
+    iterate(sys, x0, jac0, max_step, tol, max_iter, true)
+}
+
+fn iterate<const N: usize, S: System<N>>(
+    sys: &S,
+    x0: [f64; N],
+    jac0: Option<[[f64; N]; N]>,
+    max_step: [f64; N],
+    tol: f64,
+    max_iter: usize,
+    predict: bool,
+) -> NewtonReport<N> {
     let lift = |x: &[f64; N]| -> [Dual<N>; N] { std::array::from_fn(|k| Dual::var(x[k], k)) };
     let jacobian = |x: &[f64; N]| {
         let e = sys.eval(&lift(x));
@@ -128,6 +158,8 @@ pub fn newton_system_with<const N: usize, S: System<N>>(
     };
     let mut r = norm_f(&fx);
     let mut iterations = 0;
+    // The residual's reduction factor over the last accepted full step.
+    let mut theta: Option<f64> = None;
     while r > tol && iterations < max_iter {
         iterations += 1;
         let step = solve_linear(jac, fx.map(|v| -v)).map(|mut dx| {
@@ -144,6 +176,13 @@ pub fn newton_system_with<const N: usize, S: System<N>>(
         });
         let mut accepted = None;
         if let Some(dx) = step {
+            if let Some(th) = theta.filter(|&th| predict && th < 1.0 && th * r <= tol)
+                && dx.iter().zip(&max_step).all(|(d, m)| d.abs() < *m)
+            {
+                x = std::array::from_fn(|k| x[k] + dx[k]);
+                r *= th;
+                break;
+            }
             let mut lambda = 1.0;
             for _ in 0..if fresh { 30 } else { 1 } {
                 let xt: [f64; N] = std::array::from_fn(|k| x[k] + lambda * dx[k]);
@@ -159,6 +198,7 @@ pub fn newton_system_with<const N: usize, S: System<N>>(
         match accepted {
             Some((xt, ft, rt, full)) => {
                 let good = full && rt < 0.5 * r;
+                theta = (full && r > 0.0).then(|| rt / r);
                 let s: [f64; N] = std::array::from_fn(|k| xt[k] - x[k]);
                 x = xt;
                 r = rt;
@@ -227,6 +267,52 @@ mod tests {
         // The exp of a dual keeps working through the solver.
         let rep = newton_system(&Log3, [0.0], [5.0], 1e-14, 50);
         assert!((rep.x[0] - 3f64.ln()).abs() < 1e-12);
+    }
+
+    /// [`Circle`], counting its `f64` evaluations.
+    struct Counted(std::cell::Cell<usize>);
+    impl System<2> for Counted {
+        fn eval<T: Real>(&self, v: &[T; 2]) -> [T; 2] {
+            if !T::carries_derivatives() {
+                self.0.set(self.0.get() + 1);
+            }
+            Circle.eval(v)
+        }
+    }
+
+    #[test]
+    fn a_predicted_solve_meets_the_tolerance_with_fewer_evaluations() {
+        // From an inexact Jacobian (that of a nearby point), so the rate is linear and
+        // the prediction has to rest on the observed contraction.
+        let start = [1.9, 0.55];
+        let jac0 = newton_system(&Circle, [1.8, 0.6], [1.0, 1.0], 1e-3, 1).jacobian;
+        let (mut n_plain, mut n_pred) = (0, 0);
+        for tol in [1e-6, 1e-8, 1e-10] {
+            let plain = Counted(std::cell::Cell::new(0));
+            let a = newton_system_with(&plain, start, Some(jac0), [1.0, 1.0], tol, 50);
+            let pred = Counted(std::cell::Cell::new(0));
+            let b = newton_system_predicted(&pred, start, Some(jac0), [1.0, 1.0], tol, 50);
+            assert!(a.converged && b.converged, "{a:?} {b:?}");
+            // The point returned without its confirming evaluation does meet the tolerance.
+            let true_residual = norm_f(&Circle.eval(&b.x));
+            assert!(true_residual <= tol, "tol {tol}: {true_residual:e} ({b:?})");
+            assert!(
+                b.residual >= true_residual * 0.1,
+                "the estimate is not wildly low"
+            );
+            assert!(
+                pred.0.get() <= plain.0.get(),
+                "tol {tol}: {} evaluations predicted, {} plain",
+                pred.0.get(),
+                plain.0.get()
+            );
+            n_plain += plain.0.get();
+            n_pred += pred.0.get();
+        }
+        assert!(
+            n_pred < n_plain,
+            "{n_pred} evaluations predicted, {n_plain} plain"
+        );
     }
 
     #[test]
