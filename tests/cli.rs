@@ -3,15 +3,18 @@
 
 #[path = "common/cli.rs"]
 mod cli;
+#[path = "common/files.rs"]
+mod files;
 #[cfg(feature = "gui")]
 mod gpu;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::Command;
 
 use serde_json::Value;
 
-use cli::{f, run, scene, stdout_json as json};
+use cli::{f, run, stdout_json as json};
+use files::{edited_scene, place, scene};
 
 fn default_scene() -> String {
     scene("m113_redwood_7b.toml").display().to_string()
@@ -208,35 +211,6 @@ fn set_overrides_reach_the_model() {
     );
 }
 
-/// Writes `text` to a fresh scratch folder and returns the scene path.
-fn scratch_scene(name: &str, text: &str) -> PathBuf {
-    let dir = cli::scratch("cli", name);
-    std::fs::create_dir_all(dir.join("fourier")).expect("dir");
-    let p = dir.join("scene.toml");
-    std::fs::write(&p, text).expect("write");
-    p
-}
-
-/// The default scene with the line starting `key ` replaced; returns path and line number.
-fn edited(name: &str, base: &str, key: &str, line: &str) -> (PathBuf, usize) {
-    let text = std::fs::read_to_string(scene(base)).expect("read");
-    let mut at = 0;
-    let body: Vec<String> = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| {
-            if l.starts_with(&format!("{key} ")) {
-                at = i + 1;
-                line.to_owned()
-            } else {
-                l.to_owned()
-            }
-        })
-        .collect();
-    assert!(at > 0);
-    (scratch_scene(name, &body.join("\n")), at)
-}
-
 fn bad(cmd: &str, path: &Path) -> String {
     let p = path.display().to_string();
     let out = run(&[cmd, &p]);
@@ -252,11 +226,18 @@ fn bad(cmd: &str, path: &Path) -> String {
 
 #[test]
 fn bad_input_exits_2_naming_the_place() {
-    let (p, n) = edited("syntax", "m113_redwood_7b.toml", "tread", "tread = = 3");
+    let (p, n) = edited_scene(
+        "cli",
+        "syntax",
+        "m113_redwood_7b.toml",
+        "tread",
+        "tread = = 3",
+    );
     let e = bad("steady", &p);
-    assert!(e.contains(&format!("{}:{n}:", p.display())), "{e}");
+    assert!(e.contains(&place(&p, n, None)), "{e}");
 
-    let (p, n) = edited(
+    let (p, n) = edited_scene(
+        "cli",
         "unknown",
         "m113_redwood_7b.toml",
         "contact_length",
@@ -264,12 +245,12 @@ fn bad_input_exits_2_naming_the_place() {
     );
     let e = bad("steady", &p);
     assert!(
-        e.contains(&format!("{}:{n}:1:", p.display()))
-            && e.contains("did you mean `contact_length`"),
+        e.contains(&place(&p, n, Some(1))) && e.contains("did you mean `contact_length`"),
         "{e}"
     );
 
-    let (p, n) = edited(
+    let (p, n) = edited_scene(
+        "cli",
         "unit",
         "m113_redwood_7b.toml",
         "weight",
@@ -277,13 +258,12 @@ fn bad_input_exits_2_naming_the_place() {
     );
     let e = bad("limit", &p);
     assert!(
-        e.contains(&format!("{}:{n}:10:", p.display()))
-            && e.contains("vehicle.weight")
-            && e.contains("lbf"),
+        e.contains(&place(&p, n, Some(10))) && e.contains("vehicle.weight") && e.contains("lbf"),
         "{e}"
     );
 
-    let (p, n) = edited(
+    let (p, n) = edited_scene(
+        "cli",
         "negative",
         "m113_redwood_7b.toml",
         "track_width",
@@ -291,11 +271,12 @@ fn bad_input_exits_2_naming_the_place() {
     );
     let e = bad("simulate", &p);
     assert!(
-        e.contains(&format!("{}:{n}:15:", p.display())) && e.contains("vehicle.track_width"),
+        e.contains(&place(&p, n, Some(15))) && e.contains("vehicle.track_width"),
         "{e}"
     );
 
-    let (p, n) = edited(
+    let (p, n) = edited_scene(
+        "cli",
         "nofile",
         "test140_fourier.toml",
         "table",
@@ -303,11 +284,12 @@ fn bad_input_exits_2_naming_the_place() {
     );
     let e = bad("simulate", &p);
     assert!(
-        e.contains(&format!("{}:{n}:9:", p.display())) && e.contains("missing.csv"),
+        e.contains(&place(&p, n, Some(9))) && e.contains("missing.csv"),
         "{e}"
     );
 
-    let (p, _) = edited(
+    let (p, _) = edited_scene(
+        "cli",
         "badcsv",
         "test140_fourier.toml",
         "table",
@@ -573,8 +555,7 @@ fn simulate_a_fourier_field_test() {
 #[cfg(feature = "gui")]
 #[test]
 fn render_writes_a_png_of_the_requested_size() {
-    let dir = std::env::temp_dir().join(format!("tracksteer-render-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
+    let dir = files::scratch("cli", "render");
     let out = dir.join("frame.png");
     let s = default_scene();
     // Bad input: exit 2 with the argument named (before any adapter is looked for).
@@ -647,7 +628,7 @@ fn the_sandbox_without_a_display_says_so_and_names_the_headless_commands() {
     ] {
         let out = Command::new(env!("CARGO_BIN_EXE_tracksteer"))
             .args(args)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .current_dir(files::root())
             .env_remove("DISPLAY")
             .env_remove("WAYLAND_DISPLAY")
             .output()
@@ -669,7 +650,7 @@ fn a_scene_alone_opens_the_sandbox_and_commands_stay_unambiguous() {
     let bare = |args: &[&str]| {
         Command::new(env!("CARGO_BIN_EXE_tracksteer"))
             .args(args)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .current_dir(files::root())
             .env_remove("DISPLAY")
             .env_remove("WAYLAND_DISPLAY")
             .output()

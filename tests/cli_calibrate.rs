@@ -5,12 +5,15 @@
 
 #[path = "common/cli.rs"]
 mod cli;
+#[path = "common/files.rs"]
+mod files;
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::process::Output;
 
-use cli::{f, root, run};
+use cli::{f, run};
+use files::root;
 use serde_json::Value;
 use tracksteer::model::drive::History;
 use tracksteer::scene::Scene;
@@ -28,7 +31,7 @@ fn json(out: &Output) -> Value {
 }
 
 fn temp(name: &str) -> PathBuf {
-    cli::scratch("cli-cal", name)
+    files::scratch("cli-cal", name)
 }
 
 /// The default scene's text with one section replaced by `section` (a whole `[name]` block).

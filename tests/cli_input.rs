@@ -4,8 +4,8 @@
 //! of hanging CI. Exit codes: 0 done, 2 the input is wrong (or the environment cannot serve
 //! it), 3 valid input but no solution or an early stop.
 
-#[path = "common/cli.rs"]
-mod cli;
+#[path = "common/files.rs"]
+mod files;
 
 use std::io::Read as _;
 use std::path::{Path, PathBuf};
@@ -20,7 +20,7 @@ const MEMORY: u64 = 4 << 30;
 
 /// A shipped scene's path as an argument.
 fn scene(name: &str) -> String {
-    cli::scene(name).display().to_string()
+    files::scene(name).display().to_string()
 }
 
 struct Ran {
@@ -115,10 +115,9 @@ fn expect(args: &[&str], code: i32, says: &[&str]) -> Ran {
     r
 }
 
+/// Writes `bytes` as `name` in this test file's scratch folder.
 fn scratch(name: &str, bytes: &[u8]) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("tracksteer-cli-input-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let p = dir.join(name);
+    let p = files::scratch("cli-input", "files").join(name);
     std::fs::write(&p, bytes).expect("write");
     p
 }
@@ -444,7 +443,7 @@ fn a_negative_value_as_its_own_argument_is_a_value_not_an_option() {
 
 #[test]
 fn fit_soil_with_constants_the_model_refuses_is_exit_3() {
-    let tests = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/calibration/shear_139_144.csv");
+    let tests = files::scene("calibration/shear_139_144.csv");
     let tests = tests.display().to_string();
     let out = scratch("refused_soil.toml", b"");
     std::fs::remove_file(&out).ok();

@@ -3,44 +3,29 @@
 //! prefix.
 #![cfg(feature = "record")]
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+#[path = "common/cli.rs"]
+mod cli;
+#[path = "common/files.rs"]
+mod files;
+
+use std::path::Path;
+use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
+use cli::{run, stderr};
 use serde_json::Value;
 use tracksteer::overlay::palette;
 use tracksteer::record::paths;
 use tracksteer::record::readback::Readback;
 
+/// A shipped scene's path as an argument.
 fn scene(name: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenes")
-        .join(name)
-        .display()
-        .to_string()
-}
-
-/// A fresh path in the test scratch folder (removed if left by an earlier run).
-fn out(name: &str) -> PathBuf {
-    let p = Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-    let _ = std::fs::remove_file(&p);
-    p
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_tracksteer"))
-        .args(args)
-        .output()
-        .expect("runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
+    files::scene(name).display().to_string()
 }
 
 #[test]
 fn a_transient_recording_reads_back_with_one_row_per_step_and_the_runs_final_speed() {
-    let file = out("test140.rrd");
+    let file = files::target_tmp("test140.rrd");
     let f = file.display().to_string();
     let s = scene("test140_fourier.toml");
     let o = run(&[
@@ -94,7 +79,7 @@ fn a_transient_recording_reads_back_with_one_row_per_step_and_the_runs_final_spe
 
 #[test]
 fn a_steady_sweep_records_the_limit() {
-    let file = out("sweep.rrd");
+    let file = files::target_tmp("sweep.rrd");
     let f = file.display().to_string();
     let o = run(&[
         "record",
@@ -128,7 +113,7 @@ fn an_unwritable_output_is_a_clear_error() {
 
 #[test]
 fn bad_input_leaves_no_file() {
-    let file = out("bad.rrd");
+    let file = files::target_tmp("bad.rrd");
     let f = file.display().to_string();
     let cases: [&[&str]; 4] = [
         &[
@@ -212,7 +197,7 @@ fn assert_readable_prefix(back: &Readback) {
 
 #[test]
 fn a_killed_run_leaves_a_readable_prefix() {
-    let file = out("killed.rrd");
+    let file = files::target_tmp("killed.rrd");
     let mut child = long_run(&file);
     // SIGKILL: no chance to finish the file.
     child.kill().expect("kill");
@@ -225,7 +210,7 @@ fn a_killed_run_leaves_a_readable_prefix() {
 
 #[test]
 fn ctrl_c_closes_the_file_properly() {
-    let file = out("interrupted.rrd");
+    let file = files::target_tmp("interrupted.rrd");
     let mut child = long_run(&file);
     let pid = child.id().to_string();
     let sent = Command::new("kill")
@@ -259,7 +244,7 @@ fn tracked(back: &Readback) -> Vec<(String, Option<String>)> {
 
 #[test]
 fn the_layout_follows_the_hull_names_the_recording_and_has_no_wall_clock() {
-    let file = out("layout.rrd");
+    let file = files::target_tmp("layout.rrd");
     let f = file.display().to_string();
     let o = run(&[
         "record",
@@ -361,7 +346,7 @@ fn the_layout_follows_the_hull_names_the_recording_and_has_no_wall_clock() {
 
 #[test]
 fn log_time_is_kept_when_asked_for() {
-    let file = out("log_time.rrd");
+    let file = files::target_tmp("log_time.rrd");
     let f = file.display().to_string();
     let o = run(&[
         "record",
@@ -378,7 +363,7 @@ fn log_time_is_kept_when_asked_for() {
 
 #[test]
 fn a_steady_recording_holds_one_closed_lap_and_the_state() {
-    let file = out("steady.rrd");
+    let file = files::target_tmp("steady.rrd");
     let f = file.display().to_string();
     let o = run(&["record", &scene("m113_redwood_7b.toml"), "-o", &f]);
     assert!(o.status.success(), "{}", stderr(&o));
@@ -413,7 +398,7 @@ fn a_steady_recording_holds_one_closed_lap_and_the_state() {
 
 #[test]
 fn a_steady_scene_with_a_duration_records_the_transient_from_its_turn() {
-    let file = out("steady_transient.rrd");
+    let file = files::target_tmp("steady_transient.rrd");
     let f = file.display().to_string();
     let s = scene("report_steady_R064ft.toml");
     let o = run(&[
@@ -450,7 +435,7 @@ fn a_steady_scene_with_a_duration_records_the_transient_from_its_turn() {
 
 #[test]
 fn a_sweep_runs_on_a_short_step_timeline_with_its_criteria_drawn() {
-    let file = out("sweep64.rrd");
+    let file = files::target_tmp("sweep64.rrd");
     let f = file.display().to_string();
     let s = scene("report_steady_R064ft.toml");
     let o = run(&["record", &s, "-o", &f, "--sweep"]);
@@ -513,9 +498,9 @@ fn the_cause_of_an_unwritable_output_is_printed_once() {
 
 #[test]
 fn fit_soil_draws_every_figure_in_a_view_with_data() {
-    let file = out("fit.rrd");
+    let file = files::target_tmp("fit.rrd");
     let f = file.display().to_string();
-    let csv = Path::new(env!("CARGO_MANIFEST_DIR"))
+    let csv = files::root()
         .join("scenes/calibration/shear_139_144.csv")
         .display()
         .to_string();
@@ -542,7 +527,7 @@ fn fit_soil_draws_every_figure_in_a_view_with_data() {
 
 #[test]
 fn measured_speeds_named_by_the_scene_stand_beside_the_drive() {
-    let file = out("measured.rrd");
+    let file = files::target_tmp("measured.rrd");
     let f = file.display().to_string();
     let o = run(&[
         "record",

@@ -9,6 +9,8 @@
 
 mod common;
 use common::harness;
+#[path = "common/files.rs"]
+mod files;
 
 use std::path::PathBuf;
 
@@ -890,9 +892,7 @@ fn a_scene_that_does_not_load_marks_the_field_it_names() {
         tracksteer::app::sim::DEFAULT_SCENE,
         "the scene gives the weight so"
     );
-    let dir = std::env::temp_dir().join(format!("tracksteer-sandbox-bad-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let path = dir.join("bad.toml");
+    let path = files::scratch("sandbox", "bad").join("bad.toml");
     std::fs::write(&path, text).expect("writes");
     let mut h = harness();
     h.run();

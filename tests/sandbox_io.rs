@@ -5,6 +5,8 @@
 
 mod common;
 use common::{harness, harness_with};
+#[path = "common/files.rs"]
+mod files;
 
 use std::path::{Path, PathBuf};
 use std::time::{Duration, SystemTime};
@@ -19,16 +21,11 @@ use tracksteer::units::System;
 
 /// A fresh scratch folder of this test.
 fn scratch(name: &str) -> PathBuf {
-    let d = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("io-{name}"));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).expect("scratch folder");
-    d
+    files::fresh_dir(&format!("io-{name}"))
 }
 
 fn scene_file(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenes")
-        .join(name)
+    files::scene(name)
 }
 
 fn close(a: f64, b: f64, what: &str) {
@@ -212,18 +209,13 @@ fn a_scene_that_changes_on_disk_is_reloaded_and_a_broken_one_is_refused() {
 
     // A broken file: the error is placed (file:line:column) and nothing changes.
     let before = h.state().sim.solution().clone();
-    let broken = changed.replace("tread = \"85 in\"", "tread = \"85 parsecs\"");
+    let (broken, line) = files::replace_line(&changed, "tread", "tread = \"85 parsecs\"");
     std::fs::write(&path, &broken).expect("writes");
     touch_later(&path, 20);
     std::thread::sleep(POLL_INTERVAL + Duration::from_millis(50));
     h.run();
     let app = h.state();
-    let line = broken
-        .lines()
-        .position(|l| l.starts_with("tread"))
-        .expect("tread line")
-        + 1;
-    let place = format!("{}:{line}:", path.display());
+    let place = files::place(&path, line, None);
     assert!(
         app.sim
             .warnings()

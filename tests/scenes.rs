@@ -1,15 +1,16 @@
 //! Every shipped scene loads, compiles and (if steady) solves; scenes round-trip through
 //! `to_toml`; bad input gives errors that name file, line, column and field.
 
+#[path = "common/files.rs"]
+mod files;
+
 use std::path::{Path, PathBuf};
 
 use tracksteer::model::steady;
 use tracksteer::scene::{ErrorKind, Scene, SceneDrive, SceneError};
 use tracksteer::units::{DEG, FT, IN, LBF, PSI};
 
-fn scenes_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes")
-}
+use files::{place, replace_line, scenes_dir};
 
 fn shipped() -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> = std::fs::read_dir(scenes_dir())
@@ -177,9 +178,7 @@ fn overrides_use_the_file_syntax() {
 
 /// A scratch folder for bad scenes.
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("tracksteer-scenes-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    dir
+    files::scratch("scenes", name)
 }
 
 /// The default scene with line `key = ...` of the `[section]` replaced by `replacement`;
@@ -190,24 +189,7 @@ fn broken(
     key: &str,
     replacement: &str,
 ) -> (SceneError, PathBuf, usize, String) {
-    let text = std::fs::read_to_string(scenes_dir().join(base)).expect("reads");
-    let mut line_no = 0;
-    let lines: Vec<String> = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| {
-            if l.starts_with(&format!("{key} ")) || l.starts_with(&format!("{key}=")) {
-                line_no = i + 1;
-                replacement.to_owned()
-            } else {
-                l.to_owned()
-            }
-        })
-        .collect();
-    assert!(line_no > 0, "no key {key}");
-    let dir = scratch(name);
-    let path = dir.join("scene.toml");
-    std::fs::write(&path, lines.join("\n")).expect("writes");
+    let (path, line_no) = files::edited_scene("scenes", name, base, key, replacement);
     let e = Scene::load(&path, &[])
         .and_then(|s| s.compile())
         .expect_err(name);
@@ -216,7 +198,7 @@ fn broken(
 
 fn assert_place(e: &SceneError, path: &Path, line: usize, column: usize, field: &str) {
     let msg = e.to_string();
-    let want = format!("{}:{line}:{column}:", path.display());
+    let want = place(path, line, Some(column));
     assert!(msg.starts_with(&want), "{msg}\n  wanted {want}");
     assert!(msg.contains(field), "{msg}\n  wanted field {field}");
 }
@@ -226,10 +208,7 @@ fn syntax_error_names_the_place() {
     let (e, path, line, _) = broken("syntax", "m113_redwood_7b.toml", "tread", "tread = \"85 in");
     assert_eq!(e.kind, ErrorKind::Syntax, "{e}");
     let msg = e.to_string();
-    assert!(
-        msg.starts_with(&format!("{}:{line}:", path.display())),
-        "{msg}"
-    );
+    assert!(msg.starts_with(&place(&path, line, None)), "{msg}");
 }
 
 #[test]
@@ -319,17 +298,7 @@ fn malformed_fourier_table_names_file_and_row() {
     .expect("writes");
     let r = "table = \"fourier/bad.csv\"";
     let text = std::fs::read_to_string(scenes_dir().join("test140_fourier.toml")).expect("reads");
-    let text: String = text
-        .lines()
-        .map(|l| {
-            if l.starts_with("table ") {
-                r.to_owned()
-            } else {
-                l.to_owned()
-            }
-        })
-        .collect::<Vec<_>>()
-        .join("\n");
+    let (text, _) = replace_line(&text, "table", r);
     let path = dir.join("scene.toml");
     std::fs::write(&path, &text).expect("writes");
     let e = Scene::load(&path, &[])

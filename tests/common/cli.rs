@@ -1,24 +1,12 @@
 //! Helpers of the tests that run the `tracksteer` binary (no `gui` feature needed):
-//! include with `#[path = "common/cli.rs"] mod cli;`.
+//! include with `#[path = "common/cli.rs"] mod cli;` (paths and scratch folders are in
+//! `common/files.rs`).
 // Each test file uses a part of these.
 #![allow(dead_code)]
 
-use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 use serde_json::Value;
-
-/// The repository root.
-pub fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// A shipped scene, `scenes/<name>`.
-pub fn scene(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("scenes")
-        .join(name)
-}
 
 /// Runs `tracksteer args...` to completion.
 pub fn run(args: &[&str]) -> Output {
@@ -26,6 +14,11 @@ pub fn run(args: &[&str]) -> Output {
         .args(args)
         .output()
         .expect("runs")
+}
+
+/// Stderr as text.
+pub fn stderr(out: &Output) -> String {
+    String::from_utf8_lossy(&out.stderr).into_owned()
 }
 
 /// Stdout as JSON (whatever the exit code), or a panic showing stdout and stderr.
@@ -47,11 +40,4 @@ pub fn f(v: &Value, path: &str) -> f64 {
     }
     x.as_f64()
         .unwrap_or_else(|| panic!("{path} is not a number: {x}"))
-}
-
-/// A fresh folder `tracksteer-<prefix>-<pid>-<name>` under the temp dir.
-pub fn scratch(prefix: &str, name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("tracksteer-{prefix}-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&d).expect("temp dir");
-    d
 }
