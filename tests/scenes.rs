@@ -4,11 +4,14 @@
 #[path = "common/files.rs"]
 mod files;
 
+use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use tracksteer::model::Dimension;
+use tracksteer::model::registry::{End, Kind, Limit, PARAMS, Param};
 use tracksteer::model::steady;
 use tracksteer::scene::{ErrorKind, Scene, SceneDrive, SceneError};
-use tracksteer::units::{DEG, FT, IN, LBF, PSI};
+use tracksteer::units::{DEG, FT, IN, LBF, PSI, unit_factor};
 
 use files::{place, replace_line, scenes_dir};
 
@@ -250,7 +253,7 @@ fn negative_length_is_placed_at_its_key() {
     assert_eq!(e.kind, ErrorKind::Value);
     let col = r.find('"').expect("quote") + 1;
     assert_place(&e, &path, line, col, "vehicle.contact_length");
-    assert!(e.to_string().contains("> 0"), "{e}");
+    assert!(e.to_string().contains("must be in [0.2, 8] m"), "{e}");
 }
 
 #[test]
@@ -690,4 +693,98 @@ fn solver_options_are_read_as_the_registry_types_them() {
     assert_eq!(c.model.options.nodes_per_panel, 8);
     let c = load("solver.shear_box_correction=false").expect("off");
     assert!(!c.model.options.shear_box_correction);
+}
+
+/// One end of a registry range for the docs: the limit in `unit` (4 significant digits)
+/// or the other parameter's symbol.
+fn range_end(l: Limit, dim: Dimension, unit: &str) -> String {
+    match l {
+        Limit::Value(v) => {
+            let x = v / unit_factor(unit, dim).expect("a registry unit");
+            let x: f64 = format!("{x:.3e}").parse().expect("a number");
+            format!("{x}")
+        }
+        Limit::Of { symbol, .. } => symbol.to_owned(),
+    }
+}
+
+/// A registry range in `unit` for the docs: `[0.2, 8] m`, `(D, 5] m`.
+fn range_text(p: &Param, unit: &str) -> String {
+    let (open, low) = match p.range.low {
+        End::Closed(l) => ('[', l),
+        End::Open(l) => ('(', l),
+        End::Free => panic!("{}: open-ended", p.key),
+    };
+    let (close, high) = match p.range.high {
+        End::Closed(l) => (']', l),
+        End::Open(l) => (')', l),
+        End::Free => panic!("{}: open-ended", p.key),
+    };
+    let integer = if p.kind == Kind::Integer {
+        "integer "
+    } else {
+        ""
+    };
+    let unit_text = if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    };
+    format!(
+        "{integer}{open}{}, {}{close}{unit_text}",
+        range_end(low, p.dimension, unit),
+        range_end(high, p.dimension, unit)
+    )
+}
+
+/// The table of plausible ranges in docs/scene.md is the registry's, row for row
+/// (`UPDATE_DOCS=1` rewrites it from the registry).
+#[test]
+fn the_documented_ranges_are_the_registrys() {
+    const BEGIN: &str = "<!-- ranges: generated from src/model/registry.rs; `UPDATE_DOCS=1 cargo test --test scenes the_documented_ranges` rewrites it -->\n";
+    const END: &str = "<!-- end of the generated ranges -->";
+    let mut table = String::from("| key | range (SI) | range (US) | basis |\n|---|---|---|---|\n");
+    for p in &PARAMS {
+        let _ = writeln!(
+            table,
+            "| `{}` | {} | {} | {} |",
+            p.key,
+            range_text(p, p.units.si),
+            range_text(p, p.units.us),
+            p.range.basis
+        );
+    }
+    let path = docs_dir().join("scene.md");
+    let doc = std::fs::read_to_string(&path).expect("docs/scene.md");
+    let start = doc
+        .find(BEGIN)
+        .expect("docs/scene.md has the ranges marker")
+        + BEGIN.len();
+    let end = start + doc[start..].find(END).expect("the end marker");
+    if std::env::var_os("UPDATE_DOCS").is_some() {
+        let new = format!("{}{table}{}", &doc[..start], &doc[end..]);
+        std::fs::write(&path, new).expect("writes docs/scene.md");
+        return;
+    }
+    assert_eq!(
+        doc[start..end],
+        table,
+        "docs/scene.md's ranges differ from the registry; rerun with UPDATE_DOCS=1"
+    );
+}
+
+/// Every shipped scene's parameters lie inside the registry's ranges (the loader refuses
+/// them otherwise; this names the parameter that a widened scene would push out).
+#[test]
+fn shipped_scenes_lie_inside_the_plausible_ranges() {
+    for path in shipped() {
+        let c = Scene::load(&path, &[])
+            .and_then(|s| s.compile())
+            .unwrap_or_else(|e| panic!("{e}"));
+        let p = c.model.parameters();
+        for e in &PARAMS {
+            let v = (e.get)(&p);
+            assert!(e.accepts(v, &p), "{}: {} = {v}", path.display(), e.key);
+        }
+    }
 }

@@ -158,30 +158,42 @@ pub struct Range {
     pub low: End,
     /// Upper end.
     pub high: End,
-    /// Why the range is what it is (empty: only the sign or consistency of the model).
+    /// Why the range is what it is: what real vehicles, soils and runs have, and what keeps
+    /// the solvers' arithmetic finite (every parameter states one; a test checks that).
     pub basis: &'static str,
 }
 
-const fn range(low: End, high: End) -> Range {
-    Range {
-        low,
-        high,
-        basis: "",
-    }
+/// A range and its basis.
+const fn within(low: End, high: End, basis: &'static str) -> Range {
+    Range { low, high, basis }
+}
+
+/// `[low, high]`, fixed values (SI).
+const fn closed(low: f64, high: f64, basis: &'static str) -> Range {
+    within(
+        End::Closed(Limit::Value(low)),
+        End::Closed(Limit::Value(high)),
+        basis,
+    )
 }
 
 const ZERO: Limit = Limit::Value(0.0);
-const POSITIVE: Range = range(End::Open(ZERO), End::Free);
-const NON_NEGATIVE: Range = range(End::Closed(ZERO), End::Free);
 const HALF_L: Limit = Limit::Of {
     key: "vehicle.contact_length",
     factor: 0.5,
     symbol: "L/2",
 };
-const TRACK_ANGLE: Range = range(
+const TRACK_ANGLE: Range = within(
     End::Closed(ZERO),
     End::Open(Limit::Value(std::f64::consts::FRAC_PI_2)),
+    "a belt run between flat (0) and vertical (90 deg, where it would no longer press on \
+     the ground); real vehicles have 15-45 deg",
 );
+
+/// The report's units, for the ranges' limits (the core does not read `crate::units`).
+const INCH: f64 = 0.0254;
+/// Pounds per square inch, Pa.
+const PSI: f64 = 4.448_221_615_260_5 / (INCH * INCH);
 
 /// Whether a parameter is a real number or an integer.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -389,13 +401,18 @@ fn in_message_unit(si: f64, d: Dimension) -> f64 {
     }
 }
 
-/// `x` to 6 significant digits in its shortest form ("0.1", "1.3335", "1e-05").
+/// `x` to 6 significant digits in its shortest form ("0.1", "1.3335", "1000000"), with an
+/// exponent from 1e7 up and below 1e-4 ("2.71447e11", "1e-6").
 fn number(x: f64) -> String {
     if x == 0.0 || !x.is_finite() {
         return format!("{}", if x == 0.0 { 0.0 } else { x });
     }
     let rounded: f64 = format!("{x:.5e}").parse().unwrap_or(x);
-    format!("{rounded}")
+    if (1e-4..1e7).contains(&rounded.abs()) {
+        format!("{rounded}")
+    } else {
+        format!("{rounded:e}")
+    }
 }
 
 impl ParamError {
@@ -505,7 +522,7 @@ const fn length(
         group,
         dimension: Dimension::Length,
         units: LENGTH,
-        range: POSITIVE,
+        range: closed(0.0, 0.0, ""),
         kind: Kind::Real,
         absent: Absent::Required,
         get: |_| f64::NAN,
@@ -539,13 +556,24 @@ pub const PARAMS: [Param; 24] = [
             si: "kN",
             us: "lbf",
         },
-        range: POSITIVE,
+        range: closed(
+            200.0,
+            1e6,
+            "from a 20 kg tracked robot to a 100 t vehicle (the heaviest tanks weigh about \
+             70 t, an M113 8 t)",
+        ),
         kind: Kind::Real,
         absent: Absent::Required,
         get: |p| p.vehicle.weight,
         set: |p, x| p.vehicle.weight = x,
     },
     Param {
+        range: closed(
+            0.2,
+            8.0,
+            "from a small robot's 0.3 m to the 4-6 m of heavy tanks and tracked carriers, \
+             with margin (M113: 2.67 m)",
+        ),
         get: |p| p.vehicle.contact_length,
         set: |p, x| p.vehicle.contact_length = x,
         ..length(
@@ -558,6 +586,12 @@ pub const PARAMS: [Param; 24] = [
         )
     },
     Param {
+        range: closed(
+            0.02,
+            1.5,
+            "from a robot's 2 cm belt to the 1-1.5 m tracks of swamp and snow vehicles \
+             (M113: 0.38 m, tanks 0.6-0.7 m)",
+        ),
         get: |p| p.vehicle.track_width,
         set: |p, x| p.vehicle.track_width = x,
         ..length(
@@ -570,13 +604,15 @@ pub const PARAMS: [Param; 24] = [
         )
     },
     Param {
-        range: range(
+        range: within(
             End::Open(Limit::Of {
                 key: "vehicle.track_width",
                 factor: 1.0,
                 symbol: "D",
             }),
-            End::Free,
+            End::Closed(Limit::Value(5.0)),
+            "wider than a track, so the tracks do not overlap, and at most 5 m (tanks \
+             2.5-3 m centre to centre; M113: 2.16 m)",
         ),
         get: |p| p.vehicle.tread,
         set: |p, x| p.vehicle.tread = x,
@@ -591,7 +627,16 @@ pub const PARAMS: [Param; 24] = [
         )
     },
     Param {
-        range: range(End::Open(ZERO), End::Closed(HALF_L)),
+        range: within(
+            End::Closed(Limit::Of {
+                key: "vehicle.contact_length",
+                factor: 0.05,
+                symbol: "L/20",
+            }),
+            End::Closed(HALF_L),
+            "at least two road wheels along the contact and at most about twenty (M113: five, \
+             l = L/4)",
+        ),
         get: |p| p.vehicle.road_wheel_spacing,
         set: |p, x| p.vehicle.road_wheel_spacing = x,
         ..length(
@@ -605,7 +650,12 @@ pub const PARAMS: [Param; 24] = [
         )
     },
     Param {
-        range: NON_NEGATIVE,
+        range: closed(
+            0.0,
+            4.0,
+            "from the ground to 4 m (tanks and carriers about 1 m; a CG much higher than the \
+             tread tips any tracked vehicle over)",
+        ),
         get: |p| p.vehicle.cg_height,
         set: |p, x| p.vehicle.cg_height = x,
         ..length(
@@ -619,13 +669,15 @@ pub const PARAMS: [Param; 24] = [
         )
     },
     Param {
-        range: range(
+        range: within(
             End::Open(Limit::Of {
                 key: "vehicle.contact_length",
                 factor: -0.5,
                 symbol: "-L/2",
             }),
             End::Open(HALF_L),
+            "the CG over the contact, where the model's load distribution (A5, A6) keeps both \
+             ends loaded",
         ),
         absent: Absent::Default(0.0),
         get: |p| p.vehicle.cg_offset,
@@ -653,7 +705,12 @@ pub const PARAMS: [Param; 24] = [
             si: "kg m^2",
             us: "slug ft^2",
         },
-        range: POSITIVE,
+        range: closed(
+            0.05,
+            2e6,
+            "about m (L^2 + B^2) / 12: from a 20 kg robot (about 0.2 kg m^2) to a 100 t \
+             vehicle (about 1e6 kg m^2), with margin; M113: 2.5e4 kg m^2",
+        ),
         kind: Kind::Real,
         absent: Absent::Required,
         get: |p| p.vehicle.yaw_inertia,
@@ -701,7 +758,12 @@ pub const PARAMS: [Param; 24] = [
         group: "power and resistance",
         dimension: Dimension::Power,
         units: Units { si: "kW", us: "hp" },
-        range: POSITIVE,
+        range: closed(
+            10.0,
+            5e6,
+            "from a small robot's motors (tens of W) to a 1500 hp tank engine (1.1 MW), with \
+             margin",
+        ),
         kind: Kind::Real,
         absent: Absent::Required,
         get: |p| p.vehicle.sprocket_power,
@@ -718,7 +780,12 @@ pub const PARAMS: [Param; 24] = [
         group: "power and resistance",
         dimension: Dimension::Dimensionless,
         units: PURE,
-        range: range(End::Closed(ZERO), End::Open(Limit::Value(1.0))),
+        range: closed(
+            0.0,
+            0.5,
+            "published track coefficients run from 0.02-0.05 on hard ground to 0.2-0.3 in \
+             deep mud; 0.5 with margin (0 for the model's limit checks)",
+        ),
         kind: Kind::Real,
         absent: Absent::Required,
         get: |p| p.vehicle.rolling_resistance,
@@ -734,7 +801,12 @@ pub const PARAMS: [Param; 24] = [
         group: "",
         dimension: Dimension::Pressure,
         units: STRESS,
-        range: POSITIVE,
+        range: closed(
+            0.1 * PSI,
+            500.0 * PSI,
+            "published clays and sands: 1-25 psi (Table 2: 5.4-24 psi); from a very soft \
+             clay's 0.1 psi to a hard or frozen surface's few MPa",
+        ),
         kind: Kind::Real,
         absent: Absent::Required,
         get: |p| p.soil.a,
@@ -750,13 +822,15 @@ pub const PARAMS: [Param; 24] = [
         group: "",
         dimension: Dimension::Pressure,
         units: STRESS,
-        range: range(
+        range: within(
             End::Closed(ZERO),
             End::Closed(Limit::Of {
                 key: "soil.a",
                 factor: 1.0,
                 symbol: "A",
             }),
+            "the static cohesion A - M cannot be negative; M = A is a cohesionless sand, M = 0 \
+             a soil whose strength does not grow with load",
         ),
         kind: Kind::Real,
         absent: Absent::Required,
@@ -776,7 +850,12 @@ pub const PARAMS: [Param; 24] = [
             si: "1/kPa",
             us: "1/psi",
         },
-        range: NON_NEGATIVE,
+        range: closed(
+            0.0,
+            5.0 / PSI,
+            "0 for a purely cohesive clay; published fits 0.004-0.25 1/psi (Table 2: \
+             0.02-0.23 1/psi); 5 1/psi reaches A within a fraction of a psi",
+        ),
         kind: Kind::Real,
         absent: Absent::Required,
         get: |p| p.soil.n,
@@ -792,7 +871,12 @@ pub const PARAMS: [Param; 24] = [
         group: "",
         dimension: Dimension::Pressure,
         units: STRESS,
-        range: NON_NEGATIVE,
+        range: closed(
+            0.0,
+            100.0 * PSI,
+            "the rate gain of strength: Table 2 has 0-2.6 psi; 100 psi, several times any \
+             published soil's",
+        ),
         kind: Kind::Real,
         absent: Absent::Required,
         get: |p| p.soil.c_d,
@@ -811,7 +895,12 @@ pub const PARAMS: [Param; 24] = [
             si: "s/m",
             us: "s/in",
         },
-        range: NON_NEGATIVE,
+        range: closed(
+            0.0,
+            1000.0 / INCH,
+            "0 for the static criterion; Table 2 fits 10 s/in for every soil; up to 1000 s/in \
+             (the gain then saturates at slips of a thousandth of an inch per second)",
+        ),
         kind: Kind::Real,
         absent: Absent::Required,
         get: |p| p.soil.lambda,
@@ -831,7 +920,14 @@ pub const PARAMS: [Param; 24] = [
             si: "MPa/m",
             us: "psi/in",
         },
-        range: POSITIVE,
+        range: closed(
+            0.1 * PSI / INCH,
+            1e16,
+            "measured shear-box stiffnesses: 50-500 psi/in for clays and sands (Table 2: \
+             100-270 psi/in); from a remoulded mud's 0.1 psi/in up to 1e16 Pa/m (4e10 \
+             psi/in), where the hyperbolic law is the rigid-plastic limit the model checks \
+             use (1e15 Pa/m)",
+        ),
         kind: Kind::Real,
         absent: Absent::Required,
         get: |p| p.soil.g,
@@ -847,11 +943,13 @@ pub const PARAMS: [Param; 24] = [
         group: "",
         dimension: Dimension::Angle,
         units: DEGREES,
-        range: range(
+        range: within(
             End::Closed(ZERO),
             // 60 deg as a scene's "60 deg" reads (60 x pi/180, which is one ulp below
             // FRAC_PI_3), so that the open end refuses it.
             End::Open(Limit::Value(60.0 * (std::f64::consts::PI / 180.0))),
+            "level ground up to 60 deg: no tracked vehicle climbs or traverses steeper \
+             ground (the report's slopes go to about 30 deg)",
         ),
         kind: Kind::Real,
         absent: Absent::Default(0.0),
@@ -868,7 +966,12 @@ pub const PARAMS: [Param; 24] = [
         group: "",
         dimension: Dimension::Angle,
         units: DEGREES,
-        range: range(End::Free, End::Free),
+        range: closed(
+            -4.0 * std::f64::consts::PI,
+            4.0 * std::f64::consts::PI,
+            "an angle: one turn either way gives every direction, two allow a direction \
+             written either way round",
+        ),
         kind: Kind::Real,
         absent: Absent::Default(0.0),
         get: |p| p.ground.aspect,
@@ -888,7 +991,13 @@ pub const PARAMS: [Param; 24] = [
             si: "m/s",
             us: "ft/s",
         },
-        range: range(End::Open(ZERO), End::Closed(Limit::Value(0.1))),
+        range: closed(
+            1e-6,
+            0.1,
+            "below 1e-6 m/s the slip direction is a step no Newton solver follows (and w_eps^2 \
+             underflows near 1e-154 m/s); above 0.1 m/s it changes the predicted slip and \
+             forces",
+        ),
         kind: Kind::Real,
         absent: Absent::Default(1e-4),
         get: |p| p.options.slip_regularisation,
@@ -904,7 +1013,16 @@ pub const PARAMS: [Param; 24] = [
         group: "",
         dimension: Dimension::Length,
         units: LENGTH,
-        range: NON_NEGATIVE,
+        range: within(
+            End::Closed(ZERO),
+            End::Closed(Limit::Of {
+                key: "vehicle.contact_length",
+                factor: 1.0,
+                symbol: "L",
+            }),
+            "an entering belt element carries at most a contact length of shear; the report's \
+             f_r L is about a tenth of it",
+        ),
         kind: Kind::Real,
         absent: Absent::Auto(Auto {
             word: "auto",
@@ -931,7 +1049,11 @@ pub const PARAMS: [Param; 24] = [
             si: "m/s^2",
             us: "ft/s^2",
         },
-        range: POSITIVE,
+        range: closed(
+            1.0,
+            30.0,
+            "from the Moon's 1.6 m/s^2 to beyond Jupiter's 25 m/s^2",
+        ),
         kind: Kind::Real,
         absent: Absent::Default(STANDARD_GRAVITY),
         get: |p| p.options.gravity,
@@ -947,9 +1069,11 @@ pub const PARAMS: [Param; 24] = [
         group: "",
         dimension: Dimension::Dimensionless,
         units: PURE,
-        range: range(
-            End::Closed(Limit::Value(2.0)),
-            End::Closed(Limit::Value(32.0)),
+        range: closed(
+            2.0,
+            32.0,
+            "2 nodes is the least rule that follows the stress along a panel; beyond 32 the \
+             rule gains nothing but time",
         ),
         kind: Kind::Integer,
         absent: Absent::Default(6.0),
@@ -1170,6 +1294,35 @@ mod tests {
                 .is_err()
         );
         let d = param("solver.initial_displacement").unwrap();
-        assert_eq!(d.requirement(&p), "must be >= 0 m (or \"auto\")");
+        assert_eq!(
+            d.requirement(&p),
+            "must be in [0, L = 2.667] m (or \"auto\")"
+        );
+        let w = param("vehicle.weight").unwrap();
+        assert_eq!(w.requirement(&p), "must be in [200, 1000000] N");
+        assert!(w.accepts(200.0, &p) && w.accepts(1e6, &p));
+        assert!(!w.accepts(199.9, &p) && !w.accepts(1.0001e6, &p));
+    }
+
+    /// Every parameter has a plausibility range with a basis in words, bounded at both
+    /// ends by finite limits, that holds the report's vehicle on its soil.
+    #[test]
+    fn every_range_is_bounded_has_its_basis_and_holds_the_report_vehicle() {
+        let p = example();
+        for e in &PARAMS {
+            assert!(
+                e.range.basis.len() > 20,
+                "{}: no basis for its range",
+                e.key
+            );
+            for end in [e.range.low, e.range.high] {
+                let l = match end {
+                    End::Free => panic!("{}: an open-ended range", e.key),
+                    End::Closed(l) | End::Open(l) => Param::limit(l, &p),
+                };
+                assert!(l.is_finite(), "{}: limit {l}", e.key);
+            }
+            assert!(e.accepts((e.get)(&p), &p), "{}: the M113 is refused", e.key);
+        }
     }
 }

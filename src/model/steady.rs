@@ -16,6 +16,11 @@ use super::{Model, Real, Side, Solution, Turn, validity};
 /// Scaled residual (force / W, moment / (W L)) below which a steady state is converged.
 pub const TOLERANCE: f64 = 1e-10;
 const MAX_ITER: usize = 60;
+/// Work budget of one steady solve: Newton iterations over every start, the retry and the
+/// homotopy together. The homotopy stops short of it (keeping one attempt's worth for its
+/// last try), so [`Steady::iterations`] never exceeds it; a solve that needs more reports
+/// no steady state.
+pub const WORK_BUDGET: usize = 4_000;
 
 /// How a steady turn is driven.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -431,7 +436,7 @@ fn solve_unknowns(
     }
     if !rep.converged {
         // Homotopy from an easy drive (straight running, low speed, ratio 1) to this one.
-        let (h, n) = homotopy(model, drive);
+        let (h, n) = homotopy(model, drive, WORK_BUDGET.saturating_sub(total));
         total += n;
         if h.converged || h.residual < rep.residual {
             rep = h;
@@ -701,16 +706,17 @@ fn partial(drive: &SteadyDrive, lambda: f64) -> SteadyDrive {
     }
 }
 
-/// Continuation in `lambda` from 0 to 1 with adaptive steps; the report at the furthest
-/// `lambda` reached (converged only if it reached 1).
-fn homotopy(model: &Model, drive: &SteadyDrive) -> (NewtonReport<5>, usize) {
+/// Continuation in `lambda` from 0 to 1 with adaptive steps, within `budget` Newton
+/// iterations; the report at the furthest `lambda` reached (converged only if it reached 1).
+fn homotopy(model: &Model, drive: &SteadyDrive, budget: usize) -> (NewtonReport<5>, usize) {
     let d0 = partial(drive, 0.0);
     let (mut rep, mut total) = attempt(model, &d0, &[[0.0; 5]], max_step(&d0));
     if !rep.converged {
         return (rep, total);
     }
     let (mut lambda, mut step): (f64, f64) = (0.0, 0.125);
-    while lambda < 1.0 && step > 1.0 / 4096.0 {
+    // Each step costs at most MAX_ITER; one more attempt's worth is kept for the last try.
+    while lambda < 1.0 && step > 1.0 / 4096.0 && total + 2 * MAX_ITER <= budget {
         let next = (lambda + step).min(1.0);
         let d = partial(drive, next);
         let (r, n) = attempt(model, &d, &[rep.x], max_step(&d));
