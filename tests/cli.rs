@@ -615,6 +615,38 @@ fn render_writes_a_png_of_the_requested_size() {
         String::from_utf8_lossy(&o.stderr)
     );
     assert!(String::from_utf8_lossy(&o.stdout).contains("t = 5.00 s"));
+    // Without a scene: the built-in default scene, from a folder with no scenes/ in it
+    // (as an installed binary is run); the same frame as the file's.
+    let builtin = dir.join("builtin.png");
+    let o = Command::new(env!("CARGO_BIN_EXE_tracksteer"))
+        .args([
+            "render",
+            "-o",
+            builtin.to_str().expect("utf-8"),
+            "--size",
+            "320x180",
+        ])
+        .current_dir(std::env::temp_dir())
+        .output()
+        .expect("runs");
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let o = run(&[
+        "render",
+        &s,
+        "-o",
+        out.to_str().expect("utf-8"),
+        "--size",
+        "320x180",
+    ]);
+    assert_eq!(o.status.code(), Some(0));
+    let a = tracksteer::render::Image::read_png(&builtin).expect("a PNG");
+    let b = tracksteer::render::Image::read_png(&out).expect("a PNG");
+    assert!(a.rgba == b.rgba, "the built-in scene draws as its file");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

@@ -1,8 +1,9 @@
 //! `tracksteer render`: one frame of the 3D view to PNG, without a window or display.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
+use tracksteer::app::sim::{DEFAULT_SCENE, DEFAULT_SCENE_PATH};
 use tracksteer::model::steady;
 use tracksteer::model::transient::{self, TransientError, TransientOptions};
 use tracksteer::overlay::Look;
@@ -21,8 +22,8 @@ use super::args;
     reason = "clap prints these doc comments as the --help text, where backticks would show"
 )]
 pub struct Args {
-    /// The scene file (TOML; see scenes/).
-    pub scene: PathBuf,
+    /// The scene file (TOML; see scenes/); default: the built-in scenes/m113_redwood_7b.toml.
+    pub scene: Option<PathBuf>,
     /// Override a scene value, same syntax as the file (repeatable).
     #[arg(long = "set", value_name = "SECTION.KEY=VALUE")]
     pub set: Vec<String>,
@@ -67,7 +68,11 @@ pub fn run(a: &Args) -> Result<Outcome> {
         "top" => true,
         other => bail!("--camera {other}: expected orbit or top"),
     };
-    let scene = Scene::load(&a.scene, &a.set)?;
+    let scene = match &a.scene {
+        Some(path) => Scene::load(path, &a.set)?,
+        // The built-in default scene, the sandbox's: it needs no file beside it.
+        None => Scene::parse(DEFAULT_SCENE, Path::new(DEFAULT_SCENE_PATH), &a.set)?,
+    };
     let c = scene.compile()?;
     let m = &c.model;
     let mut outcome = Outcome::Done;
