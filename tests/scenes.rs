@@ -1,15 +1,19 @@
 //! Every shipped scene loads, compiles and (if steady) solves; scenes round-trip through
 //! `to_toml`; bad input gives errors that name file, line, column and field.
 
+#[path = "common/files.rs"]
+mod files;
+
+use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use tracksteer::model::Dimension;
+use tracksteer::model::registry::{End, Kind, Limit, PARAMS, Param};
 use tracksteer::model::steady;
 use tracksteer::scene::{ErrorKind, Scene, SceneDrive, SceneError};
-use tracksteer::units::{DEG, FT, IN, LBF, PSI};
+use tracksteer::units::{DEG, FT, IN, LBF, PSI, unit_factor};
 
-fn scenes_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes")
-}
+use files::{place, replace_line, scenes_dir};
 
 fn shipped() -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> = std::fs::read_dir(scenes_dir())
@@ -177,9 +181,7 @@ fn overrides_use_the_file_syntax() {
 
 /// A scratch folder for bad scenes.
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("tracksteer-scenes-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    dir
+    files::scratch("scenes", name)
 }
 
 /// The default scene with line `key = ...` of the `[section]` replaced by `replacement`;
@@ -190,24 +192,7 @@ fn broken(
     key: &str,
     replacement: &str,
 ) -> (SceneError, PathBuf, usize, String) {
-    let text = std::fs::read_to_string(scenes_dir().join(base)).expect("reads");
-    let mut line_no = 0;
-    let lines: Vec<String> = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| {
-            if l.starts_with(&format!("{key} ")) || l.starts_with(&format!("{key}=")) {
-                line_no = i + 1;
-                replacement.to_owned()
-            } else {
-                l.to_owned()
-            }
-        })
-        .collect();
-    assert!(line_no > 0, "no key {key}");
-    let dir = scratch(name);
-    let path = dir.join("scene.toml");
-    std::fs::write(&path, lines.join("\n")).expect("writes");
+    let (path, line_no) = files::edited_scene("scenes", name, base, key, replacement);
     let e = Scene::load(&path, &[])
         .and_then(|s| s.compile())
         .expect_err(name);
@@ -216,7 +201,7 @@ fn broken(
 
 fn assert_place(e: &SceneError, path: &Path, line: usize, column: usize, field: &str) {
     let msg = e.to_string();
-    let want = format!("{}:{line}:{column}:", path.display());
+    let want = place(path, line, Some(column));
     assert!(msg.starts_with(&want), "{msg}\n  wanted {want}");
     assert!(msg.contains(field), "{msg}\n  wanted field {field}");
 }
@@ -226,10 +211,7 @@ fn syntax_error_names_the_place() {
     let (e, path, line, _) = broken("syntax", "m113_redwood_7b.toml", "tread", "tread = \"85 in");
     assert_eq!(e.kind, ErrorKind::Syntax, "{e}");
     let msg = e.to_string();
-    assert!(
-        msg.starts_with(&format!("{}:{line}:", path.display())),
-        "{msg}"
-    );
+    assert!(msg.starts_with(&place(&path, line, None)), "{msg}");
 }
 
 #[test]
@@ -271,7 +253,7 @@ fn negative_length_is_placed_at_its_key() {
     assert_eq!(e.kind, ErrorKind::Value);
     let col = r.find('"').expect("quote") + 1;
     assert_place(&e, &path, line, col, "vehicle.contact_length");
-    assert!(e.to_string().contains("> 0"), "{e}");
+    assert!(e.to_string().contains("must be in [0.2, 8] m"), "{e}");
 }
 
 #[test]
@@ -319,17 +301,7 @@ fn malformed_fourier_table_names_file_and_row() {
     .expect("writes");
     let r = "table = \"fourier/bad.csv\"";
     let text = std::fs::read_to_string(scenes_dir().join("test140_fourier.toml")).expect("reads");
-    let text: String = text
-        .lines()
-        .map(|l| {
-            if l.starts_with("table ") {
-                r.to_owned()
-            } else {
-                l.to_owned()
-            }
-        })
-        .collect::<Vec<_>>()
-        .join("\n");
+    let (text, _) = replace_line(&text, "table", r);
     let path = dir.join("scene.toml");
     std::fs::write(&path, &text).expect("writes");
     let e = Scene::load(&path, &[])
@@ -426,16 +398,16 @@ fn coefficients(path: &Path) -> Vec<([f64; 5], String)> {
 
 /// Each shipped Fourier table against what docs/data.md quotes: 21 rows, the mean speeds
 /// `A_1` of Tables 5, 10 and 12 (also in docs/data/tests.toml), the column sums, `B_1 = 0`,
-/// and no difference from the table as printed (docs/data/fourier/as_printed) but those its
+/// and no difference from the table as printed (`docs/data/fourier/as_printed`) but those its
 /// last column lists.
 #[test]
 fn fourier_tables_are_the_documented_readings() {
+    const COLUMNS: [&str; 5] = ["i", "outer_A", "outer_B", "inner_A", "inner_B"];
     let doc = std::fs::read_to_string(docs_dir().join("data.md")).expect("docs/data.md");
     let tests: toml::Table = toml::from_str(
         &std::fs::read_to_string(docs_dir().join("data/tests.toml")).expect("tests.toml"),
     )
     .expect("tests.toml parses");
-    const COLUMNS: [&str; 5] = ["i", "outer_A", "outer_B", "inner_A", "inner_B"];
     for n in FOURIER_TESTS {
         let name = format!("test{n:03}");
         let ours = coefficients(&scenes_dir().join(format!("fourier/{name}.csv")));
@@ -721,4 +693,98 @@ fn solver_options_are_read_as_the_registry_types_them() {
     assert_eq!(c.model.options.nodes_per_panel, 8);
     let c = load("solver.shear_box_correction=false").expect("off");
     assert!(!c.model.options.shear_box_correction);
+}
+
+/// One end of a registry range for the docs: the limit in `unit` (4 significant digits)
+/// or the other parameter's symbol.
+fn range_end(l: Limit, dim: Dimension, unit: &str) -> String {
+    match l {
+        Limit::Value(v) => {
+            let x = v / unit_factor(unit, dim).expect("a registry unit");
+            let x: f64 = format!("{x:.3e}").parse().expect("a number");
+            format!("{x}")
+        }
+        Limit::Of { symbol, .. } => symbol.to_owned(),
+    }
+}
+
+/// A registry range in `unit` for the docs: `[0.2, 8] m`, `(D, 5] m`.
+fn range_text(p: &Param, unit: &str) -> String {
+    let (open, low) = match p.range.low {
+        End::Closed(l) => ('[', l),
+        End::Open(l) => ('(', l),
+        End::Free => panic!("{}: open-ended", p.key),
+    };
+    let (close, high) = match p.range.high {
+        End::Closed(l) => (']', l),
+        End::Open(l) => (')', l),
+        End::Free => panic!("{}: open-ended", p.key),
+    };
+    let integer = if p.kind == Kind::Integer {
+        "integer "
+    } else {
+        ""
+    };
+    let unit_text = if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    };
+    format!(
+        "{integer}{open}{}, {}{close}{unit_text}",
+        range_end(low, p.dimension, unit),
+        range_end(high, p.dimension, unit)
+    )
+}
+
+/// The table of plausible ranges in docs/scene.md is the registry's, row for row
+/// (`UPDATE_DOCS=1` rewrites it from the registry).
+#[test]
+fn the_documented_ranges_are_the_registrys() {
+    const BEGIN: &str = "<!-- ranges: generated from src/model/registry.rs; `UPDATE_DOCS=1 cargo test --test scenes the_documented_ranges` rewrites it -->\n";
+    const END: &str = "<!-- end of the generated ranges -->";
+    let mut table = String::from("| key | range (SI) | range (US) | basis |\n|---|---|---|---|\n");
+    for p in &PARAMS {
+        let _ = writeln!(
+            table,
+            "| `{}` | {} | {} | {} |",
+            p.key,
+            range_text(p, p.units.si),
+            range_text(p, p.units.us),
+            p.range.basis
+        );
+    }
+    let path = docs_dir().join("scene.md");
+    let doc = std::fs::read_to_string(&path).expect("docs/scene.md");
+    let start = doc
+        .find(BEGIN)
+        .expect("docs/scene.md has the ranges marker")
+        + BEGIN.len();
+    let end = start + doc[start..].find(END).expect("the end marker");
+    if std::env::var_os("UPDATE_DOCS").is_some() {
+        let new = format!("{}{table}{}", &doc[..start], &doc[end..]);
+        std::fs::write(&path, new).expect("writes docs/scene.md");
+        return;
+    }
+    assert_eq!(
+        doc[start..end],
+        table,
+        "docs/scene.md's ranges differ from the registry; rerun with UPDATE_DOCS=1"
+    );
+}
+
+/// Every shipped scene's parameters lie inside the registry's ranges (the loader refuses
+/// them otherwise; this names the parameter that a widened scene would push out).
+#[test]
+fn shipped_scenes_lie_inside_the_plausible_ranges() {
+    for path in shipped() {
+        let c = Scene::load(&path, &[])
+            .and_then(|s| s.compile())
+            .unwrap_or_else(|e| panic!("{e}"));
+        let p = c.model.parameters();
+        for e in &PARAMS {
+            let v = (e.get)(&p);
+            assert!(e.accepts(v, &p), "{}: {} = {v}", path.display(), e.key);
+        }
+    }
 }

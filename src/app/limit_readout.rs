@@ -27,7 +27,6 @@ impl Key {
         if !(radius.is_finite() && radius > 0.0) {
             return None;
         }
-        #[allow(clippy::cast_possible_truncation)]
         let scale = 10f64.powi(radius.log10().floor() as i32 - 2);
         Some(Self {
             params: model.parameters(),

@@ -20,6 +20,10 @@ pub(crate) type DrawCache = Option<((u64, u64), Show, Arc<DrawList>)>;
 /// What is looked at and how; changed directly by the view's widgets (it is not part of
 /// the simulation).
 #[derive(Clone, Debug, PartialEq)]
+#[expect(
+    clippy::struct_excessive_bools,
+    reason = "independent view toggles (top view, follow, help, ...), one widget each"
+)]
 pub struct ViewState {
     /// Overlay toggles and scales.
     pub show: Show,
@@ -135,10 +139,10 @@ impl App {
             Command::CancelLoad => self.io.discard_prompt = None,
             Command::ConfirmLoad => {
                 if let Some(c) = self.io.discard_prompt.take() {
-                    self.load(c);
+                    self.load(&c);
                 }
             }
-            c @ (Command::LoadScene(_) | Command::LoadDefaultScene) => self.load(c),
+            c @ (Command::LoadScene(_) | Command::LoadDefaultScene) => self.load(&c),
             c => match super::undo::kind(&c) {
                 Some(kind) => self.undo.record(&mut self.sim, kind, |s| s.apply(c)),
                 None => self.sim.apply(c),
@@ -148,8 +152,8 @@ impl App {
 
     /// Loads the scene of a `LoadScene` / `LoadDefaultScene` (an undoable step): a new
     /// simulation, the default camera, the "save as" path cleared.
-    fn load(&mut self, c: Command) {
-        let loaded = match &c {
+    fn load(&mut self, c: &Command) {
+        let loaded = match c {
             Command::LoadScene(path) => Sim::load(path),
             _ => Sim::default_scene(),
         };

@@ -57,8 +57,8 @@ impl Fingerprint {
 /// The undo and redo stacks.
 #[derive(Default)]
 pub struct Undo {
-    undo: Vec<Sim>,
-    redo: Vec<Sim>,
+    back: Vec<Sim>,
+    forward: Vec<Sim>,
     /// The kind of the last step and whether its gesture is still held.
     open: Option<String>,
     /// A pointer button or key was down in the last frame.
@@ -71,7 +71,7 @@ impl Undo {
     /// Steps that can be undone and redone.
     #[must_use]
     pub fn depth(&self) -> [usize; 2] {
-        [self.undo.len(), self.redo.len()]
+        [self.back.len(), self.forward.len()]
     }
 
     /// Called once per frame with whether a pointer button or a key is down: a gesture
@@ -99,26 +99,26 @@ impl Undo {
         if Fingerprint::of(sim) == print {
             return;
         }
-        self.undo.push(before);
-        if self.undo.len() > MAX_STEPS {
-            self.undo.remove(0);
+        self.back.push(before);
+        if self.back.len() > MAX_STEPS {
+            self.back.remove(0);
         }
-        self.redo.clear();
+        self.forward.clear();
         self.open = Some(kind);
     }
 
     /// The simulation before the last step (`current` goes on the redo stack).
     pub fn undo(&mut self, current: &Sim) -> Option<Sim> {
-        let s = self.undo.pop()?;
-        self.redo.push(current.clone());
+        let s = self.back.pop()?;
+        self.forward.push(current.clone());
         self.open = None;
         Some(s)
     }
 
     /// The simulation the last undo left (`current` goes back on the undo stack).
     pub fn redo(&mut self, current: &Sim) -> Option<Sim> {
-        let s = self.redo.pop()?;
-        self.undo.push(current.clone());
+        let s = self.forward.pop()?;
+        self.back.push(current.clone());
         self.open = None;
         Some(s)
     }

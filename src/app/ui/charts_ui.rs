@@ -66,6 +66,10 @@ pub fn missing_names<'a>(reasons: impl Iterator<Item = &'a String>) -> String {
         .join(", ")
 }
 
+#[expect(
+    clippy::too_many_lines,
+    reason = "the panel top to bottom as it appears, one chart after the other"
+)]
 fn charts_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     // The bounds follow the data again after "reset zoom", a unit switch or a new scene.
     let now = (cx.view.units, cx.sim.generation());

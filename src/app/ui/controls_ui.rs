@@ -90,7 +90,6 @@ pub(super) fn quantity_slider(
         };
         let width = f64::from(r.rect.width().max(1.0));
         v = old + dx * span / width * FINE_DRAG;
-        #[allow(clippy::float_cmp)]
         if v == old {
             return None;
         }
@@ -195,6 +194,10 @@ fn shown_tracks(sim: &crate::app::sim::Sim, left: f64, right: f64) -> (f64, f64)
 }
 
 /// The drive panel.
+#[expect(
+    clippy::too_many_lines,
+    reason = "the panel top to bottom as it appears, one control group after the other"
+)]
 pub fn controls_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     let sim = &cx.sim;
     let system = cx.view.units;

@@ -102,8 +102,7 @@ impl Cell {
                 if let Self::Num { v, .. } = &mut c {
                     for x in v.iter_mut() {
                         // "-0.000" reads as a change; a difference below the digits shown is 0.
-                        #[allow(clippy::cast_possible_truncation, clippy::cast_possible_wrap)]
-                        let q = 10f64.powi(*digits as i32);
+                        let q = 10f64.powi(i32::try_from(*digits).unwrap_or(12));
                         if (*x * q).round() == 0.0 {
                             *x = 0.0;
                         }
@@ -134,7 +133,10 @@ fn flag_of(s: &Solution, pred: impl Fn(&Warning) -> bool) -> Option<String> {
 }
 
 /// The rows of `s` (under `m`) in `u`; `conv` the convergence text and its flag.
-#[allow(clippy::too_many_lines)]
+#[expect(
+    clippy::too_many_lines,
+    reason = "the rows top to bottom as the panel shows them"
+)]
 fn rows(m: &Model, s: &Solution, u: System, conv: (String, Option<String>)) -> Vec<Row> {
     let l = m.vehicle.contact_length;
     let tr = &s.tracks;

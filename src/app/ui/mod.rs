@@ -59,7 +59,7 @@ pub struct Panel<'a> {
     pub undo_depth: [usize; 2],
 }
 
-impl<'a> Panel<'a> {
+impl Panel<'_> {
     /// Queues a command for the next `run_logic`.
     pub fn push(&mut self, c: Command) {
         self.commands.push(c);

@@ -50,7 +50,6 @@ pub fn significant(v: f64) -> String {
     if v == 0.0 || !v.is_finite() {
         return if v == 0.0 { "0".into() } else { "-".into() };
     }
-    #[allow(clippy::cast_possible_truncation)]
     let magnitude = v.abs().log10().floor() as i32;
     let decimals = usize::try_from((5 - magnitude).clamp(0, 12)).unwrap_or(0);
     let s = format!("{v:.decimals$}");
@@ -182,7 +181,6 @@ pub const MARK_WIDTH: f64 = 16.0;
 /// widget), a warning sign when the field was refused, its reason on hover (and as its
 /// accessible name, [`refusal_mark`]).
 pub fn refusal_cell(ui: &mut egui::Ui, refused: Option<&str>) {
-    #[allow(clippy::cast_possible_truncation)]
     let size = egui::vec2(MARK_WIDTH as f32, ui.spacing().interact_size.y);
     let (rect, response) = ui.allocate_exact_size(size, egui::Sense::hover());
     let Some(reason) = refused else {
@@ -268,7 +266,6 @@ pub fn suffix(system: System, dim: Dimension) -> String {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
