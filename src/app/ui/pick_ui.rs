@@ -335,7 +335,7 @@ mod tests {
         assert_eq!(get(&si, "track"), "right (node 3 of 3)");
         assert_eq!(get(&si, "position (fwd +)"), "-0.500 m");
         assert_eq!(get(&si, "normal stress"), "41.40 kPa");
-        assert_eq!(get(&si, "shear stress"), "3.00 kPa @ 180 deg");
+        assert_eq!(get(&si, "shear stress on the belt"), "3.00 kPa @ 180 deg");
         // The belt moves over the ground opposite to the slip velocity w.
         assert_eq!(get(&si, BELT_OVER_GROUND), "0.200 m/s @ 90 deg");
         assert_eq!(get(&si, "shear displacement"), "- (locked track)");
