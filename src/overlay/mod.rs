@@ -13,6 +13,7 @@
 
 pub mod colour;
 pub mod frame;
+pub mod labels;
 pub mod palette;
 mod readouts;
 pub mod trail;
@@ -20,6 +21,7 @@ pub mod trail;
 use crate::model::{Model, Side, Solution};
 pub use colour::Rgba;
 pub use frame::{Pose, Quat};
+pub use labels::{Annotations, Kind as LabelKind, Label};
 pub use readouts::Readouts;
 
 /// Sizes of the schematic vehicle and the scales of arrows and bars.
@@ -46,6 +48,10 @@ pub struct Look {
     /// outward from the belt's centre line (the shear arrow starts as far inward), so the
     /// two never start at the same point.
     pub arrow_offset: f64,
+    /// Arrow stations drawn per track: the slip and shear arrows are drawn at this many
+    /// nodes chosen evenly along the contact ([`TrackOverlay::stations`]); picking and the
+    /// profiles use every node.
+    pub stations: usize,
     /// Normal stress at the top of the colour map, Pa.
     pub stress_colour_max_pa: f64,
     /// Half-width of the ground plane drawn, m.
@@ -78,6 +84,7 @@ impl Look {
             resultant_m_per_n: RESULTANT_M_AT_HALF_WEIGHT / (0.5 * v.weight),
             node_lift: track_height + 0.02,
             arrow_offset: 0.25,
+            stations: ARROW_STATIONS,
             stress_colour_max_pa: 2.0 * q,
             ground_half_extent: 250.0,
             grid_spacing: 10.0,
@@ -86,6 +93,8 @@ impl Look {
     }
 }
 
+/// Arrow stations drawn per track (see [`Look::stations`]).
+pub const ARROW_STATIONS: usize = 12;
 /// Slip arrows: metres drawn per m/s of the belt's slip velocity.
 pub const SLIP_M_PER_M_PER_S: f64 = 1.0;
 /// Shear arrows: metres drawn at one track's mean pressure `W / (2 D L)`.
@@ -184,6 +193,35 @@ pub struct TrackOverlay {
     /// The track's instantaneous centre of rotation, on the ground; `None` in straight
     /// running.
     pub icr: Option<[f64; 3]>,
+    /// Indices of the nodes whose slip and shear arrows are drawn: the node nearest to
+    /// each of [`Look::stations`] evenly spaced places along the contact (rear to front,
+    /// no repeats), so the arrows read at an even density although the quadrature nodes
+    /// crowd about the slip pole.
+    pub stations: Vec<usize>,
+}
+
+/// The nodes nearest to `n` evenly spaced places `x_k = L (k + 1/2) / n - L/2` along a
+/// contact of length `length` (m), given the nodes' body X (rear to front); each node at
+/// most once, in order.
+#[must_use]
+pub fn stations(xs: &[f64], length: f64, n: usize) -> Vec<usize> {
+    let mut out: Vec<usize> = Vec::with_capacity(n);
+    if xs.is_empty() || n == 0 {
+        return out;
+    }
+    for k in 0..n {
+        #[allow(clippy::cast_precision_loss)]
+        let x = length * (k as f64 + 0.5) / n as f64 - 0.5 * length;
+        let i = xs
+            .iter()
+            .enumerate()
+            .min_by(|a, b| (a.1 - x).abs().total_cmp(&(b.1 - x).abs()))
+            .map_or(0, |(i, _)| i);
+        if out.last() != Some(&i) {
+            out.push(i);
+        }
+    }
+    out
 }
 
 /// The vehicle's drawing at one solution.
@@ -278,6 +316,8 @@ impl VehicleOverlay {
                     colour: palette::normal_stress(n.normal_stress, look.stress_colour_max_pa),
                 });
             }
+            let xs: Vec<f64> = t.nodes.iter().map(|n| n.x).collect();
+            o.stations = stations(&xs, v.contact_length, look.stations);
             let k = look.resultant_m_per_n;
             o.resultant = Some(Arrow {
                 origin: on_belt(0.0, 0.0),

@@ -256,3 +256,33 @@ fn readouts_follow_the_solution() {
     let want = sol.yaw_rate * sol.velocity[0] / m.options.gravity;
     assert!((r.lateral_accel_g - want).abs() < 1e-9);
 }
+
+#[test]
+fn arrow_stations_are_even_along_the_contact() {
+    let m = model(Ground::default());
+    let look = Look::for_model(&m);
+    let sol = turn(&m);
+    let o = VehicleOverlay::new(&m, &look, &sol);
+    let l = m.vehicle.contact_length;
+    for j in Side::BOTH {
+        let st = &o.tracks[j].stations;
+        let nodes = &sol.tracks[j].nodes;
+        assert!(nodes.len() > 2 * look.stations, "{} nodes", nodes.len());
+        assert!(
+            st.len() >= look.stations - 1 && st.len() <= look.stations,
+            "{st:?}"
+        );
+        assert!(st.windows(2).all(|w| w[0] < w[1]), "{st:?}");
+        // Gaps between drawn stations stay near L / n (the nodes crowd about the pole).
+        let xs: Vec<f64> = st.iter().map(|&i| nodes[i].x).collect();
+        let step = l / look.stations as f64;
+        for w in xs.windows(2) {
+            assert!(
+                w[1] - w[0] > 0.5 * step && w[1] - w[0] < 1.6 * step,
+                "{xs:?}"
+            );
+        }
+    }
+    assert_eq!(stations(&[0.0, 1.0], 2.0, 0), Vec::<usize>::new());
+    assert_eq!(stations(&[-0.5, 0.5], 2.0, 4), vec![0, 1]);
+}

@@ -1,0 +1,347 @@
+//! The annotations of the drawing as data: labels (text, world anchor, kind), dimension
+//! lines (the pivot offset `P`, the turn radius) and the kinematic (no-slip) turn as a
+//! ghost, with their text in the user's units. The sandbox's view and `tracksteer render`
+//! draw these the same way (screen-space text over the 3D image); tests check this list.
+//!
+//! The kinematic turn: with no slip anywhere each belt moves over the ground at its track
+//! speed, so the hull turns at `r_kin = (V_r - V_l) / B` about a point on the body y axis
+//! through the middle of the contact, `Y = (V_l + V_r) / (2 r_kin)` (the "wider circle" of
+//! every lecture on skid steering: slip moves the actual centre outward and forward).
+
+use super::VehicleOverlay;
+use super::frame;
+use crate::model::{Model, Side, Solution};
+use crate::units::{Dimension, System};
+
+/// What a label or a dimension line marks.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Kind {
+    /// The centre of gravity.
+    Cg,
+    /// The hull's instantaneous centre of rotation (the actual turn centre).
+    TurnCentre,
+    /// A track's slip pole (its instantaneous centre of rotation).
+    SlipPole(Side),
+    /// The pivot `(X_I, 0)`: the turn centre's foot on the body x axis.
+    Pivot,
+    /// The pivot-offset dimension `P = X_I - C_X` (A31).
+    PivotOffset,
+    /// The turn radius, from the turn centre to the CG.
+    Radius,
+    /// The kinematic (no-slip) turn centre.
+    Kinematic,
+    /// The ground's scale bar.
+    ScaleBar,
+}
+
+/// A label: text in screen space at the projection of a world point.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Label {
+    /// The text, values in the chosen units.
+    pub text: String,
+    /// The world point it names, m.
+    pub anchor: [f64; 3],
+    /// What it names (its colour and placement).
+    pub kind: Kind,
+}
+
+/// A dimension line: the measured segment `from`–`to` drawn beside the feature, with
+/// extension lines from the feature's two ends and its value.
+#[derive(Clone, Debug, PartialEq)]
+pub struct DimensionLine {
+    /// What it measures.
+    pub kind: Kind,
+    /// Ends of the dimension line (world, m).
+    pub line: [[f64; 3]; 2],
+    /// Extension lines, each from a measured point to an end of the line (world, m).
+    pub extensions: Vec<[[f64; 3]; 2]>,
+    /// The measured value, m (signed for `P`: positive when the pivot is ahead of the CG).
+    pub value: f64,
+}
+
+/// The kinematic (no-slip) turn drawn as a ghost.
+#[derive(Clone, Debug, PartialEq)]
+pub struct KinematicGhost {
+    /// The no-slip turn centre on the ground (world, m).
+    pub centre: [f64; 3],
+    /// Radius of the CG's no-slip circle, m.
+    pub radius: f64,
+    /// The circle the CG would follow with no slip (world, m, closed); empty when it is
+    /// larger than [`KINEMATIC_CIRCLE_MAX`].
+    pub circle: Vec<[f64; 3]>,
+    /// Actual over kinematic radius `R / R_kin` (the actual from the turn centre to the
+    /// CG); `None` when either is undefined.
+    pub ratio: Option<f64>,
+}
+
+/// The ground scale bar: a length in round units of the chosen system, laid on the ground
+/// beside the vehicle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScaleBar {
+    /// Ends (world, m).
+    pub ends: [[f64; 3]; 2],
+    /// Its length, m.
+    pub length: f64,
+    /// The number of alternating stripes.
+    pub stripes: usize,
+}
+
+/// Everything annotated at one solution.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Annotations {
+    /// The labels, in drawing order.
+    pub labels: Vec<Label>,
+    /// The dimension lines (pivot offset, radius).
+    pub dimensions: Vec<DimensionLine>,
+    /// The no-slip turn; `None` with equal track speeds.
+    pub kinematic: Option<KinematicGhost>,
+    /// The ground scale bar.
+    pub scale_bar: ScaleBar,
+}
+
+/// A no-slip circle larger than this is not drawn (its centre and ratio still are), m.
+pub const KINEMATIC_CIRCLE_MAX: f64 = 500.0;
+
+/// Pivot offsets and turn centres farther than this many contact lengths from the CG are
+/// not annotated (nearly straight running, where they are set by the regularisation).
+pub const NEAR_CONTACT_LENGTHS: f64 = 2.0;
+
+/// `si` in the display unit of `dim` with `digits` decimals ("0.22 m", "0.72 ft").
+#[must_use]
+pub fn quantity(units: System, si: f64, dim: Dimension, digits: usize) -> String {
+    let v = units.value(si, dim);
+    if !v.is_finite() {
+        return "-".to_owned();
+    }
+    let unit = units.unit(dim);
+    if unit.is_empty() {
+        format!("{v:.digits$}")
+    } else {
+        format!("{v:.digits$} {unit}")
+    }
+}
+
+/// A round length near `target` m in the chosen units: 1, 2 or 5 times a power of ten of
+/// the display unit (m or ft), in m.
+#[must_use]
+pub fn round_length(units: System, target: f64) -> f64 {
+    let unit = Dimension::Length
+        .factor(units.unit(Dimension::Length))
+        .unwrap_or(1.0);
+    let t = (target / unit).max(1e-6);
+    let p = 10f64.powf(t.log10().floor());
+    let m = [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .rev()
+        .find(|&k| k * p <= t)
+        .unwrap_or(1.0);
+    m * p * unit
+}
+
+fn dist2(a: [f64; 3], b: [f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}
+
+/// The kinematic turn of a solution in the body frame: `(Y_kin, R_kin)` of the no-slip
+/// centre on the body y axis (m) and the CG's distance to it (m); `None` with equal track
+/// speeds.
+#[must_use]
+pub fn kinematic_centre(model: &Model, sol: &Solution) -> Option<(f64, f64)> {
+    let [vl, vr] = [sol.tracks[0].speed, sol.tracks[1].speed];
+    let b = model.vehicle.tread;
+    let r_kin = (vr - vl) / b;
+    if r_kin.abs() < 1e-9 {
+        return None;
+    }
+    let y = 0.5 * (vl + vr) / r_kin;
+    Some((y, model.vehicle.cg_offset.hypot(y)))
+}
+
+impl Annotations {
+    /// The annotations of `sol` (whose overlay is `v`), with values in `units`.
+    #[must_use]
+    pub fn new(model: &Model, sol: &Solution, v: &VehicleOverlay, units: System) -> Self {
+        let veh = &model.vehicle;
+        let len = Dimension::Length;
+        let body = v.world_from_body;
+        let lift = 0.03;
+        let ground = |x: f64, y: f64| body.apply([x, y, lift]);
+        let near = |p: [f64; 3]| dist2(p, v.cg_ground) <= NEAR_CONTACT_LENGTHS * veh.contact_length;
+        let mut labels = vec![Label {
+            text: "CG".into(),
+            anchor: v.cg,
+            kind: Kind::Cg,
+        }];
+        let mut dimensions = Vec::new();
+        if let (Some(c), Some(icr)) = (sol.centres, v.hull_icr) {
+            let pivot = ground(c.hull[0], 0.0);
+            // The dimension line runs along body x outside the belt on the side away from
+            // the turn centre, so it clears the hull in the top view and the radius line.
+            let side = if c.hull[1] >= 0.0 { -1.0 } else { 1.0 };
+            let y_line = side * (0.5 * veh.tread + 0.5 * veh.track_width + 0.6);
+            let (x0, x1) = (veh.cg_offset, c.hull[0]);
+            if near(pivot) {
+                labels.push(Label {
+                    text: "pivot".into(),
+                    anchor: pivot,
+                    kind: Kind::Pivot,
+                });
+                let p = c.pivot_offset;
+                dimensions.push(DimensionLine {
+                    kind: Kind::PivotOffset,
+                    line: [ground(x0, y_line), ground(x1, y_line)],
+                    extensions: vec![
+                        [ground(x0, 0.0), ground(x0, y_line + 0.15 * side)],
+                        [ground(x1, 0.0), ground(x1, y_line + 0.15 * side)],
+                    ],
+                    value: p,
+                });
+                labels.push(Label {
+                    text: format!("P = {}", quantity(units, p, len, 2)),
+                    anchor: ground(0.5 * (x0 + x1), y_line + 0.3 * side),
+                    kind: Kind::PivotOffset,
+                });
+            }
+            let r = dist2(icr, v.cg_ground);
+            labels.push(Label {
+                text: "turn centre".into(),
+                anchor: icr,
+                kind: Kind::TurnCentre,
+            });
+            dimensions.push(DimensionLine {
+                kind: Kind::Radius,
+                line: [icr, v.cg_ground],
+                extensions: Vec::new(),
+                value: r,
+            });
+            labels.push(Label {
+                text: format!("R = {}", quantity(units, r, len, 1)),
+                anchor: frame::scale(0.5, frame::add(icr, v.cg_ground)),
+                kind: Kind::Radius,
+            });
+            for j in Side::BOTH {
+                if let Some(p) = v.tracks[j].icr.filter(|p| near(*p)) {
+                    labels.push(Label {
+                        text: format!("slip pole {}", j.name()),
+                        anchor: p,
+                        kind: Kind::SlipPole(j),
+                    });
+                }
+            }
+        }
+        let kinematic = kinematic_centre(model, sol).map(|(y, r_kin)| {
+            let centre = ground(0.0, y);
+            let circle = if r_kin <= KINEMATIC_CIRCLE_MAX && r_kin > 1e-3 {
+                // The CG's circle about the no-slip centre, in the ground plane.
+                let (dx, dy) = (veh.cg_offset, -y);
+                let a0 = dy.atan2(dx);
+                (0..=96)
+                    .map(|k| {
+                        let a = a0 + std::f64::consts::TAU * f64::from(k) / 96.0;
+                        ground(r_kin * a.cos(), y + r_kin * a.sin())
+                    })
+                    .collect()
+            } else {
+                Vec::new()
+            };
+            let actual = v.hull_icr.map(|p| dist2(p, v.cg_ground));
+            let ratio = actual.filter(|_| r_kin > 1e-3).map(|r| r / r_kin);
+            KinematicGhost {
+                centre,
+                radius: r_kin,
+                circle,
+                ratio,
+            }
+        });
+        if let Some(k) = &kinematic {
+            let mut text = format!(
+                "no-slip centre, R_kin = {}",
+                quantity(units, k.radius, len, 1)
+            );
+            if let Some(q) = k.ratio {
+                text.push_str(&format!(", R/R_kin = {q:.2}"));
+            }
+            labels.push(Label {
+                text,
+                anchor: k.centre,
+                kind: Kind::Kinematic,
+            });
+        }
+        // The scale bar: a round length of about the vehicle's length, behind its left
+        // track on the ground.
+        let length = round_length(units, 0.8 * veh.contact_length.max(1.0));
+        let unit = Dimension::Length.factor(units.unit(len)).unwrap_or(1.0);
+        let count = length / unit;
+        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+        let stripes = if (count.round() - count).abs() < 1e-9 && count.round() <= 10.0 {
+            count.round().max(1.0) as usize
+        } else {
+            5
+        };
+        let y_bar = 0.5 * veh.tread + 0.5 * veh.track_width + 1.4;
+        let x_bar = -0.5 * veh.contact_length - 0.5;
+        let scale_bar = ScaleBar {
+            ends: [
+                body.apply([x_bar - length, y_bar, 0.01]),
+                body.apply([x_bar, y_bar, 0.01]),
+            ],
+            length,
+            stripes,
+        };
+        labels.push(Label {
+            text: quantity(units, length, len, 0),
+            anchor: body.apply([x_bar - 0.5 * length, y_bar + 0.2, 0.01]),
+            kind: Kind::ScaleBar,
+        });
+        Self {
+            labels,
+            dimensions,
+            kinematic,
+            scale_bar,
+        }
+    }
+
+    /// The labels of `kind`.
+    pub fn of(&self, kind: Kind) -> impl Iterator<Item = &Label> {
+        self.labels.iter().filter(move |l| l.kind == kind)
+    }
+
+    /// The dimension line of `kind`, if drawn.
+    #[must_use]
+    pub fn dimension(&self, kind: Kind) -> Option<&DimensionLine> {
+        self.dimensions.iter().find(|d| d.kind == kind)
+    }
+}
+
+/// The one-line caption of a frame: scene, track speeds, radius, pivot offset, time.
+#[must_use]
+pub fn caption(scene: &str, model: &Model, sol: &Solution, units: System) -> String {
+    let spd = Dimension::Speed;
+    let len = Dimension::Length;
+    let mut s = format!(
+        "{scene}: V_l {}, V_r {}, v {}",
+        quantity(units, sol.tracks[0].speed, spd, 2),
+        quantity(units, sol.tracks[1].speed, spd, 2),
+        quantity(units, sol.speed(), spd, 2),
+    );
+    match sol.radius() {
+        Some(r) => s.push_str(&format!(", R {}", quantity(units, r, len, 1))),
+        None => s.push_str(", straight"),
+    }
+    if let Some(c) = sol.centres {
+        s.push_str(&format!(", P {}", quantity(units, c.pivot_offset, len, 2)));
+    }
+    if let Some((_, r_kin)) = kinematic_centre(model, sol)
+        && let Some(r) = sol.radius()
+        && r_kin > 1e-3
+    {
+        s.push_str(&format!(", R/R_kin {:.2}", r / r_kin));
+    }
+    if sol.time > 0.0 {
+        s.push_str(&format!(", t = {:.1} s", sol.time));
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests;
