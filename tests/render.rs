@@ -264,3 +264,212 @@ fn slope_tilts_the_ground() {
         "a 15 deg slope changes only {differing} pixels"
     );
 }
+
+fn model_with_cg(cg_offset: f64) -> Model {
+    let mut v = tracksteer::presets::m113();
+    v.cg_offset = cg_offset;
+    Model::new(
+        v,
+        tracksteer::presets::soil_139_144(),
+        Ground::default(),
+        Options::default(),
+    )
+    .expect("valid")
+}
+
+#[test]
+fn the_default_orbit_frame_shows_the_vehicle_at_half_its_height() {
+    if !gpu::available("render::the_default_orbit_frame_shows_the_vehicle_at_half_its_height") {
+        return;
+    }
+    let m = model(Ground::default());
+    let sol = solve(&m, 5.0, 4.0);
+    let look = Look::for_model(&m);
+    let v = VehicleOverlay::new(&m, &look, &sol);
+    // `render`'s default frame is 1280x720; the same aspect at half the size.
+    let (w, h) = (640, 360);
+    let (img, cam) = draw(&m, &sol, &bare(), false, w, h);
+    let (mut top, mut bottom) = (f32::MAX, f32::MIN);
+    for p in render::frame::vehicle_points(&v) {
+        let [_, y] = cam.project(p, w, h).expect("in front of the camera");
+        top = top.min(y);
+        bottom = bottom.max(y);
+    }
+    let share = (bottom - top) / h as f32;
+    assert!(
+        share >= 0.35,
+        "the vehicle spans {share:.2} of the frame height"
+    );
+    assert!(
+        top >= 0.0 && bottom <= h as f32,
+        "the vehicle leaves the frame: {top}..{bottom}"
+    );
+    // And the pixels there are the vehicle's: the rows of its box hold the belts' grey and
+    // the hull's olive, the rows above it only ground.
+    let brightness = |p: [u8; 4]| -> i32 { p[..3].iter().map(|&c| i32::from(c)).sum() };
+    let row_max = |y: u32| {
+        (0..w)
+            .map(|x| brightness(img.pixel(x, y)))
+            .max()
+            .unwrap_or(0)
+    };
+    let mid = ((top + bottom) / 2.0) as u32;
+    assert!(
+        row_max(mid) > row_max(2) + 60,
+        "{} vs {}",
+        row_max(mid),
+        row_max(2)
+    );
+}
+
+/// The horizontal extent of the pivot's violet in rows `y0..y1`.
+fn violet_extent(img: &Image, y0: u32, y1: u32) -> Option<(u32, u32)> {
+    let [pr, pg, pb, _] = tracksteer::overlay::palette::PIVOT;
+    let xs: Vec<u32> = (y0..y1)
+        .flat_map(|y| (0..img.width).map(move |x| (x, y)))
+        .filter(|&(x, y)| dist(img.pixel(x, y), [pr, pg, pb, 255]) < 60)
+        .map(|(x, _)| x)
+        .collect();
+    Some((*xs.iter().min()?, *xs.iter().max()?))
+}
+
+#[test]
+fn the_pivot_dimension_line_appears_and_moves_with_p() {
+    if !gpu::available("render::the_pivot_dimension_line_appears_and_moves_with_p") {
+        return;
+    }
+    use tracksteer::overlay::LabelKind;
+    use tracksteer::overlay::labels::Annotations;
+    use tracksteer::render::annotate::Layer;
+    let show = Show {
+        focus: Some(render::Focus::Centres),
+        ..Show::default()
+    };
+    let (w, h) = (640, 400);
+    let mut gpu = Offscreen::new().expect("a GPU adapter");
+    let mut ends = Vec::new();
+    for (cg_offset, left) in [(0.0, 6.0), (0.0, 8.0)] {
+        let m = model_with_cg(cg_offset);
+        let sol = solve(&m, left, 4.0);
+        let look = Look::for_model(&m);
+        let v = VehicleOverlay::new(&m, &look, &sol);
+        let ann = Annotations::new(&m, &sol, &v, show.units);
+        let d = ann.dimension(LabelKind::PivotOffset).expect("drawn");
+        let list = render::frame(&m, &look, &sol, &[], &show);
+        let f = |p: [f64; 3]| Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32);
+        // Close above the line so that the offset spans many pixels.
+        let mid = [0, 1, 2].map(|i| 0.5 * (d.line[0][i] + d.line[1][i]));
+        let cam = Camera::top(f([v.cg_ground[0], mid[1], mid[2]]), 1.6);
+        let layer = Layer {
+            annotations: &ann,
+            look: &look,
+            show: &show,
+            caption: None,
+        };
+        let img = gpu
+            .render_figure(&list, &cam, w, h, Some(&layer))
+            .expect("renders");
+        let [a, b] = d.line.map(|p| cam.project(f(p), w, h).expect("in view"));
+        let y = a[1].round() as u32;
+        let (lo, hi) = violet_extent(&img, y - 1, y + 2).expect("the dimension line is drawn");
+        // From the CG's x to the pivot's (heads inside; outside on a short line).
+        let len = (b[0] - a[0]).abs();
+        let want = if len > 20.0 { len } else { len + 32.0 };
+        let got = (hi - lo) as f32;
+        let _ = img.write_png(&std::env::temp_dir().join(format!("tracksteer-pivot-{left}.png")));
+        // The heads' anti-aliased tips are not counted as violet: a few pixels short.
+        assert!(
+            (got - want).abs() < 9.0,
+            "violet spans {got} px at row {y}, the line {want} px (P = {:.3} m)",
+            d.value
+        );
+        assert!(
+            (a[0].min(b[0]) - lo as f32).abs() < 18.0,
+            "{a:?} {b:?} {lo}"
+        );
+        ends.push((d.value, b[0]));
+        // Without the centres no violet there.
+        let plain = Show {
+            focus: Some(render::Focus::Slip),
+            ..show.clone()
+        };
+        let list = render::frame(&m, &look, &sol, &[], &plain);
+        let layer = Layer {
+            show: &plain,
+            ..layer
+        };
+        let img = gpu
+            .render_figure(&list, &cam, w, h, Some(&layer))
+            .expect("renders");
+        assert!(violet_extent(&img, y - 1, y + 2).is_none());
+    }
+    // A sharper turn moves the pivot, and its end of the line moves with it.
+    assert!((ends[0].0 - ends[1].0).abs() > 0.05, "{ends:?}");
+    let px_per_m = h as f32 / 3.2;
+    let moved = (ends[1].1 - ends[0].1) / px_per_m;
+    assert!(
+        (moved - (ends[1].0 - ends[0].0) as f32).abs() < 0.02,
+        "the pivot end moved {moved} m, P changed {:?}",
+        ends
+    );
+}
+
+#[test]
+fn the_figure_layer_draws_the_legend_labels_and_caption() {
+    if !gpu::available("render::the_figure_layer_draws_the_legend_labels_and_caption") {
+        return;
+    }
+    use tracksteer::overlay::labels::{Annotations, caption};
+    use tracksteer::render::annotate::Layer;
+    let m = model(Ground::default());
+    let sol = solve(&m, 5.0, 4.0);
+    let look = Look::for_model(&m);
+    let path = trail::steady_trail(&m, &sol, 6.0, 80);
+    let show = Show::default();
+    let list = render::frame(&m, &look, &sol, &path, &show);
+    let cam = render::default_camera(&m, &look, &sol, false);
+    let v = VehicleOverlay::new(&m, &look, &sol);
+    let ann = Annotations::new(&m, &sol, &v, show.units);
+    let cap = caption("demo", &m, &sol, show.units);
+    let layer = Layer {
+        annotations: &ann,
+        look: &look,
+        show: &show,
+        caption: Some(&cap),
+    };
+    let mut gpu = Offscreen::new().expect("a GPU adapter");
+    let (w, h) = (960, 540);
+    let plain = gpu.render_figure(&list, &cam, w, h, None).expect("renders");
+    let fig = gpu
+        .render_figure(&list, &cam, w, h, Some(&layer))
+        .expect("renders");
+    let changed = |x0: u32, y0: u32, x1: u32, y1: u32| {
+        let mut n = 0;
+        for y in y0..y1 {
+            for x in x0..x1 {
+                if dist(plain.pixel(x, y), fig.pixel(x, y)) > 60 {
+                    n += 1;
+                }
+            }
+        }
+        n
+    };
+    // The caption at the top centre, the legend at the top left, the colour bar at the
+    // bottom left: text and boxes change those corners.
+    assert!(changed(w / 2 - 100, 0, w / 2 + 100, 30) > 300, "caption");
+    assert!(changed(0, 30, 250, 200) > 2000, "legend");
+    assert!(changed(0, h - 70, 250, h) > 2000, "colour bar");
+    // The CG's label next to its projection.
+    let cg = cam
+        .project(
+            Vec3::new(v.cg[0] as f32, v.cg[1] as f32, v.cg[2] as f32),
+            w,
+            h,
+        )
+        .expect("visible");
+    let (x, y) = (cg[0] as u32, cg[1] as u32);
+    assert!(
+        changed(x, y.saturating_sub(40), x + 60, y) > 30,
+        "CG label near {cg:?}"
+    );
+}

@@ -37,6 +37,8 @@ pub struct ViewState {
     pub explain: bool,
     /// Picking: the hovered point and the pinned pick.
     pub pick: super::ui::pick_ui::PickState,
+    /// The view's toolbar settings (heading up, profiles, export).
+    pub options: super::ui::view_ui::ViewOptions,
 }
 
 /// The sandbox.
@@ -76,6 +78,7 @@ impl App {
                 help: false,
                 explain: false,
                 pick: super::ui::pick_ui::PickState::default(),
+                options: super::ui::view_ui::ViewOptions::default(),
             },
             queue: Vec::new(),
             scenes,
@@ -179,7 +182,7 @@ impl App {
     pub fn show(&mut self, ui: &mut egui::Ui) {
         use super::ui::{
             banner_ui, charts_ui, controls_ui, explain_ui, file_ui, help_ui, info_ui, overlays_ui,
-            pick_ui, plots_ui, scene_ui, soil_ui, transport_ui, vehicle_ui, view_ui,
+            pick_ui, plots_ui, profiles_ui, scene_ui, soil_ui, transport_ui, vehicle_ui, view_ui,
         };
         let transient = self.sim.mode() == Mode::Transient;
         let mut cx = self.panel();
@@ -220,6 +223,11 @@ impl App {
             egui::Panel::bottom("plots")
                 .default_size(200.0)
                 .show(ui, |ui| plots_ui::plots_ui(ui, &mut cx));
+        }
+        if cx.view.options.profiles {
+            egui::Panel::bottom("profiles")
+                .default_size(190.0)
+                .show(ui, |ui| profiles_ui::profiles_ui(ui, &mut cx));
         }
         egui::CentralPanel::no_frame().show(ui, |ui| view_ui::view_ui(ui, &mut cx));
         charts_ui::charts_window(ui.ctx(), &mut cx);

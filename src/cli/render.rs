@@ -5,11 +5,14 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, bail};
 use tracksteer::model::steady;
 use tracksteer::model::transient::{self, TransientError, TransientOptions};
-use tracksteer::overlay::Look;
+use tracksteer::overlay::labels::{self, Annotations};
 use tracksteer::overlay::trail;
-use tracksteer::render::{self, Offscreen, Show};
+use tracksteer::overlay::{Look, VehicleOverlay};
+use tracksteer::render::annotate::Layer;
+use tracksteer::render::{self, Focus, Framing, Offscreen, Show};
 use tracksteer::scene::{Scene, SceneDrive};
 use tracksteer::units::Dimension;
+use tracksteer::units::System;
 
 use super::Outcome;
 use super::args;
@@ -37,6 +40,22 @@ pub struct Args {
     /// Also draw the resultant soil force on each track.
     #[arg(long)]
     pub resultants: bool,
+    /// Leave out the labels, legend, colour bar and caption (the plain scene).
+    #[arg(long)]
+    pub bare: bool,
+    /// Units of the labels, legend and caption: si or us.
+    #[arg(long, default_value = "si")]
+    pub units: String,
+    /// Top view only: the vehicle's heading up the image instead of world +y.
+    #[arg(long)]
+    pub heading_up: bool,
+    /// What the camera frames: vehicle (about half the view) or turn (the turn centre
+    /// and the CG's circle too).
+    #[arg(long, default_value = "vehicle")]
+    pub frame: String,
+    /// Show one overlay alone: slip, shear, normal_stress, centres or resultants.
+    #[arg(long)]
+    pub focus: Option<String>,
 }
 
 fn size(text: &str) -> Result<(u32, u32)> {
@@ -62,6 +81,25 @@ pub fn run(a: &Args) -> Result<Outcome> {
         "orbit" => false,
         "top" => true,
         other => bail!("--camera {other}: expected orbit or top"),
+    };
+    let units = match a.units.trim() {
+        "si" | "SI" => System::Si,
+        "us" | "US" => System::Us,
+        other => bail!("--units {other}: expected si or us"),
+    };
+    let framing = match a.frame.trim() {
+        "vehicle" => Framing::Vehicle,
+        "turn" => Framing::Turn,
+        other => bail!("--frame {other}: expected vehicle or turn"),
+    };
+    let focus = match a.focus.as_deref().map(str::trim) {
+        None => None,
+        Some("slip") => Some(Focus::Slip),
+        Some("shear") => Some(Focus::Shear),
+        Some("normal_stress") => Some(Focus::NormalStress),
+        Some("centres") => Some(Focus::Centres),
+        Some("resultants") => Some(Focus::Resultants),
+        Some(f) => bail!("--focus {f}: expected slip, shear, normal_stress, centres or resultants"),
     };
     let scene = Scene::load(&a.scene, &a.set)?;
     let c = scene.compile()?;
@@ -138,12 +176,30 @@ pub fn run(a: &Args) -> Result<Outcome> {
     let look = Look::for_model(m);
     let show = Show {
         resultants: a.resultants,
+        annotations: !a.bare,
+        focus,
+        units,
         ..Show::default()
     };
     let draw = render::frame(m, &look, &sol, &path, &show);
-    let camera = render::default_camera(m, &look, &sol, top);
+    #[allow(clippy::cast_precision_loss)]
+    let aspect = w as f32 / h as f32;
+    let camera = render::framed_camera(m, &look, &sol, top, a.heading_up, aspect, framing);
+    let v = VehicleOverlay::new(m, &look, &sol);
+    let ann = Annotations::new(m, &sol, &v, units);
+    let name = a
+        .scene
+        .file_stem()
+        .map_or_else(|| "scene".to_owned(), |s| s.to_string_lossy().into_owned());
+    let cap = labels::caption(&name, m, &sol, units);
+    let layer = Layer {
+        annotations: &ann,
+        look: &look,
+        show: &show,
+        caption: Some(&cap),
+    };
     let mut gpu = Offscreen::new().context("cannot render here")?;
-    let image = gpu.render(&draw, &camera, w, h)?;
+    let image = gpu.render_figure(&draw, &camera, w, h, (!a.bare).then_some(&layer))?;
     image
         .write_png(&a.output)
         .with_context(|| format!("cannot write {}", a.output.display()))?;

@@ -121,6 +121,21 @@ pub fn quantity(units: System, si: f64, dim: Dimension, digits: usize) -> String
     }
 }
 
+/// A length in the display unit with as many decimals as a round length needs ("2 m",
+/// "0.5 m", "10 ft").
+#[must_use]
+pub fn length_text(units: System, si: f64) -> String {
+    let v = units.value(si, Dimension::Length).abs();
+    let digits = if v >= 1.0 - 1e-9 {
+        0
+    } else if v >= 0.1 - 1e-12 {
+        1
+    } else {
+        2
+    };
+    quantity(units, si, Dimension::Length, digits)
+}
+
 /// A round length near `target` m in the chosen units: 1, 2 or 5 times a power of ten of
 /// the display unit (m or ft), in m.
 #[must_use]
@@ -289,7 +304,7 @@ impl Annotations {
             stripes,
         };
         labels.push(Label {
-            text: quantity(units, length, len, 0),
+            text: length_text(units, length),
             anchor: body.apply([x_bar - 0.5 * length, y_bar + 0.2, 0.01]),
             kind: Kind::ScaleBar,
         });

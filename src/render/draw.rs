@@ -108,6 +108,31 @@ impl DrawList {
         }
     }
 
+    /// A quad `a b c d` with a colour per corner (smoothly blended), lit with its face
+    /// normal.
+    pub fn shaded_quad(&mut self, k: [[f64; 3]; 4], colors: [[f32; 4]; 4]) {
+        let n = v3(normalize(cross(sub(k[1], k[0]), sub(k[2], k[0]))));
+        for i in [0, 1, 2, 0, 2, 3] {
+            self.triangles.push(MeshVertex {
+                position: v3(k[i]),
+                normal: n,
+                color: colors[i],
+            });
+        }
+    }
+
+    /// A flat quad `a b c d` lit as if facing `normal` (a shadow on the ground).
+    pub fn quad_with_normal(&mut self, k: [[f64; 3]; 4], normal: [f64; 3], color: [f32; 4]) {
+        let n = v3(normalize(normal));
+        for i in [0, 1, 2, 0, 2, 3] {
+            self.triangles.push(MeshVertex {
+                position: v3(k[i]),
+                normal: n,
+                color,
+            });
+        }
+    }
+
     /// Moves the triangles added since `from` to the translucent list.
     pub fn make_translucent(&mut self, from: usize) {
         let moved: Vec<MeshVertex> = self.triangles.drain(from..).collect();

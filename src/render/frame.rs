@@ -3,7 +3,48 @@
 
 use super::draw::{DrawList, box_corners, linear};
 use crate::model::{Model, Solution};
+use crate::overlay::labels::{Annotations, Kind};
 use crate::overlay::{GroundOverlay, Look, OrientedBox, VehicleOverlay, frame as of};
+use crate::units::System;
+
+/// One overlay shown alone ("focus").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Focus {
+    /// Slip-velocity arrows.
+    Slip,
+    /// Shear-stress arrows.
+    Shear,
+    /// The normal-stress profile.
+    NormalStress,
+    /// Centres of rotation, pivot offset, radius and the no-slip turn.
+    Centres,
+    /// Resultant soil force on each track.
+    Resultants,
+}
+
+impl Focus {
+    /// Every focus, in the order offered.
+    pub const ALL: [Self; 5] = [
+        Self::Slip,
+        Self::Shear,
+        Self::NormalStress,
+        Self::Centres,
+        Self::Resultants,
+    ];
+
+    /// Its name in the view's menu.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Slip => "slip velocity",
+            Self::Shear => "shear stress",
+            Self::NormalStress => "normal stress",
+            Self::Centres => "centres, pivot, radius",
+            Self::Resultants => "track resultants",
+        }
+    }
+}
 
 /// Which overlays to draw.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -27,9 +68,37 @@ pub struct Show {
     /// Multiplies the length of the slip arrows on top of `arrow_scale` (1: the overlay's
     /// scale, [`crate::overlay::SLIP_M_PER_M_PER_S`]).
     pub slip_scale: f64,
-    /// Multiplies the height of the normal-stress bars (1: the overlay's scale,
+    /// Multiplies the height of the normal-stress profile (1: the overlay's scale,
     /// [`crate::overlay::BAR_M_AT_MEAN_PRESSURE`]).
     pub bar_scale: f64,
+    /// Labels, dimension lines, the legend and the scale bar's label.
+    pub annotations: bool,
+    /// One overlay shown alone (the toggles above are kept for when it is cleared).
+    pub focus: Option<Focus>,
+    /// Units of the scale bar and the labels (set from the view's units each frame; not
+    /// stored).
+    #[serde(skip)]
+    pub units: System,
+}
+
+impl Show {
+    /// What is drawn: the toggles, or with a focus only the focused overlay.
+    #[must_use]
+    pub fn effective(&self) -> Self {
+        let Some(f) = self.focus else {
+            return self.clone();
+        };
+        Self {
+            slip: f == Focus::Slip,
+            shear: f == Focus::Shear,
+            normal_stress: f == Focus::NormalStress,
+            centres: f == Focus::Centres,
+            trail: false,
+            resultants: f == Focus::Resultants,
+            focus: None,
+            ..self.clone()
+        }
+    }
 }
 
 impl Default for Show {
@@ -44,6 +113,9 @@ impl Default for Show {
             arrow_scale: 1.0,
             slip_scale: 1.0,
             bar_scale: 1.0,
+            annotations: true,
+            focus: None,
+            units: System::Si,
         }
     }
 }
@@ -75,29 +147,6 @@ fn hull(d: &mut DrawList, b: &OrientedBox) {
 /// and the stress field under it.
 const HULL_ALPHA: f32 = 0.55;
 
-/// A flat bar on the ground plane from `a` to `b` (plane coordinates), `w` wide.
-fn ground_strip(
-    d: &mut DrawList,
-    tilt: of::Quat,
-    a: [f64; 2],
-    b: [f64; 2],
-    w: f64,
-    lift: f64,
-    color: [u8; 4],
-) {
-    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-    let len = dx.hypot(dy).max(1e-9);
-    let (nx, ny) = (-dy / len * 0.5 * w, dx / len * 0.5 * w);
-    let p = |x: f64, y: f64| of::rotate(tilt, [x, y, lift]);
-    d.quad(
-        p(a[0] - nx, a[1] - ny),
-        p(b[0] - nx, b[1] - ny),
-        p(b[0] + nx, b[1] + ny),
-        p(a[0] + nx, a[1] + ny),
-        linear(color),
-    );
-}
-
 /// Everything one frame shows: ground, vehicle and the chosen overlays. `trail` holds
 /// the CG's ground points so far (world, m).
 #[must_use]
@@ -108,12 +157,14 @@ pub fn frame(
     trail: &[[f64; 3]],
     show: &Show,
 ) -> DrawList {
+    let show = &show.effective();
     let mut d = DrawList::default();
     let ground = GroundOverlay::new(model, look);
     let v = VehicleOverlay::new(model, look, sol);
+    let ann = Annotations::new(model, sol, &v, show.units);
     let tilt = of::world_from_plane(&model.ground);
 
-    // Ground: the plane, its coarse grid, a fine grid and a 5 m scale about the vehicle.
+    // Ground: the plane, its coarse grid, a fine grid about the vehicle and the scale bar.
     plain_box(&mut d, &ground.plane, palette::GROUND);
     for [a, b] in &ground.grid {
         d.line(*a, *b, linear(palette::GRID));
@@ -136,30 +187,13 @@ pub fn frame(
             linear(palette::FINE_GRID),
         );
     }
-    for k in 0..5 {
-        // Light and mid grey: both read on the dark ground.
-        let color = if k % 2 == 0 {
-            [120, 120, 120, 255]
-        } else {
-            [250, 250, 250, 255]
-        };
-        #[allow(clippy::cast_precision_loss)]
-        let x0 = cx - 2.5 + k as f64;
-        ground_strip(
-            &mut d,
-            tilt,
-            [x0, cy - 7.0],
-            [x0 + 1.0, cy - 7.0],
-            0.25,
-            0.01,
-            color,
-        );
-    }
+    scale_bar(&mut d, &ann, 0.25);
     if let Some(a) = ground.up_slope {
         d.arrow(a.origin, a.vector, 0.08, linear(palette::UP_SLOPE));
     }
 
     // Vehicle (the hull last, translucent).
+    shadow(&mut d, &v, model);
     let first_hull = d.triangles.len();
     hull(&mut d, &v.hull);
     d.make_translucent(first_hull);
@@ -176,45 +210,28 @@ pub fn frame(
 
     let s = show.arrow_scale;
     // The overlay places the node arrows on the top of the belt, the slip on its outer
-    // half and the shear on its inner half, and the bars on its centre line.
+    // half and the shear on its inner half, and the stress profile on its centre line;
+    // the arrows are drawn at the overlay's evenly chosen stations only.
     for t in &v.tracks {
         if show.normal_stress {
-            for b in &t.normal_stress {
-                let h = of::scale(
-                    0.5 * show.bar_scale,
-                    [
-                        b.top[0] - b.base[0],
-                        b.top[1] - b.base[1],
-                        b.top[2] - b.base[2],
-                    ],
-                );
-                let height = (h[0] * h[0] + h[1] * h[1] + h[2] * h[2]).sqrt();
-                if height > 1e-4 {
-                    let center = of::add(b.base, h);
-                    let half = [0.03, 0.6 * 0.5 * model.vehicle.track_width, height];
-                    d.hexahedron(
-                        &box_corners(center, half, v.world_from_body.rotation),
-                        linear(b.colour),
-                    );
-                }
-            }
+            stress_profile(&mut d, t, show.bar_scale);
         }
         if show.slip {
-            for a in &t.slip {
+            for a in t.stations.iter().filter_map(|&i| t.slip.get(i)) {
                 d.arrow(
                     a.origin,
                     of::scale(s * show.slip_scale, a.vector),
-                    0.018,
+                    0.022,
                     linear(palette::SLIP),
                 );
             }
         }
         if show.shear {
-            for a in &t.shear {
+            for a in t.stations.iter().filter_map(|&i| t.shear.get(i)) {
                 d.arrow(
                     a.origin,
                     of::scale(s, a.vector),
-                    0.018,
+                    0.022,
                     linear(palette::SHEAR),
                 );
             }
@@ -224,25 +241,7 @@ pub fn frame(
         }
     }
     if show.centres {
-        if let Some(p) = v.hull_icr {
-            d.marker(p, 0.24, linear(palette::HULL_ICR));
-        }
-        // A pivot far outside the contact (nearly straight running, where the offset is
-        // set by w_eps) would be a meaningless arrow across the scene: draw it only within
-        // two contact lengths.
-        let near = |[a, b]: [[f64; 3]; 2]| {
-            let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
-            (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt() <= 2.0 * model.vehicle.contact_length
-        };
-        if let Some([a, b]) = v.pivot_offset.filter(|s| near(*s)) {
-            let lift = of::scale(0.06, up);
-            d.arrow(
-                of::add(a, lift),
-                [b[0] - a[0], b[1] - a[1], b[2] - a[2]],
-                0.035,
-                linear(palette::PIVOT),
-            );
-        }
+        centres(&mut d, &v, &ann, up);
     }
     if show.resultants {
         for a in v.tracks.iter().filter_map(|t| t.resultant) {
@@ -264,33 +263,312 @@ pub fn frame(
     d
 }
 
-/// The camera a frame of `sol` is shown with by default: orbiting behind the vehicle, or
-/// from the top, centred on the CG.
-#[must_use]
-pub fn default_camera(model: &Model, look: &Look, sol: &Solution, top: bool) -> super::Camera {
-    let v = VehicleOverlay::new(model, look, sol);
-    #[allow(clippy::cast_possible_truncation)]
-    let target = glam::Vec3::new(
-        v.cg_ground[0] as f32,
-        v.cg_ground[1] as f32,
-        v.cg_ground[2] as f32,
+/// A flat strip on the ground from `a` to `b` (world), `w` wide, across the plane normal
+/// `up`.
+fn strip(d: &mut DrawList, a: [f64; 3], b: [f64; 3], w: f64, up: [f64; 3], color: [f32; 4]) {
+    let along = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    let c = [
+        along[1] * up[2] - along[2] * up[1],
+        along[2] * up[0] - along[0] * up[2],
+        along[0] * up[1] - along[1] * up[0],
+    ];
+    let n = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
+    if n < 1e-12 {
+        return;
+    }
+    let h = of::scale(0.5 * w / n, c);
+    let m = of::scale(-1.0, h);
+    d.quad(
+        of::add(a, m),
+        of::add(b, m),
+        of::add(b, h),
+        of::add(a, h),
+        color,
     );
-    if top {
-        // Show the turn centre too when it is near (up to 25 m away): centre the view a
-        // third of the way from the CG towards it.
-        match v.hull_icr {
-            Some(p) if (p[0] - v.cg_ground[0]).hypot(p[1] - v.cg_ground[1]) < 25.0 => {
-                let d = [p[0] - v.cg_ground[0], p[1] - v.cg_ground[1]];
-                let reach = d[0].hypot(d[1]);
-                #[allow(clippy::cast_possible_truncation)]
-                let shift = glam::Vec3::new((d[0] / 3.0) as f32, (d[1] / 3.0) as f32, 0.0);
-                #[allow(clippy::cast_possible_truncation)]
-                super::Camera::top(target + shift, (0.8 * reach).max(7.0) as f32)
-            }
-            _ => super::Camera::top(target, 7.0),
+}
+
+/// The ground scale bar of the annotations: alternating light and mid-grey stripes.
+fn scale_bar(d: &mut DrawList, ann: &Annotations, width: f64) {
+    let bar = &ann.scale_bar;
+    let [a, b] = bar.ends;
+    #[allow(clippy::cast_precision_loss)]
+    let n = bar.stripes.max(1) as f64;
+    let up = [0.0, 0.0, 1.0];
+    for k in 0..bar.stripes.max(1) {
+        #[allow(clippy::cast_precision_loss)]
+        let (t0, t1) = (k as f64 / n, (k + 1) as f64 / n);
+        let p = |t: f64| [0, 1, 2].map(|i| a[i] + t * (b[i] - a[i]));
+        // Light and mid grey: both read on the dark ground.
+        let color = if k % 2 == 0 {
+            [250, 250, 250, 255]
+        } else {
+            [120, 120, 120, 255]
+        };
+        strip(d, p(t0), p(t1), width, up, linear(color));
+    }
+}
+
+/// The normal stress as a continuous profile standing on each belt's centre line: a band
+/// from the belt up to the stress at every node, coloured by the stress map, with its top
+/// edge drawn as a line.
+fn stress_profile(d: &mut DrawList, t: &crate::overlay::TrackOverlay, bar_scale: f64) {
+    let top = |b: &crate::overlay::Bar| {
+        of::add(
+            b.base,
+            of::scale(
+                0.5 * bar_scale,
+                [
+                    b.top[0] - b.base[0],
+                    b.top[1] - b.base[1],
+                    b.top[2] - b.base[2],
+                ],
+            ),
+        )
+    };
+    let first = d.triangles.len();
+    for w in t.normal_stress.windows(2) {
+        let (a, b) = (&w[0], &w[1]);
+        let (ta, tb) = (top(a), top(b));
+        let (mut ca, mut cb) = (linear(a.colour), linear(b.colour));
+        ca[3] = PROFILE_ALPHA;
+        cb[3] = PROFILE_ALPHA;
+        d.shaded_quad([a.base, b.base, tb, ta], [ca, cb, cb, ca]);
+    }
+    d.make_translucent(first);
+    let edge: Vec<[f64; 3]> = t.normal_stress.iter().map(top).collect();
+    d.polyline(&edge, linear([235, 235, 235, 255]));
+    // The same colours as a strip on the belt's top along its centre line, which the top
+    // view sees (the standing band is edge-on from above).
+    if let Some(belt) = &t.belt {
+        let across = of::rotate(belt.rotation, [0.0, 0.12 * belt.half_size[1], 0.0]);
+        for w in t.normal_stress.windows(2) {
+            let (a, b) = (&w[0], &w[1]);
+            let (ca, cb) = (linear(a.colour), linear(b.colour));
+            let m = of::scale(-1.0, across);
+            d.shaded_quad(
+                [
+                    of::add(a.base, m),
+                    of::add(b.base, m),
+                    of::add(b.base, across),
+                    of::add(a.base, across),
+                ],
+                [ca, cb, cb, ca],
+            );
         }
+    }
+}
+
+/// Opacity of the stress profile: arrows behind it stay visible.
+const PROFILE_ALPHA: f32 = 0.85;
+
+/// Centres of rotation, the pivot-offset and radius dimension lines, the no-slip turn.
+fn centres(d: &mut DrawList, v: &VehicleOverlay, ann: &Annotations, up: [f64; 3]) {
+    if let Some(p) = v.hull_icr {
+        d.marker(p, 0.24, linear(palette::HULL_ICR));
+    }
+    if let Some(r) = ann.dimension(Kind::Radius) {
+        strip(d, r.line[0], r.line[1], 0.06, up, linear(palette::HULL_ICR));
+    }
+    // The pivot-offset dimension line is drawn in screen space (`annotate`), so that it
+    // reads at any zoom; here only the pivot's mark.
+    if ann.dimension(Kind::PivotOffset).is_some()
+        && let Some(l) = ann.of(Kind::Pivot).next()
+    {
+        d.marker(l.anchor, 0.12, linear(palette::PIVOT));
+    }
+    if let Some(k) = &ann.kinematic {
+        let c = linear(palette::KINEMATIC);
+        // Dashed: every other segment of the circle.
+        for (i, w) in k.circle.windows(2).enumerate() {
+            if i % 2 == 0 {
+                strip(d, w[0], w[1], 0.05, up, c);
+            }
+        }
+        if k.radius < 500.0 {
+            // A ring at the centre, hollow so it reads as a ghost beside the red marker.
+            let r = 0.25;
+            let ring: Vec<[f64; 3]> = (0..=16)
+                .map(|i| {
+                    let a = std::f64::consts::TAU * f64::from(i) / 16.0;
+                    of::add(k.centre, [r * a.cos(), r * a.sin(), 0.0])
+                })
+                .collect();
+            for w in ring.windows(2) {
+                strip(d, w[0], w[1], 0.06, up, c);
+            }
+        }
+    }
+}
+
+/// A dark translucent shadow of the hull and belts on the ground, cast along the light.
+fn shadow(d: &mut DrawList, v: &VehicleOverlay, model: &Model) {
+    let light = super::renderer::LIGHT;
+    let n = v.world_from_body.direction([0.0, 0.0, 1.0]);
+    let o = v.world_from_body.apply([0.0, 0.0, 0.008]);
+    let l = [
+        f64::from(light[0]),
+        f64::from(light[1]),
+        f64::from(light[2]),
+    ];
+    let ln = l[0] * n[0] + l[1] * n[1] + l[2] * n[2];
+    if ln > -1e-3 {
+        return;
+    }
+    // Projects a point onto the ground plane along the light.
+    let onto = |p: [f64; 3]| {
+        let h = (p[0] - o[0]) * n[0] + (p[1] - o[1]) * n[1] + (p[2] - o[2]) * n[2];
+        of::add(p, of::scale(-h / ln, l))
+    };
+    let mut boxes = vec![v.hull];
+    boxes.extend(v.tracks.iter().filter_map(|t| t.belt));
+    let _ = model;
+    for b in boxes {
+        let k = box_corners(b.center, b.half_size, b.rotation).map(onto);
+        // The shadow of a box is the hull of its projected corners: draw the projected
+        // faces (top and sides) as flat triangles; overlapping parts blend once per face.
+        let faces = [
+            [4, 5, 6, 7],
+            [0, 1, 5, 4],
+            [1, 2, 6, 5],
+            [2, 3, 7, 6],
+            [3, 0, 4, 7],
+        ];
+        for f in faces {
+            d.quad_with_normal([k[f[0]], k[f[1]], k[f[2]], k[f[3]]], n, linear(SHADOW));
+        }
+    }
+}
+
+/// The ground in the hull's shadow: the ground colour at about half its brightness.
+const SHADOW: [u8; 4] = [30, 32, 30, 255];
+
+/// What a camera frames.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Framing {
+    /// The vehicle (hull and belts) at about half the view.
+    Vehicle,
+    /// The turn: the vehicle, the turn centre and the CG's circle about it, the no-slip
+    /// centre.
+    Turn,
+}
+
+/// Aspect (width / height) the default cameras frame for: `render`'s default 1280x720.
+pub const DEFAULT_ASPECT: f32 = 16.0 / 9.0;
+
+/// Share of the view's height (or width, whichever binds) the framed points span.
+pub const FILL: f32 = 0.55;
+
+/// As [`FILL`] for the top view, where the arrows reach beyond the belts.
+pub const TOP_FILL: f32 = 0.4;
+
+fn v3(p: [f64; 3]) -> glam::Vec3 {
+    #[allow(clippy::cast_possible_truncation)]
+    glam::Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32)
+}
+
+/// The corners of the hull and belt boxes (world, m).
+#[must_use]
+pub fn vehicle_points(v: &VehicleOverlay) -> Vec<glam::Vec3> {
+    let mut boxes = vec![v.hull];
+    boxes.extend(v.tracks.iter().filter_map(|t| t.belt));
+    boxes
+        .iter()
+        .flat_map(|b| box_corners(b.center, b.half_size, b.rotation))
+        .map(v3)
+        .collect()
+}
+
+/// The points a "fit turn" frames: the vehicle, the turn centre with the CG's circle about
+/// it (four points at the radius), the no-slip centre. Only the vehicle when straight or
+/// when the circle is larger than 400 m.
+#[must_use]
+pub fn turn_points(model: &Model, sol: &Solution, v: &VehicleOverlay) -> Vec<glam::Vec3> {
+    let mut pts = vehicle_points(v);
+    if let Some(c) = v.hull_icr {
+        let r = (c[0] - v.cg_ground[0]).hypot(c[1] - v.cg_ground[1]);
+        if r < 400.0 {
+            for (dx, dy) in [(r, 0.0), (-r, 0.0), (0.0, r), (0.0, -r)] {
+                pts.push(v3([c[0] + dx, c[1] + dy, c[2]]));
+            }
+            let ann = Annotations::new(model, sol, v, System::Si);
+            if let Some(k) = ann.kinematic.filter(|k| k.radius < 400.0) {
+                pts.push(v3(k.centre));
+            }
+        }
+    }
+    pts
+}
+
+/// A camera of the kind asked for (`top` or orbit) framing `what` in a view of `aspect`.
+/// The orbit camera looks from behind and to the left of the vehicle; the top view has
+/// world +y up, or the vehicle's heading up with `heading_up`.
+#[must_use]
+pub fn framed_camera(
+    model: &Model,
+    look: &Look,
+    sol: &Solution,
+    top: bool,
+    heading_up: bool,
+    aspect: f32,
+    what: Framing,
+) -> super::Camera {
+    let v = VehicleOverlay::new(model, look, sol);
+    let mut cam = if top {
+        let mut c = super::Camera::top(v3(v.cg_ground), 7.0);
+        if heading_up {
+            set_heading_up(&mut c, sol);
+        }
+        c
     } else {
         #[allow(clippy::cast_possible_truncation)]
-        super::Camera::orbit_behind(target + glam::Vec3::new(0.0, 0.0, 0.6), sol.pose[2] as f32)
+        super::Camera::orbit_behind(v3(v.cg_ground), sol.pose[2] as f32)
+    };
+    let pts = match what {
+        Framing::Vehicle => vehicle_points(&v),
+        Framing::Turn => turn_points(model, sol, &v),
+    };
+    cam.fit(&pts, aspect, if top { TOP_FILL } else { FILL });
+    cam
+}
+
+/// The point a camera following the vehicle looks at: the middle of the hull and belt
+/// boxes (where [`framed_camera`] puts it).
+#[must_use]
+pub fn follow_target(model: &Model, look: &Look, sol: &Solution) -> glam::Vec3 {
+    let pts = vehicle_points(&VehicleOverlay::new(model, look, sol));
+    let lo = pts
+        .iter()
+        .copied()
+        .fold(glam::Vec3::splat(f32::MAX), glam::Vec3::min);
+    let hi = pts
+        .iter()
+        .copied()
+        .fold(glam::Vec3::splat(f32::MIN), glam::Vec3::max);
+    0.5 * (lo + hi)
+}
+
+/// Turns a top view so that the vehicle's heading points up the image.
+pub fn set_heading_up(camera: &mut super::Camera, sol: &Solution) {
+    if let super::Projection::Top { up, .. } = &mut camera.projection {
+        #[allow(clippy::cast_possible_truncation)]
+        {
+            *up = sol.pose[2] as f32;
+        }
     }
+}
+
+/// The camera a frame of `sol` is shown with by default: orbiting behind the vehicle, or
+/// from the top (world +y up), framing the vehicle at about half the view of
+/// [`DEFAULT_ASPECT`].
+#[must_use]
+pub fn default_camera(model: &Model, look: &Look, sol: &Solution, top: bool) -> super::Camera {
+    framed_camera(
+        model,
+        look,
+        sol,
+        top,
+        false,
+        DEFAULT_ASPECT,
+        Framing::Vehicle,
+    )
 }

@@ -6,9 +6,11 @@
 //!
 //! [`Solution`]: crate::model::Solution
 
+pub mod annotate;
 pub mod camera;
 pub mod draw;
 pub mod egui_view;
+pub mod figure;
 pub mod frame;
 pub mod gpu;
 pub mod offscreen;
@@ -17,7 +19,7 @@ pub mod target;
 
 pub use camera::{Camera, Projection};
 pub use draw::DrawList;
-pub use frame::{Show, default_camera, frame};
+pub use frame::{Focus, Framing, Show, default_camera, frame, framed_camera};
 pub use gpu::{Gpu, RenderError};
 pub use offscreen::{Image, Offscreen};
 pub use renderer::Renderer;

@@ -118,6 +118,28 @@ impl Offscreen {
         width: u32,
         height: u32,
     ) -> Result<Image, RenderError> {
+        self.render_with(draw, camera, width, height, |_, _, _, _| Vec::new())
+    }
+
+    /// As [`Offscreen::render`], with `after` recording more draws into the resolved
+    /// image (its view) after the scene; the command buffers it returns are submitted
+    /// first (egui-wgpu's buffer uploads).
+    ///
+    /// # Errors
+    /// A size out of range, or a failed read-back.
+    pub fn render_with(
+        &mut self,
+        draw: &DrawList,
+        camera: &Camera,
+        width: u32,
+        height: u32,
+        after: impl FnOnce(
+            &wgpu::Device,
+            &wgpu::Queue,
+            &mut wgpu::CommandEncoder,
+            &wgpu::TextureView,
+        ) -> Vec<wgpu::CommandBuffer>,
+    ) -> Result<Image, RenderError> {
         if width == 0 || height == 0 || width > MAX_SIDE || height > MAX_SIDE {
             return Err(RenderError::Input(format!(
                 "image size {width}x{height} is out of range: each side must be in 1..={MAX_SIDE} px"
@@ -145,6 +167,7 @@ impl Offscreen {
             label: Some("frame"),
         });
         target.encode(&mut encoder, &self.renderer);
+        let extra = after(device, queue, &mut encoder, &target.resolved_view);
         let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let row = 4 * width;
         let padded = row.div_ceil(align) * align;
@@ -171,7 +194,7 @@ impl Offscreen {
             },
             size,
         );
-        queue.submit([encoder.finish()]);
+        queue.submit(extra.into_iter().chain([encoder.finish()]));
         let (tx, rx) = std::sync::mpsc::channel();
         readback.map_async(wgpu::MapMode::Read, .., move |r| {
             let _ = tx.send(r);

@@ -19,6 +19,12 @@ struct Globals {
     light: [f32; 4],
 }
 
+/// The direction the light travels (world, not normalised): from the upper left behind
+/// the default camera. The ground shadow is cast along it. Ambient level [`AMBIENT`].
+pub const LIGHT: [f32; 3] = [0.45, 0.35, -0.82];
+/// Ambient light level.
+pub const AMBIENT: f32 = 0.35;
+
 /// A vertex or instance buffer that grows as needed.
 struct Growing {
     buffer: wgpu::Buffer,
@@ -258,12 +264,11 @@ impl Renderer {
         view_proj: Mat4,
         eye: Vec3,
     ) {
-        // Light from the upper left behind the default camera; ambient 0.35.
-        let light = Vec3::new(0.45, 0.35, -0.82).normalize();
+        let light = Vec3::from(LIGHT).normalize();
         let g = Globals {
             view_proj: view_proj.to_cols_array_2d(),
             eye: [eye.x, eye.y, eye.z, 1.0],
-            light: [light.x, light.y, light.z, 0.35],
+            light: [light.x, light.y, light.z, AMBIENT],
         };
         queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&g));
         self.triangles

@@ -16,6 +16,7 @@ pub mod info_ui;
 pub mod overlays_ui;
 pub mod pick_ui;
 pub mod plots_ui;
+pub mod profiles_ui;
 pub mod radius_ui;
 pub mod scene_ui;
 pub mod soil_ui;
@@ -76,7 +77,7 @@ impl<'a> Panel<'a> {
         if self.view.follow {
             let s = self.sim;
             self.view.camera.target =
-                default_camera(s.model(), s.look(), s.solution(), self.view.top).target;
+                crate::render::frame::follow_target(s.model(), s.look(), s.solution());
         }
     }
 

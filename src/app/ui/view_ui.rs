@@ -1,26 +1,96 @@
-//! The 3D view (egui-wgpu paint callback), camera input and the colour legend.
+//! The 3D view (egui-wgpu paint callback), camera input, the view's toolbar (fit vehicle,
+//! fit turn, heading up, focus, profiles, export) and the screen-space layer (labels,
+//! legend, colour bar: `render::annotate`, the same drawing `tracksteer render` paints).
 
-use egui::{Color32, Pos2, Rect, Sense, Shape, Vec2};
+use std::sync::{Arc, Mutex};
+
+use egui::{Color32, Rect, Sense, Vec2};
 
 use super::Panel;
-use crate::overlay::palette;
+use crate::overlay::VehicleOverlay;
+use crate::overlay::labels::{Annotations, caption};
+use crate::render::annotate::{self, Layer};
 use crate::render::egui_view::ViewCallback;
+use crate::render::{Focus, Framing, Projection, frame, framed_camera};
+
+/// The view's own settings beside the camera (view state, not simulation).
+#[derive(Clone, Debug)]
+pub struct ViewOptions {
+    /// The top view turns with the vehicle, its heading up the image.
+    pub heading_up: bool,
+    /// The stress profiles along the tracks are shown below the view.
+    pub profiles: bool,
+    /// Size of "export view", px.
+    pub export_size: [u32; 2],
+    /// What the last export did (written by its thread).
+    pub export_status: Arc<Mutex<String>>,
+}
+
+impl Default for ViewOptions {
+    fn default() -> Self {
+        Self {
+            heading_up: false,
+            profiles: true,
+            export_size: [1920, 1080],
+            export_status: Arc::new(Mutex::new(String::new())),
+        }
+    }
+}
+
+impl PartialEq for ViewOptions {
+    fn eq(&self, o: &Self) -> bool {
+        self.heading_up == o.heading_up
+            && self.profiles == o.profiles
+            && self.export_size == o.export_size
+    }
+}
+
+/// Labels of the toolbar's buttons (tests find them by these).
+pub const FIT_VEHICLE: &str = "fit vehicle";
+/// See [`FIT_VEHICLE`].
+pub const FIT_TURN: &str = "fit turn";
+/// See [`FIT_VEHICLE`].
+pub const EXPORT: &str = "export view";
 
 /// The central view.
 pub fn view_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     let rect = ui.available_rect_before_wrap();
     let response = ui.allocate_rect(rect, Sense::click_and_drag());
+    cx.view.show.units = cx.view.units;
+    let top = matches!(cx.view.camera.projection, Projection::Top { .. });
     if response.dragged() {
         let d = response.drag_delta();
-        cx.view.camera.drag(d.x, d.y);
+        if top {
+            cx.view.camera.pan(d.x, d.y, rect.height());
+            cx.view.follow = false;
+        } else {
+            cx.view.camera.drag(d.x, d.y);
+        }
     }
     if response.hovered() {
         let scroll = ui.input(|i| i.smooth_scroll_delta.y);
         if scroll != 0.0 {
-            cx.view.camera.zoom((-scroll * 0.002).exp());
+            let factor = (-scroll * 0.002).exp();
+            match response.hover_pos() {
+                Some(p) if top => {
+                    let pos = [p.x - rect.min.x, p.y - rect.min.y];
+                    cx.view
+                        .camera
+                        .zoom_about(factor, pos, [rect.width(), rect.height()]);
+                    cx.view.follow = false;
+                }
+                _ => cx.view.camera.zoom(factor),
+            }
         }
     }
     cx.follow();
+    if top {
+        if cx.view.options.heading_up {
+            crate::render::frame::set_heading_up(&mut cx.view.camera, cx.sim.solution());
+        } else if let Projection::Top { up, .. } = &mut cx.view.camera.projection {
+            *up = std::f32::consts::FRAC_PI_2;
+        }
+    }
     if cx.has_view {
         let draw = cx.draw_list();
         ViewCallback::show(ui, rect, draw, cx.view.camera);
@@ -33,72 +103,162 @@ pub fn view_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
             Color32::LIGHT_RED,
         );
     }
-    if cx.view.show.normal_stress {
-        legend(ui, rect, cx.sim.look().stress_colour_max_pa, cx.view.units);
-    }
+    let sim = cx.sim;
+    let v = VehicleOverlay::new(sim.model(), sim.look(), sim.solution());
+    let ann = Annotations::new(sim.model(), sim.solution(), &v, cx.view.units);
+    let layer = Layer {
+        annotations: &ann,
+        look: sim.look(),
+        show: &cx.view.show,
+        caption: None,
+    };
+    annotate::paint(&ui.painter_at(rect), rect, &cx.view.camera, &layer);
+    toolbar(ui, cx, rect);
     super::pick_ui::view_pick(ui, cx, rect, &response);
 }
 
-/// The normal-stress colour bar (viridis, 0 to `max_pa`, Pa) in the view's lower-left
-/// corner, labelled in `units` (kPa or psi).
-fn legend(ui: &egui::Ui, view: Rect, max_pa: f64, units: crate::units::System) {
-    let p = crate::units::Dimension::Pressure;
-    let max = super::widgets::to_display(units, max_pa, p);
-    let digits = if max < 100.0 { 1 } else { 0 };
-    let painter = ui.painter_at(view);
-    let size = Vec2::new(220.0, 14.0);
-    let min = view.left_bottom() + Vec2::new(16.0, -44.0);
-    let bar = Rect::from_min_size(min, size);
-    let back = bar
-        .expand2(Vec2::new(10.0, 8.0))
-        .with_min_y(bar.min.y - 26.0)
-        .with_max_y(bar.max.y + 24.0);
-    painter.rect_filled(back, 4.0, Color32::from_black_alpha(150));
-    let mut mesh = egui::Mesh::default();
-    let n = 32;
-    for k in 0..=n {
-        let t = f64::from(k) / f64::from(n);
-        let [r, g, b, _] = palette::normal_stress(t, 1.0);
-        #[allow(clippy::cast_possible_truncation)]
-        let x = bar.min.x + size.x * t as f32;
-        let c = Color32::from_rgb(r, g, b);
-        mesh.colored_vertex(Pos2::new(x, bar.min.y), c);
-        mesh.colored_vertex(Pos2::new(x, bar.max.y), c);
-        if k > 0 {
-            let i = 2 * k;
-            mesh.add_triangle(i - 2, i - 1, i);
-            mesh.add_triangle(i - 1, i + 1, i);
-        }
+/// The view's toolbar in its top-right corner.
+fn toolbar(ui: &mut egui::Ui, cx: &mut Panel<'_>, view: Rect) {
+    let area = Rect::from_min_max(
+        egui::pos2(view.max.x - 560.0, view.min.y + 4.0),
+        egui::pos2(view.max.x - 6.0, view.min.y + 30.0),
+    );
+    let mut child = ui.new_child(
+        egui::UiBuilder::new()
+            .max_rect(area)
+            .layout(egui::Layout::right_to_left(egui::Align::Center)),
+    );
+    let ui = &mut child;
+    let aspect = view.width() / view.height().max(1.0);
+    let top = cx.view.top;
+    let heading_up = cx.view.options.heading_up;
+    let fit = |cx: &mut Panel<'_>, what| {
+        let s = cx.sim;
+        framed_camera(
+            s.model(),
+            s.look(),
+            s.solution(),
+            top,
+            heading_up,
+            aspect,
+            what,
+        )
+    };
+    egui::Frame::new()
+        .fill(Color32::from_black_alpha(150))
+        .corner_radius(4.0)
+        .inner_margin(Vec2::new(6.0, 2.0))
+        .show(ui, |ui| {
+            ui.horizontal(|ui| {
+                let sizes = [[1280, 720], [1920, 1080], [3840, 2160], [1200, 1200]];
+                let size = &mut cx.view.options.export_size;
+                egui::ComboBox::from_id_salt("export size")
+                    .selected_text(format!("{}x{}", size[0], size[1]))
+                    .show_ui(ui, |ui| {
+                        for s in sizes {
+                            ui.selectable_value(size, s, format!("{}x{}", s[0], s[1]));
+                        }
+                    });
+                if ui
+                    .button(EXPORT)
+                    .on_hover_text("write the view alone (labels, legend, caption) as a PNG")
+                    .clicked()
+                {
+                    export(cx);
+                }
+                ui.toggle_value(&mut cx.view.options.profiles, "profiles")
+                    .on_hover_text("stress profiles along the tracks below the view");
+                let mut focus = cx.view.show.focus;
+                egui::ComboBox::from_id_salt("focus")
+                    .selected_text(focus.map_or("focus: all", Focus::name))
+                    .show_ui(ui, |ui| {
+                        ui.selectable_value(&mut focus, None, "all overlays");
+                        for f in Focus::ALL {
+                            ui.selectable_value(&mut focus, Some(f), f.name());
+                        }
+                    });
+                cx.view.show.focus = focus;
+                if top {
+                    ui.checkbox(&mut cx.view.options.heading_up, "heading up");
+                }
+                if ui
+                    .button(FIT_TURN)
+                    .on_hover_text("frame the turn centre and the circle of the CG")
+                    .clicked()
+                {
+                    cx.view.camera = fit(cx, Framing::Turn);
+                    cx.view.follow = false;
+                }
+                if ui
+                    .button(FIT_VEHICLE)
+                    .on_hover_text("frame the vehicle and follow it")
+                    .clicked()
+                {
+                    cx.view.camera = fit(cx, Framing::Vehicle);
+                    cx.view.follow = true;
+                }
+            });
+            let status = cx
+                .view
+                .options
+                .export_status
+                .lock()
+                .map(|s| s.clone())
+                .unwrap_or_default();
+            if !status.is_empty() {
+                ui.label(egui::RichText::new(status).small().color(Color32::WHITE));
+            }
+        });
+}
+
+/// "export view": the view alone at the chosen size with labels, legend and caption,
+/// drawn offscreen on a thread (its own headless device) into the working folder.
+fn export(cx: &mut Panel<'_>) {
+    let sim = cx.sim;
+    let model = sim.model().clone();
+    let look = sim.look().clone();
+    let sol = sim.solution().clone();
+    let trail = sim.trail().to_vec();
+    let show = cx.view.show.clone();
+    let camera = cx.view.camera;
+    let units = cx.view.units;
+    let name = sim.scene_name().to_owned();
+    let [w, h] = cx.view.options.export_size;
+    let status = cx.view.options.export_status.clone();
+    if let Ok(mut s) = status.lock() {
+        *s = "exporting...".to_owned();
     }
-    painter.add(Shape::mesh(mesh));
-    let font = egui::FontId::proportional(12.0);
-    let text = Color32::WHITE;
-    painter.text(
-        bar.left_top() - Vec2::new(0.0, 4.0),
-        egui::Align2::LEFT_BOTTOM,
-        "normal stress",
-        font.clone(),
-        text,
-    );
-    painter.text(
-        bar.left_bottom() + Vec2::new(0.0, 3.0),
-        egui::Align2::LEFT_TOP,
-        "0",
-        font.clone(),
-        text,
-    );
-    painter.text(
-        bar.center_bottom() + Vec2::new(0.0, 3.0),
-        egui::Align2::CENTER_TOP,
-        format!("{:.digits$}", 0.5 * max),
-        font.clone(),
-        text,
-    );
-    painter.text(
-        bar.right_bottom() + Vec2::new(0.0, 3.0),
-        egui::Align2::RIGHT_TOP,
-        format!("{max:.digits$} {}", units.unit(p)),
-        font,
-        text,
-    );
+    let path = next_free("tracksteer-view", "png");
+    std::thread::spawn(move || {
+        let result = (|| -> Result<String, String> {
+            let draw = frame(&model, &look, &sol, &trail, &show);
+            let v = VehicleOverlay::new(&model, &look, &sol);
+            let ann = Annotations::new(&model, &sol, &v, units);
+            let cap = caption(&name, &model, &sol, units);
+            let layer = Layer {
+                annotations: &ann,
+                look: &look,
+                show: &show,
+                caption: Some(&cap),
+            };
+            let mut gpu = crate::render::Offscreen::new().map_err(|e| e.to_string())?;
+            let img = gpu
+                .render_figure(&draw, &camera, w, h, Some(&layer))
+                .map_err(|e| e.to_string())?;
+            img.write_png(&path)
+                .map_err(|e| format!("{}: {e}", path.display()))?;
+            Ok(format!("wrote {} ({w}x{h})", path.display()))
+        })();
+        if let Ok(mut s) = status.lock() {
+            *s = result.unwrap_or_else(|e| format!("export failed: {e}"));
+        }
+    });
+}
+
+/// `stem-N.ext` in the working folder with the first N not taken.
+fn next_free(stem: &str, ext: &str) -> std::path::PathBuf {
+    (1..10_000)
+        .map(|n| std::path::PathBuf::from(format!("{stem}-{n}.{ext}")))
+        .find(|p| !p.exists())
+        .unwrap_or_else(|| format!("{stem}.{ext}").into())
 }

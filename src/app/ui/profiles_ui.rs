@@ -1,0 +1,203 @@
+//! Stress profiles along the tracks (egui_plot), below the 3D view: normal stress, shear
+//! stress (magnitude and its x and y parts), slip speed and shear displacement against the
+//! position along each track, both tracks, with the hovered (or else the pinned) point
+//! marked. This is how the report and the textbooks show a distribution.
+
+use egui_plot::{Line, LineStyle, Plot, PlotPoints, Points, VLine};
+
+use super::Panel;
+use super::pick_ui::Place;
+use crate::app::pick::{Hit, node_near};
+use crate::model::{NodeSample, Side, Solution};
+use crate::overlay::labels::quantity;
+use crate::overlay::palette;
+use crate::units::{Dimension, System};
+
+/// One plotted quantity of a node, in SI: name, dimension, value (`None`: not defined).
+pub type Quantity = (&'static str, Dimension, fn(&NodeSample) -> Option<f64>);
+
+/// The plots: each a title and the quantities drawn in it (the first solid, the second
+/// dashed, the third dotted).
+pub const PLOTS: [(&str, &[Quantity]); 4] = [
+    (
+        "normal stress",
+        &[("normal stress", Dimension::Pressure, |n| {
+            Some(n.normal_stress)
+        })],
+    ),
+    (
+        "shear stress",
+        &[
+            ("|tau|", Dimension::Pressure, |n| Some(n.shear_magnitude())),
+            ("tau_x", Dimension::Pressure, |n| Some(n.shear[0])),
+            ("tau_y", Dimension::Pressure, |n| Some(n.shear[1])),
+        ],
+    ),
+    (
+        "slip speed",
+        &[("slip speed", Dimension::Speed, |n| Some(n.slip_speed()))],
+    ),
+    (
+        "shear displacement",
+        &[("shear displacement", Dimension::Length, |n| n.displacement)],
+    ),
+];
+
+/// The points of `q` along `track` of `sol`: (position along the track, value), in `units`.
+#[must_use]
+pub fn series(sol: &Solution, track: Side, q: &Quantity, units: System) -> Vec<[f64; 2]> {
+    let (_, dim, f) = q;
+    sol.tracks[track]
+        .nodes
+        .iter()
+        .filter_map(|n| f(n).map(|v| [units.value(n.x, Dimension::Length), units.value(v, *dim)]))
+        .collect()
+}
+
+/// The place marked in the profiles: the hovered track point, else the pinned one;
+/// `(track, body X, whether pinned)`.
+#[must_use]
+pub fn marked(hover: Option<&Hit>, pinned: Option<Place>) -> Option<(Side, f64, bool)> {
+    if let Some(Hit::Track(t)) = hover {
+        return Some((t.track, t.x, false));
+    }
+    match pinned {
+        Some(Place::Track { track, x }) => Some((track, x, true)),
+        _ => None,
+    }
+}
+
+fn colour(c: palette::Rgba) -> egui::Color32 {
+    egui::Color32::from_rgb(c[0], c[1], c[2])
+}
+
+/// The profiles strip.
+pub fn profiles_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
+    let units = cx.view.units;
+    let sol = cx.sim.solution();
+    let pinned = cx.view.pick.pinned.as_ref().map(|p| p.place);
+    let mark = marked(cx.view.pick.hover.as_ref(), pinned)
+        .and_then(|(track, x, pinned)| node_near(sol, track, x).map(|(_, n)| (track, *n, pinned)));
+    let len = Dimension::Length;
+    ui.horizontal(|ui| {
+        ui.strong("Along the tracks");
+        ui.weak(format!(
+            "position {} forward of the contact centre; left {}, right {}",
+            units.unit(len),
+            "blue",
+            "orange"
+        ));
+        match &mark {
+            Some((track, n, pinned)) => {
+                ui.label(format!(
+                    "marked: {} track at x = {} ({}): normal {}, shear {}",
+                    track.name(),
+                    quantity(units, n.x, len, 2),
+                    if *pinned { "pinned" } else { "hovered" },
+                    quantity(units, n.normal_stress, Dimension::Pressure, 1),
+                    quantity(units, n.shear_magnitude(), Dimension::Pressure, 1),
+                ));
+            }
+            None => {
+                ui.weak("hover a belt in the view to mark a point; click to pin it");
+            }
+        }
+    });
+    let height = (ui.available_height() - 6.0).max(80.0);
+    let styles = [
+        LineStyle::Solid,
+        LineStyle::dashed_loose(),
+        LineStyle::dotted_dense(),
+    ];
+    ui.columns(PLOTS.len(), |cols| {
+        for (ui, (title, quantities)) in cols.iter_mut().zip(PLOTS) {
+            let unit = units.unit(quantities[0].1);
+            Plot::new(("profile", title))
+                .height(height)
+                .x_axis_label(format!("x ({})", units.unit(len)))
+                .y_axis_label(format!("{title} ({unit})"))
+                .allow_scroll(false)
+                .allow_drag(false)
+                .legend(egui_plot::Legend::default())
+                .show(ui, |p| {
+                    for j in Side::BOTH {
+                        let c = colour(palette::SIDES[j]);
+                        for (q, style) in quantities.iter().zip(styles) {
+                            let name = if quantities.len() > 1 {
+                                format!("{} {}", q.0, j.name())
+                            } else {
+                                j.name().to_owned()
+                            };
+                            p.line(
+                                Line::new(name, PlotPoints::from(series(sol, j, q, units)))
+                                    .color(c)
+                                    .style(style),
+                            );
+                        }
+                    }
+                    if let Some((track, n, _)) = &mark {
+                        let c = colour(palette::PICK);
+                        p.vline(VLine::new("marked", units.value(n.x, len)).color(c));
+                        let pts: Vec<[f64; 2]> = quantities
+                            .iter()
+                            .filter_map(|(_, dim, f)| {
+                                f(n).map(|v| [units.value(n.x, len), units.value(v, *dim)])
+                            })
+                            .collect();
+                        p.points(
+                            Points::new(format!("marked {}", track.name()), pts)
+                                .color(c)
+                                .radius(4.0),
+                        );
+                    }
+                });
+        }
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::steady::{self, SteadyDrive};
+    use crate::model::{Ground, Model, Options};
+
+    #[test]
+    fn the_series_are_the_nodes_in_the_chosen_units() {
+        let m = Model::new(
+            crate::presets::m113(),
+            crate::presets::soil_139_144(),
+            Ground::default(),
+            Options::default(),
+        )
+        .expect("valid");
+        let sol = steady::solve(
+            &m,
+            &SteadyDrive::Tracks {
+                left: 5.0,
+                right: 4.0,
+            },
+            None,
+        )
+        .expect("steady")
+        .solution;
+        let nodes = &sol.tracks[Side::Right].nodes;
+        let s = series(&sol, Side::Right, &PLOTS[0].1[0], System::Si);
+        assert_eq!(s.len(), nodes.len());
+        assert!((s[3][0] - nodes[3].x).abs() < 1e-12);
+        assert!((s[3][1] - nodes[3].normal_stress / 1e3).abs() < 1e-9, "kPa");
+        let us = series(&sol, Side::Right, &PLOTS[2].1[0], System::Us);
+        assert!((us[3][0] - nodes[3].x / 0.3048).abs() < 1e-9);
+        assert!((us[3][1] - nodes[3].slip_speed() / 0.3048).abs() < 1e-9);
+        // The x part of the shear stress is signed, the magnitude is not.
+        let tx = series(&sol, Side::Right, &PLOTS[1].1[1], System::Si);
+        assert!(tx.iter().any(|p| p[1] < 0.0) || tx.iter().any(|p| p[1] > 0.0));
+        let mag = series(&sol, Side::Right, &PLOTS[1].1[0], System::Si);
+        assert!(mag.iter().all(|p| p[1] >= 0.0));
+        assert!(marked(None, None).is_none());
+        let pin = Place::Track {
+            track: Side::Left,
+            x: 0.4,
+        };
+        assert_eq!(marked(None, Some(pin)), Some((Side::Left, 0.4, true)));
+    }
+}

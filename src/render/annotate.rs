@@ -1,0 +1,554 @@
+//! The screen-space part of the view, drawn with an egui [`Painter`] over the 3D image in
+//! the sandbox and (through [`super::figure`]) over `tracksteer render`'s image, so both
+//! show the same text: the labels of [`crate::overlay::labels`] at the projections of
+//! their world points, the legend of the overlays that are on with their scales, the
+//! normal-stress colour bar and the one-line caption. Text does not scale with distance;
+//! a label that would overlap one already placed (or a legend box) moves down.
+
+use egui::{Align2, Color32, FontId, Painter, Pos2, Rect, Shape, Stroke, Vec2};
+
+use super::camera::{Camera, Projection};
+use super::frame::Show;
+use crate::overlay::labels::{Annotations, Kind, Label, quantity};
+use crate::overlay::{Look, palette};
+use crate::units::{Dimension, System};
+
+/// What the screen-space layer shows.
+#[derive(Clone, Debug)]
+pub struct Layer<'a> {
+    /// The annotations (labels) of the solution shown.
+    pub annotations: &'a Annotations,
+    /// The scales of the drawing.
+    pub look: &'a Look,
+    /// The overlays that are on (after the focus) and their scales.
+    pub show: &'a Show,
+    /// The one-line caption (figure export); `None` in the sandbox, which shows the
+    /// numbers in its panels.
+    pub caption: Option<&'a str>,
+}
+
+fn colour(c: palette::Rgba) -> Color32 {
+    Color32::from_rgb(c[0], c[1], c[2])
+}
+
+/// The colour of a label's text.
+#[must_use]
+pub fn label_colour(kind: Kind) -> Color32 {
+    colour(match kind {
+        Kind::Cg => palette::CG,
+        Kind::TurnCentre | Kind::Radius => palette::HULL_ICR,
+        Kind::SlipPole(_) => palette::TRACK_ICR,
+        Kind::Pivot | Kind::PivotOffset => palette::PIVOT,
+        Kind::Kinematic => palette::KINEMATIC,
+        Kind::ScaleBar => palette::UP_SLOPE,
+    })
+}
+
+/// Whether a label is drawn with these overlays on.
+fn shown(kind: Kind, show: &Show) -> bool {
+    match kind {
+        Kind::Cg | Kind::ScaleBar => true,
+        _ => show.centres,
+    }
+}
+
+/// Where a label's text sits relative to its anchor's projection (pixels) and how it is
+/// aligned: the CG's above, centres below, so that they do not cover the mark.
+fn placement(kind: Kind) -> (Vec2, Align2) {
+    match kind {
+        Kind::Cg => (Vec2::new(10.0, -14.0), Align2::LEFT_BOTTOM),
+        Kind::TurnCentre => (Vec2::new(10.0, 8.0), Align2::LEFT_TOP),
+        Kind::SlipPole(_) => (Vec2::new(-10.0, 8.0), Align2::RIGHT_TOP),
+        Kind::Pivot => (Vec2::new(0.0, 12.0), Align2::CENTER_TOP),
+        Kind::PivotOffset | Kind::Radius | Kind::ScaleBar => {
+            (Vec2::new(0.0, -6.0), Align2::CENTER_BOTTOM)
+        }
+        Kind::Kinematic => (Vec2::new(10.0, -8.0), Align2::LEFT_BOTTOM),
+    }
+}
+
+/// A world point in the view `rect` (points), or `None` behind the camera or outside.
+fn to_screen(camera: &Camera, rect: Rect, p: [f64; 3]) -> Option<Pos2> {
+    #[allow(clippy::cast_possible_truncation)]
+    let q = glam::Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32);
+    let c = camera.view_proj(rect.width() / rect.height().max(1.0)) * q.extend(1.0);
+    if c.w <= 1e-6 {
+        return None;
+    }
+    let n = c.truncate() / c.w;
+    let s = rect.min
+        + Vec2::new(
+            (n.x + 1.0) * 0.5 * rect.width(),
+            (1.0 - n.y) * 0.5 * rect.height(),
+        );
+    rect.expand(40.0).contains(s).then_some(s)
+}
+
+/// Text on a dark rounded box; returns the box.
+fn boxed_text(
+    painter: &Painter,
+    pos: Pos2,
+    align: Align2,
+    text: &str,
+    size: f32,
+    color: Color32,
+) -> Rect {
+    let galley = painter.layout_no_wrap(text.to_owned(), FontId::proportional(size), color);
+    let r = align.anchor_size(pos, galley.size()).expand(3.0);
+    painter.rect_filled(r, 3.0, Color32::from_black_alpha(170));
+    painter.galley(r.min + Vec2::splat(3.0), galley, color);
+    r
+}
+
+/// The rectangle a label's text would take.
+fn label_rect(painter: &Painter, pos: Pos2, align: Align2, text: &str, size: f32) -> Rect {
+    let galley =
+        painter.layout_no_wrap(text.to_owned(), FontId::proportional(size), Color32::WHITE);
+    align.anchor_size(pos, galley.size()).expand(3.0)
+}
+
+/// Draws the layer over the view `rect` seen by `camera`; returns the rectangles of the
+/// labels drawn (for tests), in the order of `layer.annotations.labels`.
+pub fn paint(
+    painter: &Painter,
+    rect: Rect,
+    camera: &Camera,
+    layer: &Layer<'_>,
+) -> Vec<(Kind, Rect)> {
+    let show = layer.show.effective();
+    let mut taken: Vec<Rect> = Vec::new();
+    let mut drawn = Vec::new();
+    let units = show.units;
+    let text_size = 13.0;
+    if let Some(c) = layer.caption {
+        let r = boxed_text(
+            painter,
+            rect.center_top() + Vec2::new(0.0, 6.0),
+            Align2::CENTER_TOP,
+            c,
+            14.0,
+            Color32::WHITE,
+        );
+        taken.push(r);
+    }
+    if !show.annotations {
+        return drawn;
+    }
+    // Boxes first, so that labels keep clear of them.
+    taken.push(legend(painter, rect, camera, layer, &show));
+    if show.normal_stress {
+        taken.push(colour_bar(
+            painter,
+            rect,
+            layer.look.stress_colour_max_pa,
+            units,
+        ));
+    }
+    if let Projection::Top { .. } = camera.projection {
+        taken.push(scale_bar(painter, rect, camera, units));
+    }
+    if show.centres {
+        for d in &layer.annotations.dimensions {
+            if d.kind == Kind::PivotOffset {
+                dimension_line(painter, rect, camera, d);
+            }
+        }
+    }
+    for Label { text, anchor, kind } in &layer.annotations.labels {
+        if !shown(*kind, &show) {
+            continue;
+        }
+        // The top view has its own scale bar in the corner.
+        if *kind == Kind::ScaleBar && matches!(camera.projection, Projection::Top { .. }) {
+            continue;
+        }
+        let Some(p) = to_screen(camera, rect, *anchor) else {
+            continue;
+        };
+        let (off, align) = placement(*kind);
+        let mut pos = p + off;
+        let mut r = label_rect(painter, pos, align, text, text_size);
+        for _ in 0..6 {
+            if !taken.iter().any(|t| t.intersects(r)) {
+                break;
+            }
+            pos.y += r.height() + 2.0;
+            r = label_rect(painter, pos, align, text, text_size);
+        }
+        if !rect.contains_rect(r) {
+            continue;
+        }
+        let c = label_colour(*kind);
+        let r = boxed_text(painter, pos, align, text, text_size, c);
+        // A thin leader from the mark to a label that had to move away from it.
+        if (pos - (p + off)).length() > 1.0 {
+            painter.line_segment([p, r.center()], Stroke::new(1.0, c.gamma_multiply(0.7)));
+        }
+        taken.push(r);
+        drawn.push((*kind, r));
+    }
+    drawn
+}
+
+/// A dimension line in screen space: extension lines from the measured points, the line
+/// with arrowheads at both ends (outside, pointing in, when it is shorter than the heads),
+/// violet with a dark halo so it reads on the ground, the belts and the hull.
+fn dimension_line(
+    painter: &Painter,
+    rect: Rect,
+    camera: &Camera,
+    d: &crate::overlay::labels::DimensionLine,
+) {
+    let c = label_colour(d.kind);
+    let halo = Color32::from_black_alpha(200);
+    let Some([a, b]) = d
+        .line
+        .iter()
+        .map(|p| to_screen(camera, rect, *p))
+        .collect::<Option<Vec<_>>>()
+        .and_then(|v| <[Pos2; 2]>::try_from(v).ok())
+    else {
+        return;
+    };
+    for e in &d.extensions {
+        if let (Some(p), Some(q)) = (to_screen(camera, rect, e[0]), to_screen(camera, rect, e[1])) {
+            painter.line_segment([p, q], Stroke::new(3.5, halo));
+            painter.line_segment([p, q], Stroke::new(1.5, c));
+        }
+    }
+    let along = b - a;
+    let len = along.length();
+    let dir = if len > 1e-3 { along / len } else { Vec2::X };
+    let head = 8.0;
+    // Heads inside a line long enough for both, else outside pointing in.
+    let (tip_a, tip_b, back) = if len > 2.5 * head {
+        (a, b, -1.0)
+    } else {
+        (a, b, 1.0)
+    };
+    let (ext_a, ext_b) = if back > 0.0 {
+        (a - dir * 2.0 * head, b + dir * 2.0 * head)
+    } else {
+        (a, b)
+    };
+    painter.line_segment([ext_a, ext_b], Stroke::new(5.0, halo));
+    painter.line_segment([ext_a, ext_b], Stroke::new(2.5, c));
+    let normal = Vec2::new(-dir.y, dir.x);
+    for (tip, out) in [(tip_a, -dir), (tip_b, dir)] {
+        // The head points along `out` (inside) or against it (outside).
+        let point = if back > 0.0 { -out } else { out };
+        let base = tip - point * head;
+        let tri = vec![tip, base + normal * 4.5, base - normal * 4.5];
+        painter.add(Shape::convex_polygon(
+            tri.clone(),
+            c,
+            Stroke::new(1.0, halo),
+        ));
+    }
+}
+
+/// One legend line: colour, sample glyph length (px, 0 for none), text.
+struct Entry {
+    color: Color32,
+    sample_px: f32,
+    text: String,
+}
+
+/// The legend's lines for the overlays that are on (after the focus), with their scales
+/// in `units`.
+#[must_use]
+pub fn legend_lines(look: &Look, show: &Show, units: System) -> Vec<(Kind2, String)> {
+    let s = show.effective();
+    let len = Dimension::Length;
+    let p = Dimension::Pressure;
+    let spd = Dimension::Speed;
+    let q = look.mean_pressure();
+    let mut out = Vec::new();
+    if s.slip {
+        let k = look.slip_m_per_m_per_s * s.arrow_scale * s.slip_scale;
+        // k is in seconds: drawn length per speed, in the display units of both.
+        let per = spd.factor(units.unit(spd)).unwrap_or(1.0);
+        let shown = units.value(k * per, len);
+        out.push((
+            Kind2::Slip,
+            format!(
+                "slip velocity (belt over ground): arrow {shown:.2} {} per {}",
+                units.unit(len),
+                units.unit(spd)
+            ),
+        ));
+    }
+    if s.shear {
+        let m = look.shear_m_per_pa * s.arrow_scale * q;
+        out.push((
+            Kind2::Shear,
+            format!(
+                "shear stress (soil on belt): arrow {} at {}",
+                quantity(units, m, len, 2),
+                quantity(units, q, p, 1)
+            ),
+        ));
+    }
+    if s.normal_stress {
+        let m = look.stress_m_per_pa * 0.5 * s.bar_scale * q;
+        out.push((
+            Kind2::NormalStress,
+            format!(
+                "normal stress: profile {} high at {}",
+                quantity(units, m, len, 2),
+                quantity(units, q, p, 1)
+            ),
+        ));
+    }
+    if s.resultants {
+        let m = look.resultant_m_per_n * s.arrow_scale * look.half_weight();
+        out.push((
+            Kind2::Resultant,
+            format!(
+                "track resultant: arrow {} at {}",
+                quantity(units, m, len, 1),
+                quantity(units, look.half_weight(), Dimension::Force, 1)
+            ),
+        ));
+    }
+    if s.centres {
+        out.push((Kind2::TurnCentre, "turn centre and radius R".to_owned()));
+        out.push((Kind2::SlipPole, "slip pole of each track".to_owned()));
+        out.push((Kind2::Pivot, "pivot and its offset P".to_owned()));
+        out.push((Kind2::Kinematic, "no-slip turn (ghost), R_kin".to_owned()));
+    }
+    if s.trail {
+        out.push((Kind2::Trail, "path of the CG".to_owned()));
+    }
+    out
+}
+
+/// What a legend line names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind2 {
+    /// Slip arrows.
+    Slip,
+    /// Shear arrows.
+    Shear,
+    /// Normal-stress profile.
+    NormalStress,
+    /// Track resultants.
+    Resultant,
+    /// Turn centre and radius.
+    TurnCentre,
+    /// Slip poles.
+    SlipPole,
+    /// Pivot and `P`.
+    Pivot,
+    /// The no-slip turn.
+    Kinematic,
+    /// The CG's path.
+    Trail,
+}
+
+impl Kind2 {
+    fn colour(self) -> Color32 {
+        colour(match self {
+            Self::Slip => palette::SLIP,
+            Self::Shear => palette::SHEAR,
+            Self::NormalStress => palette::normal_stress(1.0, 1.0),
+            Self::Resultant => palette::RESULTANT,
+            Self::TurnCentre => palette::HULL_ICR,
+            Self::SlipPole => palette::TRACK_ICR,
+            Self::Pivot => palette::PIVOT,
+            Self::Kinematic => palette::KINEMATIC,
+            Self::Trail => palette::TRAIL,
+        })
+    }
+
+    /// A sample arrow's true length for this line, m (arrows only).
+    fn sample_m(self, look: &Look, show: &Show) -> Option<f64> {
+        let q = look.mean_pressure();
+        match self {
+            Self::Slip => Some(look.slip_m_per_m_per_s * show.arrow_scale * show.slip_scale),
+            Self::Shear => Some(look.shear_m_per_pa * show.arrow_scale * q),
+            Self::Resultant => Some(look.resultant_m_per_n * show.arrow_scale * look.half_weight()),
+            _ => None,
+        }
+    }
+}
+
+/// The legend in the view's top-left corner; returns its box.
+fn legend(painter: &Painter, rect: Rect, camera: &Camera, layer: &Layer<'_>, show: &Show) -> Rect {
+    let units = show.units;
+    let lines = legend_lines(layer.look, show, units);
+    let px_per_m = match camera.projection {
+        Projection::Top { .. } => Some(1.0 / camera.metres_per_pixel(rect.height())),
+        Projection::Orbit { .. } => None,
+    };
+    let entries: Vec<Entry> = lines
+        .into_iter()
+        .map(|(k, text)| {
+            let sample_px = match (k.sample_m(layer.look, show), px_per_m) {
+                #[allow(clippy::cast_possible_truncation)]
+                (Some(m), Some(s)) => (m as f32 * s).clamp(4.0, 120.0),
+                (Some(_), None) => 28.0,
+                _ => 0.0,
+            };
+            Entry {
+                color: k.colour(),
+                sample_px,
+                text,
+            }
+        })
+        .collect();
+    let font = FontId::proportional(12.0);
+    let glyph = entries.iter().map(|e| e.sample_px).fold(16.0, f32::max);
+    let row = 16.0;
+    let width = entries
+        .iter()
+        .map(|e| {
+            painter
+                .layout_no_wrap(e.text.clone(), font.clone(), Color32::WHITE)
+                .size()
+                .x
+        })
+        .fold(0.0, f32::max)
+        + glyph
+        + 18.0;
+    let title = if px_per_m.is_some() {
+        "legend (arrows at true length)"
+    } else {
+        "legend (scales in words)"
+    };
+    #[allow(clippy::cast_precision_loss)]
+    let height = row * (entries.len() as f32 + 1.0) + 8.0;
+    let top = layer.caption.map_or(8.0, |_| 36.0);
+    let b = Rect::from_min_size(rect.min + Vec2::new(8.0, top), Vec2::new(width, height));
+    painter.rect_filled(b, 4.0, Color32::from_black_alpha(160));
+    painter.text(
+        b.min + Vec2::new(6.0, 4.0),
+        Align2::LEFT_TOP,
+        title,
+        font.clone(),
+        Color32::from_gray(210),
+    );
+    for (i, e) in entries.iter().enumerate() {
+        #[allow(clippy::cast_precision_loss)]
+        let y = b.min.y + 4.0 + row * (i as f32 + 1.0) + 0.5 * row;
+        let x0 = b.min.x + 6.0;
+        if e.sample_px > 0.0 {
+            let end = Pos2::new(x0 + e.sample_px, y);
+            painter.line_segment([Pos2::new(x0, y), end], Stroke::new(2.5, e.color));
+            painter.add(Shape::convex_polygon(
+                vec![end, end + Vec2::new(-6.0, -4.0), end + Vec2::new(-6.0, 4.0)],
+                e.color,
+                Stroke::NONE,
+            ));
+        } else {
+            painter.rect_filled(
+                Rect::from_center_size(Pos2::new(x0 + 8.0, y), Vec2::new(12.0, 8.0)),
+                2.0,
+                e.color,
+            );
+        }
+        painter.text(
+            Pos2::new(x0 + glyph + 8.0, y),
+            Align2::LEFT_CENTER,
+            &e.text,
+            font.clone(),
+            Color32::WHITE,
+        );
+    }
+    b
+}
+
+/// The normal-stress colour bar (0 to `max_pa`) in the view's lower-left corner, labelled
+/// in `units`; returns its box.
+fn colour_bar(painter: &Painter, view: Rect, max_pa: f64, units: System) -> Rect {
+    let p = Dimension::Pressure;
+    let max = units.value(max_pa, p);
+    let digits = usize::from(max < 100.0);
+    let size = Vec2::new(220.0, 14.0);
+    let min = view.left_bottom() + Vec2::new(18.0, -40.0);
+    let bar = Rect::from_min_size(min, size);
+    let back = bar
+        .expand2(Vec2::new(10.0, 8.0))
+        .with_min_y(bar.min.y - 26.0)
+        .with_max_y(bar.max.y + 24.0);
+    painter.rect_filled(back, 4.0, Color32::from_black_alpha(160));
+    let mut mesh = egui::Mesh::default();
+    let n = 32;
+    for k in 0..=n {
+        let t = f64::from(k) / f64::from(n);
+        let c = colour(palette::normal_stress(t, 1.0));
+        #[allow(clippy::cast_possible_truncation)]
+        let x = bar.min.x + size.x * t as f32;
+        mesh.colored_vertex(Pos2::new(x, bar.min.y), c);
+        mesh.colored_vertex(Pos2::new(x, bar.max.y), c);
+        if k > 0 {
+            let i = 2 * k;
+            mesh.add_triangle(i - 2, i - 1, i);
+            mesh.add_triangle(i - 1, i + 1, i);
+        }
+    }
+    painter.add(Shape::mesh(mesh));
+    let font = FontId::proportional(12.0);
+    let text = Color32::WHITE;
+    painter.text(
+        bar.left_top() - Vec2::new(0.0, 4.0),
+        Align2::LEFT_BOTTOM,
+        "normal stress (profile colour)",
+        font.clone(),
+        text,
+    );
+    painter.text(
+        bar.left_bottom() + Vec2::new(0.0, 3.0),
+        Align2::LEFT_TOP,
+        "0",
+        font.clone(),
+        text,
+    );
+    painter.text(
+        bar.center_bottom() + Vec2::new(0.0, 3.0),
+        Align2::CENTER_TOP,
+        format!("{:.digits$}", 0.5 * max),
+        font.clone(),
+        text,
+    );
+    painter.text(
+        bar.right_bottom() + Vec2::new(0.0, 3.0),
+        Align2::RIGHT_TOP,
+        format!("{max:.digits$} {}", units.unit(p)),
+        font,
+        text,
+    );
+    back
+}
+
+/// A labelled scale bar in the lower-right corner of a top view (true length, a round
+/// number of m or ft), clear of the colour bar on the left; returns its box.
+fn scale_bar(painter: &Painter, view: Rect, camera: &Camera, units: System) -> Rect {
+    let m_per_px = f64::from(camera.metres_per_pixel(view.height()));
+    let length = crate::overlay::labels::round_length(units, 120.0 * m_per_px);
+    #[allow(clippy::cast_possible_truncation)]
+    let px = (length / m_per_px) as f32;
+    let right = view.right_bottom() + Vec2::new(-20.0, -22.0);
+    let left = right - Vec2::new(px, 0.0);
+    let back = Rect::from_min_max(
+        left + Vec2::new(-10.0, -26.0),
+        right + Vec2::new(10.0, 12.0),
+    );
+    painter.rect_filled(back, 4.0, Color32::from_black_alpha(160));
+    let white = Color32::WHITE;
+    painter.line_segment([left, right], Stroke::new(3.0, white));
+    for x in [left, right] {
+        painter.line_segment(
+            [x + Vec2::new(0.0, -6.0), x + Vec2::new(0.0, 6.0)],
+            Stroke::new(2.0, white),
+        );
+    }
+    painter.text(
+        Pos2::new(0.5 * (left.x + right.x), left.y - 6.0),
+        Align2::CENTER_BOTTOM,
+        crate::overlay::labels::length_text(units, length),
+        FontId::proportional(12.0),
+        white,
+    );
+    back
+}
