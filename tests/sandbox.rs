@@ -909,3 +909,155 @@ fn a_scene_that_does_not_load_marks_the_field_it_names() {
     let e = Sim::load(&path).expect_err("does not load");
     assert_eq!(e.field(), Some("vehicle.weight"));
 }
+
+#[test]
+fn the_view_lists_its_overlays_in_the_legend_and_the_focus_leaves_one() {
+    let mut h = harness();
+    h.run();
+    for entry in [
+        "slip velocity: 1.00 m per m/s",
+        "shear stress: 0.50 m at",
+        "normal stress: 0.30 m high",
+        "turn centre, radius R",
+        "pivot, offset P",
+    ] {
+        let _ = h.get_by_label_contains(entry);
+    }
+    // The labels in the view, in the chosen units.
+    let _ = h.get_by_label("CG");
+    let p = h
+        .state()
+        .sim
+        .solution()
+        .centres
+        .expect("turning")
+        .pivot_offset;
+    let _ = h.get_by_label(&format!("P = {p:.2} m"));
+    // Focus on the slip: the other overlays leave the legend.
+    h.state_mut().view.show.focus = Some(tracksteer::render::Focus::Slip);
+    h.run();
+    let _ = h.get_by_label_contains("slip velocity: ");
+    assert!(
+        h.query_by_label_contains("shear stress: 0.50 m at")
+            .is_none()
+    );
+    assert!(h.query_by_label_contains("pivot, offset P").is_none());
+    // US units: the slip scale in feet per ft/s, P in feet.
+    h.state_mut().view.show.focus = None;
+    h.state_mut().view.units = tracksteer::units::System::Us;
+    h.run();
+    let _ = h.get_by_label_contains("slip velocity: 1.00 ft per ft/s");
+    let _ = h.get_by_label(&format!("P = {:.2} ft", p / 0.3048));
+}
+
+#[test]
+fn fit_vehicle_and_fit_turn_frame_what_they_say() {
+    use tracksteer::app::pick::project;
+    let mut h = harness();
+    h.run();
+    h.get_by_label("fit turn").click();
+    h.run();
+    let app = h.state();
+    let rect = app.view.pick.view_rect.expect("the view was drawn");
+    let size = [rect.width(), rect.height()];
+    let look = app.sim.look();
+    let v = tracksteer::overlay::VehicleOverlay::new(app.sim.model(), look, app.sim.solution());
+    let icr = v.hull_icr.expect("turning");
+    let inside = |p: [f64; 3]| {
+        project(&app.view.camera, p, size)
+            .is_some_and(|[x, y]| (0.0..=size[0]).contains(&x) && (0.0..=size[1]).contains(&y))
+    };
+    assert!(inside(icr), "fit turn shows the turn centre");
+    assert!(inside(v.cg_ground), "and the vehicle");
+    assert!(!app.view.follow);
+    h.get_by_label("fit vehicle").click();
+    h.run();
+    let app = h.state();
+    assert!(app.view.follow);
+    assert!(
+        !inside_of(&app.view.camera, icr, size),
+        "fit vehicle leaves the 12 m centre out"
+    );
+    // The vehicle's box spans about half the view.
+    let (mut lo, mut hi) = (f32::MAX, f32::MIN);
+    for p in tracksteer::render::frame::vehicle_points(&v) {
+        let [_, y] = project(
+            &app.view.camera,
+            [f64::from(p.x), f64::from(p.y), f64::from(p.z)],
+            size,
+        )
+        .expect("visible");
+        lo = lo.min(y);
+        hi = hi.max(y);
+    }
+    let share = (hi - lo) / size[1];
+    assert!(share > 0.35 && share < 0.9, "{share}");
+}
+
+fn inside_of(cam: &tracksteer::render::Camera, p: [f64; 3], size: [f32; 2]) -> bool {
+    tracksteer::app::pick::project(cam, p, size)
+        .is_some_and(|[x, y]| (0.0..=size[0]).contains(&x) && (0.0..=size[1]).contains(&y))
+}
+
+#[test]
+fn the_profiles_follow_a_pick() {
+    use tracksteer::app::pick::project;
+    let mut h = harness();
+    h.run();
+    let _ = h.get_by_label("Along the tracks");
+    let _ = h.get_by_label_contains("hover a belt in the view");
+    let app = h.state();
+    let rect = app.view.pick.view_rect.expect("the view was drawn");
+    let sol = app.sim.solution();
+    let left = tracksteer::model::Side::Left;
+    let nodes = &sol.tracks[left].nodes;
+    let n = nodes[nodes.len() / 3];
+    let p = tracksteer::app::pick::track_point(app.sim.model(), sol, left, n.x);
+    let p = [p[0], p[1], p[2] + 0.99 * app.sim.look().track_height];
+    let s = project(&app.view.camera, p, [rect.width(), rect.height()]).expect("visible");
+    let pos = rect.min + egui::vec2(s[0], s[1]);
+    h.hover_at(pos);
+    h.run();
+    let Some(tracksteer::app::pick::Hit::Track(t)) = h.state().view.pick.hover else {
+        panic!("no track under the pointer");
+    };
+    let node = h.state().sim.solution().tracks[left].nodes[t.node];
+    let marked = format!(
+        "marked: left track at x = {:.2} m (hovered): normal {:.1} kPa",
+        node.x,
+        node.normal_stress / 1e3
+    );
+    let _ = h.get_by_label_contains(&marked);
+    // Pinned, it stays marked when the pointer leaves the view.
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::default(),
+        });
+        h.step();
+    }
+    h.run();
+    assert!(h.state().view.pick.pinned.is_some(), "the click pins");
+    h.hover_at(egui::pos2(2.0, 2.0));
+    h.run();
+    let _ = h.get_by_label_contains(&format!(
+        "marked: left track at x = {:.2} m (pinned)",
+        node.x
+    ));
+    // And follows the solution: a faster left track changes the stress at that place.
+    h.state_mut().push(Command::SetControl(Control::Tracks {
+        left: 7.0,
+        right: 4.0,
+    }));
+    h.run();
+    let sol = h.state().sim.solution();
+    let (_, now) = tracksteer::app::pick::node_near(sol, left, node.x).expect("node");
+    let _ = h.get_by_label_contains(&format!(
+        "(pinned): normal {:.1} kPa",
+        now.normal_stress / 1e3
+    ));
+    assert!((now.normal_stress - node.normal_stress).abs() > 1.0);
+    common::render(&mut h, "the profiles render");
+}

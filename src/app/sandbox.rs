@@ -226,7 +226,7 @@ impl App {
         }
         if cx.view.options.profiles {
             egui::Panel::bottom("profiles")
-                .default_size(190.0)
+                .exact_size(190.0)
                 .show(ui, |ui| profiles_ui::profiles_ui(ui, &mut cx));
         }
         egui::CentralPanel::no_frame().show(ui, |ui| view_ui::view_ui(ui, &mut cx));

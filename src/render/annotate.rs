@@ -107,14 +107,20 @@ fn label_rect(painter: &Painter, pos: Pos2, align: Align2, text: &str, size: f32
     align.anchor_size(pos, galley.size()).expand(3.0)
 }
 
-/// Draws the layer over the view `rect` seen by `camera`; returns the rectangles of the
-/// labels drawn (for tests), in the order of `layer.annotations.labels`.
-pub fn paint(
-    painter: &Painter,
-    rect: Rect,
-    camera: &Camera,
-    layer: &Layer<'_>,
-) -> Vec<(Kind, Rect)> {
+/// Gives a painted text an accessibility node (a label), so that screen readers and
+/// kittest see it; draws nothing.
+fn accessible(ui: &egui::Ui, r: Rect, text: &str) {
+    let id = ui.scope_id().with(("annotation", text));
+    let response = ui.interact(r, id, egui::Sense::hover());
+    let text = text.to_owned();
+    response.widget_info(move || egui::WidgetInfo::labeled(egui::Role::Label, true, &text));
+}
+
+/// Draws the layer over the view `rect` of `ui` seen by `camera`; returns the rectangles
+/// of the labels drawn (for tests), in the order of `layer.annotations.labels`. Every
+/// text drawn is also a label in the accessibility tree.
+pub fn paint(ui: &egui::Ui, rect: Rect, camera: &Camera, layer: &Layer<'_>) -> Vec<(Kind, Rect)> {
+    let painter = &ui.painter_at(rect);
     let show = layer.show.effective();
     let mut taken: Vec<Rect> = Vec::new();
     let mut drawn = Vec::new();
@@ -129,13 +135,14 @@ pub fn paint(
             14.0,
             Color32::WHITE,
         );
+        accessible(ui, r, c);
         taken.push(r);
     }
     if !show.annotations {
         return drawn;
     }
     // Boxes first, so that labels keep clear of them.
-    taken.push(legend(painter, rect, camera, layer, &show));
+    taken.push(legend(ui, painter, rect, camera, layer, &show));
     if show.normal_stress {
         taken.push(colour_bar(
             painter,
@@ -180,6 +187,7 @@ pub fn paint(
         }
         let c = label_colour(*kind);
         let r = boxed_text(painter, pos, align, text, text_size, c);
+        accessible(ui, r, text);
         // A thin leader from the mark to a label that had to move away from it.
         if (pos - (p + off)).length() > 1.0 {
             painter.line_segment([p, r.center()], Stroke::new(1.0, c.gamma_multiply(0.7)));
@@ -272,7 +280,7 @@ pub fn legend_lines(look: &Look, show: &Show, units: System) -> Vec<(Kind2, Stri
         out.push((
             Kind2::Slip,
             format!(
-                "slip velocity (belt over ground): arrow {shown:.2} {} per {}",
+                "slip velocity: {shown:.2} {} per {}",
                 units.unit(len),
                 units.unit(spd)
             ),
@@ -283,7 +291,7 @@ pub fn legend_lines(look: &Look, show: &Show, units: System) -> Vec<(Kind2, Stri
         out.push((
             Kind2::Shear,
             format!(
-                "shear stress (soil on belt): arrow {} at {}",
+                "shear stress: {} at {}",
                 quantity(units, m, len, 2),
                 quantity(units, q, p, 1)
             ),
@@ -294,7 +302,7 @@ pub fn legend_lines(look: &Look, show: &Show, units: System) -> Vec<(Kind2, Stri
         out.push((
             Kind2::NormalStress,
             format!(
-                "normal stress: profile {} high at {}",
+                "normal stress: {} high at {}",
                 quantity(units, m, len, 2),
                 quantity(units, q, p, 1)
             ),
@@ -305,20 +313,20 @@ pub fn legend_lines(look: &Look, show: &Show, units: System) -> Vec<(Kind2, Stri
         out.push((
             Kind2::Resultant,
             format!(
-                "track resultant: arrow {} at {}",
+                "track resultant: {} at {}",
                 quantity(units, m, len, 1),
                 quantity(units, look.half_weight(), Dimension::Force, 1)
             ),
         ));
     }
     if s.centres {
-        out.push((Kind2::TurnCentre, "turn centre and radius R".to_owned()));
-        out.push((Kind2::SlipPole, "slip pole of each track".to_owned()));
-        out.push((Kind2::Pivot, "pivot and its offset P".to_owned()));
-        out.push((Kind2::Kinematic, "no-slip turn (ghost), R_kin".to_owned()));
+        out.push((Kind2::TurnCentre, "turn centre, radius R".to_owned()));
+        out.push((Kind2::SlipPole, "slip poles".to_owned()));
+        out.push((Kind2::Pivot, "pivot, offset P".to_owned()));
+        out.push((Kind2::Kinematic, "no-slip turn, R_kin".to_owned()));
     }
     if s.trail {
-        out.push((Kind2::Trail, "path of the CG".to_owned()));
+        out.push((Kind2::Trail, "CG path".to_owned()));
     }
     out
 }
@@ -374,7 +382,14 @@ impl Kind2 {
 }
 
 /// The legend in the view's top-left corner; returns its box.
-fn legend(painter: &Painter, rect: Rect, camera: &Camera, layer: &Layer<'_>, show: &Show) -> Rect {
+fn legend(
+    ui: &egui::Ui,
+    painter: &Painter,
+    rect: Rect,
+    camera: &Camera,
+    layer: &Layer<'_>,
+    show: &Show,
+) -> Rect {
     let units = show.units;
     let lines = legend_lines(layer.look, show, units);
     let px_per_m = match camera.projection {
@@ -412,9 +427,9 @@ fn legend(painter: &Painter, rect: Rect, camera: &Camera, layer: &Layer<'_>, sho
         + glyph
         + 18.0;
     let title = if px_per_m.is_some() {
-        "legend (arrows at true length)"
+        "arrows at true length"
     } else {
-        "legend (scales in words)"
+        "scales (perspective)"
     };
     #[allow(clippy::cast_precision_loss)]
     let height = row * (entries.len() as f32 + 1.0) + 8.0;
@@ -447,13 +462,14 @@ fn legend(painter: &Painter, rect: Rect, camera: &Camera, layer: &Layer<'_>, sho
                 e.color,
             );
         }
-        painter.text(
+        let r = painter.text(
             Pos2::new(x0 + glyph + 8.0, y),
             Align2::LEFT_CENTER,
             &e.text,
             font.clone(),
             Color32::WHITE,
         );
+        accessible(ui, r, &e.text);
     }
     b
 }

@@ -52,8 +52,7 @@ impl Offscreen {
         );
         let out = ctx.run_ui(raw, |ui| {
             let rect = egui::Rect::from_min_size(egui::Pos2::ZERO, size);
-            let painter = ui.ctx().layer_painter(egui::LayerId::background());
-            annotate::paint(&painter, rect, camera, layer);
+            annotate::paint(ui, rect, camera, layer);
         });
         let mut out = out;
         let mut textures = std::mem::take(&mut out.textures_delta);

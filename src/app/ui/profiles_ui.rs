@@ -81,25 +81,40 @@ pub fn profiles_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     let len = Dimension::Length;
     ui.horizontal(|ui| {
         ui.strong("Along the tracks");
-        ui.weak(format!(
-            "position {} forward of the contact centre; left {}, right {}",
-            units.unit(len),
-            "blue",
-            "orange"
-        ));
+        ui.add(
+            egui::Label::new(
+                egui::RichText::new(format!(
+                    "x: {} forward of the contact centre; left blue, right orange; shear: |tau| solid, tau_x dashed, tau_y dotted",
+                    units.unit(len)
+                ))
+                .weak(),
+            )
+            .truncate(),
+        );
         match &mark {
             Some((track, n, pinned)) => {
-                ui.label(format!(
-                    "marked: {} track at x = {} ({}): normal {}, shear {}",
-                    track.name(),
-                    quantity(units, n.x, len, 2),
-                    if *pinned { "pinned" } else { "hovered" },
-                    quantity(units, n.normal_stress, Dimension::Pressure, 1),
-                    quantity(units, n.shear_magnitude(), Dimension::Pressure, 1),
-                ));
+                ui.add(
+                    egui::Label::new(format!(
+                        "marked: {} track at x = {} ({}): normal {}, shear {}",
+                        track.name(),
+                        quantity(units, n.x, len, 2),
+                        if *pinned { "pinned" } else { "hovered" },
+                        quantity(units, n.normal_stress, Dimension::Pressure, 1),
+                        quantity(units, n.shear_magnitude(), Dimension::Pressure, 1),
+                    ))
+                    .truncate(),
+                );
             }
             None => {
-                ui.weak("hover a belt in the view to mark a point; click to pin it");
+                ui.add(
+                    egui::Label::new(
+                        egui::RichText::new(
+                            "hover a belt in the view to mark a point; click to pin it",
+                        )
+                        .weak(),
+                    )
+                    .truncate(),
+                );
             }
         }
     });
@@ -118,7 +133,6 @@ pub fn profiles_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
                 .y_axis_label(format!("{title} ({unit})"))
                 .allow_scroll(false)
                 .allow_drag(false)
-                .legend(egui_plot::Legend::default())
                 .show(ui, |p| {
                     for j in Side::BOTH {
                         let c = colour(palette::SIDES[j]);

@@ -54,7 +54,10 @@ pub const EXPORT: &str = "export view";
 
 /// The central view.
 pub fn view_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
-    let rect = ui.available_rect_before_wrap();
+    let full = ui.available_rect_before_wrap();
+    let bar = full.with_max_y(full.min.y + TOOLBAR_HEIGHT);
+    let rect = full.with_min_y(bar.max.y);
+    toolbar(ui, cx, bar, rect);
     let response = ui.allocate_rect(rect, Sense::click_and_drag());
     cx.view.show.units = cx.view.units;
     let top = matches!(cx.view.camera.projection, Projection::Top { .. });
@@ -112,21 +115,19 @@ pub fn view_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
         show: &cx.view.show,
         caption: None,
     };
-    annotate::paint(&ui.painter_at(rect), rect, &cx.view.camera, &layer);
-    toolbar(ui, cx, rect);
+    annotate::paint(ui, rect, &cx.view.camera, &layer);
     super::pick_ui::view_pick(ui, cx, rect, &response);
 }
 
-/// The view's toolbar in its top-right corner.
-fn toolbar(ui: &mut egui::Ui, cx: &mut Panel<'_>, view: Rect) {
-    let area = Rect::from_min_max(
-        egui::pos2(view.max.x - 560.0, view.min.y + 4.0),
-        egui::pos2(view.max.x - 6.0, view.min.y + 30.0),
-    );
+/// Height of the view's toolbar, points.
+const TOOLBAR_HEIGHT: f32 = 26.0;
+
+/// The view's toolbar, a row `area` above the view `view`.
+fn toolbar(ui: &mut egui::Ui, cx: &mut Panel<'_>, area: Rect, view: Rect) {
     let mut child = ui.new_child(
         egui::UiBuilder::new()
-            .max_rect(area)
-            .layout(egui::Layout::right_to_left(egui::Align::Center)),
+            .max_rect(area.shrink2(Vec2::new(6.0, 2.0)))
+            .layout(egui::Layout::left_to_right(egui::Align::Center)),
     );
     let ui = &mut child;
     let aspect = view.width() / view.height().max(1.0);
@@ -144,71 +145,68 @@ fn toolbar(ui: &mut egui::Ui, cx: &mut Panel<'_>, view: Rect) {
             what,
         )
     };
-    egui::Frame::new()
-        .fill(Color32::from_black_alpha(150))
-        .corner_radius(4.0)
-        .inner_margin(Vec2::new(6.0, 2.0))
-        .show(ui, |ui| {
-            ui.horizontal(|ui| {
-                let sizes = [[1280, 720], [1920, 1080], [3840, 2160], [1200, 1200]];
-                let size = &mut cx.view.options.export_size;
-                egui::ComboBox::from_id_salt("export size")
-                    .selected_text(format!("{}x{}", size[0], size[1]))
-                    .show_ui(ui, |ui| {
-                        for s in sizes {
-                            ui.selectable_value(size, s, format!("{}x{}", s[0], s[1]));
-                        }
-                    });
-                if ui
-                    .button(EXPORT)
-                    .on_hover_text("write the view alone (labels, legend, caption) as a PNG")
-                    .clicked()
-                {
-                    export(cx);
-                }
-                ui.toggle_value(&mut cx.view.options.profiles, "profiles")
-                    .on_hover_text("stress profiles along the tracks below the view");
-                let mut focus = cx.view.show.focus;
-                egui::ComboBox::from_id_salt("focus")
-                    .selected_text(focus.map_or("focus: all", Focus::name))
-                    .show_ui(ui, |ui| {
-                        ui.selectable_value(&mut focus, None, "all overlays");
-                        for f in Focus::ALL {
-                            ui.selectable_value(&mut focus, Some(f), f.name());
-                        }
-                    });
-                cx.view.show.focus = focus;
-                if top {
-                    ui.checkbox(&mut cx.view.options.heading_up, "heading up");
-                }
-                if ui
-                    .button(FIT_TURN)
-                    .on_hover_text("frame the turn centre and the circle of the CG")
-                    .clicked()
-                {
-                    cx.view.camera = fit(cx, Framing::Turn);
-                    cx.view.follow = false;
-                }
-                if ui
-                    .button(FIT_VEHICLE)
-                    .on_hover_text("frame the vehicle and follow it")
-                    .clicked()
-                {
-                    cx.view.camera = fit(cx, Framing::Vehicle);
-                    cx.view.follow = true;
+    ui.horizontal(|ui| {
+        if ui
+            .button(FIT_VEHICLE)
+            .on_hover_text("frame the vehicle and follow it")
+            .clicked()
+        {
+            cx.view.camera = fit(cx, Framing::Vehicle);
+            cx.view.follow = true;
+        }
+        if ui
+            .button(FIT_TURN)
+            .on_hover_text("frame the turn centre and the circle of the CG")
+            .clicked()
+        {
+            cx.view.camera = fit(cx, Framing::Turn);
+            cx.view.follow = false;
+        }
+        if top {
+            ui.checkbox(&mut cx.view.options.heading_up, "heading up");
+        }
+        let mut focus = cx.view.show.focus;
+        egui::ComboBox::new("focus", "focus")
+            .width(90.0)
+            .selected_text(focus.map_or("all", Focus::name))
+            .show_ui(ui, |ui| {
+                ui.selectable_value(&mut focus, None, "all overlays");
+                for f in Focus::ALL {
+                    ui.selectable_value(&mut focus, Some(f), f.name());
                 }
             });
-            let status = cx
-                .view
-                .options
-                .export_status
-                .lock()
-                .map(|s| s.clone())
-                .unwrap_or_default();
-            if !status.is_empty() {
-                ui.label(egui::RichText::new(status).small().color(Color32::WHITE));
-            }
-        });
+        cx.view.show.focus = focus;
+        ui.toggle_value(&mut cx.view.options.profiles, "profiles")
+            .on_hover_text("stress profiles along the tracks below the view");
+        ui.separator();
+        if ui
+            .button(EXPORT)
+            .on_hover_text("write the view alone (labels, legend, caption) as a PNG")
+            .clicked()
+        {
+            export(cx);
+        }
+        let sizes = [[1280, 720], [1920, 1080], [3840, 2160], [1200, 1200]];
+        let size = &mut cx.view.options.export_size;
+        egui::ComboBox::new("export size", "size")
+            .width(80.0)
+            .selected_text(format!("{}x{}", size[0], size[1]))
+            .show_ui(ui, |ui| {
+                for s in sizes {
+                    ui.selectable_value(size, s, format!("{}x{}", s[0], s[1]));
+                }
+            });
+        let status = cx
+            .view
+            .options
+            .export_status
+            .lock()
+            .map(|s| s.clone())
+            .unwrap_or_default();
+        if !status.is_empty() {
+            ui.add(egui::Label::new(egui::RichText::new(status).small()).truncate());
+        }
+    });
 }
 
 /// "export view": the view alone at the chosen size with labels, legend and caption,
