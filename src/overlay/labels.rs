@@ -99,6 +99,12 @@ pub struct Annotations {
     pub scale_bar: ScaleBar,
 }
 
+/// The caption calls a path with a larger radius straight, m.
+pub const STRAIGHT_RADIUS: f64 = 1000.0;
+
+/// A radius shorter than this (turning on the spot) gets no radius line, m.
+pub const MIN_RADIUS_DRAWN: f64 = 0.1;
+
 /// A no-slip circle larger than this is not drawn (its centre and ratio still are), m.
 pub const KINEMATIC_CIRCLE_MAX: f64 = 500.0;
 
@@ -109,9 +115,15 @@ pub const NEAR_CONTACT_LENGTHS: f64 = 2.0;
 /// `si` in the display unit of `dim` with `digits` decimals ("0.22 m", "0.72 ft").
 #[must_use]
 pub fn quantity(units: System, si: f64, dim: Dimension, digits: usize) -> String {
-    let v = units.value(si, dim);
+    let mut v = units.value(si, dim);
     if !v.is_finite() {
         return "-".to_owned();
+    }
+    // No "-0.00": a value that rounds to zero is written without a sign.
+    #[allow(clippy::cast_possible_truncation, clippy::cast_possible_wrap)]
+    let scale = 10f64.powi(digits as i32);
+    if (v * scale).round() == 0.0 {
+        v = 0.0;
     }
     let unit = units.unit(dim);
     if unit.is_empty() {
@@ -223,17 +235,20 @@ impl Annotations {
                 anchor: icr,
                 kind: Kind::TurnCentre,
             });
-            dimensions.push(DimensionLine {
-                kind: Kind::Radius,
-                line: [icr, v.cg_ground],
-                extensions: Vec::new(),
-                value: r,
-            });
-            labels.push(Label {
-                text: format!("R = {}", quantity(units, r, len, 1)),
-                anchor: frame::scale(0.5, frame::add(icr, v.cg_ground)),
-                kind: Kind::Radius,
-            });
+            // Turning on the spot the radius is nothing to draw.
+            if r >= MIN_RADIUS_DRAWN {
+                dimensions.push(DimensionLine {
+                    kind: Kind::Radius,
+                    line: [icr, v.cg_ground],
+                    extensions: Vec::new(),
+                    value: r,
+                });
+                labels.push(Label {
+                    text: format!("R = {}", quantity(units, r, len, 1)),
+                    anchor: frame::scale(0.5, frame::add(icr, v.cg_ground)),
+                    kind: Kind::Radius,
+                });
+            }
             for j in Side::BOTH {
                 if let Some(p) = v.tracks[j].icr.filter(|p| near(*p)) {
                     labels.push(Label {
@@ -293,8 +308,10 @@ impl Annotations {
         } else {
             5
         };
-        let y_bar = 0.5 * veh.tread + 0.5 * veh.track_width + 1.4;
-        let x_bar = -0.5 * veh.contact_length - 0.5;
+        // Behind the right belt, clear of the CG's path (behind the middle) and of the
+        // legend boxes in the corners.
+        let y_bar = -0.5 * veh.tread;
+        let x_bar = -0.5 * veh.contact_length - 1.0;
         let scale_bar = ScaleBar {
             ends: [
                 body.apply([x_bar - length, y_bar, 0.01]),
@@ -339,15 +356,19 @@ pub fn caption(scene: &str, model: &Model, sol: &Solution, units: System) -> Str
         quantity(units, sol.tracks[1].speed, spd, 2),
         quantity(units, sol.speed(), spd, 2),
     );
-    match sol.radius() {
+    let radius = sol.radius().filter(|r| *r <= STRAIGHT_RADIUS);
+    match radius {
         Some(r) => s.push_str(&format!(", R {}", quantity(units, r, len, 1))),
         None => s.push_str(", straight"),
     }
-    if let Some(c) = sol.centres {
+    if let Some(c) = sol.centres.filter(|c| {
+        radius.is_some()
+            && c.pivot_offset.abs() <= NEAR_CONTACT_LENGTHS * model.vehicle.contact_length
+    }) {
         s.push_str(&format!(", P {}", quantity(units, c.pivot_offset, len, 2)));
     }
     if let Some((_, r_kin)) = kinematic_centre(model, sol)
-        && let Some(r) = sol.radius()
+        && let Some(r) = radius
         && r_kin > 1e-3
     {
         s.push_str(&format!(", R/R_kin {:.2}", r / r_kin));

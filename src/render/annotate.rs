@@ -69,6 +69,12 @@ fn placement(kind: Kind) -> (Vec2, Align2) {
 
 /// A world point in the view `rect` (points), or `None` behind the camera or outside.
 fn to_screen(camera: &Camera, rect: Rect, p: [f64; 3]) -> Option<Pos2> {
+    project(camera, rect, p).filter(|s| rect.expand(40.0).contains(*s))
+}
+
+/// A world point in the plane of the view `rect` (points, possibly far outside it; lines
+/// through it are clipped by the painter), or `None` behind the camera.
+fn project(camera: &Camera, rect: Rect, p: [f64; 3]) -> Option<Pos2> {
     #[allow(clippy::cast_possible_truncation)]
     let q = glam::Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32);
     let c = camera.view_proj(rect.width() / rect.height().max(1.0)) * q.extend(1.0);
@@ -81,7 +87,7 @@ fn to_screen(camera: &Camera, rect: Rect, p: [f64; 3]) -> Option<Pos2> {
             (n.x + 1.0) * 0.5 * rect.width(),
             (1.0 - n.y) * 0.5 * rect.height(),
         );
-    rect.expand(40.0).contains(s).then_some(s)
+    (s.x.abs() < 1e6 && s.y.abs() < 1e6).then_some(s)
 }
 
 /// Text on a dark rounded box; returns the box.
@@ -155,6 +161,7 @@ pub fn paint(ui: &egui::Ui, rect: Rect, camera: &Camera, layer: &Layer<'_>) -> V
         taken.push(scale_bar(painter, rect, camera, units));
     }
     if show.centres {
+        turn_lines(painter, rect, camera, layer.annotations);
         for d in &layer.annotations.dimensions {
             if d.kind == Kind::PivotOffset {
                 dimension_line(painter, rect, camera, d);
@@ -196,6 +203,43 @@ pub fn paint(ui: &egui::Ui, rect: Rect, camera: &Camera, layer: &Layer<'_>) -> V
         drawn.push((*kind, r));
     }
     drawn
+}
+
+/// The radius line from the turn centre to the CG, the no-slip circle (dashed) and its
+/// centre (a ring), and a dot on the turn centre, in screen space (they read at any zoom).
+fn turn_lines(painter: &Painter, rect: Rect, camera: &Camera, ann: &Annotations) {
+    let halo = Color32::from_black_alpha(170);
+    if let Some(k) = &ann.kinematic {
+        let c = label_colour(Kind::Kinematic);
+        let pts: Vec<Option<Pos2>> = k
+            .circle
+            .iter()
+            .map(|p| to_screen(camera, rect, *p))
+            .collect();
+        for (i, w) in pts.windows(2).enumerate() {
+            if i % 2 == 0
+                && let (Some(a), Some(b)) = (w[0], w[1])
+            {
+                painter.line_segment([a, b], Stroke::new(2.0, c));
+            }
+        }
+        if let Some(p) = to_screen(camera, rect, k.centre) {
+            painter.circle_stroke(p, 6.0, Stroke::new(3.5, halo));
+            painter.circle_stroke(p, 6.0, Stroke::new(2.0, c));
+        }
+    }
+    if let Some(r) = ann.dimension(Kind::Radius) {
+        let c = label_colour(Kind::Radius);
+        if let (Some(a), Some(b)) = (
+            to_screen(camera, rect, r.line[0]),
+            to_screen(camera, rect, r.line[1]),
+        ) {
+            painter.line_segment([a, b], Stroke::new(3.5, halo));
+            painter.line_segment([a, b], Stroke::new(1.8, c));
+            painter.circle_filled(a, 4.5, c);
+            painter.circle_stroke(a, 4.5, Stroke::new(1.0, halo));
+        }
+    }
 }
 
 /// A dimension line in screen space: extension lines from the measured points, the line

@@ -241,7 +241,7 @@ pub fn frame(
         }
     }
     if show.centres {
-        centres(&mut d, &v, &ann, up);
+        centres(&mut d, &v, &ann);
     }
     if show.resultants {
         for a in v.tracks.iter().filter_map(|t| t.resultant) {
@@ -362,12 +362,9 @@ fn stress_profile(d: &mut DrawList, t: &crate::overlay::TrackOverlay, bar_scale:
 const PROFILE_ALPHA: f32 = 0.85;
 
 /// Centres of rotation, the pivot-offset and radius dimension lines, the no-slip turn.
-fn centres(d: &mut DrawList, v: &VehicleOverlay, ann: &Annotations, up: [f64; 3]) {
+fn centres(d: &mut DrawList, v: &VehicleOverlay, ann: &Annotations) {
     if let Some(p) = v.hull_icr {
         d.marker(p, 0.24, linear(palette::HULL_ICR));
-    }
-    if let Some(r) = ann.dimension(Kind::Radius) {
-        strip(d, r.line[0], r.line[1], 0.06, up, linear(palette::HULL_ICR));
     }
     // The pivot-offset dimension line is drawn in screen space (`annotate`), so that it
     // reads at any zoom; here only the pivot's mark.
@@ -376,28 +373,7 @@ fn centres(d: &mut DrawList, v: &VehicleOverlay, ann: &Annotations, up: [f64; 3]
     {
         d.marker(l.anchor, 0.12, linear(palette::PIVOT));
     }
-    if let Some(k) = &ann.kinematic {
-        let c = linear(palette::KINEMATIC);
-        // Dashed: every other segment of the circle.
-        for (i, w) in k.circle.windows(2).enumerate() {
-            if i % 2 == 0 {
-                strip(d, w[0], w[1], 0.05, up, c);
-            }
-        }
-        if k.radius < 500.0 {
-            // A ring at the centre, hollow so it reads as a ghost beside the red marker.
-            let r = 0.25;
-            let ring: Vec<[f64; 3]> = (0..=16)
-                .map(|i| {
-                    let a = std::f64::consts::TAU * f64::from(i) / 16.0;
-                    of::add(k.centre, [r * a.cos(), r * a.sin(), 0.0])
-                })
-                .collect();
-            for w in ring.windows(2) {
-                strip(d, w[0], w[1], 0.06, up, c);
-            }
-        }
-    }
+    // The radius line and the no-slip circle are drawn in screen space (`annotate`).
 }
 
 /// A dark translucent shadow of the hull and belts on the ground, cast along the light.
