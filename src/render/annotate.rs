@@ -172,10 +172,6 @@ pub fn paint(ui: &egui::Ui, rect: Rect, camera: &Camera, layer: &Layer<'_>) -> V
         if !shown(*kind, &show) {
             continue;
         }
-        // The top view has its own scale bar in the corner.
-        if *kind == Kind::ScaleBar && matches!(camera.projection, Projection::Top { .. }) {
-            continue;
-        }
         let Some(p) = to_screen(camera, rect, *anchor) else {
             continue;
         };

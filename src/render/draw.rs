@@ -133,6 +133,54 @@ impl DrawList {
         }
     }
 
+    /// A closed cylinder (a wheel): centre `c`, unit `axis`, `radius` and half-width
+    /// `half` along the axis, `segments` around, lit with outward normals.
+    pub fn cylinder(
+        &mut self,
+        c: [f64; 3],
+        axis: [f64; 3],
+        radius: f64,
+        half: f64,
+        segments: usize,
+        color: [f32; 4],
+    ) {
+        let a = normalize(axis);
+        // Two unit vectors across the axis.
+        let t = if a[2].abs() < 0.9 {
+            [0.0, 0.0, 1.0]
+        } else {
+            [1.0, 0.0, 0.0]
+        };
+        let u = normalize(cross(a, t));
+        let w = cross(a, u);
+        let at = |k: usize, side: f64| {
+            #[allow(clippy::cast_precision_loss)]
+            let ang = std::f64::consts::TAU * (k % segments) as f64 / segments as f64;
+            let (s, co) = ang.sin_cos();
+            let r = [0, 1, 2].map(|i| radius * (co * u[i] + s * w[i]));
+            ([0, 1, 2].map(|i| c[i] + r[i] + side * half * a[i]), r)
+        };
+        for k in 0..segments {
+            let (p0, r0) = at(k, -1.0);
+            let (p1, r1) = at(k + 1, -1.0);
+            let (q0, _) = at(k, 1.0);
+            let (q1, _) = at(k + 1, 1.0);
+            let n = [0, 1, 2].map(|i| r0[i] + r1[i]);
+            self.quad_with_normal([p0, p1, q1, q0], n, color);
+            for (side, ends) in [(1.0, [q0, q1]), (-1.0, [p0, p1])] {
+                let centre = [0, 1, 2].map(|i| c[i] + side * half * a[i]);
+                let n = v3(a.map(|x| side * x));
+                for p in [centre, ends[0], ends[1]] {
+                    self.triangles.push(MeshVertex {
+                        position: v3(p),
+                        normal: n,
+                        color,
+                    });
+                }
+            }
+        }
+    }
+
     /// Moves the triangles added since `from` to the translucent list.
     pub fn make_translucent(&mut self, from: usize) {
         let moved: Vec<MeshVertex> = self.triangles.drain(from..).collect();

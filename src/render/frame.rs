@@ -202,6 +202,7 @@ pub fn frame(
             plain_box(&mut d, b, palette::TRACK);
         }
     }
+    running_gear(&mut d, &v, model, look);
     let up = v.world_from_body.direction([0.0, 0.0, 1.0]);
     let cg_top = of::add(v.cg, of::scale(v.hull.half_size[2] * 2.0, up));
     d.marker(cg_top, 0.16, linear(palette::CG));
@@ -375,6 +376,81 @@ fn centres(d: &mut DrawList, v: &VehicleOverlay, ann: &Annotations) {
     }
     // The radius line and the no-slip circle are drawn in screen space (`annotate`).
 }
+
+/// Road wheels, sprocket and idler on the outer face of each belt, and the belt's runs up
+/// to the sprocket (front, at the approach angle) and the idler (rear, at the departure
+/// angle), from the vehicle's parameters: as many road wheels as the road-wheel spacing
+/// fits in the contact length, each of radius `0.45 s` (at most half the belt's height).
+fn running_gear(d: &mut DrawList, v: &VehicleOverlay, model: &Model, look: &Look) {
+    let veh = &model.vehicle;
+    let s = veh.road_wheel_spacing.max(0.05);
+    let l = veh.contact_length;
+    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
+    let n = ((l / s).round() as usize + 1).clamp(2, 12);
+    let r = (0.45 * s).min(0.5 * look.track_height);
+    let wheel = linear(WHEEL);
+    let hub = linear(HUB);
+    let body = v.world_from_body;
+    let axis = body.direction([0.0, 1.0, 0.0]);
+    // The ends: centre height and distance beyond the contact from the belt's angle.
+    // The belt's top run stays just under the belt's top (the node overlays lie on it).
+    let th = 0.06;
+    let r_end = 0.8 * r;
+    let h_end = (look.track_height - th - r_end).max(r_end);
+    let run = |angle: f64| h_end / angle.tan().max(0.2);
+    let (x_front, x_rear) = (
+        0.5 * l + run(veh.approach_angle),
+        -0.5 * l - run(veh.departure_angle),
+    );
+    for j in [1.0, -1.0] {
+        let y_face = j * (0.5 * veh.tread + 0.5 * veh.track_width + 0.03);
+        #[allow(clippy::cast_precision_loss)]
+        for k in 0..n {
+            let x = (k as f64 - 0.5 * (n - 1) as f64) * (l - 2.0 * r).max(0.0) / (n - 1) as f64;
+            let c = body.apply([x, y_face, r + 0.02]);
+            d.cylinder(c, axis, r, 0.03, 20, wheel);
+            let c = body.apply([x, y_face + j * 0.035, r + 0.02]);
+            d.cylinder(c, axis, 0.35 * r, 0.01, 12, hub);
+        }
+        for x in [x_front, x_rear] {
+            let c = body.apply([x, y_face, h_end]);
+            d.cylinder(c, axis, r_end, 0.03, 20, wheel);
+            let c = body.apply([x, y_face + j * 0.035, h_end]);
+            d.cylinder(c, axis, 0.5 * r_end, 0.01, 12, hub);
+        }
+        // The belt's runs from the ends of the contact up round the end wheels, and the
+        // top run between them.
+        let y = j * 0.5 * veh.tread;
+        let hw = 0.5 * veh.track_width;
+        let top = h_end + r_end;
+        for (a, b) in [
+            ([0.5 * l, 0.0], [x_front, top]),
+            ([-0.5 * l, 0.0], [x_rear, top]),
+            ([x_rear, top], [x_front, top]),
+        ] {
+            let k: [[f64; 3]; 8] = std::array::from_fn(|i| {
+                let (px, pz) = if matches!(i % 4, 0 | 3) {
+                    (a[0], a[1])
+                } else {
+                    (b[0], b[1])
+                };
+                let py = if matches!(i % 4, 0 | 1) {
+                    y - hw
+                } else {
+                    y + hw
+                };
+                let dz = if i < 4 { 0.0 } else { th };
+                body.apply([px, py, pz + dz])
+            });
+            d.hexahedron(&k, linear(palette::TRACK));
+        }
+    }
+}
+
+/// Road wheels and the end wheels: dark rubber grey.
+const WHEEL: [u8; 4] = [52, 54, 56, 255];
+/// Their hubs: light olive.
+const HUB: [u8; 4] = [150, 150, 120, 255];
 
 /// A dark translucent shadow of the hull and belts on the ground, cast along the light.
 fn shadow(d: &mut DrawList, v: &VehicleOverlay, model: &Model) {

@@ -17,7 +17,7 @@ use crate::units::{Dimension, System};
 pub type Quantity = (&'static str, Dimension, fn(&NodeSample) -> Option<f64>);
 
 /// The plots: each a title and the quantities drawn in it (the first solid, the second
-/// dashed, the third dotted).
+/// in long dashes, the third in short dashes).
 pub const PLOTS: [(&str, &[Quantity]); 4] = [
     (
         "normal stress",
@@ -84,7 +84,7 @@ pub fn profiles_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
         ui.add(
             egui::Label::new(
                 egui::RichText::new(format!(
-                    "x: {} forward of the contact centre; left blue, right orange; shear: |tau| solid, tau_x dashed, tau_y dotted",
+                    "x: {} forward of the contact centre; left blue, right orange; shear: |tau| solid, tau_x long dashes, tau_y short dashes",
                     units.unit(len)
                 ))
                 .weak(),
@@ -122,7 +122,7 @@ pub fn profiles_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     let styles = [
         LineStyle::Solid,
         LineStyle::dashed_loose(),
-        LineStyle::dotted_dense(),
+        LineStyle::dashed_dense(),
     ];
     ui.columns(PLOTS.len(), |cols| {
         for (ui, (title, quantities)) in cols.iter_mut().zip(PLOTS) {
