@@ -11,8 +11,10 @@ use glam::Vec3;
 use std::path::PathBuf;
 use tracksteer::model::steady::{self, SteadyDrive};
 use tracksteer::model::{Ground, Model, Options, Solution};
+use tracksteer::overlay::labels::{Annotations, caption};
 use tracksteer::overlay::trail;
-use tracksteer::overlay::{Look, VehicleOverlay};
+use tracksteer::overlay::{LabelKind, Look, VehicleOverlay};
+use tracksteer::render::annotate::Layer;
 use tracksteer::render::{self, Camera, Image, Offscreen, RenderError, Show};
 
 fn model(ground: Ground) -> Model {
@@ -313,7 +315,7 @@ fn the_default_orbit_frame_shows_the_vehicle_at_half_its_height() {
             .max()
             .unwrap_or(0)
     };
-    let mid = ((top + bottom) / 2.0) as u32;
+    let mid = f32::midpoint(top, bottom) as u32;
     assert!(
         row_max(mid) > row_max(2) + 60,
         "{} vs {}",
@@ -338,9 +340,6 @@ fn the_pivot_dimension_line_appears_and_moves_with_p() {
     if !gpu::available("render::the_pivot_dimension_line_appears_and_moves_with_p") {
         return;
     }
-    use tracksteer::overlay::LabelKind;
-    use tracksteer::overlay::labels::Annotations;
-    use tracksteer::render::annotate::Layer;
     let show = Show {
         focus: Some(render::Focus::Centres),
         ..Show::default()
@@ -409,8 +408,7 @@ fn the_pivot_dimension_line_appears_and_moves_with_p() {
     let moved = (ends[1].1 - ends[0].1) / px_per_m;
     assert!(
         (moved - (ends[1].0 - ends[0].0) as f32).abs() < 0.02,
-        "the pivot end moved {moved} m, P changed {:?}",
-        ends
+        "the pivot end moved {moved} m, P changed {ends:?}"
     );
 }
 
@@ -419,8 +417,6 @@ fn the_figure_layer_draws_the_legend_labels_and_caption() {
     if !gpu::available("render::the_figure_layer_draws_the_legend_labels_and_caption") {
         return;
     }
-    use tracksteer::overlay::labels::{Annotations, caption};
-    use tracksteer::render::annotate::Layer;
     let m = model(Ground::default());
     let sol = solve(&m, 5.0, 4.0);
     let look = Look::for_model(&m);

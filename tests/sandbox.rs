@@ -1,4 +1,4 @@
-//! The sandbox driven through egui_kittest with the wgpu renderer (lavapipe in CI): widgets
+//! The sandbox driven through `egui_kittest` with the wgpu renderer (lavapipe in CI): widgets
 //! and the command queue change the simulation only in `App::run_logic`.
 //!
 //! `the_default_layout_matches_its_snapshot` compares the window with
@@ -9,6 +9,8 @@
 
 mod common;
 use common::harness;
+#[path = "common/files.rs"]
+mod files;
 
 use std::path::PathBuf;
 
@@ -570,7 +572,6 @@ fn a_played_run_is_the_simulated_run() {
             played.push(sim.solution().clone());
         }
         assert!(sim.warnings().is_empty(), "{name}: {:?}", sim.warnings());
-        #[allow(clippy::cast_precision_loss)]
         let duration = frames as f64 * frame;
         let run = simulate(
             sim.model(),
@@ -741,7 +742,6 @@ fn hovering_the_view_picks_a_node_and_a_click_pins_it() {
     let pos = rect.min + egui::vec2(s[0], s[1]);
     // The mean node spacing (the nodes are graded, densest about the centre of rotation;
     // the pointer's position is rounded to the screen's pixels).
-    #[allow(clippy::cast_precision_loss)]
     let spacing = m.vehicle.contact_length / nodes.len() as f64;
     h.hover_at(pos);
     h.run();
@@ -892,9 +892,7 @@ fn a_scene_that_does_not_load_marks_the_field_it_names() {
         tracksteer::app::sim::DEFAULT_SCENE,
         "the scene gives the weight so"
     );
-    let dir = std::env::temp_dir().join(format!("tracksteer-sandbox-bad-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let path = dir.join("bad.toml");
+    let path = files::scratch("sandbox", "bad").join("bad.toml");
     std::fs::write(&path, text).expect("writes");
     let mut h = harness();
     h.run();

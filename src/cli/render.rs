@@ -1,8 +1,9 @@
 //! `tracksteer render`: one frame of the 3D view to PNG, without a window or display.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
+use tracksteer::app::sim::{DEFAULT_SCENE, DEFAULT_SCENE_PATH};
 use tracksteer::model::steady;
 use tracksteer::model::transient::{self, TransientError, TransientOptions};
 use tracksteer::overlay::labels::{self, Annotations};
@@ -19,9 +20,13 @@ use super::args;
 
 /// Options of `render`.
 #[derive(Debug, clap::Args)]
+#[expect(
+    clippy::doc_markdown,
+    reason = "clap prints these doc comments as the --help text, where backticks would show"
+)]
 pub struct Args {
-    /// The scene file (TOML; see scenes/).
-    pub scene: PathBuf,
+    /// The scene file (TOML; see scenes/); default: the built-in scenes/m113_redwood_7b.toml.
+    pub scene: Option<PathBuf>,
     /// Override a scene value, same syntax as the file (repeatable).
     #[arg(long = "set", value_name = "SECTION.KEY=VALUE")]
     pub set: Vec<String>,
@@ -74,14 +79,58 @@ fn size(text: &str) -> Result<(u32, u32)> {
 /// Latest `--time` drawn for a transient scene that gives no `drive.duration`, s.
 const MAX_TIME_WITHOUT_DURATION: f64 = 3600.0;
 
-/// Renders the scene's frame.
-pub fn run(a: &Args) -> Result<Outcome> {
+/// Draws `sol` of model `m` (with the CG's path `path`) as the options ask and writes it.
+fn draw(
+    a: &Args,
+    m: &tracksteer::model::Model,
+    sol: &tracksteer::model::Solution,
+    path: &[[f64; 3]],
+    top: bool,
+) -> Result<()> {
     let (w, h) = size(&a.size)?;
-    let top = match a.camera.trim() {
-        "orbit" => false,
-        "top" => true,
-        other => bail!("--camera {other}: expected orbit or top"),
+    let (units, framing, focus) = choices(a)?;
+    let look = Look::for_model(m);
+    let show = Show {
+        resultants: a.resultants,
+        annotations: !a.bare,
+        focus,
+        units,
+        ..Show::default()
     };
+    let list = render::frame(m, &look, sol, path, &show);
+    let aspect = w as f32 / h as f32;
+    let camera = render::framed_camera(m, &look, sol, top, a.heading_up, aspect, framing);
+    let v = VehicleOverlay::new(m, &look, sol);
+    let ann = Annotations::new(m, sol, &v, units);
+    let name = a
+        .scene
+        .as_deref()
+        .unwrap_or_else(|| Path::new(DEFAULT_SCENE_PATH))
+        .file_stem()
+        .map_or_else(|| "scene".to_owned(), |s| s.to_string_lossy().into_owned());
+    let cap = labels::caption(&name, m, sol, units);
+    let layer = Layer {
+        annotations: &ann,
+        look: &look,
+        show: &show,
+        caption: Some(&cap),
+    };
+    let mut gpu = Offscreen::new().context("cannot render here")?;
+    let image = gpu.render_figure(&list, &camera, w, h, (!a.bare).then_some(&layer))?;
+    image
+        .write_png(&a.output)
+        .with_context(|| format!("cannot write {}", a.output.display()))?;
+    outln!(
+        "wrote {} ({w}x{h}, t = {:.2} s, {})",
+        a.output.display(),
+        sol.time,
+        gpu.gpu.describe()
+    );
+    Ok(())
+}
+
+/// The units, framing and focus asked for.
+fn choices(a: &Args) -> Result<(System, Framing, Option<Focus>)> {
     let units = match a.units.trim() {
         "si" | "SI" => System::Si,
         "us" | "US" => System::Us,
@@ -101,7 +150,24 @@ pub fn run(a: &Args) -> Result<Outcome> {
         Some("resultants") => Some(Focus::Resultants),
         Some(f) => bail!("--focus {f}: expected slip, shear, normal_stress, centres or resultants"),
     };
-    let scene = Scene::load(&a.scene, &a.set)?;
+    Ok((units, framing, focus))
+}
+
+/// Renders the scene's frame.
+pub fn run(a: &Args) -> Result<Outcome> {
+    // Bad options are refused before the solve.
+    size(&a.size)?;
+    let top = match a.camera.trim() {
+        "orbit" => false,
+        "top" => true,
+        other => bail!("--camera {other}: expected orbit or top"),
+    };
+    choices(a)?;
+    let scene = match &a.scene {
+        Some(path) => Scene::load(path, &a.set)?,
+        // The built-in default scene, the sandbox's: it needs no file beside it.
+        None => Scene::parse(DEFAULT_SCENE, Path::new(DEFAULT_SCENE_PATH), &a.set)?,
+    };
     let c = scene.compile()?;
     let m = &c.model;
     let mut outcome = Outcome::Done;
@@ -173,41 +239,6 @@ pub fn run(a: &Args) -> Result<Outcome> {
             (last.context("the run produced no sample")?, path)
         }
     };
-    let look = Look::for_model(m);
-    let show = Show {
-        resultants: a.resultants,
-        annotations: !a.bare,
-        focus,
-        units,
-        ..Show::default()
-    };
-    let draw = render::frame(m, &look, &sol, &path, &show);
-    #[allow(clippy::cast_precision_loss)]
-    let aspect = w as f32 / h as f32;
-    let camera = render::framed_camera(m, &look, &sol, top, a.heading_up, aspect, framing);
-    let v = VehicleOverlay::new(m, &look, &sol);
-    let ann = Annotations::new(m, &sol, &v, units);
-    let name = a
-        .scene
-        .file_stem()
-        .map_or_else(|| "scene".to_owned(), |s| s.to_string_lossy().into_owned());
-    let cap = labels::caption(&name, m, &sol, units);
-    let layer = Layer {
-        annotations: &ann,
-        look: &look,
-        show: &show,
-        caption: Some(&cap),
-    };
-    let mut gpu = Offscreen::new().context("cannot render here")?;
-    let image = gpu.render_figure(&draw, &camera, w, h, (!a.bare).then_some(&layer))?;
-    image
-        .write_png(&a.output)
-        .with_context(|| format!("cannot write {}", a.output.display()))?;
-    outln!(
-        "wrote {} ({w}x{h}, t = {:.2} s, {})",
-        a.output.display(),
-        sol.time,
-        gpu.gpu.describe()
-    );
+    draw(a, m, &sol, &path, top)?;
     Ok(outcome)
 }

@@ -9,6 +9,8 @@
 //! every lecture on skid steering: slip moves the actual centre outward and forward).
 
 use super::VehicleOverlay;
+use std::fmt::Write as _;
+
 use super::frame;
 use crate::model::{Model, Side, Solution};
 use crate::units::{Dimension, System};
@@ -120,8 +122,7 @@ pub fn quantity(units: System, si: f64, dim: Dimension, digits: usize) -> String
         return "-".to_owned();
     }
     // No "-0.00": a value that rounds to zero is written without a sign.
-    #[allow(clippy::cast_possible_truncation, clippy::cast_possible_wrap)]
-    let scale = 10f64.powi(digits as i32);
+    let scale = 10f64.powi(i32::try_from(digits).unwrap_or(9));
     if (v * scale).round() == 0.0 {
         v = 0.0;
     }
@@ -187,6 +188,10 @@ pub fn kinematic_centre(model: &Model, sol: &Solution) -> Option<(f64, f64)> {
 impl Annotations {
     /// The annotations of `sol` (whose overlay is `v`), with values in `units`.
     #[must_use]
+    #[expect(
+        clippy::too_many_lines,
+        reason = "one block per annotation, in drawing order"
+    )]
     pub fn new(model: &Model, sol: &Solution, v: &VehicleOverlay, units: System) -> Self {
         let veh = &model.vehicle;
         let len = Dimension::Length;
@@ -289,7 +294,7 @@ impl Annotations {
                 quantity(units, k.radius, len, 1)
             );
             if let Some(q) = k.ratio {
-                text.push_str(&format!(", R/R_kin = {q:.2}"));
+                let _ = write!(text, ", R/R_kin = {q:.2}");
             }
             labels.push(Label {
                 text,
@@ -302,7 +307,6 @@ impl Annotations {
         let length = round_length(units, 0.8 * veh.contact_length.max(1.0));
         let unit = Dimension::Length.factor(units.unit(len)).unwrap_or(1.0);
         let count = length / unit;
-        #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
         let stripes = if (count.round() - count).abs() < 1e-9 && count.round() <= 10.0 {
             count.round().max(1.0) as usize
         } else {
@@ -358,23 +362,25 @@ pub fn caption(scene: &str, model: &Model, sol: &Solution, units: System) -> Str
     );
     let radius = sol.radius().filter(|r| *r <= STRAIGHT_RADIUS);
     match radius {
-        Some(r) => s.push_str(&format!(", R {}", quantity(units, r, len, 1))),
+        Some(r) => {
+            let _ = write!(s, ", R {}", quantity(units, r, len, 1));
+        }
         None => s.push_str(", straight"),
     }
     if let Some(c) = sol.centres.filter(|c| {
         radius.is_some()
             && c.pivot_offset.abs() <= NEAR_CONTACT_LENGTHS * model.vehicle.contact_length
     }) {
-        s.push_str(&format!(", P {}", quantity(units, c.pivot_offset, len, 2)));
+        let _ = write!(s, ", P {}", quantity(units, c.pivot_offset, len, 2));
     }
     if let Some((_, r_kin)) = kinematic_centre(model, sol)
         && let Some(r) = radius
         && r_kin > 1e-3
     {
-        s.push_str(&format!(", R/R_kin {:.2}", r / r_kin));
+        let _ = write!(s, ", R/R_kin {:.2}", r / r_kin);
     }
     if sol.time > 0.0 {
-        s.push_str(&format!(", t = {:.1} s", sol.time));
+        let _ = write!(s, ", t = {:.1} s", sol.time);
     }
     s
 }

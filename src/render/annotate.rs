@@ -75,7 +75,6 @@ fn to_screen(camera: &Camera, rect: Rect, p: [f64; 3]) -> Option<Pos2> {
 /// A world point in the plane of the view `rect` (points, possibly far outside it; lines
 /// through it are clipped by the painter), or `None` behind the camera.
 fn project(camera: &Camera, rect: Rect, p: [f64; 3]) -> Option<Pos2> {
-    #[allow(clippy::cast_possible_truncation)]
     let q = glam::Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32);
     let c = camera.view_proj(rect.width() / rect.height().max(1.0)) * q.extend(1.0);
     if c.w <= 1e-6 {
@@ -122,14 +121,12 @@ fn accessible(ui: &egui::Ui, r: Rect, text: &str) {
     response.widget_info(move || egui::WidgetInfo::labeled(egui::Role::Label, true, &text));
 }
 
-/// Draws the layer over the view `rect` of `ui` seen by `camera`; returns the rectangles
-/// of the labels drawn (for tests), in the order of `layer.annotations.labels`. Every
-/// text drawn is also a label in the accessibility tree.
-pub fn paint(ui: &egui::Ui, rect: Rect, camera: &Camera, layer: &Layer<'_>) -> Vec<(Kind, Rect)> {
+/// Draws the layer over the view `rect` of `ui` seen by `camera`. Every text drawn is
+/// also a label in the accessibility tree.
+pub fn paint(ui: &egui::Ui, rect: Rect, camera: &Camera, layer: &Layer<'_>) {
     let painter = &ui.painter_at(rect);
     let show = layer.show.effective();
     let mut taken: Vec<Rect> = Vec::new();
-    let mut drawn = Vec::new();
     let units = show.units;
     let text_size = 13.0;
     if let Some(c) = layer.caption {
@@ -145,7 +142,7 @@ pub fn paint(ui: &egui::Ui, rect: Rect, camera: &Camera, layer: &Layer<'_>) -> V
         taken.push(r);
     }
     if !show.annotations {
-        return drawn;
+        return;
     }
     // Boxes first, so that labels keep clear of them.
     taken.push(legend(ui, painter, rect, camera, layer, &show));
@@ -196,9 +193,7 @@ pub fn paint(ui: &egui::Ui, rect: Rect, camera: &Camera, layer: &Layer<'_>) -> V
             painter.line_segment([p, r.center()], Stroke::new(1.0, c.gamma_multiply(0.7)));
         }
         taken.push(r);
-        drawn.push((*kind, r));
     }
-    drawn
 }
 
 /// The radius line from the turn centre to the CG, the no-slip circle (dashed) and its
@@ -440,7 +435,6 @@ fn legend(
         .into_iter()
         .map(|(k, text)| {
             let sample_px = match (k.sample_m(layer.look, show), px_per_m) {
-                #[allow(clippy::cast_possible_truncation)]
                 (Some(m), Some(s)) => (m as f32 * s).clamp(4.0, 120.0),
                 (Some(_), None) => 28.0,
                 _ => 0.0,
@@ -471,7 +465,6 @@ fn legend(
     } else {
         "scales (perspective)"
     };
-    #[allow(clippy::cast_precision_loss)]
     let height = row * (entries.len() as f32 + 1.0) + 8.0;
     let top = layer.caption.map_or(8.0, |_| 36.0);
     let b = Rect::from_min_size(rect.min + Vec2::new(8.0, top), Vec2::new(width, height));
@@ -484,7 +477,6 @@ fn legend(
         Color32::from_gray(210),
     );
     for (i, e) in entries.iter().enumerate() {
-        #[allow(clippy::cast_precision_loss)]
         let y = b.min.y + 4.0 + row * (i as f32 + 1.0) + 0.5 * row;
         let x0 = b.min.x + 6.0;
         if e.sample_px > 0.0 {
@@ -533,7 +525,6 @@ fn colour_bar(painter: &Painter, view: Rect, max_pa: f64, units: System) -> Rect
     for k in 0..=n {
         let t = f64::from(k) / f64::from(n);
         let c = colour(palette::normal_stress(t, 1.0));
-        #[allow(clippy::cast_possible_truncation)]
         let x = bar.min.x + size.x * t as f32;
         mesh.colored_vertex(Pos2::new(x, bar.min.y), c);
         mesh.colored_vertex(Pos2::new(x, bar.max.y), c);
@@ -582,7 +573,6 @@ fn colour_bar(painter: &Painter, view: Rect, max_pa: f64, units: System) -> Rect
 fn scale_bar(painter: &Painter, view: Rect, camera: &Camera, units: System) -> Rect {
     let m_per_px = f64::from(camera.metres_per_pixel(view.height()));
     let length = crate::overlay::labels::round_length(units, 120.0 * m_per_px);
-    #[allow(clippy::cast_possible_truncation)]
     let px = (length / m_per_px) as f32;
     let right = view.right_bottom() + Vec2::new(-20.0, -22.0);
     let left = right - Vec2::new(px, 0.0);

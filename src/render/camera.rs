@@ -219,7 +219,6 @@ impl Camera {
     /// in a `width` x `height` image; `None` behind the camera.
     #[must_use]
     pub fn project(&self, p: Vec3, width: u32, height: u32) -> Option<[f32; 2]> {
-        #[allow(clippy::cast_precision_loss)]
         let (w, h) = (width as f32, height as f32);
         let c = self.view_proj(w / h) * Vec4::new(p.x, p.y, p.z, 1.0);
         if c.w <= 0.0 {

@@ -14,7 +14,6 @@ use super::target::FORMAT;
 /// with the frame (a 2160 px export has three times larger text), never below 1.
 #[must_use]
 pub fn pixels_per_point(height: u32) -> f32 {
-    #[allow(clippy::cast_precision_loss)]
     (height as f32 / 720.0).max(1.0)
 }
 
@@ -36,7 +35,6 @@ impl Offscreen {
             return self.render(draw, camera, width, height);
         };
         let ppp = pixels_per_point(height);
-        #[allow(clippy::cast_precision_loss)]
         let size = egui::vec2(width as f32 / ppp, height as f32 / ppp);
         let ctx = egui::Context::default();
         let mut raw = egui::RawInput {

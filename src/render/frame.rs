@@ -49,7 +49,10 @@ impl Focus {
 /// Which overlays to draw.
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
-#[allow(clippy::struct_excessive_bools)]
+#[expect(
+    clippy::struct_excessive_bools,
+    reason = "independent on/off toggles of the overlays, one checkbox each"
+)]
 pub struct Show {
     /// Slip-velocity arrows at the nodes.
     pub slip: bool,
@@ -171,9 +174,7 @@ pub fn frame(
     }
     let (cx, cy) = (sol.pose[0].round(), sol.pose[1].round());
     let reach = 15.0;
-    #[allow(clippy::cast_possible_truncation)]
     for k in -(reach as i64)..=(reach as i64) {
-        #[allow(clippy::cast_precision_loss)]
         let c = k as f64;
         let lift = 0.004;
         d.line(
@@ -292,11 +293,9 @@ fn strip(d: &mut DrawList, a: [f64; 3], b: [f64; 3], w: f64, up: [f64; 3], color
 fn scale_bar(d: &mut DrawList, ann: &Annotations, width: f64) {
     let bar = &ann.scale_bar;
     let [a, b] = bar.ends;
-    #[allow(clippy::cast_precision_loss)]
     let n = bar.stripes.max(1) as f64;
     let up = [0.0, 0.0, 1.0];
     for k in 0..bar.stripes.max(1) {
-        #[allow(clippy::cast_precision_loss)]
         let (t0, t1) = (k as f64 / n, (k + 1) as f64 / n);
         let p = |t: f64| [0, 1, 2].map(|i| a[i] + t * (b[i] - a[i]));
         // Light and mid grey: both read on the dark ground.
@@ -385,7 +384,6 @@ fn running_gear(d: &mut DrawList, v: &VehicleOverlay, model: &Model, look: &Look
     let veh = &model.vehicle;
     let s = veh.road_wheel_spacing.max(0.05);
     let l = veh.contact_length;
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let n = ((l / s).round() as usize + 1).clamp(2, 12);
     let r = (0.45 * s).min(0.5 * look.track_height);
     let wheel = linear(WHEEL);
@@ -404,7 +402,6 @@ fn running_gear(d: &mut DrawList, v: &VehicleOverlay, model: &Model, look: &Look
     );
     for j in [1.0, -1.0] {
         let y_face = j * (0.5 * veh.tread + 0.5 * veh.track_width + 0.03);
-        #[allow(clippy::cast_precision_loss)]
         for k in 0..n {
             let x = (k as f64 - 0.5 * (n - 1) as f64) * (l - 2.0 * r).max(0.0) / (n - 1) as f64;
             let c = body.apply([x, y_face, r + 0.02]);
@@ -514,7 +511,6 @@ pub const FILL: f32 = 0.55;
 pub const TOP_FILL: f32 = 0.4;
 
 fn v3(p: [f64; 3]) -> glam::Vec3 {
-    #[allow(clippy::cast_possible_truncation)]
     glam::Vec3::new(p[0] as f32, p[1] as f32, p[2] as f32)
 }
 
@@ -572,7 +568,6 @@ pub fn framed_camera(
         }
         c
     } else {
-        #[allow(clippy::cast_possible_truncation)]
         super::Camera::orbit_behind(v3(v.cg_ground), sol.pose[2] as f32)
     };
     let pts = match what {
@@ -602,7 +597,6 @@ pub fn follow_target(model: &Model, look: &Look, sol: &Solution) -> glam::Vec3 {
 /// Turns a top view so that the vehicle's heading points up the image.
 pub fn set_heading_up(camera: &mut super::Camera, sol: &Solution) {
     if let super::Projection::Top { up, .. } = &mut camera.projection {
-        #[allow(clippy::cast_possible_truncation)]
         {
             *up = sol.pose[2] as f32;
         }

@@ -1,4 +1,4 @@
-//! Stress profiles along the tracks (egui_plot), below the 3D view: normal stress, shear
+//! Stress profiles along the tracks (`egui_plot`), below the 3D view: normal stress, shear
 //! stress (magnitude and its x and y parts), slip speed and shear displacement against the
 //! position along each track, both tracks, with the hovered (or else the pinned) point
 //! marked. This is how the report and the textbooks show a distribution.

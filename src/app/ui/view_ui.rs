@@ -224,7 +224,7 @@ fn export(cx: &mut Panel<'_>) {
     let [w, h] = cx.view.options.export_size;
     let status = cx.view.options.export_status.clone();
     if let Ok(mut s) = status.lock() {
-        *s = "exporting...".to_owned();
+        "exporting...".clone_into(&mut *s);
     }
     let path = next_free("tracksteer-view", "png");
     std::thread::spawn(move || {
