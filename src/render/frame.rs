@@ -78,9 +78,8 @@ pub struct Show {
     pub annotations: bool,
     /// One overlay shown alone (the toggles above are kept for when it is cleared).
     pub focus: Option<Focus>,
-    /// Units of the scale bar and the labels (set from the view's units each frame; not
-    /// stored).
-    #[serde(skip)]
+    /// Units of the scale bar and the labels (the sandbox sets them from its units switch
+    /// every frame).
     pub units: System,
 }
 
