@@ -1002,6 +1002,10 @@ fn the_profiles_follow_a_pick() {
     use tracksteer::app::pick::project;
     let mut h = harness();
     h.run();
+    // The strip is closed by default (it costs frame time on a software renderer).
+    assert!(h.query_by_label("Along the tracks").is_none());
+    h.get_by_label("profiles").click();
+    h.run();
     let _ = h.get_by_label("Along the tracks");
     let _ = h.get_by_label_contains("hover a belt in the view");
     let app = h.state();

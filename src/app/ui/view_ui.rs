@@ -18,7 +18,8 @@ use crate::render::{Focus, Framing, Projection, frame, framed_camera};
 pub struct ViewOptions {
     /// The top view turns with the vehicle, its heading up the image.
     pub heading_up: bool,
-    /// The stress profiles along the tracks are shown below the view.
+    /// The stress profiles along the tracks are shown below the view (off at start: on
+    /// a software renderer the strip costs about a sixth of the frame, BENCHMARKS.md).
     pub profiles: bool,
     /// Size of "export view", px.
     pub export_size: [u32; 2],
@@ -30,7 +31,7 @@ impl Default for ViewOptions {
     fn default() -> Self {
         Self {
             heading_up: false,
-            profiles: true,
+            profiles: false,
             export_size: [1920, 1080],
             export_status: Arc::new(Mutex::new(String::new())),
         }
