@@ -41,6 +41,8 @@ pub struct ViewState {
     pub explain: bool,
     /// Picking: the hovered point and the pinned pick.
     pub pick: super::ui::pick_ui::PickState,
+    /// The view's toolbar settings (heading up, profiles, export).
+    pub options: super::ui::view_ui::ViewOptions,
 }
 
 /// The sandbox.
@@ -83,6 +85,7 @@ impl App {
                 help: false,
                 explain: false,
                 pick: super::ui::pick_ui::PickState::default(),
+                options: super::ui::view_ui::ViewOptions::default(),
             },
             queue: Vec::new(),
             scenes,
@@ -250,7 +253,7 @@ impl App {
     pub fn show(&mut self, ui: &mut egui::Ui) {
         use super::ui::{
             banner_ui, charts_ui, controls_ui, explain_ui, file_ui, help_ui, info_ui, overlays_ui,
-            pick_ui, plots_ui, scene_ui, soil_ui, transport_ui, vehicle_ui, view_ui,
+            pick_ui, plots_ui, profiles_ui, scene_ui, soil_ui, transport_ui, vehicle_ui, view_ui,
         };
         let transient = self.sim.mode() == Mode::Transient;
         let mut cx = self.panel();
@@ -294,6 +297,11 @@ impl App {
                 .min_size(120.0)
                 .max_size(480.0)
                 .show(ui, |ui| plots_ui::plots_ui(ui, &mut cx));
+        }
+        if cx.view.options.profiles {
+            egui::Panel::bottom("profiles")
+                .exact_size(190.0)
+                .show(ui, |ui| profiles_ui::profiles_ui(ui, &mut cx));
         }
         egui::CentralPanel::no_frame().show(ui, |ui| {
             view_ui::view_ui(ui, &mut cx);
