@@ -3,9 +3,9 @@
 //! not time): a steady solve within `steady::WORK_BUDGET` Newton iterations, a speed-limit
 //! search within its sweep (one observed state per speed step, each a bounded steady
 //! solve), a short transient within its step budget (`TransientOptions::budget_steps`
-//! plus `budget_steps_per_second` per simulated second, accepted and rejected steps). An
-//! in-range input built to exhaust the transient budget is `tests/cli_input.rs`'s light
-//! vehicle at equal speeds (exit 3, saying where it stopped).
+//! plus `budget_steps_per_second` per simulated second, accepted and rejected steps). A run
+//! given less budget than it needs stops where the budget ran out and says so
+//! (`a_run_over_its_step_budget_stops_saying_where`; the CLI prints that as exit 3).
 //!
 //! `TRACKSTEER_BUDGET_CASES` sets the number of cases (default 16).
 
@@ -163,4 +163,38 @@ proptest! {
             Err(_) => {}
         }
     }
+}
+
+/// The default scene's turn from straight running needs more than 10 steps for 5 s: with a
+/// budget of 10 the run stops early, at a time inside the run, after at most its budget,
+/// and its message says where.
+#[test]
+fn a_run_over_its_step_budget_stops_saying_where() {
+    let m = Model::new(
+        tracksteer::presets::m113(),
+        tracksteer::presets::soil_139_144(),
+        tracksteer::model::Ground::default(),
+        tracksteer::model::Options::default(),
+    )
+    .expect("valid");
+    let opts = TransientOptions {
+        budget_steps: 10,
+        budget_steps_per_second: 0.0,
+        ..TransientOptions::default()
+    };
+    let drive = Drive {
+        tracks: [History::Constant(5.0), History::Constant(4.0)],
+    };
+    let e = transient::simulate(&m, &drive, &State::straight(4.5), 5.0, 0.1, &opts)
+        .expect_err("10 steps are not enough for 5 s of a turn");
+    let TransientError::TooManySteps { time, steps } = e else {
+        panic!("stopped otherwise: {e}");
+    };
+    assert!(steps <= 10, "{steps} steps");
+    assert!(time > 0.0 && time < 5.0, "stopped at t = {time}");
+    assert!(
+        e.to_string()
+            .contains(&format!("step budget exhausted at t = {time:.6} s")),
+        "{e}"
+    );
 }

@@ -123,9 +123,10 @@ fn scratch(name: &str, bytes: &[u8]) -> PathBuf {
 }
 
 #[test]
-fn a_light_vehicle_at_equal_speeds_stops_on_its_step_budget() {
-    // 86 lbf (a 39 kg robot) with the M113's yaw inertia on stiff soil needs
-    // sub-microsecond steps: the run stops on its work budget and says where.
+fn a_light_vehicle_at_equal_speeds_runs_within_its_step_budget() {
+    // 86 lbf (a 39 kg robot) with the M113's yaw inertia on stiff soil once needed
+    // sub-microsecond steps and spun; now it runs its 5 s in a few dozen steps, far inside
+    // the run's budget (20 000 + 1 000 per second).
     let s = scene("m113_redwood_7b.toml");
     let r = expect(
         &[
@@ -140,11 +141,42 @@ fn a_light_vehicle_at_equal_speeds_stops_on_its_step_budget() {
             "--set",
             "drive.right=5",
         ],
+        0,
+        &[],
+    );
+    let steps: usize = r
+        .stdout
+        .split(" steps,")
+        .next()
+        .and_then(|h| h.rsplit(' ').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("no step count: {}", r.stdout));
+    assert!(steps < 25_000, "{steps} steps");
+}
+
+#[test]
+fn a_light_vehicle_turning_stops_with_exit_3_saying_where() {
+    // In range (a 20 kg robot with the M113's running gear) but no state to start from: the
+    // run stops at once, exit 3, and says at what time.
+    let s = scene("m113_redwood_7b.toml");
+    let r = expect(
+        &[
+            "simulate",
+            &s,
+            "--duration",
+            "5s",
+            "--set",
+            "vehicle.weight=\"200 N\"",
+            "--set",
+            "drive.left=5",
+            "--set",
+            "drive.right=4.9",
+        ],
         3,
         &[],
     );
     assert!(
-        r.stdout.contains("step budget exhausted at t ="),
+        r.stdout.contains("NOT COMPLETED") && r.stdout.contains("at t = 0.000000 s"),
         "{}",
         r.stdout
     );
