@@ -43,4 +43,5 @@ pub mod record;
 #[cfg(feature = "gui")]
 pub mod render;
 pub mod scene;
+pub mod uncertainty;
 pub mod units;

@@ -13,6 +13,7 @@ use crate::model::drive::{Drive, FourierSeries, History, Samples, Steps};
 use crate::model::registry::{self, Absent};
 use crate::model::steady::SteadyDrive;
 use crate::model::{Model, ParamError, Parameters, State};
+use crate::uncertainty::Uncertainty;
 use crate::units::{Dimension, tidy_number};
 
 /// Output rate of time histories when `[run] rate` is absent, Hz.
@@ -76,6 +77,8 @@ pub struct Compiled {
     pub radii: Vec<f64>,
     /// The measured track speeds a Fourier drive was fitted from (`drive.measured`).
     pub measured: Option<Measured>,
+    /// The uncertain parameters (`[uncertainty]`) about the model's values.
+    pub uncertainty: Uncertainty,
 }
 
 /// Measured track speeds named by `drive.measured`.
@@ -481,6 +484,8 @@ fn steps(c: &Ctx<'_>, d: &DriveSpec) -> Result<Drive, SceneError> {
 pub fn compile(spec: &SceneSpec, origin: &Origin, base_dir: &Path) -> Result<Compiled, SceneError> {
     let c = Ctx { origin, base_dir };
     let model = Model::from_parameters(parameters(&c, spec)?).map_err(|e| c.param(&e))?;
+    let uncertainty =
+        super::uncertainty::compile(spec.uncertainty.as_ref(), origin, &model.parameters())?;
 
     let d = &spec.drive;
     check_mode_keys(&c, d)?;
@@ -598,5 +603,6 @@ pub fn compile(spec: &SceneSpec, origin: &Origin, base_dir: &Path) -> Result<Com
         rate,
         radii,
         measured,
+        uncertainty,
     })
 }

@@ -18,6 +18,7 @@ pub mod shear;
 mod source;
 pub mod spec;
 pub mod table;
+pub mod uncertainty;
 
 use std::path::{Path, PathBuf};
 

@@ -174,6 +174,28 @@ fn unknown_key(
     }
 }
 
+/// Records the spans of everything in `table` under `prefix` (keys checked later: the
+/// `[uncertainty]` section, keyed by registry keys).
+fn record(origin: &mut Origin, table: &DeTable<'_>, prefix: &str) {
+    for (key, value) in table {
+        let path = format!("{prefix}.{}", key.get_ref());
+        origin
+            .spans
+            .insert(path.clone(), (key.span(), value.span()));
+        match value.get_ref() {
+            DeValue::Table(inner) => record(origin, inner, &path),
+            DeValue::Array(items) => {
+                for (i, item) in items.iter().enumerate() {
+                    origin
+                        .spans
+                        .insert(format!("{path}.{i}"), (item.span(), item.span()));
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
 /// Records spans of `table` under `prefix` and collects unknown keys.
 fn walk(
     origin: &mut Origin,
@@ -198,6 +220,7 @@ fn walk(
             continue;
         }
         match value.get_ref() {
+            DeValue::Table(inner) if path == "uncertainty" => record(origin, inner, &path),
             DeValue::Table(inner) => {
                 if let Some(keys) = fields::section(&path) {
                     walk(origin, inner, &path, &keys, errors);

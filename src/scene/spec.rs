@@ -35,6 +35,10 @@ pub struct SceneSpec {
     /// Output settings of runs and sweeps, `[run]`.
     #[serde(default)]
     pub run: RunSpec,
+    /// Uncertain parameters, `[uncertainty]`: registry key to distribution, and an
+    /// optional `correlation` table; read by [`super::uncertainty::compile`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub uncertainty: Option<toml::Table>,
 }
 
 /// `[vehicle]`: the parameters of [`crate::model::Vehicle`] (keys from the registry) and
