@@ -11,12 +11,15 @@ use super::Outcome;
 use super::args::{self, Common, Format};
 use super::output::{self, show, sig};
 use super::progress;
+use super::uncertain::{self, LimitBand};
 
 /// Options of `limit`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
     #[command(flatten)]
     pub common: Common,
+    #[command(flatten)]
+    pub sampling: uncertain::Sampling,
     /// Radii, comma-separated (e.g. 34ft,64ft,83ft); default: the scene's run.radii, else
     /// its drive.radius.
     #[arg(
@@ -119,6 +122,7 @@ struct Row {
     radius: Option<f64>,
     ratio: Option<f64>,
     result: Result<SpeedLimit, LimitError>,
+    band: Option<LimitBand>,
 }
 
 /// A criterion with the track it concerns: `slip-jump (left)`.
@@ -131,7 +135,10 @@ fn label(c: Criterion) -> String {
     }
 }
 
-fn row_json(model: &Model, power: f64, row: &Row) -> Value {
+/// Builds the head of a row's `uncertainty` object from its failures.
+type Head<'a> = &'a dyn Fn(&tracksteer::uncertainty::Failures) -> serde_json::Map<String, Value>;
+
+fn row_json(model: &Model, power: f64, row: &Row, head: Option<Head<'_>>) -> Value {
     let mut m = serde_json::Map::new();
     m.insert("radius_requested".into(), output::opt(row.radius));
     m.insert("ratio_requested".into(), output::opt(row.ratio));
@@ -182,12 +189,21 @@ fn row_json(model: &Model, power: f64, row: &Row) -> Value {
             }
         }
     }
+    if let Some((b, head)) = row.band.as_ref().zip(head) {
+        let mut u = head(&b.failures);
+        u.insert(
+            "speed_limit".into(),
+            b.speed.as_ref().map_or(Value::Null, uncertain::stats_json),
+        );
+        u.insert("governing".into(), b.governing.0.clone());
+        m.insert("uncertainty".into(), Value::Object(u));
+    }
     Value::Object(m)
 }
 
 /// The flat CSV row (no nested state except its headline numbers).
-fn row_csv(model: &Model, power: f64, row: &Row) -> Value {
-    let mut v = row_json(model, power, row);
+fn row_csv(model: &Model, power: f64, row: &Row, head: Option<Head<'_>>) -> Value {
+    let mut v = row_json(model, power, row, head);
     if let Value::Object(m) = &mut v {
         let state = m.remove("state");
         let tripped = m.remove("tripped");
@@ -309,6 +325,50 @@ fn table(model: &Model, power: f64, rows: &[Row], sys: System) -> String {
     s
 }
 
+/// One sample's limit: its speed and criterion, or why it has none.
+fn sample_limit(
+    l: Result<SpeedLimit, LimitError>,
+) -> Result<(f64, &'static str), tracksteer::uncertainty::Failure> {
+    use tracksteer::uncertainty::Failure;
+    match l {
+        Ok(l) if l.governing == Criterion::SearchBound => Err(Failure::SearchBound),
+        Ok(l) if l.state.converged => Ok((l.speed, l.governing.name())),
+        _ => Err(Failure::NoSolution),
+    }
+}
+
+/// The band table of the rows' speed limits.
+fn band_table(
+    u: &tracksteer::uncertainty::Uncertainty,
+    base: &tracksteer::model::Parameters,
+    n: usize,
+    seed: u64,
+    rows: &[Row],
+    sys: System,
+) -> String {
+    let bands: Vec<&LimitBand> = rows.iter().filter_map(|r| r.band.as_ref()).collect();
+    let all = uncertain::sum(&bands.iter().map(|b| &b.failures).collect::<Vec<_>>());
+    let mut s = uncertain::head_text(u, base, n, seed, &all);
+    let h = uncertain::band_header("speed limit at");
+    s.push_str(&format!("{}  {:>6}  governing\n", h.trim_end(), "failed"));
+    for (row, b) in rows.iter().filter_map(|r| r.band.as_ref().map(|b| (r, b))) {
+        let name = row.radius.map_or_else(
+            || format!("ratio {}", row.ratio.map_or("-".into(), sig)),
+            |r| show(r, Dimension::Length, sys),
+        );
+        let stats = b.speed.as_ref().map_or_else(
+            || format!("{name:>22} no sample gave a limit"),
+            |st| uncertain::band_row(&name, st, &|x| show(x, Dimension::Speed, sys)),
+        );
+        s.push_str(&format!(
+            "{stats}  {:>6}  {}\n",
+            b.failures.total(),
+            b.governing.1
+        ));
+    }
+    s
+}
+
 pub fn run(a: &Args) -> Result<Outcome> {
     let (scene, mut c) = a.common.load()?;
     let opts = options(a)?;
@@ -359,6 +419,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
             radius: Some(r),
             ratio: None,
             result: limits::speed_limit(&c.model, r, turn, &opts),
+            band: None,
         });
         pb.inc(1);
     }
@@ -367,10 +428,48 @@ pub fn run(a: &Args) -> Result<Outcome> {
             radius: None,
             ratio: Some(e),
             result: limits::speed_limit_at_ratio(&c.model, e, turn, &opts),
+            band: None,
         });
         pb.inc(1);
     }
     pb.finish_and_clear();
+    let samples = a.sampling.samples(&c, &scene.origin.file)?;
+    // `--power` fixes the power: its distribution is removed.
+    let u = if opts.power.is_some() {
+        c.uncertainty.without("vehicle.sprocket_power")
+    } else {
+        c.uncertainty.clone()
+    };
+    let base = c.model.parameters();
+    if let Some(n) = samples {
+        for row in &mut rows {
+            let point = row.result.as_ref().ok().map(|l| (l.speed, l.governing.name()));
+            let what = row.radius.map_or_else(
+                || format!("ratio {}", row.ratio.map_or("-".into(), sig)),
+                |r| format!("radius {}", sig(r)),
+            );
+            let (radius, ratio) = (row.radius, row.ratio);
+            row.band = Some(uncertain::limit_band(
+                &u,
+                &base,
+                n,
+                a.sampling.seed,
+                &format!("speed limits, {what} m"),
+                point,
+                |m| {
+                    let l = match (radius, ratio) {
+                        (Some(r), _) => limits::speed_limit(m, r, turn, &opts),
+                        (None, e) => limits::speed_limit_at_ratio(m, e.unwrap_or(1.0), turn, &opts),
+                    };
+                    sample_limit(l)
+                },
+            ));
+        }
+    }
+    let head = |f: &tracksteer::uncertainty::Failures| {
+        uncertain::head(&u, &base, samples.unwrap_or(0), a.sampling.seed, f)
+    };
+    let head: Option<Head<'_>> = samples.map(|_| &head as Head<'_>);
     // Bad options are bad input, not a failure to converge.
     if let Some(Row {
         result: Err(e @ LimitError::Input(_)),
@@ -385,12 +484,15 @@ pub fn run(a: &Args) -> Result<Outcome> {
             let out = json!({
                 "scene": scene.spec.name,
                 "turn": turn.as_str(),
-                "limits": rows.iter().map(|r| row_json(&c.model, power, r)).collect::<Vec<_>>(),
+                "limits": rows.iter().map(|r| row_json(&c.model, power, r, head)).collect::<Vec<_>>(),
             });
             outln!("{}", output::json_text(&out)?);
         }
         Format::Csv => {
-            let v: Vec<Value> = rows.iter().map(|r| row_csv(&c.model, power, r)).collect();
+            let v: Vec<Value> = rows
+                .iter()
+                .map(|r| row_csv(&c.model, power, r, head))
+                .collect();
             out!(
                 "{}",
                 output::csv(
@@ -414,11 +516,17 @@ pub fn run(a: &Args) -> Result<Outcome> {
             );
             outln!();
             out!("{}", table(&c.model, power, &rows, sys));
+            if let Some(n) = samples {
+                outln!();
+                out!("{}", band_table(&u, &base, n, a.sampling.seed, &rows, sys));
+            }
         }
     }
-    let all_ok = rows
-        .iter()
-        .all(|r| r.result.as_ref().is_ok_and(|l| l.state.converged));
+    // Exit 3 also when no sample of a row gave a limit (failed samples alone are counted).
+    let all_ok = rows.iter().all(|r| {
+        r.result.as_ref().is_ok_and(|l| l.state.converged)
+            && r.band.as_ref().is_none_or(|b| b.speed.is_some())
+    });
     Ok(if all_ok {
         Outcome::Done
     } else {

@@ -31,7 +31,9 @@ mod render;
 #[cfg(feature = "gui")]
 mod sandbox;
 mod simulate;
+mod simulate_bands;
 mod steady;
+mod uncertain;
 
 use std::io::Write as _;
 use std::process::ExitCode;

@@ -19,6 +19,8 @@ use super::progress;
 pub struct Args {
     #[command(flatten)]
     pub common: Common,
+    #[command(flatten)]
+    pub sampling: super::uncertain::Sampling,
     /// Length of the run (e.g. "60 s"); default: the scene's drive.duration (fourier:
     /// period; csv: last sample).
     #[arg(long, allow_hyphen_values = true, value_name = "T")]
@@ -36,6 +38,11 @@ pub struct Args {
 /// track speeds (tracks: from straight running at the initial speed; radius and ratio:
 /// from the steady turn itself).
 pub fn transient_drive(c: &Compiled) -> Result<(Drive, State)> {
+    transient_drive_for(&c.model, c)
+}
+
+/// [`transient_drive`] on another model (a sample of the scene's uncertainty).
+pub fn transient_drive_for(model: &Model, c: &Compiled) -> Result<(Drive, State)> {
     match &c.drive {
         SceneDrive::Transient(t) => Ok((t.drive.clone(), t.initial)),
         SceneDrive::Steady(SteadyDrive::Tracks { left, right }) => {
@@ -46,7 +53,7 @@ pub fn transient_drive(c: &Compiled) -> Result<(Drive, State)> {
             Ok((drive, State::straight(v0)))
         }
         SceneDrive::Steady(d) => {
-            let st = steady::solve(&c.model, d, None).map_err(|e| match e {
+            let st = steady::solve(model, d, None).map_err(|e| match e {
                 SteadyError::Drive(e) => anyhow::Error::new(e),
                 e => super::unsolved(format!(
                     "[drive]: no steady turn to start the transient run from: {e}"
@@ -184,6 +191,18 @@ pub fn run(a: &Args) -> Result<Outcome> {
         Err(e) => (false, Some(e.to_string()), None),
     };
     let summary = transient::summary(&samples, c.model.options.gravity);
+    let bands = match a.sampling.samples(&c, &scene.origin.file)? {
+        Some(n) => Some(super::simulate_bands::bands(
+            &c,
+            &samples,
+            n,
+            a.sampling.seed,
+            duration,
+            interval,
+            &opts,
+        )?),
+        None => None,
+    };
     match a.common.format() {
         Format::Json => {
             let out = json!({
@@ -196,6 +215,10 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 "summary": summary_json(&summary),
                 "samples": samples.iter().map(|s| sample_json(&c.model, s)).collect::<Vec<_>>(),
             });
+            let mut out = out;
+            if let (Some(b), Value::Object(m)) = (&bands, &mut out) {
+                m.insert("uncertainty".into(), b.json(&c));
+            }
             outln!("{}", output::json_text(&out)?);
         }
         Format::Csv => {
@@ -217,6 +240,10 @@ pub fn run(a: &Args) -> Result<Outcome> {
             outln!();
             out!("{}", summary_table(&summary, samples.last(), sys));
             out!("{}", warning_counts(&samples));
+            if let Some(b) = &bands {
+                outln!();
+                out!("{}", b.text(&c, sys));
+            }
         }
     }
     Ok(if completed {

@@ -11,12 +11,15 @@ use tracksteer::units::{Dimension, System};
 use super::Outcome;
 use super::args::{self, Common, Format};
 use super::output;
+use super::uncertain;
 
 /// Options of `steady`.
 #[derive(Debug, clap::Args)]
 pub struct Args {
     #[command(flatten)]
     pub common: Common,
+    #[command(flatten)]
+    pub sampling: uncertain::Sampling,
     /// Track speeds VL,VR (e.g. "5 m/s,4 m/s" or 16ft/s,13ft/s; plain numbers m/s).
     #[arg(long, allow_hyphen_values = true, value_name = "VL,VR", conflicts_with_all = ["radius", "ratio"])]
     pub tracks: Option<String>,
@@ -179,15 +182,25 @@ pub fn run(a: &Args) -> Result<Outcome> {
         Err(SteadyError::NotConverged(n)) => (*n.best, Outcome::NotConverged),
         Err(e @ (SteadyError::Drive(_) | SteadyError::BeyondBranch(_))) => return Err(e.into()),
     };
+    let bands = a
+        .sampling
+        .samples(&c, &scene.origin.file)?
+        .map(|n| uncertain::steady_bands(&c, &d, &st, n, a.sampling.seed));
     match a.common.format() {
         Format::Json => {
             let mut m = output::steady_json(&c.model, &st);
             m.insert("scene".into(), json!(scene.spec.name));
             m.insert("drive".into(), drive_json(&d));
+            if let Some(b) = &bands {
+                m.insert("uncertainty".into(), b.json(&c));
+            }
             outln!("{}", output::json_text(&Value::Object(m))?);
         }
         Format::Csv => {
-            let m = output::steady_json(&c.model, &st);
+            let mut m = output::steady_json(&c.model, &st);
+            if let Some(b) = &bands {
+                m.insert("uncertainty".into(), b.json(&c));
+            }
             out!(
                 "{}",
                 output::csv(
@@ -203,6 +216,10 @@ pub fn run(a: &Args) -> Result<Outcome> {
             outln!();
             out!("{}", output::solution_table(&c.model, &st.solution, sys));
             out!("{}", output::warnings_text(&st.solution.warnings));
+            if let Some(b) = &bands {
+                outln!();
+                out!("{}", b.text(&c, sys));
+            }
         }
     }
     Ok(outcome)
