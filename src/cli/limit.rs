@@ -443,7 +443,11 @@ pub fn run(a: &Args) -> Result<Outcome> {
     let base = c.model.parameters();
     if let Some(n) = samples {
         for row in &mut rows {
-            let point = row.result.as_ref().ok().map(|l| (l.speed, l.governing.name()));
+            let point = row
+                .result
+                .as_ref()
+                .ok()
+                .map(|l| (l.speed, l.governing.name()));
             let what = row.radius.map_or_else(
                 || format!("ratio {}", row.ratio.map_or("-".into(), sig)),
                 |r| format!("radius {}", sig(r)),

@@ -30,9 +30,11 @@ mod record;
 mod render;
 #[cfg(feature = "gui")]
 mod sandbox;
+mod sensitivity;
 mod simulate;
 mod simulate_bands;
 mod steady;
+mod tornado_plot;
 mod uncertain;
 
 use std::io::Write as _;
@@ -88,6 +90,8 @@ enum Command {
     RatioSweep(ratio_sweep::Args),
     /// A transient run driven by the scene's track-speed histories.
     Simulate(simulate::Args),
+    /// Which uncertain parameters matter: Sobol indices and a tornado of one output.
+    Sensitivity(sensitivity::Args),
     /// One frame of the 3D view to PNG, offscreen (no window or display needed).
     #[cfg(feature = "gui")]
     Render(render::Args),
@@ -140,6 +144,7 @@ pub fn main() -> ExitCode {
         Command::Limit(a) => limit::run(&a),
         Command::RatioSweep(a) => ratio_sweep::run(&a),
         Command::Simulate(a) => simulate::run(&a),
+        Command::Sensitivity(a) => sensitivity::run(&a),
         #[cfg(feature = "gui")]
         Command::Render(a) => render::run(&a),
         Command::FitSoil(a) => fit_soil::run(&a),

@@ -16,7 +16,7 @@ pub use tracksteer::figure::{Figure, Series, Style};
 static BUNDLED_FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 
 /// Registers the font once; whether labels can be drawn.
-fn font() -> bool {
+pub fn font() -> bool {
     static FONT: OnceLock<bool> = OnceLock::new();
     *FONT.get_or_init(|| {
         if let Ok(path) = std::env::var("TRACKSTEER_FONT") {
@@ -43,7 +43,7 @@ fn font() -> bool {
     })
 }
 
-fn palette(k: usize) -> RGBColor {
+pub fn palette(k: usize) -> RGBColor {
     let [r, g, b] = tracksteer::figure::palette(k);
     RGBColor(r, g, b)
 }

@@ -166,7 +166,12 @@ impl Bands {
         let mut b = Map::new();
         for (name, stats) in &self.bands {
             let col = |f: fn(&Stats) -> f64| -> Value {
-                Value::Array(stats.iter().map(|s| s.as_ref().map_or(Value::Null, |s| output::num(f(s)))).collect())
+                Value::Array(
+                    stats
+                        .iter()
+                        .map(|s| s.as_ref().map_or(Value::Null, |s| output::num(f(s))))
+                        .collect(),
+                )
             };
             b.insert(
                 (*name).into(),
@@ -181,11 +186,18 @@ impl Bands {
         m.insert("bands".into(), Value::Object(b));
         m.insert(
             "final_positions".into(),
-            Value::Array(self.finals.iter().map(|p| json!([output::num(p[0]), output::num(p[1])])).collect()),
+            Value::Array(
+                self.finals
+                    .iter()
+                    .map(|p| json!([output::num(p[0]), output::num(p[1])]))
+                    .collect(),
+            ),
         );
         m.insert(
             "fitted_radius".into(),
-            self.radius.as_ref().map_or(Value::Null, uncertain::stats_json),
+            self.radius
+                .as_ref()
+                .map_or(Value::Null, uncertain::stats_json),
         );
         Value::Object(m)
     }

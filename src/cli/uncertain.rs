@@ -59,12 +59,42 @@ pub struct Output {
 
 /// The scalar outputs of a steady state, in `steady --json` order.
 pub const OUTPUTS: [Output; 13] = [
-    Output { key: "v_x", dim: Some(Dimension::Speed), unit: "", get: |_, s| Some(s.velocity[0]) },
-    Output { key: "v_y", dim: Some(Dimension::Speed), unit: "", get: |_, s| Some(s.velocity[1]) },
-    Output { key: "yaw_rate", dim: None, unit: "rad/s", get: |_, s| Some(s.yaw_rate) },
-    Output { key: "speed", dim: Some(Dimension::Speed), unit: "", get: |_, s| Some(s.speed()) },
-    Output { key: "radius", dim: Some(Dimension::Length), unit: "", get: |_, s| s.radius() },
-    Output { key: "side_slip", dim: Some(Dimension::Angle), unit: "", get: |_, s| Some(s.side_slip()) },
+    Output {
+        key: "v_x",
+        dim: Some(Dimension::Speed),
+        unit: "",
+        get: |_, s| Some(s.velocity[0]),
+    },
+    Output {
+        key: "v_y",
+        dim: Some(Dimension::Speed),
+        unit: "",
+        get: |_, s| Some(s.velocity[1]),
+    },
+    Output {
+        key: "yaw_rate",
+        dim: None,
+        unit: "rad/s",
+        get: |_, s| Some(s.yaw_rate),
+    },
+    Output {
+        key: "speed",
+        dim: Some(Dimension::Speed),
+        unit: "",
+        get: |_, s| Some(s.speed()),
+    },
+    Output {
+        key: "radius",
+        dim: Some(Dimension::Length),
+        unit: "",
+        get: |_, s| s.radius(),
+    },
+    Output {
+        key: "side_slip",
+        dim: Some(Dimension::Angle),
+        unit: "",
+        get: |_, s| Some(s.side_slip()),
+    },
     Output {
         key: "pivot_offset",
         dim: Some(Dimension::Length),
@@ -83,9 +113,24 @@ pub const OUTPUTS: [Output; 13] = [
         unit: "g",
         get: |m, s| Some(s.lateral_accel_g(m.options.gravity)),
     },
-    Output { key: "power_total", dim: Some(Dimension::Power), unit: "", get: |_, s| Some(s.power_total()) },
-    Output { key: "power_diff", dim: Some(Dimension::Power), unit: "", get: |_, s| Some(s.power_diff()) },
-    Output { key: "dissipation", dim: Some(Dimension::Power), unit: "", get: |_, s| Some(s.dissipation()) },
+    Output {
+        key: "power_total",
+        dim: Some(Dimension::Power),
+        unit: "",
+        get: |_, s| Some(s.power_total()),
+    },
+    Output {
+        key: "power_diff",
+        dim: Some(Dimension::Power),
+        unit: "",
+        get: |_, s| Some(s.power_diff()),
+    },
+    Output {
+        key: "dissipation",
+        dim: Some(Dimension::Power),
+        unit: "",
+        get: |_, s| Some(s.dissipation()),
+    },
     Output {
         key: "sprocket_power_total",
         dim: Some(Dimension::Power),
@@ -93,11 +138,6 @@ pub const OUTPUTS: [Output; 13] = [
         get: |_, s| Some(s.sprocket_power_total()),
     },
 ];
-
-/// The steady output called `key`.
-pub fn output(key: &str) -> Option<&'static Output> {
-    OUTPUTS.iter().find(|o| o.key == key)
-}
 
 impl Output {
     /// `si` in the display unit.
@@ -144,7 +184,8 @@ pub fn failures_json(f: &Failures) -> Value {
     })
 }
 
-/// The head of an `uncertainty` object: samples, seed, failed, failures and each
+/// The head of an `uncertainty` object: samples, seed, the uncertain parameters' keys,
+/// failed, failures and each
 /// distribution's declared share outside the valid range (`truncated`, nonzero only).
 pub fn head(
     u: &Uncertainty,
@@ -156,6 +197,8 @@ pub fn head(
     let mut m = Map::new();
     m.insert("samples".into(), json!(n));
     m.insert("seed".into(), json!(seed));
+    let keys: Vec<&str> = u.entries().iter().map(|e| e.key).collect();
+    m.insert("parameters".into(), json!(keys));
     m.insert("failed".into(), json!(f.total()));
     m.insert("failures".into(), failures_json(f));
     let truncated: Map<String, Value> = u
@@ -240,8 +283,10 @@ pub fn band_row(name: &str, s: &Stats, show: &dyn Fn(f64) -> String) -> String {
 /// The shares as JSON and as text (`power 62 %, failed 1 %`, largest first).
 pub fn shares(labels: &[Option<&str>]) -> (Value, String) {
     let sh = uncertainty::shares(labels.iter().copied());
-    let mut json: Map<String, Value> =
-        sh.iter().map(|(k, v)| (k.clone(), output::num(*v))).collect();
+    let mut json: Map<String, Value> = sh
+        .iter()
+        .map(|(k, v)| (k.clone(), output::num(*v)))
+        .collect();
     json.entry("failed").or_insert(json!(0.0));
     let mut v: Vec<(&String, &f64)> = sh.iter().collect();
     v.sort_by(|a, b| b.1.total_cmp(a.1));

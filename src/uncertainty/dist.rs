@@ -47,11 +47,24 @@ pub enum Distribution {
 #[error("{0}")]
 pub struct Misfit(pub String);
 
-fn finite_non_negative(name: &str, x: f64) -> Result<(), Misfit> {
+/// `x` to 6 significant digits, with `unit` (SI) when there is one: "-2068.43 Pa".
+fn quantity(x: f64, unit: &str) -> String {
+    let short: f64 = format!("{x:.5e}").parse().unwrap_or(x);
+    if unit.is_empty() {
+        format!("{short}")
+    } else {
+        format!("{short} {unit}")
+    }
+}
+
+fn finite_non_negative(name: &str, x: f64, unit: &str) -> Result<(), Misfit> {
     if x.is_finite() && x >= 0.0 {
         Ok(())
     } else {
-        Err(Misfit(format!("{name} {x} must be a finite number >= 0")))
+        Err(Misfit(format!(
+            "{name} {} must be a finite number >= 0",
+            quantity(x, unit)
+        )))
     }
 }
 
@@ -68,27 +81,29 @@ impl Distribution {
         }
     }
 
-    /// Checks the widths and bounds, and that the centre lies inside a declared range.
+    /// Checks the widths and bounds, and that the centre lies inside a declared range;
+    /// messages write values in `unit` (the parameter's SI unit, empty for none).
     ///
     /// # Errors
     /// A negative or non-finite width, bounds the wrong way round, a range that excludes
     /// the centre, a lognormal about a centre that is not positive.
-    pub fn check(&self, centre: f64) -> Result<(), Misfit> {
+    pub fn check(&self, centre: f64, unit: &str) -> Result<(), Misfit> {
         match *self {
-            Self::Normal { std } => finite_non_negative("the standard deviation", std),
-            Self::Relative { fraction } => finite_non_negative("the fraction", fraction),
+            Self::Normal { std } => finite_non_negative("the standard deviation", std, unit),
+            Self::Relative { fraction } => finite_non_negative("the fraction", fraction, ""),
             Self::Lognormal { sigma } => {
-                finite_non_negative("the standard deviation of the log", sigma)?;
+                finite_non_negative("the standard deviation of the log", sigma, "")?;
                 if centre > 0.0 || sigma == 0.0 {
                     Ok(())
                 } else {
                     Err(Misfit(format!(
-                        "a lognormal needs a positive value as its median; the value is {centre}"
+                        "a lognormal needs a positive value as its median; the value is {}",
+                        quantity(centre, unit)
                     )))
                 }
             }
-            Self::Uniform { low, high } => bounds(&[low, high], centre),
-            Self::Triangular { low, mode, high } => bounds(&[low, mode, high], centre),
+            Self::Uniform { low, high } => bounds(&[low, high], centre, unit),
+            Self::Triangular { low, mode, high } => bounds(&[low, mode, high], centre, unit),
         }
     }
 
@@ -172,7 +187,7 @@ impl Distribution {
 }
 
 /// Bounds in order, finite, and around `centre`.
-fn bounds(b: &[f64], centre: f64) -> Result<(), Misfit> {
+fn bounds(b: &[f64], centre: f64, unit: &str) -> Result<(), Misfit> {
     if b.iter().any(|x| !x.is_finite()) {
         return Err(Misfit("the bounds must be finite numbers".into()));
     }
@@ -189,7 +204,10 @@ fn bounds(b: &[f64], centre: f64) -> Result<(), Misfit> {
     let (low, high) = (b[0], b[b.len() - 1]);
     if centre < low || centre > high {
         return Err(Misfit(format!(
-            "the range [{low}, {high}] excludes the parameter's value {centre}"
+            "the range [{}, {}] excludes the parameter's value {}",
+            quantity(low, unit),
+            quantity(high, unit),
+            quantity(centre, unit)
         )));
     }
     Ok(())
@@ -223,24 +241,38 @@ mod tests {
 
     #[test]
     fn checks_refuse_bad_widths_and_ranges_that_exclude_the_value() {
-        assert!(Distribution::Normal { std: -1.0 }.check(1.0).is_err());
-        assert!(Distribution::Normal { std: f64::NAN }.check(1.0).is_err());
+        assert!(Distribution::Normal { std: -1.0 }.check(1.0, "").is_err());
+        assert!(
+            Distribution::Normal { std: f64::NAN }
+                .check(1.0, "")
+                .is_err()
+        );
         let wrong = Distribution::Uniform {
             low: 2.0,
             high: 1.0,
         };
-        assert!(wrong.check(1.5).unwrap_err().0.contains("wrong way round"));
+        assert!(
+            wrong
+                .check(1.5, "")
+                .unwrap_err()
+                .0
+                .contains("wrong way round")
+        );
         let outside = Distribution::Uniform {
             low: 2.0,
             high: 3.0,
         };
-        assert!(outside.check(1.0).unwrap_err().0.contains("excludes"));
-        assert!(Distribution::Lognormal { sigma: 0.1 }.check(0.0).is_err());
+        assert!(outside.check(1.0, "").unwrap_err().0.contains("excludes"));
+        assert!(
+            Distribution::Lognormal { sigma: 0.1 }
+                .check(0.0, "")
+                .is_err()
+        );
         let point = Distribution::Uniform {
             low: 1.0,
             high: 1.0,
         };
-        assert!(point.check(1.0).is_ok() && point.is_zero_width(1.0));
+        assert!(point.check(1.0, "").is_ok() && point.is_zero_width(1.0));
         assert_eq!(point.quantile(1.0, 0.3), 1.0);
     }
 }

@@ -140,8 +140,9 @@ impl Uncertainty {
             let centre = base
                 .get(e.key)
                 .ok_or_else(|| UncertaintyError::UnknownKey(e.key.to_owned()))?;
+            let unit = registry::param(e.key).map_or("", |p| p.dimension.si_unit());
             e.distribution
-                .check(centre)
+                .check(centre, unit)
                 .map_err(|misfit| UncertaintyError::Misfit { key: e.key, misfit })?;
             centres.push(centre);
         }

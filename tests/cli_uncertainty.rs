@@ -1,0 +1,257 @@
+//! `--samples`, `--seed` and the scene section `[uncertainty]` through the binary.
+
+#[path = "common/cli.rs"]
+mod cli;
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use cli::{f, run, scene, scratch, stdout_json};
+
+/// The 64 ft report scene with `extra` appended, written to a scratch folder.
+fn with_section(name: &str, extra: &str) -> (PathBuf, usize) {
+    let text = std::fs::read_to_string(scene("report_steady_R064ft.toml")).expect("scene");
+    let lines = text.lines().count();
+    let path = scratch("uq", name).join("scene.toml");
+    std::fs::write(&path, format!("{text}\n{extra}")).expect("write");
+    // The first line of `extra` is line lines + 2.
+    (path, lines + 2)
+}
+
+fn s(p: &std::path::Path) -> &str {
+    p.to_str().expect("utf-8 path")
+}
+
+#[test]
+fn zero_widths_give_the_point_result_itself() {
+    let (p, _) = with_section(
+        "zero",
+        "[uncertainty]\n\"vehicle.cg_height\" = { normal = \"0 m\" }\n\"soil.a\" = { uniform = [\"6.5 psi\", \"6.5 psi\"] }\n\"vehicle.weight\" = { relative = 0 }\n",
+    );
+    let out = run(&[
+        "limit",
+        s(&p),
+        "--radius",
+        "64ft",
+        "--samples",
+        "40",
+        "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = stdout_json(&out);
+    let row = &v["limits"][0];
+    let point = f(row, "speed_limit");
+    for k in ["mean", "p05", "p50", "p95"] {
+        assert_eq!(
+            f(row, &format!("uncertainty.speed_limit.{k}")),
+            point,
+            "{k}"
+        );
+    }
+    assert_eq!(f(row, "uncertainty.speed_limit.std"), 0.0);
+    let governing = row["governing"].as_str().expect("governing");
+    assert_eq!(f(&row["uncertainty"]["governing"], governing), 1.0);
+    assert_eq!(f(row, "uncertainty.failed"), 0.0);
+
+    let out = run(&["steady", s(&p), "--samples", "40", "--json"]);
+    assert_eq!(out.status.code(), Some(0));
+    let v = stdout_json(&out);
+    for k in [
+        "speed",
+        "yaw_rate",
+        "power_total",
+        "pivot_offset",
+        "side_slip",
+    ] {
+        assert_eq!(f(&v, &format!("uncertainty.{k}.mean")), f(&v, k), "{k}");
+        assert_eq!(f(&v, &format!("uncertainty.{k}.p95")), f(&v, k), "{k}");
+    }
+}
+
+fn limit_json(threads: &str, seed: &str) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_tracksteer"))
+        .args([
+            "limit",
+            s(&scene("report_doubts.toml")),
+            "--radius",
+            "64ft",
+            "--samples",
+            "24",
+            "--seed",
+            seed,
+            "--json",
+        ])
+        .env("RAYON_NUM_THREADS", threads)
+        .output()
+        .expect("runs");
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).expect("utf-8")
+}
+
+#[test]
+fn the_same_seed_gives_identical_json_on_one_and_two_threads() {
+    let one = limit_json("1", "7");
+    let two = limit_json("2", "7");
+    assert_eq!(one, two);
+    let other = limit_json("2", "8");
+    assert_ne!(one, other);
+    let v: serde_json::Value = serde_json::from_str(&one).expect("json");
+    let u = &v["limits"][0]["uncertainty"];
+    assert_eq!(f(u, "samples"), 24.0);
+    // The bands lie about the point limit, and are bands.
+    let (p05, p95) = (f(u, "speed_limit.p05"), f(u, "speed_limit.p95"));
+    let point = f(&v["limits"][0], "speed_limit");
+    assert!(
+        p05 < point && point < p95 * 1.01 && p95 > p05,
+        "{p05} {point} {p95}"
+    );
+    // The criterion shares sum to 1 with the failed share.
+    let total: f64 = u["governing"]
+        .as_object()
+        .expect("object")
+        .values()
+        .filter_map(serde_json::Value::as_f64)
+        .sum();
+    assert!((total - 1.0).abs() < 1e-12, "{total}");
+}
+
+#[test]
+fn limit_power_fixes_the_power_and_removes_its_distribution() {
+    let out = run(&[
+        "limit",
+        s(&scene("report_doubts.toml")),
+        "--radius",
+        "83ft",
+        "--power",
+        "120 kW",
+        "--samples",
+        "16",
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(0));
+    let v = stdout_json(&out);
+    let u = &v["limits"][0]["uncertainty"];
+    let keys: Vec<&str> = u["parameters"]
+        .as_array()
+        .expect("list")
+        .iter()
+        .filter_map(|k| k.as_str())
+        .collect();
+    assert!(
+        !keys.contains(&"vehicle.sprocket_power") && keys.contains(&"soil.a"),
+        "{keys:?}"
+    );
+    // At 120 kW the 83 ft limit is power-limited (README): most samples are too.
+    assert!(f(u, "governing.power") > 0.5, "{u}");
+}
+
+#[test]
+fn samples_without_an_uncertainty_section_is_bad_input() {
+    let out = run(&[
+        "steady",
+        s(&scene("m113_redwood_7b.toml")),
+        "--samples",
+        "10",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("[uncertainty]") && err.contains("m113_redwood_7b"),
+        "{err}"
+    );
+    assert!(out.stdout.is_empty());
+}
+
+#[test]
+fn bad_entries_give_located_errors() {
+    let cases: [(&str, &str, &str, &str); 9] = [
+        (
+            "unknown",
+            "\"soil.aa\" = { normal = \"0.3 psi\" }",
+            "uncertainty.soil.aa",
+            "did you mean `soil.a`",
+        ),
+        (
+            "choice",
+            "\"solver.tension\" = { normal = 1 }",
+            "uncertainty.solver.tension",
+            "not numeric",
+        ),
+        (
+            "dimension",
+            "\"soil.a\" = { normal = \"0.3 m\" }",
+            "uncertainty.soil.a.normal",
+            "psi",
+        ),
+        (
+            "negative",
+            "\"soil.a\" = { normal = \"-0.3 psi\" }",
+            "uncertainty.soil.a",
+            ">= 0",
+        ),
+        (
+            "reversed",
+            "\"vehicle.cg_height\" = { uniform = [\"1.1 m\", \"0.8 m\"] }",
+            "uncertainty.vehicle.cg_height",
+            "wrong way round",
+        ),
+        (
+            "excludes",
+            "\"vehicle.cg_height\" = { uniform = [\"1 m\", \"1.1 m\"] }",
+            "uncertainty.vehicle.cg_height",
+            "excludes",
+        ),
+        (
+            "two",
+            "\"soil.a\" = { normal = \"0.3 psi\", relative = 0.1 }",
+            "uncertainty.soil.a",
+            "exactly one",
+        ),
+        (
+            "kind",
+            "\"soil.a\" = { gaussian = \"0.3 psi\" }",
+            "uncertainty.soil.a.gaussian",
+            "unknown distribution",
+        ),
+        (
+            "table",
+            "\"soil.a\" = 0.3",
+            "uncertainty.soil.a",
+            "expected a table",
+        ),
+    ];
+    for (name, line, field, words) in cases {
+        let (p, at) = with_section(name, &format!("[uncertainty]\n{line}\n"));
+        let out = run(&["steady", s(&p)]);
+        assert_eq!(out.status.code(), Some(2), "{name}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        let place = format!("{}:{}:", s(&p), at + 1);
+        assert!(err.contains(&place), "{name}: {err} (expected {place})");
+        assert!(err.contains(field) && err.contains(words), "{name}: {err}");
+        assert!(out.stdout.is_empty());
+    }
+    let corr = "[uncertainty]\n\"soil.a\" = { relative = 0.1 }\n\"soil.m\" = { relative = 0.1 }\n[uncertainty.correlation]\n\"soil.a, soil.m\" = 1.5\n";
+    let (p, at) = with_section("rho", corr);
+    let err = String::from_utf8_lossy(&run(&["steady", s(&p)]).stderr).into_owned();
+    assert!(err.contains(&format!("{}:{}:", s(&p), at + 4)), "{err}");
+    assert!(
+        err.contains("(-1, 1)") && err.contains("uncertainty.correlation.soil.a, soil.m"),
+        "{err}"
+    );
+    let undeclared = corr
+        .replace("1.5", "0.5")
+        .replace("soil.a, soil.m", "soil.a, soil.g");
+    let (p, _) = with_section("undeclared", &undeclared);
+    let err = String::from_utf8_lossy(&run(&["steady", s(&p)]).stderr).into_owned();
+    assert!(err.contains("`soil.g` has no distribution"), "{err}");
+}
