@@ -255,3 +255,69 @@ fn bad_entries_give_located_errors() {
     let err = String::from_utf8_lossy(&run(&["steady", s(&p)]).stderr).into_owned();
     assert!(err.contains("`soil.g` has no distribution"), "{err}");
 }
+
+#[test]
+fn fit_soil_output_round_trips_its_uncertainties() {
+    use tracksteer::uncertainty::Distribution;
+    let csv = cli::root().join("scenes/calibration/shear_139_144.csv");
+    let dir = scratch("uq", "fit");
+    let soil = dir.join("soil.toml");
+    let out = run(&["fit-soil", s(&csv), "-o", s(&soil), "--json"]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let fit = stdout_json(&out);
+    // A scene on the fitted soil: the report's 64 ft scene with its [soil] replaced.
+    let text = std::fs::read_to_string(scene("report_steady_R064ft.toml")).expect("scene");
+    let (head, rest) = text.split_at(text.find("[soil]").expect("[soil]"));
+    let tail = &rest[rest.find("[ground]").expect("[ground]")..];
+    let written = std::fs::read_to_string(&soil).expect("soil.toml");
+    let path = dir.join("scene.toml");
+    let scene_text = format!("{head}{tail}\n{written}");
+    let c = tracksteer::scene::Scene::parse(&scene_text, &path, &[])
+        .and_then(|sc| sc.compile())
+        .unwrap_or_else(|e| panic!("{e}\n{scene_text}"));
+    let u = &c.uncertainty;
+    let close = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-5;
+    for k in ["a", "m", "n", "c_d", "g"] {
+        let e = u
+            .entries()
+            .iter()
+            .find(|e| e.key == format!("soil.{k}"))
+            .unwrap_or_else(|| panic!("soil.{k} missing"));
+        let Distribution::Normal { std } = e.distribution else {
+            panic!("{k}: {:?}", e.distribution);
+        };
+        assert!(
+            close(std, f(&fit, &format!("constants.{k}.std"))),
+            "{k}: {std}"
+        );
+    }
+    // Lambda is not identified by these data: uniform from the 95 % bound to 3 x it.
+    let lambda = u
+        .entries()
+        .iter()
+        .find(|e| e.key == "soil.lambda")
+        .expect("lambda");
+    let Distribution::Uniform { low, high } = lambda.distribution else {
+        panic!("{:?}", lambda.distribution);
+    };
+    let bound = f(&fit, "constants.lambda.lower_95");
+    assert!(
+        close(low, bound) && close(high, 3.0 * bound),
+        "{low} {high} {bound}"
+    );
+    // A, M, N correlated (A and M strongly, positively: their difference is the cohesion).
+    let r = u.correlations();
+    assert_eq!(r.len(), 3, "{r:?}");
+    let am = r
+        .iter()
+        .find(|x| x.a == "soil.a" && x.b == "soil.m")
+        .expect("a, m");
+    assert!(am.rho > 0.9 && am.rho < 1.0, "{am:?}");
+    // And the fitted soil is the scene's point.
+    assert!(close(c.model.soil.a, f(&fit, "constants.a.value")));
+}

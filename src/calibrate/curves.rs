@@ -280,6 +280,7 @@ pub fn lambda_from_curves(
             rms,
             method: "A4 fitted to the fast-test curves with G and C_d known (paragraph 7)".into(),
             count,
+            cd_correlation: None,
         });
     }
     let mut out = unidentified(

@@ -92,6 +92,9 @@ pub struct LambdaFit {
     pub method: String,
     /// Residuals fitted.
     pub count: usize,
+    /// Correlation of `Lambda` with `C_d` from the joint fit's Jacobian, when the two
+    /// were fitted together (A2 over rates).
+    pub cd_correlation: Option<f64>,
 }
 
 /// Residuals of A2 over rates: `d_i - C_d (1 - exp(-Lambda v_i))`, parameters
@@ -182,6 +185,12 @@ pub fn fit_rate_law(
             method: "A2 at zero normal stress fitted over the deformation velocities (Figure B5)"
                 .into(),
             count: fast.len(),
+            // (C_d / scale, ln Lambda): both maps are increasing, so to first order the
+            // correlation of (C_d, Lambda) is that of the fitted pair.
+            cd_correlation: fit.covariance.and_then(|c| {
+                let d = (c[0][0] * c[1][1]).sqrt();
+                (d > 0.0).then(|| c[0][1] / d)
+            }),
         };
         return Ok((cd, lf));
     }
@@ -221,5 +230,6 @@ pub fn unidentified(
             format!("not identified by {what} (rate effect saturated): the report's value")
         },
         count,
+        cd_correlation: None,
     }
 }

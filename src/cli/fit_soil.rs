@@ -28,7 +28,8 @@ pub struct Args {
     /// JSON on stdout, SI units.
     #[arg(long)]
     pub json: bool,
-    /// Write the constants as a scene `[soil]` section to this file.
+    /// Write the constants as a scene `[soil]` section, with their `[uncertainty]`
+    /// entries and correlations, to this file.
     #[arg(short = 'o', long = "output", value_name = "SOIL.TOML")]
     pub output: Option<PathBuf>,
     /// Write PREFIX_envelope.png (and PREFIX_curves.png with fast-test curves).
@@ -223,6 +224,84 @@ fn soil_toml(fit: &SoilFit, file: &Path, name: Option<&str>) -> String {
             _ => "# no uncertainty (no degrees of freedom)".into(),
         };
         let _ = writeln!(s, "{k} = \"{} {unit}\"  {comment}", digits(v / f, 5));
+    }
+    s.push_str(&uncertainty_toml(fit));
+    s
+}
+
+/// The scene `[uncertainty]` entries of the six constants from the fit: normals with the
+/// standard uncertainties, correlated within each fitting step (A, M, N from the
+/// envelope's covariance; C_d and Lambda when A2 was fitted over rates); none across
+/// steps. A `Lambda` that the data bound only from below is uniform from the bound to
+/// three times it (or to the value kept, if higher).
+fn uncertainty_toml(fit: &SoilFit) -> String {
+    let mut s = String::from(
+        "\n# The fit's standard uncertainties as distributions (tracksteer --samples N), in the units\n\
+         # above; correlations within each fitting step (A, M, N: the envelope; C_d, Lambda: A2\n\
+         # over rates), none across steps (the steps are fitted one after another).\n[uncertainty]\n",
+    );
+    let mut skipped = Vec::new();
+    for (k, v, sd, unit, f) in rows(fit) {
+        let line = match (k, sd) {
+            ("lambda", _) if !fit.lambda.identified => match fit.lambda.lower {
+                Some(lo) => {
+                    // The range holds the value as [soil] writes it (5 digits).
+                    let shown: f64 = digits(v / f, 5).parse().unwrap_or(v / f);
+                    let low: f64 = digits(lo / f, 6).parse().unwrap_or(lo / f);
+                    format!(
+                        "\"soil.lambda\" = {{ uniform = [\"{} {unit}\", \"{} {unit}\"], basis = \"bounded only from below by the data (95 %): uniform from the bound to three times it\" }}",
+                        digits(low.min(shown), 6),
+                        digits((3.0 * lo / f).max(shown), 6)
+                    )
+                }
+                None => {
+                    skipped.push(format!("{k} (not bounded by the data)"));
+                    continue;
+                }
+            },
+            (_, Some(sd)) if sd > 0.0 => format!(
+                "\"soil.{k}\" = {{ normal = \"{} {unit}\", basis = \"standard uncertainty of the fit\" }}",
+                digits(sd / f, 6)
+            ),
+            _ => {
+                skipped.push(format!("{k} (no degrees of freedom)"));
+                continue;
+            }
+        };
+        s.push_str(&line);
+        s.push('\n');
+    }
+    if !skipped.is_empty() {
+        let _ = writeln!(s, "# no distribution: {}", skipped.join(", "));
+    }
+    let mut pairs: Vec<(&str, &str, f64)> = Vec::new();
+    if let Some(c) = fit.slow.covariance {
+        let names = ["soil.a", "soil.m", "soil.n"];
+        for i in 0..3 {
+            for j in i + 1..3 {
+                let d = (c[i][i] * c[j][j]).sqrt();
+                if d > 0.0 {
+                    pairs.push((names[i], names[j], c[i][j] / d));
+                }
+            }
+        }
+    }
+    if let (Some(r), Some(_), Some(_)) = (
+        fit.lambda.cd_correlation,
+        fit.c_d.std,
+        fit.lambda.std.filter(|_| fit.lambda.identified),
+    ) {
+        pairs.push(("soil.c_d", "soil.lambda", r));
+    }
+    let pairs: Vec<_> = pairs
+        .into_iter()
+        .filter(|(_, _, r)| r.is_finite() && r.abs() < 1.0)
+        .collect();
+    if !pairs.is_empty() {
+        s.push_str("\n[uncertainty.correlation]\n");
+        for (a, b, r) in pairs {
+            let _ = writeln!(s, "\"{a}, {b}\" = {}", digits(r, 10));
+        }
     }
     s
 }
