@@ -321,3 +321,61 @@ fn fit_soil_output_round_trips_its_uncertainties() {
     // And the fitted soil is the scene's point.
     assert!(close(c.model.soil.a, f(&fit, "constants.a.value")));
 }
+
+#[test]
+fn sensitivity_ranks_and_plots_the_tornado() {
+    let dir = scratch("uq", "sens");
+    let png = dir.join("tornado.png");
+    let out = run(&[
+        "sensitivity",
+        s(&scene("report_doubts.toml")),
+        "--tracks",
+        "5 m/s,4 m/s",
+        "--output",
+        "yaw_rate",
+        "--samples",
+        "24",
+        "--bootstrap",
+        "50",
+        "--plot",
+        s(&png),
+        "--json",
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = stdout_json(&out);
+    assert_eq!(v["output"], "yaw_rate");
+    let ix = v["indices"].as_array().expect("indices");
+    assert_eq!(ix.len(), 14);
+    // Sorted by total index; the power and the yaw inertia do not enter a steady state
+    // at given track speeds: their total indices are 0.
+    let totals: Vec<f64> = ix.iter().map(|i| f(i, "total")).collect();
+    assert!(totals.windows(2).all(|w| w[0] >= w[1]), "{totals:?}");
+    for i in ix {
+        let p = i["parameter"].as_str().unwrap_or("");
+        if p == "vehicle.sprocket_power" || p == "vehicle.yaw_inertia" {
+            assert_eq!(f(i, "total"), 0.0, "{p}");
+        }
+        let ci = &i["total_ci"];
+        assert!(ci[0].as_f64() <= ci[1].as_f64());
+    }
+    let t = v["tornado"].as_array().expect("tornado");
+    assert!(f(&t[0], "swing") >= f(&t[t.len() - 1], "swing"));
+    let bytes = std::fs::read(&png).expect("the PNG was written");
+    assert_eq!(&bytes[1..4], b"PNG");
+    // Bad choices are bad input.
+    let bad = run(&[
+        "sensitivity",
+        s(&scene("report_doubts.toml")),
+        "--output",
+        "nonsense",
+    ]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("speed_limit"));
+    let none = run(&["sensitivity", s(&scene("m113_redwood_7b.toml"))]);
+    assert_eq!(none.status.code(), Some(2));
+}
