@@ -22,6 +22,10 @@ use tracksteer::figure::XAxis;
 
 /// Options of `fit-soil`.
 #[derive(Debug, clap::Args)]
+#[expect(
+    clippy::doc_markdown,
+    reason = "clap prints these doc comments as the --help text, where backticks would show"
+)]
 pub struct Args {
     /// Direct-shear tests, one row per test (CSV; see README, "Calibration").
     pub tests: PathBuf,
@@ -81,7 +85,6 @@ fn digits(v: f64, n: i32) -> String {
         return "0".into();
     }
     let mag = v.abs().log10().floor();
-    #[allow(clippy::cast_possible_truncation)]
     let decimals = (f64::from(n - 1) - mag).max(0.0) as usize;
     let s = format!("{v:.decimals$}");
     if s.contains('.') {
@@ -231,7 +234,7 @@ fn soil_toml(fit: &SoilFit, file: &Path, name: Option<&str>) -> String {
 
 /// The scene `[uncertainty]` entries of the six constants from the fit: normals with the
 /// standard uncertainties, correlated within each fitting step (A, M, N from the
-/// envelope's covariance; C_d and Lambda when A2 was fitted over rates); none across
+/// envelope's covariance; `C_d` and Lambda when A2 was fitted over rates); none across
 /// steps. A `Lambda` that the data bound only from below is uniform from the bound to
 /// three times it (or to the value kept, if higher).
 fn uncertainty_toml(fit: &SoilFit) -> String {
@@ -243,8 +246,12 @@ fn uncertainty_toml(fit: &SoilFit) -> String {
     let mut skipped = Vec::new();
     for (k, v, sd, unit, f) in rows(fit) {
         let line = match (k, sd) {
-            ("lambda", _) if !fit.lambda.identified => match fit.lambda.lower {
-                Some(lo) => {
+            ("lambda", _) if !fit.lambda.identified => {
+                let Some(lo) = fit.lambda.lower else {
+                    skipped.push(format!("{k} (not bounded by the data)"));
+                    continue;
+                };
+                {
                     // The range holds the value as [soil] writes it (5 digits).
                     let shown: f64 = digits(v / f, 5).parse().unwrap_or(v / f);
                     let low: f64 = digits(lo / f, 6).parse().unwrap_or(lo / f);
@@ -254,11 +261,7 @@ fn uncertainty_toml(fit: &SoilFit) -> String {
                         digits((3.0 * lo / f).max(shown), 6)
                     )
                 }
-                None => {
-                    skipped.push(format!("{k} (not bounded by the data)"));
-                    continue;
-                }
-            },
+            }
             (_, Some(sd)) if sd > 0.0 => format!(
                 "\"soil.{k}\" = {{ normal = \"{} {unit}\", basis = \"standard uncertainty of the fit\" }}",
                 digits(sd / f, 6)
@@ -313,6 +316,10 @@ fn toml_string(s: &str) -> String {
 
 /// The figures a user looks at: the failure envelopes with the tests, and the fast tests'
 /// stress-deformation curves with Eq. A4 (when the file has curves).
+#[expect(
+    clippy::too_many_lines,
+    reason = "one block per figure, in the order they are written"
+)]
 fn figures(fit: &SoilFit, tests: &[ShearTest], fast_velocity: f64) -> Vec<Figure> {
     let soil = fit.soil();
     let mut figs = Vec::new();

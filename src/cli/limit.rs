@@ -2,6 +2,7 @@
 
 use anyhow::{Result, bail};
 use serde_json::{Value, json};
+use std::fmt::Write as _;
 use tracksteer::model::limits::{self, Criterion, LimitError, LimitOptions, SpeedLimit};
 use tracksteer::model::steady::SteadyDrive;
 use tracksteer::model::{Model, Side, Turn};
@@ -15,6 +16,10 @@ use super::uncertain::{self, LimitBand};
 
 /// Options of `limit`.
 #[derive(Debug, clap::Args)]
+#[expect(
+    clippy::doc_markdown,
+    reason = "clap prints these doc comments as the --help text, where backticks would show"
+)]
 pub struct Args {
     #[command(flatten)]
     pub common: Common,
@@ -256,7 +261,11 @@ fn warning_codes(sol: &tracksteer::model::Solution) -> String {
     if sol.warnings.is_empty() {
         String::new()
     } else {
-        let codes: Vec<&str> = sol.warnings.iter().map(|w| w.code()).collect();
+        let codes: Vec<&str> = sol
+            .warnings
+            .iter()
+            .map(tracksteer::model::Warning::code)
+            .collect();
         format!("  [{}]", codes.join(", "))
     }
 }
@@ -288,8 +297,9 @@ fn table(model: &Model, power: f64, rows: &[Row], sys: System) -> String {
                     .filter(|(c, _)| *c != l.governing)
                     .map(|(c, v)| format!("{} at {}", label(*c), show(*v, D::Speed, sys)))
                     .collect();
-                s.push_str(&format!(
-                    "{:>10} {:>8} {:>12} {:<16} {:>10} {:>8} {:>8} {:>10} {:>12} {:>12}  {}{}\n",
+                _ = writeln!(
+                    s,
+                    "{:>10} {:>8} {:>12} {:<16} {:>10} {:>8} {:>8} {:>10} {:>12} {:>12}  {}{}",
                     sol.radius().map_or("-".into(), |r| show(r, D::Length, sys)),
                     sol.steering_ratio().map_or("-".into(), sig),
                     show(l.speed, D::Speed, sys),
@@ -311,14 +321,14 @@ fn table(model: &Model, power: f64, rows: &[Row], sys: System) -> String {
                     } else {
                         "  (NOT CONVERGED)".to_owned()
                     } + &warning_codes(sol),
-                ));
+                );
             }
             Err(e) => {
                 let what = row.radius.map_or_else(
                     || format!("ratio {}", row.ratio.map_or("-".into(), sig)),
                     |r| format!("radius {}", show(r, D::Length, sys)),
                 );
-                s.push_str(&format!("{what}: no limit found: {e}\n"));
+                _ = writeln!(s, "{what}: no limit found: {e}");
             }
         }
     }
@@ -350,7 +360,7 @@ fn band_table(
     let all = uncertain::sum(&bands.iter().map(|b| &b.failures).collect::<Vec<_>>());
     let mut s = uncertain::head_text(u, base, n, seed, &all);
     let h = uncertain::band_header("speed limit at");
-    s.push_str(&format!("{}  {:>6}  governing\n", h.trim_end(), "failed"));
+    let _ = writeln!(s, "{}  {:>6}  governing", h.trim_end(), "failed");
     for (row, b) in rows.iter().filter_map(|r| r.band.as_ref().map(|b| (r, b))) {
         let name = row.radius.map_or_else(
             || format!("ratio {}", row.ratio.map_or("-".into(), sig)),
@@ -360,15 +370,15 @@ fn band_table(
             || format!("{name:>22} no sample gave a limit"),
             |st| uncertain::band_row(&name, st, &|x| show(x, Dimension::Speed, sys)),
         );
-        s.push_str(&format!(
-            "{stats}  {:>6}  {}\n",
-            b.failures.total(),
-            b.governing.1
-        ));
+        let _ = writeln!(s, "{stats}  {:>6}  {}", b.failures.total(), b.governing.1);
     }
     s
 }
 
+#[expect(
+    clippy::too_many_lines,
+    reason = "the command from reading to writing, one output after the other"
+)]
 pub fn run(a: &Args) -> Result<Outcome> {
     let (scene, mut c) = a.common.load()?;
     let opts = options(a)?;

@@ -11,8 +11,8 @@ use tracksteer::model::registry;
 use tracksteer::model::steady::{self, SteadyDrive};
 use tracksteer::model::{Model, Turn};
 use tracksteer::scene::SceneDrive;
+use tracksteer::uncertainty::Failure;
 use tracksteer::uncertainty::sobol::{self, Bar};
-use tracksteer::uncertainty::{Failure, Stats};
 use tracksteer::units::{Dimension, System};
 
 use super::Outcome;
@@ -40,9 +40,9 @@ pub struct Args {
     /// Turn direction of the speed limit, left or right; default: the scene's, else right.
     #[arg(long, value_name = "left|right")]
     pub turn: Option<String>,
-    /// The output: speed_limit (a speed limit; default there), or a steady-state key of
-    /// `steady --json` (radius, the default of a steady state; yaw_rate, power_total, ...;
-    /// of the state at the limit for a speed limit).
+    /// The output: `speed_limit` (the default on a radius), or a key of `steady --json`
+    /// (`radius`, the default of a steady state; `yaw_rate`, `power_total`, ...; of the
+    /// state at the limit on a radius).
     #[arg(long, value_name = "KEY")]
     pub output: Option<String>,
     /// Rows N of the Saltelli design (N (k + 2) evaluations for k parameters).
@@ -148,21 +148,19 @@ fn quantity(a: &Args, s: &Study) -> Result<Quantity> {
         }
         return Ok(Quantity { key, output: None });
     }
-    match OUTPUTS.iter().position(|o| o.key == key) {
-        Some(i) => Ok(Quantity {
-            key,
-            output: Some(i),
-        }),
-        None => {
-            let keys: Vec<&str> = std::iter::once("speed_limit")
-                .chain(OUTPUTS.iter().map(|o| o.key))
-                .collect();
-            bail!(
-                "--output {key}: not an output; outputs: {}",
-                keys.join(", ")
-            )
-        }
-    }
+    let Some(i) = OUTPUTS.iter().position(|o| o.key == key) else {
+        let keys: Vec<&str> = std::iter::once("speed_limit")
+            .chain(OUTPUTS.iter().map(|o| o.key))
+            .collect();
+        bail!(
+            "--output {key}: not an output; outputs: {}",
+            keys.join(", ")
+        )
+    };
+    Ok(Quantity {
+        key,
+        output: Some(i),
+    })
 }
 
 /// The output of one model, or why there is none.
@@ -279,36 +277,45 @@ pub fn run(a: &Args) -> Result<Outcome> {
         _ => System::Si,
     };
     if let Some(path) = &a.plot {
-        let (pv, unit) = q.display(point, sys);
-        let plot_bars: Vec<tornado_plot::TornadoBar> = bars
-            .iter()
-            .map(|b| tornado_plot::TornadoBar {
-                label: format!(
-                    "{} {} .. {}",
-                    b.key,
-                    param_value(b.key, b.values[0], sys),
-                    param_value(b.key, b.values[1], sys)
-                ),
-                low: b.outputs[0].ok().map(|x| q.display(x, sys).0),
-                high: b.outputs[1].ok().map(|x| q.display(x, sys).0),
-            })
-            .collect();
-        let title = format!("{}: {} ({})", scene.spec.name, q.key, describe(&s, sys));
-        let x_label = if unit.is_empty() {
-            q.key.clone()
-        } else {
-            format!("{} ({unit})", q.key)
-        };
-        tornado_plot::draw(path, &title, &x_label, pv, &plot_bars)?;
+        plot(path, &scene.spec.name, &s, &q, point, &bars, sys)?;
     }
-    let stats = Stats {
+    let report = Report {
+        name: &scene.spec.name,
+        study: &s,
+        q: &q,
+        at,
+        point,
         mean: indices.mean,
         std: indices.variance.sqrt(),
-        p05: point,
-        p50: point,
-        p95: point,
-        count: 0,
+        indices: &indices,
+        bars: &bars,
+        order,
+        u,
     };
+    print(&report, a)?;
+    Ok(Outcome::Done)
+}
+
+/// What `sensitivity` found, for printing.
+struct Report<'a> {
+    name: &'a str,
+    study: &'a Study,
+    q: &'a Quantity,
+    at: Value,
+    point: f64,
+    mean: f64,
+    std: f64,
+    indices: &'a sobol::Indices,
+    bars: &'a [Bar],
+    order: Vec<usize>,
+    u: &'a tracksteer::uncertainty::Uncertainty,
+}
+
+/// Prints the report in the chosen format.
+fn print(r: &Report<'_>, a: &Args) -> Result<()> {
+    let (name, q, at, point, mean, std) = (r.name, r.q, &r.at, r.point, r.mean, r.std);
+    let (indices, bars, order, u) = (r.indices, r.bars, &r.order, r.u);
+    let k = u.entries().len();
     match a.common.format() {
         Format::Json | Format::Csv => {
             let rows: Vec<Value> = order
@@ -325,12 +332,12 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 })
                 .collect();
             let out = json!({
-                "scene": scene.spec.name,
+                "scene": name,
                 "output": q.key,
                 "at": at,
                 "point": output::num(point),
-                "mean": output::num(stats.mean),
-                "std": output::num(stats.std),
+                "mean": output::num(mean),
+                "std": output::num(std),
                 "samples": a.samples,
                 "seed": a.seed,
                 "bootstrap": a.bootstrap,
@@ -353,85 +360,125 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 );
             }
         }
-        Format::Human(sys) => {
-            outln!("{}", scene.spec.name);
-            outln!(
-                "sensitivity of {} ({}): point value {}; over the base samples mean {}, std {}",
-                q.key,
-                describe(&s, sys),
-                q.show(point, sys),
-                q.show(stats.mean, sys),
-                q.show(stats.std, sys)
-            );
-            outln!(
-                "Sobol indices: N = {} rows x {} = {} evaluations (seed {}), 95 % bootstrap intervals ({} resamples){}",
-                a.samples,
-                k + 2,
-                a.samples * (k + 2),
-                a.seed,
-                a.bootstrap,
-                if indices.resampled > 0 {
-                    format!(
-                        "; {} rows redrawn after {} failed evaluations",
-                        indices.resampled,
-                        indices.failures.total()
-                    )
-                } else {
-                    String::new()
-                }
-            );
-            if !u.correlations().is_empty() {
-                outln!(
-                    "  (the parameters are taken as independent here: the scene's correlations are not used)"
-                );
-            }
-            outln!(
-                "{:>28} {:>24} {:>24}",
-                "parameter",
-                "first order S_i",
-                "total S_Ti"
-            );
-            let ci = |x: f64, c: [f64; 2]| format!("{:.3} [{:.3}, {:.3}]", x, c[0], c[1]);
-            for &i in &order {
-                let ix = &indices.indices[i];
-                outln!(
-                    "{:>28} {:>24} {:>24}",
-                    u.entries()[i].key,
-                    ci(ix.first, ix.first_ci),
-                    ci(ix.total, ix.total_ci)
-                );
-            }
-            outln!();
-            outln!(
-                "tornado (one at a time: -/+ 1 standard deviation, the 5-95 % points of bounded distributions):"
-            );
-            outln!(
-                "{:>28} {:>13} {:>13} {:>14} {:>14} {:>12}",
-                "parameter",
-                "low",
-                "high",
-                "output at low",
-                "at high",
-                "swing"
-            );
-            for b in &bars {
-                let o = |r: &Result<f64, Failure>| {
-                    r.as_ref()
-                        .map_or_else(|f| failure_text(*f), |x| q.show(*x, sys))
-                };
-                outln!(
-                    "{:>28} {:>13} {:>13} {:>14} {:>14} {:>12}",
-                    b.key,
-                    param_value(b.key, b.values[0], sys),
-                    param_value(b.key, b.values[1], sys),
-                    o(&b.outputs[0]),
-                    o(&b.outputs[1]),
-                    q.show(b.swing(), sys)
-                );
-            }
-        }
+        Format::Human(sys) => text(r, a, sys),
     }
-    Ok(Outcome::Done)
+    Ok(())
+}
+
+/// The readable report.
+fn text(r: &Report<'_>, a: &Args, sys: System) {
+    let (name, s, q, point, mean, std) = (r.name, r.study, r.q, r.point, r.mean, r.std);
+    let (indices, bars, order, u) = (r.indices, r.bars, &r.order, r.u);
+    let k = u.entries().len();
+    outln!("{}", name);
+    outln!(
+        "sensitivity of {} ({}): point value {}; over the base samples mean {}, std {}",
+        q.key,
+        describe(s, sys),
+        q.show(point, sys),
+        q.show(mean, sys),
+        q.show(std, sys)
+    );
+    outln!(
+        "Sobol indices: N = {} rows x {} = {} evaluations (seed {}), 95 % bootstrap intervals ({} resamples){}",
+        a.samples,
+        k + 2,
+        a.samples * (k + 2),
+        a.seed,
+        a.bootstrap,
+        if indices.resampled > 0 {
+            format!(
+                "; {} rows redrawn after {} failed evaluations",
+                indices.resampled,
+                indices.failures.total()
+            )
+        } else {
+            String::new()
+        }
+    );
+    if !u.correlations().is_empty() {
+        outln!(
+            "  (the parameters are taken as independent here: the scene's correlations are not used)"
+        );
+    }
+    outln!(
+        "{:>28} {:>24} {:>24}",
+        "parameter",
+        "first order S_i",
+        "total S_Ti"
+    );
+    let ci = |x: f64, c: [f64; 2]| format!("{:.3} [{:.3}, {:.3}]", x, c[0], c[1]);
+    for &i in order {
+        let ix = &indices.indices[i];
+        outln!(
+            "{:>28} {:>24} {:>24}",
+            u.entries()[i].key,
+            ci(ix.first, ix.first_ci),
+            ci(ix.total, ix.total_ci)
+        );
+    }
+    outln!();
+    outln!(
+        "tornado (one at a time: -/+ 1 standard deviation, the 5-95 % points of bounded distributions):"
+    );
+    outln!(
+        "{:>28} {:>13} {:>13} {:>14} {:>14} {:>12}",
+        "parameter",
+        "low",
+        "high",
+        "output at low",
+        "at high",
+        "swing"
+    );
+    for b in bars {
+        let o = |r: &Result<f64, Failure>| {
+            r.as_ref()
+                .map_or_else(|f| failure_text(*f), |x| q.show(*x, sys))
+        };
+        outln!(
+            "{:>28} {:>13} {:>13} {:>14} {:>14} {:>12}",
+            b.key,
+            param_value(b.key, b.values[0], sys),
+            param_value(b.key, b.values[1], sys),
+            o(&b.outputs[0]),
+            o(&b.outputs[1]),
+            q.show(b.swing(), sys)
+        );
+    }
+}
+
+/// Writes the tornado PNG.
+fn plot(
+    path: &std::path::Path,
+    name: &str,
+    s: &Study,
+    q: &Quantity,
+    point: f64,
+    bars: &[Bar],
+    sys: System,
+) -> Result<()> {
+    let (pv, unit) = q.display(point, sys);
+    let plot_bars: Vec<tornado_plot::TornadoBar> = bars
+        .iter()
+        .map(|b| tornado_plot::TornadoBar {
+            label: format!(
+                "{} {} .. {}",
+                b.key,
+                param_value(b.key, b.values[0], sys),
+                param_value(b.key, b.values[1], sys)
+            ),
+            low: b.outputs[0].ok().map(|x| q.display(x, sys).0),
+            high: b.outputs[1].ok().map(|x| q.display(x, sys).0),
+        })
+        .collect();
+    let title = format!("{}: {} ({})", name, q.key, describe(s, sys));
+    let x_label = if unit.is_empty() {
+        q.key.clone()
+    } else {
+        format!("{} ({unit})", q.key)
+    };
+    tornado_plot::draw(path, &title, &x_label, pv, &plot_bars)?;
+    Ok(())
 }
 
 fn describe(s: &Study, sys: System) -> String {

@@ -39,7 +39,7 @@ pub struct Bands {
     /// Output times of the point run, s.
     times: Vec<f64>,
     /// Per series name, per time: the statistics over the samples that completed.
-    bands: Vec<(&'static str, Vec<Option<Stats>>)>,
+    series: Vec<(&'static str, Vec<Option<Stats>>)>,
     /// Final positions (x, y) of the completed samples, m.
     finals: Vec<[f64; 2]>,
     /// Statistics of the fitted circle's radius, m.
@@ -61,7 +61,6 @@ pub fn bands(
     interval: f64,
     opts: &TransientOptions,
 ) -> Result<Bands> {
-    #[allow(clippy::cast_precision_loss)]
     let sample_times = n as f64 * (duration / interval + 1.0);
     if sample_times > MAX_SAMPLE_TIMES {
         bail!(
@@ -126,7 +125,7 @@ fn finish(
             Stats::of(&v)
         }
     };
-    let bands = names
+    let series = names
         .iter()
         .enumerate()
         .map(|(k, name)| (*name, (0..times.len()).map(|t| at(k, t)).collect()))
@@ -146,7 +145,7 @@ fn finish(
         seed,
         failures,
         times,
-        bands,
+        series,
         finals,
         radius,
     }
@@ -164,7 +163,7 @@ impl Bands {
             &self.failures,
         );
         let mut b = Map::new();
-        for (name, stats) in &self.bands {
+        for (name, stats) in &self.series {
             let col = |f: fn(&Stats) -> f64| -> Value {
                 Value::Array(
                     stats
@@ -213,7 +212,7 @@ impl Bands {
         );
         s.push_str(&uncertain::band_header("at the end of the run"));
         let last = |name: &str| {
-            self.bands
+            self.series
                 .iter()
                 .find(|(n, _)| *n == name)
                 .and_then(|(_, v)| v.last().copied().flatten())

@@ -15,6 +15,10 @@ use super::uncertain;
 
 /// Options of `steady`.
 #[derive(Debug, clap::Args)]
+#[expect(
+    clippy::doc_markdown,
+    reason = "clap prints these doc comments as the --help text, where backticks would show"
+)]
 pub struct Args {
     #[command(flatten)]
     pub common: Common,

@@ -2,6 +2,8 @@
 //! `limit` and `simulate` (the core is `tracksteer::uncertainty`); the shared options,
 //! JSON objects and band tables.
 
+use std::fmt::Write as _;
+
 use anyhow::{Result, bail};
 use serde_json::{Map, Value, json};
 use tracksteer::model::{Model, Parameters, Solution};
@@ -219,11 +221,8 @@ pub fn head_text(u: &Uncertainty, base: &Parameters, n: usize, seed: u64, f: &Fa
         keys.join(", ")
     );
     if !u.correlations().is_empty() {
-        s.push_str(&format!(
-            ", {} correlation{}",
-            u.correlations().len(),
-            if u.correlations().len() == 1 { "" } else { "s" }
-        ));
+        let n = u.correlations().len();
+        let _ = write!(s, ", {n} correlation{}", if n == 1 { "" } else { "s" });
     }
     if f.total() == 0 {
         s.push_str("; none failed\n");
@@ -239,11 +238,12 @@ pub fn head_text(u: &Uncertainty, base: &Parameters, n: usize, seed: u64, f: &Fa
         if f.search_bound > 0 {
             parts.push(format!("{} at the search bound", f.search_bound));
         }
-        s.push_str(&format!(
-            "; {} failed ({}), left out of the statistics\n",
+        let _ = writeln!(
+            s,
+            "; {} failed ({}), left out of the statistics",
             f.total(),
             parts.join(", ")
-        ));
+        );
     }
     let truncated: Vec<String> = u
         .truncated_shares(base)
@@ -252,10 +252,11 @@ pub fn head_text(u: &Uncertainty, base: &Parameters, n: usize, seed: u64, f: &Fa
         .map(|(k, s)| format!("{k} {} %", sig(100.0 * s)))
         .collect();
     if !truncated.is_empty() {
-        s.push_str(&format!(
-            "  declared distributions outside the valid range (truncated there): {}\n",
+        let _ = writeln!(
+            s,
+            "  declared distributions outside the valid range (truncated there): {}",
             truncated.join(", ")
-        ));
+        );
     }
     s
 }

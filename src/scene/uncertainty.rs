@@ -34,7 +34,6 @@ pub const CORRELATION: &str = "correlation";
 fn quantity(v: &Toml, dim: Dimension) -> Result<f64, String> {
     let q = match v {
         Toml::Float(x) => Quantity::Number(*x),
-        #[allow(clippy::cast_precision_loss)]
         Toml::Integer(i) => Quantity::Number(*i as f64),
         Toml::String(s) => Quantity::Text(s.clone()),
         other => return Err(format!("expected a quantity, found a {}", other.type_str())),
@@ -45,7 +44,6 @@ fn quantity(v: &Toml, dim: Dimension) -> Result<f64, String> {
 fn number(v: &Toml) -> Result<f64, String> {
     match v {
         Toml::Float(x) => Ok(*x),
-        #[allow(clippy::cast_precision_loss)]
         Toml::Integer(i) => Ok(*i as f64),
         other => Err(format!("expected a number, found a {}", other.type_str())),
     }

@@ -214,7 +214,6 @@ fn bounds(b: &[f64], centre: f64, unit: &str) -> Result<(), Misfit> {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

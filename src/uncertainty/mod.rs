@@ -281,7 +281,6 @@ impl Uncertainty {
             .zip(&self.centres)
             .filter_map(|(e, &c)| {
                 let p = registry::param(e.key)?;
-                #[allow(clippy::cast_precision_loss)]
                 let out = (0..GRID)
                     .filter(|&g| {
                         let u = (g as f64 + 0.5) / GRID as f64;

@@ -4,7 +4,10 @@
 /// `Phi^-1(p)`, the standard normal quantile, for `p` in (0, 1) (Wichura 1988, AS 241
 /// PPND16). `p` outside (0, 1) gives -inf or +inf.
 #[must_use]
-#[allow(clippy::excessive_precision)] // AS 241's coefficients, as published.
+#[expect(
+    clippy::excessive_precision,
+    reason = "AS 241's coefficients, as published"
+)]
 pub fn quantile(p: f64) -> f64 {
     if p <= 0.0 {
         return f64::NEG_INFINITY;

@@ -29,7 +29,6 @@ pub fn lhs(n: usize, k: usize, seed: u64, tag: u64) -> Vec<Vec<f64>> {
     (0..n)
         .map(|i| {
             let mut r = Rng::stream(seed, &[tag, TAG_JITTER, i as u64]);
-            #[allow(clippy::cast_precision_loss)]
             perms
                 .iter()
                 .map(|p| (p[i] as f64 + r.uniform()) / n as f64)

@@ -1,8 +1,8 @@
-//! A small deterministic random-number generator: SplitMix64 to seed, xoshiro256** to
+//! A small deterministic random-number generator: `SplitMix64` to seed, `xoshiro256**` to
 //! draw (Blackman & Vigna). One stream per purpose and index, so that sample `i` draws the
 //! same numbers whichever thread computes it.
 
-/// One step of SplitMix64: advances `state` and returns a well-mixed 64-bit word.
+/// One step of `SplitMix64`: advances `state` and returns a well-mixed 64-bit word.
 fn splitmix64(state: &mut u64) -> u64 {
     *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
     let mut z = *state;
@@ -11,7 +11,7 @@ fn splitmix64(state: &mut u64) -> u64 {
     z ^ (z >> 31)
 }
 
-/// The xoshiro256** generator.
+/// The `xoshiro256**` generator.
 #[derive(Clone, Debug)]
 pub struct Rng {
     s: [u64; 4],
@@ -19,7 +19,7 @@ pub struct Rng {
 
 impl Rng {
     /// The stream for `seed` and the words `path` (a purpose tag, an index, an attempt):
-    /// each word is folded in through SplitMix64, so streams of neighbouring indices are
+    /// each word is folded in through `SplitMix64`, so streams of neighbouring indices are
     /// unrelated.
     #[must_use]
     pub fn stream(seed: u64, path: &[u64]) -> Self {
@@ -54,7 +54,6 @@ impl Rng {
 
     /// A uniform number in the open interval (0, 1) (53 random bits, never 0 or 1).
     pub fn uniform(&mut self) -> f64 {
-        #[allow(clippy::cast_precision_loss)]
         let x = (self.next_u64() >> 11) as f64;
         (x + 0.5) * (1.0 / 9_007_199_254_740_992.0)
     }
@@ -63,9 +62,7 @@ impl Rng {
     pub fn below(&mut self, n: usize) -> usize {
         let n = n as u64;
         let m = u128::from(self.next_u64()) * u128::from(n);
-        #[allow(clippy::cast_possible_truncation)]
-        let k = (m >> 64) as usize;
-        k
+        (m >> 64) as usize
     }
 }
 
@@ -94,7 +91,6 @@ mod tests {
             let u = r.uniform();
             assert!(u > 0.0 && u < 1.0);
             sum += u;
-            #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
             let b = (u * 10.0) as usize;
             bins[b] += 1;
         }

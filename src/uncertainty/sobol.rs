@@ -92,7 +92,6 @@ where
 /// f_A)) / V` (Saltelli 2010, with `f_B` centred on the mean `f0`, which leaves the
 /// expectation and lowers the variance) and `S_Ti = mean((f_A - f_ABi)^2) / (2 V)` (Jansen).
 fn estimate(rows: &[Row], pick: &[usize], k: usize) -> (Vec<f64>, Vec<f64>, f64, f64) {
-    #[allow(clippy::cast_precision_loss)]
     let n = pick.len() as f64;
     let mean = pick.iter().map(|&j| rows[j].a + rows[j].b).sum::<f64>() / (2.0 * n);
     let var = pick

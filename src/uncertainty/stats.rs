@@ -41,7 +41,6 @@ impl Stats {
         if values.is_empty() || values.iter().any(|x| !x.is_finite()) {
             return None;
         }
-        #[allow(clippy::cast_precision_loss)]
         let n = values.len() as f64;
         let mean = values.iter().sum::<f64>() / n;
         let ss: f64 = values.iter().map(|x| (x - mean) * (x - mean)).sum();
@@ -67,12 +66,9 @@ impl Stats {
 /// statistics at rank `(n - 1) p`.
 #[must_use]
 pub fn percentile(sorted: &[f64], p: f64) -> f64 {
-    #[allow(clippy::cast_precision_loss)]
     let h = (sorted.len() - 1) as f64 * p;
-    #[allow(clippy::cast_possible_truncation, clippy::cast_sign_loss)]
     let lo = h.floor() as usize;
     let hi = (lo + 1).min(sorted.len() - 1);
-    #[allow(clippy::cast_precision_loss)]
     let f = h - lo as f64;
     if f == 0.0 {
         sorted[lo]
@@ -91,7 +87,6 @@ pub fn shares<'a>(labels: impl IntoIterator<Item = Option<&'a str>>) -> BTreeMap
         *counts.entry(l.unwrap_or("failed").to_owned()).or_insert(0) += 1;
         n += 1;
     }
-    #[allow(clippy::cast_precision_loss)]
     counts
         .into_iter()
         .map(|(k, c)| (k, c as f64 / n as f64))

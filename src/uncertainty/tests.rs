@@ -1,5 +1,3 @@
-#![allow(clippy::unwrap_used)]
-
 use super::sobol::{saltelli, tornado};
 use super::*;
 use crate::model::steady::{self, SteadyDrive};
@@ -36,7 +34,6 @@ fn sampled_moments_match_the_declared_distributions() {
     let b = base();
     let w = b.vehicle.weight;
     let n = 2000;
-    #[allow(clippy::cast_precision_loss)]
     let root_n = (n as f64).sqrt();
     for d in [
         Distribution::Normal { std: 0.05 * w },
