@@ -379,3 +379,65 @@ fn sensitivity_ranks_and_plots_the_tornado() {
     let none = run(&["sensitivity", s(&scene("m113_redwood_7b.toml"))]);
     assert_eq!(none.status.code(), Some(2));
 }
+
+#[test]
+fn simulate_bands_are_the_point_run_at_zero_width_and_ordered_otherwise() {
+    let (p, _) = with_section("simzero", "[uncertainty]\n\"soil.g\" = { relative = 0 }\n");
+    let args = [
+        "--duration",
+        "2s",
+        "--rate",
+        "5Hz",
+        "--samples",
+        "6",
+        "--json",
+    ];
+    let out = run(&[&["simulate", s(&p)][..], &args[..]].concat());
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = stdout_json(&out);
+    let samples = v["samples"].as_array().expect("samples");
+    let band = &v["uncertainty"]["bands"]["yaw_rate"];
+    assert_eq!(band["p50"].as_array().map(Vec::len), Some(samples.len()));
+    for (i, smp) in samples.iter().enumerate() {
+        for k in ["p05", "p50", "p95"] {
+            assert_eq!(band[k][i].as_f64(), smp["yaw_rate"].as_f64(), "{k} at {i}");
+        }
+    }
+    assert_eq!(
+        f(&v, "uncertainty.fitted_radius.mean"),
+        f(&v, "summary.fitted_radius")
+    );
+
+    let out = run(&[
+        &["simulate", s(&scene("report_doubts.toml"))][..],
+        &args[..],
+    ]
+    .concat());
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v = stdout_json(&out);
+    let u = &v["uncertainty"];
+    assert_eq!(u["final_positions"].as_array().map(Vec::len), Some(6));
+    let b = &u["bands"]["power_total"];
+    let col = |k: &str| -> Vec<f64> {
+        b[k].as_array()
+            .expect("column")
+            .iter()
+            .filter_map(serde_json::Value::as_f64)
+            .collect()
+    };
+    let (lo, mid, hi) = (col("p05"), col("p50"), col("p95"));
+    assert_eq!(lo.len(), 11);
+    assert!((0..11).all(|i| lo[i] <= mid[i] && mid[i] <= hi[i]));
+    // The power varies with the soil and the rolling resistance: a real band.
+    assert!(hi[10] > 1.05 * lo[10], "{} {}", lo[10], hi[10]);
+}
