@@ -589,3 +589,60 @@ fn measured_speeds_named_by_the_scene_stand_beside_the_drive() {
     );
     let _ = std::fs::remove_file(&file);
 }
+
+#[test]
+fn record_samples_logs_bands_and_faint_sample_paths() {
+    let file = out("doubts_bands.rrd");
+    let f = file.display().to_string();
+    let s = scene("report_doubts.toml");
+    let o = run(&[
+        "record",
+        &s,
+        "-o",
+        &f,
+        "--duration",
+        "3 s",
+        "--rate",
+        "10 Hz",
+        "--samples",
+        "40",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let back = Readback::from_file(&file).expect("decodes");
+    let col = |p: &str| -> Vec<f64> {
+        back.scalars(&format!("plots/power/total/{p}"), paths::SIM_TIME)
+            .into_iter()
+            .map(|(_, x)| x)
+            .collect()
+    };
+    let (lo, mid, hi) = (col("p05"), col("p50"), col("p95"));
+    assert_eq!(lo.len(), 31, "one point per output time");
+    assert!((0..31).all(|i| lo[i] <= mid[i] && mid[i] <= hi[i]));
+    assert!(hi[30] > 1.05 * lo[30], "a real band: {} {}", lo[30], hi[30]);
+    // The point run's power lies inside its band (kW, as the plot's unit).
+    let point = back.scalars("plots/power/total", paths::SIM_TIME);
+    assert_eq!(point.len(), 31);
+    assert!(
+        point
+            .iter()
+            .zip(&lo)
+            .zip(&hi)
+            .all(|(((_, p), l), h)| l * 0.8 <= *p && *p <= h * 1.2)
+    );
+    // At most 32 sample paths, each one point per output time.
+    let strips = back.strips3d(paths::SAMPLE_PATHS);
+    assert_eq!(strips.len(), 32);
+    assert!(strips.iter().all(|s| s.len() == 31));
+    // A steady state or a sweep has no bands to record: refused before any file exists.
+    let none = out("doubts_steady.rrd");
+    let o = run(&[
+        "record",
+        &s,
+        "-o",
+        &none.display().to_string(),
+        "--samples",
+        "10",
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(!none.exists());
+}

@@ -51,6 +51,13 @@ pub struct Args {
     /// writing, not of the model).
     #[arg(long)]
     pub log_time: bool,
+    /// A transient run: also N samples of the scene's [uncertainty], their 5/50/95 %
+    /// bands drawn faint in the plots and the first 32 sample paths as faint lines.
+    #[arg(long, value_name = "N")]
+    pub samples: Option<usize>,
+    /// Seed of the sampler (with --samples).
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    pub seed: u64,
     /// Override a scene value, same syntax as the file: --set vehicle.sprocket_power="120 kW"
     /// (repeatable; bare words are strings).
     #[arg(long = "set", value_name = "SECTION.KEY=VALUE")]
@@ -104,6 +111,13 @@ pub fn run(a: &Args) -> Result<Outcome> {
     let scene = Scene::load(&a.scene, &a.set)?;
     let c = scene.compile()?;
     let about = about(&scene)?;
+    let transient_run = matches!(c.drive, SceneDrive::Transient(_)) || a.duration.is_some();
+    if a.samples.is_some() && (a.sweep || !transient_run) {
+        bail!(
+            "{}: --samples records the bands of a transient run (a transient scene, or --duration with a steady one)",
+            scene.origin.file
+        );
+    }
     match &c.drive {
         SceneDrive::Transient(_) if a.sweep => bail!(
             "{}: --sweep needs a steady scene (drive.mode tracks, radius or ratio)",
@@ -238,6 +252,17 @@ fn transient(a: &Args, scene: &Scene, c: &Compiled, about: &About) -> Result<Out
         Err(RunError::Record(e)) => return Err(e.into()),
         Err(RunError::Transient(e)) => return Err(e.into()),
     };
+    let sampled = super::uncertain::Sampling {
+        samples: a.samples,
+        seed: a.seed,
+    };
+    let mut band_text = String::new();
+    if let Some(n) = sampled.samples(c, &scene.origin.file)? {
+        let b =
+            super::simulate_bands::bands(c, &done.samples, n, a.seed, duration, 1.0 / rate, &opts)?;
+        log_bands(&r, &b)?;
+        band_text = format!("\n```text\n{}```\n", b.text(c, System::Si));
+    }
     let summary = transient::summary(&done.samples, c.model.options.gravity);
     let mut text = format!(
         "# {}: transient run\n\n{} s at {rate} Hz: {} samples, {} integrator steps, {} rejected.\n\n```text\n{}```\n",
@@ -251,6 +276,7 @@ fn transient(a: &Args, scene: &Scene, c: &Compiled, about: &About) -> Result<Out
     if let Some(e) = &done.error {
         _ = write!(text, "\n**Stopped early:** {e}\n");
     }
+    text.push_str(&band_text);
     r.summary(&text)?;
     let steps = r.finish()?;
     let outcome = if let Some(e) = &done.error {
@@ -265,6 +291,43 @@ fn transient(a: &Args, scene: &Scene, c: &Compiled, about: &About) -> Result<Out
         file_size(&a.output)
     );
     Ok(outcome)
+}
+
+/// The plotted bands: the series, its plot and the factor to the plot's unit.
+const BANDS: [(&str, &str, f64); 7] = [
+    ("speed", "plots/speed", 1.0),
+    ("yaw_rate", "plots/yaw_rate", 180.0 / std::f64::consts::PI),
+    ("lateral_accel_g", "plots/lateral_accel", 1.0),
+    ("side_slip", "plots/side_slip", 180.0 / std::f64::consts::PI),
+    ("psi", "plots/heading", 180.0 / std::f64::consts::PI),
+    ("radius", "plots/radius", 1.0),
+    ("power_total", "plots/power/total", 1e-3),
+];
+
+/// A band's 5/50/95 % points per output time, SI.
+type BandPoints = Vec<Option<[f64; 3]>>;
+
+/// Logs the bands of `record --samples` beside the point run's series.
+fn log_bands(r: &Recorder<'_>, b: &super::simulate_bands::Bands) -> Result<()> {
+    let points: Vec<(&'static str, &'static str, f64, BandPoints)> = BANDS
+        .iter()
+        .filter_map(|(name, plot, factor)| {
+            let s = b.series(name)?;
+            let p = s.iter().map(|x| x.map(|x| [x.p05, x.p50, x.p95])).collect();
+            Some((*name, *plot, *factor, p))
+        })
+        .collect();
+    let bands: Vec<record::Band<'_>> = points
+        .iter()
+        .map(|(name, plot, factor, p)| record::Band {
+            plot,
+            name,
+            factor: *factor,
+            points: p,
+        })
+        .collect();
+    r.bands(b.times(), &bands, b.paths())?;
+    Ok(())
 }
 
 fn sweep(a: &Args, c: &Compiled, about: &About) -> Result<Outcome> {

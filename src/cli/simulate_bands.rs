@@ -15,8 +15,27 @@ use super::uncertain::{self, OUTPUTS};
 /// Most sample-times (samples x output times) of one banded run, as one run's output cap.
 const MAX_SAMPLE_TIMES: f64 = 1e6;
 
-/// The scalar series of one run: time, x, y, psi, then [`OUTPUTS`]; per output time.
+/// The scalar series of one run: x, y, psi, then [`OUTPUTS`]; per output time.
 type Series = Vec<Vec<Option<f64>>>;
+
+/// What one sample gives: its series, its fitted radius, its CG path on the ground (world
+/// frame, m).
+type Run = (Series, Option<f64>, Vec<[f64; 3]>);
+
+/// Most sample paths kept (for `record --samples`).
+pub const MAX_PATHS: usize = 32;
+
+/// Height of the sample paths above the ground, m (as the recorded trail).
+const PATH_LIFT: f64 = 0.02;
+
+/// The CG of `s` on the ground in the world frame (z up, the plane tilted by the slope), m.
+fn on_ground(model: &Model, s: &Solution) -> [f64; 3] {
+    use tracksteer::overlay::frame;
+    frame::rotate(
+        frame::world_from_plane(&model.ground),
+        [s.pose[0], s.pose[1], PATH_LIFT],
+    )
+}
 
 /// The names of the series, in order.
 fn names() -> Vec<&'static str> {
@@ -44,6 +63,8 @@ pub struct Bands {
     finals: Vec<[f64; 2]>,
     /// Statistics of the fitted circle's radius, m.
     radius: Option<Stats>,
+    /// The CG paths of the first [`MAX_PATHS`] completed samples (world frame, m).
+    paths: Vec<Vec<[f64; 3]>>,
 }
 
 /// Runs `n` samples of the scene's transient drive for `duration` at `interval` (each
@@ -70,13 +91,15 @@ pub fn bands(
         );
     }
     let base = c.model.parameters();
-    let eval = |m: &Model| -> Result<(Series, Option<f64>), Failure> {
+    let eval = |m: &Model| -> Result<Run, Failure> {
         let (drive, initial) =
             super::simulate::transient_drive_for(m, c).map_err(|_| Failure::NoSolution)?;
         let mut out: Series = Vec::new();
+        let mut path = Vec::new();
         let mut sols: Vec<transient::Sample> = Vec::new();
         transient::simulate_with(m, &drive, &initial, duration, interval, opts, |s| {
             out.push(series(m, s));
+            path.push(on_ground(m, s));
             let mut s = s.clone();
             for t in &mut s.tracks {
                 t.nodes = Vec::new();
@@ -85,7 +108,7 @@ pub fn bands(
         })
         .map_err(|_| Failure::NoSolution)?;
         let summary = transient::summary(&sols, m.options.gravity);
-        Ok((out, summary.fitted_radius))
+        Ok((out, summary.fitted_radius, path))
     };
     let times: Vec<f64> = point.iter().map(|s| s.time).collect();
     let names = names();
@@ -94,7 +117,16 @@ pub fn bands(
             Outcome::Point => {
                 let s: Series = point.iter().map(|s| series(&c.model, s)).collect();
                 let r = transient::summary(point, c.model.options.gravity).fitted_radius;
-                finish(n, seed, Failures::default(), times, &names, &[(s, r)], true)
+                let path = point.iter().map(|p| on_ground(&c.model, p)).collect();
+                finish(
+                    n,
+                    seed,
+                    Failures::default(),
+                    times,
+                    &names,
+                    &[(s, r, path)],
+                    true,
+                )
             }
             Outcome::Samples(r) => {
                 let f = uncertainty::failures(&r);
@@ -111,13 +143,13 @@ fn finish(
     failures: Failures,
     times: Vec<f64>,
     names: &[&'static str],
-    runs: &[(Series, Option<f64>)],
+    runs: &[Run],
     point: bool,
 ) -> Bands {
     let at = |k: usize, t: usize| -> Option<Stats> {
         let v: Vec<f64> = runs
             .iter()
-            .filter_map(|(s, _)| s.get(t).and_then(|row| row[k]))
+            .filter_map(|(s, _, _)| s.get(t).and_then(|row| row[k]))
             .collect();
         if point {
             v.first().map(|x| Stats::point(*x))
@@ -132,9 +164,9 @@ fn finish(
         .collect();
     let finals = runs
         .iter()
-        .filter_map(|(s, _)| s.last().and_then(|row| Some([row[0]?, row[1]?])))
+        .filter_map(|(s, _, _)| s.last().and_then(|row| Some([row[0]?, row[1]?])))
         .collect();
-    let radii: Vec<f64> = runs.iter().filter_map(|(_, r)| *r).collect();
+    let radii: Vec<f64> = runs.iter().filter_map(|(_, r, _)| *r).collect();
     let radius = if point {
         radii.first().map(|r| Stats::point(*r))
     } else {
@@ -148,10 +180,34 @@ fn finish(
         series,
         finals,
         radius,
+        paths: runs
+            .iter()
+            .take(MAX_PATHS)
+            .map(|(_, _, p)| p.clone())
+            .collect(),
     }
 }
 
 impl Bands {
+    /// The output times, s.
+    pub fn times(&self) -> &[f64] {
+        &self.times
+    }
+
+    /// The series called `name` (`x`, `y`, `psi` or a key of [`OUTPUTS`]): per output
+    /// time, its statistics over the samples (`None` where no sample defines it).
+    pub fn series(&self, name: &str) -> Option<&[Option<Stats>]> {
+        self.series
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, v)| v.as_slice())
+    }
+
+    /// The CG paths of the first completed samples (at most [`MAX_PATHS`]), world frame, m.
+    pub fn paths(&self) -> &[Vec<[f64; 3]>] {
+        &self.paths
+    }
+
     /// The `uncertainty` object: head, `bands` keyed by series (`{time, p05, p50, p95}`,
     /// `null` where no sample defines it), `final_positions`, `fitted_radius`.
     pub fn json(&self, c: &Compiled) -> Value {

@@ -305,3 +305,70 @@ pub fn markers(rec: &RecordingStream) -> Result<(), RecordError> {
     }
     Ok(())
 }
+
+/// The 5 % and 95 % lines of a band: the total series' near white, faint.
+const BAND: overlay::Rgba = [230, 230, 230, 110];
+/// The median line of a band.
+const BAND_MEDIAN: overlay::Rgba = [230, 230, 230, 170];
+/// A sample's CG path: the trail's yellow, faint.
+const SAMPLE_PATH: overlay::Rgba = [250, 220, 50, 70];
+
+/// One band of `record --samples`: the plot it is drawn in, the legend's quantity, the
+/// factor from SI to the plot's unit, and its 5 %, 50 % and 95 % points per output time
+/// (SI; `None` where no sample defines it).
+pub struct Band<'a> {
+    /// The plot's entity (one of [`plots::SERIES`]' paths, `plots/speed`).
+    pub plot: &'static str,
+    /// What the legend calls it (`speed`).
+    pub name: &'static str,
+    /// SI to the plot's unit.
+    pub factor: f64,
+    /// Per output time: `[p05, p50, p95]`, SI.
+    pub points: &'a [Option<[f64; 3]>],
+}
+
+/// The bands of `record --samples` as series `<plot>/p05`, `p50`, `p95` on `sim_time` at
+/// `times` (s), drawn faint in the plots of the point run, and the sample paths (world
+/// frame, m) as faint lines under `world/uncertainty/paths`.
+///
+/// # Errors
+/// The stream refuses a log call.
+pub fn bands(
+    rec: &RecordingStream,
+    times: &[f64],
+    bands: &[Band<'_>],
+    sample_paths: &[Vec<[f64; 3]>],
+) -> Result<(), RecordError> {
+    const NAMES: [&str; 3] = ["p05", "p50", "p95"];
+    for b in bands {
+        for (k, which) in NAMES.iter().enumerate() {
+            let path = format!("{}/{which}", b.plot);
+            let colour = if k == 1 { BAND_MEDIAN } else { BAND };
+            rec.log_static(
+                path.as_str(),
+                &SeriesLines::new()
+                    .with_names([format!("{} {which} of the samples", b.name)])
+                    .with_colors([colour]),
+            )?;
+            for (t, p) in times.iter().zip(b.points) {
+                if let Some(p) = p {
+                    rec.set_duration_secs(paths::SIM_TIME, *t);
+                    rec.log(path.as_str(), &Scalars::single(b.factor * p[k]))?;
+                }
+            }
+        }
+    }
+    let strips: Vec<Vec<[f32; 3]>> = sample_paths
+        .iter()
+        .map(|p| p.iter().map(|x| v3(*x)).collect())
+        .collect();
+    if !strips.is_empty() {
+        rec.log_static(
+            paths::SAMPLE_PATHS,
+            &LineStrips3D::new(strips)
+                .with_colors([SAMPLE_PATH])
+                .with_radii([0.5 * PATH_RADIUS]),
+        )?;
+    }
+    Ok(())
+}

@@ -17,6 +17,7 @@ pub mod events;
 pub mod figures;
 pub mod live;
 mod log;
+pub use log::Band;
 pub mod paths;
 pub mod plots;
 pub mod readback;
@@ -374,6 +375,19 @@ impl<'a> Recorder<'a> {
     #[must_use]
     pub fn steps(&self) -> usize {
         self.core.steps
+    }
+
+    /// The bands and sample paths of `record --samples` ([`log::bands`]).
+    ///
+    /// # Errors
+    /// The stream refuses a log call.
+    pub fn bands(
+        &self,
+        times: &[f64],
+        bands: &[Band<'_>],
+        sample_paths: &[Vec<[f64; 3]>],
+    ) -> Result<(), RecordError> {
+        log::bands(&self.core.rec, times, bands, sample_paths)
     }
 
     /// Sends the final layout (the top view framing the whole path), flushes everything to

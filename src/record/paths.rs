@@ -18,6 +18,8 @@ pub const CG: &str = "world/vehicle/cg";
 pub const HULL_ICR: &str = "world/vehicle/icr";
 /// The pivot offset, a segment from the CG's foot.
 pub const PIVOT_OFFSET: &str = "world/vehicle/pivot_offset";
+/// The CG paths of the samples of `record --samples` (faint lines).
+pub const SAMPLE_PATHS: &str = "world/uncertainty/paths";
 /// The CG path completed so far (parts of [`TRAJECTORY_PART_POINTS`] points).
 pub const TRAJECTORY: &str = "world/trajectory";
 /// Points per completed trajectory part; the growing head holds fewer.
