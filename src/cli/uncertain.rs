@@ -202,7 +202,17 @@ pub fn head(
     let keys: Vec<&str> = u.entries().iter().map(|e| e.key).collect();
     m.insert("parameters".into(), json!(keys));
     m.insert("failed".into(), json!(f.total()));
-    m.insert("failures".into(), failures_json(f));
+    // Every declared key and every outcome has its entry, so that CSV rows share columns.
+    let mut failures = failures_json(f);
+    if let Some(o) = failures
+        .get_mut("out_of_range")
+        .and_then(Value::as_object_mut)
+    {
+        for e in u.entries() {
+            o.entry(e.key).or_insert(json!(0));
+        }
+    }
+    m.insert("failures".into(), failures);
     let truncated: Map<String, Value> = u
         .truncated_shares(base)
         .into_iter()
@@ -281,14 +291,17 @@ pub fn band_row(name: &str, s: &Stats, show: &dyn Fn(f64) -> String) -> String {
     )
 }
 
-/// The shares as JSON and as text (`power 62 %, failed 1 %`, largest first).
-pub fn shares(labels: &[Option<&str>]) -> (Value, String) {
+/// The shares as JSON (every one of `all` and `failed` present, 0 when none) and as text
+/// (`power 62 %, failed 1 %`, largest first).
+pub fn shares(labels: &[Option<&str>], all: &[&str]) -> (Value, String) {
     let sh = uncertainty::shares(labels.iter().copied());
     let mut json: Map<String, Value> = sh
         .iter()
         .map(|(k, v)| (k.clone(), output::num(*v)))
         .collect();
-    json.entry("failed").or_insert(json!(0.0));
+    for k in all.iter().chain(&["failed"]) {
+        json.entry(*k).or_insert(json!(0.0));
+    }
     let mut v: Vec<(&String, &f64)> = sh.iter().collect();
     v.sort_by(|a, b| b.1.total_cmp(a.1));
     let text: Vec<String> = v
@@ -391,6 +404,17 @@ impl SteadyBands {
     }
 }
 
+/// The criteria a speed limit can be governed by (their JSON names).
+const CRITERIA: [&str; 7] = [
+    "power",
+    "slip-jump",
+    "pivot-at-front",
+    "radius-jump",
+    "roll-over",
+    "spin-out",
+    "search-bound",
+];
+
 /// The statistics of a speed limit over the samples.
 pub struct LimitBand {
     /// Failed samples by kind.
@@ -417,7 +441,7 @@ pub fn limit_band(
         Outcome::Point => LimitBand {
             failures: Failures::default(),
             speed: point.map(|(v, _)| Stats::point(v)),
-            governing: shares(&[point.map(|(_, g)| g)]),
+            governing: shares(&[point.map(|(_, g)| g)], &CRITERIA),
         },
         Outcome::Samples(r) => {
             let v: Vec<f64> = r.iter().flatten().map(|(v, _)| *v).collect();
@@ -426,7 +450,7 @@ pub fn limit_band(
             LimitBand {
                 failures: uncertainty::failures(&r),
                 speed: Stats::of(&v),
-                governing: shares(&labels),
+                governing: shares(&labels, &CRITERIA),
             }
         }
     }
@@ -443,4 +467,30 @@ pub fn sum(all: &[&Failures]) -> Failures {
         f.search_bound += x.search_bound;
     }
     f
+}
+
+#[cfg(test)]
+mod tests {
+    use super::CRITERIA;
+    use tracksteer::model::limits::Criterion;
+
+    #[test]
+    fn every_criterion_has_its_share() {
+        for c in [
+            Criterion::Power,
+            Criterion::SlipJump { track: 0 },
+            Criterion::PivotAtFront,
+            Criterion::RadiusJump,
+            Criterion::RollOver,
+            Criterion::SpinOut,
+            Criterion::SearchBound,
+        ] {
+            assert!(CRITERIA.contains(&c.name()), "{}", c.name());
+        }
+        let (json, text) = super::shares(&[Some("power"), None], &CRITERIA);
+        assert_eq!(json["power"], 0.5);
+        assert_eq!(json["failed"], 0.5);
+        assert_eq!(json["roll-over"], 0.0);
+        assert!(!text.contains("roll-over"), "{text}");
+    }
 }
