@@ -2,11 +2,14 @@
 
 #[path = "common/cli.rs"]
 mod cli;
+#[path = "common/files.rs"]
+mod files;
 
 use std::path::PathBuf;
 use std::process::Command;
 
-use cli::{f, run, scene, scratch, stdout_json};
+use cli::{f, run, stdout_json};
+use files::{scene, scratch};
 
 /// The 64 ft report scene with `extra` appended, written to a scratch folder.
 fn with_section(name: &str, extra: &str) -> (PathBuf, usize) {
@@ -259,7 +262,7 @@ fn bad_entries_give_located_errors() {
 #[test]
 fn fit_soil_output_round_trips_its_uncertainties() {
     use tracksteer::uncertainty::Distribution;
-    let csv = cli::root().join("scenes/calibration/shear_139_144.csv");
+    let csv = files::root().join("scenes/calibration/shear_139_144.csv");
     let dir = scratch("uq", "fit");
     let soil = dir.join("soil.toml");
     let out = run(&["fit-soil", s(&csv), "-o", s(&soil), "--json"]);
