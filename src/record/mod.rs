@@ -377,7 +377,7 @@ impl<'a> Recorder<'a> {
         self.core.steps
     }
 
-    /// The bands and sample paths of `record --samples` ([`log::bands`]).
+    /// The bands and sample paths of `record --samples`, drawn faint (see [`Band`]).
     ///
     /// # Errors
     /// The stream refuses a log call.
