@@ -722,9 +722,13 @@ fn a_scene_alone_opens_the_sandbox_and_commands_stay_unambiguous() {
     assert!(!String::from_utf8_lossy(&out.stderr).contains("no display"));
 }
 
+/// The M113's tread `B` (85 in), m: a path of radius above 1000 B is straight running.
+const TREAD: f64 = 85.0 * 0.0254;
+
 /// The warnings of a JSON state against the conditions computed here from the same JSON
-/// (issue 16): power against the available, the pivot against `L/2`, the least pressure
-/// without the tension relief, the CG speed against `2 max |V_j| + 1 m/s`.
+/// (issue 16): power against the available, the pivot against `L/2` (in a turn: radius at
+/// most 1000 treads), the least pressure without the tension relief, the CG speed against
+/// `2 max |V_j| + 1 m/s`.
 fn check_warnings(state: &Value, half_length: f64) {
     let codes: Vec<&str> = state["warnings"]
         .as_array()
@@ -738,9 +742,13 @@ fn check_warnings(state: &Value, half_length: f64) {
         f(state, "power_total") > f(state, "power_available"),
         "{codes:?}"
     );
-    let beyond = state["icr_x"]
+    let turning = state["radius"]
         .as_f64()
-        .is_some_and(|x| x.abs() > half_length);
+        .is_some_and(|r| r.abs() <= 1000.0 * TREAD);
+    let beyond = turning
+        && state["icr_x"]
+            .as_f64()
+            .is_some_and(|x| x.abs() > half_length);
     assert_eq!(has("pivot-beyond-contact"), beyond, "{codes:?}");
     let least =
         f(state, "tracks.left.min_base_pressure").min(f(state, "tracks.right.min_base_pressure"));
@@ -756,6 +764,20 @@ fn check_warnings(state: &Value, half_length: f64) {
     for w in state["warnings"].as_array().expect("list") {
         assert!(!w["message"].as_str().expect("a message").is_empty());
     }
+}
+
+/// Straight running across a slope side-slips a little and yaws a little, so its hull ICR
+/// lies tens of metres away: that is no pivot beyond the contact and no other branch.
+#[test]
+fn a_slope_traverse_is_straight_running_without_flags() {
+    let s = scene("teach_slope_traverse.toml").display().to_string();
+    let v = json(&run(&["steady", &s, "--json"]));
+    assert!(
+        f(&v, "radius") > 1000.0 * TREAD && f(&v, "icr_x").abs() > 10.0,
+        "the case this test is about: {v}"
+    );
+    assert_eq!(v["warnings"], serde_json::json!([]), "{v}");
+    check_warnings(&v, 0.5 * 105.0 * 0.0254);
 }
 
 #[test]

@@ -456,8 +456,10 @@ fn solve_unknowns(
 /// The branch test of [`validity::on_branch`] on the unknowns, without a force evaluation.
 fn branch_ok(model: &Model, drive: &SteadyDrive, z: &[f64; 5]) -> bool {
     let (speed, v_x, v_y, r) = kinematics(drive, model, z);
-    let icr_x =
-        (r.abs() >= super::slip::STRAIGHT_YAW_RATE).then(|| model.vehicle.cg_offset - v_y / r);
+    let radius = v_x.hypot(v_y) / r.abs();
+    let icr_x = (r.abs() >= super::slip::STRAIGHT_YAW_RATE
+        && !validity::is_straight(model, Some(radius)))
+    .then(|| model.vehicle.cg_offset - v_y / r);
     validity::within_branch(model, speed, [v_x, v_y], icr_x)
 }
 

@@ -10,7 +10,7 @@
 //! | flag | condition |
 //! |---|---|
 //! | `power-over-available` | `PT` (A61) above the power available at the sprockets |
-//! | `pivot-beyond-contact` | the hull ICR outside the contact: `|X_I| > L/2` (from the contact centre) |
+//! | `pivot-beyond-contact` | the hull ICR outside the contact: `|X_I| > L/2` (from the contact centre), in a turn (a path of radius at most [`STRAIGHT_TREADS`] treads: in nearly straight running with a little side slip, e.g. across a slope, the ICR lies far to the side of the path and its `X_I` means nothing) |
 //! | `lift-off` | a track's normal stress from load transfer and slope alone (A5 without the tension relief) below zero somewhere: the track lifts off by load transfer (roll-over onset) |
 //! | `cg-faster-than-tracks` | CG speed above what the tracks can drive: `v > 2 max_j |V_j| + 1 m/s` |
 //! | `off-branch` | (steady solver) the state is not on the branch continued from the kinematic guess |
@@ -138,6 +138,18 @@ impl fmt::Display for Warning {
 }
 
 /// The bound on the CG speed the tracks can drive, m/s: `2 max_j |V_j| + 1 m/s`.
+/// A CG path of radius above this many treads `B` counts as straight running: the pivot
+/// flag and the branch test's pivot bound do not apply (the hull ICR is then as far away
+/// as the radius, wherever a small side slip puts it), and the sandbox shows "straight".
+pub const STRAIGHT_TREADS: f64 = 1000.0;
+
+/// Whether a CG path of radius `radius` (m; `None` when the model says straight, see
+/// [`Solution::radius`]) counts as straight running: `|R| > 1000 B`.
+#[must_use]
+pub fn is_straight(model: &Model, radius: Option<f64>) -> bool {
+    radius.is_none_or(|r| !r.is_finite() || r.abs() > STRAIGHT_TREADS * model.vehicle.tread)
+}
+
 #[must_use]
 pub fn speed_bound(sol: &Solution) -> f64 {
     let v = sol.tracks[0].speed.abs().max(sol.tracks[1].speed.abs());
@@ -157,6 +169,7 @@ pub fn assess(model: &Model, sol: &Solution) -> Vec<Warning> {
     let half_length = 0.5 * model.vehicle.contact_length;
     if let Some(c) = sol.centres
         && c.hull[0].abs() > half_length
+        && !is_straight(model, sol.radius())
     {
         out.push(Warning::PivotBeyondContact {
             icr_x: c.hull[0],
@@ -190,13 +203,15 @@ pub fn on_branch(model: &Model, sol: &Solution) -> bool {
         model,
         [sol.tracks[0].speed, sol.tracks[1].speed],
         sol.velocity,
-        sol.centres.map(|c| c.hull[0]),
+        sol.centres
+            .map(|c| c.hull[0])
+            .filter(|_| !is_straight(model, sol.radius())),
     )
 }
 
 /// The branch test of [`on_branch`] on the parts it needs: track speeds `V_j` (m/s), CG
 /// velocity `(v_x, v_y)` (m/s) and the hull ICR's `X_I` from the contact centre (m; `None`
-/// in straight running).
+/// in straight running, including a path of radius above [`STRAIGHT_TREADS`] treads).
 #[must_use]
 pub fn within_branch(
     model: &Model,

@@ -12,16 +12,7 @@ use crate::app::sim::Convergence;
 use crate::model::{Model, Side, Solution, Warning};
 use crate::units::{Dimension, System};
 
-/// A path whose radius exceeds this many treads is shown as "straight" (radius, pivot
-/// offset, `p`, `xi` are then numerically meaningless; the JSON output keeps its own rule).
-pub const STRAIGHT_TREADS: f64 = 1000.0;
-
-/// Whether a CG path of radius `radius` (m, `None` when the model says straight) counts as
-/// straight for the display: `|R| > 1000 B`.
-#[must_use]
-pub fn is_straight(model: &Model, radius: Option<f64>) -> bool {
-    radius.is_none_or(|r| !r.is_finite() || r.abs() > STRAIGHT_TREADS * model.vehicle.tread)
-}
+pub use crate::model::validity::{STRAIGHT_TREADS, is_straight};
 
 /// One shown value: numbers in the display unit (so that a difference can be taken), or
 /// text.
