@@ -282,8 +282,10 @@ impl App {
                         .show(ui, |ui| vehicle_ui::options_ui(ui, &mut cx));
                 });
             });
+        // Capped so that the 3D view keeps most of the width; long lines wrap.
         egui::Panel::right("info")
             .default_size(270.0)
+            .max_size(300.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     info_ui::info_ui(ui, &mut cx);

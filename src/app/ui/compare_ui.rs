@@ -10,7 +10,7 @@ pub const CLEAR: &str = "clear reference";
 
 /// The compare row.
 pub fn compare_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         if ui
             .button(PIN)
             .on_hover_text("keep this state as the reference: the numbers show it beside the current state with the difference, and the view draws it as a ghost")

@@ -259,20 +259,19 @@ fn convergence(c: &Convergence) -> (String, Option<String>) {
             iterations,
             residual,
         } => (
-            format!("converged, {iterations} it., residual {residual:.1e}"),
+            format!("converged, {iterations} it.\nresidual {residual:.1e}"),
             None,
         ),
         Convergence::NotConverged {
             iterations,
             residual,
         } => (
-            format!("NOT converged, {iterations} it., residual {residual:.1e}"),
+            format!("NOT converged, {iterations} it.\nresidual {residual:.1e}"),
             Some("not converged: the best state found, not a solution".to_owned()),
         ),
-        Convergence::Transient { steps, rejected } => (
-            format!("transient, {steps} steps ({rejected} rejected)"),
-            None,
-        ),
+        Convergence::Transient { steps, rejected } => {
+            (format!("{steps} steps ({rejected} rejected)"), None)
+        }
     }
 }
 
@@ -348,8 +347,20 @@ pub fn info_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
                 ui.end_row();
             }
         });
-    ui.label(limit_text(cx))
-        .on_hover_text("searched in the background for the current radius and model (the criteria of the Limits charts); margin = limit - current speed");
+    // Two lines are kept for the readout whatever it says ("searching..." is one line, the
+    // result two in this panel's width), so that the buttons below never move under the
+    // pointer when a search ends.
+    let two_lines =
+        2.0 * ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;
+    ui.allocate_ui_with_layout(
+        egui::vec2(ui.available_width(), two_lines),
+        egui::Layout::top_down(egui::Align::Min),
+        |ui| {
+            ui.set_min_height(two_lines);
+            ui.label(limit_text(cx))
+                .on_hover_text("searched in the background for the current radius and model (the criteria of the Limits charts); margin = limit - current speed");
+        },
+    );
     super::compare_ui::compare_ui(ui, cx);
 }
 
