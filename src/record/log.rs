@@ -151,18 +151,39 @@ pub fn step(
         if let Some(b) = &t.belt {
             rec.log(paths::track(j, "belt"), &boxes(&[*b], palette::TRACK))?;
         }
+        // The same drawing as the sandbox's view and `render`: slip and shear arrows at the
+        // overlay's evenly chosen stations (the quadrature nodes crowd about the slip
+        // pole), normal stress as a continuous profile standing on the belt (the tops of
+        // the node bars joined, each piece in its node's colour) with uprights at the
+        // stations only.
+        let at = |v: &[Arrow]| -> Vec<Arrow> {
+            t.stations
+                .iter()
+                .filter_map(|&i| v.get(i).copied())
+                .collect()
+        };
         rec.log(
             paths::track(j, "slip"),
-            &arrows(&t.slip, palette::SLIP, 0.015),
+            &arrows(&at(&t.slip), palette::SLIP, 0.015),
         )?;
         rec.log(
             paths::track(j, "shear"),
-            &arrows(&t.shear, palette::SHEAR, 0.015),
+            &arrows(&at(&t.shear), palette::SHEAR, 0.015),
         )?;
+        let bars = &t.normal_stress;
+        let profile = bars
+            .windows(2)
+            .map(|w| ([v3(w[0].top), v3(w[1].top)], w[0].colour));
+        let uprights = t
+            .stations
+            .iter()
+            .filter_map(|&i| bars.get(i))
+            .map(|b| ([v3(b.base), v3(b.top)], b.colour));
+        let (strips, colours): (Vec<_>, Vec<_>) = profile.chain(uprights).unzip();
         rec.log(
             paths::track(j, "normal_stress"),
-            &LineStrips3D::new(t.normal_stress.iter().map(|b| [v3(b.base), v3(b.top)]))
-                .with_colors(t.normal_stress.iter().map(|b| b.colour))
+            &LineStrips3D::new(strips)
+                .with_colors(colours)
                 .with_radii([0.015]),
         )?;
         if let Some(a) = &t.resultant {
