@@ -36,6 +36,23 @@ pub enum Kind {
     ScaleBar,
 }
 
+impl Kind {
+    /// The palette colour of what this kind marks: the same in the sandbox's view,
+    /// `tracksteer render` and the recordings.
+    #[must_use]
+    pub fn colour(self) -> super::palette::Rgba {
+        use super::palette;
+        match self {
+            Self::Cg => palette::CG,
+            Self::TurnCentre | Self::Radius => palette::HULL_ICR,
+            Self::SlipPole(_) => palette::TRACK_ICR,
+            Self::Pivot | Self::PivotOffset => palette::PIVOT,
+            Self::Kinematic => palette::KINEMATIC,
+            Self::ScaleBar => palette::UP_SLOPE,
+        }
+    }
+}
+
 /// A label: text in screen space at the projection of a world point.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Label {

@@ -10,9 +10,11 @@ use rerun::{
 use super::events::Event;
 use super::{About, RERUN_VERSION, RecordError, paths, plots};
 use crate::model::{Model, Side, Solution};
+use crate::overlay::labels::Annotations;
 use crate::overlay::{
     self, Arrow, GroundOverlay, Look, OrientedBox, Readouts, VehicleOverlay, palette,
 };
+use crate::units::System;
 
 /// `f64` metres to the viewer's `f32`.
 fn v3(a: [f64; 3]) -> [f32; 3] {
@@ -121,6 +123,53 @@ pub fn statics(
     Ok(())
 }
 
+/// The annotations of the view and `render` (`overlay::labels`, in SI): labels as points
+/// with their text, the dimension lines of `P` and `R`, and the no-slip circle.
+fn annotations(
+    rec: &RecordingStream,
+    model: &Model,
+    sol: &Solution,
+    o: &VehicleOverlay,
+) -> Result<(), RecordError> {
+    let ann = Annotations::new(model, sol, o, System::Si);
+    rec.log(
+        paths::LABELS,
+        &Points3D::new(ann.labels.iter().map(|l| v3(l.anchor)))
+            .with_labels(ann.labels.iter().map(|l| l.text.clone()))
+            .with_colors(ann.labels.iter().map(|l| l.kind.colour()))
+            .with_radii([0.04]),
+    )?;
+    let (lines, colours): (Vec<_>, Vec<_>) = ann
+        .dimensions
+        .iter()
+        .flat_map(|d| {
+            std::iter::once(d.line)
+                .chain(d.extensions.iter().copied())
+                .map(move |[a, b]| ([v3(a), v3(b)], d.kind.colour()))
+        })
+        .unzip();
+    if lines.is_empty() {
+        rec.log(paths::DIMENSIONS, &Clear::flat())?;
+    } else {
+        rec.log(
+            paths::DIMENSIONS,
+            &LineStrips3D::new(lines)
+                .with_colors(colours)
+                .with_radii([0.02]),
+        )?;
+    }
+    match &ann.kinematic {
+        Some(k) => rec.log(
+            paths::KINEMATIC,
+            &LineStrips3D::new([k.circle.iter().map(|p| v3(*p)).collect::<Vec<_>>()])
+                .with_colors([palette::KINEMATIC])
+                .with_radii([0.03]),
+        )?,
+        None => rec.log(paths::KINEMATIC, &Clear::flat())?,
+    }
+    Ok(())
+}
+
 /// One step: the vehicle drawing and the plotted values of `sol`; returns the drawing.
 pub fn step(
     rec: &RecordingStream,
@@ -197,6 +246,7 @@ pub fn step(
             None => rec.log(paths::track(j, "icr"), &Clear::flat())?,
         }
     }
+    annotations(rec, model, sol, &o)?;
     let values = plots::values(&Readouts::new(model, sol), look);
     debug_assert_eq!(values.len(), plots::SERIES.len());
     for (s, v) in plots::SERIES.iter().zip(values) {

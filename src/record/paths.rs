@@ -18,6 +18,13 @@ pub const CG: &str = "world/vehicle/cg";
 pub const HULL_ICR: &str = "world/vehicle/icr";
 /// The pivot offset, a segment from the CG's foot.
 pub const PIVOT_OFFSET: &str = "world/vehicle/pivot_offset";
+/// The drawing's labels (CG, turn centre, slip poles, pivot, `P`, `R`, no-slip centre),
+/// as points with their text, from `overlay::labels` (as in the view and `render`).
+pub const LABELS: &str = "world/vehicle/labels";
+/// The dimension lines of the pivot offset `P` and of the turn radius `R`.
+pub const DIMENSIONS: &str = "world/vehicle/dimensions";
+/// The kinematic (no-slip) turn circle, a ghost beside the actual path.
+pub const KINEMATIC: &str = "world/vehicle/kinematic_turn";
 /// The CG paths of the samples of `record --samples` (faint lines).
 pub const SAMPLE_PATHS: &str = "world/uncertainty/paths";
 /// The CG path completed so far (parts of [`TRAJECTORY_PART_POINTS`] points).

@@ -34,14 +34,7 @@ fn colour(c: palette::Rgba) -> Color32 {
 /// The colour of a label's text.
 #[must_use]
 pub fn label_colour(kind: Kind) -> Color32 {
-    colour(match kind {
-        Kind::Cg => palette::CG,
-        Kind::TurnCentre | Kind::Radius => palette::HULL_ICR,
-        Kind::SlipPole(_) => palette::TRACK_ICR,
-        Kind::Pivot | Kind::PivotOffset => palette::PIVOT,
-        Kind::Kinematic => palette::KINEMATIC,
-        Kind::ScaleBar => palette::UP_SLOPE,
-    })
+    colour(kind.colour())
 }
 
 /// Whether a label is drawn with these overlays on.
