@@ -23,23 +23,23 @@ fn scene(name: &str) -> String {
     files::scene(name).display().to_string()
 }
 
-#[test]
-fn a_transient_recording_reads_back_with_one_row_per_step_and_the_runs_final_speed() {
-    let file = files::target_tmp("test140.rrd");
+/// Runs `record SCENE -o FILE ARGS...` with `FILE` the scratch file `name`, expects
+/// success, and reads the file back.
+fn record_back(name: &str, scene: &str, args: &[&str]) -> (std::path::PathBuf, Readback) {
+    let file = files::target_tmp(name);
     let f = file.display().to_string();
-    let s = scene("test140_fourier.toml");
-    let o = run(&[
-        "record",
-        &s,
-        "-o",
-        &f,
-        "--duration",
-        "2 s",
-        "--rate",
-        "10 Hz",
-    ]);
+    let mut all = vec!["record", scene, "-o", &f];
+    all.extend_from_slice(args);
+    let o = run(&all);
     assert!(o.status.success(), "{}", stderr(&o));
     let back = Readback::from_file(&file).expect("decodes");
+    (file, back)
+}
+
+#[test]
+fn a_transient_recording_reads_back_with_one_row_per_step_and_the_runs_final_speed() {
+    let s = scene("test140_fourier.toml");
+    let (file, back) = record_back("test140.rrd", &s, &["--duration", "2 s", "--rate", "10 Hz"]);
     assert!(!back.truncated, "a finished file decodes to its end");
     assert!(back.footers >= 1, "a finished file has its footer");
     let entities = back.entities();
@@ -79,17 +79,11 @@ fn a_transient_recording_reads_back_with_one_row_per_step_and_the_runs_final_spe
 
 #[test]
 fn a_steady_sweep_records_the_limit() {
-    let file = files::target_tmp("sweep.rrd");
-    let f = file.display().to_string();
-    let o = run(&[
-        "record",
+    let (file, back) = record_back(
+        "sweep.rrd",
         &scene("report_steady_R034ft.toml"),
-        "-o",
-        &f,
-        "--sweep",
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let back = Readback::from_file(&file).expect("decodes");
+        &["--sweep"],
+    );
     let note = back.texts(paths::INFO_LIMIT).join("");
     assert!(note.contains("Speed limit"), "{note}");
     assert!(back.rows(paths::HULL, paths::SWEEP_STEP) > 10);
@@ -244,20 +238,11 @@ fn tracked(back: &Readback) -> Vec<(String, Option<String>)> {
 
 #[test]
 fn the_layout_follows_the_hull_names_the_recording_and_has_no_wall_clock() {
-    let file = files::target_tmp("layout.rrd");
-    let f = file.display().to_string();
-    let o = run(&[
-        "record",
+    let (file, back) = record_back(
+        "layout.rrd",
         &scene("test140_fourier.toml"),
-        "-o",
-        &f,
-        "--duration",
-        "3 s",
-        "--rate",
-        "10 Hz",
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let back = Readback::from_file(&file).expect("decodes");
+        &["--duration", "3 s", "--rate", "10 Hz"],
+    );
     let views = tracked(&back);
     assert!(
         views.iter().any(|(_, t)| t
@@ -346,28 +331,18 @@ fn the_layout_follows_the_hull_names_the_recording_and_has_no_wall_clock() {
 
 #[test]
 fn log_time_is_kept_when_asked_for() {
-    let file = files::target_tmp("log_time.rrd");
-    let f = file.display().to_string();
-    let o = run(&[
-        "record",
+    let (file, back) = record_back(
+        "log_time.rrd",
         &scene("m113_redwood_7b.toml"),
-        "-o",
-        &f,
-        "--log-time",
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let back = Readback::from_file(&file).expect("decodes");
+        &["--log-time"],
+    );
     assert!(back.timelines().iter().any(|t| t == "log_time"));
     let _ = std::fs::remove_file(&file);
 }
 
 #[test]
 fn a_steady_recording_holds_one_closed_lap_and_the_state() {
-    let file = files::target_tmp("steady.rrd");
-    let f = file.display().to_string();
-    let o = run(&["record", &scene("m113_redwood_7b.toml"), "-o", &f]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let back = Readback::from_file(&file).expect("decodes");
+    let (file, back) = record_back("steady.rrd", &scene("m113_redwood_7b.toml"), &[]);
     let lap = back.strips3d(paths::STEADY_CIRCLE);
     assert_eq!(lap.len(), 1);
     let lap = &lap[0];
@@ -398,21 +373,12 @@ fn a_steady_recording_holds_one_closed_lap_and_the_state() {
 
 #[test]
 fn a_steady_scene_with_a_duration_records_the_transient_from_its_turn() {
-    let file = files::target_tmp("steady_transient.rrd");
-    let f = file.display().to_string();
     let s = scene("report_steady_R064ft.toml");
-    let o = run(&[
-        "record",
+    let (file, back) = record_back(
+        "steady_transient.rrd",
         &s,
-        "-o",
-        &f,
-        "--duration",
-        "2 s",
-        "--rate",
-        "5 Hz",
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let back = Readback::from_file(&file).expect("decodes");
+        &["--duration", "2 s", "--rate", "5 Hz"],
+    );
     let sim = run(&[
         "simulate",
         &s,
@@ -435,12 +401,8 @@ fn a_steady_scene_with_a_duration_records_the_transient_from_its_turn() {
 
 #[test]
 fn a_sweep_runs_on_a_short_step_timeline_with_its_criteria_drawn() {
-    let file = files::target_tmp("sweep64.rrd");
-    let f = file.display().to_string();
     let s = scene("report_steady_R064ft.toml");
-    let o = run(&["record", &s, "-o", &f, "--sweep"]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let back = Readback::from_file(&file).expect("decodes");
+    let (file, back) = record_back("sweep64.rrd", &s, &["--sweep"]);
     let steps = back.rows(paths::HULL, paths::SWEEP_STEP);
     assert!(steps > 10 && steps <= 1000, "{steps}");
     let speed = back.scalars("plots/speed", paths::SWEEP_STEP);
@@ -527,20 +489,16 @@ fn fit_soil_draws_every_figure_in_a_view_with_data() {
 
 #[test]
 fn measured_speeds_named_by_the_scene_stand_beside_the_drive() {
-    let file = files::target_tmp("measured.rrd");
-    let f = file.display().to_string();
-    let o = run(&[
-        "record",
+    let (file, back) = record_back(
+        "measured.rrd",
         &scene("test140_fourier.toml"),
-        "-o",
-        &f,
-        "--duration",
-        "2 s",
-        "--set",
-        "drive.measured=\"calibration/speeds_140.csv\"",
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let back = Readback::from_file(&file).expect("decodes");
+        &[
+            "--duration",
+            "2 s",
+            "--set",
+            "drive.measured=\"calibration/speeds_140.csv\"",
+        ],
+    );
     // The file's samples, read independently: times from the first, ft/s to m/s.
     let text = std::fs::read_to_string(scene("calibration/speeds_140.csv")).expect("csv");
     let rows: Vec<[f64; 3]> = text
@@ -577,23 +535,12 @@ fn measured_speeds_named_by_the_scene_stand_beside_the_drive() {
 
 #[test]
 fn record_samples_logs_bands_and_faint_sample_paths() {
-    let file = files::target_tmp("doubts_bands.rrd");
-    let f = file.display().to_string();
     let s = scene("report_doubts.toml");
-    let o = run(&[
-        "record",
+    let (_, back) = record_back(
+        "doubts_bands.rrd",
         &s,
-        "-o",
-        &f,
-        "--duration",
-        "3 s",
-        "--rate",
-        "10 Hz",
-        "--samples",
-        "40",
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    let back = Readback::from_file(&file).expect("decodes");
+        &["--duration", "3 s", "--rate", "10 Hz", "--samples", "40"],
+    );
     let col = |p: &str| -> Vec<f64> {
         back.scalars(&format!("plots/power/total/{p}"), paths::SIM_TIME)
             .into_iter()
