@@ -37,12 +37,7 @@ fn every_command_has_help_with_set() {
 fn steady_json_has_every_documented_key() {
     let s = default_scene();
     let out = run(&["steady", &s, "--json"]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 0);
     let v = json(&out);
     for k in [
         "converged",
@@ -127,12 +122,7 @@ fn steady_by_radius_with_units() {
     let out = run(&[
         "steady", &s, "--radius", "64ft", "--speed", "8 m/s", "--turn", "left", "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 0);
     let v = json(&out);
     assert!((f(&v, "radius") - 64.0 * 0.3048).abs() < 1e-6);
     assert!((f(&v, "speed") - 8.0).abs() < 1e-9);
@@ -191,12 +181,7 @@ fn set_overrides_reach_the_model() {
         "--set",
         "solver.tension=paper",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 0);
     let v = json(&out);
     assert_eq!(f(&v, "tracks.left.speed"), 6.0);
     assert_eq!(f(&v, "power_available"), 120e3);
@@ -335,12 +320,7 @@ fn no_steady_state_exits_3_with_the_best_state() {
     let out = run(&[
         "steady", &s, "--radius", "10ft", "--speed", "20 m/s", "--turn", "right", "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(3),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 3);
     let v = json(&out);
     assert_eq!(v["converged"], Value::Bool(false));
     assert!(f(&v, "residual") > 1e-6);
@@ -350,12 +330,7 @@ fn no_steady_state_exits_3_with_the_best_state() {
 fn limit_reports_a_governing_criterion() {
     let s = scene("report_steady_R064ft.toml").display().to_string();
     let out = run(&["limit", &s, "--radius", "64ft", "--json"]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 0);
     let v = json(&out);
     let limits = v["limits"].as_array().expect("array");
     assert_eq!(limits.len(), 1);
@@ -392,12 +367,7 @@ fn limit_reports_a_governing_criterion() {
 fn limit_on_the_report_radii() {
     let s = scene("report_steady_R034ft.toml").display().to_string();
     let out = run(&["limit", &s, "--json"]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 0);
     let v = json(&out);
     let limits = v["limits"].as_array().expect("array");
     assert_eq!(limits.len(), 6, "{v}");
@@ -416,12 +386,7 @@ fn limit_on_the_report_radii() {
         "--set",
         "vehicle.sprocket_power=\"120 kW\"",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 0);
     let v = json(&out);
     let want_ft_s = [27.0, 37.0, 41.0, 45.0, 47.0, 50.0];
     let limits = v["limits"].as_array().expect("array");
@@ -448,12 +413,7 @@ fn ratio_sweep_tightens_with_ratio() {
         "3 m/s",
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 0);
     let v = json(&out);
     let pts = v["points"].as_array().expect("points");
     assert_eq!(pts.len(), 3);
@@ -489,12 +449,7 @@ fn simulate_summary_and_histories() {
         "5 Hz",
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 0);
     let v = json(&out);
     let samples = v["samples"].as_array().expect("samples");
     assert_eq!(samples.len(), 11, "0 to 2 s every 0.2 s");
@@ -539,12 +494,7 @@ fn simulate_a_fourier_field_test() {
         "1 Hz",
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 0);
     let v = json(&out);
     let samples = v["samples"].as_array().expect("samples");
     assert_eq!(samples.len(), 4);
@@ -588,12 +538,7 @@ fn render_writes_a_png_of_the_requested_size() {
         "--camera",
         "top",
     ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    cli::assert_exit(&o, 0);
     let img = tracksteer::render::Image::read_png(&out).expect("a PNG");
     assert_eq!((img.width, img.height), (320, 180));
     // A transient scene at a chosen time.
@@ -608,12 +553,7 @@ fn render_writes_a_png_of_the_requested_size() {
         "--time",
         "5 s",
     ]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    cli::assert_exit(&o, 0);
     assert!(String::from_utf8_lossy(&o.stdout).contains("t = 5.00 s"));
     // Without a scene: the built-in default scene, from a folder with no scenes/ in it
     // (as an installed binary is run); the same frame as the file's.
@@ -629,12 +569,7 @@ fn render_writes_a_png_of_the_requested_size() {
         .current_dir(std::env::temp_dir())
         .output()
         .expect("runs");
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    cli::assert_exit(&o, 0);
     let o = run(&[
         "render",
         &s,
@@ -793,12 +728,7 @@ fn steady_states_carry_their_warnings() {
     let out = run(&[
         "steady", &s, "--ratio", "2.4", "--speed", "5", "--turn", "right", "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 0);
     let v = json(&out);
     check_warnings(&v, half);
     let codes = v["warnings"].to_string();
@@ -829,12 +759,7 @@ fn ratio_sweep_ends_where_its_branch_ends() {
         "8 m/s",
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(3),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 3);
     let v = json(&out);
     let pts = v["points"].as_array().expect("points");
     assert_eq!(pts.len(), 14);

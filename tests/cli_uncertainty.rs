@@ -40,12 +40,7 @@ fn zero_widths_give_the_point_result_itself() {
         "40",
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 0);
     let v = stdout_json(&out);
     let row = &v["limits"][0];
     let point = f(row, "speed_limit");
@@ -92,12 +87,7 @@ fn limit_json(threads: &str, seed: &str) -> String {
         .env("RAYON_NUM_THREADS", threads)
         .output()
         .expect("runs");
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 0);
     String::from_utf8(out.stdout).expect("utf-8")
 }
 
@@ -266,12 +256,7 @@ fn fit_soil_output_round_trips_its_uncertainties() {
     let dir = scratch("uq", "fit");
     let soil = dir.join("soil.toml");
     let out = run(&["fit-soil", s(&csv), "-o", s(&soil), "--json"]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 0);
     let fit = stdout_json(&out);
     // A scene on the fitted soil: the report's 64 ft scene with its [soil] replaced.
     let text = std::fs::read_to_string(scene("report_steady_R064ft.toml")).expect("scene");
@@ -344,12 +329,7 @@ fn sensitivity_ranks_and_plots_the_tornado() {
         s(&png),
         "--json",
     ]);
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 0);
     let v = stdout_json(&out);
     assert_eq!(v["output"], "yaw_rate");
     let ix = v["indices"].as_array().expect("indices");
@@ -396,12 +376,7 @@ fn simulate_bands_are_the_point_run_at_zero_width_and_ordered_otherwise() {
         "--json",
     ];
     let out = run(&[&["simulate", s(&p)][..], &args[..]].concat());
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 0);
     let v = stdout_json(&out);
     let samples = v["samples"].as_array().expect("samples");
     let band = &v["uncertainty"]["bands"]["yaw_rate"];
@@ -421,12 +396,7 @@ fn simulate_bands_are_the_point_run_at_zero_width_and_ordered_otherwise() {
         &args[..],
     ]
     .concat());
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    cli::assert_exit(&out, 0);
     let v = stdout_json(&out);
     let u = &v["uncertainty"];
     assert_eq!(u["final_positions"].as_array().map(Vec::len), Some(6));
