@@ -22,7 +22,7 @@ const GRADING: f64 = 4.0;
 /// than about 1e-6 of a force.
 const MIN_SCALE: f64 = 1e-6;
 /// Most breakpoints on one track.
-const MAX_BREAKS: usize = 32;
+pub(crate) const MAX_BREAKS: usize = 32;
 
 /// Everything the stress field depends on at one instant.
 #[derive(Clone, Copy, Debug)]
@@ -119,27 +119,69 @@ pub fn evaluate<T: Real>(
     evaluate_with(model, inp, sink, Rule::Fine)
 }
 
-/// [`evaluate`] with a choice of quadrature [`Rule`].
-#[expect(
-    clippy::too_many_lines,
-    reason = "one pass over the nodes of both tracks, summing every resultant; split, each part would walk them again"
-)]
+/// [`evaluate`] with a choice of quadrature [`Rule`]: in `f64` the specialised kernel of
+/// [`super::kernel`], otherwise [`evaluate_generic`] ([`Real::evaluate_forces`]).
 pub fn evaluate_with<T: Real>(
     model: &Model,
     inp: &Inputs<T>,
-    mut sink: Option<&mut [Vec<NodeSample>; 2]>,
+    sink: Option<&mut [Vec<NodeSample>; 2]>,
     rule: Rule,
 ) -> Resultants<T> {
-    let (gl_x, gl_w) = match rule {
+    T::evaluate_forces(model, inp, sink, rule)
+}
+
+/// The nodes and weights of a rule on `[-1, 1]`.
+pub(crate) fn rule_nodes(model: &Model, rule: Rule) -> (&[f64], &[f64]) {
+    match rule {
         Rule::Fine => (&model.gl_x, &model.gl_w),
         Rule::Jacobian => (&model.gl_coarse.0, &model.gl_coarse.1),
-    };
+    }
+}
+
+/// What the stress field of one track depends on, before its nodes: the normal-stress
+/// pieces, the panels' breakpoints and the slip at the belt's entry point.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TrackSetup<T> {
+    /// The lateral sign `s_j`.
+    pub side: f64,
+    /// The normal stress (A5 plus the relief) on the rear, middle and front segments, Pa.
+    pub pieces: [Linear<T>; 3],
+    /// The segment ends `beta - 1/2`, `1/2 - beta` in `x = X/L`.
+    pub seg_x: [f64; 2],
+    /// Breakpoints, sorted; the first `nb` are used, m.
+    pub bp: [T; MAX_BREAKS],
+    /// Number of breakpoints.
+    pub nb: usize,
+    /// Longitudinal slip `w_x,j`, m/s.
+    pub wx: T,
+    /// Track speed `V_j`, m/s.
+    pub speed: T,
+    /// `w_y` and `w` at the belt's entry point (A40), m/s.
+    pub entry: (T, T),
+    /// Least base stress (A5 without the relief), Pa.
+    pub min_base_stress: f64,
+}
+
+/// What both tracks share, and each track's [`TrackSetup`].
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Setup<T> {
+    /// Along-slope gravity per unit weight `(g_x, g_y)`.
+    pub gravity: (T, T),
+    /// CG acceleration per unit gravity `(f_x, f_y)`.
+    pub f: (T, T),
+    /// `cos(eta)`.
+    pub cos_eta: f64,
+    /// Per track.
+    pub tracks: [TrackSetup<T>; 2],
+}
+
+/// The normal stress, tension relief, panels and entry slip of both tracks.
+pub(crate) fn setup<T: Real>(model: &Model, inp: &Inputs<T>) -> Setup<T> {
     let veh = &model.vehicle;
     let opt = &model.options;
     let l = veh.contact_length;
     let half = 0.5 * l;
     let d = veh.track_width;
-    let w_eps = opt.slip_regularisation;
     let q0 = veh.weight / (d * l);
     let (h, b, c_x) = (veh.cg_height / l, veh.tread / l, veh.cg_offset / l);
     let cos_eta = model.ground.slope.cos();
@@ -177,7 +219,133 @@ pub fn evaluate_with<T: Real>(
         None
     };
 
-    let mut out = [0, 1].map(|_| TrackForces {
+    let tracks = [0, 1].map(|j| {
+        let side = Side::of(j).sign();
+        let base = normal::base_stress(q0, cos_eta, h, b, c_x, side, gravity, f);
+        let rel = tension::relief(loads[j], a_coef, beta, q);
+        let pieces: [Linear<T>; 3] = [0, 1, 2].map(|k| Linear {
+            c0: base.c0 + rel[k].c0,
+            c1: base.c1 + rel[k].c1,
+        });
+        let seg_x = [beta - 0.5, 0.5 - beta];
+        let wx = slip[j];
+        let speed = inp.speed[j];
+
+        let (bp, nb) = breakpoints(model, &pieces, seg_x, x_icr, wx.re(), r_re);
+
+        // Entry point of a belt element (A40).
+        let x_entry = if speed.re() >= 0.0 { half } else { -half };
+        let entry_y = super::slip::slip_lat(inp.v_y, inp.r, T::cst(x_entry), veh.cg_offset);
+        let entry_w = (wx * wx + entry_y * entry_y).sqrt();
+        TrackSetup {
+            side,
+            pieces,
+            seg_x,
+            bp,
+            nb,
+            wx,
+            speed,
+            entry: (entry_y, entry_w),
+            min_base_stress: base.c0.re() - 0.5 * base.c1.re().abs(),
+        }
+    });
+    Setup {
+        gravity,
+        f,
+        cos_eta,
+        tracks,
+    }
+}
+
+/// The panels' breakpoints of one track, sorted, and their number: the contact's ends, the
+/// tension segments' ends, the lift-off points of the normal stress, the hull ICR `x_icr`
+/// and the grading about it (docs/model.md section 7). `wx` is the track's longitudinal
+/// slip and `r` the yaw rate (values).
+fn breakpoints<T: Real>(
+    model: &Model,
+    pieces: &[Linear<T>; 3],
+    seg_x: [f64; 2],
+    x_icr: Option<T>,
+    wx: f64,
+    r: f64,
+) -> ([T; MAX_BREAKS], usize) {
+    let l = model.vehicle.contact_length;
+    let half = 0.5 * l;
+    let beta = model.vehicle.road_wheel_spacing / l;
+    let w_eps = model.options.slip_regularisation;
+    let mut bp = [T::cst(0.0); MAX_BREAKS];
+    let push = |x: T, bp: &mut [T; MAX_BREAKS], nb: &mut usize| {
+        let xr = x.re();
+        if xr > -half && xr < half && *nb < MAX_BREAKS {
+            bp[*nb] = x;
+            *nb += 1;
+        }
+    };
+    bp[0] = T::cst(-half);
+    bp[1] = T::cst(half);
+    let mut nb = 2;
+    if beta < 0.5 {
+        push(T::cst(seg_x[0] * l), &mut bp, &mut nb);
+        push(T::cst(seg_x[1] * l), &mut bp, &mut nb);
+    } else {
+        push(T::cst(0.0), &mut bp, &mut nb);
+    }
+    // Lift-off points: roots of each linear piece inside its segment.
+    let seg_bounds = [(-0.5, seg_x[0]), (seg_x[0], seg_x[1]), (seg_x[1], 0.5)];
+    for (p, (lo, hi)) in pieces.iter().zip(seg_bounds) {
+        let c1 = p.c1.re();
+        if c1 != 0.0 {
+            let x0 = -p.c0.re() / c1;
+            if x0 > lo && x0 < hi {
+                push(-p.c0 / p.c1 * l, &mut bp, &mut nb);
+            }
+        }
+    }
+    if let Some(xi) = x_icr {
+        let xi_re = xi.re();
+        let wx_abs = wx.abs();
+        let r_abs = r.abs();
+        let mut scale = (wx_abs / r_abs).max(w_eps / r_abs);
+        if model.soil.lambda * wx_abs < 40.0 && model.soil.lambda > 0.0 {
+            scale = scale.min(1.0 / (model.soil.lambda * r_abs));
+        }
+        scale = scale.max(MIN_SCALE * l);
+        push(xi, &mut bp, &mut nb);
+        let fixed = nb;
+        let reach = (xi_re + half).max(half - xi_re);
+        let mut s = scale;
+        while s < reach && nb + 2 <= MAX_BREAKS {
+            // A graded point next to a break already there would only add a sliver
+            // panel: the break serves the grading as well.
+            for g in [xi + s, xi - s] {
+                let gr = g.re();
+                if bp[..fixed].iter().all(|b| (b.re() - gr).abs() > 0.3 * s) {
+                    push(g, &mut bp, &mut nb);
+                }
+            }
+            s *= GRADING;
+        }
+    }
+    bp[..nb].sort_by(|a, b| a.re().total_cmp(&b.re()));
+    (bp, nb)
+}
+
+/// Which segment (rear 0, middle 1, front 2) a panel with midpoint `mid_nd` (in `x = X/L`)
+/// lies in.
+#[inline]
+pub(crate) fn segment(mid_nd: f64, seg_x: [f64; 2]) -> usize {
+    if mid_nd < seg_x[0] {
+        0
+    } else if mid_nd > seg_x[1] {
+        2
+    } else {
+        1
+    }
+}
+
+/// A track's resultants with nothing integrated yet.
+pub(crate) fn empty_track<T: Real>() -> TrackForces<T> {
+    TrackForces {
         traction: T::cst(0.0),
         lateral: T::cst(0.0),
         moment: T::cst(0.0),
@@ -187,175 +355,29 @@ pub fn evaluate_with<T: Real>(
         slip_long: T::cst(0.0),
         min_normal_stress: f64::INFINITY,
         min_base_stress: f64::INFINITY,
-    });
-
-    for j in 0..2 {
-        let side = Side::of(j).sign();
-        let base = normal::base_stress(q0, cos_eta, h, b, c_x, side, gravity, f);
-        let rel = tension::relief(loads[j], a_coef, beta, q);
-        out[j].min_base_stress = base.c0.re() - 0.5 * base.c1.re().abs();
-        let pieces: [Linear<T>; 3] = [0, 1, 2].map(|k| Linear {
-            c0: base.c0 + rel[k].c0,
-            c1: base.c1 + rel[k].c1,
-        });
-        let seg_x = [beta - 0.5, 0.5 - beta];
-        let wx = slip[j];
-        let a2 = wx * wx;
-        let speed = inp.speed[j];
-        let speed_abs = speed.abs();
-
-        // Breakpoints.
-        let mut bp = [T::cst(0.0); MAX_BREAKS];
-        let push = |x: T, bp: &mut [T; MAX_BREAKS], nb: &mut usize| {
-            let xr = x.re();
-            if xr > -half && xr < half && *nb < MAX_BREAKS {
-                bp[*nb] = x;
-                *nb += 1;
-            }
-        };
-        bp[0] = T::cst(-half);
-        bp[1] = T::cst(half);
-        let mut nb = 2;
-        if beta < 0.5 {
-            push(T::cst(seg_x[0] * l), &mut bp, &mut nb);
-            push(T::cst(seg_x[1] * l), &mut bp, &mut nb);
-        } else {
-            push(T::cst(0.0), &mut bp, &mut nb);
-        }
-        // Lift-off points: roots of each linear piece inside its segment.
-        let seg_bounds = [(-0.5, seg_x[0]), (seg_x[0], seg_x[1]), (seg_x[1], 0.5)];
-        for (p, (lo, hi)) in pieces.iter().zip(seg_bounds) {
-            let c1 = p.c1.re();
-            if c1 != 0.0 {
-                let x0 = -p.c0.re() / c1;
-                if x0 > lo && x0 < hi {
-                    push(-p.c0 / p.c1 * l, &mut bp, &mut nb);
-                }
-            }
-        }
-        if let Some(xi) = x_icr {
-            let xi_re = xi.re();
-            let wx_abs = wx.re().abs();
-            let r_abs = r_re.abs();
-            let mut scale = (wx_abs / r_abs).max(w_eps / r_abs);
-            if model.soil.lambda * wx_abs < 40.0 && model.soil.lambda > 0.0 {
-                scale = scale.min(1.0 / (model.soil.lambda * r_abs));
-            }
-            scale = scale.max(MIN_SCALE * l);
-            push(xi, &mut bp, &mut nb);
-            let fixed = nb;
-            let reach = (xi_re + half).max(half - xi_re);
-            let mut s = scale;
-            while s < reach && nb + 2 <= MAX_BREAKS {
-                // A graded point next to a break already there would only add a sliver
-                // panel: the break serves the grading as well.
-                for g in [xi + s, xi - s] {
-                    let gr = g.re();
-                    if bp[..fixed].iter().all(|b| (b.re() - gr).abs() > 0.3 * s) {
-                        push(g, &mut bp, &mut nb);
-                    }
-                }
-                s *= GRADING;
-            }
-        }
-        let bp = &mut bp[..nb];
-        bp.sort_by(|a, b| a.re().total_cmp(&b.re()));
-
-        // Entry point of a belt element (A40).
-        let x_entry = if speed.re() >= 0.0 { half } else { -half };
-        let entry_y = super::slip::slip_lat(inp.v_y, inp.r, T::cst(x_entry), veh.cg_offset);
-        let entry_w = (a2 + entry_y * entry_y).sqrt();
-
-        let mut acc = out[j];
-        for k in 0..nb - 1 {
-            let (xa, xb) = (bp[k], bp[k + 1]);
-            if xb.re() - xa.re() <= 1e-12 * l {
-                continue;
-            }
-            let mid = (xa + xb) * 0.5;
-            let hw = (xb - xa) * 0.5;
-            let mid_nd = mid.re() / l;
-            let seg = if mid_nd < seg_x[0] {
-                0
-            } else if mid_nd > seg_x[1] {
-                2
-            } else {
-                1
-            };
-            let piece = pieces[seg];
-            for (t, wgt) in gl_x.iter().zip(gl_w) {
-                let x = mid + hw * *t;
-                let sigma = piece.at(x / l);
-                let wy = super::slip::slip_lat(inp.v_y, inp.r, x, veh.cg_offset);
-                let w2 = a2 + wy * wy;
-                let w = w2.sqrt();
-                acc.min_normal_stress = acc.min_normal_stress.min(sigma.re());
-                let in_contact = sigma.re() > 0.0;
-                let (tau, tau_max, jrate) = if in_contact {
-                    let tau_max = soil::strength(&model.soil, sigma, w);
-                    let jrate = shear::displacement_rate(
-                        speed,
-                        model.delta_i,
-                        half,
-                        x,
-                        a2,
-                        wy,
-                        w,
-                        entry_y,
-                        entry_w,
-                    );
-                    (
-                        soil::kondner_rate_form(tau_max, model.g_e, jrate, speed_abs),
-                        tau_max,
-                        jrate,
-                    )
-                } else {
-                    (T::cst(0.0), T::cst(0.0), T::cst(0.0))
-                };
-                let (dx, dy) = shear::direction(wx, wy, w2, w_eps);
-                let (tx, ty) = (tau * dx, tau * dy);
-                let dw = hw * (*wgt * d);
-                acc.traction += tx * dw;
-                acc.lateral += ty * dw;
-                acc.moment += ((x - veh.cg_offset) * ty - tx * (side * 0.5 * veh.tread)) * dw;
-                acc.dissipation += (tx * wx + ty * wy) * dw;
-                if let Some(s) = sink.as_deref_mut() {
-                    let jr = if in_contact {
-                        jrate.re()
-                    } else {
-                        shear::displacement_rate(
-                            speed,
-                            model.delta_i,
-                            half,
-                            x,
-                            a2,
-                            wy,
-                            w,
-                            entry_y,
-                            entry_w,
-                        )
-                        .re()
-                    };
-                    let sp = speed_abs.re();
-                    s[j].push(NodeSample {
-                        x: x.re(),
-                        weight: hw.re() * *wgt,
-                        normal_stress: sigma.re().max(0.0),
-                        normal_stress_raw: sigma.re(),
-                        slip: [wx.re(), wy.re()],
-                        displacement: (sp > 1e-12).then(|| jr / sp),
-                        strength: tau_max.re(),
-                        shear: [tx.re(), ty.re()],
-                    });
-                }
-            }
-        }
-        acc.normal_load = normal::normal_load(veh.weight, cos_eta, h, b, side, gravity.1, f.1);
-        acc.rolling = acc.normal_load * rolling_sign(speed, w_eps) * veh.rolling_resistance;
-        acc.slip_long = wx;
-        out[j] = acc;
     }
+}
 
+/// The normal loads, rolling resistance and net forces (A46–A49) from both tracks'
+/// integrated stresses.
+pub(crate) fn resultants<T: Real>(
+    model: &Model,
+    st: &Setup<T>,
+    mut out: [TrackForces<T>; 2],
+) -> Resultants<T> {
+    let veh = &model.vehicle;
+    let l = veh.contact_length;
+    let (h, b) = (veh.cg_height / l, veh.tread / l);
+    let w_eps = model.options.slip_regularisation;
+    for (j, acc) in out.iter_mut().enumerate() {
+        let t = &st.tracks[j];
+        acc.min_base_stress = t.min_base_stress;
+        acc.normal_load =
+            normal::normal_load(veh.weight, st.cos_eta, h, b, t.side, st.gravity.1, st.f.1);
+        acc.rolling = acc.normal_load * rolling_sign(t.speed, w_eps) * veh.rolling_resistance;
+        acc.slip_long = t.wx;
+    }
+    let gravity = st.gravity;
     let weight = veh.weight;
     let force_x =
         out[0].traction + out[1].traction - out[0].rolling - out[1].rolling + gravity.0 * weight;
@@ -369,6 +391,92 @@ pub fn evaluate_with<T: Real>(
         moment_z,
         gravity,
     }
+}
+
+/// The force evaluation written once for every [`Real`] (values and dual-number
+/// Jacobians): [`evaluate_with`] for any scalar but `f64`, and the reference the `f64`
+/// kernel is tested against.
+pub fn evaluate_generic<T: Real>(
+    model: &Model,
+    inp: &Inputs<T>,
+    mut sink: Option<&mut [Vec<NodeSample>; 2]>,
+    rule: Rule,
+) -> Resultants<T> {
+    let (gl_x, gl_w) = rule_nodes(model, rule);
+    let veh = &model.vehicle;
+    let l = veh.contact_length;
+    let half = 0.5 * l;
+    let d = veh.track_width;
+    let w_eps = model.options.slip_regularisation;
+    let st = setup(model, inp);
+    let mut out = [empty_track(), empty_track()];
+    for (j, acc) in out.iter_mut().enumerate() {
+        let t = &st.tracks[j];
+        let (wx, speed) = (t.wx, t.speed);
+        let a2 = wx * wx;
+        let speed_abs = speed.abs();
+        let (entry_y, entry_w) = t.entry;
+        let bp = &t.bp[..t.nb];
+        for k in 0..t.nb - 1 {
+            let (xa, xb) = (bp[k], bp[k + 1]);
+            if xb.re() - xa.re() <= 1e-12 * l {
+                continue;
+            }
+            let mid = (xa + xb) * 0.5;
+            let hw = (xb - xa) * 0.5;
+            let piece = t.pieces[segment(mid.re() / l, t.seg_x)];
+            for (tn, wgt) in gl_x.iter().zip(gl_w) {
+                let x = mid + hw * *tn;
+                let sigma = piece.at(x / l);
+                let wy = super::slip::slip_lat(inp.v_y, inp.r, x, veh.cg_offset);
+                let w2 = a2 + wy * wy;
+                let w = w2.sqrt();
+                acc.min_normal_stress = acc.min_normal_stress.min(sigma.re());
+                let in_contact = sigma.re() > 0.0;
+                let jrate = shear::displacement_rate(
+                    speed,
+                    model.delta_i,
+                    half,
+                    x,
+                    a2,
+                    wy,
+                    w,
+                    entry_y,
+                    entry_w,
+                );
+                let (tau, tau_max) = if in_contact {
+                    let tau_max = soil::strength(&model.soil, sigma, w);
+                    (
+                        soil::kondner_rate_form(tau_max, model.g_e, jrate, speed_abs),
+                        tau_max,
+                    )
+                } else {
+                    (T::cst(0.0), T::cst(0.0))
+                };
+                let (dx, dy) = shear::direction(wx, wy, w2, w_eps);
+                let (tx, ty) = (tau * dx, tau * dy);
+                let dw = hw * (*wgt * d);
+                acc.traction += tx * dw;
+                acc.lateral += ty * dw;
+                acc.moment += ((x - veh.cg_offset) * ty - tx * (t.side * 0.5 * veh.tread)) * dw;
+                acc.dissipation += (tx * wx + ty * wy) * dw;
+                if let Some(s) = sink.as_deref_mut() {
+                    let sp = speed_abs.re();
+                    s[j].push(NodeSample {
+                        x: x.re(),
+                        weight: hw.re() * *wgt,
+                        normal_stress: sigma.re().max(0.0),
+                        normal_stress_raw: sigma.re(),
+                        slip: [wx.re(), wy.re()],
+                        displacement: (sp > 1e-12).then(|| jrate.re() / sp),
+                        strength: tau_max.re(),
+                        shear: [tx.re(), ty.re()],
+                    });
+                }
+            }
+        }
+    }
+    resultants(model, &st, out)
 }
 
 /// Evaluates the model at `inp` (values only) and collects everything each stage computed.

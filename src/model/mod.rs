@@ -23,6 +23,7 @@ pub mod continuation;
 pub mod dimension;
 pub mod drive;
 pub mod forces;
+mod kernel;
 pub mod limits;
 pub mod newton;
 pub mod normal;

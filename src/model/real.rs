@@ -9,6 +9,9 @@
 
 use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 
+use super::forces::{self, Inputs, Resultants, Rule};
+use super::{Model, NodeSample};
+
 /// A real scalar the force evaluation is generic over: `f64`, or [`Dual`].
 ///
 /// Branches in the model (contact or not, which track is outer) test [`Real::re`], the
@@ -34,6 +37,17 @@ pub trait Real:
     #[must_use]
     fn carries_derivatives() -> bool {
         false
+    }
+    /// The force evaluation ([`forces::evaluate_with`]) in this scalar: the generic one
+    /// ([`forces::evaluate_generic`]) unless the scalar has a specialised kernel (`f64`:
+    /// [`super::kernel`]).
+    fn evaluate_forces(
+        model: &Model,
+        inp: &Inputs<Self>,
+        sink: Option<&mut [Vec<NodeSample>; 2]>,
+        rule: Rule,
+    ) -> Resultants<Self> {
+        forces::evaluate_generic(model, inp, sink, rule)
     }
     /// The value part.
     fn re(self) -> f64;
@@ -83,6 +97,14 @@ impl Real for f64 {
     #[inline]
     fn cst(x: f64) -> Self {
         x
+    }
+    fn evaluate_forces(
+        model: &Model,
+        inp: &Inputs<Self>,
+        sink: Option<&mut [Vec<NodeSample>; 2]>,
+        rule: Rule,
+    ) -> Resultants<Self> {
+        super::kernel::evaluate(model, inp, sink, rule)
     }
     #[inline]
     fn re(self) -> f64 {

@@ -1,0 +1,377 @@
+//! The force evaluation in plain `f64` (trial points of Newton, transient stages, output):
+//! the node loop of [`forces::evaluate_generic`] written for values only, on the same
+//! panels ([`forces::setup`]) and with the same libm functions, but with what is constant
+//! along a track taken out of the loop:
+//!
+//! - the slip integral of (A40) from a node to the belt's entry point in a form without
+//!   the per-node division by the path length: with `y(X) = -(v_y + r (X - C_X))` the
+//!   path's end values differ by `-r len`, so the asinh term
+//!   `len p asinhc(z) / 4` of [`shear::mean_slip_speed`](super::shear::mean_slip_speed)
+//!   is `-(a^2 / (2 r)) asinh(z)` with `z = -r len p / (2 a^2)`;
+//! - Kondner's law and the regularised direction as one factor `c = tau / sqrt(w^2 +
+//!   w_eps^2)` (A3, A7–A9), so that `tau_x = c w_x`, `tau_y = c w_y`, and the resultants as
+//!   four sums: `w_x Σ c`, `Σ c w_y`, `Σ (X - C_X) c w_y` and `Σ c w^2` (weights included).
+//!
+//! It agrees with the generic evaluation to rounding (the unit test below compares both,
+//! forces and per-node data, over wide random inputs).
+
+use super::forces::{self, Inputs, Resultants, Rule};
+use super::{Model, NodeSample};
+
+/// Below this `|z|` the asinh term uses the series of `asinh(z)/z` to `z^8` (truncation
+/// below 3e-22 relative); above it `asinh(z) = ln(|z| + sqrt(1 + z^2))`, whose rounding
+/// error relative to `asinh(z)` is at most about `eps / |z|`, 2e-14.
+const SERIES_Z: f64 = 1e-2;
+
+/// `asinh(z) / z` for `|z| < SERIES_Z`.
+#[inline]
+fn asinhc_series(z: f64) -> f64 {
+    let z2 = z * z;
+    1.0 + z2 * (-1.0 / 6.0 + z2 * (3.0 / 40.0 + z2 * (-5.0 / 112.0 + z2 * (35.0 / 1152.0))))
+}
+
+/// `asinh(z)` for `|z| >= SERIES_Z`, by `ln` (much cheaper than glibc's `log1p`).
+#[inline]
+fn asinh_ln(z: f64) -> f64 {
+    let a = z.abs();
+    if a > 1e150 {
+        return z.asinh();
+    }
+    (a + (a * a + 1.0).sqrt()).ln().copysign(z)
+}
+
+/// The integral `∫ w dX'` of the slip speed along a belt element's path from a node to the
+/// entry point (A40, times nothing: `J = Delta_I |V_j| + this`), m^2/s, for one track.
+struct SlipIntegral {
+    /// `w_x^2`.
+    a2: f64,
+    /// `w_y`, `w` at the entry point.
+    entry: (f64, f64),
+    /// `-r / (2 a^2)` (zero when `a = 0`): `z = kz len p`.
+    kz: f64,
+    /// `-a^2 / (2 r)` (zero when `r = 0`): the factor of `asinh(z)`.
+    m: f64,
+}
+
+impl SlipIntegral {
+    fn new(a2: f64, r: f64, entry: (f64, f64)) -> Self {
+        let kz = if a2 > 0.0 { -r / (2.0 * a2) } else { 0.0 };
+        let m = if kz == 0.0 { 0.0 } else { 0.25 / kz };
+        Self { a2, entry, kz, m }
+    }
+
+    /// At a node with lateral slip `y`, slip speed `w`, and path length `len` to the entry.
+    #[inline]
+    fn at(&self, y: f64, w: f64, len: f64) -> f64 {
+        let (ey, ew) = self.entry;
+        let s = w + ew;
+        if s <= 0.0 {
+            return 0.0;
+        }
+        let ys = y + ey;
+        let q = ys * ys / s;
+        let p = s - q;
+        if self.a2 <= 0.0 || p <= 0.0 {
+            return len * ((s + q) * 0.25);
+        }
+        let z = self.kz * len * p;
+        if z.abs() < SERIES_Z {
+            len * ((s + q + asinhc_series(z) * p) * 0.25)
+        } else {
+            len * ((s + q) * 0.25) + self.m * asinh_ln(z)
+        }
+    }
+}
+
+/// [`forces::evaluate_with`] in `f64`.
+pub(crate) fn evaluate(
+    model: &Model,
+    inp: &Inputs<f64>,
+    mut sink: Option<&mut [Vec<NodeSample>; 2]>,
+    rule: Rule,
+) -> Resultants<f64> {
+    let (gl_x, gl_w) = forces::rule_nodes(model, rule);
+    let veh = &model.vehicle;
+    let soil = &model.soil;
+    let l = veh.contact_length;
+    let inv_l = 1.0 / l;
+    let half = 0.5 * l;
+    let d = veh.track_width;
+    let cg = veh.cg_offset;
+    let w_eps = model.options.slip_regularisation;
+    let w_eps2 = w_eps * w_eps;
+    let g_e = model.g_e;
+    let (v_y, r) = (inp.v_y, inp.r);
+    let st = forces::setup(model, inp);
+    let mut out = [forces::empty_track(), forces::empty_track()];
+    for (j, acc) in out.iter_mut().enumerate() {
+        let t = &st.tracks[j];
+        let (wx, speed) = (t.wx, t.speed);
+        let a2 = wx * wx;
+        let speed_abs = speed.abs();
+        let j0 = speed_abs * model.delta_i;
+        let forward = speed >= 0.0;
+        let integral = SlipIntegral::new(a2, r, t.entry);
+        let (mut s_x, mut s_y, mut s_m, mut s_d) = (0.0, 0.0, 0.0, 0.0);
+        let mut min_sigma = f64::INFINITY;
+        let bp = &t.bp[..t.nb];
+        for k in 0..t.nb - 1 {
+            let (xa, xb) = (bp[k], bp[k + 1]);
+            if xb - xa <= 1e-12 * l {
+                continue;
+            }
+            let mid = (xa + xb) * 0.5;
+            let hw = (xb - xa) * 0.5;
+            let piece = t.pieces[forces::segment(mid / l, t.seg_x)];
+            let c1 = piece.c1 * inv_l;
+            for (tn, wgt) in gl_x.iter().zip(gl_w) {
+                let x = mid + hw * *tn;
+                let sigma = piece.c0 + c1 * x;
+                let wy = -(v_y + r * (x - cg));
+                let w2 = a2 + wy * wy;
+                let w = w2.sqrt();
+                min_sigma = min_sigma.min(sigma);
+                let len = if forward { half - x } else { x + half };
+                let jr = j0 + integral.at(wy, w, len);
+                let (c, tau_max) = if sigma > 0.0 {
+                    let lw = w * soil.lambda;
+                    let rate = if lw > 40.0 {
+                        soil.c_d
+                    } else {
+                        (1.0 - (-lw).exp()) * soil.c_d
+                    };
+                    let tm = rate + soil.a - (sigma * (-soil.n)).exp() * soil.m;
+                    let tm = if tm < 0.0 { 0.0 } else { tm };
+                    let gj = jr * g_e;
+                    let den = tm * speed_abs + gj;
+                    let c = if den <= 0.0 {
+                        0.0
+                    } else {
+                        tm * gj / (den * (w2 + w_eps2).sqrt())
+                    };
+                    (c, tm)
+                } else {
+                    (0.0, 0.0)
+                };
+                let cd = c * (hw * (*wgt * d));
+                s_x += cd;
+                s_y += cd * wy;
+                s_m += (x - cg) * (cd * wy);
+                s_d += cd * w2;
+                if let Some(s) = sink.as_deref_mut() {
+                    s[j].push(NodeSample {
+                        x,
+                        weight: hw * *wgt,
+                        normal_stress: sigma.max(0.0),
+                        normal_stress_raw: sigma,
+                        slip: [wx, wy],
+                        displacement: (speed_abs > 1e-12).then(|| jr / speed_abs),
+                        strength: tau_max,
+                        shear: [c * wx, c * wy],
+                    });
+                }
+            }
+        }
+        acc.traction = wx * s_x;
+        acc.lateral = s_y;
+        acc.moment = s_m - (t.side * 0.5 * veh.tread) * acc.traction;
+        acc.dissipation = s_d;
+        acc.min_normal_stress = min_sigma;
+    }
+    forces::resultants(model, &st, out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::forces::{Inputs, Resultants, Rule, evaluate_generic, evaluate_with};
+    use super::super::{Dual, Ground, Model, NodeSample, Options, TensionRule};
+    use crate::presets;
+
+    /// A small deterministic generator (xorshift64*), uniform in `[lo, hi)`.
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 ^= self.0 >> 12;
+            self.0 ^= self.0 << 25;
+            self.0 ^= self.0 >> 27;
+            (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+        }
+        fn in_range(&mut self, lo: f64, hi: f64) -> f64 {
+            lo + (hi - lo) * self.next()
+        }
+        /// Mostly uniform in `[-a, a]`, sometimes exactly zero or tiny.
+        fn signed(&mut self, a: f64) -> f64 {
+            match (self.next() * 10.0) as u32 {
+                0 => 0.0,
+                1 => self.in_range(-1e-9, 1e-9),
+                _ => self.in_range(-a, a),
+            }
+        }
+    }
+
+    fn random_model(g: &mut Rng) -> Model {
+        let mut v = presets::m113();
+        v.cg_offset = g.in_range(-0.3, 0.3);
+        v.road_wheel_spacing = g.in_range(0.14, 1.3);
+        v.cg_height = g.in_range(0.3, 1.5);
+        let mut s = presets::soil_139_144();
+        s.a *= g.in_range(0.3, 3.0);
+        s.m = s.a * g.in_range(0.0, 1.0);
+        s.n = if g.next() < 0.2 {
+            0.0
+        } else {
+            s.n * g.in_range(0.1, 10.0)
+        };
+        s.c_d = if g.next() < 0.2 {
+            0.0
+        } else {
+            s.c_d * g.in_range(0.1, 3.0)
+        };
+        s.lambda = if g.next() < 0.2 {
+            0.0
+        } else {
+            s.lambda * g.in_range(0.01, 10.0)
+        };
+        s.g *= g.in_range(0.01, 100.0);
+        let rules = [TensionRule::Belt, TensionRule::Paper, TensionRule::Off];
+        let options = Options {
+            tension: rules[(g.next() * 3.0) as usize],
+            nodes_per_panel: [2, 3, 6, 9][(g.next() * 4.0) as usize],
+            ..Options::default()
+        };
+        let ground = if g.next() < 0.5 {
+            Ground::default()
+        } else {
+            Ground {
+                slope: g.in_range(0.0, 0.5),
+                aspect: g.in_range(-3.2, 3.2),
+            }
+        };
+        Model::new(v, s, ground, options).expect("valid")
+    }
+
+    fn random_inputs(g: &mut Rng, weight: f64) -> Inputs<f64> {
+        let left = g.signed(12.0);
+        let right = if g.next() < 0.1 { left } else { g.signed(12.0) };
+        let (v_x, v_y, r) = (g.signed(12.0), g.signed(2.0), g.signed(2.0));
+        Inputs {
+            speed: [left, right],
+            v_x,
+            v_y,
+            r,
+            accel: (g.signed(6.0), g.signed(6.0)),
+            psi: g.in_range(-7.0, 7.0),
+            tension: [g.signed(0.5 * weight), g.signed(0.5 * weight)],
+            slip: (g.next() < 0.5).then(|| [g.signed(3.0), g.signed(3.0)]),
+        }
+    }
+
+    fn close(a: f64, b: f64, scale: f64) -> bool {
+        (a - b).abs() <= 1e-12 * (scale + a.abs().max(b.abs()))
+    }
+
+    fn assert_forces_agree(m: &Model, a: &Resultants<f64>, b: &Resultants<f64>, what: &str) {
+        let (w, l) = (m.vehicle.weight, m.vehicle.contact_length);
+        let pairs = [
+            (a.force_x, b.force_x, w),
+            (a.force_y, b.force_y, w),
+            (a.moment_z, b.moment_z, w * l),
+        ];
+        for (k, (x, y, s)) in pairs.into_iter().enumerate() {
+            assert!(close(x, y, s), "{what}: resultant {k}: {x} vs {y}");
+        }
+        for (ta, tb) in a.tracks.iter().zip(&b.tracks) {
+            let fields = [
+                (ta.traction, tb.traction, w),
+                (ta.lateral, tb.lateral, w),
+                (ta.moment, tb.moment, w * l),
+                (ta.dissipation, tb.dissipation, w),
+                (ta.normal_load, tb.normal_load, w),
+                (ta.rolling, tb.rolling, w),
+                (ta.slip_long, tb.slip_long, 1.0),
+                (ta.min_normal_stress, tb.min_normal_stress, w),
+                (ta.min_base_stress, tb.min_base_stress, w),
+            ];
+            for (k, (x, y, s)) in fields.into_iter().enumerate() {
+                assert!(close(x, y, s), "{what}: track field {k}: {x} vs {y}");
+            }
+        }
+    }
+
+    fn assert_nodes_agree(a: &NodeSample, b: &NodeSample, stress: f64, what: &str) {
+        let pairs = [
+            (a.x, b.x, 1.0),
+            (a.weight, b.weight, 1.0),
+            (a.normal_stress, b.normal_stress, stress),
+            (a.normal_stress_raw, b.normal_stress_raw, stress),
+            (a.slip[0], b.slip[0], 1.0),
+            (a.slip[1], b.slip[1], 1.0),
+            (a.strength, b.strength, stress),
+            (a.shear[0], b.shear[0], stress),
+            (a.shear[1], b.shear[1], stress),
+        ];
+        for (k, (x, y, s)) in pairs.into_iter().enumerate() {
+            assert!(close(x, y, s), "{what}: node field {k}: {x} vs {y}");
+        }
+        match (a.displacement, b.displacement) {
+            (Some(x), Some(y)) => assert!(close(x, y, 0.0), "{what}: displacement {x} vs {y}"),
+            (None, None) => {}
+            other => panic!("{what}: displacement {other:?}"),
+        }
+    }
+
+    /// The kernel against the generic evaluation in `f64` (and the value part of the
+    /// dual-number one) over random vehicles, soils, rules, slopes and motions, forces and
+    /// per-node data, both quadrature rules: equal to 1e-12 relative.
+    #[test]
+    fn kernel_matches_the_generic_evaluation() {
+        let mut g = Rng(0x9e37_79b9_7f4a_7c15);
+        let mut checked_nodes = 0;
+        for case in 0..3000 {
+            let m = random_model(&mut g);
+            let inp = random_inputs(&mut g, m.vehicle.weight);
+            let stress = m.vehicle.weight / (m.vehicle.track_width * m.vehicle.contact_length);
+            for rule in [Rule::Fine, Rule::Jacobian] {
+                let what = format!("case {case} {rule:?} {inp:?}");
+                let mut sink_k = [Vec::new(), Vec::new()];
+                let mut sink_g = [Vec::new(), Vec::new()];
+                let k = evaluate_with(&m, &inp, Some(&mut sink_k), rule);
+                let generic = evaluate_generic(&m, &inp, Some(&mut sink_g), rule);
+                assert_forces_agree(&m, &k, &generic, &what);
+                for (nk, ng) in sink_k.iter().zip(&sink_g) {
+                    assert_eq!(nk.len(), ng.len(), "{what}");
+                    for (a, b) in nk.iter().zip(ng) {
+                        assert_nodes_agree(a, b, stress, &what);
+                    }
+                    checked_nodes += nk.len();
+                }
+                // Without a sink the kernel gives the same forces.
+                let bare = evaluate_with(&m, &inp, None, rule);
+                assert_forces_agree(&m, &bare, &k, &what);
+            }
+            // The dual-number evaluation's values are the generic ones.
+            let lift = |x: f64| Dual::<5>::var(x, 0);
+            let dual_inp = Inputs {
+                speed: inp.speed.map(lift),
+                v_x: lift(inp.v_x),
+                v_y: lift(inp.v_y),
+                r: lift(inp.r),
+                accel: (lift(inp.accel.0), lift(inp.accel.1)),
+                psi: lift(inp.psi),
+                tension: inp.tension.map(lift),
+                slip: inp.slip.map(|s| s.map(lift)),
+            };
+            let d = evaluate_with(&m, &dual_inp, None, Rule::Fine);
+            let k = evaluate_with(&m, &inp, None, Rule::Fine);
+            let w = m.vehicle.weight;
+            assert!(close(d.force_x.re, k.force_x, w), "case {case}");
+            assert!(close(d.force_y.re, k.force_y, w), "case {case}");
+            assert!(close(
+                d.moment_z.re,
+                k.moment_z,
+                w * m.vehicle.contact_length
+            ));
+        }
+        assert!(checked_nodes > 100_000, "{checked_nodes}");
+    }
+}
