@@ -433,25 +433,30 @@ pub fn evaluate_generic<T: Real>(
                 let w = w2.sqrt();
                 acc.min_normal_stress = acc.min_normal_stress.min(sigma.re());
                 let in_contact = sigma.re() > 0.0;
-                let jrate = shear::displacement_rate(
-                    speed,
-                    model.delta_i,
-                    half,
-                    x,
-                    a2,
-                    wy,
-                    w,
-                    entry_y,
-                    entry_w,
-                );
-                let (tau, tau_max) = if in_contact {
+                let jrate = || {
+                    shear::displacement_rate(
+                        speed,
+                        model.delta_i,
+                        half,
+                        x,
+                        a2,
+                        wy,
+                        w,
+                        entry_y,
+                        entry_w,
+                    )
+                };
+                // Out of contact the displacement is needed for the per-node data only.
+                let (tau, tau_max, jr) = if in_contact {
                     let tau_max = soil::strength(&model.soil, sigma, w);
+                    let jr = jrate();
                     (
-                        soil::kondner_rate_form(tau_max, model.g_e, jrate, speed_abs),
+                        soil::kondner_rate_form(tau_max, model.g_e, jr, speed_abs),
                         tau_max,
+                        Some(jr),
                     )
                 } else {
-                    (T::cst(0.0), T::cst(0.0))
+                    (T::cst(0.0), T::cst(0.0), None)
                 };
                 let (dx, dy) = shear::direction(wx, wy, w2, w_eps);
                 let (tx, ty) = (tau * dx, tau * dy);
@@ -462,13 +467,14 @@ pub fn evaluate_generic<T: Real>(
                 acc.dissipation += (tx * wx + ty * wy) * dw;
                 if let Some(s) = sink.as_deref_mut() {
                     let sp = speed_abs.re();
+                    let jr = jr.unwrap_or_else(jrate);
                     s[j].push(NodeSample {
                         x: x.re(),
                         weight: hw.re() * *wgt,
                         normal_stress: sigma.re().max(0.0),
                         normal_stress_raw: sigma.re(),
                         slip: [wx.re(), wy.re()],
-                        displacement: (sp > 1e-12).then(|| jrate.re() / sp),
+                        displacement: (sp > 1e-12).then(|| jr.re() / sp),
                         strength: tau_max.re(),
                         shear: [tx.re(), ty.re()],
                     });

@@ -60,25 +60,185 @@ impl SlipIntegral {
         Self { a2, entry, kz, m }
     }
 
-    /// At a node with lateral slip `y`, slip speed `w`, and path length `len` to the entry.
+    /// At a node with path length `len` to the entry, from `s = w + w_e`, `sq = s + q` and
+    /// `p = s - q`, where `q = (y + y_e)^2 / s` (`y`, `w` the node's lateral slip and slip
+    /// speed, `y_e`, `w_e` the entry's).
     #[inline]
-    fn at(&self, y: f64, w: f64, len: f64) -> f64 {
-        let (ey, ew) = self.entry;
-        let s = w + ew;
+    fn finish(&self, s: f64, sq: f64, p: f64, len: f64) -> f64 {
         if s <= 0.0 {
             return 0.0;
         }
-        let ys = y + ey;
-        let q = ys * ys / s;
-        let p = s - q;
         if self.a2 <= 0.0 || p <= 0.0 {
-            return len * ((s + q) * 0.25);
+            return len * (sq * 0.25);
         }
         let z = self.kz * len * p;
         if z.abs() < SERIES_Z {
-            len * ((s + q + asinhc_series(z) * p) * 0.25)
+            len * ((sq + asinhc_series(z) * p) * 0.25)
         } else {
-            len * ((s + q) * 0.25) + self.m * asinh_ln(z)
+            len * (sq * 0.25) + self.m * asinh_ln(z)
+        }
+    }
+}
+
+/// Nodes processed together: each pass over a block has independent iterations (the long
+/// chain of square roots, divisions and logarithms of one node overlaps with the others').
+const BLOCK: usize = 16;
+
+/// The nodes of one block: position, weights and normal stress, and what the passes over
+/// them compute (kept here so that the arrays are set up once per evaluation).
+struct Block {
+    /// `X`, m.
+    x: [f64; BLOCK],
+    /// Quadrature weight `hw w_k`, m.
+    weight: [f64; BLOCK],
+    /// `hw (w_k D)`, m^2.
+    dw: [f64; BLOCK],
+    /// Normal stress, Pa.
+    sigma: [f64; BLOCK],
+    /// Nodes in the block.
+    len: usize,
+    /// Lateral slip `w_y`, m/s.
+    wy: [f64; BLOCK],
+    /// `w^2`, m^2/s^2.
+    w2: [f64; BLOCK],
+    /// Slip speed `w`, m/s.
+    w: [f64; BLOCK],
+    /// Path length to the belt's entry point, m.
+    path: [f64; BLOCK],
+    /// `s + q` and `s - q` of [`SlipIntegral::finish`].
+    sq: [f64; BLOCK],
+    p: [f64; BLOCK],
+    /// `J = Delta |V_j|` (A40), m^2/s.
+    jr: [f64; BLOCK],
+    /// `tau_M` (A2), Pa.
+    strength: [f64; BLOCK],
+    /// `tau / sqrt(w^2 + w_eps^2)`, Pa s/m.
+    c: [f64; BLOCK],
+}
+
+impl Block {
+    fn new() -> Self {
+        Self {
+            x: [0.0; BLOCK],
+            weight: [0.0; BLOCK],
+            dw: [0.0; BLOCK],
+            sigma: [0.0; BLOCK],
+            len: 0,
+            wy: [0.0; BLOCK],
+            w2: [0.0; BLOCK],
+            w: [0.0; BLOCK],
+            path: [0.0; BLOCK],
+            sq: [0.0; BLOCK],
+            p: [0.0; BLOCK],
+            jr: [0.0; BLOCK],
+            strength: [0.0; BLOCK],
+            c: [0.0; BLOCK],
+        }
+    }
+}
+
+/// What one track's nodes share.
+struct Track<'a> {
+    model: &'a Model,
+    /// `w_x`, `w_x^2`, `|V|`, `Delta_I |V|`.
+    wx: f64,
+    a2: f64,
+    speed_abs: f64,
+    j0: f64,
+    forward: bool,
+    integral: SlipIntegral,
+    v_y: f64,
+    r: f64,
+}
+
+/// Running sums of one track: `Σ c dw`, `Σ c w_y dw`, `Σ (X - C_X) c w_y dw`, `Σ c w^2 dw`.
+#[derive(Default)]
+struct Sums {
+    x: f64,
+    y: f64,
+    m: f64,
+    d: f64,
+}
+
+impl Track<'_> {
+    /// Integrates the nodes of `blk` into `sums`; per-node data to `sink` if given.
+    #[inline]
+    fn block(&self, blk: &mut Block, sums: &mut Sums, sink: Option<&mut Vec<NodeSample>>) {
+        let model = self.model;
+        let soil = &model.soil;
+        let veh = &model.vehicle;
+        let half = 0.5 * veh.contact_length;
+        let cg = veh.cg_offset;
+        let w_eps = model.options.slip_regularisation;
+        let w_eps2 = w_eps * w_eps;
+        let (ey, ew) = self.integral.entry;
+        let n = blk.len;
+        // Slip, slip speed and the arguments of the slip integral.
+        for i in 0..n {
+            let x = blk.x[i];
+            let wy = -(self.v_y + self.r * (x - cg));
+            let w2 = self.a2 + wy * wy;
+            let w = w2.sqrt();
+            blk.wy[i] = wy;
+            blk.w2[i] = w2;
+            blk.w[i] = w;
+            blk.path[i] = if self.forward { half - x } else { x + half };
+            let s = w + ew;
+            let ys = wy + ey;
+            let q = ys * ys / s;
+            blk.sq[i] = s + q;
+            blk.p[i] = s - q;
+        }
+        // The slip integral and the exponentials of (A2).
+        for i in 0..n {
+            let w = blk.w[i];
+            blk.jr[i] = self.j0
+                + self
+                    .integral
+                    .finish(w + ew, blk.sq[i], blk.p[i], blk.path[i]);
+            let sigma = blk.sigma[i];
+            blk.strength[i] = if sigma > 0.0 {
+                let lw = w * soil.lambda;
+                let rate = if lw > 40.0 {
+                    soil.c_d
+                } else {
+                    (1.0 - (-lw).exp()) * soil.c_d
+                };
+                let tm = rate + soil.a - (sigma * (-soil.n)).exp() * soil.m;
+                if tm < 0.0 { 0.0 } else { tm }
+            } else {
+                0.0
+            };
+        }
+        // Kondner's law and the direction (A3, A7–A9), and the sums.
+        for i in 0..n {
+            let tm = blk.strength[i];
+            let gj = blk.jr[i] * model.g_e;
+            let den = tm * self.speed_abs + gj;
+            let ci = tm * gj / (den * (blk.w2[i] + w_eps2).sqrt());
+            let c = if den <= 0.0 { 0.0 } else { ci };
+            blk.c[i] = c;
+            let cd = c * blk.dw[i];
+            sums.x += cd;
+            sums.y += cd * blk.wy[i];
+            sums.m += (blk.x[i] - cg) * (cd * blk.wy[i]);
+            sums.d += cd * blk.w2[i];
+        }
+        if let Some(s) = sink {
+            for i in 0..n {
+                let sigma = blk.sigma[i];
+                let (c, wy) = (blk.c[i], blk.wy[i]);
+                s.push(NodeSample {
+                    x: blk.x[i],
+                    weight: blk.weight[i],
+                    normal_stress: sigma.max(0.0),
+                    normal_stress_raw: sigma,
+                    slip: [self.wx, wy],
+                    displacement: (self.speed_abs > 1e-12).then(|| blk.jr[i] / self.speed_abs),
+                    strength: blk.strength[i],
+                    shear: [c * self.wx, c * wy],
+                });
+            }
         }
     }
 }
@@ -92,29 +252,32 @@ pub(crate) fn evaluate(
 ) -> Resultants<f64> {
     let (gl_x, gl_w) = forces::rule_nodes(model, rule);
     let veh = &model.vehicle;
-    let soil = &model.soil;
     let l = veh.contact_length;
     let inv_l = 1.0 / l;
-    let half = 0.5 * l;
     let d = veh.track_width;
-    let cg = veh.cg_offset;
-    let w_eps = model.options.slip_regularisation;
-    let w_eps2 = w_eps * w_eps;
-    let g_e = model.g_e;
-    let (v_y, r) = (inp.v_y, inp.r);
     let st = forces::setup(model, inp);
     let mut out = [forces::empty_track(), forces::empty_track()];
+    let mut blk = Block::new();
     for (j, acc) in out.iter_mut().enumerate() {
         let t = &st.tracks[j];
         let (wx, speed) = (t.wx, t.speed);
         let a2 = wx * wx;
         let speed_abs = speed.abs();
-        let j0 = speed_abs * model.delta_i;
-        let forward = speed >= 0.0;
-        let integral = SlipIntegral::new(a2, r, t.entry);
-        let (mut s_x, mut s_y, mut s_m, mut s_d) = (0.0, 0.0, 0.0, 0.0);
+        let track = Track {
+            model,
+            wx,
+            a2,
+            speed_abs,
+            j0: speed_abs * model.delta_i,
+            forward: speed >= 0.0,
+            integral: SlipIntegral::new(a2, inp.r, t.entry),
+            v_y: inp.v_y,
+            r: inp.r,
+        };
+        let mut sums = Sums::default();
         let mut min_sigma = f64::INFINITY;
         let bp = &t.bp[..t.nb];
+        blk.len = 0;
         for k in 0..t.nb - 1 {
             let (xa, xb) = (bp[k], bp[k + 1]);
             if xb - xa <= 1e-12 * l {
@@ -127,55 +290,26 @@ pub(crate) fn evaluate(
             for (tn, wgt) in gl_x.iter().zip(gl_w) {
                 let x = mid + hw * *tn;
                 let sigma = piece.c0 + c1 * x;
-                let wy = -(v_y + r * (x - cg));
-                let w2 = a2 + wy * wy;
-                let w = w2.sqrt();
                 min_sigma = min_sigma.min(sigma);
-                let len = if forward { half - x } else { x + half };
-                let jr = j0 + integral.at(wy, w, len);
-                let (c, tau_max) = if sigma > 0.0 {
-                    let lw = w * soil.lambda;
-                    let rate = if lw > 40.0 {
-                        soil.c_d
-                    } else {
-                        (1.0 - (-lw).exp()) * soil.c_d
-                    };
-                    let tm = rate + soil.a - (sigma * (-soil.n)).exp() * soil.m;
-                    let tm = if tm < 0.0 { 0.0 } else { tm };
-                    let gj = jr * g_e;
-                    let den = tm * speed_abs + gj;
-                    let c = if den <= 0.0 {
-                        0.0
-                    } else {
-                        tm * gj / (den * (w2 + w_eps2).sqrt())
-                    };
-                    (c, tm)
-                } else {
-                    (0.0, 0.0)
-                };
-                let cd = c * (hw * (*wgt * d));
-                s_x += cd;
-                s_y += cd * wy;
-                s_m += (x - cg) * (cd * wy);
-                s_d += cd * w2;
-                if let Some(s) = sink.as_deref_mut() {
-                    s[j].push(NodeSample {
-                        x,
-                        weight: hw * *wgt,
-                        normal_stress: sigma.max(0.0),
-                        normal_stress_raw: sigma,
-                        slip: [wx, wy],
-                        displacement: (speed_abs > 1e-12).then(|| jr / speed_abs),
-                        strength: tau_max,
-                        shear: [c * wx, c * wy],
-                    });
+                let i = blk.len;
+                blk.x[i] = x;
+                blk.weight[i] = hw * *wgt;
+                blk.dw[i] = hw * (*wgt * d);
+                blk.sigma[i] = sigma;
+                blk.len += 1;
+                if blk.len == BLOCK {
+                    track.block(&mut blk, &mut sums, sink.as_deref_mut().map(|s| &mut s[j]));
+                    blk.len = 0;
                 }
             }
         }
-        acc.traction = wx * s_x;
-        acc.lateral = s_y;
-        acc.moment = s_m - (t.side * 0.5 * veh.tread) * acc.traction;
-        acc.dissipation = s_d;
+        if blk.len > 0 {
+            track.block(&mut blk, &mut sums, sink.as_deref_mut().map(|s| &mut s[j]));
+        }
+        acc.traction = wx * sums.x;
+        acc.lateral = sums.y;
+        acc.moment = sums.m - (t.side * 0.5 * veh.tread) * acc.traction;
+        acc.dissipation = sums.d;
         acc.min_normal_stress = min_sigma;
     }
     forces::resultants(model, &st, out)

@@ -320,13 +320,7 @@ pub fn solve(
         (*drive, start_z)
     };
     let found = solve_unknowns(model, &canonical, start_z, level);
-    let z = if mirrored {
-        mirror_z(found.rep.x)
-    } else {
-        found.rep.x
-    };
-    let rep = NewtonReport { x: z, ..found.rep };
-    let mut steady = finish(model, drive, &rep, found.iterations);
+    let (rep, mut steady) = verified(model, drive, &canonical, mirrored, &found, MAX_ITER);
     if rep.converged && !validity::on_branch(model, &steady.solution) {
         steady.solution.warnings.push(super::Warning::OffBranch);
     }
@@ -335,11 +329,91 @@ pub fn solve(
     } else {
         Err(NotConverged {
             residual: rep.residual,
-            iterations: found.iterations,
+            iterations: steady.iterations,
             best: Box::new(steady),
         }
         .into())
     }
+}
+
+/// The steady state of `drive` at what [`solve_unknowns`] found for `canonical` (`drive`
+/// itself, or its mirror image when `mirrored`), with the residual of that very evaluation.
+///
+/// Newton skips the evaluation that would only confirm a convergence it can predict from
+/// its last contraction ([`newton::newton_system_predicted`]); the evaluation that makes
+/// the solution is that confirmation: its residual is computed from the solution's own
+/// resultants ([`solution_residual`]), and if it misses [`TOLERANCE`] Newton resumes from
+/// there without predicting.
+fn verified(
+    model: &Model,
+    drive: &SteadyDrive,
+    canonical: &SteadyDrive,
+    mirrored: bool,
+    found: &Found,
+    max_iter: usize,
+) -> (NewtonReport<5>, Steady) {
+    let mut rep = found.rep;
+    let mut iterations = found.iterations;
+    let mut resumed = false;
+    loop {
+        let z = if mirrored { mirror_z(rep.x) } else { rep.x };
+        let mut steady = finish(model, drive, &NewtonReport { x: z, ..rep }, iterations);
+        if rep.converged {
+            let r = solution_residual(model, &z, &steady.solution);
+            if r > TOLERANCE && !resumed {
+                let again = newton::newton_system(
+                    &SteadySystem {
+                        drive: canonical,
+                        model,
+                    },
+                    rep.x,
+                    max_step(canonical),
+                    TOLERANCE,
+                    max_iter,
+                );
+                iterations += again.iterations;
+                rep = again;
+                resumed = true;
+                continue;
+            }
+            if !resumed {
+                rep.residual = r;
+                rep.converged = r <= TOLERANCE;
+                steady.residual = r;
+                steady.converged = rep.converged;
+            }
+        }
+        return (NewtonReport { x: z, ..rep }, steady);
+    }
+}
+
+/// The scaled residual (max-norm) of the steady equations at the unknowns `z`, from the
+/// solution evaluated there: the same arithmetic as [`residual`] in `f64`.
+fn solution_residual(model: &Model, z: &[f64; 5], sol: &Solution) -> f64 {
+    let weight = model.vehicle.weight;
+    let m = model.mass;
+    let [t0, t1] = &sol.tracks;
+    let g = sol.slope_gravity;
+    let force_x =
+        t0.tension + t1.tension - t0.rolling_resistance - t1.rolling_resistance + g[0] * weight;
+    let force_y = t0.lateral_force + t1.lateral_force + g[1] * weight;
+    let moment_z = t0.moment
+        + t1.moment
+        + (t0.rolling_resistance - t1.rolling_resistance) * (0.5 * model.vehicle.tread);
+    let e = [
+        (force_x - sol.acceleration[0] * m) / weight,
+        (force_y - sol.acceleration[1] * m) / weight,
+        moment_z / (weight * model.vehicle.contact_length),
+        z[3] - t0.tension / weight,
+        z[4] - t1.tension / weight,
+    ];
+    e.iter().fold(0.0, |acc: f64, v| {
+        if v.is_finite() {
+            acc.max(v.abs())
+        } else {
+            f64::INFINITY
+        }
+    })
 }
 
 /// Whether `drive` is solved as its mirror image on level ground: a left turn, or a right
@@ -582,9 +656,11 @@ fn attempt(
     let mut best: Option<NewtonReport<5>> = None;
     let mut total = 0;
     for z0 in starts {
-        let rep = newton::newton_system(
+        // A predicted convergence is confirmed by the caller ([`verified`]).
+        let rep = newton::newton_system_predicted(
             &SteadySystem { drive, model },
             *z0,
+            None,
             step,
             TOLERANCE,
             MAX_ITER,
@@ -621,15 +697,24 @@ pub fn solve_near(
     if drive.validate().is_err() || !z0.iter().all(|v| v.is_finite()) {
         return None;
     }
-    let rep = newton::newton_system(
+    let rep = newton::newton_system_predicted(
         &SteadySystem { drive, model },
         z0,
+        None,
         max_step(drive),
         TOLERANCE,
         max_iter,
     );
-    rep.converged
-        .then(|| finish(model, drive, &rep, rep.iterations))
+    let iterations = rep.iterations;
+    let (rep, steady) = verified(
+        model,
+        drive,
+        drive,
+        false,
+        &Found { rep, iterations },
+        max_iter,
+    );
+    rep.converged.then_some(steady)
 }
 
 /// The steady state at converged unknowns `z` of `drive` (from a continuation), with its
