@@ -30,16 +30,6 @@ fn asinhc_series(z: f64) -> f64 {
     1.0 + z2 * (-1.0 / 6.0 + z2 * (3.0 / 40.0 + z2 * (-5.0 / 112.0 + z2 * (35.0 / 1152.0))))
 }
 
-/// `asinh(z)` for `|z| >= SERIES_Z`, by `ln` (much cheaper than glibc's `log1p`).
-#[inline]
-fn asinh_ln(z: f64) -> f64 {
-    let a = z.abs();
-    if a > 1e150 {
-        return z.asinh();
-    }
-    (a + (a * a + 1.0).sqrt()).ln().copysign(z)
-}
-
 /// The integral `∫ w dX'` of the slip speed along a belt element's path from a node to the
 /// entry point (A40, times nothing: `J = Delta_I |V_j| + this`), m^2/s, for one track.
 struct SlipIntegral {
@@ -60,22 +50,35 @@ impl SlipIntegral {
         Self { a2, entry, kz, m }
     }
 
-    /// At a node with path length `len` to the entry, from `s = w + w_e`, `sq = s + q` and
-    /// `p = s - q`, where `q = (y + y_e)^2 / s` (`y`, `w` the node's lateral slip and slip
-    /// speed, `y_e`, `w_e` the entry's).
+    /// `z` of a node with path length `len` to the entry and `p = s - q` (see
+    /// [`SlipIntegral::finish`]).
     #[inline]
-    fn finish(&self, s: f64, sq: f64, p: f64, len: f64) -> f64 {
+    fn z(&self, len: f64, p: f64) -> f64 {
+        self.kz * len * p
+    }
+
+    /// At a node with path length `len` to the entry, from `s = w + w_e`, `sq = s + q`,
+    /// `p = s - q`, where `q = (y + y_e)^2 / s` (`y`, `w` the node's lateral slip and slip
+    /// speed, `y_e`, `w_e` the entry's), `z` ([`SlipIntegral::z`]) and
+    /// `u = |z| + sqrt(1 + z^2)` (so that `asinh(z) = sgn(z) ln(u)`).
+    #[inline]
+    fn finish(&self, s: f64, sq: f64, p: f64, len: f64, z: f64, u: f64) -> f64 {
         if s <= 0.0 {
             return 0.0;
         }
         if self.a2 <= 0.0 || p <= 0.0 {
             return len * (sq * 0.25);
         }
-        let z = self.kz * len * p;
-        if z.abs() < SERIES_Z {
+        let a = z.abs();
+        if a < SERIES_Z {
             len * ((sq + asinhc_series(z) * p) * 0.25)
         } else {
-            len * (sq * 0.25) + self.m * asinh_ln(z)
+            let asinh = if a > 1e150 {
+                z.asinh()
+            } else {
+                u.ln().copysign(z)
+            };
+            len * (sq * 0.25) + self.m * asinh
         }
     }
 }
@@ -108,6 +111,9 @@ struct Block {
     /// `s + q` and `s - q` of [`SlipIntegral::finish`].
     sq: [f64; BLOCK],
     p: [f64; BLOCK],
+    /// `z` and `u = |z| + sqrt(1 + z^2)` of [`SlipIntegral::finish`].
+    z: [f64; BLOCK],
+    u: [f64; BLOCK],
     /// `J = Delta |V_j|` (A40), m^2/s.
     jr: [f64; BLOCK],
     /// `tau_M` (A2), Pa.
@@ -130,6 +136,8 @@ impl Block {
             path: [0.0; BLOCK],
             sq: [0.0; BLOCK],
             p: [0.0; BLOCK],
+            z: [0.0; BLOCK],
+            u: [0.0; BLOCK],
             jr: [0.0; BLOCK],
             strength: [0.0; BLOCK],
             c: [0.0; BLOCK],
@@ -186,16 +194,18 @@ impl Track<'_> {
             let s = w + ew;
             let ys = wy + ey;
             let q = ys * ys / s;
+            let p = s - q;
             blk.sq[i] = s + q;
-            blk.p[i] = s - q;
+            blk.p[i] = p;
+            let z = self.integral.z(blk.path[i], p);
+            blk.z[i] = z;
+            blk.u[i] = z.abs() + (z * z + 1.0).sqrt();
         }
         // The slip integral and the exponentials of (A2).
         for i in 0..n {
             let w = blk.w[i];
-            blk.jr[i] = self.j0
-                + self
-                    .integral
-                    .finish(w + ew, blk.sq[i], blk.p[i], blk.path[i]);
+            let (sq, p, len) = (blk.sq[i], blk.p[i], blk.path[i]);
+            blk.jr[i] = self.j0 + self.integral.finish(w + ew, sq, p, len, blk.z[i], blk.u[i]);
             let sigma = blk.sigma[i];
             blk.strength[i] = if sigma > 0.0 {
                 let lw = w * soil.lambda;
