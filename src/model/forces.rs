@@ -102,7 +102,7 @@ pub fn rolling_sign<T: Real>(speed: T, w_eps: f64) -> T {
 pub enum Rule {
     /// `solver.nodes_per_panel` Gauss–Legendre nodes: the forces.
     Fine,
-    /// About half as many nodes: for Newton Jacobians (dual numbers), which need only be
+    /// A third as many nodes (at least 2): for Newton Jacobians (dual numbers), which need only be
     /// close (the residual Newton drives to zero is the fine rule's).
     Jacobian,
 }

@@ -227,7 +227,7 @@ impl Model {
             .initial_displacement
             .unwrap_or(vehicle.rolling_resistance * vehicle.contact_length);
         let (gl_x, gl_w) = quad::gauss_legendre(options.nodes_per_panel);
-        let gl_coarse = quad::gauss_legendre(options.nodes_per_panel.div_ceil(2).max(2));
+        let gl_coarse = quad::gauss_legendre(options.nodes_per_panel.div_ceil(3).max(2));
         Ok(Self {
             vehicle,
             soil,
