@@ -107,7 +107,7 @@ pub fn newton_system_with<const N: usize, S: System<N>>(
     tol: f64,
     max_iter: usize,
 ) -> NewtonReport<N> {
-    iterate(sys, x0, jac0, max_step, tol, max_iter, false)
+    iterate(sys, x0, jac0, max_step, tol, max_iter, Mode::Plain)
 }
 
 /// [`newton_system_with`] that skips the evaluation confirming convergence when it can
@@ -125,7 +125,47 @@ pub fn newton_system_predicted<const N: usize, S: System<N>>(
     tol: f64,
     max_iter: usize,
 ) -> NewtonReport<N> {
-    iterate(sys, x0, jac0, max_step, tol, max_iter, true)
+    iterate(sys, x0, jac0, max_step, tol, max_iter, Mode::Predicted)
+}
+
+/// [`newton_system_predicted`] for a first guess far from the root: after the first step
+/// the Jacobian is evaluated afresh unless that step reduced the residual a hundredfold
+/// (Broyden's updates of a Jacobian taken far from the root converge slowly: from the
+/// steady solver's turning guess, 8 iterations against 6 with the second Jacobian).
+pub fn newton_system_far<const N: usize, S: System<N>>(
+    sys: &S,
+    x0: [f64; N],
+    max_step: [f64; N],
+    tol: f64,
+    max_iter: usize,
+) -> NewtonReport<N> {
+    iterate(sys, x0, None, max_step, tol, max_iter, Mode::Far)
+}
+
+/// Broyden's rank-one update of `jac` after the step `s` from `f(x) = fx` to
+/// `f(x + s) = ft`: the secant condition `J s = ft - fx`.
+fn broyden<const N: usize>(jac: &mut [[f64; N]; N], s: &[f64; N], ft: &[f64; N], fx: &[f64; N]) {
+    let ss: f64 = s.iter().map(|v| v * v).sum();
+    if ss > 0.0 {
+        for i in 0..N {
+            let js: f64 = (0..N).map(|k| jac[i][k] * s[k]).sum();
+            let c = (ft[i] - fx[i] - js) / ss;
+            for k in 0..N {
+                jac[i][k] += c * s[k];
+            }
+        }
+    }
+}
+
+/// Which variant of Newton [`iterate`] runs.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    /// Every step's end point evaluated.
+    Plain,
+    /// [`newton_system_predicted`].
+    Predicted,
+    /// [`newton_system_far`].
+    Far,
 }
 
 fn iterate<const N: usize, S: System<N>>(
@@ -135,8 +175,9 @@ fn iterate<const N: usize, S: System<N>>(
     max_step: [f64; N],
     tol: f64,
     max_iter: usize,
-    predict: bool,
+    mode: Mode,
 ) -> NewtonReport<N> {
+    let predict = mode != Mode::Plain;
     let lift = |x: &[f64; N]| -> [Dual<N>; N] { std::array::from_fn(|k| Dual::var(x[k], k)) };
     let jacobian = |x: &[f64; N]| {
         let e = sys.eval(&lift(x));
@@ -197,7 +238,9 @@ fn iterate<const N: usize, S: System<N>>(
         }
         match accepted {
             Some((xt, ft, rt, full)) => {
-                let good = full && rt < 0.5 * r;
+                let good = full
+                    && rt < 0.5 * r
+                    && !(mode == Mode::Far && iterations == 1 && rt > 0.01 * r);
                 theta = (full && r > 0.0).then(|| rt / r);
                 let s: [f64; N] = std::array::from_fn(|k| xt[k] - x[k]);
                 x = xt;
@@ -206,17 +249,7 @@ fn iterate<const N: usize, S: System<N>>(
                     break;
                 }
                 if good {
-                    // Broyden's update: the secant condition J s = f(x + s) - f(x).
-                    let ss: f64 = s.iter().map(|v| v * v).sum();
-                    if ss > 0.0 {
-                        for i in 0..N {
-                            let js: f64 = (0..N).map(|k| jac[i][k] * s[k]).sum();
-                            let c = (ft[i] - fx[i] - js) / ss;
-                            for k in 0..N {
-                                jac[i][k] += c * s[k];
-                            }
-                        }
-                    }
+                    broyden(&mut jac, &s, &ft, &fx);
                     fx = ft;
                     fresh = false;
                 } else {
@@ -313,6 +346,37 @@ mod tests {
             n_pred < n_plain,
             "{n_pred} evaluations predicted, {n_plain} plain"
         );
+    }
+
+    /// [`Circle`], counting its dual-number (Jacobian) evaluations.
+    struct Jacobians(std::cell::Cell<usize>);
+    impl System<2> for Jacobians {
+        fn eval<T: Real>(&self, v: &[T; 2]) -> [T; 2] {
+            if T::carries_derivatives() {
+                self.0.set(self.0.get() + 1);
+            }
+            Circle.eval(v)
+        }
+    }
+
+    #[test]
+    fn a_far_start_takes_a_second_jacobian_and_converges() {
+        let start = [3.0, 0.1];
+        let far = Jacobians(std::cell::Cell::new(0));
+        let a = newton_system_far(&far, start, [1.0, 1.0], 1e-12, 50);
+        assert!(a.converged, "{a:?}");
+        // The predicted last step is confirmed here, as the steady solver does.
+        let true_residual = norm_f(&Circle.eval(&a.x));
+        assert!(true_residual <= 1e-11, "{true_residual:e}");
+        // The first step from this start reduces the residual less than a hundredfold, so
+        // the Jacobian is evaluated again after it (the plain iteration would update it).
+        let plain = Jacobians(std::cell::Cell::new(0));
+        let first = newton_system_with(&plain, start, None, [1.0, 1.0], 1e-12, 1);
+        assert!(first.residual > 0.01 * norm_f(&Circle.eval(&start)));
+        let one = Jacobians(std::cell::Cell::new(0));
+        let _ = newton_system_far(&one, start, [1.0, 1.0], 1e-12, 1);
+        assert_eq!(one.0.get(), 2, "a second Jacobian after the first step");
+        assert_eq!(plain.0.get(), 1);
     }
 
     #[test]

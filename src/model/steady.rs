@@ -657,10 +657,9 @@ fn attempt(
     let mut total = 0;
     for z0 in starts {
         // A predicted convergence is confirmed by the caller ([`verified`]).
-        let rep = newton::newton_system_predicted(
+        let rep = newton::newton_system_far(
             &SteadySystem { drive, model },
             *z0,
-            None,
             step,
             TOLERANCE,
             MAX_ITER,
