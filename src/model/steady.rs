@@ -343,7 +343,8 @@ pub fn solve(
 /// its last contraction ([`newton::newton_system_predicted`]); the evaluation that makes
 /// the solution is that confirmation: its residual is computed from the solution's own
 /// resultants ([`solution_residual`]), and if it misses [`TOLERANCE`] Newton resumes from
-/// there without predicting.
+/// there with its last Jacobian, without predicting (on a grid of 3 200 drives, 7 % of the
+/// predictions missed, by up to 20 times the tolerance).
 fn verified(
     model: &Model,
     drive: &SteadyDrive,
@@ -361,12 +362,13 @@ fn verified(
         if rep.converged {
             let r = solution_residual(model, &z, &steady.solution);
             if r > TOLERANCE && !resumed {
-                let again = newton::newton_system(
+                let again = newton::newton_system_with(
                     &SteadySystem {
                         drive: canonical,
                         model,
                     },
                     rep.x,
+                    Some(rep.jacobian),
                     max_step(canonical),
                     TOLERANCE,
                     max_iter,
