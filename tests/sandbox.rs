@@ -212,6 +212,27 @@ fn the_default_layout_matches_its_snapshot() {
     }
 }
 
+#[test]
+fn the_3d_view_keeps_at_least_55_percent_of_a_1280_px_window_in_si_and_us_units() {
+    let mut h = harness();
+    h.run();
+    h.state_mut().io.limit.wait();
+    for units in ["SI", "US"] {
+        h.get_by_label(units).click();
+        // Panels settle to their content's width over a few frames.
+        for _ in 0..4 {
+            h.run();
+        }
+        let rect = h.state().view.pick.view_rect.expect("the view was drawn");
+        assert!(
+            rect.width() >= 0.55 * 1280.0,
+            "{units}: the 3D view is {} px of 1280 ({:.1} %)",
+            rect.width(),
+            100.0 * rect.width() / 1280.0
+        );
+    }
+}
+
 /// The left panel's collapsing section `name`, opened.
 fn open_section(h: &mut Harness<'static, App>, name: &str) {
     h.get_by_label(name).scroll_to_me();

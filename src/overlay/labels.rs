@@ -121,6 +121,30 @@ pub struct Annotations {
 /// The caption calls a path with a larger radius straight, m.
 pub const STRAIGHT_RADIUS: f64 = 1000.0;
 
+/// The radius line's label. The line runs from the turn centre (the hull's instantaneous
+/// centre of rotation) to the CG, so its length is `v / |r|`; in a steady turn that is the
+/// radius of the CG path (A29) and the label says `R = ...`, as the numbers panel does. In
+/// a transient the path's radius of curvature `v^3 / |v x a|` differs from it; where the
+/// two differ by more than [`RADIUS_AGREEMENT`] the label names what the line measures and
+/// gives the path's radius beside it, so that it never disagrees with the panel unexplained.
+#[must_use]
+pub fn radius_text(to_centre: f64, path: Option<f64>, units: System) -> String {
+    let len = Dimension::Length;
+    let line = quantity(units, to_centre, len, 1);
+    match path {
+        Some(p) if (p - to_centre).abs() > RADIUS_AGREEMENT * to_centre => format!(
+            "CG to turn centre {line} (path R = {})",
+            quantity(units, p, len, 1)
+        ),
+        Some(_) => format!("R = {line}"),
+        None => format!("CG to turn centre {line} (path straight)"),
+    }
+}
+
+/// Relative difference between the CG's distance to the turn centre and the path's
+/// radius of curvature above which the radius label gives both.
+pub const RADIUS_AGREEMENT: f64 = 0.01;
+
 /// A radius shorter than this (turning on the spot) gets no radius line, m.
 pub const MIN_RADIUS_DRAWN: f64 = 0.1;
 
@@ -266,7 +290,7 @@ impl Annotations {
                     value: r,
                 });
                 labels.push(Label {
-                    text: format!("R = {}", quantity(units, r, len, 1)),
+                    text: radius_text(r, sol.radius(), units),
                     anchor: frame::scale(0.5, frame::add(icr, v.cg_ground)),
                     kind: Kind::Radius,
                 });

@@ -53,6 +53,19 @@ impl View {
         }
     }
 
+    /// The view without the entity at `path` (and its children): a `- path/**` query.
+    #[must_use]
+    pub fn excluding(mut self, path: &str) -> Self {
+        self.contents.push(format!("- {path}/**"));
+        self
+    }
+
+    /// The view's query expressions, in order (`$origin/**` first).
+    #[must_use]
+    pub fn contents(&self) -> &[String] {
+        &self.contents
+    }
+
     /// A property archetype of the view, logged at `view/<id>/<name>`.
     #[must_use]
     pub fn with_property(mut self, name: &'static str, archetype: &dyn AsComponents) -> Self {
@@ -135,6 +148,19 @@ impl Container {
     #[must_use]
     pub fn tabs(children: Vec<Node>) -> Self {
         Self::new(ContainerKind::Tabs, children)
+    }
+
+    /// Every view inside, depth first in layout order.
+    #[must_use]
+    pub fn views(&self) -> Vec<&View> {
+        let mut out = Vec::new();
+        for c in &self.children {
+            match c {
+                Node::View(v) => out.push(v),
+                Node::Container(c) => out.extend(c.views()),
+            }
+        }
+        out
     }
 }
 
@@ -427,7 +453,10 @@ pub fn vehicle(follow: &Eye, top: &Eye, tabs: &[PlotTab]) -> Container {
     let left = Container::vertical(
         vec![
             View::spatial3d("vehicle (follows the hull)", follow).into(),
-            View::spatial3d("top view (the path)", top).into(),
+            // The labels crowd at the path's scale: the view following the hull has them.
+            View::spatial3d("top view (the path)", top)
+                .excluding(paths::LABELS)
+                .into(),
         ],
         &[3.0, 2.0],
     );
@@ -436,4 +465,27 @@ pub fn vehicle(follow: &Eye, top: &Eye, tabs: &[PlotTab]) -> Container {
         &[3.0, 1.4],
     );
     Container::horizontal(vec![left.into(), right.into()], &[1.2, 1.0])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_top_view_leaves_the_labels_to_the_view_that_follows_the_hull() {
+        let eye = Eye::follow([0.0; 3], 0.0, 10.0);
+        let top = Eye::top([-5.0, -5.0], [5.0, 5.0], 5.0);
+        let layout = vehicle(&eye, &top, &[]);
+        let views = layout.views();
+        let find = |name: &str| {
+            views
+                .iter()
+                .find(|v| v.name().starts_with(name))
+                .unwrap_or_else(|| panic!("a view named {name}"))
+        };
+        let without = format!("- {}/**", paths::LABELS);
+        assert!(find("top view").contents().contains(&without));
+        assert!(!find("vehicle").contents().contains(&without));
+        assert_eq!(find("vehicle").contents()[0], "$origin/**");
+    }
 }
