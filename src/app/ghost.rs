@@ -1,7 +1,8 @@
 //! The A/B reference drawn into the 3D view: a translucent ghost of its hull and belts at
 //! its own pose (on its own ground tilt, since the pose is the model's own world frame) and
 //! its CG trail, in one colour, added to the current frame's draw list. Built from the
-//! public overlay geometry and draw-list primitives; the renderer is not changed.
+//! public overlay geometry and draw-list primitives; the renderer is not changed. The
+//! uncertainty fan (sample paths of the run) is drawn the same way, faint.
 
 use super::compare::Reference;
 use crate::overlay::{Look, VehicleOverlay};
@@ -28,5 +29,22 @@ pub fn add(d: &mut DrawList, r: &Reference) {
     let line = linear([GHOST[0], GHOST[1], GHOST[2], 255]);
     for w in r.trail.windows(2) {
         d.line(w[0], w[1], line);
+    }
+}
+
+/// The fan's colour: the trail's hue, faint (alpha-blended lines).
+pub const FAN: [u8; 4] = [250, 220, 50, 70];
+
+/// Height of the fan above the ground, m (under the trail's 0.02 m).
+const FAN_LIFT: f64 = 0.015;
+
+/// Adds the uncertainty fan's sample paths (world frame, on the ground of `model`) to `d`.
+pub fn fan(d: &mut DrawList, model: &crate::model::Model, paths: &[Vec<[f64; 3]>]) {
+    use crate::overlay::frame as of;
+    let up = of::rotate(of::world_from_plane(&model.ground), [0.0, 0.0, FAN_LIFT]);
+    let color = linear(FAN);
+    for p in paths {
+        let lifted: Vec<[f64; 3]> = p.iter().map(|q| of::add(*q, up)).collect();
+        d.polyline(&lifted, color);
     }
 }

@@ -83,6 +83,8 @@ pub struct Io {
     pub charts_bounds: Option<(crate::units::System, u64)>,
     /// The speed limit on the current radius (searched in the background).
     pub limit: super::limit_readout::LimitReadout,
+    /// The uncertainty switch and its bands (computed in the background).
+    pub bands: super::bands::Bands,
     watch: Option<Watch>,
     #[cfg(feature = "record")]
     recording: Option<Recording>,
@@ -153,6 +155,7 @@ impl Default for Io {
             charts: ChartCache::default(),
             charts_bounds: None,
             limit: super::limit_readout::LimitReadout::default(),
+            bands: super::bands::Bands::default(),
             watch: None,
             #[cfg(feature = "record")]
             recording: None,
@@ -344,6 +347,9 @@ impl App {
             if self.io.charts.update(s.model(), key) {
                 ctx.request_repaint_after(Duration::from_millis(100));
             }
+        }
+        if self.io.bands.update(&self.sim, self.io.charts_open) {
+            ctx.request_repaint_after(Duration::from_millis(50));
         }
     }
 

@@ -10,6 +10,7 @@
 //! `scene_file`, `persist`), geometry (`pick`, `limits_chart`) and the platform glue
 //! (`native`, `frame_log`) live beside `ui/`.
 
+pub mod bands;
 pub mod command;
 pub mod compare;
 pub mod frame_log;

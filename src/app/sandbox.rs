@@ -13,9 +13,9 @@ use super::sim::Sim;
 use super::ui::Panel;
 use crate::render::{Camera, DrawList, Show, default_camera};
 
-/// The cached draw list: the (generation, revision) of the solution it shows, the
-/// toggles, the list.
-pub(crate) type DrawCache = Option<((u64, u64), Show, Arc<DrawList>)>;
+/// The cached draw list: the (generation, revision) of the solution it shows with the
+/// uncertainty fan's (switch, results received), the toggles, the list.
+pub(crate) type DrawCache = Option<((u64, u64, bool, u64), Show, Arc<DrawList>)>;
 
 /// What is looked at and how; changed directly by the view's widgets (it is not part of
 /// the simulation).

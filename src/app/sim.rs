@@ -135,8 +135,26 @@ pub struct Sim {
     duration: Option<f64>,
     /// The kept moments of the run (the last [`SCRUB_KEEP_S`] of simulated time).
     samples: Vec<Sample>,
+    /// The scene's `[uncertainty]` (about the scene's values; [`Sim::uncertainty`] moves it
+    /// to the current model).
+    uncertainty: crate::uncertainty::Uncertainty,
+    /// Where the current drive began in the run: the state, the drive and the model's
+    /// parameters then (the fan of sample paths starts here); `None` until the run's
+    /// first advance.
+    anchor: Option<Anchor>,
     /// The sample shown while scrubbed back (`None`: the live end of the run).
     scrub: Option<usize>,
+}
+
+/// Where the drive of a transient run last changed (the fan of sample paths starts there).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Anchor {
+    /// The state then.
+    pub state: State,
+    /// The drive from then on.
+    pub drive: Drive,
+    /// The model's parameters from then on.
+    pub params: crate::model::Parameters,
 }
 
 /// Options of the sandbox's transient runs (the defaults with a per-frame step budget).
@@ -211,6 +229,7 @@ impl Sim {
     pub fn from_scene(scene: &Scene, path: PathBuf) -> Result<Self, LoadError> {
         let c = scene.compile()?;
         let duration = c.duration.filter(|d| d.is_finite() && *d > 0.0);
+        let uncertainty = c.uncertainty;
         let model = c.model;
         let mut seed = None;
         let (control, mode, scene_drive) = match &c.drive {
@@ -304,6 +323,8 @@ impl Sim {
             duration,
             samples: Vec::new(),
             scrub: None,
+            uncertainty,
+            anchor: None,
         };
         sim.solve_steady();
         if mode == Mode::Transient {
@@ -319,6 +340,26 @@ impl Sim {
         if !self.warnings.contains(&m) {
             self.warnings.push(m);
         }
+    }
+
+    /// The scene's `[uncertainty]` about the current model's values (an edited value moves
+    /// the centre of its distribution, as `--set` does): `None` when the scene declares
+    /// nothing, `Some(Err)` when the declaration no longer fits the edited values (e.g. a
+    /// declared range that excludes the value).
+    #[must_use]
+    pub fn uncertainty(
+        &self,
+    ) -> Option<Result<crate::uncertainty::Uncertainty, crate::uncertainty::UncertaintyError>> {
+        if self.uncertainty.entries().is_empty() {
+            return None;
+        }
+        Some(self.uncertainty.about(&self.model.parameters()))
+    }
+
+    /// Where the current drive of the transient run began (state, drive, parameters).
+    #[must_use]
+    pub fn anchor(&self) -> Option<&Anchor> {
+        self.anchor.as_ref()
     }
 
     /// Scene name (from the file).
@@ -777,6 +818,7 @@ impl Sim {
 
     fn restart_transient(&mut self) {
         self.scrub = None;
+        self.anchor = None;
         self.samples.clear();
         self.integrator = None;
         self.transient.state = self.transient.start;
@@ -811,7 +853,22 @@ impl Sim {
                 &self.transient.state,
                 transient_options(),
             ) {
-                Ok(i) => self.integrator = Some(i),
+                Ok(i) => {
+                    let params = self.model.parameters();
+                    let drive = self.drive();
+                    if self
+                        .anchor
+                        .as_ref()
+                        .is_none_or(|a| a.drive != drive || a.params != params)
+                    {
+                        self.anchor = Some(Anchor {
+                            state: self.transient.state,
+                            drive,
+                            params,
+                        });
+                    }
+                    self.integrator = Some(i);
+                }
                 Err(e) => {
                     self.integrator = None;
                     self.transient.playing = false;

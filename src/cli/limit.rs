@@ -335,18 +335,6 @@ fn table(model: &Model, power: f64, rows: &[Row], sys: System) -> String {
     s
 }
 
-/// One sample's limit: its speed and criterion, or why it has none.
-fn sample_limit(
-    l: Result<SpeedLimit, LimitError>,
-) -> Result<(f64, &'static str), tracksteer::uncertainty::Failure> {
-    use tracksteer::uncertainty::Failure;
-    match l {
-        Ok(l) if l.governing == Criterion::SearchBound => Err(Failure::SearchBound),
-        Ok(l) if l.state.converged => Ok((l.speed, l.governing.name())),
-        _ => Err(Failure::NoSolution),
-    }
-}
-
 /// The band table of the rows' speed limits.
 fn band_table(
     u: &tracksteer::uncertainty::Uncertainty,
@@ -357,7 +345,7 @@ fn band_table(
     sys: System,
 ) -> String {
     let bands: Vec<&LimitBand> = rows.iter().filter_map(|r| r.band.as_ref()).collect();
-    let all = uncertain::sum(&bands.iter().map(|b| &b.failures).collect::<Vec<_>>());
+    let all = tracksteer::uncertainty::Failures::sum(bands.iter().map(|b| &b.failures));
     let mut s = uncertain::head_text(u, base, n, seed, &all);
     let h = uncertain::band_header("speed limit at");
     let _ = writeln!(s, "{}  {:>6}  governing", h.trim_end(), "failed");
@@ -475,7 +463,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
                         (Some(r), _) => limits::speed_limit(m, r, turn, &opts),
                         (None, e) => limits::speed_limit_at_ratio(m, e.unwrap_or(1.0), turn, &opts),
                     };
-                    sample_limit(l)
+                    tracksteer::uncertainty::limit::sample_limit(l)
                 },
             ));
         }

@@ -78,7 +78,7 @@ impl Quantity {
     fn show(&self, x: f64, sys: System) -> String {
         match self.output {
             None => show(x, Dimension::Speed, sys),
-            Some(i) => OUTPUTS[i].show(x, sys),
+            Some(i) => uncertain::show_output(&OUTPUTS[i], x, sys),
         }
     }
     /// The value in the display unit, and the unit, for the plot.

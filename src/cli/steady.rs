@@ -11,7 +11,7 @@ use tracksteer::units::{Dimension, System};
 use super::Outcome;
 use super::args::{self, Common, Format};
 use super::output;
-use super::uncertain;
+use super::uncertain::{self, SteadyBandsOut as _};
 
 /// Options of `steady`.
 #[derive(Debug, clap::Args)]

@@ -2,14 +2,18 @@
 //! `limit` and `simulate` (the core is `tracksteer::uncertainty`); the shared options,
 //! JSON objects and band tables.
 
+use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
 use anyhow::{Result, bail};
 use serde_json::{Map, Value, json};
-use tracksteer::model::{Model, Parameters, Solution};
+use tracksteer::model::{Model, Parameters};
 use tracksteer::scene::Compiled;
-use tracksteer::uncertainty::{self, Failure, Failures, Outcome, Stats, Uncertainty};
-use tracksteer::units::{Dimension, System};
+pub use tracksteer::uncertainty::steady::{OUTPUTS, Output, SteadyBands};
+use tracksteer::uncertainty::{
+    self, Failure, Failures, Outcome, Sampling as Draw, Stats, Uncertainty,
+};
+use tracksteer::units::System;
 
 use super::output::{self, show, sig};
 use super::progress;
@@ -47,107 +51,11 @@ impl Sampling {
     }
 }
 
-/// A scalar output of a steady state: its JSON key, how to show it, how to read it.
-pub struct Output {
-    /// The JSON key (as in `steady --json`).
-    pub key: &'static str,
-    /// Its dimension for display (`None`: shown as a number with `unit`).
-    pub dim: Option<Dimension>,
-    /// The unit written when `dim` is `None`.
-    pub unit: &'static str,
-    /// The value, SI (`None` where undefined, e.g. the radius in straight running).
-    pub get: fn(&Model, &Solution) -> Option<f64>,
-}
-
-/// The scalar outputs of a steady state, in `steady --json` order.
-pub const OUTPUTS: [Output; 13] = [
-    Output {
-        key: "v_x",
-        dim: Some(Dimension::Speed),
-        unit: "",
-        get: |_, s| Some(s.velocity[0]),
-    },
-    Output {
-        key: "v_y",
-        dim: Some(Dimension::Speed),
-        unit: "",
-        get: |_, s| Some(s.velocity[1]),
-    },
-    Output {
-        key: "yaw_rate",
-        dim: None,
-        unit: "rad/s",
-        get: |_, s| Some(s.yaw_rate),
-    },
-    Output {
-        key: "speed",
-        dim: Some(Dimension::Speed),
-        unit: "",
-        get: |_, s| Some(s.speed()),
-    },
-    Output {
-        key: "radius",
-        dim: Some(Dimension::Length),
-        unit: "",
-        get: |_, s| s.radius(),
-    },
-    Output {
-        key: "side_slip",
-        dim: Some(Dimension::Angle),
-        unit: "",
-        get: |_, s| Some(s.side_slip()),
-    },
-    Output {
-        key: "pivot_offset",
-        dim: Some(Dimension::Length),
-        unit: "",
-        get: |_, s| s.centres.map(|c| c.pivot_offset),
-    },
-    Output {
-        key: "steering_ratio",
-        dim: Some(Dimension::Dimensionless),
-        unit: "",
-        get: |_, s| s.steering_ratio(),
-    },
-    Output {
-        key: "lateral_accel_g",
-        dim: None,
-        unit: "g",
-        get: |m, s| Some(s.lateral_accel_g(m.options.gravity)),
-    },
-    Output {
-        key: "power_total",
-        dim: Some(Dimension::Power),
-        unit: "",
-        get: |_, s| Some(s.power_total()),
-    },
-    Output {
-        key: "power_diff",
-        dim: Some(Dimension::Power),
-        unit: "",
-        get: |_, s| Some(s.power_diff()),
-    },
-    Output {
-        key: "dissipation",
-        dim: Some(Dimension::Power),
-        unit: "",
-        get: |_, s| Some(s.dissipation()),
-    },
-    Output {
-        key: "sprocket_power_total",
-        dim: Some(Dimension::Power),
-        unit: "",
-        get: |_, s| Some(s.sprocket_power_total()),
-    },
-];
-
-impl Output {
-    /// `si` in the display unit.
-    pub fn show(&self, si: f64, sys: System) -> String {
-        match self.dim {
-            Some(d) => show(si, d, sys),
-            None => format!("{} {}", sig(si), self.unit),
-        }
+/// `si` of output `o` in the display unit.
+pub fn show_output(o: &Output, si: f64, sys: System) -> String {
+    match o.dim {
+        Some(d) => show(si, d, sys),
+        None => format!("{} {}", sig(si), o.unit),
     }
 }
 
@@ -237,22 +145,11 @@ pub fn head_text(u: &Uncertainty, base: &Parameters, n: usize, seed: u64, f: &Fa
     if f.total() == 0 {
         s.push_str("; none failed\n");
     } else {
-        let mut parts: Vec<String> = f
-            .out_of_range
-            .iter()
-            .map(|(k, c)| format!("{c} with {k} out of range"))
-            .collect();
-        if f.no_solution > 0 {
-            parts.push(format!("{} without a solution", f.no_solution));
-        }
-        if f.search_bound > 0 {
-            parts.push(format!("{} at the search bound", f.search_bound));
-        }
         let _ = writeln!(
             s,
             "; {} failed ({}), left out of the statistics",
             f.total(),
-            parts.join(", ")
+            f.kinds_text()
         );
     }
     let truncated: Vec<String> = u
@@ -293,8 +190,7 @@ pub fn band_row(name: &str, s: &Stats, show: &dyn Fn(f64) -> String) -> String {
 
 /// The shares as JSON (every one of `all` and `failed` present, 0 when none) and as text
 /// (`power 62 %, failed 1 %`, largest first).
-pub fn shares(labels: &[Option<&str>], all: &[&str]) -> (Value, String) {
-    let sh = uncertainty::shares(labels.iter().copied());
+pub fn shares(sh: &BTreeMap<String, f64>, all: &[&str]) -> (Value, String) {
     let mut json: Map<String, Value> = sh
         .iter()
         .map(|(k, v)| (k.clone(), output::num(*v)))
@@ -311,21 +207,8 @@ pub fn shares(labels: &[Option<&str>], all: &[&str]) -> (Value, String) {
     (Value::Object(json), text.join(", "))
 }
 
-/// The statistics of every steady output over the samples.
-pub struct SteadyBands {
-    /// Samples asked for.
-    pub samples: usize,
-    /// The seed.
-    pub seed: u64,
-    /// Failed samples by kind.
-    pub failures: Failures,
-    /// Each output defined in some valid sample, with its statistics.
-    pub stats: Vec<(&'static Output, Stats)>,
-}
-
-/// The steady drive `d` solved on `n` samples of the scene's uncertainty, each from the
-/// point result's solution `point` when it converged (else from the kinematic guess).
-/// Every width zero: the point result's own values.
+/// The steady drive `d` solved on `n` samples of the scene's uncertainty
+/// ([`uncertainty::steady::steady_bands`]) with a progress bar.
 pub fn steady_bands(
     c: &Compiled,
     d: &tracksteer::model::steady::SteadyDrive,
@@ -333,46 +216,32 @@ pub fn steady_bands(
     n: usize,
     seed: u64,
 ) -> SteadyBands {
-    let base = c.model.parameters();
-    let start = point.converged.then_some(&point.solution);
-    let eval = |m: &Model| match tracksteer::model::steady::solve(m, d, start) {
-        Ok(s) if s.converged => Ok(OUTPUTS.iter().map(|o| (o.get)(m, &s.solution)).collect()),
-        _ => Err(Failure::NoSolution),
+    let pb = progress::bar(n as u64, "steady samples");
+    let run = Draw {
+        done: &|| pb.inc(1),
+        ..Draw::new(n, seed)
     };
-    let outcome: Outcome<Vec<Option<f64>>> =
-        run(&c.uncertainty, &base, n, seed, "steady samples", eval);
-    let (failures, stats) = match outcome {
-        Outcome::Point => (
-            Failures::default(),
-            OUTPUTS
-                .iter()
-                .filter_map(|o| (o.get)(&c.model, &point.solution).map(|x| (o, Stats::point(x))))
-                .collect(),
-        ),
-        Outcome::Samples(r) => {
-            let f = uncertainty::failures(&r);
-            let stats = OUTPUTS
-                .iter()
-                .enumerate()
-                .filter_map(|(i, o)| {
-                    let v: Vec<f64> = r.iter().flatten().filter_map(|x| x[i]).collect();
-                    Stats::of(&v).map(|s| (o, s))
-                })
-                .collect();
-            (f, stats)
-        }
-    };
-    SteadyBands {
+    let b = uncertainty::steady::steady_bands(&c.uncertainty, &c.model, d, point, &run);
+    pb.finish_and_clear();
+    // Never stopped, so always computed.
+    b.unwrap_or_else(|| SteadyBands {
         samples: n,
         seed,
-        failures,
-        stats,
-    }
+        failures: Failures::default(),
+        stats: Vec::new(),
+    })
 }
 
-impl SteadyBands {
+/// The `uncertainty` object of `steady` and its text.
+pub trait SteadyBandsOut {
     /// The `uncertainty` object: the head and each output's statistics by its key.
-    pub fn json(&self, c: &Compiled) -> Value {
+    fn json(&self, c: &Compiled) -> Value;
+    /// The head line and the band table.
+    fn text(&self, c: &Compiled, sys: System) -> String;
+}
+
+impl SteadyBandsOut for SteadyBands {
+    fn json(&self, c: &Compiled) -> Value {
         let mut m = head(
             &c.uncertainty,
             &c.model.parameters(),
@@ -386,8 +255,7 @@ impl SteadyBands {
         Value::Object(m)
     }
 
-    /// The head line and the band table.
-    pub fn text(&self, c: &Compiled, sys: System) -> String {
+    fn text(&self, c: &Compiled, sys: System) -> String {
         let mut s = head_text(
             &c.uncertainty,
             &c.model.parameters(),
@@ -397,25 +265,15 @@ impl SteadyBands {
         );
         s.push_str(&band_header("output"));
         for (o, st) in &self.stats {
-            s.push_str(&band_row(o.key, st, &|x| o.show(x, sys)));
+            s.push_str(&band_row(o.key, st, &|x| show_output(o, x, sys)));
             s.push('\n');
         }
         s
     }
 }
 
-/// The criteria a speed limit can be governed by (their JSON names).
-const CRITERIA: [&str; 7] = [
-    "power",
-    "slip-jump",
-    "pivot-at-front",
-    "radius-jump",
-    "roll-over",
-    "spin-out",
-    "search-bound",
-];
-
-/// The statistics of a speed limit over the samples.
+/// The statistics of a speed limit over the samples, with the governing shares as JSON
+/// and text.
 pub struct LimitBand {
     /// Failed samples by kind.
     pub failures: Failures,
@@ -425,9 +283,9 @@ pub struct LimitBand {
     pub governing: (Value, String),
 }
 
-/// The speed-limit search `search` on `n` samples of `u` about `base`; each sample's
-/// limit or its failure (a search that ends at the bound is [`Failure::SearchBound`]).
-/// `point` is the point result (speed, criterion) for zero widths.
+/// The speed-limit search `search` on `n` samples of `u` about `base`
+/// ([`uncertainty::limit::limit_band`]) with a progress bar (`what`). `point` is the
+/// point result (speed, criterion) for zero widths.
 pub fn limit_band(
     u: &Uncertainty,
     base: &Parameters,
@@ -437,57 +295,34 @@ pub fn limit_band(
     point: Option<(f64, &'static str)>,
     search: impl Fn(&Model) -> Result<(f64, &'static str), Failure> + Sync,
 ) -> LimitBand {
-    match run(u, base, n, seed, what, search) {
-        Outcome::Point => LimitBand {
-            failures: Failures::default(),
-            speed: point.map(|(v, _)| Stats::point(v)),
-            governing: shares(&[point.map(|(_, g)| g)], &CRITERIA),
-        },
-        Outcome::Samples(r) => {
-            let v: Vec<f64> = r.iter().flatten().map(|(v, _)| *v).collect();
-            let labels: Vec<Option<&str>> =
-                r.iter().map(|x| x.as_ref().ok().map(|(_, g)| *g)).collect();
-            LimitBand {
-                failures: uncertainty::failures(&r),
-                speed: Stats::of(&v),
-                governing: shares(&labels, &CRITERIA),
-            }
-        }
+    let pb = progress::bar(n as u64, what);
+    let run = Draw {
+        done: &|| pb.inc(1),
+        ..Draw::new(n, seed)
+    };
+    let b = uncertainty::limit::limit_band(u, base, &run, point, search);
+    pb.finish_and_clear();
+    // Never stopped, so always computed.
+    let b = b.unwrap_or_else(|| uncertainty::limit::LimitBand {
+        failures: Failures::default(),
+        speed: None,
+        governing: BTreeMap::new(),
+    });
+    LimitBand {
+        governing: shares(&b.governing, &uncertainty::limit::CRITERIA),
+        failures: b.failures,
+        speed: b.speed,
     }
-}
-
-/// The failures of several runs together.
-pub fn sum(all: &[&Failures]) -> Failures {
-    let mut f = Failures::default();
-    for x in all {
-        for (k, c) in &x.out_of_range {
-            *f.out_of_range.entry(k).or_insert(0) += c;
-        }
-        f.no_solution += x.no_solution;
-        f.search_bound += x.search_bound;
-    }
-    f
 }
 
 #[cfg(test)]
 mod tests {
-    use super::CRITERIA;
-    use tracksteer::model::limits::Criterion;
+    use tracksteer::uncertainty::limit::CRITERIA;
 
     #[test]
     fn every_criterion_has_its_share() {
-        for c in [
-            Criterion::Power,
-            Criterion::SlipJump { track: 0 },
-            Criterion::PivotAtFront,
-            Criterion::RadiusJump,
-            Criterion::RollOver,
-            Criterion::SpinOut,
-            Criterion::SearchBound,
-        ] {
-            assert!(CRITERIA.contains(&c.name()), "{}", c.name());
-        }
-        let (json, text) = super::shares(&[Some("power"), None], &CRITERIA);
+        let sh = tracksteer::uncertainty::shares([Some("power"), None]);
+        let (json, text) = super::shares(&sh, &CRITERIA);
         assert_eq!(json["power"], 0.5);
         assert_eq!(json["failed"], 0.5);
         assert_eq!(json["roll-over"], 0.0);

@@ -14,14 +14,16 @@
 //! commands are in the binary. SI units throughout, as the registry's parameters.
 
 mod dist;
+pub mod limit;
 pub mod normal;
 mod propagate;
 pub mod rng;
 pub mod sobol;
 pub mod stats;
+pub mod steady;
 
 pub use dist::{Distribution, Misfit};
-pub use propagate::{Outcome, lhs, propagate};
+pub use propagate::{Outcome, Sampling, lhs, propagate, propagate_until};
 pub use stats::{Failures, Stats, shares};
 
 use crate::model::registry::{self, Kind, Parameters};
@@ -154,6 +156,15 @@ impl Uncertainty {
         };
         u.factor()?;
         Ok(u)
+    }
+
+    /// The same declaration about other point values `base` (the sandbox's edited model:
+    /// a moved value moves the centre of its distribution, as `--set` does).
+    ///
+    /// # Errors
+    /// As [`Self::new`]: e.g. a declared range that no longer holds the value.
+    pub fn about(&self, base: &Parameters) -> Result<Self, UncertaintyError> {
+        Self::new(self.entries.clone(), self.correlations.clone(), base)
     }
 
     fn index(&self, key: &str) -> Option<usize> {

@@ -37,6 +37,33 @@ pub fn lhs(n: usize, k: usize, seed: u64, tag: u64) -> Vec<Vec<f64>> {
         .collect()
 }
 
+/// How many samples, which seed, and the caller's hooks: `done` after each sample (a
+/// progress bar), `stop` to give up (checked before each sample).
+#[derive(Clone, Copy)]
+pub struct Sampling<'a> {
+    /// Samples (Latin-hypercube rows).
+    pub samples: usize,
+    /// The seed of the design.
+    pub seed: u64,
+    /// Called after each sample.
+    pub done: &'a (dyn Fn() + Sync),
+    /// Gives up when it returns true.
+    pub stop: &'a (dyn Fn() -> bool + Sync),
+}
+
+impl Sampling<'static> {
+    /// `samples` samples of `seed`, no progress, never stopped.
+    #[must_use]
+    pub fn new(samples: usize, seed: u64) -> Self {
+        Self {
+            samples,
+            seed,
+            done: &|| {},
+            stop: &|| false,
+        }
+    }
+}
+
 /// What a propagation gives.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Outcome<T> {
@@ -63,17 +90,41 @@ where
     T: Send,
     F: Fn(&Model) -> Result<T, Failure> + Sync,
 {
+    // Never stopped, so always `Some`.
+    propagate_until(u, base, samples, seed, eval, done, &|| false)
+        .unwrap_or_else(|| Outcome::Samples(Vec::new()))
+}
+
+/// [`propagate`] that gives up when `stop` returns true (checked before each sample; the
+/// sandbox's bands stop this way when their inputs change): `None` then, and nothing of
+/// the partial run is returned. Results that finish are those of [`propagate`].
+pub fn propagate_until<T, F>(
+    u: &Uncertainty,
+    base: &Parameters,
+    samples: usize,
+    seed: u64,
+    eval: F,
+    done: &(dyn Fn() + Sync),
+    stop: &(dyn Fn() -> bool + Sync),
+) -> Option<Outcome<T>>
+where
+    T: Send,
+    F: Fn(&Model) -> Result<T, Failure> + Sync,
+{
     if u.is_zero_width() {
-        return Outcome::Point;
+        return Some(Outcome::Point);
     }
     let design = lhs(samples, u.entries().len(), seed, 0);
     let results = design
         .par_iter()
         .map(|row| {
+            if stop() {
+                return None;
+            }
             let r = u.model_at(base, row).and_then(|m| eval(&m));
             done();
-            r
+            Some(r)
         })
-        .collect();
-    Outcome::Samples(results)
+        .collect::<Option<Vec<_>>>()?;
+    Some(Outcome::Samples(results))
 }

@@ -110,6 +110,51 @@ impl Failures {
     pub fn total(&self) -> usize {
         self.out_of_range.values().sum::<usize>() + self.no_solution + self.search_bound
     }
+
+    /// The failures in words, by kind (`3 with vehicle.cg_height out of range, 12 without
+    /// a solution`); empty when none failed.
+    #[must_use]
+    pub fn kinds_text(&self) -> String {
+        let mut parts: Vec<String> = self
+            .out_of_range
+            .iter()
+            .map(|(k, c)| format!("{c} with {k} out of range"))
+            .collect();
+        if self.no_solution > 0 {
+            parts.push(format!("{} without a solution", self.no_solution));
+        }
+        if self.search_bound > 0 {
+            parts.push(format!("{} at the search bound", self.search_bound));
+        }
+        parts.join(", ")
+    }
+
+    /// One line for `samples` samples: `none of 200 samples failed`, or `12 of 200
+    /// samples failed (12 without a solution), left out of the statistics`.
+    #[must_use]
+    pub fn summary(&self, samples: usize) -> String {
+        match self.total() {
+            0 => format!("none of {samples} samples failed"),
+            n => format!(
+                "{n} of {samples} samples failed ({}), left out of the statistics",
+                self.kinds_text()
+            ),
+        }
+    }
+
+    /// The failures of several runs together.
+    #[must_use]
+    pub fn sum<'a>(all: impl IntoIterator<Item = &'a Self>) -> Self {
+        let mut f = Self::default();
+        for x in all {
+            for (k, c) in &x.out_of_range {
+                *f.out_of_range.entry(k).or_insert(0) += c;
+            }
+            f.no_solution += x.no_solution;
+            f.search_bound += x.search_bound;
+        }
+        f
+    }
 }
 
 #[cfg(test)]
@@ -129,5 +174,15 @@ mod tests {
         let sh = shares([Some("power"), None, Some("power"), Some("pivot")]);
         assert_eq!(sh.get("power"), Some(&0.5));
         assert_eq!(sh.get("failed"), Some(&0.25));
+        let mut f = Failures::default();
+        assert_eq!(f.summary(200), "none of 200 samples failed");
+        f.no_solution = 12;
+        f.out_of_range.insert("vehicle.cg_height", 3);
+        assert_eq!(
+            f.summary(200),
+            "15 of 200 samples failed (3 with vehicle.cg_height out of range, 12 without a \
+             solution), left out of the statistics"
+        );
+        assert_eq!(Failures::sum([&f, &f]).total(), 30);
     }
 }

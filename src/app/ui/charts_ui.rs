@@ -5,7 +5,9 @@
 //! the logic ([`crate::app::limits_chart`]); values in the user's units.
 
 use egui::Color32;
-use egui_plot::{Corner, HoverPosition, Legend, Line, MarkerShape, Plot, Points};
+use egui_plot::{
+    Corner, FilledArea, HoverPosition, Legend, Line, LineStyle, MarkerShape, Plot, Points,
+};
 
 use super::Panel;
 use super::widgets::{show, suffix, to_display};
@@ -34,6 +36,23 @@ pub fn charts_window(ctx: &egui::Context, cx: &mut Panel<'_>) {
         .default_size([560.0, 620.0])
         .show(ctx, |ui| charts_ui(ui, cx));
     cx.io.charts_open = open;
+}
+
+/// Name of the band's median line (the hover text of its points gives the governing
+/// criterion's shares).
+pub const MEDIAN: &str = "median of the samples";
+/// Name of the 5-95 % band.
+pub const BAND: &str = "5-95 % of the samples";
+
+/// The governing shares at one radius, largest first (`power 62 %, pivot-at-front 30 %,
+/// failed 8 %`).
+#[must_use]
+pub fn shares_text(b: &crate::uncertainty::limit::LimitBand) -> String {
+    b.governing_sorted()
+        .iter()
+        .map(|(k, s)| format!("{k} {:.0} %", 100.0 * s))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// Label of the button that resets both charts' bounds.
@@ -81,6 +100,10 @@ fn charts_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     let sol = cx.sim.solution();
     let here_r = sol.radius().filter(|r| r.is_finite());
     let here_v = sol.speed();
+    super::bands_ui::switch_ui(ui, cx);
+    if cx.io.bands.on {
+        ui.label(egui::RichText::new(chart_status(cx)).small());
+    }
     let Some(c) = &cx.io.charts.charts else {
         ui.spinner();
         ui.label("computing the speed limits...");
@@ -109,9 +132,51 @@ fn charts_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     let (ru, su) = (suffix(units, len), suffix(units, spd));
     let height = ((ui.available_height() - 60.0) / 2.0).max(150.0);
     ui.strong("speed limit against turn radius");
+    let bands = cx.io.bands.chart_for(cx.sim).map(|d| d.value.clone());
+    let bands_ref = bands.as_deref();
     let mut limit_plot = Plot::new("limit_vs_radius")
         .height(height)
-        .label_formatter(|p| point_label(p, ("radius", &ru), ("speed limit", &su)));
+        .label_formatter(|p| {
+            let l = point_label(p, ("radius", &ru), ("speed limit", &su))?;
+            // On the median line: the band and who governed, at that radius.
+            if let (
+                HoverPosition::NearDataPoint {
+                    plot_name,
+                    position,
+                    ..
+                },
+                Some(b),
+            ) = (p, bands_ref)
+                && *plot_name == MEDIAN
+                && let Some(rb) = b.iter().min_by(|x, y| {
+                    let dx = (to_display(units, x.radius, len) - position.x).abs();
+                    let dy = (to_display(units, y.radius, len) - position.x).abs();
+                    dx.total_cmp(&dy)
+                })
+            {
+                let range = rb.band.speed.map_or_else(
+                    || "no sample gave a limit".to_owned(),
+                    |s| {
+                        format!(
+                            "5-95 %: {:.2} - {:.2}{su}",
+                            to_display(units, s.p05, spd),
+                            to_display(units, s.p95, spd)
+                        )
+                    },
+                );
+                let n = rb.band.failures.total();
+                let failed = if n > 0 {
+                    format!("\n{n} samples failed")
+                } else {
+                    String::new()
+                };
+                return Some(format!(
+                    "{l}\n{range}\ngoverned by: {}{failed}",
+                    shares_text(&rb.band)
+                ));
+            }
+            Some(l)
+        });
     if reset {
         limit_plot = limit_plot.reset();
     }
@@ -122,6 +187,9 @@ fn charts_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
         .include_y(0.0)
         .allow_scroll(false)
         .show(ui, |p| {
+            if let Some(b) = bands_ref {
+                band_items(p, b, units);
+            }
             let pts: Vec<[f64; 2]> = c
                 .limits
                 .iter()
@@ -218,6 +286,69 @@ fn charts_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
                 }
             },
         );
+    }
+}
+
+/// The band (5-95 %) and the median line of the speed limit on the chart.
+fn band_items(
+    p: &mut egui_plot::PlotUi<'_>,
+    b: &[crate::app::bands::RadiusBand],
+    units: crate::units::System,
+) {
+    let (len, spd) = (Dimension::Length, Dimension::Speed);
+    let with: Vec<(f64, crate::uncertainty::Stats)> = b
+        .iter()
+        .filter_map(|r| r.band.speed.map(|s| (to_display(units, r.radius, len), s)))
+        .collect();
+    let xs: Vec<f64> = with.iter().map(|(x, _)| *x).collect();
+    let lo: Vec<f64> = with
+        .iter()
+        .map(|(_, s)| to_display(units, s.p05, spd))
+        .collect();
+    let hi: Vec<f64> = with
+        .iter()
+        .map(|(_, s)| to_display(units, s.p95, spd))
+        .collect();
+    let band = Color32::from_rgba_unmultiplied(90, 160, 230, 60);
+    p.add(FilledArea::new(BAND, &xs, &lo, &hi).fill_color(band));
+    // The hover text finds the radius nearest the hovered point of the median.
+    let med: Vec<[f64; 2]> = with
+        .iter()
+        .map(|(x, s)| [*x, to_display(units, s.p50, spd)])
+        .collect();
+    p.line(
+        Line::new(MEDIAN, med)
+            .color(Color32::from_rgb(90, 160, 230))
+            .style(LineStyle::dashed_loose())
+            .width(1.5),
+    );
+}
+
+/// The status of the chart's bands: radii done, samples, failures.
+fn chart_status(cx: &Panel<'_>) -> String {
+    if let Some(m) = crate::app::bands::Bands::misfit(cx.sim) {
+        return m;
+    }
+    let n = cx.io.bands.chart_samples;
+    let all = crate::app::limits_chart::RADII;
+    match cx.io.bands.chart_for(cx.sim) {
+        None => format!("uncertainty: searching the speed limits of {n} samples per radius..."),
+        Some(d) => {
+            let f = crate::uncertainty::Failures::sum(d.value.iter().map(|r| &r.band.failures));
+            let done = d.value.len();
+            let what = if d.complete {
+                format!(
+                    "{done} radii x {n} samples (seed 1) in {:.1} s",
+                    d.elapsed_s
+                )
+            } else {
+                format!("{done} of {all} radii x {n} samples (seed 1) so far")
+            };
+            format!(
+                "band: {what}; {}; hover the median for who governs",
+                f.summary(done * n)
+            )
+        }
     }
 }
 

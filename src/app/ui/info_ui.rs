@@ -336,14 +336,33 @@ pub fn info_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
         ui.heading("Solution");
     }
     ui.label(sim.scene_name());
+    super::bands_ui::switch_ui(ui, cx);
     let now = rows(sim.model(), sim.solution(), u, conv);
+    // The ranges while the switch is on in steady mode: under each value with a band, in
+    // small type (the panel keeps its width).
+    let ranges = cx.io.bands.on && sim.mode() == crate::app::Mode::Steady;
+    let straight = is_straight(sim.model(), sim.solution().radius());
     egui::Grid::new("info")
         .num_columns(2)
         .striped(true)
         .show(ui, |ui| {
             for r in &now {
                 ui.label(r.name);
-                value_label(ui, r.cell.text(), r.flag.as_ref());
+                let range =
+                    if !ranges || (straight && matches!(r.name, "radius" | "pivot offset P")) {
+                        String::new()
+                    } else {
+                        super::bands_ui::range_cell(r.name, cx)
+                    };
+                if range.is_empty() {
+                    value_label(ui, r.cell.text(), r.flag.as_ref());
+                } else {
+                    ui.vertical(|ui| {
+                        value_label(ui, r.cell.text(), r.flag.as_ref());
+                        ui.label(egui::RichText::new(range).small().weak().monospace())
+                            .on_hover_text("5-95 % of the samples (uncertainty)");
+                    });
+                }
                 ui.end_row();
             }
         });
@@ -361,6 +380,19 @@ pub fn info_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
                 .on_hover_text("searched in the background for the current radius and model (the criteria of the Limits charts); margin = limit - current speed");
         },
     );
+    if cx.io.bands.on {
+        // Three lines kept for the bands' status whatever it says.
+        let three =
+            3.0 * ui.text_style_height(&egui::TextStyle::Small) + 2.0 * ui.spacing().item_spacing.y;
+        ui.allocate_ui_with_layout(
+            egui::vec2(ui.available_width(), three),
+            egui::Layout::top_down(egui::Align::Min),
+            |ui| {
+                ui.set_min_height(three);
+                ui.label(egui::RichText::new(super::bands_ui::status_text(cx)).small());
+            },
+        );
+    }
     super::compare_ui::compare_ui(ui, cx);
 }
 

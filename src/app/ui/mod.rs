@@ -6,6 +6,7 @@
 //! pushes [`Command`]s for the simulation and `IoCommand`s for files, which `App::run_logic`
 //! applies between frames.
 
+pub mod bands_ui;
 pub mod banner_ui;
 pub mod charts_ui;
 pub mod compare_ui;
@@ -91,7 +92,8 @@ impl Panel<'_> {
     /// pinning or clearing the reference drops the cache).
     pub fn draw_list(&mut self) -> Arc<DrawList> {
         let s = self.sim;
-        let key = (s.generation(), s.revision());
+        let fan = &self.io.bands;
+        let key = (s.generation(), s.revision(), fan.on, fan.fan.received);
         if let Some((k, show, d)) = &*self.draw
             && *k == key
             && *show == self.view.show
@@ -107,6 +109,9 @@ impl Panel<'_> {
         );
         if let Some(r) = self.reference.as_ref() {
             super::ghost::add(&mut d, r);
+        }
+        if let Some(f) = fan.fan_for(s) {
+            super::ghost::fan(&mut d, s.model(), &f.value.paths);
         }
         let d = Arc::new(d);
         *self.draw = Some((key, self.view.show.clone(), d.clone()));
