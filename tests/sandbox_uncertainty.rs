@@ -34,7 +34,8 @@ fn zero_width() -> Sim {
         }
         if inside && line.starts_with('"') {
             let key = line.split('=').next().unwrap_or("").trim();
-            out.push_str(&format!("{key} = {{ relative = 0 }}\n"));
+            out.push_str(key);
+            out.push_str(" = { relative = 0 }\n");
         } else {
             out.push_str(line);
             out.push('\n');

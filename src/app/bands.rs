@@ -402,15 +402,14 @@ impl Bands {
         let u = sim.uncertainty()?.ok()?;
         let anchor = sim.anchor()?.clone();
         let t0 = anchor.state.time;
-        let horizon = match sim.end_time() {
-            Some(end) => (end - t0).max(0.0),
-            None => {
-                let mut h = FAN_HORIZON;
-                while sim.time() - t0 > 0.75 * h && h < FAN_HORIZON_MAX {
-                    h *= 2.0;
-                }
-                h
+        let horizon = if let Some(end) = sim.end_time() {
+            (end - t0).max(0.0)
+        } else {
+            let mut h = FAN_HORIZON;
+            while sim.time() - t0 > 0.75 * h && h < FAN_HORIZON_MAX {
+                h *= 2.0;
             }
+            h
         };
         Some(FanKey {
             anchor,

@@ -226,10 +226,16 @@ impl Sim {
     ///
     /// # Errors
     /// The scene does not compile, or a radius scene has no steady state at all.
+    #[expect(
+        clippy::too_many_lines,
+        reason = "every field of a new simulation set once, from the scene, in one place"
+    )]
     pub fn from_scene(scene: &Scene, path: PathBuf) -> Result<Self, LoadError> {
         let c = scene.compile()?;
-        let duration = c.duration.filter(|d| d.is_finite() && *d > 0.0);
-        let uncertainty = c.uncertainty;
+        let (duration, uncertainty) = (
+            c.duration.filter(|d| d.is_finite() && *d > 0.0),
+            c.uncertainty,
+        );
         let model = c.model;
         let mut seed = None;
         let (control, mode, scene_drive) = match &c.drive {
