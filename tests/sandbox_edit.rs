@@ -153,7 +153,7 @@ fn messages_and_refusals_move_no_widget() {
     h.run();
     assert!(h.state().sim.refusal("soil.m").is_some());
     assert_eq!(rects(&h), before, "a message moved a widget");
-    // The not-converged banner neither: `steady --ratio 3 --speed 15` does not converge.
+    // The not-converged banner neither: `steady --ratio 3 --speed 20` does not converge.
     h.state_mut().push(Command::SetControl(Control::Ratio {
         ratio: 1.25,
         speed: 5.0,
@@ -164,7 +164,7 @@ fn messages_and_refusals_move_no_widget() {
     let m = h.get_by_role_and_label(Role::SpinButton, "M").rect();
     h.state_mut().push(Command::SetControl(Control::Ratio {
         ratio: 3.0,
-        speed: 15.0,
+        speed: 20.0,
         turn: Turn::Right,
     }));
     h.run();

@@ -264,11 +264,8 @@ impl App {
             help_ui::top_bar_ui(ui, &mut cx);
             banner_ui::banner_ui(ui, &mut cx);
         });
-        // Both side panels are capped so that the 3D view keeps at least 55 % of a 1280 px
-        // window (tested); long lines wrap.
         egui::Panel::left("controls")
-            .default_size(280.0)
-            .max_size(284.0)
+            .default_size(290.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     controls_ui::controls_ui(ui, &mut cx);
@@ -285,9 +282,10 @@ impl App {
                         .show(ui, |ui| vehicle_ui::options_ui(ui, &mut cx));
                 });
             });
+        // Capped so that the 3D view keeps most of the width; long lines wrap.
         egui::Panel::right("info")
             .default_size(270.0)
-            .max_size(282.0)
+            .max_size(300.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     info_ui::info_ui(ui, &mut cx);

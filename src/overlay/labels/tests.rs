@@ -203,7 +203,10 @@ fn the_radius_label_agrees_with_the_path_radius_or_names_what_it_measures() {
     // Steady: the line's length is the path's radius (A29), and the label is `R = ...`.
     let path = sol.radius().expect("a turn");
     let (_, a) = annotate(&m, &sol, System::Si);
-    assert_eq!(radius_label(&a), format!("R = {}", quantity(System::Si, path, Dimension::Length, 1)));
+    assert_eq!(
+        radius_label(&a),
+        format!("R = {}", quantity(System::Si, path, Dimension::Length, 1))
+    );
     // A transient moment whose path curves half as tightly again: the label gives both.
     sol.acceleration = sol.acceleration.map(|c| c / 1.5);
     let path = sol.radius().expect("a turn");
@@ -211,7 +214,10 @@ fn the_radius_label_agrees_with_the_path_radius_or_names_what_it_measures() {
     let text = radius_label(&a);
     assert!(text.starts_with("CG to turn centre "), "{text}");
     assert!(
-        text.ends_with(&format!("(path R = {})", quantity(System::Si, path, Dimension::Length, 1))),
+        text.ends_with(&format!(
+            "(path R = {})",
+            quantity(System::Si, path, Dimension::Length, 1)
+        )),
         "{text}"
     );
 }
