@@ -68,6 +68,18 @@ struct Running<K, T> {
     started: Instant,
 }
 
+impl<K: Clone, T> Running<K, T> {
+    /// A result of this run, stamped with its key and the time since the run started.
+    fn done(&self, value: T, complete: bool) -> Done<K, T> {
+        Done {
+            key: self.key.clone(),
+            value,
+            complete,
+            elapsed_s: self.started.elapsed().as_secs_f64(),
+        }
+    }
+}
+
 /// A background computation keyed by its inputs: the newest result, and the run under way
 /// (at most one; one for an older key is stopped when a new key arrives).
 pub struct Job<K, T> {
@@ -103,12 +115,7 @@ impl<K: Clone + PartialEq, T: Send + 'static> Job<K, T> {
                 match r.rx.try_recv() {
                     Ok((value, complete)) => {
                         self.received += 1;
-                        self.latest = Some(Done {
-                            key: r.key.clone(),
-                            value,
-                            complete,
-                            elapsed_s: r.started.elapsed().as_secs_f64(),
-                        });
+                        self.latest = Some(r.done(value, complete));
                         if complete {
                             finished = true;
                             break;
@@ -195,12 +202,7 @@ impl<K: Clone + PartialEq, T: Send + 'static> Job<K, T> {
         };
         while let Ok((value, complete)) = r.rx.recv() {
             self.received += 1;
-            self.latest = Some(Done {
-                key: r.key.clone(),
-                value,
-                complete,
-                elapsed_s: r.started.elapsed().as_secs_f64(),
-            });
+            self.latest = Some(r.done(value, complete));
             if complete {
                 break;
             }

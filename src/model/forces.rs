@@ -119,8 +119,9 @@ pub fn evaluate<T: Real>(
     evaluate_with(model, inp, sink, Rule::Fine)
 }
 
-/// [`evaluate`] with a choice of quadrature [`Rule`]: in `f64` the specialised kernel of
-/// [`super::kernel`], otherwise [`evaluate_generic`] ([`Real::evaluate_forces`]).
+/// [`evaluate`] with a choice of quadrature [`Rule`]: in `f64` the specialised kernel
+/// (the private module `model::kernel`), otherwise [`evaluate_generic`]
+/// ([`Real::evaluate_forces`]).
 pub fn evaluate_with<T: Real>(
     model: &Model,
     inp: &Inputs<T>,

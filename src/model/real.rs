@@ -39,8 +39,8 @@ pub trait Real:
         false
     }
     /// The force evaluation ([`forces::evaluate_with`]) in this scalar: the generic one
-    /// ([`forces::evaluate_generic`]) unless the scalar has a specialised kernel (`f64`:
-    /// [`super::kernel`]).
+    /// ([`forces::evaluate_generic`]) unless the scalar has a specialised kernel (`f64`: the
+    /// private module `model::kernel`).
     fn evaluate_forces(
         model: &Model,
         inp: &Inputs<Self>,
