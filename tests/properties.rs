@@ -131,6 +131,34 @@ fn check_flags(m: &Model, sol: &Solution) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// The branch test against the state's own numbers: a state not flagged `off-branch`
+/// moves the way both tracks drive it, turns toward the slower track, keeps its CG speed
+/// within `2 max |V_j| + 1 m/s` and its hull ICR within two contact lengths; a flagged one
+/// breaks at least one of these (the tests run on level ground).
+fn check_branch(m: &Model, sol: &Solution) -> Result<(), TestCaseError> {
+    let [left, right] = [sol.tracks[0].speed, sol.tracks[1].speed];
+    let (v_x, r) = (sol.velocity[0], sol.yaw_rate);
+    let with_tracks = left * right <= 0.0 || v_x * left >= 0.0;
+    let toward_slower = r * (right - left) >= 0.0;
+    let bound = 2.0 * left.abs().max(right.abs()) + 1.0;
+    let radius = sol.speed() / r.abs();
+    let pivot_near = r.abs() < 1e-9
+        || radius > 1000.0 * m.vehicle.tread
+        || (m.vehicle.cg_offset - sol.velocity[1] / r).abs() <= 2.0 * m.vehicle.contact_length;
+    let on = with_tracks && toward_slower && sol.speed() <= bound && pivot_near;
+    let flagged = sol.warnings.iter().any(|w| w.code() == "off-branch");
+    prop_assert_eq!(
+        flagged,
+        !on,
+        "off-branch flag {} for V {:?}, v {:?}, r {}",
+        flagged,
+        [left, right],
+        sol.velocity,
+        r
+    );
+    Ok(())
+}
+
 /// Checks straight running: `r = 0`, `v_y = 0`, equal slips.
 fn check_straight(sol: &Solution, what: &str) -> Result<(), TestCaseError> {
     prop_assert!(
@@ -175,6 +203,22 @@ proptest! {
     fn equal_speeds_run_straight(v in vehicle(), s in soil(), rule in rule(), speed in -10.0..10.0f64) {
         let m = model(v, s, rule);
         let st = steady::solve(&m, &SteadyDrive::Tracks { left: speed, right: speed }, None);
+        // The soil's greatest traction below the rolling resistance: no state drives the
+        // hull, and none may look ordinary. The strength A + C_d - M exp(-N sigma) (A2 at
+        // full rate) is concave in sigma, so over both contacts (area 2 D L, carrying W) it
+        // is at most the area times the strength at the mean pressure (Jensen); 10 % margin.
+        let area = 2.0 * m.vehicle.track_width * m.vehicle.contact_length;
+        let mean = m.vehicle.weight / area;
+        let traction = area * (m.soil.a + m.soil.c_d - m.soil.m * (-m.soil.n * mean).exp());
+        if traction < 1.1 * m.vehicle.rolling_resistance * m.vehicle.weight {
+            if let Ok(st) = &st {
+                // The rolling resistance borne (its sign smoothed through a standing track).
+                let borne: f64 = st.solution.tracks.iter().map(|t| t.rolling_resistance.abs()).sum();
+                prop_assert!(borne < traction || st.solution.warnings.iter().any(|w| w.code() == "off-branch"),
+                    "a steady state where the soil cannot carry the rolling resistance {} N: {:?}", borne, st.solution.velocity);
+            }
+            return Ok(());
+        }
         let st = st.map_err(|e| TestCaseError::fail(format!("{rule} at {speed} m/s: {e}")))?;
         check_straight(&st.solution, &format!("{rule} at {speed} m/s"))?;
         check_flags(&m, &st.solution)?;
@@ -202,11 +246,7 @@ proptest! {
                     let scale = sol.tracks.iter().map(|t| t.sprocket_power.abs() + t.power.abs()).sum::<f64>().max(1.0);
                     prop_assert!(res.abs() < 1e-6 * scale, "power identity {} of {}", res, scale);
                     prop_assert!(sol.power_total().is_finite() && sol.power_total() >= 0.0);
-                    // Turning direction follows the faster track.
-                    if (a - b).abs() > 1e-3 {
-                        let faster_left = sol.tracks[0].speed > sol.tracks[1].speed;
-                        prop_assert_eq!(faster_left, sol.yaw_rate < 0.0);
-                    }
+                    check_branch(&m, sol)?;
                 }
             }
             (one, two) if one.is_ok() != two.is_ok() => {
@@ -380,5 +420,77 @@ fn paper_rule_mirror_pairs_mirror() {
         assert!((p.tracks[0].tension - q.tracks[1].tension).abs() < 1e-6 * m.vehicle.weight);
         // A right turn for the faster left track.
         assert!(p.yaw_rate < 0.0, "{a},{b}: yaw rate {}", p.yaw_rate);
+    }
+}
+
+/// A state found by the property tests (belt rule, a heavy vehicle with a high rolling
+/// resistance on a strong, nearly rate-independent soil, both tracks forward at 0.377 and
+/// 1.065 m/s): the solver converged to the hull moving backwards at 1.8 m/s and turning
+/// away from the faster track. Within the CG-speed and pivot bounds, it passed the branch
+/// test: the model's rolling resistance follows the track speed's sign, so it pushes the
+/// hull backwards whichever way the hull moves. The branch test now also asks, on level
+/// ground, that the CG move the way both tracks drive it and turn toward the slower track:
+/// the state is flagged `off-branch`.
+#[test]
+fn a_hull_moving_against_both_tracks_is_not_a_turn() {
+    let v = Vehicle {
+        weight: 95_756.9,
+        contact_length: 1.5,
+        track_width: 0.211_62,
+        tread: 2.215_21,
+        road_wheel_spacing: 0.627_54,
+        cg_height: 1.471_55,
+        cg_offset: 0.064_94,
+        yaw_inertia: 5821.8,
+        approach_angle: 10.0 * DEG,
+        departure_angle: 10.0 * DEG,
+        sprocket_power: 2e5,
+        rolling_resistance: 0.146_923,
+    };
+    let s = Soil {
+        a: 57_296.0,
+        m: 52_242.0,
+        n: 8.17e-7,
+        c_d: 7870.9,
+        lambda: 70.58,
+        g: 13_572_357.0,
+    };
+    let m = model(v, s, TensionRule::Belt);
+    // The soil cannot carry the rolling resistance here: not even straight running at the
+    // mean track speed has a steady state ...
+    let straight = steady::solve(
+        &m,
+        &SteadyDrive::Tracks {
+            left: 0.721,
+            right: 0.721,
+        },
+        None,
+    );
+    assert!(
+        straight.is_err(),
+        "{:?}",
+        straight.map(|s| s.solution.velocity)
+    );
+    // ... and the turns' only states move backwards, against both tracks: off the branch.
+    for (left, right) in [(0.377, 1.065), (1.065, 0.377)] {
+        let sol = steady::solve(&m, &SteadyDrive::Tracks { left, right }, None)
+            .expect("converges (to a spurious state)")
+            .solution;
+        assert!(
+            sol.velocity[0] < 0.0,
+            "{left},{right}: v {:?}",
+            sol.velocity
+        );
+        assert!(
+            sol.yaw_rate * (right - left) < 0.0,
+            "{left},{right}: r {}",
+            sol.yaw_rate
+        );
+        let codes: Vec<&str> = sol
+            .warnings
+            .iter()
+            .map(tracksteer::model::Warning::code)
+            .collect();
+        assert!(codes.contains(&"off-branch"), "{left},{right}: {codes:?}");
     }
 }

@@ -536,7 +536,7 @@ fn branch_ok(model: &Model, drive: &SteadyDrive, z: &[f64; 5]) -> bool {
     let icr_x = (r.abs() >= super::slip::STRAIGHT_YAW_RATE
         && !validity::is_straight(model, Some(radius)))
     .then(|| model.vehicle.cg_offset - v_y / r);
-    validity::within_branch(model, speed, [v_x, v_y], icr_x)
+    validity::within_branch(model, speed, [v_x, v_y], r, icr_x)
 }
 
 /// Straight running at equal track speeds on the symmetric subspace: unknowns the common

@@ -196,13 +196,15 @@ pub fn assess(model: &Model, sol: &Solution) -> Vec<Warning> {
 
 /// The steady solver's cheap branch test: the CG speed within the bound of
 /// [`speed_bound`] and the hull ICR within [`BRANCH_PIVOT_LENGTHS`] contact lengths of the
-/// contact centre. Power never enters it.
+/// contact centre; on level ground also the direction of the motion (see
+/// [`within_branch`]). Power never enters it.
 #[must_use]
 pub fn on_branch(model: &Model, sol: &Solution) -> bool {
     within_branch(
         model,
         [sol.tracks[0].speed, sol.tracks[1].speed],
         sol.velocity,
+        sol.yaw_rate,
         sol.centres
             .map(|c| c.hull[0])
             .filter(|_| !is_straight(model, sol.radius())),
@@ -210,19 +212,36 @@ pub fn on_branch(model: &Model, sol: &Solution) -> bool {
 }
 
 /// The branch test of [`on_branch`] on the parts it needs: track speeds `V_j` (m/s), CG
-/// velocity `(v_x, v_y)` (m/s) and the hull ICR's `X_I` from the contact centre (m; `None`
-/// in straight running, including a path of radius above [`STRAIGHT_TREADS`] treads).
+/// velocity `(v_x, v_y)` (m/s), yaw rate `r` (rad/s) and the hull ICR's `X_I` from the
+/// contact centre (m; `None` in straight running, including a path of radius above
+/// [`STRAIGHT_TREADS`] treads).
+///
+/// On level ground two more conditions hold on the branch continued from the kinematic
+/// guess, where nothing but the tracks drives the hull:
+/// - when both tracks drive the same way, the CG moves that way (`v_x V_j >= 0`);
+/// - the hull turns toward the slower track (`r (V_right - V_left) >= 0`).
+///
+/// A state that breaks either is an artefact of the model's rolling resistance, which
+/// follows the sign of each track's speed (A46, docs/model.md section 7) and so pushes a hull that slides
+/// backwards further backwards (found by the property tests: both tracks forward, the hull
+/// moving backwards at 1.8 m/s and turning away from the faster track). On a slope gravity
+/// can drive the hull against its tracks (a vehicle sliding back down), so these two
+/// conditions are not applied there.
 #[must_use]
 pub fn within_branch(
     model: &Model,
     track_speeds: [f64; 2],
     velocity: [f64; 2],
+    yaw_rate: f64,
     icr_x: Option<f64>,
 ) -> bool {
-    let bound = SPEED_FACTOR * track_speeds[0].abs().max(track_speeds[1].abs()) + SPEED_MARGIN;
+    let [left, right] = track_speeds;
+    let bound = SPEED_FACTOR * left.abs().max(right.abs()) + SPEED_MARGIN;
     let pivot_ok =
         icr_x.is_none_or(|x| x.abs() <= BRANCH_PIVOT_LENGTHS * model.vehicle.contact_length);
-    pivot_ok && velocity[0].hypot(velocity[1]) <= bound
+    let direction_ok = model.ground.slope != 0.0
+        || ((left * right <= 0.0 || velocity[0] * left >= 0.0) && yaw_rate * (right - left) >= 0.0);
+    pivot_ok && direction_ok && velocity[0].hypot(velocity[1]) <= bound
 }
 
 /// Whether the solution carries a warning with this code.
