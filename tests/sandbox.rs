@@ -16,7 +16,7 @@ use std::path::PathBuf;
 
 use egui::accesskit::Role;
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use tracksteer::app::{App, Command, Control, Convergence, Mode, Sim, find_scenes};
 use tracksteer::model::Turn;
 
@@ -437,7 +437,13 @@ fn the_unit_switch_shows_us_units_and_sliders_convert_back_to_si() {
     h.run();
     assert_eq!(h.state().view.units, tracksteer::units::System::Us);
     // The default scene: 5 / 4 m/s = 16.404 / 13.123 ft/s.
-    let _ = h.get_by_label("16.404 / 13.123 ft/s");
+    // The pair is broken after its " / " where it would run past the capped panel.
+    let pair = h.get_by_label_contains("13.123 ft/s");
+    assert!(
+        pair.value()
+            .is_some_and(|l| l.replace('\n', " ") == "16.404 / 13.123 ft/s"),
+        "{pair:?}"
+    );
     h.get_by_role_and_label(Role::Slider, "left track")
         .set_value_accesskit(10.0);
     h.run();
@@ -951,6 +957,55 @@ fn the_view_lists_its_overlays_in_the_legend_and_the_focus_leaves_one() {
     h.run();
     let _ = h.get_by_label_contains("slip velocity: 1.00 ft per ft/s");
     let _ = h.get_by_label(&format!("P = {:.2} ft", p / 0.3048));
+}
+
+/// At 1280 x 720 the 3D view keeps at least 55 % of the window's width, in steady and in
+/// transient mode, in SI and US units, and no panel's text runs into the view or off the
+/// window (the panels are capped; their longest values wrap).
+#[test]
+fn the_3d_view_keeps_most_of_the_window() {
+    let mut h = harness();
+    h.run();
+    for (transient, us) in [(false, false), (false, true), (true, true), (true, false)] {
+        if transient {
+            h.state_mut().push(Command::SetMode(Mode::Transient));
+            h.run();
+        }
+        if us != (h.state().view.units == tracksteer::units::System::Us) {
+            h.key_press(egui::Key::U);
+            h.run();
+        }
+        let what = format!("transient {transient}, US {us}");
+        let rect = h.state().view.pick.view_rect.expect("the view was drawn");
+        assert!(
+            rect.width() >= 0.55 * 1280.0,
+            "{what}: the view is {} of 1280 px wide",
+            rect.width()
+        );
+        // Every labelled widget and text of the panels lies beside the view, inside the
+        // window (the view's own toolbar and legend are inside it).
+        for node in h.query_all_by_label_contains("") {
+            let r = node.rect();
+            let label = node.accesskit_node().label();
+            if r.width() <= 0.0 || r.min.y > 712.0 || label.as_deref() == Some("Resize panel") {
+                continue;
+            }
+            assert!(
+                r.right() <= 1280.5,
+                "{what}: {label:?} at {r:?} off the window"
+            );
+            // Above the view (the top bar) or below it (the time plots).
+            if r.max.y <= rect.min.y + 0.5 || r.min.y >= rect.max.y - 0.5 {
+                continue;
+            }
+            let beside = r.right() <= rect.left() + 0.5 || r.left() >= rect.right() - 0.5;
+            let inside = rect.contains_rect(r);
+            assert!(
+                beside || inside,
+                "{what}: {label:?} at {r:?} across the view {rect:?}"
+            );
+        }
+    }
 }
 
 #[test]

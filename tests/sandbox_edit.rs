@@ -139,6 +139,8 @@ fn rects(h: &Harness<'static, App>) -> Vec<(String, egui::Rect)> {
 fn messages_and_refusals_move_no_widget() {
     let mut h = harness();
     h.run();
+    h.get_by_label("Soil").scroll_to_me();
+    h.run();
     h.get_by_label("Soil").click();
     h.run();
     let before = rects(&h);

@@ -264,8 +264,11 @@ impl App {
             help_ui::top_bar_ui(ui, &mut cx);
             banner_ui::banner_ui(ui, &mut cx);
         });
+        // Both side panels are capped so that the 3D view keeps at least 55 % of a
+        // 1280 px window (tested); long lines wrap, the rows are laid out to fit.
         egui::Panel::left("controls")
-            .default_size(290.0)
+            .default_size(LEFT_PANEL)
+            .max_size(LEFT_PANEL)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     controls_ui::controls_ui(ui, &mut cx);
@@ -282,10 +285,9 @@ impl App {
                         .show(ui, |ui| vehicle_ui::options_ui(ui, &mut cx));
                 });
             });
-        // Capped so that the 3D view keeps most of the width; long lines wrap.
         egui::Panel::right("info")
-            .default_size(270.0)
-            .max_size(300.0)
+            .default_size(RIGHT_PANEL)
+            .max_size(RIGHT_PANEL)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     info_ui::info_ui(ui, &mut cx);
@@ -316,6 +318,11 @@ impl App {
         explain_ui::explain_window(ui.ctx(), &mut cx);
     }
 }
+
+/// Width of the left (controls) panel, points.
+const LEFT_PANEL: f32 = 282.0;
+/// Width of the right (solution) panel, points.
+const RIGHT_PANEL: f32 = 262.0;
 
 /// Over the 3D view of a state that is not a solution (the steady solver did not
 /// converge): a red wash and the words, so that the best state found is never taken for a

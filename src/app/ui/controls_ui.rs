@@ -26,6 +26,8 @@ pub(super) struct Field {
     pub range: std::ops::RangeInclusive<f64>,
     /// Logarithmic slider.
     pub log: bool,
+    /// What the value means, beyond the label (the hover text; may be empty).
+    pub hint: &'static str,
 }
 
 /// What a drive slider gave this frame: a new SI value, or typed text refused with the
@@ -65,8 +67,13 @@ pub(super) fn quantity_slider(
                 }
             }),
     );
+    let hint = if field.hint.is_empty() {
+        String::new()
+    } else {
+        format!(", {}", field.hint)
+    };
     let r = r.on_hover_text(format!(
-        "{} ({}): drag (hold Shift for a fine drag), or click the value and type it with or without a unit ({})",
+        "{} ({}{hint}): drag (hold Shift for a fine drag), or click the value and type it with or without a unit ({})",
         field.label,
         field.key,
         dim.accepted().into_iter().filter(|u| !u.is_empty()).collect::<Vec<_>>().join(", ")
@@ -125,6 +132,7 @@ const LEFT: Field = Field {
     dim: Dimension::Speed,
     range: -5.0..=20.0,
     log: false,
+    hint: "",
 };
 const RIGHT: Field = Field {
     key: "drive.right",
@@ -137,6 +145,7 @@ const RATIO: Field = Field {
     dim: Dimension::Dimensionless,
     range: 1.0..=4.0,
     log: false,
+    hint: "",
 };
 const SPEED: Field = Field {
     key: "drive.speed",
@@ -150,13 +159,15 @@ const SLOPE: Field = Field {
     dim: Dimension::Angle,
     range: 0.0..=(40.0 * std::f64::consts::PI / 180.0),
     log: false,
+    hint: "",
 };
 const HEADING: Field = Field {
     key: "ground.aspect",
-    label: "heading from up-slope",
+    label: "heading",
     dim: Dimension::Angle,
     range: -std::f64::consts::PI..=std::f64::consts::PI,
     log: false,
+    hint: "the angle, counter-clockwise, from the up-slope direction to the hull's heading: 0 climbs, 180 deg descends, 90 deg traverses with the up-slope side on the right",
 };
 
 /// "left turn" / "right turn" radio buttons; whether the choice changed.
@@ -256,7 +267,7 @@ pub fn controls_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
                     right: b.unwrap_or(right),
                 }));
             }
-            ui.weak("arrow keys: up/down faster/slower, left/right steer");
+            ui.weak("keys: up/down speed, left/right steer");
         }
         Control::Ratio {
             ratio,
@@ -271,7 +282,7 @@ pub fn controls_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
                 &mut out,
             );
             let c = turn_radio(ui, &mut turn);
-            ui.weak("arrow keys: up/down speed, left/right ratio -/+ 0.05");
+            ui.weak("keys: up/down speed, left/right ratio -/+ 0.05");
             if a.is_some() || b.is_some() || c {
                 out.push(Command::SetControl(Control::Ratio {
                     ratio: a.unwrap_or(ratio),

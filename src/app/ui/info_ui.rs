@@ -270,7 +270,7 @@ fn convergence(c: &Convergence) -> (String, Option<String>) {
             Some("not converged: the best state found, not a solution".to_owned()),
         ),
         Convergence::Transient { steps, rejected } => {
-            (format!("{steps} steps ({rejected} rejected)"), None)
+            (format!("{steps} steps\n({rejected} rejected)"), None)
         }
     }
 }
@@ -281,7 +281,25 @@ pub fn flagged(value: &str) -> String {
     format!("{value} (!)")
 }
 
+/// A value in the panel's monospace type, broken after its last " / " (a left / right
+/// pair) when it would run past the panel's edge: the panel keeps its capped width.
 fn value_label(ui: &mut egui::Ui, text: String, flag: Option<&String>) {
+    let shown = if flag.is_some() {
+        flagged(&text)
+    } else {
+        text.clone()
+    };
+    let font = egui::TextStyle::Monospace.resolve(ui.style());
+    let width = ui
+        .painter()
+        .layout_no_wrap(shown, font, egui::Color32::WHITE)
+        .size()
+        .x;
+    let room = ui.clip_rect().right() - ui.cursor().left() - ui.spacing().item_spacing.x;
+    let text = match text.rfind(" / ") {
+        Some(i) if width > room => format!("{} /\n{}", &text[..i], &text[i + 3..]),
+        _ => text,
+    };
     match flag {
         Some(f) => {
             ui.label(

@@ -279,7 +279,8 @@ pub fn pinned_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
                 .show(ui, |ui| {
                     for (k, v) in lines {
                         ui.label(k);
-                        ui.monospace(v);
+                        // The last column wraps at the capped panel's edge.
+                        ui.add(egui::Label::new(egui::RichText::new(v).monospace()).wrap());
                         ui.end_row();
                     }
                 });

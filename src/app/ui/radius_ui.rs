@@ -15,6 +15,7 @@ const RADIUS: Field = Field {
     dim: Dimension::Length,
     range: 2.0..=200.0,
     log: true,
+    hint: "the CG's path radius",
 };
 /// The CG speed slider (range m/s).
 const SPEED: Field = Field {
@@ -23,6 +24,7 @@ const SPEED: Field = Field {
     dim: Dimension::Speed,
     range: 0.1..=20.0,
     log: false,
+    hint: "the CG's speed",
 };
 
 /// The radio button "radius + speed": when clicked while another control is in use, the
@@ -65,7 +67,7 @@ pub fn radius_sliders(ui: &mut egui::Ui, sim: &Sim, units: System) -> Vec<Comman
         &mut out,
     );
     let c = turn_radio(ui, &mut turn);
-    ui.weak("arrow keys: up/down speed, left/right radius +/- 5 %");
+    ui.weak("keys: up/down speed, left/right radius +/- 5 %");
     ui.weak("the track speeds of this steady turn drive a transient run");
     if r.is_some() || v.is_some() || c {
         out.push(Command::SetControl(Control::Radius {
