@@ -73,6 +73,24 @@ fn test_140_plays_in_real_time_stops_at_its_duration_and_the_sliders_follow_the_
     assert!(h.state().sim.time() < 1.0, "{}", h.state().sim.time());
 }
 
+/// Frames 74.3 ms apart, as on a software renderer: the run plays on through the frames
+/// (the scrubber used to round the time to its two decimals, call that a change and seek,
+/// which paused the run after its first frame).
+#[test]
+fn a_run_plays_on_at_any_frame_interval() {
+    let sim = Sim::load(&scene("test140_fourier.toml")).expect("loads");
+    let mut h = common::harness_with_step(sim, 0.0743);
+    h.run();
+    h.get_by_label("play").click();
+    h.run_steps(30);
+    let sim = &h.state().sim;
+    assert!(sim.transient().playing, "paused at {} s", sim.time());
+    assert!(sim.scrubbed().is_none());
+    // 29-30 frames of 74.3 ms at rate 1 (the click's frame may or may not advance).
+    assert!((2.0..2.3).contains(&sim.time()), "{}", sim.time());
+    let _ = h.get_by_label("pause");
+}
+
 #[test]
 fn the_scrubber_shows_the_run_as_it_was_and_continuing_discards_the_later_part() {
     let sim = Sim::load(&scene("test140_fourier.toml")).expect("loads");

@@ -320,8 +320,12 @@ impl Annotations {
             } else {
                 Vec::new()
             };
-            let actual = v.hull_icr.map(|p| dist2(p, v.cg_ground));
-            let ratio = actual.filter(|_| r_kin > 1e-3).map(|r| r / r_kin);
+            // R is the CG path's radius, as in the readouts and the caption (in a transient
+            // it differs from the CG's distance to the turn centre).
+            let ratio = sol
+                .radius()
+                .filter(|r| *r <= STRAIGHT_RADIUS && r_kin > 1e-3)
+                .map(|r| r / r_kin);
             KinematicGhost {
                 centre,
                 radius: r_kin,

@@ -16,8 +16,13 @@ use egui_kittest::{Harness, LazyRenderer};
 use tracksteer::app::{App, Sim};
 use tracksteer::render::egui_view::ViewResources;
 
-/// The sandbox showing `sim`.
+/// The sandbox showing `sim`, frames 0.25 s apart (kittest's default).
 pub fn harness_with(sim: Sim) -> Harness<'static, App> {
+    harness_with_step(sim, 0.25)
+}
+
+/// The sandbox showing `sim`, frames `step_dt` seconds apart.
+pub fn harness_with_step(sim: Sim, step_dt: f32) -> Harness<'static, App> {
     let renderer = LazyRenderer::new(|| {
         let state = create_render_state(
             default_wgpu_setup(),
@@ -29,6 +34,7 @@ pub fn harness_with(sim: Sim) -> Harness<'static, App> {
     let app = App::new(sim, Vec::new(), true);
     Harness::builder()
         .with_size([1280.0, 720.0])
+        .with_step_dt(step_dt)
         .renderer(renderer)
         .build_ui_state(
             |ui, app: &mut App| {

@@ -103,10 +103,15 @@ fn scrubber(ui: &mut egui::Ui, sim: &crate::app::sim::Sim, out: &mut Vec<Command
     let r = ui
         .add_enabled(
             t1 > t0,
+            // Never clamped or rounded unless dragged: the slider would otherwise round the
+            // playing run's time to its two decimals each frame, report that as a change,
+            // and the seek would pause the run (it did, after a fraction of a second, in
+            // every window whose frames are not a multiple of 10 ms apart).
             egui::Slider::new(&mut t, t0..=t1.max(t0 + 1e-6))
                 .text(SCRUBBER)
                 .suffix(" s")
-                .fixed_decimals(2),
+                .fixed_decimals(2)
+                .clamping(egui::SliderClamping::Never),
         )
         .on_hover_text("drag to look back over the run; playing or changing a control from an earlier time discards what came after it");
     if r.changed() {

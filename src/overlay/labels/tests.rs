@@ -221,3 +221,35 @@ fn the_radius_label_agrees_with_the_path_radius_or_names_what_it_measures() {
         "{text}"
     );
 }
+
+#[test]
+fn the_no_slip_label_and_the_caption_give_the_same_r_over_r_kin() {
+    let m = model(0.0);
+    let mut sol = turn(&m, 6.0, 4.0);
+    let ratio_of = |text: &str, key: &str| -> f64 {
+        let at = text.find(key).unwrap_or_else(|| panic!("{key} in {text}")) + key.len();
+        let digits: String = text[at..]
+            .chars()
+            .take_while(|c| c.is_ascii_digit() || *c == '.')
+            .collect();
+        digits.parse().expect("a number")
+    };
+    for scale in [1.0, 1.5] {
+        // Steady, then a transient moment whose path curves less tightly than the CG's
+        // distance to the turn centre says: R is the path's radius in both texts.
+        sol.acceleration = sol.acceleration.map(|c| c / scale);
+        let (_, a) = annotate(&m, &sol, System::Si);
+        let ghost = a
+            .labels
+            .iter()
+            .find(|l| l.kind == Kind::Kinematic)
+            .map(|l| l.text.clone())
+            .expect("a no-slip label");
+        let c = caption("demo", &m, &sol, System::Si);
+        let (g, k) = (ratio_of(&ghost, "R/R_kin = "), ratio_of(&c, "R/R_kin "));
+        assert_eq!(g, k, "{ghost} / {c}");
+        let r_kin = a.kinematic.as_ref().expect("a ghost").radius;
+        let want = sol.radius().expect("a turn") / r_kin;
+        assert!((g - want).abs() < 0.006, "{g} against {want}");
+    }
+}
