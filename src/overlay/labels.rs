@@ -34,6 +34,8 @@ pub enum Kind {
     Kinematic,
     /// The ground's scale bar.
     ScaleBar,
+    /// The up-slope arrow, with the slope angle (sloping ground only).
+    UpSlope,
 }
 
 impl Kind {
@@ -48,10 +50,14 @@ impl Kind {
             Self::SlipPole(_) => palette::TRACK_ICR,
             Self::Pivot | Self::PivotOffset => palette::PIVOT,
             Self::Kinematic => palette::KINEMATIC,
-            Self::ScaleBar => palette::UP_SLOPE,
+            Self::ScaleBar | Self::UpSlope => palette::UP_SLOPE,
         }
     }
 }
+
+/// Where the up-slope label sits along its arrow, as a fraction of the arrow's length
+/// (1.8 m of 5 m).
+pub const UP_SLOPE_LABEL_AT: f64 = 0.36;
 
 /// A label: text in screen space at the projection of a world point.
 #[derive(Clone, Debug, PartialEq)]
@@ -374,6 +380,18 @@ impl Annotations {
             anchor: body.apply([x_bar - 0.5 * length, y_bar + 0.2, 0.01]),
             kind: Kind::ScaleBar,
         });
+        if let Some(a) = super::up_slope_arrow(&model.ground) {
+            labels.push(Label {
+                text: format!(
+                    "up-slope, {}",
+                    quantity(units, model.ground.slope, Dimension::Angle, 1)
+                ),
+                // On the shaft, clear of the belts, where the default and top frames
+                // still show it (the tip is 5 m out, often beyond the frame).
+                anchor: [0, 1, 2].map(|k| a.origin[k] + UP_SLOPE_LABEL_AT * a.vector[k]),
+                kind: Kind::UpSlope,
+            });
+        }
         Self {
             labels,
             dimensions,

@@ -372,13 +372,7 @@ impl GroundOverlay {
             grid.push([[c, -h, 0.005], [c, h, 0.005]].map(|p| frame::rotate(tilt, p)));
             grid.push([[-h, c, 0.005], [h, c, 0.005]].map(|p| frame::rotate(tilt, p)));
         }
-        let up_slope = (model.ground.slope != 0.0).then(|| {
-            let [ux, uy] = frame::up_slope_in_plane(&model.ground);
-            Arrow {
-                origin: frame::rotate(tilt, [0.0, 0.0, GROUND_LIFT]),
-                vector: frame::rotate(tilt, [5.0 * ux, 5.0 * uy, 0.0]),
-            }
-        });
+        let up_slope = up_slope_arrow(&model.ground);
         Self {
             plane,
             grid,
@@ -386,6 +380,23 @@ impl GroundOverlay {
             up_slope,
         }
     }
+}
+
+/// Length of the up-slope arrow, m.
+pub const UP_SLOPE_ARROW_M: f64 = 5.0;
+
+/// The up-slope arrow: [`UP_SLOPE_ARROW_M`] long from the world origin, in the tilted
+/// ground plane; `None` on level ground.
+#[must_use]
+pub fn up_slope_arrow(ground: &crate::model::Ground) -> Option<Arrow> {
+    (ground.slope != 0.0).then(|| {
+        let tilt = frame::world_from_plane(ground);
+        let [ux, uy] = frame::up_slope_in_plane(ground);
+        Arrow {
+            origin: frame::rotate(tilt, [0.0, 0.0, GROUND_LIFT]),
+            vector: frame::rotate(tilt, [UP_SLOPE_ARROW_M * ux, UP_SLOPE_ARROW_M * uy, 0.0]),
+        }
+    })
 }
 
 #[cfg(test)]

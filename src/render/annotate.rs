@@ -40,7 +40,7 @@ pub fn label_colour(kind: Kind) -> Color32 {
 /// Whether a label is drawn with these overlays on.
 fn shown(kind: Kind, show: &Show) -> bool {
     match kind {
-        Kind::Cg | Kind::ScaleBar => true,
+        Kind::Cg | Kind::ScaleBar | Kind::UpSlope => true,
         _ => show.centres,
     }
 }
@@ -57,6 +57,7 @@ fn placement(kind: Kind) -> (Vec2, Align2) {
             (Vec2::new(0.0, -6.0), Align2::CENTER_BOTTOM)
         }
         Kind::Kinematic => (Vec2::new(10.0, -8.0), Align2::LEFT_BOTTOM),
+        Kind::UpSlope => (Vec2::new(14.0, 0.0), Align2::LEFT_CENTER),
     }
 }
 

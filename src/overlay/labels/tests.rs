@@ -253,3 +253,34 @@ fn the_no_slip_label_and_the_caption_give_the_same_r_over_r_kin() {
         assert!((g - want).abs() < 0.006, "{g} against {want}");
     }
 }
+
+#[test]
+fn sloping_ground_labels_its_up_slope_arrow_with_the_angle() {
+    let level = model(0.0);
+    let sol = turn(&level, 6.0, 4.0);
+    let (_, a) = annotate(&level, &sol, System::Si);
+    assert!(a.of(Kind::UpSlope).next().is_none());
+    let mut m = model(0.0);
+    m.ground.slope = 10.0_f64.to_radians();
+    m.ground.aspect = 90.0_f64.to_radians();
+    let sol = turn(&m, 6.0, 4.0);
+    for units in [System::Si, System::Us] {
+        let (_, a) = annotate(&m, &sol, units);
+        let l = a.of(Kind::UpSlope).next().expect("an up-slope label");
+        assert_eq!(l.text, "up-slope, 10.0 deg");
+        let arrow = crate::overlay::up_slope_arrow(&m.ground).expect("an arrow");
+        // On the arrow's shaft, 1.8 m up the slope: higher than the origin by
+        // 1.8 m x sin(10 deg).
+        let d: [f64; 3] = [0, 1, 2].map(|k| l.anchor[k] - arrow.origin[k]);
+        let cross = [
+            d[1] * arrow.vector[2] - d[2] * arrow.vector[1],
+            d[2] * arrow.vector[0] - d[0] * arrow.vector[2],
+            d[0] * arrow.vector[1] - d[1] * arrow.vector[0],
+        ];
+        assert!(cross.iter().all(|c| c.abs() < 1e-9), "{cross:?}");
+        assert!(
+            (d[2] - 1.8 * 10.0_f64.to_radians().sin()).abs() < 1e-9,
+            "{d:?}"
+        );
+    }
+}
