@@ -966,8 +966,18 @@ fn the_view_lists_its_overlays_in_the_legend_and_the_focus_leaves_one() {
 fn the_3d_view_keeps_most_of_the_window() {
     let mut h = harness();
     h.run();
-    for (transient, us) in [(false, false), (false, true), (true, true), (true, false)] {
-        if transient {
+    for (transient, us, profiles) in [
+        (false, false, false),
+        (false, true, false),
+        (false, true, true),
+        (true, true, true),
+        (true, false, false),
+    ] {
+        if profiles != h.state().view.options.profiles {
+            h.get_by_label("profiles").click();
+            h.run();
+        }
+        if transient && h.state().sim.mode() != Mode::Transient {
             h.state_mut().push(Command::SetMode(Mode::Transient));
             h.run();
         }
@@ -975,7 +985,7 @@ fn the_3d_view_keeps_most_of_the_window() {
             h.key_press(egui::Key::U);
             h.run();
         }
-        let what = format!("transient {transient}, US {us}");
+        let what = format!("transient {transient}, US {us}, profiles {profiles}");
         let rect = h.state().view.pick.view_rect.expect("the view was drawn");
         assert!(
             rect.width() >= 0.55 * 1280.0,
@@ -994,8 +1004,18 @@ fn the_3d_view_keeps_most_of_the_window() {
                 r.right() <= 1280.5,
                 "{what}: {label:?} at {r:?} off the window"
             );
-            // Above the view (the top bar) or below it (the time plots).
-            if r.max.y <= rect.min.y + 0.5 || r.min.y >= rect.max.y - 0.5 {
+            // Above the view (the top bar), or below it: the strips of time plots and
+            // profiles under the view, which must end where the view ends.
+            if r.max.y <= rect.min.y + 0.5 {
+                continue;
+            }
+            if r.min.y >= rect.max.y - 0.5 {
+                if r.left() >= rect.left() - 0.5 && r.left() < rect.right() {
+                    assert!(
+                        r.right() <= rect.right() + 0.5,
+                        "{what}: {label:?} at {r:?} beyond the strip under the view {rect:?}"
+                    );
+                }
                 continue;
             }
             let beside = r.right() <= rect.left() + 0.5 || r.left() >= rect.right() - 0.5;

@@ -304,7 +304,7 @@ impl App {
         }
         if cx.view.options.profiles {
             egui::Panel::bottom("profiles")
-                .exact_size(190.0)
+                .exact_size(PROFILES_HEIGHT)
                 .show(ui, |ui| profiles_ui::profiles_ui(ui, &mut cx));
         }
         egui::CentralPanel::no_frame().show(ui, |ui| {
@@ -318,6 +318,9 @@ impl App {
         explain_ui::explain_window(ui.ctx(), &mut cx);
     }
 }
+
+/// Height of the profiles strip, points: two lines of text, the plots' names and the plots.
+const PROFILES_HEIGHT: f32 = 214.0;
 
 /// Width of the left (controls) panel, points.
 const LEFT_PANEL: f32 = 282.0;

@@ -79,46 +79,41 @@ pub fn profiles_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     let mark = marked(cx.view.pick.hover.as_ref(), pinned)
         .and_then(|(track, x, pinned)| node_near(sol, track, x).map(|(_, n)| (track, *n, pinned)));
     let len = Dimension::Length;
+    // Two lines, each truncated at the strip's width: one label per line, so that no row
+    // is wider than the strip (two truncated labels in a row pushed the strip, and the
+    // fourth plot with it, under the side panel).
     ui.horizontal(|ui| {
         ui.strong("Along the tracks");
-        ui.add(
-            egui::Label::new(
-                egui::RichText::new(format!(
-                    "x: {} forward of the contact centre; left blue, right orange; shear: |tau| solid, tau_x long dashes, tau_y short dashes",
-                    units.unit(len)
-                ))
-                .weak(),
-            )
-            .truncate(),
-        );
-        match &mark {
-            Some((track, n, pinned)) => {
-                ui.add(
-                    egui::Label::new(format!(
-                        "marked: {} track at x = {} ({}): normal {}, shear {}",
-                        track.name(),
-                        quantity(units, n.x, len, 2),
-                        if *pinned { "pinned" } else { "hovered" },
-                        quantity(units, n.normal_stress, Dimension::Pressure, 1),
-                        quantity(units, n.shear_magnitude(), Dimension::Pressure, 1),
-                    ))
-                    .truncate(),
-                );
-            }
+        let text = match &mark {
+            Some((track, n, pinned)) => egui::RichText::new(format!(
+                "marked: {} track at x = {} ({}): normal {}, shear {}",
+                track.name(),
+                quantity(units, n.x, len, 2),
+                if *pinned { "pinned" } else { "hovered" },
+                quantity(units, n.normal_stress, Dimension::Pressure, 1),
+                quantity(units, n.shear_magnitude(), Dimension::Pressure, 1),
+            )),
             None => {
-                ui.add(
-                    egui::Label::new(
-                        egui::RichText::new(
-                            "hover a belt in the view to mark a point; click to pin it",
-                        )
-                        .weak(),
-                    )
-                    .truncate(),
-                );
+                egui::RichText::new("hover a belt in the view to mark a point; click to pin it")
+                    .weak()
             }
-        }
+        };
+        ui.add(egui::Label::new(text).truncate());
     });
-    let height = (ui.available_height() - 6.0).max(80.0);
+    ui.add(
+        egui::Label::new(
+            egui::RichText::new(format!(
+                "x: {} forward of the contact centre; left blue, right orange; shear: |tau| solid, tau_x long dashes, tau_y short dashes",
+                units.unit(len)
+            ))
+            .weak(),
+        )
+        .truncate(),
+    );
+    // The name above each plot and only the unit on its y axis (as the time plots do), so
+    // that no axis label is longer than the plot is high.
+    let height =
+        (ui.available_height() - 8.0 - ui.text_style_height(&egui::TextStyle::Body)).max(60.0);
     let styles = [
         LineStyle::Solid,
         LineStyle::dashed_loose(),
@@ -127,10 +122,11 @@ pub fn profiles_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     ui.columns(PLOTS.len(), |cols| {
         for (ui, (title, quantities)) in cols.iter_mut().zip(PLOTS) {
             let unit = units.unit(quantities[0].1);
+            ui.label(format!("{title} ({unit})"));
             Plot::new(("profile", title))
                 .height(height)
                 .x_axis_label(format!("x ({})", units.unit(len)))
-                .y_axis_label(format!("{title} ({unit})"))
+                .y_axis_label(unit)
                 .allow_scroll(false)
                 .allow_drag(false)
                 .show(ui, |p| {
