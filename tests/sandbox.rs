@@ -1143,3 +1143,50 @@ fn the_profiles_follow_a_pick() {
     assert!((now.normal_stress - node.normal_stress).abs() > 1.0);
     common::render(&mut h, "the profiles render");
 }
+
+/// "export view" writes the view alone at the chosen size into the export folder, and the
+/// toolbar says where, with the full path (that the window shows it without waiting for
+/// an input, the thread's repaint request, was checked under Xvfb: kittest always has a
+/// repaint pending).
+#[test]
+fn export_view_writes_the_figure_and_says_where() {
+    if !common::gpu::available("sandbox::export_view_writes_the_figure_and_says_where") {
+        return;
+    }
+    let dir = files::fresh_dir("export-view");
+    let mut h = harness();
+    h.state_mut().view.options.export_dir = Some(dir.clone());
+    h.state_mut().view.options.export_size = [640, 360];
+    h.run();
+    h.get_by_label("export view").click();
+    h.step();
+    let want = dir.join("tracksteer-view-1.png");
+    let status = || {
+        h.state()
+            .view
+            .options
+            .export_status
+            .lock()
+            .map(|s| s.clone())
+            .unwrap_or_default()
+    };
+    let mut waited = 0;
+    while !status().starts_with("wrote") && waited < 600 {
+        std::thread::sleep(std::time::Duration::from_millis(100));
+        waited += 1;
+    }
+    let said = status();
+    assert_eq!(said, format!("wrote {} (640x360)", want.display()));
+    let img = image_size(&want);
+    assert_eq!(img, (640, 360), "{}", want.display());
+    h.step();
+    let _ = h.get_by_label(&said);
+}
+
+/// Width and height of a PNG, from its header.
+fn image_size(path: &std::path::Path) -> (u32, u32) {
+    let bytes = std::fs::read(path).expect("the PNG");
+    assert_eq!(&bytes[1..4], b"PNG");
+    let be = |i: usize| u32::from_be_bytes([bytes[i], bytes[i + 1], bytes[i + 2], bytes[i + 3]]);
+    (be(16), be(20))
+}

@@ -25,6 +25,8 @@ pub struct ViewOptions {
     pub export_size: [u32; 2],
     /// What the last export did (written by its thread).
     pub export_status: Arc<Mutex<String>>,
+    /// Where "export view" writes; `None`: the working folder.
+    pub export_dir: Option<std::path::PathBuf>,
 }
 
 impl Default for ViewOptions {
@@ -34,6 +36,7 @@ impl Default for ViewOptions {
             profiles: false,
             export_size: [1920, 1080],
             export_status: Arc::new(Mutex::new(String::new())),
+            export_dir: None,
         }
     }
 }
@@ -185,7 +188,7 @@ fn toolbar(ui: &mut egui::Ui, cx: &mut Panel<'_>, area: Rect, view: Rect) {
             .on_hover_text("write the view alone (labels, legend, caption) as a PNG")
             .clicked()
         {
-            export(cx);
+            export(ui.ctx(), cx);
         }
         let sizes = [[1280, 720], [1920, 1080], [3840, 2160], [1200, 1200]];
         let size = &mut cx.view.options.export_size;
@@ -205,14 +208,16 @@ fn toolbar(ui: &mut egui::Ui, cx: &mut Panel<'_>, area: Rect, view: Rect) {
             .map(|s| s.clone())
             .unwrap_or_default();
         if !status.is_empty() {
-            ui.add(egui::Label::new(egui::RichText::new(status).small()).truncate());
+            ui.add(egui::Label::new(egui::RichText::new(&status).small()).truncate())
+                .on_hover_text(status);
         }
     });
 }
 
 /// "export view": the view alone at the chosen size with labels, legend and caption,
 /// drawn offscreen on a thread (its own headless device) into the working folder.
-fn export(cx: &mut Panel<'_>) {
+fn export(ctx: &egui::Context, cx: &mut Panel<'_>) {
+    let ctx = ctx.clone();
     let sim = cx.sim;
     let model = sim.model().clone();
     let look = sim.look().clone();
@@ -227,7 +232,15 @@ fn export(cx: &mut Panel<'_>) {
     if let Ok(mut s) = status.lock() {
         "exporting...".clone_into(&mut *s);
     }
-    let path = next_free("tracksteer-view", "png");
+    // The folder named in full: the user may not know the sandbox's working folder.
+    let dir = cx
+        .view
+        .options
+        .export_dir
+        .clone()
+        .or_else(|| std::env::current_dir().ok())
+        .unwrap_or_default();
+    let path = next_free(&dir, "tracksteer-view", "png");
     std::thread::spawn(move || {
         let result = (|| -> Result<String, String> {
             let draw = frame(&model, &look, &sol, &trail, &show);
@@ -251,13 +264,15 @@ fn export(cx: &mut Panel<'_>) {
         if let Ok(mut s) = status.lock() {
             *s = result.unwrap_or_else(|e| format!("export failed: {e}"));
         }
+        // Show the outcome now, not at the next input.
+        ctx.request_repaint();
     });
 }
 
-/// `stem-N.ext` in the working folder with the first N not taken.
-fn next_free(stem: &str, ext: &str) -> std::path::PathBuf {
+/// `dir/stem-N.ext` with the first N not taken.
+fn next_free(dir: &std::path::Path, stem: &str, ext: &str) -> std::path::PathBuf {
     (1..10_000)
-        .map(|n| std::path::PathBuf::from(format!("{stem}-{n}.{ext}")))
+        .map(|n| dir.join(format!("{stem}-{n}.{ext}")))
         .find(|p| !p.exists())
-        .unwrap_or_else(|| format!("{stem}.{ext}").into())
+        .unwrap_or_else(|| dir.join(format!("{stem}.{ext}")))
 }
