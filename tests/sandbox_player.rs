@@ -136,3 +136,32 @@ fn the_scrubber_shows_the_run_as_it_was_and_continuing_discards_the_later_part()
     assert!(sim.history().speed.iter().all(|p| p.x <= last + 1e-12));
     let _ = h.get_by_label_contains("last 10 min of simulated time");
 }
+
+/// Pressing the left-track slider while the scene's histories drive the run takes over
+/// with that track only: the other keeps the speed it showed (the note that the scene
+/// drives the run used to stand above the sliders, and its going moved the right slider
+/// under the pointer, which then set both tracks).
+#[test]
+fn taking_over_a_scene_drive_with_one_slider_moves_that_track_only() {
+    let sim = Sim::load(&scene("test140_fourier.toml")).expect("loads");
+    let mut h = common::harness_with_step(sim, 0.0743);
+    h.run();
+    assert!(h.state().sim.transient().scene_drive);
+    let shown_right = slider_value(&h, "right track");
+    h.get_by_role_and_label(Role::Slider, "left track").click();
+    h.run_steps(2);
+    assert!(!h.state().sim.transient().scene_drive);
+    match h.state().sim.control() {
+        tracksteer::app::Control::Tracks { left, right } => {
+            assert!(
+                (left - 7.5).abs() < 1e-9,
+                "the middle of the slider: {left}"
+            );
+            assert!(
+                (right - shown_right).abs() < 1e-9,
+                "right {right}, shown {shown_right}"
+            );
+        }
+        c => panic!("{c:?}"),
+    }
+}

@@ -224,9 +224,6 @@ pub fn controls_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
             out.push(Command::SetMode(mode));
         }
     });
-    if sim.mode() == Mode::Transient && sim.transient().scene_drive {
-        ui.label("driven by the scene's track-speed histories (moving a control takes over)");
-    }
     let is_tracks = matches!(sim.control(), Control::Tracks { .. });
     let is_ratio = matches!(sim.control(), Control::Ratio { .. });
     ui.horizontal(|ui| {
@@ -294,6 +291,12 @@ pub fn controls_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
         Control::Radius { .. } => {
             out.extend(super::radius_ui::radius_sliders(ui, sim, cx.view.units));
         }
+    }
+    // Below the controls, not above: the note goes when a control takes over, and above
+    // them its going moved the sliders up under the pointer (and shifted their ids), so
+    // that pressing the left-track slider set the right track too.
+    if sim.mode() == Mode::Transient && sim.transient().scene_drive {
+        ui.label("driven by the scene's track-speed histories (moving a control takes over)");
     }
     ui.separator();
     ui.heading("Ground");
