@@ -21,23 +21,29 @@ pub const EXPLANATIONS: [(&str, Option<usize>, &str); 8] = [
          the ground over the contact length L with width D, their centres the tread B apart \
          (docs/model.md section 1, Figure A4). The white marker is the centre of gravity (CG), \
          C_X ahead of the contact centre and H above the ground; the body frame has x \
-         forward, y to the left. The grid is 10 m (1 m near the vehicle), the scale bar 5 m \
-         in 1 m segments, and on a slope a white arrow points up-slope (the slope enters the normal stress, \
-         A54, A55).",
+         forward, y to the left. The grid is 10 m (1 m near the vehicle), the striped scale \
+         bar behind the right belt a round number of metres or feet (its length written on \
+         it), and on a slope a light grey arrow points up-slope, labelled with the slope angle \
+         (the slope enters the normal stress, A54, A55).",
     ),
     (
         "Centres of rotation and pivot offset",
         Some(3),
         "The red marker is the hull's instantaneous centre of rotation (ICR), the point \
          about which the whole hull turns at this instant: X_I - C_X = -v_y / r, Y_I = v_x / r \
-         (docs/model.md section 5, A25-A39). The orange markers are the belts' own centres of \
-         rotation, where a belt's velocity over the ground vanishes: level with the hull's \
+         (docs/model.md section 5, A25-A39); the red line from it to the CG is the turn \
+         radius R. The cyan markers are the belts' own centres of rotation (the slip poles), \
+         where a belt's velocity over the ground vanishes: level with the hull's \
          ICR, offset sideways from each track's centre line by C_j = w_x,j / |r| (A33, A38) \
-         because the belt slips. The magenta arrow is the pivot offset \
+         because the belt slips. The violet marker is the pivot, the ICR's foot on the body \
+         x axis, and the violet dimension line beside the hull its offset \
          P = X_I - C_X (A31), the distance of the pivot ahead of the CG: usually ahead in a \
          turn on level ground, but it can lie behind the CG (P < 0, e.g. on a slope \
          traverse). A pivot at the front of the contact (X_I >= L/2) is one of the report's \
-         stability limits (paragraph 14).",
+         stability limits (paragraph 14). The lavender marker and circle are the no-slip \
+         turn: the centre and radius R_kin = (B/2) (V_o + V_i) / (V_o - V_i) the tracks' \
+         speeds would give without slip; slip widens the turn, R / R_kin > 1 (the caption \
+         and the marker's label give the ratio).",
     ),
     (
         "Slip velocity",
@@ -64,14 +70,14 @@ pub const EXPLANATIONS: [(&str, Option<usize>, &str); 8] = [
     (
         "Normal stress and its colour bar",
         Some(2),
-        "The bars on each belt are the normal stress R_j(x) the track presses into the soil, \
-         coloured from 0 (purple) to twice the mean pressure W / (2 D L) (yellow), as on the \
-         colour bar at the lower left. The distribution is linear along the track (A5, A6; \
+        "The coloured band standing on each belt is the normal stress R_j(x) the track \
+         presses into the soil, its height and colour from 0 (dark purple) to twice the mean \
+         pressure W / (2 D L) (yellow), as on the colour bar at the lower left. The distribution is linear along the track (A5, A6; \
          slope terms A54, A55): the weight shifted by the CG offset, plus the load transfer \
          of the accelerations (in a turn the outer track carries more). Track tension \
          relieves the stress over one road-wheel spacing at the tight end of each track \
          (A10-A24, docs/model.md section 4); where the stress would be negative the track has \
-         lifted off and there is no bar.",
+         lifted off and the band is at zero.",
     ),
     (
         "Trail",
@@ -83,7 +89,7 @@ pub const EXPLANATIONS: [(&str, Option<usize>, &str); 8] = [
     (
         "Track resultants",
         Some(5),
-        "The black arrows are the total soil force on each track: the traction \
+        "The green arrows are the total soil force on each track: the traction \
          T_j = D (integral of tau_x dX) (A10), which the sprocket supplies, and the lateral \
          force D (integral of tau_y dX) that resists the sideways slide. With rolling \
          resistance f_r N_j (A46) and gravity on a slope they make the equations of motion \
@@ -258,6 +264,69 @@ pub fn explain_window(ctx: &egui::Context, cx: &mut Panel<'_>) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The colour word a reader would use for a palette colour (hue, saturation, value).
+    fn colour_word(c: crate::overlay::palette::Rgba) -> &'static str {
+        let [r, g, b] = [c[0], c[1], c[2]].map(|x| f64::from(x) / 255.0);
+        let (max, min) = (r.max(g).max(b), r.min(g).min(b));
+        let sat = if max > 0.0 { (max - min) / max } else { 0.0 };
+        if sat < 0.1 {
+            return if max > 0.9 { "white" } else { "light grey" };
+        }
+        let d = max - min;
+        let hue = if max == r {
+            60.0 * ((g - b) / d).rem_euclid(6.0)
+        } else if max == g {
+            60.0 * ((b - r) / d + 2.0)
+        } else {
+            60.0 * ((r - g) / d + 4.0)
+        };
+        match hue {
+            _ if sat < 0.35 && max > 0.8 => "lavender",
+            h if !(15.0..345.0).contains(&h) => "red",
+            h if h < 40.0 => "orange",
+            h if h < 70.0 => "yellow",
+            h if h < 160.0 => "green",
+            h if h < 195.0 => "cyan",
+            h if h < 250.0 => "blue",
+            h if h < 300.0 => "violet",
+            _ => "pink",
+        }
+    }
+
+    /// Each explanation names the colours the palette gives what it explains, so that a
+    /// change of palette that leaves the text behind fails here.
+    #[test]
+    fn the_explanations_name_the_palettes_colours() {
+        use crate::overlay::palette as p;
+        let cases = [
+            (0, p::CG, "marker is the centre of gravity"),
+            (0, p::UP_SLOPE, "arrow points up-slope"),
+            (1, p::HULL_ICR, "marker is the hull's instantaneous centre"),
+            (1, p::HULL_ICR, "line from it to the CG"),
+            (1, p::TRACK_ICR, "markers are the belts' own centres"),
+            (1, p::PIVOT, "marker is the pivot"),
+            (1, p::PIVOT, "dimension line"),
+            (1, p::KINEMATIC, "marker and circle are the no-slip"),
+            (2, p::SLIP, "arrows show the velocity"),
+            (3, p::SHEAR, "arrows are the shear stress"),
+            (5, p::TRAIL, "line is the path of the CG"),
+            (6, p::RESULTANT, "arrows are the total soil force"),
+        ];
+        for (k, colour, what) in cases {
+            let text = EXPLANATIONS[k]
+                .2
+                .split_whitespace()
+                .collect::<Vec<_>>()
+                .join(" ");
+            let want = format!("{} {what}", colour_word(colour));
+            assert!(
+                text.contains(&want),
+                "{}: no \"{want}\" in {text}",
+                EXPLANATIONS[k].0
+            );
+        }
+    }
 
     #[test]
     fn every_overlay_toggle_is_explained_and_every_text_cites_an_equation() {
