@@ -241,17 +241,19 @@ pub fn timestamp(t: SystemTime) -> String {
 }
 
 /// The default name of a recording or screenshot of `sim`:
-/// `tracksteer-<scene file stem>-<UTC time>.<ext>` in the working folder.
+/// `tracksteer-<scene file stem>-<UTC time>.<ext>` in the working folder, as a full path
+/// (the messages that name it then say where it is).
 #[must_use]
 pub fn default_name(sim: &Sim, ext: &str) -> PathBuf {
     let stem = sim.scene_path().file_stem().map_or_else(
         || file_stem(sim.scene_name()),
         |s| file_stem(&s.to_string_lossy()),
     );
-    PathBuf::from(format!(
+    let name = PathBuf::from(format!(
         "tracksteer-{stem}-{}.{ext}",
         timestamp(SystemTime::now())
-    ))
+    ));
+    std::env::current_dir().map_or(name.clone(), |d| d.join(name))
 }
 
 /// A screenshot that could not be written.
