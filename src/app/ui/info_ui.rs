@@ -14,6 +14,10 @@ use crate::units::{Dimension, System};
 
 pub use crate::model::validity::{STRAIGHT_TREADS, is_straight};
 
+/// Below this CG speed (m/s) the side-slip angle is not shown: the direction of a CG at
+/// rest (a pivot turn on the spot) means nothing.
+pub const AT_REST_SPEED: f64 = 0.01;
+
 /// One shown value: numbers in the display unit (so that a difference can be taken), or
 /// text.
 #[derive(Clone, Debug, PartialEq)]
@@ -147,7 +151,12 @@ fn rows(m: &Model, s: &Solution, u: System, conv: (String, Option<String>)) -> V
         },
         Row {
             name: "side-slip angle",
-            cell: Cell::plain(s.side_slip().to_degrees(), "deg", 2),
+            // The direction of a CG that hardly moves (a pivot turn) is rounding noise.
+            cell: if s.speed() < AT_REST_SPEED {
+                Cell::Text("- (CG at rest)".to_owned())
+            } else {
+                Cell::plain(s.side_slip().to_degrees(), "deg", 2)
+            },
             flag: None,
         },
         Row {
@@ -474,6 +483,34 @@ pub fn compare_window(ctx: &egui::Context, cx: &mut Panel<'_>) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_side_slip_of_a_cg_at_rest_is_not_shown() {
+        use crate::model::steady::{self, SteadyDrive};
+        use crate::model::{Ground, Options};
+        let m = Model::new(
+            crate::presets::m113(),
+            crate::presets::soil_139_144(),
+            Ground::default(),
+            Options::default(),
+        )
+        .expect("valid");
+        let side_slip = |left: f64, right: f64| {
+            let s = steady::solve(&m, &SteadyDrive::Tracks { left, right }, None)
+                .expect("converges")
+                .solution;
+            let r = rows(&m, &s, System::Si, (String::new(), None));
+            let row = r.iter().find(|r| r.name == "side-slip angle").expect("row");
+            (s.speed(), row.cell.text())
+        };
+        // A pivot turn on the spot: the CG barely moves, its direction is noise.
+        let (v, text) = side_slip(2.0, -2.0);
+        assert!(v < AT_REST_SPEED, "{v}");
+        assert_eq!(text, "- (CG at rest)");
+        let (v, text) = side_slip(5.0, 4.0);
+        assert!(v > 1.0);
+        assert!(text.ends_with(" deg") && text != "- (CG at rest)", "{text}");
+    }
 
     #[test]
     fn a_difference_is_taken_in_the_unit_shown_and_tidied() {
