@@ -131,6 +131,10 @@ fn report_doubts_gives_ordered_steady_bands_with_the_failures_counted() {
     let power = tracksteer::app::ui::bands_ui::range_text("power total", b, app.view.units)
         .expect("power range");
     let _ = h.get_by_label(&power);
+    // The report's scene is a radius drive: its speed is set, and says so.
+    let speed =
+        tracksteer::app::ui::bands_ui::range_text("speed", b, app.view.units).expect("speed range");
+    assert_eq!(speed, "set by the drive");
     // The same as the library's own run of `steady --samples 200 --seed 1` from this state.
     let sim = &h.state().sim;
     let u = sim.uncertainty().expect("declared").expect("fits");

@@ -80,7 +80,17 @@ pub fn range_text(name: &str, b: &SteadyBands, u: System) -> Option<String> {
         None => x * f,
     };
     let (lo, hi) = (v(s.p05), v(s.p95));
-    (lo.is_finite() && hi.is_finite()).then(|| format!("{lo:.digits$} - {hi:.digits$}"))
+    if !(lo.is_finite() && hi.is_finite()) {
+        return None;
+    }
+    let (lo, hi) = (format!("{lo:.digits$}"), format!("{hi:.digits$}"));
+    // A value the drive sets (a radius drive's speed, radius, yaw rate and lateral
+    // acceleration) does not vary: say so rather than show "6.096 - 6.096".
+    Some(if lo == hi {
+        "set by the drive".to_owned()
+    } else {
+        format!("{lo} - {hi}")
+    })
 }
 
 /// The third column of the numbers while the switch is on: the row's range, "..." while it
