@@ -132,17 +132,30 @@ fn plain_box(d: &mut DrawList, b: &OrientedBox, color: [u8; 4]) {
     );
 }
 
-/// The hull: the box of the overlay with a sloped glacis at the front (M113-like: the top
-/// front edge set back by 70 % of the hull height).
+/// The hull: the box of the overlay shaped as an M113's: a long sloped upper glacis (the
+/// top front edge set back by 70 % of the hull height), a short lower bow plate (the
+/// bottom front edge set back by 20 %), and the commander's cupola on the roof, right of
+/// the centre line behind the glacis, so that the hull shows which way is forward and up.
 fn hull(d: &mut DrawList, b: &OrientedBox) {
+    let [hx, hy, hz] = b.half_size;
     let mut k = box_corners(b.center, b.half_size, b.rotation);
-    let set_back = of::rotate(b.rotation, [-1.4 * b.half_size[2], 0.0, 0.0]);
+    let set_back = of::rotate(b.rotation, [-1.4 * hz, 0.0, 0.0]);
     for i in [5, 6] {
         k[i] = of::add(k[i], set_back);
+    }
+    let bow = of::rotate(b.rotation, [-0.4 * hz, 0.0, 0.0]);
+    for i in [1, 2] {
+        k[i] = of::add(k[i], bow);
     }
     let mut c = linear(palette::HULL);
     c[3] = HULL_ALPHA;
     d.hexahedron(&k, c);
+    // The cupola: a low block on the roof (the roof runs from -hx to hx - 1.4 hz).
+    let r = 0.22 * hy;
+    let h = 0.1 * hz;
+    let at = [hx - 1.4 * hz - 1.6 * r, -0.35 * hy, hz + h];
+    let centre = of::add(b.center, of::rotate(b.rotation, at));
+    d.hexahedron(&box_corners(centre, [r, r, h], b.rotation), c);
 }
 
 /// Opacity of the hull: enough to read its shape, little enough to see the pivot offset
