@@ -7,18 +7,11 @@ use std::hint::black_box;
 use tracksteer::model::limits::{self, LimitOptions};
 use tracksteer::model::steady::{self, SteadyDrive};
 use tracksteer::model::transient::{self, TransientOptions};
-use tracksteer::model::{Ground, Model, Options, Turn};
-use tracksteer::presets;
+use tracksteer::model::{Model, Turn};
 use tracksteer::units::FT;
 
 fn model() -> Model {
-    Model::new(
-        presets::m113(),
-        presets::soil_139_144(),
-        Ground::default(),
-        Options::default(),
-    )
-    .expect("valid")
+    tracksteer::presets::m113_on_139_144()
 }
 
 fn benches(c: &mut Criterion) {

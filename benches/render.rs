@@ -4,19 +4,12 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use tracksteer::model::steady::{self, SteadyDrive};
-use tracksteer::model::{Ground, Model, Options};
 use tracksteer::overlay::Look;
 use tracksteer::overlay::trail;
 use tracksteer::render::{self, Offscreen, Show};
 
 fn benches(c: &mut Criterion) {
-    let m = Model::new(
-        tracksteer::presets::m113(),
-        tracksteer::presets::soil_139_144(),
-        Ground::default(),
-        Options::default(),
-    )
-    .expect("valid");
+    let m = tracksteer::presets::m113_on_139_144();
     let sol = steady::solve(
         &m,
         &SteadyDrive::Tracks {

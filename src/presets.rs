@@ -56,3 +56,19 @@ pub fn soil_139_144() -> Soil {
 pub fn soil_157_159() -> Soil {
     soil_from_report(24.0, 19.94, 0.02, 2.64, 10.0, 250.0)
 }
+
+/// The default scene's model: [`m113`] on [`soil_139_144`], level ground, default options
+/// (the model most tests and benchmarks start from).
+///
+/// # Panics
+/// Never: the presets are within every parameter's valid range.
+#[must_use]
+pub fn m113_on_139_144() -> crate::model::Model {
+    crate::model::Model::new(
+        m113(),
+        soil_139_144(),
+        crate::model::Ground::default(),
+        crate::model::Options::default(),
+    )
+    .expect("the presets are valid")
+}

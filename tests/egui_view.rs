@@ -9,7 +9,6 @@ use std::sync::{Arc, Mutex};
 use egui_kittest::Harness;
 use egui_kittest::wgpu::{WgpuTestRenderer, create_render_state, default_wgpu_setup};
 use tracksteer::model::steady::{self, SteadyDrive};
-use tracksteer::model::{Ground, Model, Options};
 use tracksteer::overlay::Look;
 use tracksteer::overlay::trail;
 use tracksteer::render::egui_view::{ViewCallback, ViewResources};
@@ -20,13 +19,7 @@ fn the_view_inside_egui_matches_the_offscreen_image() {
     if !gpu::available("egui_view::the_view_inside_egui_matches_the_offscreen_image") {
         return;
     }
-    let m = Model::new(
-        tracksteer::presets::m113(),
-        tracksteer::presets::soil_139_144(),
-        Ground::default(),
-        Options::default(),
-    )
-    .expect("valid");
+    let m = tracksteer::presets::m113_on_139_144();
     let sol = steady::solve(
         &m,
         &SteadyDrive::Tracks {

@@ -3,20 +3,13 @@
 
 use tracksteer::model::limits::{self, Criterion, LimitOptions};
 use tracksteer::model::steady::{self, SteadyDrive};
-use tracksteer::model::{Ground, Model, Options, Turn};
-use tracksteer::presets;
+use tracksteer::model::{Model, Turn};
 use tracksteer::units::FT;
 
 const RADII_FT: [f64; 6] = [34.0, 64.0, 83.0, 104.0, 121.0, 156.0];
 
 fn model() -> Model {
-    Model::new(
-        presets::m113(),
-        presets::soil_139_144(),
-        Ground::default(),
-        Options::default(),
-    )
-    .expect("valid")
+    tracksteer::presets::m113_on_139_144()
 }
 
 fn limit(m: &Model, radius_ft: f64, power: f64) -> limits::SpeedLimit {

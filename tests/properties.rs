@@ -288,13 +288,7 @@ proptest! {
 /// Steady solutions stay continuous as one track speed passes through zero.
 #[test]
 fn steady_continuous_through_locked_track() {
-    let m = Model::new(
-        tracksteer::presets::m113(),
-        tracksteer::presets::soil_139_144(),
-        Ground::default(),
-        Options::default(),
-    )
-    .expect("valid");
+    let m = tracksteer::presets::m113_on_139_144();
     let solve = |right: f64| {
         steady::solve(&m, &SteadyDrive::Tracks { left: 3.0, right }, None)
             .expect("converges")

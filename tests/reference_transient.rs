@@ -6,21 +6,14 @@
     reason = "golden values kept digit for digit as docs/data/reference_steady.md prints them"
 )]
 
+use tracksteer::model::State;
 use tracksteer::model::drive::{Drive, History, Steps};
 use tracksteer::model::steady::{self, SteadyDrive};
 use tracksteer::model::transient::{self, TransientOptions};
-use tracksteer::model::{Ground, Model, Options, State};
-use tracksteer::presets;
 
 #[test]
 fn step_steer_matches_reference() {
-    let m = Model::new(
-        presets::m113(),
-        presets::soil_139_144(),
-        Ground::default(),
-        Options::default(),
-    )
-    .expect("valid");
+    let m = tracksteer::presets::m113_on_139_144();
     let start = steady::solve(
         &m,
         &SteadyDrive::Tracks {

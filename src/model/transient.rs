@@ -875,17 +875,9 @@ pub fn fit_circle(points: &[[f64; 2]]) -> Option<f64> {
 mod tests {
     use super::*;
     use crate::model::drive::{History, Steps};
-    use crate::model::{Ground, Options};
-    use crate::presets;
 
     fn model() -> Model {
-        Model::new(
-            presets::m113(),
-            presets::soil_139_144(),
-            Ground::default(),
-            Options::default(),
-        )
-        .expect("valid")
+        crate::presets::m113_on_139_144()
     }
 
     fn drive() -> Drive {

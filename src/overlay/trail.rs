@@ -59,17 +59,10 @@ pub fn ground_point(model: &Model, sol: &Solution) -> [f64; 3] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::{Ground, Options};
 
     #[test]
     fn steady_trail_is_a_circle_of_the_turning_radius() {
-        let m = Model::new(
-            crate::presets::m113(),
-            crate::presets::soil_139_144(),
-            Ground::default(),
-            Options::default(),
-        )
-        .expect("valid");
+        let m = crate::presets::m113_on_139_144();
         let sol = Solution {
             velocity: [4.0, 0.3],
             yaw_rate: -0.5,

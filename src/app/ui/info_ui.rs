@@ -487,14 +487,7 @@ mod tests {
     #[test]
     fn the_side_slip_of_a_cg_at_rest_is_not_shown() {
         use crate::model::steady::{self, SteadyDrive};
-        use crate::model::{Ground, Options};
-        let m = Model::new(
-            crate::presets::m113(),
-            crate::presets::soil_139_144(),
-            Ground::default(),
-            Options::default(),
-        )
-        .expect("valid");
+        let m = crate::presets::m113_on_139_144();
         let side_slip = |left: f64, right: f64| {
             let s = steady::solve(&m, &SteadyDrive::Tracks { left, right }, None)
                 .expect("converges")

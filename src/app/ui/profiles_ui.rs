@@ -169,17 +169,10 @@ pub fn profiles_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
 mod tests {
     use super::*;
     use crate::model::steady::{self, SteadyDrive};
-    use crate::model::{Ground, Model, Options};
 
     #[test]
     fn the_series_are_the_nodes_in_the_chosen_units() {
-        let m = Model::new(
-            crate::presets::m113(),
-            crate::presets::soil_139_144(),
-            Ground::default(),
-            Options::default(),
-        )
-        .expect("valid");
+        let m = crate::presets::m113_on_139_144();
         let sol = steady::solve(
             &m,
             &SteadyDrive::Tracks {
