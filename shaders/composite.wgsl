@@ -1,8 +1,9 @@
 // Composites the offscreen 3D view (rendered with its own depth buffer and MSAA) into
-// egui's render pass: one full-viewport triangle sampling the resolved image.
+// egui's render pass: one full-viewport triangle copying the resolved image texel for
+// texel (the view's target is the size of the viewport, so nothing is filtered; on a
+// software rasteriser a filtered, converted sample per pixel was a large part of a frame).
 
 @group(0) @binding(0) var view_texture: texture_2d<f32>;
-@group(0) @binding(1) var view_sampler: sampler;
 
 struct VsOut {
     @builtin(position) clip: vec4<f32>,
@@ -19,21 +20,19 @@ fn vs_main(@builtin(vertex_index) i: u32) -> VsOut {
     return o;
 }
 
-fn to_srgb(c: vec3<f32>) -> vec3<f32> {
-    let lo = c * 12.92;
-    let hi = 1.055 * pow(c, vec3<f32>(1.0 / 2.4)) - 0.055;
-    return select(hi, lo, c <= vec3<f32>(0.0031308));
+// The texel under this fragment: uv scaled to the texture's size (a pixel centre maps to
+// a texel centre when the two sizes agree; a viewport a pixel off still maps near 1:1).
+fn texel(uv: vec2<f32>) -> vec4<f32> {
+    let size = vec2<i32>(textureDimensions(view_texture));
+    let at = clamp(vec2<i32>(floor(uv * vec2<f32>(size))), vec2<i32>(0), size - 1);
+    return textureLoad(view_texture, at, 0);
 }
 
-// For an sRGB target: the hardware encodes.
+// Bound to the image's sRGB view for an sRGB target (decoded here, encoded by the
+// target), and to its raw UNORM view for a linear target such as egui's (the stored
+// sRGB bytes copied as they are): either way the window shows what the offscreen image
+// holds.
 @fragment
-fn fs_srgb_target(i: VsOut) -> @location(0) vec4<f32> {
-    return textureSample(view_texture, view_sampler, i.uv);
-}
-
-// For a linear (UNORM) target, as egui uses: encode here so the image looks as offscreen.
-@fragment
-fn fs_unorm_target(i: VsOut) -> @location(0) vec4<f32> {
-    let c = textureSample(view_texture, view_sampler, i.uv);
-    return vec4<f32>(to_srgb(c.rgb), c.a);
+fn fs_main(i: VsOut) -> @location(0) vec4<f32> {
+    return texel(i.uv);
 }

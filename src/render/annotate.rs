@@ -118,7 +118,22 @@ fn accessible(ui: &egui::Ui, r: Rect, text: &str) {
 /// Draws the layer over the view `rect` of `ui` seen by `camera`. Every text drawn is
 /// also a label in the accessibility tree.
 pub fn paint(ui: &egui::Ui, rect: Rect, camera: &Camera, layer: &Layer<'_>) {
-    let painter = &ui.painter_at(rect);
+    lay_out(ui, rect, camera, layer, true);
+}
+
+/// Lays the layer out over the view `rect` of `ui` as [`paint`] does and gives each text
+/// its accessibility node, painting nothing: the sandbox paints the layer into the view's
+/// image ([`super::layer_pass`]) and registers its texts in the window with this.
+pub fn register(ui: &egui::Ui, rect: Rect, camera: &Camera, layer: &Layer<'_>) {
+    lay_out(ui, rect, camera, layer, false);
+}
+
+fn lay_out(ui: &egui::Ui, rect: Rect, camera: &Camera, layer: &Layer<'_>, visible: bool) {
+    let mut painter = ui.painter_at(rect);
+    if !visible {
+        painter.set_invisible();
+    }
+    let painter = &painter;
     let show = layer.show.effective();
     let mut taken: Vec<Rect> = Vec::new();
     let units = show.units;

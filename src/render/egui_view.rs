@@ -2,14 +2,22 @@
 //! GPU objects live in egui-wgpu's `callback_resources`; each frame a small callback value
 //! carries the draw list and the camera. In `prepare` the view is drawn offscreen into its
 //! own multisampled colour and depth target ([`Target`], the same path as
-//! `tracksteer render`); in `paint` that image is composited into egui's pass.
+//! `tracksteer render`), and the screen-space layer (labels, legend, colour bar) is
+//! painted into the same image by egui ([`LayerPass`]); in `paint` that image is copied
+//! into egui's pass. Both are redrawn only when the draw list, the camera, the size or the
+//! layer changed: a repaint for a hover, a tooltip or another panel copies one image.
 
 use std::sync::Arc;
 
+use super::annotate::Layer;
 use super::camera::Camera;
 use super::draw::DrawList;
+use super::frame::Show;
+use super::layer_pass::LayerPass;
 use super::renderer::Renderer;
 use super::target::{FORMAT, Target, samples_for};
+use crate::overlay::Look;
+use crate::overlay::labels::Annotations;
 
 /// What the view keeps between frames (stored in egui-wgpu's callback resources).
 pub struct ViewResources {
@@ -17,11 +25,37 @@ pub struct ViewResources {
     target: Option<Target>,
     composite: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
-    sampler: wgpu::Sampler,
+    /// egui's target encodes sRGB itself (bind the image's sRGB view), else bind its raw
+    /// view.
+    srgb_target: bool,
     bind_group: Option<wgpu::BindGroup>,
-    /// What the target holds now: the draw list, camera and size it was drawn with (a
-    /// repaint that changes none of them, such as a hover or a tooltip, draws nothing).
-    drawn: Option<(Arc<DrawList>, Camera, [u32; 2])>,
+    /// Paints the screen-space layer into the target (made on first use).
+    text: Option<LayerPass>,
+    /// What the target holds now: the draw list, camera, size and layer it was drawn with
+    /// (a repaint that changes none of them, such as a hover or a tooltip, draws nothing).
+    drawn: Option<Drawn>,
+}
+
+/// The key of what a view target holds.
+struct Drawn {
+    draw: Arc<DrawList>,
+    camera: Camera,
+    size_px: [u32; 2],
+    layer: Option<ViewLayer>,
+}
+
+/// The screen-space layer of the view (an owned [`Layer`] without a caption) and the
+/// window's pixels per point it is painted at.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ViewLayer {
+    /// The labels of the solution shown.
+    pub annotations: Annotations,
+    /// The scales of the drawing.
+    pub look: Look,
+    /// The overlays that are on and their scales.
+    pub show: Show,
+    /// Physical pixels per point of the window.
+    pub pixels_per_point: f32,
 }
 
 impl ViewResources {
@@ -51,35 +85,22 @@ impl ViewResources {
         });
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("composite"),
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
+            entries: &[wgpu::BindGroupLayoutEntry {
+                binding: 0,
+                visibility: wgpu::ShaderStages::FRAGMENT,
+                ty: wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                    view_dimension: wgpu::TextureViewDimension::D2,
+                    multisampled: false,
                 },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                    count: None,
-                },
-            ],
+                count: None,
+            }],
         });
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("composite"),
             bind_group_layouts: &[Some(&layout)],
             immediate_size: 0,
         });
-        let entry = if egui_format.is_srgb() {
-            "fs_srgb_target"
-        } else {
-            "fs_unorm_target"
-        };
         let composite = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some("composite"),
             layout: Some(&pipeline_layout),
@@ -94,7 +115,7 @@ impl ViewResources {
             multisample: wgpu::MultisampleState::default(),
             fragment: Some(wgpu::FragmentState {
                 module: &module,
-                entry_point: Some(entry),
+                entry_point: Some("fs_main"),
                 compilation_options: wgpu::PipelineCompilationOptions::default(),
                 targets: &[Some(wgpu::ColorTargetState {
                     format: egui_format,
@@ -105,19 +126,14 @@ impl ViewResources {
             multiview_mask: None,
             cache: None,
         });
-        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
-            label: Some("composite"),
-            mag_filter: wgpu::FilterMode::Linear,
-            min_filter: wgpu::FilterMode::Linear,
-            ..Default::default()
-        });
         Self {
             renderer,
             target: None,
             composite,
             layout,
-            sampler,
+            srgb_target: egui_format.is_srgb(),
             bind_group: None,
+            text: None,
             drawn: None,
         }
     }
@@ -152,22 +168,21 @@ impl ViewResources {
         self.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("composite"),
             layout: &self.layout,
-            entries: &[
-                wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: wgpu::BindingResource::TextureView(&t.resolved_view),
-                },
-                wgpu::BindGroupEntry {
-                    binding: 1,
-                    resource: wgpu::BindingResource::Sampler(&self.sampler),
-                },
-            ],
+            entries: &[wgpu::BindGroupEntry {
+                binding: 0,
+                resource: wgpu::BindingResource::TextureView(if self.srgb_target {
+                    &t.resolved_view
+                } else {
+                    &t.raw_view
+                }),
+            }],
         }));
         self.target = Some(t);
     }
 }
 
-/// One frame of the view: the draw list, the camera and the view's size in pixels.
+/// One frame of the view: the draw list, the camera, the view's size in pixels and the
+/// screen-space layer painted into its image.
 pub struct ViewCallback {
     /// What to draw.
     pub draw: Arc<DrawList>,
@@ -175,22 +190,39 @@ pub struct ViewCallback {
     pub camera: Camera,
     /// Size of the view in physical pixels.
     pub size_px: [u32; 2],
+    /// The labels, legend and colour bar painted into the image (`None`: the 3D scene
+    /// alone).
+    pub layer: Option<ViewLayer>,
 }
 
 impl ViewCallback {
-    /// Adds the view to `ui` filling `rect` (points).
-    pub fn show(ui: &egui::Ui, rect: egui::Rect, draw: Arc<DrawList>, camera: Camera) {
+    /// Adds the view to `ui` filling `rect` (points), with `layer` (annotations, look and
+    /// show) painted into its image at the window's pixels per point.
+    pub fn show(
+        ui: &egui::Ui,
+        rect: egui::Rect,
+        draw: Arc<DrawList>,
+        camera: Camera,
+        layer: Option<(Annotations, Look, Show)>,
+    ) {
         let ppp = ui.ctx().pixels_per_point();
         let size_px = [
             (rect.width() * ppp).round().max(1.0) as u32,
             (rect.height() * ppp).round().max(1.0) as u32,
         ];
+        let layer = layer.map(|(annotations, look, show)| ViewLayer {
+            annotations,
+            look,
+            show,
+            pixels_per_point: ppp,
+        });
         ui.painter().add(egui_wgpu::Callback::new_paint_callback(
             rect,
             Self {
                 draw,
                 camera,
                 size_px,
+                layer,
             },
         ));
     }
@@ -209,8 +241,11 @@ impl egui_wgpu::CallbackTrait for ViewCallback {
             return Vec::new();
         };
         let [w, h] = self.size_px;
-        if res.drawn.as_ref().is_some_and(|(d, c, size)| {
-            Arc::ptr_eq(d, &self.draw) && *c == self.camera && *size == self.size_px
+        if res.drawn.as_ref().is_some_and(|d| {
+            Arc::ptr_eq(&d.draw, &self.draw)
+                && d.camera == self.camera
+                && d.size_px == self.size_px
+                && d.layer == self.layer
         }) && res.target.is_some()
         {
             return Vec::new();
@@ -224,11 +259,37 @@ impl egui_wgpu::CallbackTrait for ViewCallback {
             self.camera.view_proj(aspect),
             self.camera.eye(),
         );
-        if let Some(t) = &res.target {
-            t.encode(encoder, &res.renderer);
-            res.drawn = Some((self.draw.clone(), self.camera, self.size_px));
+        let Some(t) = &res.target else {
+            return Vec::new();
+        };
+        t.encode(encoder, &res.renderer);
+        let mut extra = Vec::new();
+        if let Some(l) = &self.layer {
+            let layer = Layer {
+                annotations: &l.annotations,
+                look: &l.look,
+                show: &l.show,
+                caption: None,
+            };
+            let pass = res.text.get_or_insert_with(|| LayerPass::new(device));
+            extra = pass.encode(
+                device,
+                queue,
+                encoder,
+                &t.resolved_view,
+                self.size_px,
+                l.pixels_per_point,
+                &self.camera,
+                &layer,
+            );
         }
-        Vec::new()
+        res.drawn = Some(Drawn {
+            draw: self.draw.clone(),
+            camera: self.camera,
+            size_px: self.size_px,
+            layer: self.layer.clone(),
+        });
+        extra
     }
 
     fn paint(

@@ -6,6 +6,10 @@ use super::renderer::{DEPTH_FORMAT, Renderer};
 /// Colour format of the view's own target (sRGB, as a window's surface usually is).
 pub const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
 
+/// The same bytes as [`FORMAT`] read without sRGB decoding: the view of the resolved image
+/// that the sandbox copies into a linear (UNORM) window surface, texel for texel.
+pub const RAW_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
 /// Background (sky) colour, linear.
 pub const SKY: wgpu::Color = wgpu::Color {
     r: 0.62,
@@ -22,6 +26,8 @@ pub struct Target {
     pub resolved: wgpu::Texture,
     /// Its view.
     pub resolved_view: wgpu::TextureView,
+    /// Its view as [`RAW_FORMAT`]: the stored (sRGB-encoded) bytes as they are.
+    pub raw_view: wgpu::TextureView,
     msaa_view: Option<wgpu::TextureView>,
     depth_view: wgpu::TextureView,
 }
@@ -42,7 +48,7 @@ impl Target {
             height,
             depth_or_array_layers: 1,
         };
-        let texture = |label, format, samples, usage| {
+        let texture = |label, format, samples, usage, view_formats: &[wgpu::TextureFormat]| {
             device.create_texture(&wgpu::TextureDescriptor {
                 label: Some(label),
                 size,
@@ -51,7 +57,7 @@ impl Target {
                 dimension: wgpu::TextureDimension::D2,
                 format,
                 usage,
-                view_formats: &[],
+                view_formats,
             })
         };
         let view = |t: &wgpu::Texture| t.create_view(&wgpu::TextureViewDescriptor::default());
@@ -60,6 +66,7 @@ impl Target {
             FORMAT,
             1,
             wgpu::TextureUsages::RENDER_ATTACHMENT | usage,
+            &[RAW_FORMAT],
         );
         let msaa = (samples > 1).then(|| {
             texture(
@@ -67,6 +74,7 @@ impl Target {
                 FORMAT,
                 samples,
                 wgpu::TextureUsages::RENDER_ATTACHMENT,
+                &[],
             )
         });
         let depth = texture(
@@ -74,8 +82,15 @@ impl Target {
             DEPTH_FORMAT,
             samples,
             wgpu::TextureUsages::RENDER_ATTACHMENT,
+            &[],
         );
+        let raw_view = resolved.create_view(&wgpu::TextureViewDescriptor {
+            label: Some("3d view raw"),
+            format: Some(RAW_FORMAT),
+            ..Default::default()
+        });
         Self {
+            raw_view,
             size: [width, height],
             resolved_view: view(&resolved),
             resolved,

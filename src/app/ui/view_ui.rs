@@ -98,18 +98,6 @@ pub fn view_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
             *up = std::f32::consts::FRAC_PI_2;
         }
     }
-    if cx.has_view {
-        let draw = cx.draw_list();
-        ViewCallback::show(ui, rect, draw, cx.view.camera);
-    } else {
-        ui.painter().text(
-            rect.center(),
-            egui::Align2::CENTER_CENTER,
-            "no GPU render state: the 3D view cannot draw here",
-            egui::FontId::proportional(16.0),
-            Color32::LIGHT_RED,
-        );
-    }
     let sim = cx.sim;
     let v = VehicleOverlay::new(sim.model(), sim.look(), sim.solution());
     let ann = Annotations::new(sim.model(), sim.solution(), &v, cx.view.units);
@@ -119,7 +107,23 @@ pub fn view_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
         show: &cx.view.show,
         caption: None,
     };
-    annotate::paint(ui, rect, &cx.view.camera, &layer);
+    if cx.has_view {
+        // The layer is painted into the view's image (redrawn only when the view
+        // changes); here its texts are laid out for the accessibility tree only.
+        annotate::register(ui, rect, &cx.view.camera, &layer);
+        let baked = (ann.clone(), sim.look().clone(), cx.view.show.clone());
+        let draw = cx.draw_list();
+        ViewCallback::show(ui, rect, draw, cx.view.camera, Some(baked));
+    } else {
+        ui.painter().text(
+            rect.center(),
+            egui::Align2::CENTER_CENTER,
+            "no GPU render state: the 3D view cannot draw here",
+            egui::FontId::proportional(16.0),
+            Color32::LIGHT_RED,
+        );
+        annotate::paint(ui, rect, &cx.view.camera, &layer);
+    }
     super::pick_ui::view_pick(ui, cx, rect, &response);
 }
 
