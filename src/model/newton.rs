@@ -179,11 +179,16 @@ fn iterate<const N: usize, S: System<N>>(
 ) -> NewtonReport<N> {
     let predict = mode != Mode::Plain;
     let lift = |x: &[f64; N]| -> [Dual<N>; N] { std::array::from_fn(|k| Dual::var(x[k], k)) };
-    let jacobian = |x: &[f64; N]| {
+    // The residual and the Jacobian at `x`; `known`, the residual at `x` when the iteration
+    // has it (a system whose dual values are not its residual then needs no second
+    // evaluation at the same point: the result is the same to the bit).
+    let jacobian = |x: &[f64; N], known: Option<&[f64; N]>| {
         let e = sys.eval(&lift(x));
         let jac: [[f64; N]; N] = std::array::from_fn(|i| e[i].du);
         let f: [f64; N] = if sys.dual_values_exact() {
             std::array::from_fn(|i| e[i].re)
+        } else if let Some(f) = known {
+            *f
         } else {
             sys.eval(x)
         };
@@ -193,7 +198,7 @@ fn iterate<const N: usize, S: System<N>>(
     let (mut fx, mut jac, mut fresh) = match jac0 {
         Some(j) if j.iter().flatten().all(|v| v.is_finite()) => (sys.eval(&x), j, false),
         _ => {
-            let (f, j) = jacobian(&x);
+            let (f, j) = jacobian(&x, None);
             (f, j, true)
         }
     };
@@ -253,12 +258,12 @@ fn iterate<const N: usize, S: System<N>>(
                     fx = ft;
                     fresh = false;
                 } else {
-                    (fx, jac) = jacobian(&x);
+                    (fx, jac) = jacobian(&x, Some(&ft));
                     fresh = true;
                 }
             }
             None if !fresh => {
-                (fx, jac) = jacobian(&x);
+                (fx, jac) = jacobian(&x, Some(&fx));
                 fresh = true;
             }
             None => break,
@@ -377,6 +382,44 @@ mod tests {
         let _ = newton_system_far(&one, start, [1.0, 1.0], 1e-12, 1);
         assert_eq!(one.0.get(), 2, "a second Jacobian after the first step");
         assert_eq!(plain.0.get(), 1);
+    }
+
+    /// [`Circle`] as the steady solver's system: its dual values are not taken as the
+    /// residual (`dual_values_exact` false), and its `f64` evaluations are counted.
+    struct Inexact(std::cell::Cell<usize>);
+    impl System<2> for Inexact {
+        fn eval<T: Real>(&self, v: &[T; 2]) -> [T; 2] {
+            if !T::carries_derivatives() {
+                self.0.set(self.0.get() + 1);
+            }
+            Circle.eval(v)
+        }
+        fn dual_values_exact(&self) -> bool {
+            false
+        }
+    }
+
+    /// A Jacobian taken again at a point whose residual the iteration has (after an
+    /// accepted step) costs no second `f64` evaluation there: one evaluation at the
+    /// start and one per trial point, however many Jacobians.
+    #[test]
+    fn a_second_jacobian_reuses_the_residual_at_its_point() {
+        let start = [3.0, 0.1];
+        let one = Inexact(std::cell::Cell::new(0));
+        let rep = newton_system_far(&one, start, [1.0, 1.0], 1e-12, 1);
+        // The first step was accepted and a second Jacobian taken (see the test above):
+        // evaluations at the start and at the trial point only.
+        assert_eq!(rep.iterations, 1);
+        assert_eq!(one.0.get(), 2, "f64 evaluations in one far step");
+        let all = Inexact(std::cell::Cell::new(0));
+        let rep = newton_system_far(&all, start, [1.0, 1.0], 1e-12, 50);
+        assert!(rep.converged, "{rep:?}");
+        assert!(
+            all.0.get() <= rep.iterations + 1,
+            "{} f64 evaluations in {} iterations",
+            all.0.get(),
+            rep.iterations
+        );
     }
 
     #[test]
