@@ -375,7 +375,6 @@ fn the_pivot_dimension_line_appears_and_moves_with_p() {
         let len = (b[0] - a[0]).abs();
         let want = if len > 20.0 { len } else { len + 32.0 };
         let got = (hi - lo) as f32;
-        let _ = img.write_png(&std::env::temp_dir().join(format!("tracksteer-pivot-{left}.png")));
         // The heads' anti-aliased tips are not counted as violet: a few pixels short.
         assert!(
             (got - want).abs() < 9.0,

@@ -19,8 +19,11 @@ fn scene(name: &str) -> PathBuf {
         .join(name)
 }
 
+/// A fresh, empty folder in the test scratch folder `CARGO_TARGET_TMPDIR` (the system's
+/// temp dir stays clean).
 fn temp_dir(what: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("tracksteer-files-{what}-{}", std::process::id()));
+    let d = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("files-{what}"));
+    let _ = std::fs::remove_dir_all(&d);
     std::fs::create_dir_all(&d).expect("temp dir");
     d
 }

@@ -20,11 +20,11 @@ pub fn scene(name: &str) -> PathBuf {
     scenes_dir().join(name)
 }
 
-/// A fresh folder `tracksteer-<prefix>-<pid>-<name>` under the temp dir.
+/// A fresh, empty folder `<prefix>-<name>` in the test scratch folder `CARGO_TARGET_TMPDIR`
+/// (inside the target directory, so that test runs leave nothing in the system's temp
+/// dir; emptied if an earlier run left it).
 pub fn scratch(prefix: &str, name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("tracksteer-{prefix}-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&d).expect("temp dir");
-    d
+    fresh_dir(&format!("{prefix}-{name}"))
 }
 
 /// A path `name` in the test scratch folder `CARGO_TARGET_TMPDIR`, removed if an earlier
