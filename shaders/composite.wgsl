@@ -36,3 +36,17 @@ fn texel(uv: vec2<f32>) -> vec4<f32> {
 fn fs_main(i: VsOut) -> @location(0) vec4<f32> {
     return texel(i.uv);
 }
+
+fn to_srgb(c: vec3<f32>) -> vec3<f32> {
+    let lo = c * 12.92;
+    let hi = 1.055 * pow(c, vec3<f32>(1.0 / 2.4)) - 0.055;
+    return select(hi, lo, c <= vec3<f32>(0.0031308));
+}
+
+// A linear target on a backend that allows no raw view (GLES): the sRGB view, decoded on
+// load and encoded again here.
+@fragment
+fn fs_encode(i: VsOut) -> @location(0) vec4<f32> {
+    let c = texel(i.uv);
+    return vec4<f32>(to_srgb(c.rgb), c.a);
+}

@@ -22,13 +22,21 @@ fn the_view_inside_egui_matches_the_offscreen_image() {
     if !gpu::available("egui_view::the_view_inside_egui_matches_the_offscreen_image") {
         return;
     }
-    let (_, _, _, draw, camera) = default_view();
+    // With the image's raw view where the device has one (this one: Vulkan), and as on a
+    // backend without (GLES: the shader encodes sRGB again).
+    for raw_views in [true, false] {
+        view_matches_offscreen(raw_views);
+    }
+}
 
+fn view_matches_offscreen(raw_views: bool) {
+    let (_, _, _, draw, camera) = default_view();
     let state = create_render_state(
         default_wgpu_setup(),
         egui_wgpu::RendererOptions::PREDICTABLE,
     );
-    ViewResources::install(&state);
+    let res = ViewResources::with_samples(&state.device, state.target_format, 1, raw_views);
+    state.renderer.write().callback_resources.insert(res);
     let shown = Arc::new(Mutex::new(None));
     let (d, s) = (draw.clone(), shown.clone());
     let mut harness = Harness::builder()
@@ -54,18 +62,10 @@ fn the_view_inside_egui_matches_the_offscreen_image() {
         .expect("adapter")
         .render(&draw, &camera, w, h)
         .expect("renders");
-    let mut total = 0u64;
-    for y in 0..h {
-        for x in 0..w {
-            let a = img.get_pixel(x0 + x, y0 + y).0;
-            let b = offscreen.pixel(x, y);
-            total += (0..3).map(|k| u64::from(a[k].abs_diff(b[k]))).sum::<u64>();
-        }
-    }
-    let mean = total as f64 / f64::from(3 * w * h);
+    let mean = mean_difference(|x, y| img.get_pixel(x, y).0, rect, &offscreen);
     assert!(
         mean < 3.0,
-        "egui view and offscreen image differ by {mean:.2}/255 on average"
+        "raw views {raw_views}: egui view and offscreen image differ by {mean:.2}/255 on average"
     );
     // And the view is not just sky: the ground and vehicle are there.
     let centre = img.get_pixel(x0 + w / 2, y0 + h / 2).0;

@@ -25,15 +25,26 @@ pub struct ViewResources {
     target: Option<Target>,
     composite: wgpu::RenderPipeline,
     layout: wgpu::BindGroupLayout,
-    /// egui's target encodes sRGB itself (bind the image's sRGB view), else bind its raw
-    /// view.
-    srgb_target: bool,
+    /// How the image goes into egui's target.
+    copy: Copy,
     bind_group: Option<wgpu::BindGroup>,
     /// Paints the screen-space layer into the target (made on first use).
     text: Option<LayerPass>,
     /// What the target holds now: the draw list, camera, size and layer it was drawn with
     /// (a repaint that changes none of them, such as a hover or a tooltip, draws nothing).
     drawn: Option<Drawn>,
+}
+
+/// How the view's image (sRGB) goes into egui's target, texel for texel.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Copy {
+    /// egui's target is sRGB: the image's sRGB view, decoded on load, encoded by the target.
+    SrgbTarget,
+    /// A linear (UNORM) target: the image's raw UNORM view, its bytes copied as they are.
+    Raw,
+    /// A linear target on a backend without a second view format (GLES): the sRGB view,
+    /// encoded again in the shader.
+    Encode,
 }
 
 /// The key of what a view target holds.
@@ -67,18 +78,33 @@ impl ViewResources {
         adapter: &wgpu::Adapter,
         egui_format: wgpu::TextureFormat,
     ) -> Self {
-        Self::with_samples(device, egui_format, samples_for(adapter))
+        Self::with_samples(
+            device,
+            egui_format,
+            samples_for(adapter),
+            raw_views(adapter),
+        )
     }
 
     /// Pipelines for egui's target format `egui_format` drawing with `samples` MSAA
-    /// samples (1, or a count the adapter supports for the view's format).
+    /// samples (1, or a count the adapter supports for the view's format); `raw_views`:
+    /// the device allows a texture a second view format (`DownlevelFlags::VIEW_FORMATS`,
+    /// all but GLES), so that a linear egui target gets the image's bytes unconverted.
     #[must_use]
     pub fn with_samples(
         device: &wgpu::Device,
         egui_format: wgpu::TextureFormat,
         samples: u32,
+        raw_views: bool,
     ) -> Self {
         let renderer = Renderer::new(device, FORMAT, samples);
+        let copy = if egui_format.is_srgb() {
+            Copy::SrgbTarget
+        } else if raw_views {
+            Copy::Raw
+        } else {
+            Copy::Encode
+        };
         let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("composite"),
             source: wgpu::ShaderSource::Wgsl(include_str!("../../shaders/composite.wgsl").into()),
@@ -115,7 +141,11 @@ impl ViewResources {
             multisample: wgpu::MultisampleState::default(),
             fragment: Some(wgpu::FragmentState {
                 module: &module,
-                entry_point: Some("fs_main"),
+                entry_point: Some(if copy == Copy::Encode {
+                    "fs_encode"
+                } else {
+                    "fs_main"
+                }),
                 compilation_options: wgpu::PipelineCompilationOptions::default(),
                 targets: &[Some(wgpu::ColorTargetState {
                     format: egui_format,
@@ -131,7 +161,7 @@ impl ViewResources {
             target: None,
             composite,
             layout,
-            srgb_target: egui_format.is_srgb(),
+            copy,
             bind_group: None,
             text: None,
             drawn: None,
@@ -146,7 +176,12 @@ impl ViewResources {
 
     /// Installs the view's resources drawing with `samples` MSAA samples.
     pub fn install_with_samples(state: &egui_wgpu::RenderState, samples: u32) {
-        let res = Self::with_samples(&state.device, state.target_format, samples);
+        let res = Self::with_samples(
+            &state.device,
+            state.target_format,
+            samples,
+            raw_views(&state.adapter),
+        );
         state.renderer.write().callback_resources.insert(res);
     }
 
@@ -164,21 +199,29 @@ impl ViewResources {
             height,
             self.renderer.samples,
             wgpu::TextureUsages::TEXTURE_BINDING,
+            self.copy == Copy::Raw,
         );
         self.bind_group = Some(device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("composite"),
             layout: &self.layout,
             entries: &[wgpu::BindGroupEntry {
                 binding: 0,
-                resource: wgpu::BindingResource::TextureView(if self.srgb_target {
-                    &t.resolved_view
-                } else {
-                    &t.raw_view
-                }),
+                // The raw view exists only for `Copy::Raw`.
+                resource: wgpu::BindingResource::TextureView(
+                    t.raw_view.as_ref().unwrap_or(&t.resolved_view),
+                ),
             }],
         }));
         self.target = Some(t);
     }
+}
+
+/// Whether `adapter` allows a texture a second view format (sRGB and not).
+fn raw_views(adapter: &wgpu::Adapter) -> bool {
+    adapter
+        .get_downlevel_capabilities()
+        .flags
+        .contains(wgpu::DownlevelFlags::VIEW_FORMATS)
 }
 
 /// One frame of the view: the draw list, the camera, the view's size in pixels and the

@@ -158,6 +158,7 @@ impl Offscreen {
             height,
             self.renderer.samples,
             wgpu::TextureUsages::COPY_SRC,
+            false,
         );
         let aspect = width as f32 / height as f32;
         self.renderer

@@ -26,15 +26,18 @@ pub struct Target {
     pub resolved: wgpu::Texture,
     /// Its view.
     pub resolved_view: wgpu::TextureView,
-    /// Its view as [`RAW_FORMAT`]: the stored (sRGB-encoded) bytes as they are.
-    pub raw_view: wgpu::TextureView,
+    /// Its view as [`RAW_FORMAT`] (the stored, sRGB-encoded bytes as they are), when the
+    /// target was made with one (not every backend allows a second view format: GLES).
+    pub raw_view: Option<wgpu::TextureView>,
     msaa_view: Option<wgpu::TextureView>,
     depth_view: wgpu::TextureView,
 }
 
 impl Target {
     /// Textures for a `width` x `height` view drawn with `samples` MSAA samples; the
-    /// resolved texture also gets `usage` (`COPY_SRC` to read back, `TEXTURE_BINDING` to sample).
+    /// resolved texture also gets `usage` (`COPY_SRC` to read back, `TEXTURE_BINDING` to
+    /// sample) and, with `raw_view`, a [`RAW_FORMAT`] view (the device must support
+    /// `DownlevelFlags::VIEW_FORMATS`).
     #[must_use]
     pub fn new(
         device: &wgpu::Device,
@@ -42,6 +45,7 @@ impl Target {
         height: u32,
         samples: u32,
         usage: wgpu::TextureUsages,
+        raw_view: bool,
     ) -> Self {
         let size = wgpu::Extent3d {
             width,
@@ -66,7 +70,7 @@ impl Target {
             FORMAT,
             1,
             wgpu::TextureUsages::RENDER_ATTACHMENT | usage,
-            &[RAW_FORMAT],
+            if raw_view { &[RAW_FORMAT] } else { &[] },
         );
         let msaa = (samples > 1).then(|| {
             texture(
@@ -84,10 +88,12 @@ impl Target {
             wgpu::TextureUsages::RENDER_ATTACHMENT,
             &[],
         );
-        let raw_view = resolved.create_view(&wgpu::TextureViewDescriptor {
-            label: Some("3d view raw"),
-            format: Some(RAW_FORMAT),
-            ..Default::default()
+        let raw_view = raw_view.then(|| {
+            resolved.create_view(&wgpu::TextureViewDescriptor {
+                label: Some("3d view raw"),
+                format: Some(RAW_FORMAT),
+                ..Default::default()
+            })
         });
         Self {
             raw_view,
