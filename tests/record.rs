@@ -371,6 +371,68 @@ fn a_steady_recording_holds_one_closed_lap_and_the_state() {
     let _ = std::fs::remove_file(&file);
 }
 
+/// The value range the final layout fixes for the plot titled `title`, if any.
+fn plot_range(back: &Readback, title: &str) -> Option<[f64; 2]> {
+    let v = back
+        .views()
+        .into_iter()
+        .find(|v| v.class == "TimeSeries" && v.name == title)
+        .unwrap_or_else(|| panic!("no plot {title}"));
+    back.blueprint_range(&format!("{}/ScalarAxis", v.path), "ScalarAxis:range")
+}
+
+/// A plot of a nearly constant signal (straight running: heading, yaw rate, lateral
+/// acceleration) is shown over its least span about the data, so rounding noise reads as
+/// the flat line it is; a plot that varies (the turn's heading) keeps the viewer's fit.
+#[test]
+fn plots_of_nearly_constant_signals_are_not_stretched_over_their_noise() {
+    let (file, back) = record_back(
+        "straight.rrd",
+        &scene("m113_redwood_7b.toml"),
+        &[
+            "--set",
+            "drive.left=5",
+            "--set",
+            "drive.right=5",
+            "--duration",
+            "3 s",
+            "--rate",
+            "10 Hz",
+        ],
+    );
+    for (title, span) in [
+        ("heading deg", 2.0),
+        ("yaw rate deg/s", 1.0),
+        ("speed m/s", 0.2),
+    ] {
+        let r = plot_range(&back, title).unwrap_or_else(|| panic!("{title}: no fixed range"));
+        assert!((r[1] - r[0] - span).abs() < 1e-9, "{title}: {r:?}");
+        // Centred on the data.
+        let origin = match title {
+            "heading deg" => "plots/heading",
+            "yaw rate deg/s" => "plots/yaw_rate",
+            _ => "plots/speed",
+        };
+        let data = back.scalars(origin, paths::SIM_TIME);
+        assert!(!data.is_empty());
+        for (_, v) in &data {
+            assert!(*v > r[0] && *v < r[1], "{title}: {v} outside {r:?}");
+        }
+    }
+    let _ = std::fs::remove_file(&file);
+    let (file, back) = record_back(
+        "turning.rrd",
+        &scene("m113_redwood_7b.toml"),
+        &["--duration", "3 s", "--rate", "10 Hz"],
+    );
+    assert_eq!(
+        plot_range(&back, "heading deg"),
+        None,
+        "the turn's heading varies"
+    );
+    let _ = std::fs::remove_file(&file);
+}
+
 #[test]
 fn a_steady_scene_with_a_duration_records_the_transient_from_its_turn() {
     let s = scene("report_steady_R064ft.toml");

@@ -10,7 +10,7 @@
 
 use rerun::external::re_log_types::{BlueprintActivationCommand, LogMsg};
 use rerun::external::re_sdk_types::blueprint::archetypes::{
-    ContainerBlueprint, EyeControls3D, PanelBlueprint, PlotLegend, TimePanelBlueprint,
+    ContainerBlueprint, EyeControls3D, PanelBlueprint, PlotLegend, ScalarAxis, TimePanelBlueprint,
     ViewBlueprint, ViewContents, ViewportBlueprint,
 };
 use rerun::external::re_sdk_types::blueprint::components::{
@@ -81,6 +81,15 @@ impl View {
             .with_corner(Corner2D::LeftTop)
             .with_visible(legend);
         Self::new("TimeSeries", name, origin).with_property("PlotLegend", &legend)
+    }
+
+    /// The plot with its value axis over `range` (`[low, high]`, in the plot's unit)
+    /// instead of the viewer's fit to the data (zooming stays free).
+    #[must_use]
+    pub fn with_value_range(self, range: [f64; 2]) -> Self {
+        let axis =
+            ScalarAxis::new().with_range(rerun::components::Range1D::new(range[0], range[1]));
+        self.with_property("ScalarAxis", &axis)
     }
 
     /// A 3D view of `world` whose eye is `eye`.
@@ -433,13 +442,24 @@ pub type PlotTab = (&'static str, Vec<(&'static str, &'static str, bool)>);
 /// a top view framing `top`; on the right the plots in tabs of two columns above the
 /// text panels (summary and scales, events, scene).
 #[must_use]
-pub fn vehicle(follow: &Eye, top: &Eye, tabs: &[PlotTab]) -> Container {
+pub fn vehicle(
+    follow: &Eye,
+    top: &Eye,
+    tabs: &[PlotTab],
+    range: &dyn Fn(&str) -> Option<[f64; 2]>,
+) -> Container {
     let plot_tabs: Vec<Node> = tabs
         .iter()
         .map(|(name, plots)| {
             let views = plots
                 .iter()
-                .map(|(title, origin, legend)| View::plot(*title, *origin, *legend).into())
+                .map(|(title, origin, legend)| {
+                    let v = View::plot(*title, *origin, *legend);
+                    match range(origin) {
+                        Some(r) => v.with_value_range(r).into(),
+                        None => v.into(),
+                    }
+                })
                 .collect();
             Container::grid(name, views, 2).into()
         })
@@ -475,7 +495,7 @@ mod tests {
     fn the_top_view_leaves_the_labels_to_the_view_that_follows_the_hull() {
         let eye = Eye::follow([0.0; 3], 0.0, 10.0);
         let top = Eye::top([-5.0, -5.0], [5.0, 5.0], 5.0);
-        let layout = vehicle(&eye, &top, &[]);
+        let layout = vehicle(&eye, &top, &[], &|_| None);
         let views = layout.views();
         let find = |name: &str| {
             views

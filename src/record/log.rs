@@ -170,13 +170,14 @@ fn annotations(
     Ok(())
 }
 
-/// One step: the vehicle drawing and the plotted values of `sol`; returns the drawing.
+/// One step: the vehicle drawing and the plotted values of `sol`; returns the drawing and
+/// the values (in the order of [`plots::SERIES`]).
 pub fn step(
     rec: &RecordingStream,
     model: &Model,
     look: &Look,
     sol: &Solution,
-) -> Result<VehicleOverlay, RecordError> {
+) -> Result<(VehicleOverlay, Vec<Option<f64>>), RecordError> {
     let o = VehicleOverlay::new(model, look, sol);
     rec.log(
         paths::HULL,
@@ -249,12 +250,12 @@ pub fn step(
     annotations(rec, model, sol, &o)?;
     let values = plots::values(&Readouts::new(model, sol), look);
     debug_assert_eq!(values.len(), plots::SERIES.len());
-    for (s, v) in plots::SERIES.iter().zip(values) {
+    for (s, v) in plots::SERIES.iter().zip(&values) {
         if let Some(v) = v {
-            rec.log(s.path, &Scalars::single(v))?;
+            rec.log(s.path, &Scalars::single(*v))?;
         }
     }
-    Ok(o)
+    Ok((o, values))
 }
 
 /// The CG path: completed parts of [`paths::TRAJECTORY_PART_POINTS`] points, each logged

@@ -146,6 +146,9 @@ struct Core {
     bounds: Option<([f64; 2], [f64; 2])>,
     /// Where the hull started and its heading (the follow view's first framing).
     start: Option<([f64; 3], f64)>,
+    /// The range of each plot's data so far (the final layout fixes the value axis of a
+    /// plot whose data are nearly constant).
+    extents: plots::Extents,
 }
 
 /// Distance of the follow view's eye from the hull, m.
@@ -174,6 +177,7 @@ impl Core {
             layout: None,
             bounds: None,
             start: None,
+            extents: plots::Extents::default(),
         })
     }
 
@@ -185,7 +189,9 @@ impl Core {
         }
     }
 
-    fn root(&self) -> blueprint::Container {
+    /// The layout; `final_ranges`: with the value ranges of nearly constant plots, known
+    /// only at the end (the first layout leaves every plot to the viewer's fit).
+    fn root(&self, final_ranges: bool) -> blueprint::Container {
         let (hull, psi) = self.start.unwrap_or(([0.0; 3], 0.0));
         let follow = blueprint::Eye::follow(hull, psi, FOLLOW_DISTANCE);
         let (lo, hi) = self
@@ -196,6 +202,11 @@ impl Core {
             &follow,
             &top,
             &plots::tabs(self.timeline == Timeline::SweepStep),
+            &|origin| {
+                final_ranges
+                    .then(|| self.extents.fixed_range(origin))
+                    .flatten()
+            },
         )
     }
 
@@ -210,7 +221,8 @@ impl Core {
                 }
             }
         }
-        let o = log::step(&self.rec, model, &self.look, sol)?;
+        let (o, values) = log::step(&self.rec, model, &self.look, sol)?;
+        self.extents.include(&values);
         if path && let Some(t) = &mut self.trajectory {
             t.extend(&self.rec, o.cg_ground)?;
         }
@@ -228,7 +240,7 @@ impl Core {
                 )),
             )?;
             self.start = Some((o.hull.center, sol.pose[2]));
-            let layout = blueprint::Layout::new(self.root(), Some(self.timeline.name()));
+            let layout = blueprint::Layout::new(self.root(false), Some(self.timeline.name()));
             layout.send(&self.rec, 0)?;
             self.layout = Some(layout);
         }
@@ -243,7 +255,7 @@ impl Core {
     /// Sends the layout again with the top view framing everything drawn, then finishes.
     fn finish(&self) -> Result<usize, RecordError> {
         if let Some(l) = &self.layout {
-            l.replaced(self.root()).send(&self.rec, 1)?;
+            l.replaced(self.root(true)).send(&self.rec, 1)?;
         }
         finish_stream(&self.rec)?;
         Ok(self.steps)

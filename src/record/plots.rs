@@ -180,6 +180,74 @@ pub fn values(r: &Readouts, look: &Look) -> Vec<Option<f64>> {
     SERIES.iter().map(|s| (s.value)(r, look)).collect()
 }
 
+/// The least span of each plot's value axis, in its unit: a plot whose data span less is
+/// shown over this span about their middle, so that rounding noise on a constant signal
+/// (a heading drifting by 1e-4 deg in straight running) is drawn as the flat line it is,
+/// not stretched over the whole plot. Plots not listed keep the viewer's own range.
+pub const MIN_SPAN: [(&str, f64); 15] = [
+    ("plots/speed", 0.2),
+    ("plots/yaw_rate", 1.0),
+    ("plots/lateral_accel", 0.02),
+    ("plots/side_slip", 1.0),
+    ("plots/heading", 2.0),
+    ("plots/radius", 2.0),
+    ("plots/track_speed", 0.2),
+    ("plots/slip_speed", 0.05),
+    ("plots/tension", 1.0),
+    ("plots/normal_load", 1.0),
+    ("plots/min_pressure", 2.0),
+    ("plots/xi", 0.02),
+    ("plots/power", 2.0),
+    ("plots/pivot_offset", 0.05),
+    ("plots/steering_ratio", 0.02),
+];
+
+/// The plot a series path belongs to: its first two segments (`plots/track_speed/left`
+/// is drawn in `plots/track_speed`).
+#[must_use]
+pub fn plot_of(path: &str) -> &str {
+    match path.match_indices('/').nth(1) {
+        Some((i, _)) => &path[..i],
+        None => path,
+    }
+}
+
+/// The least and greatest value logged in each plot of [`MIN_SPAN`].
+#[derive(Clone, Debug, Default)]
+pub struct Extents {
+    /// `(min, max)` per entry of [`MIN_SPAN`]; `None` before a value.
+    seen: [Option<(f64, f64)>; MIN_SPAN.len()],
+}
+
+impl Extents {
+    /// Takes in one step's values, in the order of [`SERIES`] (non-finite ones ignored).
+    pub fn include(&mut self, values: &[Option<f64>]) {
+        for (series, v) in SERIES.iter().zip(values) {
+            let Some(v) = v.filter(|v| v.is_finite()) else {
+                continue;
+            };
+            let plot = plot_of(series.path);
+            if let Some(k) = MIN_SPAN.iter().position(|(p, _)| *p == plot) {
+                let e = self.seen[k].get_or_insert((v, v));
+                e.0 = e.0.min(v);
+                e.1 = e.1.max(v);
+            }
+        }
+    }
+
+    /// The value range to show the plot `origin` over: `None` (the viewer's own) when its
+    /// data span at least its [`MIN_SPAN`] or it has none; otherwise that span about the
+    /// data's middle.
+    #[must_use]
+    pub fn fixed_range(&self, origin: &str) -> Option<[f64; 2]> {
+        let k = MIN_SPAN.iter().position(|(p, _)| *p == origin)?;
+        let (lo, hi) = self.seen[k]?;
+        let span = MIN_SPAN[k].1;
+        let mid = 0.5 * (lo + hi);
+        (hi - lo < span).then_some([mid - 0.5 * span, mid + 0.5 * span])
+    }
+}
+
 /// The tabs of plots of the layout (title with unit, origin, legend shown); `sweep` shows
 /// the legend of the speed plot (its tripped markers).
 #[must_use]
@@ -216,4 +284,68 @@ pub fn tabs(sweep: bool) -> Vec<PlotTab> {
             ],
         ),
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Extents, MIN_SPAN, SERIES, plot_of, tabs};
+
+    /// One step's values with `heading` and `speed` set, the rest absent.
+    fn values(heading: f64, speed: f64) -> Vec<Option<f64>> {
+        SERIES
+            .iter()
+            .map(|s| match s.path {
+                "plots/heading" => Some(heading),
+                "plots/speed" => Some(speed),
+                _ => None,
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_nearly_constant_plot_is_shown_over_its_least_span_and_a_varying_one_is_not() {
+        let mut e = Extents::default();
+        for k in 0..50 {
+            let t = f64::from(k);
+            e.include(&values(12.0 + 4e-4 * t / 50.0, 0.5 * t));
+        }
+        let r = e.fixed_range("plots/heading").expect("heading fixed");
+        assert!((r[1] - r[0] - 2.0).abs() < 1e-12, "{r:?}");
+        // About the middle of the data, 12 + 2e-4 * 49 / 50.
+        assert!(
+            (0.5 * (r[0] + r[1]) - (12.0 + 2e-4 * 0.98)).abs() < 1e-9,
+            "{r:?}"
+        );
+        assert_eq!(
+            e.fixed_range("plots/speed"),
+            None,
+            "speed varies by 24.5 m/s"
+        );
+        assert_eq!(e.fixed_range("plots/tension"), None, "no data");
+        // Non-finite values are not data.
+        let mut e = Extents::default();
+        e.include(&values(f64::NAN, f64::INFINITY));
+        assert_eq!(e.fixed_range("plots/heading"), None);
+    }
+
+    #[test]
+    fn every_plot_of_the_layout_has_a_least_span() {
+        assert_eq!(plot_of("plots/track_speed/left"), "plots/track_speed");
+        assert_eq!(plot_of("plots/speed"), "plots/speed");
+        for (_, plots) in tabs(false) {
+            for (title, origin, _) in plots {
+                assert!(
+                    MIN_SPAN.iter().any(|(p, span)| *p == origin && *span > 0.0),
+                    "{title} ({origin})"
+                );
+            }
+        }
+        for s in &SERIES {
+            assert!(
+                MIN_SPAN.iter().any(|(p, _)| *p == plot_of(s.path)),
+                "{}",
+                s.path
+            );
+        }
+    }
 }

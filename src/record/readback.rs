@@ -138,6 +138,22 @@ impl Readback {
             .next_back()
     }
 
+    /// The last value of a `Range1D` component of a blueprint entity (a plot's
+    /// `ScalarAxis:range`), `[low, high]`.
+    #[must_use]
+    pub fn blueprint_range(&self, entity: &str, component: &str) -> Option<[f64; 2]> {
+        let chunks = self.blueprint.get(&normalise(entity))?;
+        let id = ComponentIdentifier::try_new(component).ok()?;
+        chunks
+            .iter()
+            .flat_map(|c| {
+                c.iter_component::<rerun::components::Range1D>(id)
+                    .filter_map(|v| v.first().map(|r| [r.start(), r.end()]))
+                    .collect::<Vec<_>>()
+            })
+            .next_back()
+    }
+
     /// The last value of a string component of a recording entity (the recording's name:
     /// `/__properties`, `RecordingInfo:name`).
     #[must_use]
