@@ -3,23 +3,12 @@
 //! drawn, including the read-back to memory.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use tracksteer::model::steady::{self, SteadyDrive};
 use tracksteer::overlay::Look;
 use tracksteer::overlay::trail;
 use tracksteer::render::{self, Offscreen, Show};
 
 fn benches(c: &mut Criterion) {
-    let m = tracksteer::presets::m113_on_139_144();
-    let sol = steady::solve(
-        &m,
-        &SteadyDrive::Tracks {
-            left: 5.0,
-            right: 4.0,
-        },
-        None,
-    )
-    .expect("converges")
-    .solution;
+    let (m, sol) = tracksteer::presets::default_turn();
     let look = Look::for_model(&m);
     let path = trail::steady_trail(&m, &sol, 6.0, 80);
     let cam = render::default_camera(&m, &look, &sol, false);

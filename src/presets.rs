@@ -72,3 +72,21 @@ pub fn m113_on_139_144() -> crate::model::Model {
     )
     .expect("the presets are valid")
 }
+
+/// The default scene's steady turn: [`m113_on_139_144`] and its steady state at track
+/// speeds 5 / 4 m/s (left / right), the state most view and drawing tests show.
+///
+/// # Panics
+/// Never: this state converges (the reference tests check it).
+#[must_use]
+pub fn default_turn() -> (crate::model::Model, crate::model::Solution) {
+    let m = m113_on_139_144();
+    let drive = crate::model::steady::SteadyDrive::Tracks {
+        left: 5.0,
+        right: 4.0,
+    };
+    let sol = crate::model::steady::solve(&m, &drive, None)
+        .expect("the default turn converges")
+        .solution;
+    (m, sol)
+}

@@ -9,7 +9,6 @@ use std::sync::{Arc, Mutex};
 
 use egui_kittest::Harness;
 use egui_kittest::wgpu::{WgpuTestRenderer, create_render_state, default_wgpu_setup};
-use tracksteer::model::steady::{self, SteadyDrive};
 use tracksteer::overlay::labels::Annotations;
 use tracksteer::overlay::{Look, VehicleOverlay, trail};
 use tracksteer::render::annotate::Layer;
@@ -88,17 +87,7 @@ fn default_view() -> (
     Arc<render::DrawList>,
     render::Camera,
 ) {
-    let m = tracksteer::presets::m113_on_139_144();
-    let sol = steady::solve(
-        &m,
-        &SteadyDrive::Tracks {
-            left: 5.0,
-            right: 4.0,
-        },
-        None,
-    )
-    .expect("converges")
-    .solution;
+    let (m, sol) = tracksteer::presets::default_turn();
     let look = Look::for_model(&m);
     let path = trail::steady_trail(&m, &sol, 6.0, 80);
     let draw = Arc::new(render::frame(&m, &look, &sol, &path, &Show::default()));

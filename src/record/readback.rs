@@ -126,29 +126,35 @@ impl Readback {
     /// `EyeControls3D:position`).
     #[must_use]
     pub fn blueprint_vec3(&self, entity: &str, component: &str) -> Option<[f32; 3]> {
-        let chunks = self.blueprint.get(&normalise(entity))?;
-        let id = ComponentIdentifier::try_new(component).ok()?;
-        chunks
-            .iter()
-            .flat_map(|c| {
-                c.iter_component::<rerun::components::Position3D>(id)
-                    .filter_map(|v| v.first().map(|p| [p.x(), p.y(), p.z()]))
-                    .collect::<Vec<_>>()
-            })
-            .next_back()
+        self.blueprint_last::<rerun::components::Position3D, _>(entity, component, |p| {
+            [p.x(), p.y(), p.z()]
+        })
     }
 
     /// The last value of a `Range1D` component of a blueprint entity (a plot's
     /// `ScalarAxis:range`), `[low, high]`.
     #[must_use]
     pub fn blueprint_range(&self, entity: &str, component: &str) -> Option<[f64; 2]> {
+        self.blueprint_last::<rerun::components::Range1D, _>(entity, component, |r| {
+            [r.start(), r.end()]
+        })
+    }
+
+    /// The last value of the component `component` (of type `C`) of a blueprint entity,
+    /// through `f`.
+    fn blueprint_last<C: rerun::Component, R>(
+        &self,
+        entity: &str,
+        component: &str,
+        f: impl Fn(&C) -> R,
+    ) -> Option<R> {
         let chunks = self.blueprint.get(&normalise(entity))?;
         let id = ComponentIdentifier::try_new(component).ok()?;
         chunks
             .iter()
             .flat_map(|c| {
-                c.iter_component::<rerun::components::Range1D>(id)
-                    .filter_map(|v| v.first().map(|r| [r.start(), r.end()]))
+                c.iter_component::<C>(id)
+                    .filter_map(|v| v.first().map(&f))
                     .collect::<Vec<_>>()
             })
             .next_back()

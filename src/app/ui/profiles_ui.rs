@@ -168,21 +168,10 @@ pub fn profiles_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::model::steady::{self, SteadyDrive};
 
     #[test]
     fn the_series_are_the_nodes_in_the_chosen_units() {
-        let m = crate::presets::m113_on_139_144();
-        let sol = steady::solve(
-            &m,
-            &SteadyDrive::Tracks {
-                left: 5.0,
-                right: 4.0,
-            },
-            None,
-        )
-        .expect("steady")
-        .solution;
+        let (_, sol) = crate::presets::default_turn();
         let nodes = &sol.tracks[Side::Right].nodes;
         let s = series(&sol, Side::Right, &PLOTS[0].1[0], System::Si);
         assert_eq!(s.len(), nodes.len());
