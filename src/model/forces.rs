@@ -119,8 +119,8 @@ pub fn evaluate<T: Real>(
     evaluate_with(model, inp, sink, Rule::Fine)
 }
 
-/// [`evaluate`] with a choice of quadrature [`Rule`]: in `f64` the specialised kernel
-/// (the private module `model::kernel`), otherwise [`evaluate_generic`]
+/// [`evaluate`] with a choice of quadrature [`Rule`]: in `f64` and dual numbers the
+/// specialised kernel (the private module `model::kernel`), otherwise [`evaluate_generic`]
 /// ([`Real::evaluate_forces`]).
 pub fn evaluate_with<T: Real>(
     model: &Model,
@@ -220,48 +220,59 @@ pub(crate) fn setup<T: Real>(model: &Model, inp: &Inputs<T>) -> Setup<T> {
         None
     };
 
-    let tracks = [0, 1].map(|j| {
+    let blank = TrackSetup {
+        side: 0.0,
+        pieces: [Linear {
+            c0: T::cst(0.0),
+            c1: T::cst(0.0),
+        }; 3],
+        seg_x: [beta - 0.5, 0.5 - beta],
+        bp: [T::cst(0.0); MAX_BREAKS],
+        nb: 0,
+        wx: T::cst(0.0),
+        speed: T::cst(0.0),
+        entry: (T::cst(0.0), T::cst(0.0)),
+        min_base_stress: 0.0,
+    };
+    // Filled in place: a track's breakpoints are a large array in dual numbers, and moving
+    // them through array-building closures cost an evaluation more than its arithmetic.
+    let mut st = Setup {
+        gravity,
+        f,
+        cos_eta,
+        tracks: [blank; 2],
+    };
+    for (j, t) in st.tracks.iter_mut().enumerate() {
         let side = Side::of(j).sign();
         let base = normal::base_stress(q0, cos_eta, h, b, c_x, side, gravity, f);
         let rel = tension::relief(loads[j], a_coef, beta, q);
-        let pieces: [Linear<T>; 3] = [0, 1, 2].map(|k| Linear {
-            c0: base.c0 + rel[k].c0,
-            c1: base.c1 + rel[k].c1,
-        });
-        let seg_x = [beta - 0.5, 0.5 - beta];
+        for (k, piece) in t.pieces.iter_mut().enumerate() {
+            *piece = Linear {
+                c0: base.c0 + rel[k].c0,
+                c1: base.c1 + rel[k].c1,
+            };
+        }
         let wx = slip[j];
         let speed = inp.speed[j];
-
-        let (bp, nb) = breakpoints(model, &pieces, seg_x, x_icr, wx.re(), r_re);
+        t.nb = breakpoints(model, &t.pieces, t.seg_x, x_icr, wx.re(), r_re, &mut t.bp);
 
         // Entry point of a belt element (A40).
         let x_entry = if speed.re() >= 0.0 { half } else { -half };
         let entry_y = super::slip::slip_lat(inp.v_y, inp.r, T::cst(x_entry), veh.cg_offset);
         let entry_w = (wx * wx + entry_y * entry_y).sqrt();
-        TrackSetup {
-            side,
-            pieces,
-            seg_x,
-            bp,
-            nb,
-            wx,
-            speed,
-            entry: (entry_y, entry_w),
-            min_base_stress: base.c0.re() - 0.5 * base.c1.re().abs(),
-        }
-    });
-    Setup {
-        gravity,
-        f,
-        cos_eta,
-        tracks,
+        t.side = side;
+        t.wx = wx;
+        t.speed = speed;
+        t.entry = (entry_y, entry_w);
+        t.min_base_stress = base.c0.re() - 0.5 * base.c1.re().abs();
     }
+    st
 }
 
 /// The panels' breakpoints of one track, sorted, and their number: the contact's ends, the
 /// tension segments' ends, the lift-off points of the normal stress, the hull ICR `x_icr`
-/// and the grading about it (docs/model.md section 7). `wx` is the track's longitudinal
-/// slip and `r` the yaw rate (values).
+/// and the grading about it (docs/model.md section 7), written into `bp`. `wx` is the
+/// track's longitudinal slip and `r` the yaw rate (values).
 fn breakpoints<T: Real>(
     model: &Model,
     pieces: &[Linear<T>; 3],
@@ -269,12 +280,12 @@ fn breakpoints<T: Real>(
     x_icr: Option<T>,
     wx: f64,
     r: f64,
-) -> ([T; MAX_BREAKS], usize) {
+    bp: &mut [T; MAX_BREAKS],
+) -> usize {
     let l = model.vehicle.contact_length;
     let half = 0.5 * l;
     let beta = model.vehicle.road_wheel_spacing / l;
     let w_eps = model.options.slip_regularisation;
-    let mut bp = [T::cst(0.0); MAX_BREAKS];
     let push = |x: T, bp: &mut [T; MAX_BREAKS], nb: &mut usize| {
         let xr = x.re();
         if xr > -half && xr < half && *nb < MAX_BREAKS {
@@ -286,10 +297,10 @@ fn breakpoints<T: Real>(
     bp[1] = T::cst(half);
     let mut nb = 2;
     if beta < 0.5 {
-        push(T::cst(seg_x[0] * l), &mut bp, &mut nb);
-        push(T::cst(seg_x[1] * l), &mut bp, &mut nb);
+        push(T::cst(seg_x[0] * l), bp, &mut nb);
+        push(T::cst(seg_x[1] * l), bp, &mut nb);
     } else {
-        push(T::cst(0.0), &mut bp, &mut nb);
+        push(T::cst(0.0), bp, &mut nb);
     }
     // Lift-off points: roots of each linear piece inside its segment.
     let seg_bounds = [(-0.5, seg_x[0]), (seg_x[0], seg_x[1]), (seg_x[1], 0.5)];
@@ -298,7 +309,7 @@ fn breakpoints<T: Real>(
         if c1 != 0.0 {
             let x0 = -p.c0.re() / c1;
             if x0 > lo && x0 < hi {
-                push(-p.c0 / p.c1 * l, &mut bp, &mut nb);
+                push(-p.c0 / p.c1 * l, bp, &mut nb);
             }
         }
     }
@@ -311,7 +322,7 @@ fn breakpoints<T: Real>(
             scale = scale.min(1.0 / (model.soil.lambda * r_abs));
         }
         scale = scale.max(MIN_SCALE * l);
-        push(xi, &mut bp, &mut nb);
+        push(xi, bp, &mut nb);
         let fixed = nb;
         let reach = (xi_re + half).max(half - xi_re);
         let mut s = scale;
@@ -321,14 +332,14 @@ fn breakpoints<T: Real>(
             for g in [xi + s, xi - s] {
                 let gr = g.re();
                 if bp[..fixed].iter().all(|b| (b.re() - gr).abs() > 0.3 * s) {
-                    push(g, &mut bp, &mut nb);
+                    push(g, bp, &mut nb);
                 }
             }
             s *= GRADING;
         }
     }
     bp[..nb].sort_by(|a, b| a.re().total_cmp(&b.re()));
-    (bp, nb)
+    nb
 }
 
 /// Which segment (rear 0, middle 1, front 2) a panel with midpoint `mid_nd` (in `x = X/L`)

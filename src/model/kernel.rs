@@ -1,7 +1,7 @@
-//! The force evaluation in plain `f64` (trial points of Newton, transient stages, output):
-//! the node loop of [`forces::evaluate_generic`] written for values only, on the same
-//! panels ([`forces::setup`]) and with the same libm functions, but with what is constant
-//! along a track taken out of the loop:
+//! The force evaluation in plain `f64` (trial points of Newton, transient stages, output)
+//! and in dual numbers (Newton's Jacobians): the node loop of [`forces::evaluate_generic`]
+//! on the same panels ([`forces::setup`]) and with the same libm functions, but with what
+//! is constant along a track taken out of the loop:
 //!
 //! - the slip integral of (A40) from a node to the belt's entry point in a form without
 //!   the per-node division by the path length: with `y(X) = -(v_y + r (X - C_X))` the
@@ -12,11 +12,14 @@
 //!   w_eps^2)` (A3, A7–A9), so that `tau_x = c w_x`, `tau_y = c w_y`, and the resultants as
 //!   four sums: `w_x Σ c`, `Σ c w_y`, `Σ (X - C_X) c w_y` and `Σ c w^2` (weights included).
 //!
-//! It agrees with the generic evaluation to rounding (the unit test below compares both,
-//! forces and per-node data, over wide random inputs).
+//! It agrees with the generic evaluation to rounding (the unit tests below compare both
+//! over wide random inputs: in `f64` the forces and per-node data, in dual numbers the
+//! forces and their derivatives with respect to every input). In dual numbers it takes
+//! about a quarter less time than the generic code (its `asinh` and one division fewer per
+//! node, in a type that carries five derivatives through every operation).
 
 use super::forces::{self, Inputs, Resultants, Rule};
-use super::{Model, NodeSample};
+use super::{Model, NodeSample, Real};
 
 /// Below this `|z|` the asinh term uses the series of `asinh(z)/z` to `z^8` (truncation
 /// below 3e-22 relative); above it `asinh(z) = ln(|z| + sqrt(1 + z^2))`, whose rounding
@@ -25,35 +28,44 @@ const SERIES_Z: f64 = 1e-2;
 
 /// `asinh(z) / z` for `|z| < SERIES_Z`.
 #[inline]
-fn asinhc_series(z: f64) -> f64 {
+fn asinhc_series<T: Real>(z: T) -> T {
     let z2 = z * z;
-    1.0 + z2 * (-1.0 / 6.0 + z2 * (3.0 / 40.0 + z2 * (-5.0 / 112.0 + z2 * (35.0 / 1152.0))))
+    (z2 * ((z2 * ((z2 * ((z2 * (35.0 / 1152.0)) + (-5.0 / 112.0))) + (3.0 / 40.0))) + (-1.0 / 6.0)))
+        + 1.0
 }
 
 /// The integral `∫ w dX'` of the slip speed along a belt element's path from a node to the
 /// entry point (A40, times nothing: `J = Delta_I |V_j| + this`), m^2/s, for one track.
-struct SlipIntegral {
+struct SlipIntegral<T> {
     /// `w_x^2`.
-    a2: f64,
+    a2: T,
     /// `w_y`, `w` at the entry point.
-    entry: (f64, f64),
+    entry: (T, T),
     /// `-r / (2 a^2)` (zero when `a = 0`): `z = kz len p`.
-    kz: f64,
+    kz: T,
     /// `-a^2 / (2 r)` (zero when `r = 0`): the factor of `asinh(z)`.
-    m: f64,
+    m: T,
 }
 
-impl SlipIntegral {
-    fn new(a2: f64, r: f64, entry: (f64, f64)) -> Self {
-        let kz = if a2 > 0.0 { -r / (2.0 * a2) } else { 0.0 };
-        let m = if kz == 0.0 { 0.0 } else { 0.25 / kz };
+impl<T: Real> SlipIntegral<T> {
+    fn new(a2: T, r: T, entry: (T, T)) -> Self {
+        let kz = if a2.re() > 0.0 {
+            -r / (a2 * 2.0)
+        } else {
+            T::cst(0.0)
+        };
+        let m = if kz.re() == 0.0 {
+            T::cst(0.0)
+        } else {
+            T::cst(0.25) / kz
+        };
         Self { a2, entry, kz, m }
     }
 
     /// `z` of a node with path length `len` to the entry and `p = s - q` (see
     /// [`SlipIntegral::finish`]).
     #[inline]
-    fn z(&self, len: f64, p: f64) -> f64 {
+    fn z(&self, len: T, p: T) -> T {
         self.kz * len * p
     }
 
@@ -62,21 +74,21 @@ impl SlipIntegral {
     /// speed, `y_e`, `w_e` the entry's), `z` ([`SlipIntegral::z`]) and
     /// `u = |z| + sqrt(1 + z^2)` (so that `asinh(z) = sgn(z) ln(u)`).
     #[inline]
-    fn finish(&self, s: f64, sq: f64, p: f64, len: f64, z: f64, u: f64) -> f64 {
-        if s <= 0.0 {
-            return 0.0;
+    fn finish(&self, s: T, sq: T, p: T, len: T, z: T, u: T) -> T {
+        if s.re() <= 0.0 {
+            return T::cst(0.0);
         }
-        if self.a2 <= 0.0 || p <= 0.0 {
+        if self.a2.re() <= 0.0 || p.re() <= 0.0 {
             return len * (sq * 0.25);
         }
-        let a = z.abs();
+        let a = z.re().abs();
         if a < SERIES_Z {
             len * ((sq + asinhc_series(z) * p) * 0.25)
         } else {
             let asinh = if a > 1e150 {
                 z.asinh()
             } else {
-                u.ln().copysign(z)
+                u.ln().with_sign_of(z.re())
             };
             len * (sq * 0.25) + self.m * asinh
         }
@@ -89,89 +101,100 @@ const BLOCK: usize = 16;
 
 /// The nodes of one block: position, weights and normal stress, and what the passes over
 /// them compute (kept here so that the arrays are set up once per evaluation).
-struct Block {
+struct Block<T> {
     /// `X`, m.
-    x: [f64; BLOCK],
-    /// Quadrature weight `hw w_k`, m.
+    x: [T; BLOCK],
+    /// Quadrature weight `hw w_k` (value), m.
     weight: [f64; BLOCK],
     /// `hw (w_k D)`, m^2.
-    dw: [f64; BLOCK],
+    dw: [T; BLOCK],
     /// Normal stress, Pa.
-    sigma: [f64; BLOCK],
+    sigma: [T; BLOCK],
     /// Nodes in the block.
     len: usize,
     /// Lateral slip `w_y`, m/s.
-    wy: [f64; BLOCK],
+    wy: [T; BLOCK],
     /// `w^2`, m^2/s^2.
-    w2: [f64; BLOCK],
+    w2: [T; BLOCK],
     /// Slip speed `w`, m/s.
-    w: [f64; BLOCK],
+    w: [T; BLOCK],
     /// Path length to the belt's entry point, m.
-    path: [f64; BLOCK],
+    path: [T; BLOCK],
     /// `s + q` and `s - q` of [`SlipIntegral::finish`].
-    sq: [f64; BLOCK],
-    p: [f64; BLOCK],
+    sq: [T; BLOCK],
+    p: [T; BLOCK],
     /// `z` and `u = |z| + sqrt(1 + z^2)` of [`SlipIntegral::finish`].
-    z: [f64; BLOCK],
-    u: [f64; BLOCK],
+    z: [T; BLOCK],
+    u: [T; BLOCK],
     /// `J = Delta |V_j|` (A40), m^2/s.
-    jr: [f64; BLOCK],
+    jr: [T; BLOCK],
     /// `tau_M` (A2), Pa.
-    strength: [f64; BLOCK],
+    strength: [T; BLOCK],
     /// `tau / sqrt(w^2 + w_eps^2)`, Pa s/m.
-    c: [f64; BLOCK],
+    c: [T; BLOCK],
 }
 
-impl Block {
+impl<T: Real> Block<T> {
     fn new() -> Self {
         Self {
-            x: [0.0; BLOCK],
+            x: [T::cst(0.0); BLOCK],
             weight: [0.0; BLOCK],
-            dw: [0.0; BLOCK],
-            sigma: [0.0; BLOCK],
+            dw: [T::cst(0.0); BLOCK],
+            sigma: [T::cst(0.0); BLOCK],
             len: 0,
-            wy: [0.0; BLOCK],
-            w2: [0.0; BLOCK],
-            w: [0.0; BLOCK],
-            path: [0.0; BLOCK],
-            sq: [0.0; BLOCK],
-            p: [0.0; BLOCK],
-            z: [0.0; BLOCK],
-            u: [0.0; BLOCK],
-            jr: [0.0; BLOCK],
-            strength: [0.0; BLOCK],
-            c: [0.0; BLOCK],
+            wy: [T::cst(0.0); BLOCK],
+            w2: [T::cst(0.0); BLOCK],
+            w: [T::cst(0.0); BLOCK],
+            path: [T::cst(0.0); BLOCK],
+            sq: [T::cst(0.0); BLOCK],
+            p: [T::cst(0.0); BLOCK],
+            z: [T::cst(0.0); BLOCK],
+            u: [T::cst(0.0); BLOCK],
+            jr: [T::cst(0.0); BLOCK],
+            strength: [T::cst(0.0); BLOCK],
+            c: [T::cst(0.0); BLOCK],
         }
     }
 }
 
 /// What one track's nodes share.
-struct Track<'a> {
+struct Track<'a, T> {
     model: &'a Model,
     /// `w_x`, `w_x^2`, `|V|`, `Delta_I |V|`.
-    wx: f64,
-    a2: f64,
-    speed_abs: f64,
-    j0: f64,
+    wx: T,
+    a2: T,
+    speed_abs: T,
+    j0: T,
     forward: bool,
-    integral: SlipIntegral,
-    v_y: f64,
-    r: f64,
+    integral: SlipIntegral<T>,
+    v_y: T,
+    r: T,
 }
 
 /// Running sums of one track: `Σ c dw`, `Σ c w_y dw`, `Σ (X - C_X) c w_y dw`, `Σ c w^2 dw`.
-#[derive(Default)]
-struct Sums {
-    x: f64,
-    y: f64,
-    m: f64,
-    d: f64,
+struct Sums<T> {
+    x: T,
+    y: T,
+    m: T,
+    d: T,
 }
 
-impl Track<'_> {
+impl<T: Real> Sums<T> {
+    fn zero() -> Self {
+        let z = T::cst(0.0);
+        Self {
+            x: z,
+            y: z,
+            m: z,
+            d: z,
+        }
+    }
+}
+
+impl<T: Real> Track<'_, T> {
     /// Integrates the nodes of `blk` into `sums`; per-node data to `sink` if given.
     #[inline]
-    fn block(&self, blk: &mut Block, sums: &mut Sums, sink: Option<&mut Vec<NodeSample>>) {
+    fn block(&self, blk: &mut Block<T>, sums: &mut Sums<T>, sink: Option<&mut Vec<NodeSample>>) {
         let model = self.model;
         let soil = &model.soil;
         let veh = &model.vehicle;
@@ -190,7 +213,7 @@ impl Track<'_> {
             blk.wy[i] = wy;
             blk.w2[i] = w2;
             blk.w[i] = w;
-            blk.path[i] = if self.forward { half - x } else { x + half };
+            blk.path[i] = if self.forward { -x + half } else { x + half };
             let s = w + ew;
             let ys = wy + ey;
             let q = ys * ys / s;
@@ -207,17 +230,17 @@ impl Track<'_> {
             let (sq, p, len) = (blk.sq[i], blk.p[i], blk.path[i]);
             blk.jr[i] = self.j0 + self.integral.finish(w + ew, sq, p, len, blk.z[i], blk.u[i]);
             let sigma = blk.sigma[i];
-            blk.strength[i] = if sigma > 0.0 {
+            blk.strength[i] = if sigma.re() > 0.0 {
                 let lw = w * soil.lambda;
-                let rate = if lw > 40.0 {
-                    soil.c_d
+                let rate = if lw.re() > 40.0 {
+                    T::cst(soil.c_d)
                 } else {
-                    (1.0 - (-lw).exp()) * soil.c_d
+                    (-(-lw).exp() + 1.0) * soil.c_d
                 };
                 let tm = rate + soil.a - (sigma * (-soil.n)).exp() * soil.m;
-                if tm < 0.0 { 0.0 } else { tm }
+                if tm.re() < 0.0 { T::cst(0.0) } else { tm }
             } else {
-                0.0
+                T::cst(0.0)
             };
         }
         // Kondner's law and the direction (A3, A7–A9), and the sums.
@@ -225,8 +248,11 @@ impl Track<'_> {
             let tm = blk.strength[i];
             let gj = blk.jr[i] * model.g_e;
             let den = tm * self.speed_abs + gj;
-            let ci = tm * gj / (den * (blk.w2[i] + w_eps2).sqrt());
-            let c = if den <= 0.0 { 0.0 } else { ci };
+            let c = if den.re() <= 0.0 {
+                T::cst(0.0)
+            } else {
+                tm * gj / (den * (blk.w2[i] + w_eps2).sqrt())
+            };
             blk.c[i] = c;
             let cd = c * blk.dw[i];
             sums.x += cd;
@@ -236,30 +262,31 @@ impl Track<'_> {
         }
         if let Some(s) = sink {
             for i in 0..n {
-                let sigma = blk.sigma[i];
-                let (c, wy) = (blk.c[i], blk.wy[i]);
+                let sigma = blk.sigma[i].re();
+                let (c, wy, wx) = (blk.c[i].re(), blk.wy[i].re(), self.wx.re());
+                let speed_abs = self.speed_abs.re();
                 s.push(NodeSample {
-                    x: blk.x[i],
+                    x: blk.x[i].re(),
                     weight: blk.weight[i],
                     normal_stress: sigma.max(0.0),
                     normal_stress_raw: sigma,
-                    slip: [self.wx, wy],
-                    displacement: (self.speed_abs > 1e-12).then(|| blk.jr[i] / self.speed_abs),
-                    strength: blk.strength[i],
-                    shear: [c * self.wx, c * wy],
+                    slip: [wx, wy],
+                    displacement: (speed_abs > 1e-12).then(|| blk.jr[i].re() / speed_abs),
+                    strength: blk.strength[i].re(),
+                    shear: [c * wx, c * wy],
                 });
             }
         }
     }
 }
 
-/// [`forces::evaluate_with`] in `f64`.
-pub(crate) fn evaluate(
+/// [`forces::evaluate_with`] in `f64` and in dual numbers.
+pub(crate) fn evaluate<T: Real>(
     model: &Model,
-    inp: &Inputs<f64>,
+    inp: &Inputs<T>,
     mut sink: Option<&mut [Vec<NodeSample>; 2]>,
     rule: Rule,
-) -> Resultants<f64> {
+) -> Resultants<T> {
     let (gl_x, gl_w) = forces::rule_nodes(model, rule);
     let veh = &model.vehicle;
     let l = veh.contact_length;
@@ -279,31 +306,31 @@ pub(crate) fn evaluate(
             a2,
             speed_abs,
             j0: speed_abs * model.delta_i,
-            forward: speed >= 0.0,
+            forward: speed.re() >= 0.0,
             integral: SlipIntegral::new(a2, inp.r, t.entry),
             v_y: inp.v_y,
             r: inp.r,
         };
-        let mut sums = Sums::default();
+        let mut sums = Sums::zero();
         let mut min_sigma = f64::INFINITY;
         let bp = &t.bp[..t.nb];
         blk.len = 0;
         for k in 0..t.nb - 1 {
             let (xa, xb) = (bp[k], bp[k + 1]);
-            if xb - xa <= 1e-12 * l {
+            if xb.re() - xa.re() <= 1e-12 * l {
                 continue;
             }
             let mid = (xa + xb) * 0.5;
             let hw = (xb - xa) * 0.5;
-            let piece = t.pieces[forces::segment(mid / l, t.seg_x)];
+            let piece = t.pieces[forces::segment(mid.re() / l, t.seg_x)];
             let c1 = piece.c1 * inv_l;
             for (tn, wgt) in gl_x.iter().zip(gl_w) {
                 let x = mid + hw * *tn;
                 let sigma = piece.c0 + c1 * x;
-                min_sigma = min_sigma.min(sigma);
+                min_sigma = min_sigma.min(sigma.re());
                 let i = blk.len;
                 blk.x[i] = x;
-                blk.weight[i] = hw * *wgt;
+                blk.weight[i] = hw.re() * *wgt;
                 blk.dw[i] = hw * (*wgt * d);
                 blk.sigma[i] = sigma;
                 blk.len += 1;
@@ -318,7 +345,7 @@ pub(crate) fn evaluate(
         }
         acc.traction = wx * sums.x;
         acc.lateral = sums.y;
-        acc.moment = sums.m - (t.side * 0.5 * veh.tread) * acc.traction;
+        acc.moment = sums.m - acc.traction * (t.side * 0.5 * veh.tread);
         acc.dissipation = sums.d;
         acc.min_normal_stress = min_sigma;
     }
@@ -517,5 +544,101 @@ mod tests {
             ));
         }
         assert!(checked_nodes > 100_000, "{checked_nodes}");
+    }
+
+    /// Whether dual numbers `a` and `b` agree: values as [`close`], and each derivative to
+    /// `tol` relative to the largest derivative of either, or to `scale / unit[k]` for the
+    /// `k`-th input whose smallest meaningful change is `unit[k]`. (Derivatives of a
+    /// rearranged sum round differently; breakpoints that move fast with an input, such as
+    /// the hull ICR `-v_y / r` at a tiny yaw rate, make per-node terms that cancel to
+    /// rounding noise.)
+    fn dual_close(a: &Dual<5>, b: &Dual<5>, scale: f64, unit: &[f64; 5], tol: f64) -> bool {
+        let big =
+            a.du.iter()
+                .chain(&b.du)
+                .fold(0.0_f64, |m, v| m.max(v.abs()));
+        close(a.re, b.re, scale)
+            && (0..5).all(|k| (a.du[k] - b.du[k]).abs() <= tol * (big + scale / unit[k]))
+    }
+
+    /// The kernel in dual numbers (what Newton's Jacobians use) against the generic
+    /// evaluation in dual numbers: values and derivatives with respect to every input,
+    /// over random vehicles, soils, rules, slopes and motions, both rules.
+    #[test]
+    fn dual_kernel_matches_the_generic_derivatives() {
+        let mut g = Rng(0x2545_f491_4f6c_dd1d);
+        let mut compared = 0;
+        for case in 0..3000 {
+            let m = random_model(&mut g);
+            let inp = random_inputs(&mut g, m.vehicle.weight);
+            let var = |x: f64, k: usize| Dual::<5>::var(x, k);
+            let cst = |x: f64| Dual::<5>::var(x, 5);
+            // The motion and tensions as unknowns, then the track speeds, accelerations, yaw
+            // and slips.
+            let by_motion = Inputs {
+                speed: inp.speed.map(cst),
+                v_x: var(inp.v_x, 0),
+                v_y: var(inp.v_y, 1),
+                r: var(inp.r, 2),
+                accel: (cst(inp.accel.0), cst(inp.accel.1)),
+                psi: cst(inp.psi),
+                tension: [var(inp.tension[0], 3), var(inp.tension[1], 4)],
+                slip: inp.slip.map(|s| s.map(cst)),
+            };
+            let by_drive = Inputs {
+                speed: [var(inp.speed[0], 0), var(inp.speed[1], 1)],
+                v_x: cst(inp.v_x),
+                v_y: cst(inp.v_y),
+                r: cst(inp.r),
+                accel: (var(inp.accel.0, 2), var(inp.accel.1, 3)),
+                psi: var(inp.psi, 4),
+                tension: inp.tension.map(cst),
+                slip: inp.slip.map(|s| [var(s[0], 4), var(s[1], 0)]),
+            };
+            let (w, l) = (m.vehicle.weight, m.vehicle.contact_length);
+            let eps = m.options.slip_regularisation;
+            // The smallest meaningful change of each input. Where the yaw rate is tiny the
+            // hull ICR `X_I = C_X - v_y / r` (a breakpoint) moves by `1/|r|` per unit of
+            // `v_y`: the per-node terms that cancel grow with it, and so does their rounding.
+            let icr_speed = if inp.r == 0.0 {
+                [0.0, 0.0]
+            } else {
+                [1.0 / inp.r.abs(), (inp.v_y / (inp.r * inp.r)).abs()]
+            };
+            let moving = |k: usize| 1.0 / (1.0 + 1e-5 * icr_speed[k] / l);
+            let units = [
+                [eps, eps * moving(0), eps / l * moving(1), w, w],
+                [eps, eps, 1e-3, 1e-3, eps],
+            ];
+            for ((which, dinp), unit) in [("motion", by_motion), ("drive", by_drive)]
+                .into_iter()
+                .zip(&units)
+            {
+                for rule in [Rule::Fine, Rule::Jacobian] {
+                    let k = evaluate_with(&m, &dinp, None, rule);
+                    let generic = evaluate_generic(&m, &dinp, None, rule);
+                    let what = format!("case {case} {which} {rule:?} {inp:?}");
+                    let mut pairs = vec![
+                        (k.force_x, generic.force_x, w, "force_x"),
+                        (k.force_y, generic.force_y, w, "force_y"),
+                        (k.moment_z, generic.moment_z, w * l, "moment_z"),
+                    ];
+                    for (a, b) in k.tracks.iter().zip(&generic.tracks) {
+                        pairs.push((a.traction, b.traction, w, "traction"));
+                        pairs.push((a.lateral, b.lateral, w, "lateral"));
+                        pairs.push((a.moment, b.moment, w * l, "moment"));
+                        pairs.push((a.dissipation, b.dissipation, w, "dissipation"));
+                    }
+                    for (a, b, scale, name) in pairs {
+                        assert!(
+                            dual_close(&a, &b, scale, unit, 1e-9),
+                            "{what}: {name}: {a:?} vs {b:?}"
+                        );
+                        compared += 1;
+                    }
+                }
+            }
+        }
+        assert!(compared > 100_000, "{compared}");
     }
 }

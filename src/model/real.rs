@@ -39,8 +39,8 @@ pub trait Real:
         false
     }
     /// The force evaluation ([`forces::evaluate_with`]) in this scalar: the generic one
-    /// ([`forces::evaluate_generic`]) unless the scalar has a specialised kernel (`f64`: the
-    /// private module `model::kernel`).
+    /// ([`forces::evaluate_generic`]) unless the scalar has a specialised kernel (`f64` and
+    /// [`Dual`]: the private module `model::kernel`).
     fn evaluate_forces(
         model: &Model,
         inp: &Inputs<Self>,
@@ -60,6 +60,19 @@ pub trait Real:
     /// Inverse hyperbolic sine.
     #[must_use]
     fn asinh(self) -> Self;
+    /// Natural logarithm.
+    #[must_use]
+    fn ln(self) -> Self;
+    /// `self` with the sign of `s` (`f64::copysign`; for a dual number the value and its
+    /// derivatives are negated together).
+    #[must_use]
+    fn with_sign_of(self, s: f64) -> Self {
+        if self.re().is_sign_negative() == s.is_sign_negative() {
+            self
+        } else {
+            -self
+        }
+    }
     /// Hyperbolic sine.
     #[must_use]
     fn sinh(self) -> Self;
@@ -121,6 +134,14 @@ impl Real for f64 {
     #[inline]
     fn asinh(self) -> Self {
         fast_asinh(self)
+    }
+    #[inline]
+    fn ln(self) -> Self {
+        f64::ln(self)
+    }
+    #[inline]
+    fn with_sign_of(self, s: f64) -> Self {
+        self.copysign(s)
     }
     #[inline]
     fn sinh(self) -> Self {
@@ -291,6 +312,14 @@ impl<const N: usize> Real for Dual<N> {
     fn carries_derivatives() -> bool {
         true
     }
+    fn evaluate_forces(
+        model: &Model,
+        inp: &Inputs<Self>,
+        sink: Option<&mut [Vec<NodeSample>; 2]>,
+        rule: Rule,
+    ) -> Resultants<Self> {
+        super::kernel::evaluate(model, inp, sink, rule)
+    }
     #[inline]
     fn cst(x: f64) -> Self {
         Self {
@@ -312,6 +341,10 @@ impl<const N: usize> Real for Dual<N> {
     fn exp(self) -> Self {
         let e = self.re.exp();
         self.chain(e, e)
+    }
+    #[inline]
+    fn ln(self) -> Self {
+        self.chain(self.re.ln(), 1.0 / self.re)
     }
     #[inline]
     fn asinh(self) -> Self {
