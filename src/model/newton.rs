@@ -68,6 +68,10 @@ pub trait System<const N: usize> {
     }
 }
 
+/// The least max-norm of the residual at which a far start ([`newton_system_far`]) takes
+/// its first step from the dual evaluation's approximate residual.
+const FAR_RESIDUAL: f64 = 5e-2;
+
 fn norm_f<const N: usize>(e: &[f64; N]) -> f64 {
     e.iter().fold(0.0, |m, v| {
         if v.is_finite() {
@@ -168,6 +172,60 @@ enum Mode {
     Far,
 }
 
+/// Where [`iterate`] starts: the residual and Jacobian at `x0`.
+struct Start<const N: usize> {
+    fx: [f64; N],
+    jac: [[f64; N]; N],
+    /// Whether `jac` was evaluated at `x0` (not carried in).
+    fresh: bool,
+    /// Whether `fx` is the dual evaluation's approximate residual (a far start).
+    approximate: bool,
+}
+
+/// The residual and Jacobian at `x` to start from: a carried-in Jacobian `jac0` with the
+/// exact residual; otherwise a dual evaluation, with the exact residual beside it, except
+/// for a far start whose dual values exceed [`FAR_RESIDUAL`]: far from the root the first
+/// step is set by the nonlinearity, not by the last digits of the residual, so the dual
+/// evaluation's own values (a coarser quadrature) serve for it and save the exact
+/// residual's evaluation at the guess.
+fn start<const N: usize, S: System<N>>(
+    sys: &S,
+    x: &[f64; N],
+    jac0: Option<[[f64; N]; N]>,
+    mode: Mode,
+    tol: f64,
+) -> Start<N> {
+    if let Some(jac) = jac0.filter(|j| j.iter().flatten().all(|v| v.is_finite())) {
+        return Start {
+            fx: sys.eval(x),
+            jac,
+            fresh: false,
+            approximate: false,
+        };
+    }
+    let e = sys.eval(&lift(x));
+    let jac: [[f64; N]; N] = std::array::from_fn(|i| e[i].du);
+    let values: [f64; N] = std::array::from_fn(|i| e[i].re);
+    let approximate =
+        !sys.dual_values_exact() && mode == Mode::Far && norm_f(&values) > FAR_RESIDUAL.max(tol);
+    let fx = if sys.dual_values_exact() || approximate {
+        values
+    } else {
+        sys.eval(x)
+    };
+    Start {
+        fx,
+        jac,
+        fresh: true,
+        approximate,
+    }
+}
+
+/// `x` as dual numbers, the `k`-th carrying the derivative along `k`.
+fn lift<const N: usize>(x: &[f64; N]) -> [Dual<N>; N] {
+    std::array::from_fn(|k| Dual::var(x[k], k))
+}
+
 fn iterate<const N: usize, S: System<N>>(
     sys: &S,
     x0: [f64; N],
@@ -178,7 +236,6 @@ fn iterate<const N: usize, S: System<N>>(
     mode: Mode,
 ) -> NewtonReport<N> {
     let predict = mode != Mode::Plain;
-    let lift = |x: &[f64; N]| -> [Dual<N>; N] { std::array::from_fn(|k| Dual::var(x[k], k)) };
     // The residual and the Jacobian at `x`; `known`, the residual at `x` when the iteration
     // has it (a system whose dual values are not its residual then needs no second
     // evaluation at the same point: the result is the same to the bit).
@@ -195,13 +252,12 @@ fn iterate<const N: usize, S: System<N>>(
         (f, jac)
     };
     let mut x = x0;
-    let (mut fx, mut jac, mut fresh) = match jac0 {
-        Some(j) if j.iter().flatten().all(|v| v.is_finite()) => (sys.eval(&x), j, false),
-        _ => {
-            let (f, j) = jacobian(&x, None);
-            (f, j, true)
-        }
-    };
+    let Start {
+        mut fx,
+        mut jac,
+        mut fresh,
+        mut approximate,
+    } = start(sys, &x, jac0, mode, tol);
     let mut r = norm_f(&fx);
     let mut iterations = 0;
     // The residual's reduction factor over the last accepted full step.
@@ -246,15 +302,20 @@ fn iterate<const N: usize, S: System<N>>(
                 let good = full
                     && rt < 0.5 * r
                     && !(mode == Mode::Far && iterations == 1 && rt > 0.01 * r);
-                theta = (full && r > 0.0).then(|| rt / r);
+                theta = (full && r > 0.0 && !approximate).then(|| rt / r);
                 let s: [f64; N] = std::array::from_fn(|k| xt[k] - x[k]);
                 x = xt;
                 r = rt;
+                let was_approximate = std::mem::replace(&mut approximate, false);
                 if r <= tol {
                     break;
                 }
                 if good {
-                    broyden(&mut jac, &s, &ft, &fx);
+                    // A secant through an approximate residual would carry its error
+                    // into the Jacobian: after such a start the Jacobian is kept as is.
+                    if !was_approximate {
+                        broyden(&mut jac, &s, &ft, &fx);
+                    }
                     fx = ft;
                     fresh = false;
                 } else {
@@ -385,41 +446,58 @@ mod tests {
     }
 
     /// [`Circle`] as the steady solver's system: its dual values are not taken as the
-    /// residual (`dual_values_exact` false), and its `f64` evaluations are counted.
+    /// residual (`dual_values_exact` false) and are off by `0.003` in each component (as a
+    /// coarser quadrature's are), and its `f64` evaluations are counted.
     struct Inexact(std::cell::Cell<usize>);
     impl System<2> for Inexact {
         fn eval<T: Real>(&self, v: &[T; 2]) -> [T; 2] {
-            if !T::carries_derivatives() {
+            let e = Circle.eval(v);
+            if T::carries_derivatives() {
+                e.map(|c| c + 0.003)
+            } else {
                 self.0.set(self.0.get() + 1);
+                e
             }
-            Circle.eval(v)
         }
         fn dual_values_exact(&self) -> bool {
             false
         }
     }
 
-    /// A Jacobian taken again at a point whose residual the iteration has (after an
-    /// accepted step) costs no second `f64` evaluation there: one evaluation at the
-    /// start and one per trial point, however many Jacobians.
+    /// A far start takes its first step from the dual evaluation's approximate residual,
+    /// and a Jacobian taken again at a point whose residual the iteration has (after an
+    /// accepted step) costs no second `f64` evaluation there: one evaluation per trial
+    /// point, however many Jacobians. The root is the exact residual's all the same. A
+    /// start whose residual is small evaluates it exactly.
     #[test]
     fn a_second_jacobian_reuses_the_residual_at_its_point() {
         let start = [3.0, 0.1];
         let one = Inexact(std::cell::Cell::new(0));
         let rep = newton_system_far(&one, start, [1.0, 1.0], 1e-12, 1);
         // The first step was accepted and a second Jacobian taken (see the test above):
-        // evaluations at the start and at the trial point only.
+        // an evaluation at the trial point only.
         assert_eq!(rep.iterations, 1);
-        assert_eq!(one.0.get(), 2, "f64 evaluations in one far step");
+        assert_eq!(one.0.get(), 1, "f64 evaluations in one far step");
         let all = Inexact(std::cell::Cell::new(0));
         let rep = newton_system_far(&all, start, [1.0, 1.0], 1e-12, 50);
         assert!(rep.converged, "{rep:?}");
+        assert!(norm_f(&Circle.eval(&rep.x)) <= 1e-12, "{rep:?}");
         assert!(
-            all.0.get() <= rep.iterations + 1,
+            all.0.get() <= rep.iterations,
             "{} f64 evaluations in {} iterations",
             all.0.get(),
             rep.iterations
         );
+        // Near the root (residual under FAR_RESIDUAL) the start's residual is exact.
+        let near = [rep.x[0] + 1e-3, rep.x[1] - 1e-3];
+        assert!(norm_f(&Circle.eval(&near)) < FAR_RESIDUAL);
+        let counted = Inexact(std::cell::Cell::new(0));
+        let none = newton_system_far(&counted, near, [1.0, 1.0], 1e-12, 0);
+        assert_eq!(counted.0.get(), 1);
+        assert_eq!(none.residual, norm_f(&Circle.eval(&near)));
+        let again = newton_system_far(&counted, near, [1.0, 1.0], 1e-12, 50);
+        assert!(again.converged, "{again:?}");
+        assert!(norm_f(&Circle.eval(&again.x)) <= 1e-12, "{again:?}");
     }
 
     #[test]
