@@ -203,9 +203,7 @@ fn start<const N: usize, S: System<N>>(
             approximate: false,
         };
     }
-    let e = sys.eval(&lift(x));
-    let jac: [[f64; N]; N] = std::array::from_fn(|i| e[i].du);
-    let values: [f64; N] = std::array::from_fn(|i| e[i].re);
+    let (values, jac) = dual_eval(sys, x);
     let approximate =
         !sys.dual_values_exact() && mode == Mode::Far && norm_f(&values) > FAR_RESIDUAL.max(tol);
     let fx = if sys.dual_values_exact() || approximate {
@@ -221,9 +219,14 @@ fn start<const N: usize, S: System<N>>(
     }
 }
 
-/// `x` as dual numbers, the `k`-th carrying the derivative along `k`.
-fn lift<const N: usize>(x: &[f64; N]) -> [Dual<N>; N] {
-    std::array::from_fn(|k| Dual::var(x[k], k))
+/// The dual-number evaluation of `sys` at `x`: its values and its Jacobian.
+fn dual_eval<const N: usize, S: System<N>>(sys: &S, x: &[f64; N]) -> ([f64; N], [[f64; N]; N]) {
+    let lifted: [Dual<N>; N] = std::array::from_fn(|k| Dual::var(x[k], k));
+    let e = sys.eval(&lifted);
+    (
+        std::array::from_fn(|i| e[i].re),
+        std::array::from_fn(|i| e[i].du),
+    )
 }
 
 fn iterate<const N: usize, S: System<N>>(
@@ -240,10 +243,9 @@ fn iterate<const N: usize, S: System<N>>(
     // has it (a system whose dual values are not its residual then needs no second
     // evaluation at the same point: the result is the same to the bit).
     let jacobian = |x: &[f64; N], known: Option<&[f64; N]>| {
-        let e = sys.eval(&lift(x));
-        let jac: [[f64; N]; N] = std::array::from_fn(|i| e[i].du);
+        let (values, jac) = dual_eval(sys, x);
         let f: [f64; N] = if sys.dual_values_exact() {
-            std::array::from_fn(|i| e[i].re)
+            values
         } else if let Some(f) = known {
             *f
         } else {
