@@ -119,16 +119,16 @@ pub fn evaluate<T: Real>(
     evaluate_with(model, inp, sink, Rule::Fine)
 }
 
-/// [`evaluate`] with a choice of quadrature [`Rule`]: in `f64` and dual numbers the
-/// specialised kernel (the private module `model::kernel`), otherwise [`evaluate_generic`]
-/// ([`Real::evaluate_forces`]).
+/// [`evaluate`] with a choice of quadrature [`Rule`]: the specialised kernel (the private
+/// module `model::kernel`, for `f64` values and dual-number Jacobians alike), tested
+/// against [`evaluate_generic`].
 pub fn evaluate_with<T: Real>(
     model: &Model,
     inp: &Inputs<T>,
     sink: Option<&mut [Vec<NodeSample>; 2]>,
     rule: Rule,
 ) -> Resultants<T> {
-    T::evaluate_forces(model, inp, sink, rule)
+    super::kernel::evaluate(model, inp, sink, rule)
 }
 
 /// The nodes and weights of a rule on `[-1, 1]`.

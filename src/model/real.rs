@@ -9,9 +9,6 @@
 
 use std::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 
-use super::forces::{self, Inputs, Resultants, Rule};
-use super::{Model, NodeSample};
-
 /// A real scalar the force evaluation is generic over: `f64`, or [`Dual`].
 ///
 /// Branches in the model (contact or not, which track is outer) test [`Real::re`], the
@@ -37,17 +34,6 @@ pub trait Real:
     #[must_use]
     fn carries_derivatives() -> bool {
         false
-    }
-    /// The force evaluation ([`forces::evaluate_with`]) in this scalar: the generic one
-    /// ([`forces::evaluate_generic`]) unless the scalar has a specialised kernel (`f64` and
-    /// [`Dual`]: the private module `model::kernel`).
-    fn evaluate_forces(
-        model: &Model,
-        inp: &Inputs<Self>,
-        sink: Option<&mut [Vec<NodeSample>; 2]>,
-        rule: Rule,
-    ) -> Resultants<Self> {
-        forces::evaluate_generic(model, inp, sink, rule)
     }
     /// The value part.
     fn re(self) -> f64;
@@ -110,14 +96,6 @@ impl Real for f64 {
     #[inline]
     fn cst(x: f64) -> Self {
         x
-    }
-    fn evaluate_forces(
-        model: &Model,
-        inp: &Inputs<Self>,
-        sink: Option<&mut [Vec<NodeSample>; 2]>,
-        rule: Rule,
-    ) -> Resultants<Self> {
-        super::kernel::evaluate(model, inp, sink, rule)
     }
     #[inline]
     fn re(self) -> f64 {
@@ -311,14 +289,6 @@ impl<const N: usize> Real for Dual<N> {
     #[inline]
     fn carries_derivatives() -> bool {
         true
-    }
-    fn evaluate_forces(
-        model: &Model,
-        inp: &Inputs<Self>,
-        sink: Option<&mut [Vec<NodeSample>; 2]>,
-        rule: Rule,
-    ) -> Resultants<Self> {
-        super::kernel::evaluate(model, inp, sink, rule)
     }
     #[inline]
     fn cst(x: f64) -> Self {
