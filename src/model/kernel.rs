@@ -14,9 +14,9 @@
 //!
 //! It agrees with the generic evaluation to rounding (the unit tests below compare both
 //! over wide random inputs: in `f64` the forces and per-node data, in dual numbers the
-//! forces and their derivatives with respect to every input). In dual numbers it takes
-//! about a quarter less time than the generic code (its `asinh` and one division fewer per
-//! node, in a type that carries five derivatives through every operation).
+//! forces and their derivatives with respect to every input). In dual numbers the saving
+//! matters most: every operation carries all the derivatives, and the rearranged loop has
+//! no `asinhc`/`log1p` and fewer divisions per node than the generic one.
 
 use super::forces::{self, Inputs, Resultants, Rule};
 use super::{Model, NodeSample, Real};
