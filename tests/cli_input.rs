@@ -156,30 +156,32 @@ fn a_light_vehicle_at_equal_speeds_runs_within_its_step_budget() {
 
 #[test]
 fn a_light_vehicle_turning_stops_with_exit_3_saying_where() {
-    // In range (a 20 kg robot with the M113's running gear) but no state to start from: the
-    // run stops at once, exit 3, and says at what time.
+    // In range (a 20 kg robot with the M113's running gear), started straight at a given
+    // speed: no consistent state at the start, so the run stops at once, exit 3, and says
+    // at what time.
     let s = scene("m113_redwood_7b.toml");
-    let r = expect(
-        &[
-            "simulate",
-            &s,
-            "--duration",
-            "5s",
-            "--set",
-            "vehicle.weight=\"200 N\"",
-            "--set",
-            "drive.left=5",
-            "--set",
-            "drive.right=4.9",
-        ],
-        3,
-        &[],
-    );
+    let light = [
+        "simulate",
+        &s,
+        "--duration",
+        "5s",
+        "--set",
+        "vehicle.weight=\"200 N\"",
+        "--set",
+        "drive.left=5",
+        "--set",
+        "drive.right=4.9",
+    ];
+    let given = [&light[..], &["--set", "drive.initial_speed=\"4.95 m/s\""]].concat();
+    let r = expect(&given, 3, &[]);
     assert!(
         r.stdout.contains("NOT COMPLETED") && r.stdout.contains("at t = 0.000000 s"),
         "{}",
         r.stdout
     );
+    // From its steady turn (issue 25: the start a steady scene names) it runs.
+    let r = expect(&light, 0, &[]);
+    assert!(r.stdout.contains("from the steady state"), "{}", r.stdout);
 }
 
 #[test]
@@ -428,10 +430,54 @@ fn each_bad_limit_option_is_named() {
         ("--max-speed", "0.5"),
         ("--step", "-1"),
         ("--power", "-3 kW"),
-        ("--slip-jump-factor", "0.5"),
+        ("--elasticity-limit", "0.5"),
     ] {
         expect(&["limit", &s, "--radius", "34ft", opt, value], 2, &[opt]);
     }
+}
+
+/// Issue 25: a radius below half the contact length or above 1e5 m, a ratio at or below 1
+/// or above 1000, on the command line or in a scene, is refused with its valid range and
+/// where it came from (exit 2), before any solve.
+#[test]
+fn radii_and_ratios_out_of_range_are_refused_with_their_range() {
+    let s = scene("report_steady_R064ft.toml");
+    for r in ["-50", "0.5 m", "2e5 m"] {
+        expect(
+            &["limit", &s, "--radius", r],
+            2,
+            &["--radius", "must be in [", "100000"],
+        );
+    }
+    for r in ["0.5 m", "2e5 m"] {
+        expect(
+            &[
+                "steady", &s, "--radius", r, "--speed", "5", "--turn", "right",
+            ],
+            2,
+            &["--radius", "must be in ["],
+        );
+    }
+    for e in ["1", "0.5", "2000"] {
+        expect(
+            &["limit", &s, "--ratio", e],
+            2,
+            &["--ratio", "must be in (1, 1000]"],
+        );
+    }
+    let base = std::fs::read_to_string(scene("report_steady_R064ft.toml")).expect("scene");
+    let radii = base
+        .lines()
+        .find(|l| l.starts_with("radii = "))
+        .expect("the scene has run.radii");
+    let text = base.replace(radii, "radii = [\"64 ft\", \"1e-300 ft\"]");
+    let p = scratch("tiny_radius.toml", text.as_bytes());
+    let r = expect(
+        &["limit", &p.display().to_string()],
+        2,
+        &["run.radii.1", "must be in ["],
+    );
+    assert!(!r.stderr.contains("overflow"), "{}", r.stderr);
 }
 
 #[test]

@@ -291,9 +291,11 @@ impl Sim {
                 )
             }
         };
-        let start = scene_drive
-            .as_ref()
-            .map_or_else(State::default, |t| t.initial);
+        // A transient scene without `drive.initial_speed` starts in the steady state of its
+        // starting track speeds (the given state when that has none).
+        let start = scene_drive.as_ref().map_or_else(State::default, |t| {
+            t.initial_state(&model).unwrap_or(t.initial)
+        });
         let mut sim = Self {
             scene_name: scene.spec.name.clone(),
             scene_path: path,
@@ -730,6 +732,13 @@ impl Sim {
             self.warn(format!("refused: {e}"));
             return;
         }
+        // The radii a scene file accepts (so that "save as" writes a scene that loads).
+        if let Control::Radius { radius, .. } = c
+            && let Err(e) = crate::model::limits::check_radius(&self.model, radius)
+        {
+            self.warn(format!("refused: {e}"));
+            return;
+        }
         self.commit_scrub();
         self.refusals.retain(|(k, _)| !k.starts_with("drive."));
         self.control = c;
@@ -807,7 +816,9 @@ impl Sim {
     fn enter_transient(&mut self) {
         self.mode = Mode::Transient;
         self.transient.start = match &self.scene_drive {
-            Some(t) if self.transient.scene_drive => t.initial,
+            Some(t) if self.transient.scene_drive => {
+                t.initial_state(&self.model).unwrap_or(t.initial)
+            }
             _ => {
                 let s = &self.solution;
                 State {

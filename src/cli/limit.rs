@@ -52,9 +52,10 @@ pub struct Args {
     /// Highest speed searched (default 40 m/s).
     #[arg(long, allow_hyphen_values = true, value_name = "V")]
     pub max_speed: Option<String>,
-    /// Rapid-change factor of criteria (a) and (c) over the running mean slope (default 5).
-    #[arg(long, allow_hyphen_values = true, value_name = "F")]
-    pub slip_jump_factor: Option<f64>,
+    /// Elasticity |d ln q / d ln v| at which criteria (a) slip jump and (c) radius jump
+    /// trip (default 10; docs/model.md section 9).
+    #[arg(long, allow_hyphen_values = true, value_name = "E")]
+    pub elasticity_limit: Option<f64>,
 }
 
 fn options(a: &Args) -> Result<LimitOptions> {
@@ -71,8 +72,8 @@ fn options(a: &Args) -> Result<LimitOptions> {
     if let Some(p) = &a.power {
         o.power = Some(args::quantity("--power", p, Dimension::Power)?);
     }
-    if let Some(f) = a.slip_jump_factor {
-        o.slip_jump_factor = f;
+    if let Some(f) = a.elasticity_limit {
+        o.elasticity_limit = f;
     }
     check_options(&o)?;
     Ok(o)
@@ -113,10 +114,10 @@ fn check_options(o: &LimitOptions) -> Result<()> {
     {
         bail!("--power {} W: must be a power > 0", sig(p));
     }
-    if !(o.slip_jump_factor.is_finite() && o.slip_jump_factor > 1.0) {
+    if !(o.elasticity_limit.is_finite() && o.elasticity_limit > 1.0) {
         bail!(
-            "--slip-jump-factor {}: must be a number > 1",
-            sig(o.slip_jump_factor)
+            "--elasticity-limit {}: must be a finite number > 1",
+            sig(o.elasticity_limit)
         );
     }
     Ok(())
@@ -273,13 +274,14 @@ fn warning_codes(sol: &tracksteer::model::Solution) -> String {
 fn table(model: &Model, power: f64, rows: &[Row], sys: System) -> String {
     use Dimension as D;
     let mut s = format!(
-        "{:>10} {:>8} {:>12} {:<16} {:>10} {:>8} {:>8} {:>10} {:>12} {:>12}  {}\n",
+        "{:>10} {:>8} {:>12} {:<16} {:>10} {:>10} {:>8} {:>8} {:>10} {:>12} {:>12}  {}\n",
         "radius",
         "ratio",
         "speed limit",
         "governed by",
         "PT",
-        "PT/Pav",
+        "Ps",
+        "Ps/Pav",
         "lat g",
         "pivot",
         "V outer",
@@ -299,13 +301,14 @@ fn table(model: &Model, power: f64, rows: &[Row], sys: System) -> String {
                     .collect();
                 _ = writeln!(
                     s,
-                    "{:>10} {:>8} {:>12} {:<16} {:>10} {:>8} {:>8} {:>10} {:>12} {:>12}  {}{}",
+                    "{:>10} {:>8} {:>12} {:<16} {:>10} {:>10} {:>8} {:>8} {:>10} {:>12} {:>12}  {}{}",
                     sol.radius().map_or("-".into(), |r| show(r, D::Length, sys)),
                     sol.steering_ratio().map_or("-".into(), sig),
                     show(l.speed, D::Speed, sys),
                     label(l.governing),
                     show(sol.power_total(), D::Power, sys),
-                    sig(sol.power_total() / power),
+                    show(sol.sprocket_power_total(), D::Power, sys),
+                    sig(sol.sprocket_power_total() / power),
                     sig(sol.lateral_accel_g(model.options.gravity)),
                     sol.centres
                         .map_or("-".into(), |c| show(c.pivot_offset, D::Length, sys)),
@@ -409,6 +412,24 @@ pub fn run(a: &Args) -> Result<Outcome> {
             scene.origin.file
         );
     };
+    // Out-of-range radii and ratios are bad input (exit 2), named by where they came from.
+    let from = |option: &str| {
+        if a.radius.is_some() || a.ratio.is_some() {
+            option.to_owned()
+        } else {
+            format!("{}: [drive] / [run]", scene.origin.file)
+        }
+    };
+    for &r in &radii {
+        if let Err(e) = limits::check_radius(&c.model, r) {
+            bail!("{}: {e}", from("--radius"));
+        }
+    }
+    for &e in &ratios {
+        if let Err(msg) = limits::check_ratio(e) {
+            bail!("{}: {msg}", from("--ratio"));
+        }
+    }
     let n = radii.len() + ratios.len();
     let pb = progress::bar(u64::try_from(n).unwrap_or(0), "speed limits");
     let mut rows = Vec::with_capacity(n);

@@ -215,7 +215,7 @@ fn transient(a: &Args, scene: &Scene, c: &Compiled, about: &About) -> Result<Out
         bail!("--duration and --rate must be > 0");
     }
     // A steady scene runs from its steady turn, as `simulate` does.
-    let (drive, initial) = simulate::transient_drive(c)?;
+    let (drive, initial, start) = simulate::transient_drive(c)?;
     let opts = TransientOptions::default();
     // The start of the run is checked before the file exists.
     match Integrator::new(&c.model, &drive, &initial, opts.clone()) {
@@ -263,15 +263,18 @@ fn transient(a: &Args, scene: &Scene, c: &Compiled, about: &About) -> Result<Out
         log_bands(&r, &b)?;
         band_text = format!("\n```text\n{}```\n", b.text(c, System::Si));
     }
-    let summary = transient::summary(&done.samples, c.model.options.gravity);
+    let summary = transient::summary(&done.samples, c.model.options.gravity, start);
+    let warnings = simulate::warning_counts(&done.samples, start, &initial);
     let mut text = format!(
-        "# {}: transient run\n\n{} s at {rate} Hz: {} samples, {} integrator steps, {} rejected.\n\n```text\n{}```\n",
+        "# {}: transient run\n\n{} s at {rate} Hz, {}: {} samples, {} integrator steps, {} rejected.\n\n```text\n{}{}```\n",
         about.name,
         duration,
+        start.describe(&initial),
         done.samples.len(),
         done.steps,
         done.rejected,
-        simulate::summary_table(&summary, done.samples.last(), System::Si)
+        simulate::summary_table(&summary, done.samples.last(), System::Si),
+        warnings,
     );
     if let Some(e) = &done.error {
         _ = write!(text, "\n**Stopped early:** {e}\n");

@@ -193,7 +193,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
             (st.solution, path)
         }
         SceneDrive::Transient(_) => {
-            let (drive, initial) =
+            let (drive, initial, _) =
                 super::simulate::transient_drive(&c).with_context(|| scene.origin.file.clone())?;
             let t = match &a.time {
                 Some(t) => args::quantity("--time", t, Dimension::Time)?,

@@ -5,8 +5,8 @@ use serde_json::{Value, json};
 use std::fmt::Write as _;
 use tracksteer::model::drive::{Drive, History};
 use tracksteer::model::steady::{self, SteadyDrive, SteadyError};
-use tracksteer::model::transient::{self, Summary, TransientError, TransientOptions};
-use tracksteer::model::{Model, Solution, State};
+use tracksteer::model::transient::{self, Start, Summary, TransientError, TransientOptions};
+use tracksteer::model::{Model, Solution, State, validity};
 use tracksteer::scene::{Compiled, SceneDrive};
 use tracksteer::units::{Dimension, System};
 
@@ -35,31 +35,45 @@ pub struct Args {
     pub rtol: Option<f64>,
 }
 
-/// The drive and initial state: a transient scene as it is; a steady scene held at its
-/// track speeds (tracks: from straight running at the initial speed; radius and ratio:
-/// from the steady turn itself).
-pub fn transient_drive(c: &Compiled) -> Result<(Drive, State)> {
+/// The drive, the initial state and how the run starts: a transient scene from its given
+/// state (`drive.initial_speed`) or else the steady state of its starting track speeds; a
+/// steady scene held at its track speeds from its steady state (tracks: at those speeds,
+/// or straight at `drive.initial_speed` when the scene gives one; radius and ratio: the
+/// steady turn itself). A steady start is solved on the scene's own ground, slope and
+/// heading included, so the run's first sample is that steady state.
+pub fn transient_drive(c: &Compiled) -> Result<(Drive, State, Start)> {
     transient_drive_for(&c.model, c)
 }
 
+/// The error of a steady start that has no steady state.
+fn no_start(e: SteadyError) -> anyhow::Error {
+    match e {
+        SteadyError::Drive(e) => anyhow::Error::new(e),
+        e => super::unsolved(format!(
+            "[drive]: no steady state to start the transient run from: {e}"
+        )),
+    }
+}
+
 /// [`transient_drive`] on another model (a sample of the scene's uncertainty).
-pub fn transient_drive_for(model: &Model, c: &Compiled) -> Result<(Drive, State)> {
+pub fn transient_drive_for(model: &Model, c: &Compiled) -> Result<(Drive, State, Start)> {
     match &c.drive {
-        SceneDrive::Transient(t) => Ok((t.drive.clone(), t.initial)),
+        SceneDrive::Transient(t) => {
+            let initial = t.initial_state(model).map_err(no_start)?;
+            Ok((t.drive.clone(), initial, t.start))
+        }
         SceneDrive::Steady(SteadyDrive::Tracks { left, right }) => {
             let drive = Drive {
                 tracks: [History::Constant(*left), History::Constant(*right)],
             };
-            let v0 = c.initial_speed.unwrap_or(0.5 * (left + right));
-            Ok((drive, State::straight(v0)))
+            if let Some(v0) = c.initial_speed {
+                return Ok((drive, State::straight(v0), Start::Given));
+            }
+            let initial = transient::steady_start(model, &drive, 0.0).map_err(no_start)?;
+            Ok((drive, initial, Start::Steady))
         }
         SceneDrive::Steady(d) => {
-            let st = steady::solve(model, d, None).map_err(|e| match e {
-                SteadyError::Drive(e) => anyhow::Error::new(e),
-                e => super::unsolved(format!(
-                    "[drive]: no steady turn to start the transient run from: {e}"
-                )),
-            })?;
+            let st = steady::solve(model, d, None).map_err(no_start)?;
             let s = &st.solution;
             let drive = Drive {
                 tracks: [
@@ -74,7 +88,7 @@ pub fn transient_drive_for(model: &Model, c: &Compiled) -> Result<(Drive, State)
                 tension: [s.tracks[0].tension, s.tracks[1].tension],
                 ..State::default()
             };
-            Ok((drive, initial))
+            Ok((drive, initial, Start::Steady))
         }
     }
 }
@@ -89,8 +103,33 @@ fn sample_json(model: &Model, s: &Solution) -> Value {
     Value::Object(m)
 }
 
-fn summary_json(s: &Summary) -> Value {
+fn summary_json(s: &Summary, samples: &[Solution]) -> Value {
+    let counts: Vec<Value> = validity::count_warnings(samples)
+        .iter()
+        .map(|c| {
+            json!({
+                "code": c.code,
+                "samples": c.samples,
+                "tracks": match c.tracks_text() { "" => Value::Null, t => json!(t) },
+                "first_time": output::num(c.times.0),
+                "last_time": output::num(c.times.1),
+            })
+        })
+        .collect();
     json!({
+        "start": match s.start { Start::Steady => "steady", Start::Given => "given" },
+        "peaks_after_start_up": s.start == Start::Given,
+        "start_warnings": match (s.start, samples.first()) {
+            (Start::Given, Some(f)) => validity::count_warnings(std::slice::from_ref(f))
+                .iter()
+                .map(|c| json!({
+                    "code": c.code,
+                    "tracks": match c.tracks_text() { "" => Value::Null, t => json!(t) },
+                }))
+                .collect::<Vec<_>>(),
+            _ => Vec::new(),
+        },
+        "warning_counts": counts,
         "duration": output::num(s.duration),
         "mean_speed": output::num(s.mean_speed),
         "distance": output::num(s.distance),
@@ -113,12 +152,20 @@ pub fn summary_table(s: &Summary, last: Option<&Solution>, sys: System) -> Strin
         s.fitted_radius
             .map_or("- (path near straight)".into(), |r| show(r, D::Length, sys)),
     );
+    let after = if s.start == Start::Given {
+        " (after the start-up)"
+    } else {
+        ""
+    };
     line(
         "peak lateral accel",
-        format!("{} g", sig(s.peak_lateral_accel_g)),
+        format!("{} g{after}", sig(s.peak_lateral_accel_g)),
     );
     line("mean power PT", show(s.mean_power, D::Power, sys));
-    line("peak power PT", show(s.peak_power, D::Power, sys));
+    line(
+        "peak power PT",
+        format!("{}{after}", show(s.peak_power, D::Power, sys)),
+    );
     if let Some(l) = last {
         line(
             "final position",
@@ -130,18 +177,46 @@ pub fn summary_table(s: &Summary, last: Option<&Solution>, sys: System) -> Strin
     out
 }
 
-/// How many samples carry each warning code, one line each (nothing when none does).
-fn warning_counts(samples: &[Solution]) -> String {
-    let mut counts: Vec<(&'static str, usize)> = Vec::new();
-    for w in samples.iter().flat_map(|s| &s.warnings) {
-        match counts.iter_mut().find(|(c, _)| *c == w.code()) {
-            Some((_, n)) => *n += 1,
-            None => counts.push((w.code(), 1)),
-        }
-    }
+/// How many samples carry each warning code, one line each, with the tracks and times
+/// (nothing when none does); a run from a given state first names the start-up instant's
+/// flags.
+pub fn warning_counts(samples: &[Solution], start: Start, initial: &State) -> String {
     let mut s = String::new();
-    for (c, n) in counts {
-        _ = writeln!(s, "  WARNING {c} in {n} of {} samples", samples.len());
+    if start == Start::Given
+        && let Some(first) = samples.first()
+        && !first.warnings.is_empty()
+    {
+        let flags: Vec<String> = validity::count_warnings(std::slice::from_ref(first))
+            .iter()
+            .map(|c| match c.tracks_text() {
+                "" => c.code.to_owned(),
+                t => format!("{} ({t})", c.code),
+            })
+            .collect();
+        _ = writeln!(
+            s,
+            "  at the start, {}: {}",
+            start.describe(initial),
+            flags.join(", ")
+        );
+    }
+    for c in validity::count_warnings(samples) {
+        let tracks = match c.tracks_text() {
+            "" => String::new(),
+            t => format!(", {t}"),
+        };
+        let when = if c.samples == 1 {
+            format!("at {} s", sig(c.times.0))
+        } else {
+            format!("from {} s to {} s", sig(c.times.0), sig(c.times.1))
+        };
+        _ = writeln!(
+            s,
+            "  WARNING {} in {} of {} samples{tracks} ({when})",
+            c.code,
+            c.samples,
+            samples.len()
+        );
     }
     s
 }
@@ -177,7 +252,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
     if let Some(r) = a.rtol {
         opts.rtol = r;
     }
-    let (drive, initial) = transient_drive(&c).with_context(|| scene.origin.file.clone())?;
+    let (drive, initial, start) = transient_drive(&c).with_context(|| scene.origin.file.clone())?;
     let interval = 1.0 / rate;
     let pb = progress::bar(n, "simulating");
     let mut samples: Vec<Solution> = Vec::new();
@@ -196,7 +271,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
         Err(e @ TransientError::Input(_)) => return Err(e.into()),
         Err(e) => (false, Some(e.to_string()), None),
     };
-    let summary = transient::summary(&samples, c.model.options.gravity);
+    let summary = transient::summary(&samples, c.model.options.gravity, start);
     let bands = match a.sampling.samples(&c, &scene.origin.file)? {
         Some(n) => Some(super::simulate_bands::bands(
             &c,
@@ -218,7 +293,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 "error": error,
                 "steps": steps.map(|s| s.0),
                 "rejected": steps.map(|s| s.1),
-                "summary": summary_json(&summary),
+                "summary": summary_json(&summary, &samples),
                 "samples": samples.iter().map(|s| sample_json(&c.model, s)).collect::<Vec<_>>(),
             });
             let mut out = out;
@@ -234,18 +309,19 @@ pub fn run(a: &Args) -> Result<Outcome> {
         Format::Human(sys) => {
             outln!("{}", scene.spec.name);
             outln!(
-                "transient run of {} ({} samples at {} Hz){}",
+                "transient run of {} ({} samples at {} Hz){}, {}",
                 show(duration, Dimension::Time, sys),
                 samples.len(),
                 sig(rate),
-                steps.map_or(String::new(), |(s, r)| format!(", {s} steps, {r} rejected"))
+                steps.map_or(String::new(), |(s, r)| format!(", {s} steps, {r} rejected")),
+                start.describe(&initial)
             );
             if let Some(e) = &error {
                 outln!("NOT COMPLETED: {e}; summary of the samples before the failure:");
             }
             outln!();
             out!("{}", summary_table(&summary, samples.last(), sys));
-            out!("{}", warning_counts(&samples));
+            out!("{}", warning_counts(&samples, start, &initial));
             if let Some(b) = &bands {
                 outln!();
                 out!("{}", b.text(&c, sys));

@@ -92,7 +92,7 @@ pub fn bands(
     }
     let base = c.model.parameters();
     let eval = |m: &Model| -> Result<Run, Failure> {
-        let (drive, initial) =
+        let (drive, initial, start) =
             super::simulate::transient_drive_for(m, c).map_err(|_| Failure::NoSolution)?;
         let mut out: Series = Vec::new();
         let mut path = Vec::new();
@@ -107,7 +107,7 @@ pub fn bands(
             sols.push(s);
         })
         .map_err(|_| Failure::NoSolution)?;
-        let summary = transient::summary(&sols, m.options.gravity);
+        let summary = transient::summary(&sols, m.options.gravity, start);
         Ok((out, summary.fitted_radius, path))
     };
     let times: Vec<f64> = point.iter().map(|s| s.time).collect();
@@ -116,7 +116,8 @@ pub fn bands(
         match uncertain::run(&c.uncertainty, &base, n, seed, "simulating samples", eval) {
             Outcome::Point => {
                 let s: Series = point.iter().map(|s| series(&c.model, s)).collect();
-                let r = transient::summary(point, c.model.options.gravity).fitted_radius;
+                let r = transient::summary(point, c.model.options.gravity, transient::Start::Given)
+                    .fitted_radius;
                 let path = point.iter().map(|p| on_ground(&c.model, p)).collect();
                 finish(
                     n,

@@ -128,6 +128,15 @@ pub fn drive(a: &Args, scene: &Scene, c: &Compiled) -> Result<SteadyDrive> {
         d
     };
     d.validate()?;
+    if let SteadyDrive::Radius { radius, .. } = d {
+        let from = if a.radius.is_some() {
+            "--radius"
+        } else {
+            "drive.radius"
+        };
+        tracksteer::model::limits::check_radius(&c.model, radius)
+            .map_err(|e| anyhow::anyhow!("{from}: {e}"))?;
+    }
     Ok(d)
 }
 

@@ -3,23 +3,24 @@
 //!
 //! The speed is raised along the turn in steps, following one branch of steady states
 //! ([`super::branch`]: natural steps, pseudo-arclength continuation through folds), until
-//! the first criterion trips; continuous criteria are then located by secant-bisection,
+//! the first criterion trips; every criterion that tripped in that step is then located in
+//! it (secant-bisection on the continuous margins, [`rapid::locate`] on the elasticities),
 //! and spin-out is the fold where the branch turns back (no steady turn beyond it),
-//! located by the continuation.
+//! located by the continuation. A start speed already over a limit is searched below.
 //!
 //! | criterion | rule | source |
 //! |---|---|---|
-//! | power | `PT` (A61) exceeds the power available at the sprockets | paper |
-//! | (a) slip jump | slope of a track's contact-averaged slip speed against `v` exceeds `slip_jump_factor` (5) times its running mean | paper (no number given; ours) |
+//! | power | the power the engine delivers, `Σ T_j V_j` ([`power::engine_power`]: `PT` of A61 on level ground, plus the climb on a slope), exceeds the power available | paper (climb ours) |
+//! | (a) slip jump | the elasticity `|d ln w / d ln v|` of a track's contact-averaged slip speed reaches 10 ([`rapid`]) | paper (no number given; ours) |
 //! | (b) pivot at front | hull ICR reaches the front edge, `X_I >= L/2` | paper |
-//! | (c) radius jump | same rule as (a) on the turning radius; only where the radius is an output (fixed steering ratio) | paper |
+//! | (c) radius jump | the same rule on the turning radius; only where the radius is an output (fixed steering ratio) | paper (no number given; ours) |
 //! | roll-over | the inner track's normal stress from load transfer alone (no tension relief) reaches zero | addition |
 //! | spin-out | the branch of steady turns folds back: no steady turn on it beyond this speed | addition |
 
 use super::branch::{BranchEnd, Follower, Next};
-use super::normal;
 use super::steady::{self, BeyondBranch, Steady, SteadyDrive, SteadyError};
 use super::{Model, Solution, Turn};
+use super::{normal, power, rapid};
 
 /// A speed-limit criterion.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -68,20 +69,22 @@ impl Criterion {
 /// Options of a speed-limit search.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LimitOptions {
-    /// First speed of the sweep, m/s.
+    /// First speed of the sweep, m/s. A limit below it is searched for below it, down to
+    /// [`LimitOptions::min_speed`].
     pub start_speed: f64,
     /// Speed step of the sweep, m/s.
     pub speed_step: f64,
     /// Highest speed searched, m/s.
     pub max_speed: f64,
-    /// Factor over the running mean slope that counts as a rapid change ((a), (c)).
-    pub slip_jump_factor: f64,
-    /// Steps before the rapid-change rule is armed (the running mean needs a history).
-    pub slip_jump_warmup: usize,
+    /// Elasticity `|d ln q / d ln v|` at which criteria (a) and (c) trip
+    /// ([`rapid::ELASTICITY_LIMIT`]); dimensionless, > 1.
+    pub elasticity_limit: f64,
     /// Power available at the sprockets, W; `None` takes the vehicle's.
     pub power: Option<f64>,
-    /// Speed resolution of the bisection, m/s.
+    /// Speed resolution of the location of every criterion, m/s.
     pub resolution: f64,
+    /// Lowest speed searched when the start speed is already over a limit, m/s.
+    pub min_speed: f64,
 }
 
 impl Default for LimitOptions {
@@ -90,10 +93,10 @@ impl Default for LimitOptions {
             start_speed: 1.0,
             speed_step: 0.5,
             max_speed: 40.0,
-            slip_jump_factor: 5.0,
-            slip_jump_warmup: 3,
+            elasticity_limit: rapid::ELASTICITY_LIMIT,
             power: None,
             resolution: 1e-4,
+            min_speed: 0.01,
         }
     }
 }
@@ -107,8 +110,8 @@ pub struct SpeedLimit {
     pub governing: Criterion,
     /// The steady state at the limit.
     pub state: Steady,
-    /// Every criterion that tripped in the final speed step, with its speed (m/s), lowest
-    /// first.
+    /// Every criterion that tripped in the final speed step, with its located speed (m/s),
+    /// lowest first.
     pub tripped: Vec<(Criterion, f64)>,
     /// Steady solves performed.
     pub solves: usize,
@@ -127,6 +130,16 @@ pub enum LimitError {
         speed: f64,
         /// Why.
         source: SteadyError,
+    },
+    /// Every speed down to the lowest searched is over a limit (or has no steady state).
+    #[error(
+        "no admissible speed down to {speed} m/s: {reason} (the start speed was over the limit; lower --start-speed does not help below this)"
+    )]
+    BelowLowest {
+        /// The lowest speed tried, m/s.
+        speed: f64,
+        /// What is over its limit there.
+        reason: String,
     },
 }
 
@@ -164,12 +177,13 @@ pub fn inner_base_min_stress(model: &Model, sol: &Solution) -> f64 {
 }
 
 /// Signed margins of the continuous criteria at a state (positive = admissible):
-/// power, pivot, roll-over.
+/// power (available less the power the engine delivers, [`power::engine_power`]), pivot,
+/// roll-over.
 fn margins(model: &Model, power: f64, sol: &Solution) -> [f64; 3] {
     let half = 0.5 * model.vehicle.contact_length;
     let pivot = sol.centres.map_or(f64::INFINITY, |c| half - c.hull[0]);
     [
-        power - sol.power_total(),
+        power - power::engine_power(model, sol),
         pivot,
         inner_base_min_stress(model, sol),
     ]
@@ -181,11 +195,199 @@ const CONTINUOUS: [Criterion; 3] = [
     Criterion::RollOver,
 ];
 
+/// The quantities watched for rapid change: mean slip speed of each track (m/s), and
+/// radius (m; 0 when straight, where the elasticity is not defined).
+fn observed(sol: &Solution) -> [f64; 3] {
+    let w = mean_slip_speed(sol);
+    [w[0], w[1], sol.radius().unwrap_or(0.0)]
+}
+
+/// The rapid-change criterion of watched quantity `i`.
+fn rapid_criterion(i: usize) -> Criterion {
+    if i < 2 {
+        Criterion::SlipJump { track: i }
+    } else {
+        Criterion::RadiusJump
+    }
+}
+
+/// A state of the search with what the criteria read of it.
+#[derive(Clone, Debug)]
+struct Probe {
+    speed: f64,
+    state: Steady,
+    observed: [f64; 3],
+    /// Local elasticity of each watched quantity ([`rapid`]); infinite at a fold.
+    local: [Option<f64>; 3],
+}
+
+/// A probe at a fold where the branch ends: every quantity moving along the branch has an
+/// infinite elasticity there.
+fn fold_probe(v: f64, state: Steady) -> Probe {
+    let observed = observed(&state.solution);
+    Probe {
+        speed: v,
+        state,
+        observed,
+        local: [Some(f64::INFINITY); 3],
+    }
+}
+
+/// The search: the model, the drive, the criteria and the solves spent.
+struct Search<'a, D: Fn(f64) -> SteadyDrive> {
+    model: &'a Model,
+    drive_at: &'a D,
+    radius_is_output: bool,
+    power: f64,
+    opts: &'a LimitOptions,
+    solves: usize,
+}
+
+impl<D: Fn(f64) -> SteadyDrive> Search<'_, D> {
+    /// The watched quantities `0..n` (the radius only where it is an output).
+    fn watched(&self) -> usize {
+        if self.radius_is_output { 3 } else { 2 }
+    }
+
+    /// A probe of a converged state at `v`, with its local elasticities from a backward
+    /// difference (one short Newton solve from the state itself).
+    fn probe(&mut self, v: f64, state: Steady) -> Probe {
+        let q = observed(&state.solution);
+        let back = v * (1.0 - rapid::LOCAL_STEP);
+        let drive = (self.drive_at)(back);
+        let z0 = steady::unknowns_from(self.model, &drive, &state.solution);
+        self.solves += 1;
+        let local = match steady::solve_near(self.model, &drive, z0, 12) {
+            Some(b) => {
+                let qb = observed(&b.solution);
+                std::array::from_fn(|i| rapid::secant(back, qb[i], v, q[i]))
+            }
+            None => [None; 3],
+        };
+        Probe {
+            speed: v,
+            state,
+            observed: q,
+            local,
+        }
+    }
+
+    /// The steady state at `v` between two states of the branch, started from the unknowns
+    /// interpolated between them.
+    fn solve_between(&mut self, v: f64, lo: &Probe, hi: &Probe) -> Option<Steady> {
+        let z_of = |p: &Probe| {
+            steady::unknowns_from(self.model, &(self.drive_at)(p.speed), &p.state.solution)
+        };
+        let (z_lo, z_hi) = (z_of(lo), z_of(hi));
+        let t = ((v - lo.speed) / (hi.speed - lo.speed)).clamp(0.0, 1.0);
+        let z0: [f64; 5] = std::array::from_fn(|i| z_lo[i] + t * (z_hi[i] - z_lo[i]));
+        let drive = (self.drive_at)(v);
+        self.solves += 1;
+        steady::solve_near(self.model, &drive, z0, 20).or_else(|| {
+            self.solves += 1;
+            steady::solve(self.model, &drive, Some(&lo.state.solution)).ok()
+        })
+    }
+
+    /// Whether a probe is admissible on its own: every margin non-negative and every local
+    /// elasticity below the limit. The reason when it is not.
+    fn over(&self, p: &Probe) -> Option<String> {
+        let m = margins(self.model, self.power, &p.state.solution);
+        if let Some(k) = (0..3).find(|&k| m[k] < 0.0) {
+            return Some(format!("{} over its limit", CONTINUOUS[k].name()));
+        }
+        (0..self.watched())
+            .find(|&i| p.local[i].is_some_and(|e| e >= self.opts.elasticity_limit))
+            .map(|i| {
+                format!(
+                    "{} (elasticity at or above the limit)",
+                    rapid_criterion(i).name()
+                )
+            })
+    }
+
+    /// Every criterion that trips in the step from the admissible `lo` to `hi`, each
+    /// located to the resolution: `(criterion, highest admissible speed, its state)`.
+    fn trips(&mut self, lo: &Probe, hi: &Probe) -> Vec<(Criterion, f64, Steady)> {
+        let mut out = Vec::new();
+        let mg = margins(self.model, self.power, &hi.state.solution);
+        for k in 0..3 {
+            if mg[k] < 0.0 {
+                let (v, st) = self.bisect_margin(k, lo, hi);
+                out.push((CONTINUOUS[k], v, st));
+            }
+        }
+        let limit = self.opts.elasticity_limit;
+        for i in 0..self.watched() {
+            let point = |p: &Probe| rapid::Point {
+                speed: p.speed,
+                value: p.observed[i],
+                local: p.local[i],
+                state: p.clone(),
+            };
+            let (a, b) = (point(lo), point(hi));
+            if !rapid::trips(&a, &b, limit) {
+                continue;
+            }
+            let (at, _) = rapid::locate(a, b, limit, self.opts.resolution, |v, l, h| {
+                let st = self.solve_between(v, &l.state, &h.state)?;
+                Some(point(&self.probe(v, st)))
+            });
+            out.push((rapid_criterion(i), at.speed, at.state.state));
+        }
+        out
+    }
+
+    /// Secant-bisection on margin `k` between two probes (positive at the lower, negative
+    /// at the upper): the highest admissible speed and its state.
+    fn bisect_margin(&mut self, k: usize, lo: &Probe, hi: &Probe) -> (f64, Steady) {
+        let (model, power) = (self.model, self.power);
+        let margin = |s: &Solution| margins(model, power, s)[k];
+        let (mut lo, mut hi) = (lo.clone(), hi.clone());
+        let (mut m_lo, mut m_hi) = (margin(&lo.state.solution), margin(&hi.state.solution));
+        let mut n = 0;
+        while hi.speed - lo.speed > self.opts.resolution && n < 60 {
+            let w = hi.speed - lo.speed;
+            let mid = if m_hi.is_finite() && m_lo > 0.0 && m_hi < 0.0 {
+                let s = lo.speed + w * m_lo / (m_lo - m_hi);
+                s.clamp(lo.speed + 0.05 * w, hi.speed - 0.05 * w)
+            } else {
+                lo.speed + 0.5 * w
+            };
+            n += 1;
+            match self.solve_between(mid, &lo, &hi) {
+                Some(s) => {
+                    let m = margin(&s.solution);
+                    let p = Probe {
+                        speed: mid,
+                        observed: observed(&s.solution),
+                        state: s,
+                        local: [None; 3],
+                    };
+                    if m >= 0.0 {
+                        lo = p;
+                        m_lo = m;
+                    } else {
+                        hi = p;
+                        m_hi = m;
+                    }
+                }
+                None => {
+                    hi.speed = mid;
+                    m_hi = f64::NAN;
+                }
+            }
+        }
+        (lo.speed, lo.state)
+    }
+}
+
 /// Raises the speed of the turn `drive_at(v)` until the first criterion trips.
 ///
 /// # Errors
 /// [`LimitError::Input`] for bad options, [`LimitError::NoStart`] when the first speed
-/// has no steady state.
+/// has no steady state, [`LimitError::BelowLowest`] when every speed down to
+/// [`LimitOptions::min_speed`] is over a limit.
 pub fn speed_limit_with(
     model: &Model,
     drive_at: impl Fn(f64) -> SteadyDrive,
@@ -195,20 +397,40 @@ pub fn speed_limit_with(
     speed_limit_observed(model, drive_at, radius_is_output, opts, |_, _| {})
 }
 
+/// Checks the options of a search.
+fn check(opts: &LimitOptions) -> Result<(), LimitError> {
+    let ok = opts.start_speed > 0.0
+        && opts.speed_step > 0.0
+        && opts.max_speed > opts.start_speed
+        && opts.elasticity_limit > 1.0
+        && opts.elasticity_limit.is_finite()
+        && opts.resolution > 0.0
+        && opts.min_speed > 0.0
+        && opts.power.is_none_or(|p| p > 0.0 && p.is_finite());
+    if ok {
+        Ok(())
+    } else {
+        Err(LimitError::Input(
+            "limit options: need 0 < start_speed < max_speed, speed_step > 0, 1 < elasticity_limit < infinity, resolution > 0, min_speed > 0, power > 0"
+                .into(),
+        ))
+    }
+}
+
 /// [`speed_limit_with`], handing each state of the stepped sweep below the limit to
 /// `observe(speed, state)` as it is found (the first speed and every step the search
 /// accepts, in rising speed), so that a caller (the recorder) need not solve them again.
 ///
 /// The sweep follows one branch ([`super::branch::Follower`]): natural steps of
 /// `speed_step`, pseudo-arclength continuation where a step fails or jumps; the fold where
-/// the steady turn ceases to exist is the spin-out limit, located to `resolution`.
+/// the steady turn ceases to exist is the spin-out limit, located to `resolution`. Every
+/// criterion that trips in a step is located in it (secant-bisection on the continuous
+/// margins, [`rapid::locate`] for the rapid changes), so the limit does not depend on the
+/// step. A start speed already over a limit is halved until it is not (down to
+/// `min_speed`), and the search runs from there.
 ///
 /// # Errors
 /// As [`speed_limit_with`].
-#[expect(
-    clippy::too_many_lines,
-    reason = "the search loop with its criteria checked in one place"
-)]
 pub fn speed_limit_observed(
     model: &Model,
     drive_at: impl Fn(f64) -> SteadyDrive,
@@ -216,138 +438,108 @@ pub fn speed_limit_observed(
     opts: &LimitOptions,
     mut observe: impl FnMut(f64, &Steady),
 ) -> Result<SpeedLimit, LimitError> {
-    let ok = opts.start_speed > 0.0
-        && opts.speed_step > 0.0
-        && opts.max_speed > opts.start_speed
-        && opts.slip_jump_factor > 1.0
-        && opts.resolution > 0.0
-        && opts.power.is_none_or(|p| p > 0.0 && p.is_finite());
-    if !ok {
-        return Err(LimitError::Input(
-            "limit options: need 0 < start_speed < max_speed, speed_step > 0, slip_jump_factor > 1, resolution > 0, power > 0"
-                .into(),
-        ));
+    check(opts)?;
+    let mut search = Search {
+        model,
+        drive_at: &drive_at,
+        radius_is_output,
+        power: opts.power.unwrap_or(model.vehicle.sprocket_power),
+        opts,
+        solves: 1,
+    };
+    let first =
+        steady::solve(model, &(search.drive_at)(opts.start_speed), None).map_err(|source| {
+            LimitError::NoStart {
+                speed: opts.start_speed,
+                source,
+            }
+        })?;
+    let mut prev = search.probe(opts.start_speed, first);
+    if search.over(&prev).is_some() {
+        prev = search.below_start(prev)?;
     }
-    let power = opts.power.unwrap_or(model.vehicle.sprocket_power);
-    let first = steady::solve(model, &drive_at(opts.start_speed), None).map_err(|source| {
-        LimitError::NoStart {
-            speed: opts.start_speed,
-            source,
-        }
-    })?;
-    let mut prev = first;
-    let mut v_prev = opts.start_speed;
-    let mut slopes: Vec<[f64; 3]> = Vec::new();
-    let mut prev_obs = observed(&prev.solution);
-    // Already over a continuous limit at the start?
-    let m0 = margins(model, power, &prev.solution);
-    if let Some(k) = (0..3).find(|&k| m0[k] < 0.0) {
-        return Ok(SpeedLimit {
-            speed: v_prev,
-            governing: CONTINUOUS[k],
-            state: prev,
-            tripped: vec![(CONTINUOUS[k], v_prev)],
-            solves: 1,
-        });
-    }
-    observe(v_prev, &prev);
+    observe(prev.speed, &prev.state);
+    let start = prev.speed;
     let mut follow = Follower::new(
         model,
         &drive_at,
-        v_prev,
-        &prev,
+        start,
+        &prev.state,
         opts.speed_step,
         opts.resolution,
     );
-    let mut solves = 1;
+    let mut follower_solves = 0;
     loop {
-        let v = (v_prev + opts.speed_step).min(opts.max_speed);
-        let before = follow.solves;
+        let v = (prev.speed + opts.speed_step).min(opts.max_speed);
         let next = follow.to(v);
-        solves += follow.solves - before;
-        let next = match next {
-            Next::Reached(s) => s,
+        search.solves += follow.solves - follower_solves;
+        follower_solves = follow.solves;
+        let (next, end) = match next {
+            Next::Reached(s) => (search.probe(v, s), None),
             Next::Ended(end) => {
                 // Spin-out: the branch ends (at a fold) before v.
-                let (vs, st) = if end.parameter >= v_prev {
-                    (end.parameter, end.state)
+                if end.parameter > prev.speed {
+                    let p = fold_probe(end.parameter, end.state);
+                    (p.clone(), Some((p.speed, p.state)))
                 } else {
-                    (v_prev, prev.clone())
-                };
-                let mut tripped = vec![(Criterion::SpinOut, vs, st.clone())];
-                // A continuous criterion may trip before the branch ends.
-                let (more, n) =
-                    continuous_trips(model, &drive_at, power, (&prev, &st), (v_prev, vs), opts);
-                tripped.extend(more);
-                return Ok(conclude(tripped, solves + n));
+                    (prev.clone(), Some((prev.speed, prev.state.clone())))
+                }
             }
         };
-        let (mut tripped, n) =
-            continuous_trips(model, &drive_at, power, (&prev, &next), (v_prev, v), opts);
-        solves += n;
-        // Rapid changes: slopes of the observed quantities against speed.
-        let obs = observed(&next.solution);
-        let slope: [f64; 3] =
-            std::array::from_fn(|i| ((obs[i] - prev_obs[i]) / (v - v_prev)).abs());
-        if slopes.len() >= opts.slip_jump_warmup {
-            let n = slopes.len() as f64;
-            for i in 0..3 {
-                if i == 2 && !radius_is_output {
-                    continue;
-                }
-                let mean = slopes.iter().map(|s| s[i]).sum::<f64>() / n;
-                if mean > 0.0 && slope[i] > opts.slip_jump_factor * mean {
-                    let c = if i < 2 {
-                        Criterion::SlipJump { track: i }
-                    } else {
-                        Criterion::RadiusJump
-                    };
-                    tripped.push((c, v_prev, prev.clone()));
-                }
-            }
+        let mut tripped = if next.speed > prev.speed {
+            search.trips(&prev, &next)
+        } else {
+            Vec::new()
+        };
+        if let Some((vs, st)) = end {
+            tripped.push((Criterion::SpinOut, vs, st));
         }
         if !tripped.is_empty() {
-            return Ok(conclude(tripped, solves));
+            return Ok(conclude(tripped, search.solves));
         }
-        observe(v, &next);
-        slopes.push(slope);
-        prev_obs = obs;
+        observe(v, &next.state);
         prev = next;
-        v_prev = v;
         if v >= opts.max_speed {
             return Ok(SpeedLimit {
                 speed: v,
                 governing: Criterion::SearchBound,
-                state: prev,
+                state: prev.state,
                 tripped: Vec::new(),
-                solves,
+                solves: search.solves,
             });
         }
     }
 }
 
-/// The continuous criteria over their limit at the upper state of `states`, each located
-/// by secant-bisection in `bracket` (the speeds of the two states); with the solves spent.
-fn continuous_trips(
-    model: &Model,
-    drive_at: &impl Fn(f64) -> SteadyDrive,
-    power: f64,
-    states: (&Steady, &Steady),
-    bracket: (f64, f64),
-    opts: &LimitOptions,
-) -> (Vec<(Criterion, f64, Steady)>, usize) {
-    let mg = margins(model, power, &states.1.solution);
-    let mut out = Vec::new();
-    let mut solves = 0;
-    for k in 0..3 {
-        if mg[k] < 0.0 {
-            let (vc, st, n) =
-                bisect_margin(model, drive_at, power, k, bracket, states, opts.resolution);
-            solves += n;
-            out.push((CONTINUOUS[k], vc, st));
+impl<D: Fn(f64) -> SteadyDrive> Search<'_, D> {
+    /// From a start over a limit, halves the speed (continuing the steady state) until a
+    /// speed is admissible: the admissible probe, from which the search steps up again
+    /// (the step then crosses the limit between it and the start, where it is located).
+    fn below_start(&mut self, start: Probe) -> Result<Probe, LimitError> {
+        let mut p = start;
+        loop {
+            let v = 0.5 * p.speed;
+            let reason = self.over(&p).unwrap_or_default();
+            if v < self.opts.min_speed {
+                return Err(LimitError::BelowLowest {
+                    speed: p.speed,
+                    reason,
+                });
+            }
+            self.solves += 1;
+            let Ok(s) = steady::solve(self.model, &(self.drive_at)(v), Some(&p.state.solution))
+            else {
+                return Err(LimitError::BelowLowest {
+                    speed: p.speed,
+                    reason: format!("{reason}; no steady state at {v} m/s"),
+                });
+            };
+            p = self.probe(v, s);
+            if self.over(&p).is_none() {
+                return Ok(p);
+            }
         }
     }
-    (out, solves)
 }
 
 /// The limit from the criteria that tripped (non-empty): the lowest speed governs.
@@ -364,81 +556,62 @@ fn conclude(mut tripped: Vec<(Criterion, f64, Steady)>, solves: usize) -> SpeedL
     }
 }
 
-/// The quantities watched for rapid change: mean slip speed of each track, and radius.
-fn observed(sol: &Solution) -> [f64; 3] {
-    let w = mean_slip_speed(sol);
-    [w[0], w[1], sol.radius().unwrap_or(0.0)]
+/// Valid radii of a radius-driven turn or speed limit, m: from half the contact length
+/// (below it the turn centre lies under the vehicle, beyond the model's slip picture) to
+/// 1e5 m (straight running for any vehicle).
+#[must_use]
+pub fn radius_range(model: &Model) -> (f64, f64) {
+    (0.5 * model.vehicle.contact_length, MAX_RADIUS)
 }
 
-/// Secant-bisection on margin `k` between two states of the branch (margin positive at
-/// the lower, negative at the upper), each solve started from the unknowns interpolated
-/// between the states that bracket it. The highest admissible speed, its state and the
-/// solves spent.
-fn bisect_margin(
-    model: &Model,
-    drive_at: &impl Fn(f64) -> SteadyDrive,
-    power: f64,
-    k: usize,
-    (mut lo, mut hi): (f64, f64),
-    (start, end): (&Steady, &Steady),
-    resolution: f64,
-) -> (f64, Steady, usize) {
-    let z_of = |v: f64, st: &Steady| steady::unknowns_from(model, &drive_at(v), &st.solution);
-    let mut best = start.clone();
-    let mut z_lo = z_of(lo, start);
-    let mut z_hi = z_of(hi, end);
-    let mut n = 0;
-    let mut m_lo = margins(model, power, &start.solution)[k];
-    let mut m_hi = margins(model, power, &end.solution)[k];
-    while hi - lo > resolution && n < 60 {
-        let mid = if m_hi.is_finite() && m_lo > 0.0 && m_hi < 0.0 {
-            let s = lo + (hi - lo) * m_lo / (m_lo - m_hi);
-            s.clamp(lo + 0.05 * (hi - lo), hi - 0.05 * (hi - lo))
-        } else {
-            0.5 * (lo + hi)
-        };
-        n += 1;
-        let t = (mid - lo) / (hi - lo);
-        let z0: [f64; 5] = std::array::from_fn(|i| z_lo[i] + t * (z_hi[i] - z_lo[i]));
-        let drive = drive_at(mid);
-        let found = steady::solve_near(model, &drive, z0, 20)
-            .or_else(|| steady::solve(model, &drive, Some(&best.solution)).ok());
-        match found {
-            Some(s) => {
-                let m = margins(model, power, &s.solution)[k];
-                let z = z_of(mid, &s);
-                if m >= 0.0 {
-                    lo = mid;
-                    m_lo = m;
-                    z_lo = z;
-                    best = s;
-                } else {
-                    hi = mid;
-                    m_hi = m;
-                    z_hi = z;
-                }
-            }
-            None => hi = mid,
-        }
+/// Largest radius of a radius-driven turn, m.
+pub const MAX_RADIUS: f64 = 1e5;
+
+/// Valid steering ratios of a speed limit or a ratio drive given by a user: `(1, 1000]`
+/// (1 is straight running, without a turn to limit).
+pub const RATIO_RANGE: (f64, f64) = (1.0, 1e3);
+
+/// Checks a radius against [`radius_range`]: the message names the range.
+///
+/// # Errors
+/// The message, for a radius out of range.
+pub fn check_radius(model: &Model, radius: f64) -> Result<(), String> {
+    let (lo, hi) = radius_range(model);
+    if radius.is_finite() && radius >= lo && radius <= hi {
+        Ok(())
+    } else {
+        Err(format!(
+            "radius {radius} m is out of range: must be in [{lo}, {hi}] m (from half the contact length to straight running)"
+        ))
     }
-    (lo, best, n)
+}
+
+/// Checks a steering ratio against [`RATIO_RANGE`].
+///
+/// # Errors
+/// The message, for a ratio out of range.
+pub fn check_ratio(ratio: f64) -> Result<(), String> {
+    let (lo, hi) = RATIO_RANGE;
+    if ratio.is_finite() && ratio > lo && ratio <= hi {
+        Ok(())
+    } else {
+        Err(format!(
+            "steering ratio {ratio} is out of range: must be in ({lo}, {hi}] (outer over inner track speed; 1 is straight running)"
+        ))
+    }
 }
 
 /// The speed limit on a turn of radius `radius` (m) in direction `turn`.
 ///
 /// # Errors
-/// See [`speed_limit_with`]; also a radius that is not a finite positive number.
+/// See [`speed_limit_with`]; also a radius outside [`radius_range`].
 pub fn speed_limit(
     model: &Model,
     radius: f64,
     turn: Turn,
     opts: &LimitOptions,
 ) -> Result<SpeedLimit, LimitError> {
-    if !(radius.is_finite() && radius > 0.0) {
-        return Err(LimitError::Input(format!(
-            "radius = {radius} m: must be a finite number > 0"
-        )));
-    }
+    check_radius(model, radius).map_err(LimitError::Input)?;
     speed_limit_with(
         model,
         |v| SteadyDrive::Radius {
@@ -455,18 +628,14 @@ pub fn speed_limit(
 /// applies).
 ///
 /// # Errors
-/// See [`speed_limit_with`].
+/// See [`speed_limit_with`]; also a ratio outside [`RATIO_RANGE`].
 pub fn speed_limit_at_ratio(
     model: &Model,
     ratio: f64,
     turn: Turn,
     opts: &LimitOptions,
 ) -> Result<SpeedLimit, LimitError> {
-    if !(ratio.is_finite() && ratio >= 1.0) {
-        return Err(LimitError::Input(format!(
-            "steering ratio = {ratio}: must be a finite number >= 1"
-        )));
-    }
+    check_ratio(ratio).map_err(LimitError::Input)?;
     speed_limit_with(
         model,
         |v| SteadyDrive::Ratio {

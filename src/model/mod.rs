@@ -30,6 +30,7 @@ pub mod normal;
 pub mod params;
 pub mod power;
 pub mod quad;
+pub mod rapid;
 pub mod real;
 pub mod registry;
 pub mod shear;

@@ -51,3 +51,21 @@ pub fn identity_residual(model: &Model, sol: &Solution) -> f64 {
         + veh.yaw_inertia * r * sol.yaw_accel;
     lhs - rhs
 }
+
+/// The power the engine delivers to the sprockets, W: `Σ_j T_j V_j` (docs/model.md
+/// section 8), what the speed limit's power criterion and the `power-over-available` flag
+/// compare with the power available.
+///
+/// It counts what the equations of motion demand of the drive, the climb included: by the
+/// power identity it is the slip dissipation plus the rolling resistance plus
+/// `-W (g . v)`, the rate of lifting the vehicle (on level ground it equals `PT` of A61
+/// within `f_r N_j w_x,j`, under 1 % in the report's cases). A braking track
+/// (`T_j V_j < 0`) gives its power back to the other (regenerative steering: a controlled
+/// or double differential carries the inner track's braking torque to the outer one); a
+/// clutch-and-brake transmission would waste it instead, and would need
+/// `Σ_j max(T_j V_j, 0)`. The project assumes the regenerative drive (the M113's
+/// transmission steers through a differential).
+#[must_use]
+pub fn engine_power(_model: &Model, sol: &Solution) -> f64 {
+    sol.sprocket_power_total()
+}

@@ -754,7 +754,8 @@ pub const PARAMS: [Param; 24] = [
         label: "sprocket power",
         equation: "A61",
         description: "power available at the sprockets, both tracks together; the speed \
-                      limit trips when the total power PT exceeds it.",
+                      limit trips when the sprocket power sum T_j V_j exceeds it (PT of A61 \
+                      on level ground, plus the work of climbing on a slope).",
         group: "power and resistance",
         dimension: Dimension::Power,
         units: Units { si: "kW", us: "hp" },

@@ -772,6 +772,65 @@ pub fn simulate(
     })
 }
 
+/// How a run starts.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Start {
+    /// In the steady state of the track speeds at the start time, on the model's own
+    /// ground (slope and heading included; [`steady_start`]): the first sample has zero
+    /// accelerations to the steady solver's tolerance.
+    #[default]
+    Steady,
+    /// At a given state (from rest, or straight at a speed the scene names), generally not
+    /// in equilibrium with the track speeds: the first instant is a start-up, whose flags
+    /// the summaries name apart and whose values they leave out of the peaks.
+    Given,
+}
+
+impl Start {
+    /// In words, for summaries: "from the steady state" or "from the given state".
+    #[must_use]
+    pub fn describe(self, initial: &State) -> String {
+        match self {
+            Self::Steady => "from the steady state of the starting track speeds".into(),
+            Self::Given if initial.v_x == 0.0 && initial.v_y == 0.0 && initial.r == 0.0 => {
+                "from rest".into()
+            }
+            Self::Given => format!(
+                "from the given state ({:.4} m/s forward, not in equilibrium)",
+                initial.v_x
+            ),
+        }
+    }
+}
+
+/// The steady state of the track speeds of `drive` at `time`, as the state a run starts
+/// from: its velocity, yaw rate and tensions, at the world origin heading along world x
+/// (`psi = 0`, the heading the steady solvers use for the ground's aspect).
+///
+/// # Errors
+/// The steady solver's, when there is no steady state at those speeds.
+pub fn steady_start(
+    model: &Model,
+    drive: &Drive,
+    time: f64,
+) -> Result<State, super::steady::SteadyError> {
+    let [left, right] = drive.speeds(time);
+    let st = super::steady::solve(
+        model,
+        &super::steady::SteadyDrive::Tracks { left, right },
+        None,
+    )?;
+    let s = &st.solution;
+    Ok(State {
+        time,
+        v_x: s.velocity[0],
+        v_y: s.velocity[1],
+        r: s.yaw_rate,
+        tension: [s.tracks[0].tension, s.tracks[1].tension],
+        ..State::default()
+    })
+}
+
 /// What a run amounts to.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Summary {
@@ -790,12 +849,17 @@ pub struct Summary {
     pub mean_power: f64,
     /// Largest total power `PT`, W.
     pub peak_power: f64,
+    /// How the run started; from a [`Start::Given`] state the peaks leave out the first
+    /// sample (the start-up instant).
+    pub start: Start,
 }
 
-/// Summarises a run's samples (trapezoidal time means).
+/// Summarises a run's samples (trapezoidal time means; peaks after the start-up when the
+/// run started from a given state).
 #[must_use]
-pub fn summary(samples: &[Sample], gravity: f64) -> Summary {
+pub fn summary(samples: &[Sample], gravity: f64, start: Start) -> Summary {
     let mut s = Summary {
+        start,
         duration: 0.0,
         mean_speed: 0.0,
         distance: 0.0,
@@ -824,7 +888,8 @@ pub fn summary(samples: &[Sample], gravity: f64) -> Summary {
         s.mean_speed = first.speed();
         s.mean_power = first.power_total();
     }
-    for x in samples {
+    let skip = usize::from(start == Start::Given && samples.len() > 1);
+    for x in &samples[skip..] {
         s.peak_lateral_accel_g = s
             .peak_lateral_accel_g
             .max((x.acceleration[1] / gravity).abs());

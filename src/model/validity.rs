@@ -9,7 +9,7 @@
 //!
 //! | flag | condition |
 //! |---|---|
-//! | `power-over-available` | `PT` (A61) above the power available at the sprockets |
+//! | `power-over-available` | the sprocket power `Σ T_j V_j` (`PT` of A61 plus the climb) above the power available |
 //! | `pivot-beyond-contact` | the hull ICR outside the contact: `|X_I| > L/2` (from the contact centre), in a turn (a path of radius at most [`STRAIGHT_TREADS`] treads: in nearly straight running with a little side slip, e.g. across a slope, the ICR lies far to the side of the path and its `X_I` means nothing) |
 //! | `lift-off` | a track's normal stress from load transfer and slope alone (A5 without the tension relief) below zero somewhere: the track lifts off by load transfer (roll-over onset) |
 //! | `cg-faster-than-tracks` | CG speed above what the tracks can drive: `v > 2 max_j |V_j| + 1 m/s` |
@@ -31,10 +31,12 @@ pub const BRANCH_PIVOT_LENGTHS: f64 = 2.0;
 /// One reason why a state is not an ordinary turn. Values are SI.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Warning {
-    /// `PT` (A61) exceeds the power available at the sprockets. A real state (the vehicle
-    /// cannot sustain it), never a reason to look for another solution.
+    /// The power the engine delivers at the sprockets (`Σ T_j V_j`,
+    /// [`super::power::engine_power`]: `PT` of A61 on level ground, plus the climb on a
+    /// slope) exceeds the power available. A real state (the vehicle cannot sustain it),
+    /// never a reason to look for another solution.
     PowerOverAvailable {
-        /// `PT`, W.
+        /// The sprocket power `Σ T_j V_j`, W.
         power: f64,
         /// Power available at the sprockets, W.
         available: f64,
@@ -111,7 +113,7 @@ impl fmt::Display for Warning {
         match *self {
             Self::PowerOverAvailable { power, available } => write!(
                 f,
-                "power PT {:.1} kW exceeds the {:.1} kW available at the sprockets",
+                "sprocket power {:.1} kW exceeds the {:.1} kW available",
                 power / 1e3,
                 available / 1e3
             ),
@@ -162,7 +164,7 @@ pub fn speed_bound(sol: &Solution) -> f64 {
 pub fn assess(model: &Model, sol: &Solution) -> Vec<Warning> {
     let mut out = Vec::new();
     let available = model.vehicle.sprocket_power;
-    let power = sol.power_total();
+    let power = super::power::engine_power(model, sol);
     if power > available {
         out.push(Warning::PowerOverAvailable { power, available });
     }
@@ -248,4 +250,65 @@ pub fn within_branch(
 #[must_use]
 pub fn has(sol: &Solution, code: &str) -> bool {
     sol.warnings.iter().any(|w| w.code() == code)
+}
+
+/// How many samples of a run carry one warning, and where.
+#[derive(Clone, Debug, PartialEq)]
+pub struct WarningCount {
+    /// The warning's code ([`Warning::code`]).
+    pub code: &'static str,
+    /// Samples that carry it (each sample counted once, whatever its tracks).
+    pub samples: usize,
+    /// The tracks it concerned in any sample, `[left, right]` (both false for a warning of
+    /// the whole vehicle).
+    pub tracks: [bool; 2],
+    /// Time of the first and of the last sample that carries it, s.
+    pub times: (f64, f64),
+}
+
+impl WarningCount {
+    /// The tracks in words: "", "left track", "right track", "both tracks".
+    #[must_use]
+    pub fn tracks_text(&self) -> &'static str {
+        match self.tracks {
+            [true, true] => "both tracks",
+            [true, false] => "left track",
+            [false, true] => "right track",
+            [false, false] => "",
+        }
+    }
+}
+
+/// Counts the warnings of a run's samples per sample, in the order they first appear.
+#[must_use]
+pub fn count_warnings(samples: &[Solution]) -> Vec<WarningCount> {
+    let mut out: Vec<WarningCount> = Vec::new();
+    for s in samples {
+        let mut seen: Vec<&'static str> = Vec::new();
+        for w in &s.warnings {
+            let code = w.code();
+            let i = match out.iter().position(|c| c.code == code) {
+                Some(i) => i,
+                None => {
+                    out.push(WarningCount {
+                        code,
+                        samples: 0,
+                        tracks: [false; 2],
+                        times: (s.time, s.time),
+                    });
+                    out.len() - 1
+                }
+            };
+            let c = &mut out[i];
+            if let Some(t) = w.track() {
+                c.tracks[t] = true;
+            }
+            if !seen.contains(&code) {
+                seen.push(code);
+                c.samples += 1;
+                c.times.1 = s.time;
+            }
+        }
+    }
+    out
 }

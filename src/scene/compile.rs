@@ -10,8 +10,10 @@ use super::source::Origin;
 use super::spec::{DriveMode, DriveSpec, SceneSpec, StepSpec, Value};
 use super::table;
 use crate::model::drive::{Drive, FourierSeries, History, Samples, Steps};
+use crate::model::limits;
 use crate::model::registry::{self, Absent};
-use crate::model::steady::SteadyDrive;
+use crate::model::steady::{SteadyDrive, SteadyError};
+use crate::model::transient::{self, Start};
 use crate::model::{Model, ParamError, Parameters, State};
 use crate::uncertainty::Uncertainty;
 use crate::units::{Dimension, tidy_number};
@@ -26,8 +28,27 @@ pub const DEFAULT_RAMP: f64 = 0.5;
 pub struct TransientDrive {
     /// Left and right track-speed histories.
     pub drive: Drive,
-    /// Initial state: at the world origin heading along world x, moving straight ahead.
+    /// Initial state: at the world origin heading along world x, moving straight ahead at
+    /// `drive.initial_speed` (with [`Start::Given`]), or the guess for the steady state.
     pub initial: State,
+    /// How the run starts: [`Start::Steady`] (the steady state of the track speeds at
+    /// `t = 0`) unless the scene gives `drive.initial_speed` ([`Start::Given`]).
+    pub start: Start,
+}
+
+impl TransientDrive {
+    /// The state the run starts from on `model` (the scene's, or a sample of its
+    /// uncertainty): [`TransientDrive::initial`] for a given start, the steady state of the
+    /// starting track speeds otherwise.
+    ///
+    /// # Errors
+    /// The steady solver's, when a steady start has no steady state.
+    pub fn initial_state(&self, model: &Model) -> Result<State, SteadyError> {
+        match self.start {
+            Start::Given => Ok(self.initial),
+            Start::Steady => transient::steady_start(model, &self.drive, self.initial.time),
+        }
+    }
 }
 
 /// How a compiled scene is driven.
@@ -520,6 +541,11 @@ pub fn compile(spec: &SceneSpec, origin: &Origin, base_dir: &Path) -> Result<Com
         SceneDrive::Transient(TransientDrive {
             drive,
             initial: State::straight(v0),
+            start: if initial_speed.is_some() {
+                Start::Given
+            } else {
+                Start::Steady
+            },
         })
     };
     let drive = match mode {
@@ -574,6 +600,16 @@ pub fn compile(spec: &SceneSpec, origin: &Origin, base_dir: &Path) -> Result<Com
     };
     if let SceneDrive::Steady(s) = &drive {
         s.validate().map_err(|e| steady_error(&c, &e))?;
+        let range = match *s {
+            SteadyDrive::Radius { radius, .. } => {
+                limits::check_radius(&model, radius).map_err(|m| ("drive.radius", m))
+            }
+            // A ratio of 1 (straight running) is a steady state; `limit` refuses it.
+            SteadyDrive::Ratio { .. } | SteadyDrive::Tracks { .. } => Ok(()),
+        };
+        if let Err((key, m)) = range {
+            return Err(origin.error(key, ErrorKind::Value, m));
+        }
     }
     let rate = c
         .opt("run.rate", spec.run.rate.as_ref(), Dimension::Frequency)?
@@ -588,12 +624,8 @@ pub fn compile(spec: &SceneSpec, origin: &Origin, base_dir: &Path) -> Result<Com
     let mut radii = Vec::new();
     for (i, q) in spec.run.radii.iter().flatten().enumerate() {
         let r = c.q(&format!("run.radii.{i}"), q, Dimension::Length)?;
-        if !positive(r) {
-            return Err(origin.error(
-                &format!("run.radii.{i}"),
-                ErrorKind::Value,
-                format!("{} m is out of range: must be > 0", tidy_number(r)),
-            ));
+        if let Err(m) = limits::check_radius(&model, r) {
+            return Err(origin.error(&format!("run.radii.{i}"), ErrorKind::Value, m));
         }
         radii.push(r);
     }
