@@ -436,6 +436,27 @@ fn each_bad_limit_option_is_named() {
     }
 }
 
+/// Issue 25: a limit below the start speed is searched for below it; where there is no
+/// admissible speed at all, `limit` says so with exit 3, never reporting the start.
+#[test]
+fn a_limit_below_every_speed_is_exit_3_never_the_start() {
+    let s = scene("report_steady_R064ft.toml");
+    let r = expect(&["limit", &s, "--radius", "60 m", "--power", "1 W"], 3, &[]);
+    assert!(
+        r.stdout.contains("no limit found") && r.stdout.contains("no admissible speed"),
+        "{}",
+        r.stdout
+    );
+    let r = expect(
+        &["limit", &s, "--radius", "60 m", "--power", "5 kW", "--json"],
+        0,
+        &[],
+    );
+    let v: serde_json::Value = serde_json::from_str(&r.stdout).expect("json");
+    let speed = v["limits"][0]["speed_limit"].as_f64().expect("a limit");
+    assert!(speed < 0.99, "{speed} m/s: below the 1 m/s start");
+}
+
 /// Issue 25: a radius below half the contact length or above 1e5 m, a ratio at or below 1
 /// or above 1000, on the command line or in a scene, is refused with its valid range and
 /// where it came from (exit 2), before any solve.

@@ -1190,3 +1190,22 @@ fn image_size(path: &std::path::Path) -> (u32, u32) {
     let be = |i: usize| u32::from_be_bytes([bytes[i], bytes[i + 1], bytes[i + 2], bytes[i + 3]]);
     (be(16), be(20))
 }
+
+/// Issue 25: the first instant of a run from rest is a start-up, and the status line says
+/// so instead of calling it a turn; a run from a steady state starts in equilibrium.
+#[test]
+fn the_start_up_of_a_run_from_rest_is_named_as_such() {
+    let mut sim = Sim::load(&scene_path("test140_fourier.toml")).expect("loads");
+    assert_eq!(sim.at_given_start().as_deref(), Some("from rest"));
+    let text = tracksteer::app::ui::banner_ui::state_text(&sim).expect("flags at the start");
+    assert!(text.starts_with("at the start, from rest"), "{text}");
+    sim.apply(Command::Play);
+    sim.tick(0.5);
+    assert_eq!(sim.at_given_start(), None);
+    // The slope traverse starts its run in its steady state: nothing accelerates.
+    let mut sim = Sim::load(&scene_path("teach_slope_traverse.toml")).expect("loads");
+    sim.apply(Command::SetMode(Mode::Transient));
+    assert_eq!(sim.at_given_start(), None);
+    let g = sim.solution().lateral_accel_g(9.80665);
+    assert!(g.abs() < 1e-6, "{g} g at the start of the run");
+}

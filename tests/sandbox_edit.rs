@@ -205,7 +205,7 @@ fn the_models_flags_are_shown_in_place_with_the_speed_limit_of_this_radius() {
         "{w:?}"
     );
     let _ = h.get_by_label(&flagged(&total));
-    let _ = h.get_by_label_contains("not an ordinary turn: power PT");
+    let _ = h.get_by_label_contains("not an ordinary turn: sprocket power");
     // The speed limit on this radius, searched in the background.
     h.state_mut().push(Command::SetParam {
         key: "vehicle.sprocket_power",

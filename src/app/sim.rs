@@ -424,6 +424,17 @@ impl Sim {
         &self.solution
     }
 
+    /// When the state shown is the first instant of a run from a given state (a scene's
+    /// `drive.initial_speed`: from rest, not in equilibrium), how the run started ("from
+    /// rest"); `None` otherwise (a run from a steady state starts in equilibrium).
+    #[must_use]
+    pub fn at_given_start(&self) -> Option<String> {
+        let given = matches!(&self.scene_drive, Some(t) if self.transient.scene_drive
+            && t.start == crate::model::transient::Start::Given);
+        (self.mode == Mode::Transient && given && self.transient.state == self.transient.start)
+            .then(|| crate::model::transient::Start::Given.describe(&self.transient.start))
+    }
+
     /// How the solution shown was found.
     #[must_use]
     pub fn convergence(&self) -> &Convergence {

@@ -11,7 +11,7 @@
 //! | criterion | rule | source |
 //! |---|---|---|
 //! | power | the power the engine delivers, `Σ T_j V_j` ([`power::engine_power`]: `PT` of A61 on level ground, plus the climb on a slope), exceeds the power available | paper (climb ours) |
-//! | (a) slip jump | the elasticity `|d ln w / d ln v|` of a track's contact-averaged slip speed reaches 10 ([`rapid`]) | paper (no number given; ours) |
+//! | (a) slip jump | the elasticity `\|d ln w / d ln v\|` of a track's contact-averaged slip speed reaches 10 ([`rapid`]) | paper (no number given; ours) |
 //! | (b) pivot at front | hull ICR reaches the front edge, `X_I >= L/2` | paper |
 //! | (c) radius jump | the same rule on the turning radius; only where the radius is an output (fixed steering ratio) | paper (no number given; ours) |
 //! | roll-over | the inner track's normal stress from load transfer alone (no tension relief) reaches zero | addition |
@@ -329,7 +329,7 @@ impl<D: Fn(f64) -> SteadyDrive> Search<'_, D> {
             if !rapid::trips(&a, &b, limit) {
                 continue;
             }
-            let (at, _) = rapid::locate(a, b, limit, self.opts.resolution, |v, l, h| {
+            let (at, _) = rapid::locate(a, &b, limit, self.opts.resolution, |v, l, h| {
                 let st = self.solve_between(v, &l.state, &h.state)?;
                 Some(point(&self.probe(v, st)))
             });
@@ -355,27 +355,24 @@ impl<D: Fn(f64) -> SteadyDrive> Search<'_, D> {
                 lo.speed + 0.5 * w
             };
             n += 1;
-            match self.solve_between(mid, &lo, &hi) {
-                Some(s) => {
-                    let m = margin(&s.solution);
-                    let p = Probe {
-                        speed: mid,
-                        observed: observed(&s.solution),
-                        state: s,
-                        local: [None; 3],
-                    };
-                    if m >= 0.0 {
-                        lo = p;
-                        m_lo = m;
-                    } else {
-                        hi = p;
-                        m_hi = m;
-                    }
-                }
-                None => {
-                    hi.speed = mid;
-                    m_hi = f64::NAN;
-                }
+            let Some(s) = self.solve_between(mid, &lo, &hi) else {
+                hi.speed = mid;
+                m_hi = f64::NAN;
+                continue;
+            };
+            let m = margin(&s.solution);
+            let p = Probe {
+                speed: mid,
+                observed: observed(&s.solution),
+                state: s,
+                local: [None; 3],
+            };
+            if m >= 0.0 {
+                lo = p;
+                m_lo = m;
+            } else {
+                hi = p;
+                m_hi = m;
             }
         }
         (lo.speed, lo.state)

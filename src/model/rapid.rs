@@ -91,7 +91,7 @@ pub fn admissible<S>(p: &Point<S>, limit: f64) -> bool {
 /// Returns the highest admissible point found (the limit) and the evaluations spent.
 pub fn locate<S: Clone>(
     lo: Point<S>,
-    hi: Point<S>,
+    hi: &Point<S>,
     limit: f64,
     resolution: f64,
     mut eval: impl FnMut(f64, &Point<S>, &Point<S>) -> Option<Point<S>>,
@@ -120,7 +120,7 @@ pub fn locate<S: Clone>(
         };
         let mid = secant_mid.unwrap_or(lo.speed + 0.5 * width);
         n += 1;
-        let Some(p) = eval(mid, &lo, hi_point.as_ref().unwrap_or(&hi)) else {
+        let Some(p) = eval(mid, &lo, hi_point.as_ref().unwrap_or(hi)) else {
             hi_point = None;
             hi_speed = mid;
             (last_end, run) = (None, 0);
@@ -164,7 +164,7 @@ mod tests {
         while lo.speed < 40.0 {
             let p = point(q, lo.speed + step);
             if !admissible(&p, ELASTICITY_LIMIT) || trips(&lo, &p, ELASTICITY_LIMIT) {
-                let (at, n) = locate(lo, p, ELASTICITY_LIMIT, 1e-4, |v, _, _| Some(point(q, v)));
+                let (at, n) = locate(lo, &p, ELASTICITY_LIMIT, 1e-4, |v, _, _| Some(point(q, v)));
                 assert!(n < 80);
                 return Some(at.speed);
             }
@@ -249,7 +249,7 @@ mod tests {
             local: None,
             state: (),
         };
-        let (at, _) = locate(lo, hi, ELASTICITY_LIMIT, 1e-4, |v, _, _| {
+        let (at, _) = locate(lo, &hi, ELASTICITY_LIMIT, 1e-4, |v, _, _| {
             (v < 1.3).then(|| point(&q, v))
         });
         assert!(at.speed < 1.3 && at.speed > 1.3 - 2e-4, "{}", at.speed);

@@ -287,18 +287,15 @@ pub fn count_warnings(samples: &[Solution]) -> Vec<WarningCount> {
         let mut seen: Vec<&'static str> = Vec::new();
         for w in &s.warnings {
             let code = w.code();
-            let i = match out.iter().position(|c| c.code == code) {
-                Some(i) => i,
-                None => {
-                    out.push(WarningCount {
-                        code,
-                        samples: 0,
-                        tracks: [false; 2],
-                        times: (s.time, s.time),
-                    });
-                    out.len() - 1
-                }
-            };
+            let i = out.iter().position(|c| c.code == code).unwrap_or_else(|| {
+                out.push(WarningCount {
+                    code,
+                    samples: 0,
+                    tracks: [false; 2],
+                    times: (s.time, s.time),
+                });
+                out.len() - 1
+            });
             let c = &mut out[i];
             if let Some(t) = w.track() {
                 c.tracks[t] = true;

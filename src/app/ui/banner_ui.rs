@@ -38,6 +38,13 @@ pub fn state_text(sim: &Sim) -> Option<String> {
         return None;
     }
     let text: Vec<String> = flags.iter().map(ToString::to_string).collect();
+    if let Some(start) = sim.at_given_start() {
+        // The start-up instant of a run from rest is no turn at all (issue 25).
+        return Some(format!(
+            "at the start, {start} (not in equilibrium): {}",
+            text.join("; ")
+        ));
+    }
     Some(format!("not an ordinary turn: {}", text.join("; ")))
 }
 
