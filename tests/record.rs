@@ -640,3 +640,243 @@ fn record_samples_logs_bands_and_faint_sample_paths() {
     assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
     assert!(!none.exists());
 }
+
+/// The steps of a `sim_time` recording: the raw time (ns) of each hull transform.
+fn step_times(back: &Readback) -> Vec<i64> {
+    back.times_of(paths::HULL, paths::SIM_TIME, "Transform3D:translation")
+}
+
+/// The entities of the turn's geometry, each with the component that holds its data.
+const TURN_ENTITIES: [(&str, &str); 6] = [
+    (paths::HULL_ICR, "Points3D:positions"),
+    (paths::PIVOT_OFFSET, "LineStrips3D:strips"),
+    (paths::DIMENSIONS, "LineStrips3D:strips"),
+    (paths::KINEMATIC, "LineStrips3D:strips"),
+    ("world/vehicle/tracks/left/icr", "Points3D:positions"),
+    ("world/vehicle/tracks/right/icr", "Points3D:positions"),
+];
+
+/// Whether a label belongs to the turn (the turn centre, the radius, the pivot and `P`,
+/// the slip poles, the no-slip centre).
+fn is_turn_label(l: &str) -> bool {
+    l == "turn centre"
+        || l == "pivot"
+        || l.starts_with("R = ")
+        || l.starts_with("CG to turn centre")
+        || l.starts_with("P = ")
+        || l.starts_with("slip pole")
+        || l.starts_with("no-slip centre")
+}
+
+/// Checks every step of `back` against `straight` (one flag per step): in straight
+/// running each entity of the turn is cleared at that step and holds no data there, its
+/// labels and plotted values are absent; in a turn the turn centre and pivot offset are
+/// drawn, labelled and plotted, and nothing of them is cleared.
+fn assert_turn_drawn_as(back: &Readback, straight: &[bool]) {
+    let steps = step_times(back);
+    assert_eq!(steps.len(), straight.len(), "one flag per step");
+    let labels = back.labels3d(paths::LABELS, paths::SIM_TIME);
+    assert_eq!(labels.len(), steps.len(), "labels at every step");
+    let pivot_plot: Vec<i64> = back
+        .scalars("plots/pivot_offset/p", paths::SIM_TIME)
+        .iter()
+        .map(|p| p.0)
+        .collect();
+    for (k, (&t, &s)) in steps.iter().zip(straight).enumerate() {
+        for (entity, component) in TURN_ENTITIES {
+            let data = back.times_of(entity, paths::SIM_TIME, component);
+            let cleared = back.cleared(entity, paths::SIM_TIME);
+            if s {
+                assert!(
+                    !data.contains(&t),
+                    "step {k}: {entity} drawn in straight running"
+                );
+                assert!(cleared.contains(&t), "step {k}: {entity} not cleared");
+            }
+        }
+        let (lt, ls) = &labels[k];
+        assert_eq!(*lt, t);
+        let turn: Vec<&String> = ls.iter().filter(|l| is_turn_label(l)).collect();
+        if s {
+            assert!(turn.is_empty(), "step {k}: {turn:?} in straight running");
+            assert!(
+                !pivot_plot.contains(&t),
+                "step {k}: P plotted when straight"
+            );
+        } else {
+            for entity in [paths::HULL_ICR, paths::PIVOT_OFFSET] {
+                let component = if entity == paths::HULL_ICR {
+                    "Points3D:positions"
+                } else {
+                    "LineStrips3D:strips"
+                };
+                assert!(
+                    back.times_of(entity, paths::SIM_TIME, component)
+                        .contains(&t),
+                    "step {k}: {entity} missing in a turn"
+                );
+                assert!(!back.cleared(entity, paths::SIM_TIME).contains(&t));
+            }
+            assert!(
+                ls.iter().any(|l| l == "turn centre")
+                    && ls
+                        .iter()
+                        .any(|l| l.starts_with("R = ") || l.starts_with("CG to turn centre")),
+                "step {k}: {ls:?}"
+            );
+            assert!(pivot_plot.contains(&t), "step {k}: P not plotted in a turn");
+        }
+    }
+}
+
+/// Straight running by the overlay's rule at each sample of `simulate --json` for the
+/// scene `path` with `sets`: the model's radius against its tread, read independently
+/// of the recorder (`null` radius: straight).
+fn straight_samples(path: &str, sets: &[String], json: &Value) -> Vec<bool> {
+    let c = tracksteer::scene::Scene::load(path, sets)
+        .expect("scene")
+        .compile()
+        .expect("compiles");
+    json["samples"]
+        .as_array()
+        .expect("samples")
+        .iter()
+        .map(|s| tracksteer::model::validity::is_straight(&c.model, s["radius"].as_f64()))
+        .collect()
+}
+
+/// `simulate --json` of `scene` with `args`.
+fn simulate_json(scene: &str, args: &[&str]) -> Value {
+    let mut all = vec!["simulate", scene, "--json"];
+    all.extend_from_slice(args);
+    let o = run(&all);
+    assert!(o.status.success(), "{}", stderr(&o));
+    serde_json::from_slice(&o.stdout).expect("json")
+}
+
+#[test]
+fn a_straight_run_across_a_slope_draws_no_turn_centre_pivot_or_radius() {
+    let s = scene("teach_slope_traverse.toml");
+    let args = ["--duration", "30 s"];
+    let (file, back) = record_back("slope_straight.rrd", &s, &args);
+    let json = simulate_json(&s, &args);
+    // The model does find a centre of rotation (far off, with a pivot offset) at every
+    // sample: it is the overlay's rule that leaves it out.
+    let samples = json["samples"].as_array().expect("samples");
+    assert!(samples.iter().all(|x| x["pivot_offset"].is_f64()));
+    let straight = straight_samples(&s, &[], &json);
+    assert!(straight.iter().all(|s| *s), "equal speeds run straight");
+    assert_turn_drawn_as(&back, &straight);
+    let labels = back.labels3d(paths::LABELS, paths::SIM_TIME);
+    assert!(
+        labels
+            .iter()
+            .all(|(_, l)| !l.iter().any(|l| l.contains("R ="))),
+        "an R = label in straight running"
+    );
+    assert!(back.scalars("plots/radius", paths::SIM_TIME).is_empty());
+    let _ = std::fs::remove_file(&file);
+}
+
+#[test]
+fn a_turning_run_keeps_its_turn_centre_pivot_and_radius() {
+    let s = scene("m113_redwood_7b.toml");
+    let args = ["--duration", "3 s", "--rate", "10 Hz"];
+    let (file, back) = record_back("turning_centres.rrd", &s, &args);
+    let straight = straight_samples(&s, &[], &simulate_json(&s, &args));
+    assert!(straight.iter().all(|s| !s), "a 5/4 m/s turn");
+    assert_turn_drawn_as(&back, &straight);
+    let _ = std::fs::remove_file(&file);
+}
+
+#[test]
+fn a_run_from_a_turn_to_straight_clears_the_turn_at_the_step_it_becomes_straight() {
+    // Across the slope, the right track slows to the left's speed at 2 s: the turn dies
+    // away into straight running, whose centre of rotation the model still finds
+    // millions of metres off.
+    let s = scene("teach_slope_traverse.toml");
+    let sets: Vec<String> = [
+        "drive.mode=steps",
+        "drive.right=\"4.5 m/s\"",
+        "drive.steps=[{at = \"2 s\", right = \"4 m/s\"}]",
+    ]
+    .map(String::from)
+    .to_vec();
+    let mut args: Vec<&str> = vec!["--duration", "5 s", "--rate", "10 Hz"];
+    for x in &sets {
+        args.extend(["--set", x.as_str()]);
+    }
+    let (file, back) = record_back("turn_to_straight.rrd", &s, &args);
+    let json = simulate_json(&s, &args);
+    let straight = straight_samples(&s, &sets, &json);
+    let first = straight
+        .iter()
+        .position(|s| *s)
+        .expect("the run becomes straight");
+    assert!(first > 20, "it turns first (straight from sample {first})");
+    assert!(straight[first..].iter().all(|s| *s), "and stays straight");
+    assert!(json["samples"][first]["pivot_offset"].is_f64());
+    assert_turn_drawn_as(&back, &straight);
+    // The clear of the turn centre starts at exactly that step.
+    let t = step_times(&back);
+    let cleared = back.cleared(paths::HULL_ICR, paths::SIM_TIME);
+    assert_eq!(cleared.first(), Some(&t[first]));
+    let _ = std::fs::remove_file(&file);
+}
+
+#[test]
+fn test_140s_summary_opens_with_its_warnings_and_rejections_are_one_info_line() {
+    let s = scene("test140_fourier.toml");
+    let (file, back) = record_back("t140_summary.rrd", &s, &[]);
+    let events = back.text_log_levels(paths::EVENTS, paths::SIM_TIME);
+    let rejections: Vec<&(i64, String, String)> = events
+        .iter()
+        .filter(|e| e.2.contains("rejected by the error control"))
+        .collect();
+    // The total of `simulate` (the same run), in one INFO line.
+    let json = simulate_json(&s, &[]);
+    let total = json["rejected"].as_u64().expect("rejected");
+    assert!(total > 1, "test 140 has step rejections");
+    assert_eq!(rejections.len(), 1, "{rejections:?}");
+    assert_eq!(rejections[0].1, "INFO");
+    assert!(
+        rejections[0]
+            .2
+            .starts_with(&format!("{total} integrator step")),
+        "{rejections:?}"
+    );
+    // The summary opens with the warnings: first the start-up flags as `simulate`
+    // names them, and every warning event with its time before the table.
+    let summary = back.texts(paths::INFO_SUMMARY).pop().expect("a summary");
+    let human = run(&["simulate", &s]);
+    let out = String::from_utf8_lossy(&human.stdout).into_owned();
+    let start_line = out
+        .lines()
+        .find(|l| l.trim_start().starts_with("at the start"))
+        .expect("simulate names the start-up flags")
+        .trim();
+    assert!(start_line.contains("lift-off"), "{start_line}");
+    let items: Vec<&str> = summary.lines().filter(|l| l.starts_with("- ")).collect();
+    assert_eq!(
+        items.first(),
+        Some(&format!("- {start_line}").as_str()),
+        "{summary}"
+    );
+    let table = summary.find("mean speed").expect("the table");
+    let warned: Vec<&(i64, String, String)> = events
+        .iter()
+        .filter(|e| e.1 == "WARN" && !e.2.starts_with("flag "))
+        .collect();
+    assert!(
+        warned.iter().any(|e| e.2.contains("reverses")),
+        "test 140 reverses a track: {events:?}"
+    );
+    for (t, _, text) in &warned {
+        let line = format!("- {:.2} s: {text}", *t as f64 * 1e-9);
+        let at = summary
+            .find(&line)
+            .unwrap_or_else(|| panic!("{line} not in the summary:\n{summary}"));
+        assert!(at < table, "{line} after the table");
+    }
+    let _ = std::fs::remove_file(&file);
+}

@@ -160,8 +160,9 @@ fn steady_state(a: &Args, c: &Compiled, d: &steady::SteadyDrive, about: &About) 
     );
     r.note(paths::INFO_STATE, &format!("# Steady state\n\n{table}"))?;
     r.summary(&format!(
-        "# {}: steady state\n\n{}\n{}",
+        "# {}: steady state\n\n{}\n{}\n{}",
         about.name,
+        warnings_section(&noted(&r), None),
         lap_note(sol),
         table
     ))?;
@@ -181,6 +182,32 @@ fn steady_state(a: &Args, c: &Compiled, d: &steady::SteadyDrive, about: &About) 
     } else {
         Outcome::NotConverged
     })
+}
+
+/// The opening of a summary: the warnings and flags of what was recorded, one a line
+/// with its time (or sweep step) and track, "none" when there are none; then `info`
+/// (the step rejections' one line), marked as information.
+fn warnings_section(lines: &[String], info: Option<&str>) -> String {
+    let mut s = String::from("## Warnings and flags\n\n");
+    if lines.is_empty() {
+        s.push_str("None.\n");
+    }
+    for l in lines {
+        _ = writeln!(s, "- {l}");
+    }
+    if let Some(i) = info {
+        _ = write!(s, "\nINFO: {i}.\n");
+    }
+    s
+}
+
+/// Every warning event of the recording with its place on the timeline (a steady state
+/// or a sweep: the flags raised at each state, the criteria tripped, locked tracks).
+fn noted(r: &Recorder<'_>) -> Vec<String> {
+    r.warnings()
+        .iter()
+        .map(|n| format!("{}: {}", n.at, n.event.text))
+        .collect()
 }
 
 /// Points of a steady lap.
@@ -264,17 +291,31 @@ fn transient(a: &Args, scene: &Scene, c: &Compiled, about: &About) -> Result<Out
         band_text = format!("\n```text\n{}```\n", b.text(c, System::Si));
     }
     let summary = transient::summary(&done.samples, c.model.options.gravity, start);
-    let warnings = simulate::warning_counts(&done.samples, start, &initial);
+    // The validity flags counted per sample (the start-up instant's first), then the
+    // other warning events with their times (the flags' own events would repeat the
+    // counts).
+    let mut warnings: Vec<String> = simulate::warning_counts(&done.samples, start, &initial)
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .map(str::to_owned)
+        .collect();
+    warnings.extend(
+        r.warnings()
+            .iter()
+            .filter(|n| !n.event.is_flag())
+            .map(|n| format!("{}: {}", n.at, n.event.text)),
+    );
     let mut text = format!(
-        "# {}: transient run\n\n{} s at {rate} Hz, {}: {} samples, {} integrator steps, {} rejected.\n\n```text\n{}{}```\n",
+        "# {}: transient run\n\n{}\n{} s at {rate} Hz, {}: {} samples, {} integrator steps, {} rejected.\n\n```text\n{}```\n",
         about.name,
+        warnings_section(&warnings, done.rejections().as_deref()),
         duration,
         start.describe(&initial),
         done.samples.len(),
         done.steps,
         done.rejected,
         simulate::summary_table(&summary, done.samples.last(), System::Si),
-        warnings,
     );
     if let Some(e) = &done.error {
         _ = write!(text, "\n**Stopped early:** {e}\n");
@@ -349,8 +390,11 @@ fn sweep(a: &Args, c: &Compiled, about: &About) -> Result<Outcome> {
     run::record_sweep(&mut r, sweep, &limit, &opts, || pb.inc(1))?;
     pb.finish_and_clear();
     r.summary(&format!(
-        "# {}: speed-limit sweep\n\nOne step per speed (the timeline `sweep_step`; the speed of each step is the speed plot), from {} m/s by {} m/s up to the limit, then each further criterion that tripped in the last speed step (diamonds in the speed plot). Red lines: the available power (power plot) and the front of the contact L/2 (pivot plot).\n\n{text}",
-        about.name, opts.start_speed, opts.speed_step
+        "# {}: speed-limit sweep\n\n{}\nOne step per speed (the timeline `sweep_step`; the speed of each step is the speed plot), from {} m/s by {} m/s up to the limit, then each further criterion that tripped in the last speed step (diamonds in the speed plot). Red lines: the available power (power plot) and the front of the contact L/2 (pivot plot).\n\n{text}",
+        about.name,
+        warnings_section(&noted(&r), None),
+        opts.start_speed,
+        opts.speed_step
     ))?;
     let steps = r.finish()?;
     outln!(

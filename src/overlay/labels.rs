@@ -114,18 +114,17 @@ pub struct ScaleBar {
 /// Everything annotated at one solution.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Annotations {
-    /// The labels, in drawing order.
+    /// The labels, in drawing order (no turn centre, pivot, `P`, `R`, slip poles or no-slip
+    /// centre in straight running, [`super::is_straight`]).
     pub labels: Vec<Label>,
-    /// The dimension lines (pivot offset, radius).
+    /// The dimension lines (pivot offset, radius; none in straight running).
     pub dimensions: Vec<DimensionLine>,
-    /// The no-slip turn; `None` with equal track speeds.
+    /// The no-slip turn; `None` with equal track speeds and in straight running
+    /// ([`super::is_straight`]).
     pub kinematic: Option<KinematicGhost>,
     /// The ground scale bar.
     pub scale_bar: ScaleBar,
 }
-
-/// The caption calls a path with a larger radius straight, m.
-pub const STRAIGHT_RADIUS: f64 = 1000.0;
 
 /// The radius line's label. The line runs from the turn centre (the hull's instantaneous
 /// centre of rotation) to the CG, so its length is `v / |r|`; in a steady turn that is the
@@ -252,7 +251,9 @@ impl Annotations {
             kind: Kind::Cg,
         }];
         let mut dimensions = Vec::new();
-        if let (Some(c), Some(icr)) = (sol.centres, v.hull_icr) {
+        // Straight running (the overlay's one rule) has no turn to annotate.
+        let straight = super::is_straight(model, sol);
+        if let (Some(c), Some(icr)) = (super::turn_centres(model, sol), v.hull_icr) {
             let pivot = ground(c.hull[0], 0.0);
             // The dimension line runs along body x outside the belt on the side away from
             // the turn centre, so it clears the hull in the top view and the radius line.
@@ -311,34 +312,33 @@ impl Annotations {
                 }
             }
         }
-        let kinematic = kinematic_centre(model, sol).map(|(y, r_kin)| {
-            let centre = ground(0.0, y);
-            let circle = if r_kin <= KINEMATIC_CIRCLE_MAX && r_kin > 1e-3 {
-                // The CG's circle about the no-slip centre, in the ground plane.
-                let (dx, dy) = (veh.cg_offset, -y);
-                let a0 = dy.atan2(dx);
-                (0..=96)
-                    .map(|k| {
-                        let a = a0 + std::f64::consts::TAU * f64::from(k) / 96.0;
-                        ground(r_kin * a.cos(), y + r_kin * a.sin())
-                    })
-                    .collect()
-            } else {
-                Vec::new()
-            };
-            // R is the CG path's radius, as in the readouts and the caption (in a transient
-            // it differs from the CG's distance to the turn centre).
-            let ratio = sol
-                .radius()
-                .filter(|r| *r <= STRAIGHT_RADIUS && r_kin > 1e-3)
-                .map(|r| r / r_kin);
-            KinematicGhost {
-                centre,
-                radius: r_kin,
-                circle,
-                ratio,
-            }
-        });
+        let kinematic = kinematic_centre(model, sol)
+            .filter(|_| !straight)
+            .map(|(y, r_kin)| {
+                let centre = ground(0.0, y);
+                let circle = if r_kin <= KINEMATIC_CIRCLE_MAX && r_kin > 1e-3 {
+                    // The CG's circle about the no-slip centre, in the ground plane.
+                    let (dx, dy) = (veh.cg_offset, -y);
+                    let a0 = dy.atan2(dx);
+                    (0..=96)
+                        .map(|k| {
+                            let a = a0 + std::f64::consts::TAU * f64::from(k) / 96.0;
+                            ground(r_kin * a.cos(), y + r_kin * a.sin())
+                        })
+                        .collect()
+                } else {
+                    Vec::new()
+                };
+                // R is the CG path's radius, as in the readouts and the caption (in a transient
+                // it differs from the CG's distance to the turn centre).
+                let ratio = sol.radius().filter(|_| r_kin > 1e-3).map(|r| r / r_kin);
+                KinematicGhost {
+                    centre,
+                    radius: r_kin,
+                    circle,
+                    ratio,
+                }
+            });
         if let Some(k) = &kinematic {
             let mut text = format!(
                 "no-slip centre, R_kin = {}",
@@ -412,7 +412,8 @@ impl Annotations {
     }
 }
 
-/// The one-line caption of a frame: scene, track speeds, radius, pivot offset, time.
+/// The one-line caption of a frame: scene, track speeds, radius ("straight" by
+/// [`super::is_straight`]), pivot offset, time.
 #[must_use]
 pub fn caption(scene: &str, model: &Model, sol: &Solution, units: System) -> String {
     let spd = Dimension::Speed;
@@ -423,17 +424,16 @@ pub fn caption(scene: &str, model: &Model, sol: &Solution, units: System) -> Str
         quantity(units, sol.tracks[1].speed, spd, 2),
         quantity(units, sol.speed(), spd, 2),
     );
-    let radius = sol.radius().filter(|r| *r <= STRAIGHT_RADIUS);
+    let radius = sol.radius().filter(|_| !super::is_straight(model, sol));
     match radius {
         Some(r) => {
             let _ = write!(s, ", R {}", quantity(units, r, len, 1));
         }
         None => s.push_str(", straight"),
     }
-    if let Some(c) = sol.centres.filter(|c| {
-        radius.is_some()
-            && c.pivot_offset.abs() <= NEAR_CONTACT_LENGTHS * model.vehicle.contact_length
-    }) {
+    if let Some(c) = super::turn_centres(model, sol)
+        .filter(|c| c.pivot_offset.abs() <= NEAR_CONTACT_LENGTHS * model.vehicle.contact_length)
+    {
         let _ = write!(s, ", P {}", quantity(units, c.pivot_offset, len, 2));
     }
     if let Some((_, r_kin)) = kinematic_centre(model, sol)

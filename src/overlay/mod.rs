@@ -18,7 +18,8 @@ pub mod palette;
 mod readouts;
 pub mod trail;
 
-use crate::model::{Model, Side, Solution};
+use crate::model::slip::Centres;
+use crate::model::{Model, Side, Solution, validity};
 pub use colour::Rgba;
 pub use frame::{Pose, Quat};
 pub use labels::{Annotations, Kind as LabelKind, Label};
@@ -91,6 +92,25 @@ impl Look {
             plot_radius_max: 1000.0,
         }
     }
+}
+
+/// Whether the drawing shows `sol` as straight running: a CG path of radius above
+/// [`validity::STRAIGHT_TREADS`] treads ([`validity::is_straight`], the rule of the
+/// sandbox's numbers and of the pivot flag). The one rule of every consumer: in straight
+/// running the overlay has no turn centre, track slip poles, pivot offset, radius, `xi`
+/// or no-slip turn, so the recorder clears them, and `render` and the sandbox draw none
+/// (nearly straight running, across a slope say, puts the centre of rotation millions of
+/// metres away, where it means nothing).
+#[must_use]
+pub fn is_straight(model: &Model, sol: &Solution) -> bool {
+    validity::is_straight(model, sol.radius())
+}
+
+/// The centres of rotation the drawing shows: the model's [`Solution::centres`], `None`
+/// in straight running by [`is_straight`].
+#[must_use]
+pub fn turn_centres(model: &Model, sol: &Solution) -> Option<Centres> {
+    sol.centres.filter(|_| !is_straight(model, sol))
 }
 
 /// Arrow stations drawn per track (see [`Look::stations`]).
@@ -191,7 +211,7 @@ pub struct TrackOverlay {
     /// in the ground plane.
     pub resultant: Option<Arrow>,
     /// The track's instantaneous centre of rotation, on the ground; `None` in straight
-    /// running.
+    /// running ([`is_straight`]).
     pub icr: Option<[f64; 3]>,
     /// Indices of the nodes whose slip and shear arrows are drawn: the node nearest to
     /// each of [`Look::stations`] evenly spaced places along the contact (rear to front,
@@ -236,10 +256,14 @@ pub struct VehicleOverlay {
     pub cg: [f64; 3],
     /// The CG's foot on the ground (the point the trajectory follows), m.
     pub cg_ground: [f64; 3],
-    /// The hull's instantaneous centre of rotation on the ground; `None` in straight running.
+    /// Straight running ([`is_straight`]): the centres, the pivot offset and the
+    /// annotations of the turn are left out.
+    pub straight: bool,
+    /// The hull's instantaneous centre of rotation on the ground; `None` in straight
+    /// running ([`is_straight`]).
     pub hull_icr: Option<[f64; 3]>,
     /// The pivot offset `P = X_I - C_X` as a segment along body x from the CG's foot to
-    /// the pivot `(X_I, 0)`; `None` in straight running.
+    /// the pivot `(X_I, 0)`; `None` in straight running ([`is_straight`]).
     pub pivot_offset: Option<[[f64; 3]; 2]>,
     /// `[left, right]`.
     pub tracks: [TrackOverlay; 2],
@@ -268,6 +292,7 @@ impl VehicleOverlay {
         let body = frame::world_from_body(&model.ground, sol.pose, v.cg_offset);
         let normal = body.direction([0.0, 0.0, 1.0]);
         let on_ground = |x: f64, y: f64| body.apply([x, y, GROUND_LIFT]);
+        let centres = turn_centres(model, sol);
         let hull = OrientedBox {
             center: body.apply([0.0, 0.0, 0.5 * (look.hull_bottom + look.hull_top)]),
             half_size: hull_half_size(model, look),
@@ -286,9 +311,7 @@ impl VehicleOverlay {
                     ],
                     rotation: body.rotation,
                 }),
-                icr: sol
-                    .centres
-                    .map(|c| on_ground(c.tracks[j][0], c.tracks[j][1])),
+                icr: centres.map(|c| on_ground(c.tracks[j][0], c.tracks[j][1])),
                 ..TrackOverlay::default()
             };
             let across = look.arrow_offset * v.track_width * j.sign();
@@ -330,10 +353,9 @@ impl VehicleOverlay {
             hull,
             cg: body.apply([v.cg_offset, 0.0, v.cg_height]),
             cg_ground: on_ground(v.cg_offset, 0.0),
-            hull_icr: sol.centres.map(|c| on_ground(c.hull[0], c.hull[1])),
-            pivot_offset: sol
-                .centres
-                .map(|c| [on_ground(v.cg_offset, 0.0), on_ground(c.hull[0], 0.0)]),
+            straight: centres.is_none(),
+            hull_icr: centres.map(|c| on_ground(c.hull[0], c.hull[1])),
+            pivot_offset: centres.map(|c| [on_ground(v.cg_offset, 0.0), on_ground(c.hull[0], 0.0)]),
             tracks,
         }
     }

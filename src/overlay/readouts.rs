@@ -1,4 +1,5 @@
-//! The numbers plotted beside the drawing, read off a [`Solution`] (SI units).
+//! The numbers plotted beside the drawing, read off a [`Solution`] (SI units); the turn's
+//! geometry (radius, `P`, `xi`) is left out in straight running ([`super::is_straight`]).
 
 use crate::model::limits::mean_slip_speed;
 use crate::model::{Model, Solution};
@@ -14,11 +15,12 @@ pub struct Readouts {
     pub power_total: f64,
     /// Power `P_j` of `[left, right]` (A59), W.
     pub power: [f64; 2],
-    /// Radius of curvature of the CG path (A29), m; `None` when straight.
+    /// Radius of curvature of the CG path (A29), m; `None` when straight
+    /// ([`super::is_straight`]).
     pub radius: Option<f64>,
-    /// Pivot offset `P` (A31), m; `None` when straight.
+    /// Pivot offset `P` (A31), m; `None` when straight ([`super::is_straight`]).
     pub pivot_offset: Option<f64>,
-    /// `xi_j = C_j / L` of `[left, right]`; `None` when straight.
+    /// `xi_j = C_j / L` of `[left, right]`; `None` when straight ([`super::is_straight`]).
     pub xi: Option<[f64; 2]>,
     /// Steering ratio `V_outer / V_inner`; `None` with the inner track locked.
     pub steering_ratio: Option<f64>,
@@ -48,14 +50,16 @@ impl Readouts {
     /// The readouts of `sol`.
     #[must_use]
     pub fn new(model: &Model, sol: &Solution) -> Self {
+        let centres = super::turn_centres(model, sol);
+        let l = model.vehicle.contact_length;
         Self {
             speed: sol.speed(),
             lateral_accel_g: sol.lateral_accel_g(model.options.gravity),
             power_total: sol.power_total(),
             power: [sol.tracks[0].power, sol.tracks[1].power],
-            radius: sol.radius(),
-            pivot_offset: sol.centres.map(|c| c.pivot_offset),
-            xi: sol.xi(model.vehicle.contact_length),
+            radius: sol.radius().filter(|_| centres.is_some()),
+            pivot_offset: centres.map(|c| c.pivot_offset),
+            xi: centres.map(|c| c.icr_offset.map(|o| o / l)),
             steering_ratio: sol.steering_ratio(),
             track_speed: [sol.tracks[0].speed, sol.tracks[1].speed],
             slip_speed: mean_slip_speed(sol),

@@ -285,3 +285,54 @@ fn arrow_stations_are_even_along_the_contact() {
     assert_eq!(stations(&[0.0, 1.0], 2.0, 0), Vec::<usize>::new());
     assert_eq!(stations(&[-0.5, 0.5], 2.0, 4), vec![0, 1]);
 }
+
+/// Equal track speeds across a slope: the model finds a centre of rotation millions of
+/// metres off the path (a little side slip); the drawing calls it straight and leaves out
+/// every part of the turn, and a turn on the same slope keeps them.
+#[test]
+fn straight_running_across_a_slope_leaves_out_the_turn() {
+    let m = model(Ground {
+        slope: 10f64.to_radians(),
+        aspect: 90f64.to_radians(),
+    });
+    let look = Look::for_model(&m);
+    let solve = |left: f64, right: f64| {
+        steady::solve(&m, &SteadyDrive::Tracks { left, right }, None)
+            .expect("steady")
+            .solution
+    };
+    let sol = solve(4.0, 4.0);
+    let c = sol.centres.expect("the model's centres, far off");
+    let r = sol.radius().expect("a radius");
+    assert!(
+        r > crate::model::validity::STRAIGHT_TREADS * m.vehicle.tread,
+        "{r}"
+    );
+    assert!(is_straight(&m, &sol) && turn_centres(&m, &sol).is_none());
+    assert!(c.pivot_offset.abs() > 0.0);
+    let o = VehicleOverlay::new(&m, &look, &sol);
+    assert!(o.straight && o.hull_icr.is_none() && o.pivot_offset.is_none());
+    assert!(o.tracks.iter().all(|t| t.icr.is_none()));
+    let a = Annotations::new(&m, &sol, &o, crate::units::System::Si);
+    assert!(a.dimensions.is_empty() && a.kinematic.is_none(), "{a:?}");
+    let kinds: Vec<LabelKind> = a.labels.iter().map(|l| l.kind).collect();
+    assert!(
+        kinds
+            .iter()
+            .all(|k| matches!(k, LabelKind::Cg | LabelKind::ScaleBar | LabelKind::UpSlope)),
+        "{kinds:?}"
+    );
+    let read = Readouts::new(&m, &sol);
+    assert!(read.radius.is_none() && read.pivot_offset.is_none() && read.xi.is_none());
+    let cap = labels::caption("slope", &m, &sol, crate::units::System::Si);
+    assert!(cap.contains("straight") && !cap.contains(", P "), "{cap}");
+    // A turn on the same slope keeps its centre, pivot offset and annotations.
+    let turn = solve(4.5, 4.0);
+    assert!(!is_straight(&m, &turn));
+    let o = VehicleOverlay::new(&m, &look, &turn);
+    assert!(!o.straight && o.hull_icr.is_some() && o.pivot_offset.is_some());
+    let a = Annotations::new(&m, &turn, &o, crate::units::System::Si);
+    assert!(a.of(LabelKind::TurnCentre).next().is_some());
+    assert!(a.dimension(LabelKind::Radius).is_some() && a.kinematic.is_some());
+    assert!(Readouts::new(&m, &turn).pivot_offset.is_some());
+}

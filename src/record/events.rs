@@ -12,6 +12,14 @@ use crate::model::Solution;
 /// A track is locked below this fraction of the run's mean track speed.
 pub const LOCK_FRACTION: f64 = 0.01;
 
+/// The level of a warning event (`rerun::TextLogLevel`'s name).
+pub const WARN: &str = "WARN";
+/// The level of an informative event.
+pub const INFO: &str = "INFO";
+/// How the text of a validity flag's event starts (`flag lift-off: ...`,
+/// `flag lift-off cleared`).
+pub const FLAG: &str = "flag ";
+
 /// One event: its level (`INFO`, `WARN`) and text.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Event {
@@ -26,7 +34,7 @@ impl Event {
     #[must_use]
     pub fn info(text: impl Into<String>) -> Self {
         Self {
-            level: "INFO",
+            level: INFO,
             text: text.into(),
         }
     }
@@ -35,9 +43,15 @@ impl Event {
     #[must_use]
     pub fn warn(text: impl Into<String>) -> Self {
         Self {
-            level: "WARN",
+            level: WARN,
             text: text.into(),
         }
+    }
+
+    /// Whether this is a validity flag raised or cleared (its text starts with [`FLAG`]).
+    #[must_use]
+    pub fn is_flag(&self) -> bool {
+        self.text.starts_with(FLAG)
     }
 }
 
@@ -169,12 +183,12 @@ impl Events {
             .collect();
         for w in &sol.warnings {
             if !self.flags.contains(&w.code()) {
-                out.push(Event::warn(format!("flag {}: {w}", w.code())));
+                out.push(Event::warn(format!("{FLAG}{}: {w}", w.code())));
             }
         }
         for code in &self.flags {
             if !flags.contains(code) {
-                out.push(Event::info(format!("flag {code} cleared")));
+                out.push(Event::info(format!("{FLAG}{code} cleared")));
             }
         }
         self.flags = flags;

@@ -171,7 +171,10 @@ fn annotations(
 }
 
 /// One step: the vehicle drawing and the plotted values of `sol`; returns the drawing and
-/// the values (in the order of [`plots::SERIES`]).
+/// the values (in the order of [`plots::SERIES`]). What the overlay leaves out at this step
+/// (in straight running, [`overlay::is_straight`]: the turn centre, the slip poles, the
+/// pivot offset, the dimension lines, the no-slip circle, the turn's plotted values) is
+/// cleared at this step with the SDK's `Clear`, never left standing at its last value.
 pub fn step(
     rec: &RecordingStream,
     model: &Model,
@@ -250,9 +253,12 @@ pub fn step(
     annotations(rec, model, sol, &o)?;
     let values = plots::values(&Readouts::new(model, sol), look);
     debug_assert_eq!(values.len(), plots::SERIES.len());
+    // A value the step does not have (the turn's radius, `P` and `xi` in straight
+    // running) is cleared, so the plot breaks there instead of joining across the gap.
     for (s, v) in plots::SERIES.iter().zip(&values) {
-        if let Some(v) = v {
-            rec.log(s.path, &Scalars::single(*v))?;
+        match v {
+            Some(v) => rec.log(s.path, &Scalars::single(*v))?,
+            None => rec.log(s.path, &Clear::flat())?,
         }
     }
     Ok((o, values))

@@ -149,6 +149,21 @@ struct Core {
     /// The range of each plot's data so far (the final layout fixes the value axis of a
     /// plot whose data are nearly constant).
     extents: plots::Extents,
+    /// Where the last step stands on the timeline, in words (`12.30 s`, `step 4 (7.500
+    /// m/s)`): the place of the events logged after it.
+    at: String,
+    /// The warning events logged so far, in order.
+    warnings: Vec<Noted>,
+}
+
+/// A warning event of a recording and where on the timeline it was logged.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Noted {
+    /// The place on the timeline in words: the time of a run (`12.30 s`), a sweep's step
+    /// and its speed (`step 4 (7.500 m/s)`), a session's step; `start` before the first.
+    pub at: String,
+    /// The event.
+    pub event: events::Event,
 }
 
 /// Distance of the follow view's eye from the hull, m.
@@ -178,7 +193,21 @@ impl Core {
             bounds: None,
             start: None,
             extents: plots::Extents::default(),
+            at: "start".into(),
+            warnings: Vec::new(),
         })
+    }
+
+    /// Logs an event at the current time and keeps it if it is a warning.
+    fn event(&mut self, e: events::Event) -> Result<(), RecordError> {
+        log::event(&self.rec, &e)?;
+        if e.level == events::WARN {
+            self.warnings.push(Noted {
+                at: self.at.clone(),
+                event: e,
+            });
+        }
+        Ok(())
     }
 
     fn include(&mut self, p: [f64; 3]) {
@@ -212,12 +241,18 @@ impl Core {
 
     fn log(&mut self, model: &Model, sol: &Solution, path: bool) -> Result<(), RecordError> {
         match self.timeline {
-            Timeline::SimTime => self.rec.set_duration_secs(paths::SIM_TIME, sol.time),
+            Timeline::SimTime => {
+                self.rec.set_duration_secs(paths::SIM_TIME, sol.time);
+                self.at = format!("{:.2} s", sol.time);
+            }
             Timeline::SweepStep | Timeline::Session => {
                 let step = i64::try_from(self.steps).unwrap_or(i64::MAX);
                 self.rec.set_time_sequence(self.timeline.name(), step);
                 if self.timeline == Timeline::Session {
                     self.rec.set_duration_secs(paths::SIM_TIME, sol.time);
+                    self.at = format!("step {step}");
+                } else {
+                    self.at = format!("step {step} ({:.3} m/s)", sol.speed());
                 }
             }
         }
@@ -228,17 +263,14 @@ impl Core {
         }
         self.include(o.cg_ground);
         for e in self.events.check(sol) {
-            log::event(&self.rec, &e)?;
+            self.event(e)?;
         }
         if self.layout.is_none() {
-            log::event(
-                &self.rec,
-                &events::Event::info(format!(
-                    "recording starts; events: a track locks below {:.0} % of the mean track speed ({:.3} m/s here), reverses, loses contact at an end (least normal stress < 0), the track speeds cross; the model's validity flags; rejected integrator steps; tripped criteria",
-                    100.0 * events::LOCK_FRACTION,
-                    self.events.lock_speed(sol) / events::LOCK_FRACTION
-                )),
-            )?;
+            self.event(events::Event::info(format!(
+                "recording starts; events: a track locks below {:.0} % of the mean track speed ({:.3} m/s here), reverses, loses contact at an end (least normal stress < 0), the track speeds cross; the model's validity flags; the total of rejected integrator steps; tripped criteria",
+                100.0 * events::LOCK_FRACTION,
+                self.events.lock_speed(sol) / events::LOCK_FRACTION
+            )))?;
             self.start = Some((o.hull.center, sol.pose[2]));
             let layout = blueprint::Layout::new(self.root(false), Some(self.timeline.name()));
             layout.send(&self.rec, 0)?;
@@ -301,12 +333,21 @@ impl<'a> Recorder<'a> {
         self.core.log(self.model, sol, path)
     }
 
-    /// Logs an event at the current time of the timeline (after the last step logged).
+    /// Logs an event at the current time of the timeline (after the last step logged); a
+    /// warning is also kept for [`Recorder::warnings`].
     ///
     /// # Errors
     /// [`RecordError::Log`] when the stream refuses data.
-    pub fn event(&self, e: &events::Event) -> Result<(), RecordError> {
-        log::event(&self.core.rec, e)
+    pub fn event(&mut self, e: &events::Event) -> Result<(), RecordError> {
+        self.core.event(e.clone())
+    }
+
+    /// The warning events logged so far (a track locked, reversing or losing contact at an
+    /// end, a validity flag raised, a criterion tripped, a run stopped early), in order,
+    /// each with its place on the timeline: the summary opens with them.
+    #[must_use]
+    pub fn warnings(&self) -> &[Noted] {
+        &self.core.warnings
     }
 
     /// Draws every series with markers too (a recording of one state has one point per

@@ -10,8 +10,8 @@ use rerun::external::re_log_encoding::DecoderApp;
 use rerun::external::re_sdk_types::blueprint::archetypes::ViewBlueprint;
 use rerun::log::{Chunk, LogMsg};
 use rerun::{
-    ComponentIdentifier, LineStrips2D, LineStrips3D, Points2D, Scalars, SeriesLines, SeriesPoints,
-    StoreKind, TextDocument, TextLog, TimelineName,
+    Clear, ComponentIdentifier, LineStrips2D, LineStrips3D, Points2D, Points3D, Scalars,
+    SeriesLines, SeriesPoints, StoreKind, TextDocument, TextLog, TimelineName,
 };
 
 /// A recording could not be read back.
@@ -366,6 +366,100 @@ impl Readback {
             })
             .collect();
         out.sort_by_key(|&(t, _)| t);
+        out
+    }
+
+    /// The raw times on `timeline` of the rows of `entity` that hold the component
+    /// `component` (`Points3D:positions` for data, `Clear:is_recursive` for a clear), by
+    /// time.
+    #[must_use]
+    pub fn times_of(&self, entity: &str, timeline: &str, component: &str) -> Vec<i64> {
+        let (Ok(name), Ok(id)) = (
+            TimelineName::try_new(timeline),
+            ComponentIdentifier::try_new(component),
+        ) else {
+            return Vec::new();
+        };
+        let mut out: Vec<i64> = self
+            .chunks(entity)
+            .iter()
+            .flat_map(|c| {
+                c.iter_component_indices(name, id)
+                    .map(|(t, _)| t.as_i64())
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        out.sort_unstable();
+        out
+    }
+
+    /// The raw times on `timeline` at which `entity` was cleared (the SDK's `Clear`), by
+    /// time.
+    #[must_use]
+    pub fn cleared(&self, entity: &str, timeline: &str) -> Vec<i64> {
+        self.times_of(
+            entity,
+            timeline,
+            Clear::descriptor_is_recursive().component.as_str(),
+        )
+    }
+
+    /// The labels of the 3D points logged at `entity` on `timeline`, one list per row,
+    /// with its raw time, by time.
+    #[must_use]
+    pub fn labels3d(&self, entity: &str, timeline: &str) -> Vec<(i64, Vec<String>)> {
+        let Ok(name) = TimelineName::try_new(timeline) else {
+            return Vec::new();
+        };
+        let id = Points3D::descriptor_labels().component;
+        let mut out: Vec<(i64, Vec<String>)> = self
+            .chunks(entity)
+            .iter()
+            .flat_map(|c| {
+                let times = c.iter_component_indices(name, id).map(|(t, _)| t.as_i64());
+                let texts = c.iter_component::<rerun::components::Text>(id);
+                times
+                    .zip(texts)
+                    .map(|(t, v)| (t, v.iter().map(|s| s.as_str().to_owned()).collect()))
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        out.sort_by_key(|(t, _)| *t);
+        out
+    }
+
+    /// The text-log lines at `entity` with their level (`INFO`, `WARN`), in the order
+    /// of `text_log` on `timeline`.
+    #[must_use]
+    pub fn text_log_levels(&self, entity: &str, timeline: &str) -> Vec<(i64, String, String)> {
+        let Ok(name) = TimelineName::try_new(timeline) else {
+            return Vec::new();
+        };
+        let text = TextLog::descriptor_text().component;
+        let level = TextLog::descriptor_level().component;
+        let mut out: Vec<(i64, String, String)> = self
+            .chunks(entity)
+            .iter()
+            .flat_map(|c| {
+                let times = c
+                    .iter_component_indices(name, text)
+                    .map(|(t, _)| t.as_i64());
+                let texts = c.iter_component::<rerun::components::Text>(text);
+                let levels = c.iter_component::<rerun::components::TextLogLevel>(level);
+                times
+                    .zip(texts)
+                    .zip(levels)
+                    .filter_map(|((t, v), l)| {
+                        Some((
+                            t,
+                            l.first().map(|l| l.as_str().to_owned())?,
+                            v.first().map(|s| s.as_str().to_owned())?,
+                        ))
+                    })
+                    .collect::<Vec<_>>()
+            })
+            .collect();
+        out.sort_by_key(|(t, _, _)| *t);
         out
     }
 

@@ -37,6 +37,32 @@ pub struct TransientRun {
     pub samples: Vec<Solution>,
     /// Why the run stopped before its end (the samples before are recorded).
     pub error: Option<TransientError>,
+    /// Sample intervals in which the error control rejected steps.
+    pub rejected_intervals: usize,
+    /// The ends of the first and of the last such interval, s.
+    pub rejected_between: Option<(f64, f64)>,
+}
+
+impl TransientRun {
+    /// The step rejections in one line (`None` when there were none): their total, in
+    /// how many sample intervals and when. Routine step control (each rejected step is
+    /// retried shorter; the samples meet the tolerance), so an `INFO` event, logged once
+    /// at the end of the run, not a warning per sample.
+    #[must_use]
+    pub fn rejections(&self) -> Option<String> {
+        let (first, last) = self.rejected_between?;
+        let when = if self.rejected_intervals == 1 {
+            format!("the one ending at {first:.3} s")
+        } else {
+            format!("the first ending at {first:.3} s, the last at {last:.3} s")
+        };
+        Some(format!(
+            "{} integrator step(s) rejected by the error control in {} of {} sample intervals ({when}): routine step control, each retried with a shorter step",
+            self.rejected,
+            self.rejected_intervals,
+            self.samples.len().saturating_sub(1),
+        ))
+    }
 }
 
 /// The time mean of `(|V_L| + |V_R|) / 2` of `drive` over `[t0, t0 + duration]`, m/s (the
@@ -56,8 +82,8 @@ pub fn mean_track_speed(drive: &Drive, t0: f64, duration: f64) -> f64 {
 
 /// Records the transient run of `drive` from `initial` for `duration` s with a sample
 /// every `interval` s (each sample the integrator's full solution, per-node data included),
-/// calling `progress` after each; integrator steps rejected between two samples are
-/// events. The same run as `transient::simulate_with`.
+/// calling `progress` after each; the integrator steps rejected are one `INFO` event at
+/// the end ([`TransientRun::rejections`]). The same run as `transient::simulate_with`.
 ///
 /// # Errors
 /// Bad input to the integrator (nothing recorded) or the recording's failure; a failure
@@ -105,15 +131,17 @@ pub fn transient(
         }
         out.samples.push(keep(recorder, it.solution())?);
         if it.rejected > rejected {
-            recorder.event(&Event::warn(format!(
-                "{} integrator step(s) rejected by the error control before t = {t:.3} s",
-                it.rejected - rejected
-            )))?;
+            out.rejected_intervals += 1;
+            let first = out.rejected_between.map_or(t, |b| b.0);
+            out.rejected_between = Some((first, t));
         }
         progress();
     }
     out.steps = it.steps;
     out.rejected = it.rejected;
+    if let Some(text) = out.rejections() {
+        recorder.event(&Event::info(text))?;
+    }
     Ok(out)
 }
 

@@ -142,8 +142,13 @@ fn now(cx: &Panel<'_>, k: usize) -> String {
                 .collect();
             format!("now: {}", values.join(", "))
         }
-        1 => s.centres.map_or_else(
-            || "now: running straight (r = 0), no centre of rotation".to_owned(),
+        1 => crate::overlay::turn_centres(m, s).map_or_else(
+            || {
+                format!(
+                    "now: running straight (path radius above {} treads), no turn centre drawn",
+                    crate::model::validity::STRAIGHT_TREADS
+                )
+            },
             |c| {
                 format!(
                     "now: P = {} (p = P/L = {:.3}); C left / right = {} / {}",
