@@ -201,6 +201,30 @@ fn warnings_section(lines: &[String], info: Option<&str>) -> String {
     s
 }
 
+/// The warnings of a transient run: the validity flags counted per sample (the
+/// start-up instant's first, as `simulate` prints them), then the other warning events
+/// with their times and tracks (the flags' own events would repeat the counts).
+fn run_warnings(
+    r: &Recorder<'_>,
+    done: &run::TransientRun,
+    start: transient::Start,
+    initial: &tracksteer::model::State,
+) -> Vec<String> {
+    let mut out: Vec<String> = simulate::warning_counts(&done.samples, start, initial)
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .map(str::to_owned)
+        .collect();
+    out.extend(
+        r.warnings()
+            .iter()
+            .filter(|n| !n.event.is_flag())
+            .map(|n| format!("{}: {}", n.at, n.event.text)),
+    );
+    out
+}
+
 /// Every warning event of the recording with its place on the timeline (a steady state
 /// or a sweep: the flags raised at each state, the criteria tripped, locked tracks).
 fn noted(r: &Recorder<'_>) -> Vec<String> {
@@ -291,21 +315,7 @@ fn transient(a: &Args, scene: &Scene, c: &Compiled, about: &About) -> Result<Out
         band_text = format!("\n```text\n{}```\n", b.text(c, System::Si));
     }
     let summary = transient::summary(&done.samples, c.model.options.gravity, start);
-    // The validity flags counted per sample (the start-up instant's first), then the
-    // other warning events with their times (the flags' own events would repeat the
-    // counts).
-    let mut warnings: Vec<String> = simulate::warning_counts(&done.samples, start, &initial)
-        .lines()
-        .map(str::trim)
-        .filter(|l| !l.is_empty())
-        .map(str::to_owned)
-        .collect();
-    warnings.extend(
-        r.warnings()
-            .iter()
-            .filter(|n| !n.event.is_flag())
-            .map(|n| format!("{}: {}", n.at, n.event.text)),
-    );
+    let warnings = run_warnings(&r, &done, start, &initial);
     let mut text = format!(
         "# {}: transient run\n\n{}\n{} s at {rate} Hz, {}: {} samples, {} integrator steps, {} rejected.\n\n```text\n{}```\n",
         about.name,
