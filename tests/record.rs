@@ -745,6 +745,18 @@ fn straight_samples(path: &str, sets: &[String], json: &Value) -> Vec<bool> {
         .collect()
 }
 
+/// The events of a run hold at most one line on rejected integrator steps (their total,
+/// INFO).
+fn assert_one_rejection_line_at_most(back: &Readback) {
+    let lines: Vec<(i64, String, String)> = back
+        .text_log_levels(paths::EVENTS, paths::SIM_TIME)
+        .into_iter()
+        .filter(|e| e.2.contains("rejected by the error control"))
+        .collect();
+    assert!(lines.len() <= 1, "{lines:?}");
+    assert!(lines.iter().all(|e| e.1 == "INFO"), "{lines:?}");
+}
+
 /// `simulate --json` of `scene` with `args`.
 fn simulate_json(scene: &str, args: &[&str]) -> Value {
     let mut all = vec!["simulate", scene, "--json"];
@@ -767,6 +779,7 @@ fn a_straight_run_across_a_slope_draws_no_turn_centre_pivot_or_radius() {
     let straight = straight_samples(&s, &[], &json);
     assert!(straight.iter().all(|s| *s), "equal speeds run straight");
     assert_turn_drawn_as(&back, &straight);
+    assert_one_rejection_line_at_most(&back);
     let labels = back.labels3d(paths::LABELS, paths::SIM_TIME);
     assert!(
         labels
@@ -786,6 +799,7 @@ fn a_turning_run_keeps_its_turn_centre_pivot_and_radius() {
     let straight = straight_samples(&s, &[], &simulate_json(&s, &args));
     assert!(straight.iter().all(|s| !s), "a 5/4 m/s turn");
     assert_turn_drawn_as(&back, &straight);
+    assert_one_rejection_line_at_most(&back);
     let _ = std::fs::remove_file(&file);
 }
 
@@ -817,6 +831,7 @@ fn a_run_from_a_turn_to_straight_clears_the_turn_at_the_step_it_becomes_straight
     assert!(straight[first..].iter().all(|s| *s), "and stays straight");
     assert!(json["samples"][first]["pivot_offset"].is_f64());
     assert_turn_drawn_as(&back, &straight);
+    assert_one_rejection_line_at_most(&back);
     // The clear of the turn centre starts at exactly that step.
     let t = step_times(&back);
     let cleared = back.cleared(paths::HULL_ICR, paths::SIM_TIME);
