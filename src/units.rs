@@ -29,6 +29,7 @@ pub const DEG: f64 = std::f64::consts::PI / 180.0;
 pub use crate::model::Dimension;
 
 /// One accepted unit: its spellings (the first is canonical) and its size in SI.
+#[derive(Clone, Copy)]
 struct UnitDef {
     spellings: &'static [&'static str],
     si: f64,
@@ -39,26 +40,71 @@ const fn u(spellings: &'static [&'static str], si: f64) -> UnitDef {
 }
 
 const DIMENSIONLESS: &[UnitDef] = &[u(&[""], 1.0), u(&["%"], 0.01)];
+/// Standard gravity, m/s^2: a mass given for a weight is taken at it.
+const G0: f64 = crate::model::params::STANDARD_GRAVITY;
+
 const LENGTH: &[UnitDef] = &[
-    u(&["m"], 1.0),
-    u(&["cm"], 0.01),
-    u(&["mm"], 0.001),
-    u(&["km"], 1000.0),
+    u(&["m", "meter", "meters", "metre", "metres"], 1.0),
+    u(
+        &[
+            "cm",
+            "centimeter",
+            "centimeters",
+            "centimetre",
+            "centimetres",
+        ],
+        0.01,
+    ),
+    u(
+        &[
+            "mm",
+            "millimeter",
+            "millimeters",
+            "millimetre",
+            "millimetres",
+        ],
+        0.001,
+    ),
+    u(
+        &["km", "kilometer", "kilometers", "kilometre", "kilometres"],
+        1000.0,
+    ),
     u(&["in", "inch", "inches"], IN),
     u(&["ft", "foot", "feet"], FT),
 ];
-const FORCE: &[UnitDef] = &[
-    u(&["N"], 1.0),
-    u(&["kN"], 1000.0),
-    u(&["lbf"], LBF),
-    u(&["kgf"], 9.806_65),
+const FORCE_UNITS: [UnitDef; 4] = [
+    u(&["N", "newton", "newtons"], 1.0),
+    u(&["kN", "kilonewton", "kilonewtons"], 1000.0),
+    u(&["lbf", "pound-force", "pounds-force", "pound force"], LBF),
+    u(&["kgf", "kilogram-force", "kp"], G0),
 ];
-const MASS: &[UnitDef] = &[u(&["kg"], 1.0), u(&["t"], 1000.0), u(&["lb", "lbm"], LB)];
+const FORCE: &[UnitDef] = &FORCE_UNITS;
+const MASS: &[UnitDef] = &[
+    u(&["kg", "kilogram", "kilograms", "kgs"], 1.0),
+    u(
+        &["t", "tonne", "tonnes", "metric ton", "metric tons"],
+        1000.0,
+    ),
+    u(&["lb", "lbm", "lbs", "pound", "pounds"], LB),
+];
+/// A weight: the forces, then the masses at standard gravity.
+const WEIGHT: &[UnitDef] = &[
+    FORCE_UNITS[0],
+    FORCE_UNITS[1],
+    FORCE_UNITS[2],
+    FORCE_UNITS[3],
+    u(&["kg", "kilogram", "kilograms", "kgs"], G0),
+    u(
+        &["t", "tonne", "tonnes", "metric ton", "metric tons"],
+        1000.0 * G0,
+    ),
+    u(&["lb", "lbm", "lbs", "pound", "pounds"], LB * G0),
+];
 const PRESSURE: &[UnitDef] = &[
-    u(&["Pa"], 1.0),
-    u(&["kPa"], 1e3),
-    u(&["MPa"], 1e6),
-    u(&["psi"], PSI),
+    u(&["Pa", "pascal", "pascals"], 1.0),
+    u(&["kPa", "kilopascal", "kilopascals"], 1e3),
+    u(&["MPa", "megapascal", "megapascals"], 1e6),
+    u(&["psi", "lbf/in^2", "lb/in^2"], PSI),
     u(&["bar"], 1e5),
 ];
 const INVERSE_PRESSURE: &[UnitDef] = &[
@@ -68,17 +114,17 @@ const INVERSE_PRESSURE: &[UnitDef] = &[
     u(&["1/psi"], 1.0 / PSI),
 ];
 const SPEED: &[UnitDef] = &[
-    u(&["m/s"], 1.0),
+    u(&["m/s", "mps", "meters/s", "metres/s"], 1.0),
     u(&["km/h", "kph"], KM_PER_H),
     u(&["ft/s", "fps"], FT_PER_S),
     u(&["in/s"], IN),
     u(&["mph"], MPH),
 ];
 const TIME: &[UnitDef] = &[
-    u(&["s", "sec"], 1.0),
-    u(&["ms"], 1e-3),
-    u(&["min"], 60.0),
-    u(&["h"], 3600.0),
+    u(&["s", "sec", "secs", "second", "seconds"], 1.0),
+    u(&["ms", "millisecond", "milliseconds"], 1e-3),
+    u(&["min", "mins", "minute", "minutes"], 60.0),
+    u(&["h", "hr", "hrs", "hour", "hours"], 3600.0),
 ];
 const RATE_CONSTANT: &[UnitDef] = &[
     u(&["s/m", "sec/m"], 1.0),
@@ -93,12 +139,15 @@ const STIFFNESS: &[UnitDef] = &[
     u(&["kPa/mm"], 1e6),
     u(&["psi/in"], PSI / IN),
 ];
-const ANGLE: &[UnitDef] = &[u(&["rad"], 1.0), u(&["deg", "degrees", "°"], DEG)];
+const ANGLE: &[UnitDef] = &[
+    u(&["rad", "radian", "radians"], 1.0),
+    u(&["deg", "degree", "degrees", "°"], DEG),
+];
 const POWER: &[UnitDef] = &[
-    u(&["W"], 1.0),
-    u(&["kW"], 1e3),
-    u(&["MW"], 1e6),
-    u(&["hp"], HP),
+    u(&["W", "watt", "watts"], 1.0),
+    u(&["kW", "kilowatt", "kilowatts"], 1e3),
+    u(&["MW", "megawatt", "megawatts"], 1e6),
+    u(&["hp", "horsepower"], HP),
 ];
 const INERTIA: &[UnitDef] = &[
     u(&["kg m^2", "kg m2"], 1.0),
@@ -111,7 +160,10 @@ const ACCELERATION: &[UnitDef] = &[
     u(&["ft/s^2", "ft/s2"], FT),
     u(&["g", "g0"], crate::model::params::STANDARD_GRAVITY),
 ];
-const FREQUENCY: &[UnitDef] = &[u(&["Hz", "1/s"], 1.0), u(&["kHz"], 1e3)];
+const FREQUENCY: &[UnitDef] = &[
+    u(&["Hz", "1/s", "hertz"], 1.0),
+    u(&["kHz", "kilohertz"], 1e3),
+];
 const AREA: &[UnitDef] = &[
     u(&["m^2", "m2"], 1.0),
     u(&["cm^2", "cm2"], 1e-4),
@@ -121,7 +173,7 @@ const AREA: &[UnitDef] = &[
 ];
 
 /// Every dimension, for looking up which one a misplaced unit belongs to.
-pub const ALL_DIMENSIONS: [Dimension; 16] = [
+pub const ALL_DIMENSIONS: [Dimension; 17] = [
     Dimension::Dimensionless,
     Dimension::Length,
     Dimension::Force,
@@ -138,6 +190,7 @@ pub const ALL_DIMENSIONS: [Dimension; 16] = [
     Dimension::Acceleration,
     Dimension::Frequency,
     Dimension::Area,
+    Dimension::Weight,
 ];
 
 impl Dimension {
@@ -159,6 +212,7 @@ impl Dimension {
             Self::Acceleration => ACCELERATION,
             Self::Frequency => FREQUENCY,
             Self::Area => AREA,
+            Self::Weight => WEIGHT,
         }
     }
 
@@ -168,7 +222,7 @@ impl Dimension {
         match self {
             Self::Dimensionless => "",
             Self::Length => "ft",
-            Self::Force => "lbf",
+            Self::Force | Self::Weight => "lbf",
             Self::Mass => "lb",
             Self::Pressure => "psi",
             Self::InversePressure => "1/psi",
@@ -190,7 +244,7 @@ impl Dimension {
         match self {
             Self::Angle => "deg",
             Self::Power => "kW",
-            Self::Force => "kN",
+            Self::Force | Self::Weight => "kN",
             Self::Pressure => "kPa",
             Self::Frequency => "Hz",
             _ => self.si_unit(),
@@ -410,6 +464,14 @@ pub fn unit_factor(unit: &str, dim: Dimension) -> Result<f64, UnitError> {
     }
 }
 
+/// Whether `text` is a number with a unit of mass (`"14 t"`, `"30000 lbm"`): a weight so
+/// given is taken at standard gravity.
+#[must_use]
+pub fn is_mass(text: &str) -> bool {
+    let (number, unit) = split_number(text.trim());
+    !number.is_empty() && !unit.is_empty() && Dimension::Mass.factor(unit).is_some()
+}
+
 /// A number rounded to 12 significant digits and printed in its shortest form, so that
 /// `105 in` converted to metres and back prints as `105`, not `104.99999999999999`.
 #[must_use]
@@ -538,6 +600,72 @@ mod tests {
             parse_quantity("8 %", Dimension::Dimensionless).unwrap(),
             0.08,
         );
+    }
+
+    #[test]
+    fn a_weight_is_a_force_or_a_mass_at_standard_gravity() {
+        let g0 = crate::model::params::STANDARD_GRAVITY;
+        close(
+            parse_quantity("14 t", Dimension::Weight).unwrap(),
+            14_000.0 * g0,
+        );
+        close(
+            parse_quantity("14000 kg", Dimension::Weight).unwrap(),
+            parse_quantity("14 t", Dimension::Weight).unwrap(),
+        );
+        close(
+            parse_quantity("30000 lbm", Dimension::Weight).unwrap(),
+            parse_quantity("30000 lbf", Dimension::Weight).unwrap(),
+        );
+        close(
+            parse_quantity("137.293 kN", Dimension::Weight).unwrap(),
+            137_293.0,
+        );
+        close(
+            parse_quantity("14000", Dimension::Weight).unwrap(),
+            14_000.0,
+        );
+        assert!(is_mass("14 t") && is_mass("14000kg") && is_mass("30000 lbm"));
+        assert!(!is_mass("14000") && !is_mass("14 kN") && !is_mass("t"));
+        // A force stays a force: a mass is refused where the dimension is not a weight.
+        let e = parse_quantity("14 t", Dimension::Force).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                UnitError::WrongDimension {
+                    found: Dimension::Mass,
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        let e = parse_quantity("14 ft", Dimension::Weight).unwrap_err();
+        assert!(e.to_string().contains("a weight"), "{e}");
+    }
+
+    #[test]
+    fn common_spellings_are_accepted() {
+        for (text, dim, si) in [
+            ("5 meters", Dimension::Length, 5.0),
+            ("5 metre", Dimension::Length, 5.0),
+            ("5 metres", Dimension::Length, 5.0),
+            ("5 meter", Dimension::Length, 5.0),
+            ("250 millimetres", Dimension::Length, 0.25),
+            ("3 feet", Dimension::Length, 3.0 * FT),
+            ("2 kilonewtons", Dimension::Force, 2000.0),
+            ("6 kilopascals", Dimension::Pressure, 6000.0),
+            ("2 minutes", Dimension::Time, 120.0),
+            ("3 seconds", Dimension::Time, 3.0),
+            ("1 hour", Dimension::Time, 3600.0),
+            ("250 kilowatts", Dimension::Power, 250e3),
+            ("200 horsepower", Dimension::Power, 200.0 * HP),
+            ("30 degree", Dimension::Angle, 30.0 * DEG),
+            ("1 radian", Dimension::Angle, 1.0),
+            ("14 tonnes", Dimension::Mass, 14e3),
+            ("10 hertz", Dimension::Frequency, 10.0),
+        ] {
+            close(parse_quantity(text, dim).unwrap(), si);
+        }
     }
 
     #[test]

@@ -154,7 +154,9 @@ fn human_and_csv_output() {
     );
     let out = run(&["steady", &s, "--csv"]);
     let text = String::from_utf8_lossy(&out.stdout);
-    let lines: Vec<&str> = text.lines().collect();
+    // The inputs come first, as a `#` comment block.
+    assert!(text.starts_with("# "), "{text}");
+    let lines: Vec<&str> = text.lines().filter(|l| !l.starts_with('#')).collect();
     assert_eq!(lines.len(), 2, "{text}");
     let header: Vec<&str> = lines[0].split(',').collect();
     let row: Vec<&str> = lines[1].split(',').collect();
@@ -433,8 +435,9 @@ fn ratio_sweep_tightens_with_ratio() {
         "--csv",
     ]);
     let text = String::from_utf8_lossy(&out.stdout);
-    assert_eq!(text.lines().count(), 3, "{text}");
-    assert!(text.starts_with("ratio,converged,radius"), "{text}");
+    let body: Vec<&str> = text.lines().filter(|l| !l.starts_with('#')).collect();
+    assert_eq!(body.len(), 3, "{text}");
+    assert!(body[0].starts_with("ratio,converged,radius"), "{text}");
 }
 
 #[test]

@@ -773,6 +773,45 @@ fn the_documented_ranges_are_the_registrys() {
     );
 }
 
+#[test]
+fn the_documented_effects_are_the_registrys() {
+    const BEGIN: &str = "<!-- effects: generated from src/model/affects.rs; `UPDATE_DOCS=1 cargo test --test scenes the_documented_effects` rewrites it -->\n";
+    const END: &str = "<!-- end of the generated effects -->";
+    let yes = |b: bool| if b { "yes" } else { "-" };
+    let mut table = String::from(
+        "| key | steady | transient | limits | drawing | how |\n|---|---|---|---|---|---|\n",
+    );
+    for e in &tracksteer::model::affects::VEHICLE {
+        let _ = writeln!(
+            table,
+            "| `{}` | {} | {} | {} | {} | {} |",
+            e.key,
+            yes(e.steady),
+            yes(e.transient),
+            yes(e.limits),
+            yes(e.drawing),
+            e.how
+        );
+    }
+    let path = docs_dir().join("scene.md");
+    let doc = std::fs::read_to_string(&path).expect("docs/scene.md");
+    let start = doc
+        .find(BEGIN)
+        .expect("docs/scene.md has the effects marker")
+        + BEGIN.len();
+    let end = start + doc[start..].find(END).expect("the end marker");
+    if std::env::var_os("UPDATE_DOCS").is_some() {
+        let new = format!("{}{table}{}", &doc[..start], &doc[end..]);
+        std::fs::write(&path, new).expect("writes docs/scene.md");
+        return;
+    }
+    assert_eq!(
+        doc[start..end],
+        table,
+        "docs/scene.md's effects differ from src/model/affects.rs; rerun with UPDATE_DOCS=1"
+    );
+}
+
 /// Every shipped scene's parameters lie inside the registry's ranges (the loader refuses
 /// them otherwise; this names the parameter that a widened scene would push out).
 #[test]

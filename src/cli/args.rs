@@ -22,13 +22,15 @@ pub struct Common {
     /// (repeatable; bare words are strings).
     #[arg(long = "set", value_name = "SECTION.KEY=VALUE")]
     pub set: Vec<String>,
-    /// Machine-readable JSON on stdout, SI units.
+    /// Machine-readable JSON on stdout, SI units, with the run's `inputs`.
     #[arg(long, conflicts_with = "csv")]
     pub json: bool,
-    /// CSV on stdout, SI units (columns named as the flattened JSON keys).
+    /// CSV on stdout, SI units (columns named as the flattened JSON keys), after a `#`
+    /// comment block of the run's inputs.
     #[arg(long)]
     pub csv: bool,
-    /// Human output in the report's US units (ft, ft/s, lbf, psi, hp) instead of SI.
+    /// Human output in the report's US units (ft, ft/s, lbf, psi, hp) instead of SI
+    /// (refused with --json and --csv, which are always SI).
     #[arg(long)]
     pub us: bool,
 }
@@ -58,11 +60,31 @@ impl Common {
         }
     }
 
-    /// Loads and compiles the scene with the overrides.
+    /// Loads and compiles the scene with the overrides (after refusing `--us` with
+    /// `--json` or `--csv`).
     pub fn load(&self) -> Result<(Scene, Compiled)> {
+        self.check_units()?;
         let scene = Scene::load(&self.scene, &self.set)?;
         let compiled = scene.compile()?;
         Ok((scene, compiled))
+    }
+}
+
+impl Common {
+    /// `--us` goes with the readable tables only: JSON and CSV are always SI, so that a
+    /// column means one unit whatever the flags.
+    ///
+    /// # Errors
+    /// `--us` with `--json` or `--csv`.
+    pub fn check_units(&self) -> Result<()> {
+        if self.us && (self.json || self.csv) {
+            bail!(
+                "--us with --{}: JSON and CSV are always in SI base units (m, m/s, N, Pa, W, rad; README, \"JSON keys\"); --us applies to the readable tables only: drop --us, or drop --{}",
+                if self.json { "json" } else { "csv" },
+                if self.json { "json" } else { "csv" }
+            );
+        }
+        Ok(())
     }
 }
 

@@ -10,6 +10,7 @@ use tracksteer::units::{Dimension, System};
 
 use super::Outcome;
 use super::args::{self, Common, Format};
+use super::inputs::Inputs;
 use super::output::{self, show, sig};
 use super::progress;
 use super::uncertain::{self, LimitBand};
@@ -215,15 +216,7 @@ fn row_csv(model: &Model, power: f64, row: &Row, head: Option<Head<'_>>) -> Valu
         let names: Vec<String> = tripped
             .as_ref()
             .and_then(Value::as_array)
-            .map(|a| {
-                a.iter()
-                    .filter_map(|t| {
-                        t.get("criterion")
-                            .and_then(Value::as_str)
-                            .map(str::to_owned)
-                    })
-                    .collect()
-            })
+            .map(|a| a.iter().filter_map(tripped_word).collect())
             .unwrap_or_default();
         m.insert("tripped".into(), json!(names.join(" ")));
         m.remove("error");
@@ -254,6 +247,34 @@ fn row_csv(model: &Model, power: f64, row: &Row, head: Option<Head<'_>>) -> Valu
         }
     }
     v
+}
+
+/// One tripped criterion as a CSV word: `criterion=speed` (m/s), the track after a slash
+/// for a slip jump (`slip-jump/left=12.5`).
+fn tripped_word(t: &Value) -> Option<String> {
+    let name = t.get("criterion").and_then(Value::as_str)?;
+    let track = t
+        .get("track")
+        .and_then(Value::as_str)
+        .map(|s| format!("/{s}"))
+        .unwrap_or_default();
+    let speed = t.get("speed").map_or_else(String::new, Value::to_string);
+    Some(format!("{name}{track}={speed}"))
+}
+
+/// The search as the `drive` of the inputs (SI).
+fn search_json(radii: &[f64], ratios: &[f64], turn: Turn, o: &LimitOptions, power: f64) -> Value {
+    json!({
+        "mode": if radii.is_empty() { "limit-ratio" } else { "limit-radius" },
+        "radii": radii,
+        "ratios": ratios,
+        "turn": turn.as_str(),
+        "power_available": output::num(power),
+        "start_speed": output::num(o.start_speed),
+        "speed_step": output::num(o.speed_step),
+        "max_speed": output::num(o.max_speed),
+        "slip_jump_factor": output::num(o.slip_jump_factor),
+    })
 }
 
 /// The warning codes of a state, `  [a, b]`, or nothing.
@@ -481,12 +502,19 @@ pub fn run(a: &Args) -> Result<Outcome> {
         bail!("{e}");
     }
     let power = opts.power.unwrap_or(c.model.vehicle.sprocket_power);
+    let inputs = Inputs {
+        scene: &scene,
+        model: &c.model,
+        overrides: &a.common.set,
+        drive: search_json(&radii, &ratios, turn, &opts, power),
+    };
     match a.common.format() {
         Format::Json => {
             let out = json!({
                 "scene": scene.spec.name,
                 "turn": turn.as_str(),
                 "limits": rows.iter().map(|r| row_json(&c.model, power, r, head)).collect::<Vec<_>>(),
+                "inputs": inputs.json(),
             });
             outln!("{}", output::json_text(&out)?);
         }
@@ -495,22 +523,20 @@ pub fn run(a: &Args) -> Result<Outcome> {
                 .iter()
                 .map(|r| row_csv(&c.model, power, r, head))
                 .collect();
-            out!(
-                "{}",
-                output::csv(
-                    &v,
-                    &[
-                        "radius_requested",
-                        "ratio_requested",
-                        "converged",
-                        "speed_limit",
-                        "governing"
-                    ]
-                )?
-            );
+            let body = output::csv(
+                &v,
+                &[
+                    "radius_requested",
+                    "ratio_requested",
+                    "converged",
+                    "speed_limit",
+                    "governing",
+                ],
+            )?;
+            out!("{}{body}", inputs.csv_comment()?);
         }
         Format::Human(sys) => {
-            outln!("{}", scene.spec.name);
+            out!("{}", inputs.header(sys));
             outln!(
                 "speed limits, turning {}, power available {}",
                 turn.as_str(),

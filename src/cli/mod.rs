@@ -19,6 +19,7 @@ macro_rules! out {
 mod args;
 mod fit_soil;
 mod fourier_fit;
+mod inputs;
 mod limit;
 mod output;
 mod plot;

@@ -206,6 +206,34 @@ pub fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
     }
 }
 
+/// Flattens a JSON value to `(dotted key, text)` pairs for a comment block: objects by
+/// dotted key, a list of plain values as one space-separated text, a list of objects by
+/// index (`inputs.overrides[0].key`), texts unquoted, `null` empty.
+pub fn flatten_all(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
+    match v {
+        Value::Object(m) => {
+            for (k, v) in m {
+                flatten_all(&format!("{prefix}.{k}"), v, out);
+            }
+        }
+        Value::Array(items) if items.iter().any(|i| i.is_object() || i.is_array()) => {
+            for (i, x) in items.iter().enumerate() {
+                flatten_all(&format!("{prefix}[{i}]"), x, out);
+            }
+        }
+        Value::Array(items) => {
+            let words: Vec<String> = items
+                .iter()
+                .map(|i| i.as_str().map_or_else(|| i.to_string(), str::to_owned))
+                .collect();
+            out.push((prefix.to_owned(), words.join(" ")));
+        }
+        Value::Null => out.push((prefix.to_owned(), String::new())),
+        Value::String(s) => out.push((prefix.to_owned(), s.clone())),
+        other => out.push((prefix.to_owned(), other.to_string())),
+    }
+}
+
 fn csv_cell(s: &str) -> String {
     if s.contains([',', '"', '\n']) {
         format!("\"{}\"", s.replace('"', "\"\""))

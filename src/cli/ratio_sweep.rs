@@ -9,6 +9,7 @@ use tracksteer::units::Dimension;
 
 use super::Outcome;
 use super::args::{self, Common, Format};
+use super::inputs::Inputs;
 use super::output::{self, show, sig};
 
 /// Options of `ratio-sweep`.
@@ -95,9 +96,15 @@ pub fn run(a: &Args) -> Result<Outcome> {
         })
         .collect();
     let all_ok = results.iter().all(|(_, r)| r.is_ok());
+    let inputs = Inputs {
+        scene: &scene,
+        model: &c.model,
+        overrides: &a.common.set,
+        drive: json!({"mode": "ratio-sweep", "ratios": ratios, "speed": speed, "turn": turn.as_str()}),
+    };
     match a.common.format() {
         Format::Json => {
-            let out = json!({"scene": scene.spec.name, "speed": speed, "turn": turn.as_str(), "points": rows, "end": end_json});
+            let out = json!({"scene": scene.spec.name, "speed": speed, "turn": turn.as_str(), "points": rows, "end": end_json, "inputs": inputs.json()});
             outln!("{}", output::json_text(&out)?);
         }
         Format::Csv => {
@@ -131,11 +138,12 @@ pub fn run(a: &Args) -> Result<Outcome> {
                     Value::Object(m)
                 })
                 .collect();
-            out!("{}", output::csv(&flat, &["ratio", "converged", "radius"])?);
+            let body = output::csv(&flat, &["ratio", "converged", "radius"])?;
+            out!("{}{body}", inputs.csv_comment()?);
         }
         Format::Human(sys) => {
             use Dimension as D;
-            outln!("{}", scene.spec.name);
+            out!("{}", inputs.header(sys));
             outln!(
                 "radius against steering ratio at {}, turning {}",
                 show(speed, D::Speed, sys),

@@ -10,6 +10,7 @@ use tracksteer::units::{Dimension, System};
 
 use super::Outcome;
 use super::args::{self, Common, Format};
+use super::inputs::Inputs;
 use super::output;
 use super::uncertain::{self, SteadyBandsOut as _};
 
@@ -190,6 +191,12 @@ pub fn run(a: &Args) -> Result<Outcome> {
         .sampling
         .samples(&c, &scene.origin.file)?
         .map(|n| uncertain::steady_bands(&c, &d, &st, n, a.sampling.seed));
+    let inputs = Inputs {
+        scene: &scene,
+        model: &c.model,
+        overrides: &a.common.set,
+        drive: drive_json(&d),
+    };
     match a.common.format() {
         Format::Json => {
             let mut m = output::steady_json(&c.model, &st);
@@ -198,6 +205,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
             if let Some(b) = &bands {
                 m.insert("uncertainty".into(), b.json(&c));
             }
+            m.insert("inputs".into(), inputs.json());
             outln!("{}", output::json_text(&Value::Object(m))?);
         }
         Format::Csv => {
@@ -205,16 +213,14 @@ pub fn run(a: &Args) -> Result<Outcome> {
             if let Some(b) = &bands {
                 m.insert("uncertainty".into(), b.json(&c));
             }
-            out!(
-                "{}",
-                output::csv(
-                    &[Value::Object(m)],
-                    &["converged", "iterations", "residual"]
-                )?
-            );
+            let body = output::csv(
+                &[Value::Object(m)],
+                &["converged", "iterations", "residual"],
+            )?;
+            out!("{}{body}", inputs.csv_comment()?);
         }
         Format::Human(sys) => {
-            outln!("{}", scene.spec.name);
+            out!("{}", inputs.header(sys));
             outln!("steady state, {}", describe(&d, sys));
             out!("{}", output::steady_header(&st));
             outln!();

@@ -38,6 +38,9 @@ pub enum Dimension {
     Frequency,
     /// Area, m^2 (a shear-box cross-section).
     Area,
+    /// A weight, N: a force, or a mass taken at standard gravity (`"14 t"` is
+    /// 14000 kg x 9.80665 m/s^2 = 137.293 kN; the vehicle's `W`).
+    Weight,
 }
 
 impl Dimension {
@@ -61,6 +64,7 @@ impl Dimension {
             Self::Acceleration => "acceleration",
             Self::Frequency => "frequency",
             Self::Area => "area",
+            Self::Weight => "weight",
         }
     }
 
@@ -84,6 +88,7 @@ impl Dimension {
             Self::Acceleration => "m/s^2",
             Self::Frequency => "Hz",
             Self::Area => "m^2",
+            Self::Weight => "N",
         }
     }
 }

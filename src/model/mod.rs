@@ -18,6 +18,7 @@
 //! [`forces`], [`power`]) are plain functions named after the report's equations; a
 //! [`Solution`] holds what each stage computed, for the renderer, the recorder and the CLI.
 
+pub mod affects;
 pub mod branch;
 pub mod continuation;
 pub mod dimension;

@@ -549,9 +549,10 @@ pub const PARAMS: [Param; 24] = [
         label: "weight W",
         equation: "A5, A6",
         description: "the vehicle's weight; the mass is W / g. It sets the normal stress under \
-                      the tracks.",
+                      the tracks. A mass (\"14 t\", \"30000 lb\") is taken at standard \
+                      gravity.",
         group: "mass",
-        dimension: Dimension::Force,
+        dimension: Dimension::Weight,
         units: Units {
             si: "kN",
             us: "lbf",

@@ -14,6 +14,7 @@
 //! | `lift-off` | a track's normal stress from load transfer and slope alone (A5 without the tension relief) below zero somewhere: the track lifts off by load transfer (roll-over onset) |
 //! | `cg-faster-than-tracks` | CG speed above what the tracks can drive: `v > 2 max_j |V_j| + 1 m/s` |
 //! | `off-branch` | (steady solver) the state is not on the branch continued from the kinematic guess |
+//! | `outside-experience` | the mean ground pressure `W / (2 D L)` outside [[`EXPERIENCE_LOW`], [`EXPERIENCE_HIGH`]] (10-150 kPa): a plausibility warning about the inputs (a weight given in the wrong unit, say), never about the state; it refuses nothing |
 
 use std::fmt;
 
@@ -27,6 +28,13 @@ pub const SPEED_MARGIN: f64 = 1.0;
 /// The branch test's bound on the hull ICR's distance from the contact centre, in contact
 /// lengths.
 pub const BRANCH_PIVOT_LENGTHS: f64 = 2.0;
+/// Least mean ground pressure `W / (2 D L)` within the model's experience, Pa: the
+/// lightest tracked carriers (snow and swamp vehicles) press about 10-15 kPa; the report's
+/// M113 presses 39 kPa.
+pub const EXPERIENCE_LOW: f64 = 10e3;
+/// Greatest mean ground pressure `W / (2 D L)` within the model's experience, Pa: the
+/// heaviest tanks press about 100 kPa.
+pub const EXPERIENCE_HIGH: f64 = 150e3;
 
 /// One reason why a state is not an ordinary turn. Values are SI.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -67,6 +75,17 @@ pub enum Warning {
     /// guess (the branch test of [`on_branch`] failed after a retry); the state shown
     /// belongs to another branch of solutions.
     OffBranch,
+    /// The mean ground pressure `W / (2 D L)` lies outside [`EXPERIENCE_LOW`] to
+    /// [`EXPERIENCE_HIGH`]: no tracked vehicle presses so little or so much, and the soil
+    /// constants were measured for neither (often a weight in the wrong unit: 14000 N for
+    /// a 14 t vehicle). About the inputs, not the state; it refuses nothing.
+    OutsideExperience {
+        /// Mean ground pressure `W / (2 D L)`, Pa.
+        pressure: f64,
+        /// The end of the range it lies beyond ([`EXPERIENCE_LOW`] or
+        /// [`EXPERIENCE_HIGH`]), Pa.
+        limit: f64,
+    },
 }
 
 impl Warning {
@@ -79,6 +98,7 @@ impl Warning {
             Self::LiftOff { .. } => "lift-off",
             Self::CgFasterThanTracks { .. } => "cg-faster-than-tracks",
             Self::OffBranch => "off-branch",
+            Self::OutsideExperience { .. } => "outside-experience",
         }
     }
 
@@ -93,7 +113,8 @@ impl Warning {
 
     /// The value that crossed its limit and the limit, SI (`None` for `off-branch`):
     /// power and available power (W); `X_I` and `L/2` (m); least stress and zero (Pa); CG
-    /// speed and its bound (m/s).
+    /// speed and its bound (m/s); mean ground pressure and the end of the range it lies
+    /// beyond (Pa).
     #[must_use]
     pub fn value_and_limit(&self) -> Option<(f64, f64)> {
         match *self {
@@ -102,6 +123,7 @@ impl Warning {
             Self::LiftOff { min_stress, .. } => Some((min_stress, 0.0)),
             Self::CgFasterThanTracks { speed, bound } => Some((speed, bound)),
             Self::OffBranch => None,
+            Self::OutsideExperience { pressure, limit } => Some((pressure, limit)),
         }
     }
 }
@@ -132,6 +154,14 @@ impl fmt::Display for Warning {
             Self::OffBranch => write!(
                 f,
                 "not on the branch continued from the kinematic guess (a spun-out or spurious solution)"
+            ),
+            Self::OutsideExperience { pressure, limit } => write!(
+                f,
+                "mean ground pressure W / (2 D L) {:.1} kPa is {} the model's experience ({:.0}-{:.0} kPa; the report's M113 has 39 kPa): check the weight (a mass is \"14 t\", not 14000) and the contact",
+                pressure / 1e3,
+                if pressure < limit { "below" } else { "above" },
+                EXPERIENCE_LOW / 1e3,
+                EXPERIENCE_HIGH / 1e3
             ),
         }
     }
@@ -191,7 +221,39 @@ pub fn assess(model: &Model, sol: &Solution) -> Vec<Warning> {
             bound,
         });
     }
+    if let Some(w) = outside_experience(model) {
+        out.push(w);
+    }
     out
+}
+
+/// Mean ground pressure of the vehicle, Pa: `W / (2 D L)`, the weight over both tracks'
+/// contact area.
+#[must_use]
+pub fn mean_ground_pressure(model: &Model) -> f64 {
+    let v = &model.vehicle;
+    v.weight / (2.0 * v.track_width * v.contact_length)
+}
+
+/// [`Warning::OutsideExperience`] when the model's mean ground pressure lies outside
+/// [`EXPERIENCE_LOW`] to [`EXPERIENCE_HIGH`] (a property of the inputs alone, so callers
+/// without a solution, such as a refused run's header, can say it too).
+#[must_use]
+pub fn outside_experience(model: &Model) -> Option<Warning> {
+    let pressure = mean_ground_pressure(model);
+    if pressure < EXPERIENCE_LOW {
+        Some(Warning::OutsideExperience {
+            pressure,
+            limit: EXPERIENCE_LOW,
+        })
+    } else if pressure > EXPERIENCE_HIGH {
+        Some(Warning::OutsideExperience {
+            pressure,
+            limit: EXPERIENCE_HIGH,
+        })
+    } else {
+        None
+    }
 }
 
 /// The steady solver's cheap branch test: the CG speed within the bound of

@@ -77,13 +77,22 @@ impl CsvFile {
     /// # Errors
     /// The file cannot be read or has no header.
     pub fn read(path: &Path, expected: &str) -> Result<Self, TableError> {
+        Self::read_as(path, "a CSV", expected)
+    }
+
+    /// As [`CsvFile::read`], with `what` the kind of file expected (`"a shear-test CSV"`)
+    /// for the message when the file is a scene or other TOML instead.
+    ///
+    /// # Errors
+    /// As [`CsvFile::read`], and a TOML file (a scene) given for a CSV.
+    pub fn read_as(path: &Path, what: &str, expected: &str) -> Result<Self, TableError> {
         let shown = path.display().to_string();
         let text = super::read::read_text(path).map_err(|e| TableError {
             path: shown.clone(),
             line: None,
             message: format!("cannot read: {e}"),
         })?;
-        Self::parse(&text, &shown, expected)
+        Self::parse_as(&text, &shown, what, expected)
     }
 
     /// Splits CSV text as if read from `path`.
@@ -91,6 +100,20 @@ impl CsvFile {
     /// # Errors
     /// There is no header row.
     pub fn parse(text: &str, path: &str, expected: &str) -> Result<Self, TableError> {
+        Self::parse_as(text, path, "a CSV", expected)
+    }
+
+    /// As [`CsvFile::parse`], with `what` the kind of file expected, for the message when
+    /// the text is TOML (a scene, say) rather than CSV.
+    ///
+    /// # Errors
+    /// There is no header row, or the first row is a TOML line (`name = ...`, `[vehicle]`).
+    pub fn parse_as(
+        text: &str,
+        path: &str,
+        what: &str,
+        expected: &str,
+    ) -> Result<Self, TableError> {
         let mut it = text.lines().enumerate().filter_map(|(i, l)| {
             let l = l.trim();
             (!l.is_empty() && !l.starts_with('#')).then(|| Row {
@@ -105,6 +128,27 @@ impl CsvFile {
                 message: format!("empty file; expected a header {expected}"),
             });
         };
+        let toml_line = head.cells.len() == 1
+            && head
+                .cells
+                .first()
+                .is_some_and(|c| c.starts_with('[') || c.contains('='));
+        if toml_line {
+            let scene = text.lines().any(|l| l.trim() == "[vehicle]");
+            return Err(TableError {
+                path: path.to_owned(),
+                line: Some(head.line),
+                message: format!(
+                    "this is {}, not a CSV (`{}`); expected {what} with the header {expected}",
+                    if scene {
+                        "a scene file (TOML)"
+                    } else {
+                        "a TOML file"
+                    },
+                    head.cells.first().map_or("", String::as_str)
+                ),
+            });
+        }
         Ok(Self {
             path: path.to_owned(),
             header_line: head.line,

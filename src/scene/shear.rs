@@ -63,7 +63,7 @@ fn positive(csv: &CsvFile, row: &Row, col: &NumColumn) -> Result<Option<f64>, Ta
 /// # Errors
 /// As the test file: missing column, bad or negative number.
 pub fn read_curve(path: &Path, area: f64) -> Result<Vec<(f64, f64)>, TableError> {
-    let csv = CsvFile::read(path, CURVE_EXPECTED)?;
+    let csv = CsvFile::read_as(path, "a shear-curve CSV", CURVE_EXPECTED)?;
     let d = csv.required(
         &["deformation", "displacement", "delta"],
         Dimension::Length,
@@ -106,7 +106,7 @@ pub fn read_curve(path: &Path, area: f64) -> Result<Vec<(f64, f64)>, TableError>
     reason = "one check per column and row rule, each with its own located error"
 )]
 pub fn read_shear_tests(path: &Path, default_area: f64) -> Result<Vec<ShearTest>, TableError> {
-    let csv = CsvFile::read(path, EXPECTED)?;
+    let csv = CsvFile::read_as(path, "a shear-test CSV (fit-soil)", EXPECTED)?;
     let here = Some(csv.header_line);
     let sigma = csv.numeric(&["normal_stress", "sigma"], Dimension::Pressure, None)?;
     let load = csv.numeric(&["normal_load"], Dimension::Force, None)?;

@@ -374,6 +374,21 @@ fn readable(msg: &str) -> String {
         .replace("expected i64", "expected an integer")
 }
 
+/// The first line that is neither blank nor a `#` comment, with its number from 1, when it
+/// reads as a CSV header or row (commas, no `=`, not a `[table]`): a CSV given for a scene.
+fn csv_line(text: &str) -> Option<(usize, String)> {
+    let (i, line) = text
+        .lines()
+        .enumerate()
+        .map(|(i, l)| (i, l.trim()))
+        .find(|(_, l)| !l.is_empty() && !l.starts_with('#'))?;
+    let csv = line.contains(',') && !line.contains('=') && !line.starts_with('[');
+    csv.then(|| {
+        let shown: String = line.chars().take(60).collect();
+        (i + 1, shown)
+    })
+}
+
 /// Parses a scene's text with overrides into its spec and origin.
 ///
 /// # Errors
@@ -389,12 +404,23 @@ pub fn parse(
         text: text.to_owned(),
         ..Origin::default()
     };
-    let parsed = DeTable::parse(text).map_err(|e| SceneError {
-        file: file.to_owned(),
-        place: e.span().map(|s| origin.place(s.start)),
-        field: None,
-        kind: ErrorKind::Syntax,
-        message: format!("TOML syntax: {}", e.message().trim()),
+    let parsed = DeTable::parse(text).map_err(|e| match csv_line(text) {
+        Some((line, head)) => SceneError {
+            file: file.to_owned(),
+            place: Some(Place::File { line, column: 1 }),
+            field: None,
+            kind: ErrorKind::Syntax,
+            message: format!(
+                "this is a CSV file (`{head}`), not a scene; expected a scene file (TOML with [vehicle], [soil], [drive]: docs/scene.md); fit-soil and fourier-fit take CSVs"
+            ),
+        },
+        None => SceneError {
+            file: file.to_owned(),
+            place: e.span().map(|s| origin.place(s.start)),
+            field: None,
+            kind: ErrorKind::Syntax,
+            message: format!("TOML syntax: {}", e.message().trim()),
+        },
     })?;
     let span = parsed.span();
     let mut root = parsed.into_inner();

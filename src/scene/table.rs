@@ -40,7 +40,7 @@ pub struct FourierTable {
 /// out of order, or there are no rows.
 pub fn read_fourier(path: &Path) -> Result<FourierTable, TableError> {
     const EXPECTED: &str = "i,outer_A,outer_B,inner_A,inner_B";
-    let csv = CsvFile::read(path, EXPECTED)?;
+    let csv = CsvFile::read_as(path, "a Fourier-table CSV", EXPECTED)?;
     let names = ["i", "outer_a", "outer_b", "inner_a", "inner_b"];
     let mut cols = Vec::with_capacity(names.len());
     for name in names {
@@ -98,7 +98,7 @@ pub fn read_samples(
     default_speed_unit: Option<&str>,
 ) -> Result<SpeedSamples, TableError> {
     const EXPECTED: &str = "time (s),left (m/s),right (m/s)";
-    let csv = CsvFile::read(path, EXPECTED)?;
+    let csv = CsvFile::read_as(path, "a track-speed CSV", EXPECTED)?;
     let time = csv.required(&["time", "t"], Dimension::Time, None, EXPECTED)?;
     let left = csv.required(&["left"], Dimension::Speed, default_speed_unit, EXPECTED)?;
     let right = csv.required(&["right"], Dimension::Speed, default_speed_unit, EXPECTED)?;

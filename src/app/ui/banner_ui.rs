@@ -6,6 +6,7 @@
 use super::Panel;
 use crate::app::command::Command;
 use crate::app::sim::{Convergence, Sim};
+use crate::model::Warning;
 
 /// Red of a state that is not an ordinary solution.
 pub const NOT_A_SOLUTION: egui::Color32 = egui::Color32::from_rgb(230, 60, 40);
@@ -37,8 +38,17 @@ pub fn state_text(sim: &Sim) -> Option<String> {
     if flags.is_empty() {
         return None;
     }
-    let text: Vec<String> = flags.iter().map(ToString::to_string).collect();
-    Some(format!("not an ordinary turn: {}", text.join("; ")))
+    // `outside-experience` is about the inputs, not the state: said on its own.
+    let (inputs, state): (Vec<&Warning>, Vec<&Warning>) = flags
+        .iter()
+        .partition(|w| matches!(w, Warning::OutsideExperience { .. }));
+    let mut parts = Vec::new();
+    if !state.is_empty() {
+        let text: Vec<String> = state.iter().map(ToString::to_string).collect();
+        parts.push(format!("not an ordinary turn: {}", text.join("; ")));
+    }
+    parts.extend(inputs.iter().map(|w| format!("{}: {w}", w.code())));
+    Some(parts.join("; "))
 }
 
 /// The status line (one row, always the same height).

@@ -248,7 +248,12 @@ fn rows(m: &Model, s: &Solution, u: System, conv: (String, Option<String>)) -> V
                 Dimension::Force,
                 f,
             ),
-            flag: flag_of(s, |w| matches!(w, Warning::LiftOff { .. })),
+            flag: flag_of(s, |w| {
+                matches!(
+                    w,
+                    Warning::LiftOff { .. } | Warning::OutsideExperience { .. }
+                )
+            }),
         },
         Row {
             name: "convergence",

@@ -30,12 +30,16 @@ fn factor(p: &Param, system: System) -> f64 {
 }
 
 /// The tooltip of `p`: symbol, meaning, the report's equation, the valid range with the
-/// limits the other parameters `params` set.
+/// limits the other parameters `params` set, and for a vehicle value what it affects
+/// (`crate::model::affects`).
 #[must_use]
 pub fn tip(p: &Param, params: &Parameters) -> String {
     let range = p.requirement(params);
+    let affects = crate::model::affects::effect(p.key)
+        .map(|e| format!(" Affects {}: {}.", e.enters(), e.how))
+        .unwrap_or_default();
     format!(
-        "{}: {} ({}). {}{}.",
+        "{}: {} ({}). {}{}.{affects}",
         p.symbol,
         p.description,
         p.equation,
