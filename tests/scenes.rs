@@ -812,6 +812,88 @@ fn the_documented_effects_are_the_registrys() {
     );
 }
 
+/// The default vehicle's 64 ft speed limit with one vehicle value at a time at the low
+/// and the high end of what is plausible for an M113-class vehicle: the table of
+/// docs/scene.md, computed as `tracksteer limit --radius 64ft --set KEY=VALUE` computes it
+/// (the scene's parameters with the one value set, the default search).
+#[test]
+fn the_documented_sensitivity_is_the_models() {
+    use tracksteer::model::limits::{self, LimitOptions};
+    use tracksteer::model::{Model, Turn};
+    use tracksteer::units::parse_quantity;
+    const BEGIN: &str = "<!-- sensitivity: generated from the model; `UPDATE_DOCS=1 cargo test --test scenes the_documented_sensitivity` rewrites it -->\n";
+    const END: &str = "<!-- end of the generated sensitivity -->";
+    const ROWS: [(&str, &str, &str); 12] = [
+        ("vehicle.weight", "16000 lbf", "20000 lbf"),
+        ("vehicle.contact_length", "95 in", "115 in"),
+        ("vehicle.track_width", "13 in", "17 in"),
+        ("vehicle.tread", "80 in", "90 in"),
+        ("vehicle.road_wheel_spacing", "21 in", "35 in"),
+        ("vehicle.cg_height", "0.8 m", "1.1 m"),
+        ("vehicle.cg_offset", "-0.2 m", "0.2 m"),
+        ("vehicle.yaw_inertia", "20000 kg m^2", "30000 kg m^2"),
+        ("vehicle.approach_angle", "20 deg", "40 deg"),
+        ("vehicle.departure_angle", "15 deg", "35 deg"),
+        ("vehicle.sprocket_power", "120 kW", "160 kW"),
+        ("vehicle.rolling_resistance", "0.05", "0.12"),
+    ];
+    let c = Scene::load(scenes_dir().join("m113_redwood_7b.toml"), &[])
+        .and_then(|s| s.compile())
+        .unwrap_or_else(|e| panic!("{e}"));
+    let base = c.model.parameters();
+    let limit = |key: Option<(&str, &str)>| {
+        let mut p = base.clone();
+        if let Some((key, text)) = key {
+            let dim = tracksteer::model::registry::param(key)
+                .expect("a key")
+                .dimension;
+            let x = parse_quantity(text, dim).unwrap_or_else(|e| panic!("{text}: {e}"));
+            assert!(p.set(key, x), "{key}");
+        }
+        let m = Model::from_parameters(p).unwrap_or_else(|e| panic!("{key:?}: {e}"));
+        match limits::speed_limit(&m, 64.0 * FT, Turn::Right, &LimitOptions::default()) {
+            Ok(l) => format!("{:.2} m/s ({})", l.speed, l.governing.name()),
+            Err(e) => format!("no limit ({e})"),
+        }
+    };
+    let middle = limit(None);
+    let mut table = String::from(
+        "| key | low | limit at low | limit at the scene's value | high | limit at high |\n|---|---|---|---|---|---|\n",
+    );
+    for (key, low, high) in ROWS {
+        let _ = writeln!(
+            table,
+            "| `{key}` | {low} | {} | {middle} | {high} | {} |",
+            limit(Some((key, low))),
+            limit(Some((key, high)))
+        );
+    }
+    // Every vehicle value has its row, in registry order.
+    let keys: Vec<&str> = ROWS.iter().map(|r| r.0).collect();
+    let vehicle: Vec<&str> = tracksteer::model::affects::VEHICLE
+        .iter()
+        .map(|e| e.key)
+        .collect();
+    assert_eq!(keys, vehicle);
+    let path = docs_dir().join("scene.md");
+    let doc = std::fs::read_to_string(&path).expect("docs/scene.md");
+    let start = doc
+        .find(BEGIN)
+        .expect("docs/scene.md has the sensitivity marker")
+        + BEGIN.len();
+    let end = start + doc[start..].find(END).expect("the end marker");
+    if std::env::var_os("UPDATE_DOCS").is_some() {
+        let new = format!("{}{table}{}", &doc[..start], &doc[end..]);
+        std::fs::write(&path, new).expect("writes docs/scene.md");
+        return;
+    }
+    assert_eq!(
+        doc[start..end],
+        table,
+        "docs/scene.md's sensitivity table differs from the model; rerun with UPDATE_DOCS=1"
+    );
+}
+
 /// Every shipped scene's parameters lie inside the registry's ranges (the loader refuses
 /// them otherwise; this names the parameter that a widened scene would push out).
 #[test]
