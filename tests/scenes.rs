@@ -241,9 +241,9 @@ fn wrong_unit_lists_accepted_units() {
         e.to_string().contains("kW") && e.to_string().contains("hp"),
         "{e}"
     );
-    let r = "sprocket_power = \"145 kilowatts\"";
+    let r = "sprocket_power = \"145 ponies\"";
     let (e, _, _, _) = broken("unit2", "m113_redwood_7b.toml", "sprocket_power", r);
-    assert!(e.to_string().contains("unknown unit `kilowatts`"), "{e}");
+    assert!(e.to_string().contains("unknown unit `ponies`"), "{e}");
 }
 
 #[test]

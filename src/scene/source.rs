@@ -374,15 +374,18 @@ fn readable(msg: &str) -> String {
         .replace("expected i64", "expected an integer")
 }
 
-/// The first line that is neither blank nor a `#` comment, with its number from 1, when it
-/// reads as a CSV header or row (commas, no `=`, not a `[table]`): a CSV given for a scene.
+/// The first line that is neither blank nor a `#` comment, with its number from 1, when the
+/// text reads as CSV (that line has commas, no line has a `=` or starts a `[table]`): a CSV
+/// given for a scene.
 fn csv_line(text: &str) -> Option<(usize, String)> {
-    let (i, line) = text
+    let mut lines = text
         .lines()
         .enumerate()
         .map(|(i, l)| (i, l.trim()))
-        .find(|(_, l)| !l.is_empty() && !l.starts_with('#'))?;
-    let csv = line.contains(',') && !line.contains('=') && !line.starts_with('[');
+        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+    let (i, line) = lines.next()?;
+    let tomlish = |l: &str| l.contains('=') || l.starts_with('[');
+    let csv = line.contains(',') && !tomlish(line) && !lines.any(|(_, l)| tomlish(l));
     csv.then(|| {
         let shown: String = line.chars().take(60).collect();
         (i + 1, shown)
