@@ -470,13 +470,12 @@ fn simulate_summary_and_histories() {
     // The drive holds the tracks at 5 and 4 m/s.
     assert_eq!(f(&samples[5], "tracks.left.speed"), 5.0);
     let out = run(&["simulate", &s, "--duration", "1s", "--csv"]);
-    let text = String::from_utf8_lossy(&out.stdout);
+    let all = String::from_utf8_lossy(&out.stdout);
+    assert!(all.starts_with("# "), "the inputs first: {all}");
+    let body: Vec<&str> = all.lines().filter(|l| !l.starts_with('#')).collect();
+    let text = body.join("\n");
     assert!(text.starts_with("time,x,y,psi,"), "{text}");
-    assert_eq!(
-        text.lines().count(),
-        1 + 11,
-        "header + 0..1 s at the scene's 10 Hz"
-    );
+    assert_eq!(body.len(), 1 + 11, "header + 0..1 s at the scene's 10 Hz");
     let out = run(&["simulate", &s, "--duration", "1s"]);
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(

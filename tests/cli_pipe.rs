@@ -16,10 +16,16 @@ fn a_closed_stdout_ends_the_command_quietly() {
         .spawn()
         .expect("starts");
     let stdout = child.stdout.take().expect("piped");
+    let mut reader = BufReader::new(stdout);
+    // The inputs' `#` comment block, then the header.
     let mut first = String::new();
-    BufReader::new(stdout)
-        .read_line(&mut first)
-        .expect("a header line");
+    loop {
+        first.clear();
+        reader.read_line(&mut first).expect("a header line");
+        if !first.starts_with('#') {
+            break;
+        }
+    }
     assert!(first.starts_with("time,"), "{first}");
     // The reader is dropped here: the rest of the output meets a closed pipe.
     let out = child.wait_with_output().expect("ends");

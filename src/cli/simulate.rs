@@ -209,9 +209,21 @@ pub fn run(a: &Args) -> Result<Outcome> {
         )?),
         None => None,
     };
+    let inputs = super::inputs::Inputs {
+        scene: &scene,
+        model: &c.model,
+        overrides: &a.common.set,
+        drive: json!({
+            "mode": scene.spec.drive.mode.as_str(),
+            "duration": output::num(duration),
+            "rate": output::num(rate),
+            "rtol": output::num(opts.rtol),
+        }),
+    };
     match a.common.format() {
         Format::Json => {
             let out = json!({
+                "inputs": inputs.json(),
                 "scene": scene.spec.name,
                 "completed": completed,
                 "converged": completed,
@@ -229,10 +241,11 @@ pub fn run(a: &Args) -> Result<Outcome> {
         }
         Format::Csv => {
             let rows: Vec<Value> = samples.iter().map(|s| sample_json(&c.model, s)).collect();
-            out!("{}", output::csv(&rows, &["time", "x", "y", "psi"])?);
+            let body = output::csv(&rows, &["time", "x", "y", "psi"])?;
+            out!("{}{body}", inputs.csv_comment()?);
         }
         Format::Human(sys) => {
-            outln!("{}", scene.spec.name);
+            out!("{}", inputs.header(sys));
             outln!(
                 "transient run of {} ({} samples at {} Hz){}",
                 show(duration, Dimension::Time, sys),

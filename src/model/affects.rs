@@ -5,6 +5,10 @@
 
 /// What one parameter enters.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[expect(
+    clippy::struct_excessive_bools,
+    reason = "four independent yes/no columns of a documentation table, not a state"
+)]
 pub struct Effect {
     /// Dotted registry key (`vehicle.yaw_inertia`).
     pub key: &'static str,

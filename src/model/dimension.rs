@@ -74,7 +74,7 @@ impl Dimension {
         match self {
             Self::Dimensionless => "",
             Self::Length => "m",
-            Self::Force => "N",
+            Self::Force | Self::Weight => "N",
             Self::Mass => "kg",
             Self::Pressure => "Pa",
             Self::InversePressure => "1/Pa",
@@ -88,7 +88,6 @@ impl Dimension {
             Self::Acceleration => "m/s^2",
             Self::Frequency => "Hz",
             Self::Area => "m^2",
-            Self::Weight => "N",
         }
     }
 }
