@@ -28,6 +28,7 @@ fn a_closed_stdout_ends_the_command_quietly() {
     }
     assert!(first.starts_with("time,"), "{first}");
     // The reader is dropped here: the rest of the output meets a closed pipe.
+    drop(reader);
     let out = child.wait_with_output().expect("ends");
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked"), "{err}");
