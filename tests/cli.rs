@@ -154,7 +154,9 @@ fn human_and_csv_output() {
     );
     let out = run(&["steady", &s, "--csv"]);
     let text = String::from_utf8_lossy(&out.stdout);
-    let lines: Vec<&str> = text.lines().collect();
+    // The inputs come first, as a `#` comment block.
+    assert!(text.starts_with("# "), "{text}");
+    let lines: Vec<&str> = text.lines().filter(|l| !l.starts_with('#')).collect();
     assert_eq!(lines.len(), 2, "{text}");
     let header: Vec<&str> = lines[0].split(',').collect();
     let row: Vec<&str> = lines[1].split(',').collect();
@@ -361,7 +363,8 @@ fn limit_reports_a_governing_criterion() {
 }
 
 /// The report's six radii through `limit` (the radii come from the scene's `[run] radii`):
-/// at the scene's sprocket power every radius names a criterion and stays within the power;
+/// at the scene's sprocket power every radius names a criterion and stays within the power
+/// the sprockets deliver (`PT`, A61, is within 1 % of it on this level ground);
 /// with `--set` of 120 kW, power governs everywhere at docs/model.md's independent figures.
 #[test]
 fn limit_on_the_report_radii() {
@@ -377,7 +380,11 @@ fn limit_on_the_report_radii() {
             l["governing"].as_str().is_some_and(|g| !g.is_empty()),
             "{l}"
         );
-        assert!(f(l, "state.power_total") <= available * (1.0 + 1e-3), "{l}");
+        assert!(
+            f(l, "state.sprocket_power_total") <= available * (1.0 + 1e-3),
+            "{l}"
+        );
+        assert!(f(l, "state.power_total") <= available * 1.01, "{l}");
     }
     let out = run(&[
         "limit",
@@ -433,8 +440,9 @@ fn ratio_sweep_tightens_with_ratio() {
         "--csv",
     ]);
     let text = String::from_utf8_lossy(&out.stdout);
-    assert_eq!(text.lines().count(), 3, "{text}");
-    assert!(text.starts_with("ratio,converged,radius"), "{text}");
+    let body: Vec<&str> = text.lines().filter(|l| !l.starts_with('#')).collect();
+    assert_eq!(body.len(), 3, "{text}");
+    assert!(body[0].starts_with("ratio,converged,radius"), "{text}");
 }
 
 #[test]
@@ -467,13 +475,12 @@ fn simulate_summary_and_histories() {
     // The drive holds the tracks at 5 and 4 m/s.
     assert_eq!(f(&samples[5], "tracks.left.speed"), 5.0);
     let out = run(&["simulate", &s, "--duration", "1s", "--csv"]);
-    let text = String::from_utf8_lossy(&out.stdout);
+    let all = String::from_utf8_lossy(&out.stdout);
+    assert!(all.starts_with("# "), "the inputs first: {all}");
+    let body: Vec<&str> = all.lines().filter(|l| !l.starts_with('#')).collect();
+    let text = body.join("\n");
     assert!(text.starts_with("time,x,y,psi,"), "{text}");
-    assert_eq!(
-        text.lines().count(),
-        1 + 11,
-        "header + 0..1 s at the scene's 10 Hz"
-    );
+    assert_eq!(body.len(), 1 + 11, "header + 0..1 s at the scene's 10 Hz");
     let out = run(&["simulate", &s, "--duration", "1s"]);
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(

@@ -441,7 +441,11 @@ fn each_bad_limit_option_is_named() {
 #[test]
 fn a_limit_below_every_speed_is_exit_3_never_the_start() {
     let s = scene("report_steady_R064ft.toml");
-    let r = expect(&["limit", &s, "--radius", "60 m", "--power", "1 W"], 3, &[]);
+    let r = expect(
+        &["limit", &s, "--radius", "60 m", "--power", "10 W"],
+        3,
+        &[],
+    );
     assert!(
         r.stdout.contains("no limit found") && r.stdout.contains("no admissible speed"),
         "{}",

@@ -16,12 +16,19 @@ fn a_closed_stdout_ends_the_command_quietly() {
         .spawn()
         .expect("starts");
     let stdout = child.stdout.take().expect("piped");
+    let mut reader = BufReader::new(stdout);
+    // The inputs' `#` comment block, then the header.
     let mut first = String::new();
-    BufReader::new(stdout)
-        .read_line(&mut first)
-        .expect("a header line");
+    loop {
+        first.clear();
+        reader.read_line(&mut first).expect("a header line");
+        if !first.starts_with('#') {
+            break;
+        }
+    }
     assert!(first.starts_with("time,"), "{first}");
     // The reader is dropped here: the rest of the output meets a closed pipe.
+    drop(reader);
     let out = child.wait_with_output().expect("ends");
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked"), "{err}");
