@@ -474,7 +474,7 @@ fn radii_and_ratios_out_of_range_are_refused_with_their_range() {
             &["--radius", "must be in [", "100000"],
         );
     }
-    for r in ["0.5 m", "2e5 m"] {
+    for r in ["-50", "0.5 m", "2e5 m"] {
         expect(
             &[
                 "steady", &s, "--radius", r, "--speed", "5", "--turn", "right",

@@ -77,12 +77,13 @@ fn model(v: Vehicle, s: Soil, rule: TensionRule) -> Model {
 }
 
 /// The validity flags of a state against the conditions computed here from the state's
-/// own numbers (not through `model::validity`): power against the available, the hull ICR
+/// own numbers (not through `model::validity`): the sprocket power `Σ T_j V_j` (issue 25:
+/// what the engine delivers, the climb included) against the available, the hull ICR
 /// `X_I = C_X - v_y / r` against `L/2`, the least normal stress of the nodes, the CG speed
 /// against `2 max |V_j| + 1 m/s`.
 fn check_flags(m: &Model, sol: &Solution) -> Result<(), TestCaseError> {
     let has = |code: &str| sol.warnings.iter().any(|w| w.code() == code);
-    let power = sol.tracks[0].power + sol.tracks[1].power;
+    let power: f64 = sol.tracks.iter().map(|t| t.tension * t.speed).sum();
     prop_assert_eq!(
         has("power-over-available"),
         power > m.vehicle.sprocket_power,

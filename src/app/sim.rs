@@ -431,7 +431,9 @@ impl Sim {
     pub fn at_given_start(&self) -> Option<String> {
         let given = matches!(&self.scene_drive, Some(t) if self.transient.scene_drive
             && t.start == crate::model::transient::Start::Given);
-        (self.mode == Mode::Transient && given && self.transient.state == self.transient.start)
+        // The start's time (the state there carries the solved tensions, not the given ones).
+        let at_start = self.transient.state.time == self.transient.start.time;
+        (self.mode == Mode::Transient && given && at_start)
             .then(|| crate::model::transient::Start::Given.describe(&self.transient.start))
     }
 

@@ -128,7 +128,7 @@ pub fn drive(a: &Args, scene: &Scene, c: &Compiled) -> Result<SteadyDrive> {
         }
         d
     };
-    d.validate()?;
+    // The radius range first, so that a radius from `--radius` is refused by that name.
     if let SteadyDrive::Radius { radius, .. } = d {
         let from = if a.radius.is_some() {
             "--radius"
@@ -138,6 +138,7 @@ pub fn drive(a: &Args, scene: &Scene, c: &Compiled) -> Result<SteadyDrive> {
         tracksteer::model::limits::check_radius(&c.model, radius)
             .map_err(|e| anyhow::anyhow!("{from}: {e}"))?;
     }
+    d.validate()?;
     Ok(d)
 }
 
