@@ -117,6 +117,46 @@ fn steady_and_limit_json_carry_their_inputs() {
     assert!(near(r, 64.0 * 0.3048, 1e-12), "{r}");
 }
 
+/// `sensitivity` says what its indices were computed from too: the point model as used,
+/// the overrides, the study, in JSON and in its readable header.
+#[test]
+fn sensitivity_carries_its_inputs() {
+    let s = files::scene("report_doubts.toml").display().to_string();
+    let set = ["vehicle.cg_height=\"1 m\""];
+    let args = [
+        "sensitivity",
+        &s,
+        "--radius",
+        "64ft",
+        "--samples",
+        "8",
+        "--set",
+        set[0],
+    ];
+    let out = run(&[&args[..], &["--json"]].concat());
+    assert_exit(&out, 0);
+    let v = json(&out);
+    check_inputs(&v, &set, &s);
+    let h = v["inputs"]["parameters"]["vehicle.cg_height"]
+        .as_f64()
+        .expect("cg height");
+    assert!(near(h, 1.0, 1e-12), "{h}");
+    assert_eq!(v["inputs"]["drive"]["samples"].as_u64(), Some(8));
+    assert_eq!(
+        v["inputs"]["drive"]["study"]["mode"].as_str(),
+        Some("limit")
+    );
+    let out = run(&args);
+    assert_exit(&out, 0);
+    let text = stdout(&out);
+    assert!(
+        text.lines()
+            .next()
+            .is_some_and(|l| l.contains("with vehicle.cg_height = 1 m from --set")),
+        "{text}"
+    );
+}
+
 /// The readable header names the overrides and the figures an engineer checks first.
 #[test]
 fn the_human_header_names_an_override() {

@@ -279,6 +279,21 @@ pub fn run(a: &Args) -> Result<Outcome> {
     if let Some(path) = &a.plot {
         plot(path, &scene.spec.name, &s, &q, point, &bars, sys)?;
     }
+    // What the indices were computed from (issue 26): the point model as used, the study.
+    let inputs = super::inputs::Inputs {
+        scene: &scene,
+        model: &c.model,
+        overrides: &a.common.set,
+        drive: json!({
+            "mode": "sensitivity",
+            "study": at.clone(),
+            "output": q.key,
+            "samples": a.samples,
+            "seed": a.seed,
+            "bootstrap": a.bootstrap,
+        }),
+    };
+    let inputs = (inputs.json(), inputs.csv_comment()?, inputs.header(sys));
     let report = Report {
         name: &scene.spec.name,
         study: &s,
@@ -291,6 +306,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
         bars: &bars,
         order,
         u,
+        inputs,
     };
     print(&report, a)?;
     Ok(Outcome::Done)
@@ -309,6 +325,8 @@ struct Report<'a> {
     bars: &'a [Bar],
     order: Vec<usize>,
     u: &'a tracksteer::uncertainty::Uncertainty,
+    /// The inputs as JSON, as a CSV comment block and as the readable header.
+    inputs: (Value, String, String),
 }
 
 /// Prints the report in the chosen format.
@@ -347,12 +365,14 @@ fn print(r: &Report<'_>, a: &Args) -> Result<()> {
                 "correlations_used": false,
                 "indices": rows,
                 "tornado": bars.iter().map(bar_json).collect::<Vec<_>>(),
+                "inputs": r.inputs.0,
             });
             if a.common.format() == Format::Json {
                 outln!("{}", output::json_text(&out)?);
             } else {
                 out!(
-                    "{}",
+                    "{}{}",
+                    r.inputs.1,
                     output::csv(
                         &out["indices"].as_array().cloned().unwrap_or_default(),
                         &["parameter"]
@@ -367,10 +387,11 @@ fn print(r: &Report<'_>, a: &Args) -> Result<()> {
 
 /// The readable report.
 fn text(r: &Report<'_>, a: &Args, sys: System) {
-    let (name, s, q, point, mean, std) = (r.name, r.study, r.q, r.point, r.mean, r.std);
+    let (s, q, point, mean, std) = (r.study, r.q, r.point, r.mean, r.std);
     let (indices, bars, order, u) = (r.indices, r.bars, &r.order, r.u);
     let k = u.entries().len();
-    outln!("{}", name);
+    // The header names the scene, its overrides and the figures an engineer checks first.
+    out!("{}", r.inputs.2);
     outln!(
         "sensitivity of {} ({}): point value {}; over the base samples mean {}, std {}",
         q.key,
