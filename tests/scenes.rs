@@ -739,6 +739,24 @@ fn range_text(p: &Param, unit: &str) -> String {
 
 /// The table of plausible ranges in docs/scene.md is the registry's, row for row
 /// (`UPDATE_DOCS=1` rewrites it from the registry).
+/// The generated section of docs/scene.md between `begin` and `end` equals `table`;
+/// with `UPDATE_DOCS` set, it is rewritten instead.
+fn generated_section(begin: &str, end: &str, table: &str, what: &str, message: &str) {
+    let path = docs_dir().join("scene.md");
+    let doc = std::fs::read_to_string(&path).expect("docs/scene.md");
+    let start = doc
+        .find(begin)
+        .unwrap_or_else(|| panic!("docs/scene.md has the {what} marker"))
+        + begin.len();
+    let stop = start + doc[start..].find(end).expect("the end marker");
+    if std::env::var_os("UPDATE_DOCS").is_some() {
+        let new = format!("{}{table}{}", &doc[..start], &doc[stop..]);
+        std::fs::write(&path, new).expect("writes docs/scene.md");
+        return;
+    }
+    assert_eq!(doc[start..stop], *table, "{message}");
+}
+
 #[test]
 fn the_documented_ranges_are_the_registrys() {
     const BEGIN: &str = "<!-- ranges: generated from src/model/registry.rs; `UPDATE_DOCS=1 cargo test --test scenes the_documented_ranges` rewrites it -->\n";
@@ -754,22 +772,12 @@ fn the_documented_ranges_are_the_registrys() {
             p.range.basis
         );
     }
-    let path = docs_dir().join("scene.md");
-    let doc = std::fs::read_to_string(&path).expect("docs/scene.md");
-    let start = doc
-        .find(BEGIN)
-        .expect("docs/scene.md has the ranges marker")
-        + BEGIN.len();
-    let end = start + doc[start..].find(END).expect("the end marker");
-    if std::env::var_os("UPDATE_DOCS").is_some() {
-        let new = format!("{}{table}{}", &doc[..start], &doc[end..]);
-        std::fs::write(&path, new).expect("writes docs/scene.md");
-        return;
-    }
-    assert_eq!(
-        doc[start..end],
-        table,
-        "docs/scene.md's ranges differ from the registry; rerun with UPDATE_DOCS=1"
+    generated_section(
+        BEGIN,
+        END,
+        &table,
+        "ranges",
+        "docs/scene.md's ranges differ from the registry; rerun with UPDATE_DOCS=1",
     );
 }
 
@@ -793,22 +801,12 @@ fn the_documented_effects_are_the_registrys() {
             e.how
         );
     }
-    let path = docs_dir().join("scene.md");
-    let doc = std::fs::read_to_string(&path).expect("docs/scene.md");
-    let start = doc
-        .find(BEGIN)
-        .expect("docs/scene.md has the effects marker")
-        + BEGIN.len();
-    let end = start + doc[start..].find(END).expect("the end marker");
-    if std::env::var_os("UPDATE_DOCS").is_some() {
-        let new = format!("{}{table}{}", &doc[..start], &doc[end..]);
-        std::fs::write(&path, new).expect("writes docs/scene.md");
-        return;
-    }
-    assert_eq!(
-        doc[start..end],
-        table,
-        "docs/scene.md's effects differ from src/model/affects.rs; rerun with UPDATE_DOCS=1"
+    generated_section(
+        BEGIN,
+        END,
+        &table,
+        "effects",
+        "docs/scene.md's effects differ from src/model/affects.rs; rerun with UPDATE_DOCS=1",
     );
 }
 
@@ -875,22 +873,12 @@ fn the_documented_sensitivity_is_the_models() {
         .map(|e| e.key)
         .collect();
     assert_eq!(keys, vehicle);
-    let path = docs_dir().join("scene.md");
-    let doc = std::fs::read_to_string(&path).expect("docs/scene.md");
-    let start = doc
-        .find(BEGIN)
-        .expect("docs/scene.md has the sensitivity marker")
-        + BEGIN.len();
-    let end = start + doc[start..].find(END).expect("the end marker");
-    if std::env::var_os("UPDATE_DOCS").is_some() {
-        let new = format!("{}{table}{}", &doc[..start], &doc[end..]);
-        std::fs::write(&path, new).expect("writes docs/scene.md");
-        return;
-    }
-    assert_eq!(
-        doc[start..end],
-        table,
-        "docs/scene.md's sensitivity table differs from the model; rerun with UPDATE_DOCS=1"
+    generated_section(
+        BEGIN,
+        END,
+        &table,
+        "sensitivity",
+        "docs/scene.md's sensitivity table differs from the model; rerun with UPDATE_DOCS=1",
     );
 }
 

@@ -832,16 +832,7 @@ impl Sim {
             Some(t) if self.transient.scene_drive => {
                 t.initial_state(&self.model).unwrap_or(t.initial)
             }
-            _ => {
-                let s = &self.solution;
-                State {
-                    v_x: s.velocity[0],
-                    v_y: s.velocity[1],
-                    r: s.yaw_rate,
-                    tension: [s.tracks[0].tension, s.tracks[1].tension],
-                    ..State::default()
-                }
-            }
+            _ => State::of_steady(&self.solution, 0.0),
         };
         self.restart_transient();
     }

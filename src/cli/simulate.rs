@@ -81,14 +81,7 @@ pub fn transient_drive_for(model: &Model, c: &Compiled) -> Result<(Drive, State,
                     History::Constant(s.tracks[1].speed),
                 ],
             };
-            let initial = State {
-                v_x: s.velocity[0],
-                v_y: s.velocity[1],
-                r: s.yaw_rate,
-                tension: [s.tracks[0].tension, s.tracks[1].tension],
-                ..State::default()
-            };
-            Ok((drive, initial, Start::Steady))
+            Ok((drive, State::of_steady(s, 0.0), Start::Steady))
         }
     }
 }

@@ -319,19 +319,19 @@ impl<D: Fn(f64) -> SteadyDrive> Search<'_, D> {
         }
         let limit = self.opts.elasticity_limit;
         for i in 0..self.watched() {
-            let point = |p: &Probe| rapid::Point {
+            let point = |p: Probe| rapid::Point {
                 speed: p.speed,
                 value: p.observed[i],
                 local: p.local[i],
-                state: p.clone(),
+                state: p,
             };
-            let (a, b) = (point(lo), point(hi));
+            let (a, b) = (point(lo.clone()), point(hi.clone()));
             if !rapid::trips(&a, &b, limit) {
                 continue;
             }
             let (at, _) = rapid::locate(a, &b, limit, self.opts.resolution, |v, l, h| {
                 let st = self.solve_between(v, &l.state, &h.state)?;
-                Some(point(&self.probe(v, st)))
+                Some(point(self.probe(v, st)))
             });
             out.push((rapid_criterion(i), at.speed, at.state.state));
         }

@@ -340,6 +340,21 @@ pub struct State {
 }
 
 impl State {
+    /// The motion of a steady state `sol` (its velocity, yaw rate and tensions) at time
+    /// `time`, at the world origin heading along world x (`psi = 0`, the heading the steady
+    /// solvers use for the ground's aspect): where a run from that steady state starts.
+    #[must_use]
+    pub fn of_steady(sol: &Solution, time: f64) -> Self {
+        Self {
+            time,
+            v_x: sol.velocity[0],
+            v_y: sol.velocity[1],
+            r: sol.yaw_rate,
+            tension: [sol.tracks[0].tension, sol.tracks[1].tension],
+            ..Self::default()
+        }
+    }
+
     /// A state moving straight ahead at `speed` (m/s), at the world origin, heading along world x.
     #[must_use]
     pub fn straight(speed: f64) -> Self {

@@ -804,8 +804,7 @@ impl Start {
 }
 
 /// The steady state of the track speeds of `drive` at `time`, as the state a run starts
-/// from: its velocity, yaw rate and tensions, at the world origin heading along world x
-/// (`psi = 0`, the heading the steady solvers use for the ground's aspect).
+/// from ([`State::of_steady`]).
 ///
 /// # Errors
 /// The steady solver's, when there is no steady state at those speeds.
@@ -820,15 +819,7 @@ pub fn steady_start(
         &super::steady::SteadyDrive::Tracks { left, right },
         None,
     )?;
-    let s = &st.solution;
-    Ok(State {
-        time,
-        v_x: s.velocity[0],
-        v_y: s.velocity[1],
-        r: s.yaw_rate,
-        tension: [s.tracks[0].tension, s.tracks[1].tension],
-        ..State::default()
-    })
+    Ok(State::of_steady(&st.solution, time))
 }
 
 /// What a run amounts to.

@@ -203,11 +203,24 @@ impl Readback {
     /// The text-log lines at `entity` with their raw time on `timeline`, by time.
     #[must_use]
     pub fn text_log(&self, entity: &str, timeline: &str) -> Vec<(i64, String)> {
+        self.text_rows(entity, timeline, TextLog::descriptor_text().component)
+            .into_iter()
+            .filter_map(|(t, v)| v.into_iter().next().map(|s| (t, s)))
+            .collect()
+    }
+
+    /// The text component `id` logged at `entity` on `timeline`, one list per row, with
+    /// its raw time, by time.
+    fn text_rows(
+        &self,
+        entity: &str,
+        timeline: &str,
+        id: ComponentIdentifier,
+    ) -> Vec<(i64, Vec<String>)> {
         let Ok(name) = TimelineName::try_new(timeline) else {
             return Vec::new();
         };
-        let id = TextLog::descriptor_text().component;
-        let mut out: Vec<(i64, String)> = self
+        let mut out: Vec<(i64, Vec<String>)> = self
             .chunks(entity)
             .iter()
             .flat_map(|c| {
@@ -215,7 +228,7 @@ impl Readback {
                 let texts = c.iter_component::<rerun::components::Text>(id);
                 times
                     .zip(texts)
-                    .filter_map(|(t, v)| v.first().map(|s| (t, s.as_str().to_owned())))
+                    .map(|(t, v)| (t, v.iter().map(|s| s.as_str().to_owned()).collect()))
                     .collect::<Vec<_>>()
             })
             .collect();
@@ -408,24 +421,7 @@ impl Readback {
     /// with its raw time, by time.
     #[must_use]
     pub fn labels3d(&self, entity: &str, timeline: &str) -> Vec<(i64, Vec<String>)> {
-        let Ok(name) = TimelineName::try_new(timeline) else {
-            return Vec::new();
-        };
-        let id = Points3D::descriptor_labels().component;
-        let mut out: Vec<(i64, Vec<String>)> = self
-            .chunks(entity)
-            .iter()
-            .flat_map(|c| {
-                let times = c.iter_component_indices(name, id).map(|(t, _)| t.as_i64());
-                let texts = c.iter_component::<rerun::components::Text>(id);
-                times
-                    .zip(texts)
-                    .map(|(t, v)| (t, v.iter().map(|s| s.as_str().to_owned()).collect()))
-                    .collect::<Vec<_>>()
-            })
-            .collect();
-        out.sort_by_key(|(t, _)| *t);
-        out
+        self.text_rows(entity, timeline, Points3D::descriptor_labels().component)
     }
 
     /// The text-log lines at `entity` with their level (`INFO`, `WARN`), in the order
