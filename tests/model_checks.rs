@@ -117,6 +117,7 @@ fn rigid_plastic_closed_forms() {
         psi: 0.0,
         tension: [0.0; 2],
         slip: None,
+        at: None,
     };
     let res = forces::evaluate(&m, &inp, None);
     let x_i = -v_y / r;
@@ -164,6 +165,7 @@ fn rigid_plastic_closed_forms() {
         psi: 0.0,
         tension: [0.0; 2],
         slip: None,
+        at: None,
     };
     let res = forces::evaluate(&m, &inp, None);
     let lateral_moment: f64 = res.tracks.iter().map(|t| t.moment + 0.0).sum::<f64>()
@@ -312,6 +314,7 @@ fn quadrature_converges() {
             psi: 0.0,
             tension: [s.tracks[0].tension, s.tracks[1].tension],
             slip: None,
+            at: None,
         };
         let f8 = forces::evaluate(&m, &inp, None);
         let f16 = forces::evaluate(&fine, &inp, None);

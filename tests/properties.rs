@@ -272,7 +272,7 @@ proptest! {
                                           other in -6.0..6.0f64, t in (-3e4..3e4f64, -3e4..3e4f64)) {
         let m = model(v, s, rule);
         let eval = |right: f64| {
-            let inp = Inputs { speed: [other, right], v_x: vx, v_y: vy, r, accel: (-r * vy, r * vx), psi: 0.0, tension: [t.0, t.1], slip: None };
+            let inp = Inputs { speed: [other, right], v_x: vx, v_y: vy, r, accel: (-r * vy, r * vx), psi: 0.0, tension: [t.0, t.1], slip: None, at: None };
             forces::evaluate(&m, &inp, None)
         };
         let (minus, zero, plus) = (eval(-1e-9), eval(0.0), eval(1e-9));

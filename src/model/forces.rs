@@ -46,6 +46,10 @@ pub struct Inputs<T> {
     /// recomputing them loses `eps V` to rounding, which the saturated shear law amplifies
     /// by `tau_M D L / w_eps`); `None` computes them from (A37).
     pub slip: Option<[T; 2]>,
+    /// Where the hull stands on the model's [`terrain`](super::terrain) (the soil under each
+    /// node, the local plane of a height grid), or `None`: the model's plane and its soils
+    /// under the whole of each track (steady states; every run without a terrain).
+    pub at: Option<super::terrain::Locale>,
 }
 
 /// The stress resultants of one track.
@@ -185,8 +189,13 @@ pub(crate) fn setup<T: Real>(model: &Model, inp: &Inputs<T>) -> Setup<T> {
     let d = veh.track_width;
     let q0 = veh.weight / (d * l);
     let (h, b, c_x) = (veh.cg_height / l, veh.tread / l, veh.cg_offset / l);
-    let cos_eta = model.ground.slope.cos();
-    let gravity = normal::slope_gravity(model.ground.slope, inp.psi + model.ground.aspect);
+    let (gravity, cos_eta) = match inp.at.and_then(|a| a.gradient) {
+        Some(g) => super::terrain::grid_gravity(g, inp.psi),
+        None => (
+            normal::slope_gravity(model.ground.slope, inp.psi + model.ground.aspect),
+            model.ground.slope.cos(),
+        ),
+    };
     let f = (inp.accel.0 / opt.gravity, inp.accel.1 / opt.gravity);
     let beta = veh.road_wheel_spacing / l;
 
@@ -254,10 +263,16 @@ pub(crate) fn setup<T: Real>(model: &Model, inp: &Inputs<T>) -> Setup<T> {
         }
         let wx = slip[j];
         let speed = inp.speed[j];
-        let lambda = model.soil_of[j].lambda;
+        let ground = inp
+            .at
+            .and_then(|at| super::terrain::TrackTerrain::new(model, at, j, half));
+        let lambda = ground
+            .as_ref()
+            .map_or(model.soil_of[j].lambda, |g| g.max_lambda());
         t.nb = breakpoints(
             model,
             lambda,
+            ground.as_ref(),
             &t.pieces,
             t.seg_x,
             x_icr,
@@ -290,6 +305,7 @@ pub(crate) fn setup<T: Real>(model: &Model, inp: &Inputs<T>) -> Setup<T> {
 fn breakpoints<T: Real>(
     model: &Model,
     lambda: f64,
+    ground: Option<&super::terrain::TrackTerrain<'_>>,
     pieces: &[Linear<T>; 3],
     seg_x: [f64; 2],
     x_icr: Option<T>,
@@ -327,6 +343,10 @@ fn breakpoints<T: Real>(
                 push(-p.c0 / p.c1 * l, bp, &mut nb);
             }
         }
+    }
+    // The edges of the soil patches' blend bands.
+    if let Some(g) = ground {
+        g.crossings(half, &mut |x| push(T::cst(x), bp, &mut nb));
     }
     if let Some(xi) = x_icr {
         let xi_re = xi.re();
@@ -443,6 +463,9 @@ pub fn evaluate_generic<T: Real>(
         let a2 = wx * wx;
         let speed_abs = speed.abs();
         let (entry_y, entry_w) = t.entry;
+        let ground = inp
+            .at
+            .and_then(|at| super::terrain::TrackTerrain::new(model, at, j, half));
         let bp = &t.bp[..t.nb];
         for k in 0..t.nb - 1 {
             let (xa, xb) = (bp[k], bp[k + 1]);
@@ -474,11 +497,19 @@ pub fn evaluate_generic<T: Real>(
                     )
                 };
                 // Out of contact the displacement is needed for the per-node data only.
+                let (mix, soil_index, soil_share) = ground.as_ref().map_or(
+                    (
+                        super::terrain::Mix::of(&model.soil_of[j], model.g_e_of[j]),
+                        j as u16,
+                        1.0,
+                    ),
+                    |g| g.at(x.re()),
+                );
                 let (tau, tau_max, jr) = if in_contact {
-                    let tau_max = soil::strength(&model.soil_of[j], sigma, w);
+                    let tau_max = soil::strength(&mix.soil(), sigma, w);
                     let jr = jrate();
                     (
-                        soil::kondner_rate_form(tau_max, model.g_e_of[j], jr, speed_abs),
+                        soil::kondner_rate_form(tau_max, mix.g_e, jr, speed_abs),
                         tau_max,
                         Some(jr),
                     )
@@ -504,6 +535,8 @@ pub fn evaluate_generic<T: Real>(
                         displacement: (sp > 1e-12).then(|| jr.re() / sp),
                         strength: tau_max.re(),
                         shear: [tx.re(), ty.re()],
+                        soil: soil_index,
+                        soil_share,
                     });
                 }
             }
@@ -566,7 +599,28 @@ pub fn solution(
         ),
         tracks: [mk(0, nl), mk(1, nr)],
         warnings: Vec::new(),
+        contact: None,
     };
     sol.warnings = super::validity::assess(model, &sol);
+    if let (Some(at), Some(terrain)) = (inp.at, model.terrain.as_deref()) {
+        let cg = veh.cg_offset;
+        let soils = [0, 1].map(|j| {
+            let side = super::Side::of(j);
+            let p = at.point(-cg, side.sign() * 0.5 * veh.tread);
+            terrain.soil_index_at(side, p) as u16
+        });
+        sol.contact = Some(super::terrain::Contact {
+            gradient: at.gradient,
+            height: at.height,
+            twist: at.twist,
+            soils,
+        });
+        if at.twist > super::terrain::TWIST_LIMIT {
+            sol.warnings.push(super::Warning::TerrainTwist {
+                angle: at.twist,
+                limit: super::terrain::TWIST_LIMIT,
+            });
+        }
+    }
     sol
 }

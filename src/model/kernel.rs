@@ -19,6 +19,7 @@
 //! no `asinhc`/`log1p` and fewer divisions per node than the generic one.
 
 use super::forces::{self, Inputs, Resultants, Rule};
+use super::terrain::{Mix, TrackTerrain};
 use super::{Model, NodeSample, Real};
 
 /// Below this `|z|` the asinh term uses the series of `asinh(z)/z` to `z^8` (truncation
@@ -132,6 +133,9 @@ struct Block<T> {
     strength: [T; BLOCK],
     /// `tau / sqrt(w^2 + w_eps^2)`, Pa s/m.
     c: [T; BLOCK],
+    /// The soil at each node and which prevails (its index and share), when the track
+    /// meets a terrain's patches.
+    mix: [(Mix, u16, f32); BLOCK],
 }
 
 impl<T: Real> Block<T> {
@@ -153,6 +157,7 @@ impl<T: Real> Block<T> {
             jr: [T::cst(0.0); BLOCK],
             strength: [T::cst(0.0); BLOCK],
             c: [T::cst(0.0); BLOCK],
+            mix: [(Mix::ZERO, 0, 1.0); BLOCK],
         }
     }
 }
@@ -163,6 +168,10 @@ struct Track<'a, T> {
     /// The soil under this track and its `G_e`.
     soil: &'a super::params::Soil,
     g_e: f64,
+    /// The patches the contact meets, if any: then the soil is looked up node by node.
+    ground: Option<TrackTerrain<'a>>,
+    /// The track's index.
+    index: usize,
     /// `w_x`, `w_x^2`, `|V|`, `Delta_I |V|`.
     wx: T,
     a2: T,
@@ -207,6 +216,12 @@ impl<T: Real> Track<'_, T> {
         let w_eps2 = w_eps * w_eps;
         let (ey, ew) = self.integral.entry;
         let n = blk.len;
+        let varied = self.ground.is_some();
+        if let Some(g) = &self.ground {
+            for i in 0..n {
+                blk.mix[i] = g.at(blk.x[i].re());
+            }
+        }
         // Slip, slip speed and the arguments of the slip integral.
         for i in 0..n {
             let x = blk.x[i];
@@ -233,14 +248,20 @@ impl<T: Real> Track<'_, T> {
             let (sq, p, len) = (blk.sq[i], blk.p[i], blk.path[i]);
             blk.jr[i] = self.j0 + self.integral.finish(w + ew, sq, p, len, blk.z[i], blk.u[i]);
             let sigma = blk.sigma[i];
+            let (lambda, c_d, a, nn, m) = if varied {
+                let k = &blk.mix[i].0;
+                (k.lambda, k.c_d, k.a, k.n, k.m)
+            } else {
+                (soil.lambda, soil.c_d, soil.a, soil.n, soil.m)
+            };
             blk.strength[i] = if sigma.re() > 0.0 {
-                let lw = w * soil.lambda;
+                let lw = w * lambda;
                 let rate = if lw.re() > 40.0 {
-                    T::cst(soil.c_d)
+                    T::cst(c_d)
                 } else {
-                    (-(-lw).exp() + 1.0) * soil.c_d
+                    (-(-lw).exp() + 1.0) * c_d
                 };
-                let tm = rate + soil.a - (sigma * (-soil.n)).exp() * soil.m;
+                let tm = rate + a - (sigma * (-nn)).exp() * m;
                 if tm.re() < 0.0 { T::cst(0.0) } else { tm }
             } else {
                 T::cst(0.0)
@@ -249,7 +270,8 @@ impl<T: Real> Track<'_, T> {
         // Kondner's law and the direction (A3, A7–A9), and the sums.
         for i in 0..n {
             let tm = blk.strength[i];
-            let gj = blk.jr[i] * self.g_e;
+            let g_e = if varied { blk.mix[i].0.g_e } else { self.g_e };
+            let gj = blk.jr[i] * g_e;
             let den = tm * self.speed_abs + gj;
             let c = if den.re() <= 0.0 {
                 T::cst(0.0)
@@ -277,6 +299,12 @@ impl<T: Real> Track<'_, T> {
                     displacement: (speed_abs > 1e-12).then(|| blk.jr[i].re() / speed_abs),
                     strength: blk.strength[i].re(),
                     shear: [c * wx, c * wy],
+                    soil: if varied {
+                        blk.mix[i].1
+                    } else {
+                        self.index as u16
+                    },
+                    soil_share: if varied { blk.mix[i].2 } else { 1.0 },
                 });
             }
         }
@@ -307,6 +335,10 @@ pub(crate) fn evaluate<T: Real>(
             model,
             soil: &model.soil_of[j],
             g_e: model.g_e_of[j],
+            ground: inp
+                .at
+                .and_then(|at| TrackTerrain::new(model, at, j, 0.5 * l)),
+            index: j,
             wx,
             a2,
             speed_abs,
@@ -360,6 +392,7 @@ pub(crate) fn evaluate<T: Real>(
 #[cfg(test)]
 mod tests {
     use super::super::forces::{Inputs, Resultants, Rule, evaluate_generic, evaluate_with};
+    use super::super::terrain::{Fit, Locale, NamedSoil, Patch, Shape, Terrain};
     use super::super::{Dual, Ground, Model, NodeSample, Options, TensionRule};
     use crate::presets;
 
@@ -423,7 +456,71 @@ mod tests {
                 aspect: g.in_range(-3.2, 3.2),
             }
         };
-        Model::new(v, s, ground, options).expect("valid")
+        let m = Model::new(v, s, ground, options).expect("valid");
+        if g.next() < 0.3 {
+            m.with_terrain(Some(std::sync::Arc::new(random_terrain(g))))
+                .expect("valid terrain")
+        } else {
+            m
+        }
+    }
+
+    /// Two to four patches of other soils near the origin, some with sharp edges.
+    fn random_terrain(g: &mut Rng) -> Terrain {
+        let mut soils = Vec::new();
+        let mut patches = Vec::new();
+        for k in 0..(2 + (g.next() * 3.0) as usize) {
+            let mut s = presets::soil_139_144();
+            s.a *= g.in_range(0.3, 3.0);
+            s.m = s.a * g.in_range(0.0, 1.0);
+            s.lambda *= g.in_range(0.1, 10.0);
+            s.g *= g.in_range(0.1, 10.0);
+            soils.push(NamedSoil {
+                name: format!("s{k}"),
+                soil: s,
+            });
+            let (x, y) = (g.in_range(-4.0, 4.0), g.in_range(-3.0, 3.0));
+            let shape = match (g.next() * 3.0) as u32 {
+                0 => Shape::Rect([x, y, x + g.in_range(0.5, 6.0), y + g.in_range(0.5, 6.0)]),
+                1 => Shape::Circle([x, y, g.in_range(0.3, 4.0)]),
+                _ => Shape::Polygon(vec![[x, y], [x + 3.0, y - 1.0], [x + 1.0, y + 2.5]]),
+            };
+            let blend = if g.next() < 0.3 {
+                0.0
+            } else {
+                g.in_range(0.01, 1.5)
+            };
+            patches.push(Patch {
+                shape,
+                soil: k,
+                blend,
+            });
+        }
+        Terrain {
+            base_names: ["l".into(), "r".into()],
+            soils,
+            patches,
+            heights: None,
+        }
+    }
+
+    /// A pose near the patches and, half the time, a local plane of a height grid.
+    fn random_locale(g: &mut Rng) -> Locale {
+        let pose = [
+            g.in_range(-3.0, 3.0),
+            g.in_range(-3.0, 3.0),
+            g.in_range(-3.2, 3.2),
+        ];
+        if g.next() < 0.5 {
+            Locale::on_plane(pose)
+        } else {
+            let fit = Fit {
+                gradient: [g.in_range(-0.4, 0.4), g.in_range(-0.4, 0.4)],
+                height: 0.0,
+                twist: 0.0,
+            };
+            Locale::on_grid(pose, &fit)
+        }
     }
 
     fn random_inputs(g: &mut Rng, weight: f64) -> Inputs<f64> {
@@ -439,6 +536,7 @@ mod tests {
             psi: g.in_range(-7.0, 7.0),
             tension: [g.signed(0.5 * weight), g.signed(0.5 * weight)],
             slip: (g.next() < 0.5).then(|| [g.signed(3.0), g.signed(3.0)]),
+            at: None,
         }
     }
 
@@ -489,6 +587,11 @@ mod tests {
         for (k, (x, y, s)) in pairs.into_iter().enumerate() {
             assert!(close(x, y, s), "{what}: node field {k}: {x} vs {y}");
         }
+        assert_eq!(
+            (a.soil, a.soil_share),
+            (b.soil, b.soil_share),
+            "{what}: node soil"
+        );
         match (a.displacement, b.displacement) {
             (Some(x), Some(y)) => assert!(close(x, y, 0.0), "{what}: displacement {x} vs {y}"),
             (None, None) => {}
@@ -505,7 +608,10 @@ mod tests {
         let mut checked_nodes = 0;
         for case in 0..3000 {
             let m = random_model(&mut g);
-            let inp = random_inputs(&mut g, m.vehicle.weight);
+            let mut inp = random_inputs(&mut g, m.vehicle.weight);
+            if m.terrain.is_some() {
+                inp.at = Some(random_locale(&mut g));
+            }
             let stress = m.vehicle.weight / (m.vehicle.track_width * m.vehicle.contact_length);
             for rule in [Rule::Fine, Rule::Jacobian] {
                 let what = format!("case {case} {rule:?} {inp:?}");
@@ -536,6 +642,7 @@ mod tests {
                 psi: lift(inp.psi),
                 tension: inp.tension.map(lift),
                 slip: inp.slip.map(|s| s.map(lift)),
+                at: inp.at,
             };
             let d = evaluate_with(&m, &dual_inp, None, Rule::Fine);
             let k = evaluate_with(&m, &inp, None, Rule::Fine);
@@ -589,6 +696,7 @@ mod tests {
                 psi: cst(inp.psi),
                 tension: [var(inp.tension[0], 3), var(inp.tension[1], 4)],
                 slip: inp.slip.map(|s| s.map(cst)),
+                at: inp.at,
             };
             let by_drive = Inputs {
                 speed: [var(inp.speed[0], 0), var(inp.speed[1], 1)],
@@ -599,6 +707,7 @@ mod tests {
                 psi: var(inp.psi, 4),
                 tension: inp.tension.map(cst),
                 slip: inp.slip.map(|s| [var(s[0], 4), var(s[1], 0)]),
+                at: inp.at,
             };
             let (w, l) = (m.vehicle.weight, m.vehicle.contact_length);
             let eps = m.options.slip_regularisation;

@@ -41,6 +41,7 @@ pub mod soil;
 mod solution;
 pub mod steady;
 pub mod tension;
+pub mod terrain;
 pub mod transient;
 pub mod validity;
 
@@ -191,6 +192,11 @@ pub struct Model {
     pub(crate) soil_of: [Soil; 2],
     /// `G_e` of each track's soil, Pa/m.
     pub(crate) g_e_of: [f64; 2],
+    /// Ground that varies (soil patches, a height grid), or `None`: [`Model::ground`] and
+    /// the soils above everywhere (docs/model.md section 14; [`Model::with_terrain`]).
+    pub terrain: Option<std::sync::Arc<terrain::Terrain>>,
+    /// The constants (with `G_e`) of the terrain's patch soils.
+    pub(crate) patch_mix: Vec<terrain::Mix>,
     /// Initial shear displacement `Delta_I`, m.
     pub delta_i: f64,
     /// Gauss–Legendre nodes on `[-1, 1]`.
@@ -220,6 +226,7 @@ impl Model {
             ground,
             options,
             track_soils: None,
+            terrain: None,
         };
         p.validate()?;
         let Parameters {
@@ -244,6 +251,8 @@ impl Model {
             soil_of: [soil.clone(), soil.clone()],
             g_e_of: [g_e, g_e],
             track_soils: None,
+            terrain: None,
+            patch_mix: Vec::new(),
             vehicle,
             soil,
             ground,
@@ -262,7 +271,9 @@ impl Model {
     /// # Errors
     /// The first parameter out of its valid range.
     pub fn from_parameters(p: Parameters) -> Result<Self, ParamError> {
-        Self::new(p.vehicle, p.soil, p.ground, p.options)?.with_track_soils(p.track_soils)
+        Self::new(p.vehicle, p.soil, p.ground, p.options)?
+            .with_track_soils(p.track_soils)?
+            .with_terrain(p.terrain)
     }
 
     /// The model's parameters (a copy), for reading or changing by registry key.
@@ -274,6 +285,7 @@ impl Model {
             ground: self.ground.clone(),
             options: self.options.clone(),
             track_soils: self.track_soils.clone(),
+            terrain: self.terrain.clone(),
         }
     }
 
@@ -316,6 +328,42 @@ impl Model {
         Ok(self)
     }
 
+    /// The same model on a terrain (soil patches, a height grid), or on [`Model::ground`]
+    /// with no patches (`None`); validated (docs/model.md section 14).
+    ///
+    /// # Errors
+    /// A patch, patch soil or height grid that cannot be used
+    /// ([`terrain::Terrain::validate`]).
+    pub fn with_terrain(
+        mut self,
+        terrain: Option<std::sync::Arc<terrain::Terrain>>,
+    ) -> Result<Self, ParamError> {
+        self.patch_mix = Vec::new();
+        if let Some(t) = &terrain {
+            t.validate()?;
+            self.patch_mix = t
+                .soils
+                .iter()
+                .map(|s| {
+                    let g_e = if self.options.shear_box_correction {
+                        s.soil.g * params::SHEAR_BOX_LENGTH / self.vehicle.contact_length
+                    } else {
+                        s.soil.g
+                    };
+                    terrain::Mix::of(&s.soil, g_e)
+                })
+                .collect();
+        }
+        self.terrain = terrain;
+        Ok(self)
+    }
+
+    /// The height grid of the terrain, if any.
+    #[must_use]
+    pub fn heights(&self) -> Option<&terrain::HeightGrid> {
+        self.terrain.as_ref()?.heights.as_ref()
+    }
+
     /// The soil under track `side`.
     #[must_use]
     pub fn soil_under(&self, side: Side) -> &Soil {
@@ -339,7 +387,8 @@ impl Model {
             self.ground.clone(),
             options,
         )?
-        .with_track_soils(self.track_soils.clone())
+        .with_track_soils(self.track_soils.clone())?
+        .with_terrain(self.terrain.clone())
     }
 
     /// The same model on another soil (validated).
@@ -353,7 +402,8 @@ impl Model {
             self.ground.clone(),
             self.options.clone(),
         )?
-        .with_track_soils(self.track_soils.clone())
+        .with_track_soils(self.track_soils.clone())?
+        .with_terrain(self.terrain.clone())
     }
 
     /// The same model with another vehicle (validated).
@@ -367,7 +417,8 @@ impl Model {
             self.ground.clone(),
             self.options.clone(),
         )?
-        .with_track_soils(self.track_soils.clone())
+        .with_track_soils(self.track_soils.clone())?
+        .with_terrain(self.terrain.clone())
     }
 
     /// The same model on other ground (validated).
@@ -381,7 +432,8 @@ impl Model {
             ground,
             self.options.clone(),
         )?
-        .with_track_soils(self.track_soils.clone())
+        .with_track_soils(self.track_soils.clone())?
+        .with_terrain(self.terrain.clone())
     }
 }
 

@@ -29,6 +29,8 @@ pub struct Parameters {
     /// A soil of its own under each track (left, right), or `None` (not a registry key:
     /// [`crate::model::Model::with_track_soils`]).
     pub track_soils: Option<[Soil; 2]>,
+    /// Ground that varies (not a registry key: [`crate::model::Model::with_terrain`]).
+    pub terrain: Option<std::sync::Arc<crate::model::terrain::Terrain>>,
 }
 
 impl Parameters {
@@ -62,6 +64,7 @@ impl Parameters {
             ground: Ground::default(),
             options: Options::default(),
             track_soils: None,
+            terrain: None,
         }
     }
 
@@ -1206,6 +1209,7 @@ mod tests {
             ground: Ground::default(),
             options: Options::default(),
             track_soils: None,
+            terrain: None,
         }
     }
 

@@ -23,6 +23,12 @@ pub struct NodeSample {
     pub strength: f64,
     /// Shear stress on the belt, along the regularised slip direction (A7–A9), Pa.
     pub shear: [f64; 2],
+    /// The soil that prevails at the node: 0 or 1 the left or right track's own, `2 + k`
+    /// the terrain's patch soil `k` ([`super::terrain::Terrain::soil_name`]).
+    pub soil: u16,
+    /// The share of that soil in the node's constants, `(0.5, 1]` (1 outside a patch
+    /// edge's blend band).
+    pub soil_share: f32,
 }
 
 impl NodeSample {
@@ -100,6 +106,9 @@ pub struct Solution {
     /// contact, lift-off, CG faster than the tracks, off the branch); empty when none
     /// ([`super::validity`]).
     pub warnings: Vec<super::Warning>,
+    /// Where the hull stood on the model's terrain (the local plane of a height grid, the
+    /// soil under each track); `None` without a terrain or in a steady state.
+    pub contact: Option<super::terrain::Contact>,
 }
 
 impl Solution {

@@ -205,6 +205,9 @@ pub enum SteadyError {
     /// A sweep's point beyond the end of the branch it follows.
     #[error(transparent)]
     BeyondBranch(#[from] BeyondBranch),
+    /// The plane a run on a terrain starts on cannot be modelled (its slope out of range).
+    #[error("the ground where the run starts: {0}")]
+    Ground(String),
 }
 
 /// A point of a sweep beyond the end of the branch the sweep follows: no steady turn on
@@ -226,7 +229,7 @@ impl SteadyError {
     pub fn best(&self) -> Option<&Steady> {
         match self {
             Self::NotConverged(n) => Some(&n.best),
-            Self::Drive(_) | Self::BeyondBranch(_) => None,
+            Self::Drive(_) | Self::BeyondBranch(_) | Self::Ground(_) => None,
         }
     }
 }
@@ -290,6 +293,7 @@ fn residual<T: Real>(drive: &SteadyDrive, model: &Model, z: &[T; 5]) -> [T; 5] {
         psi: T::cst(0.0),
         tension: [z[3] * weight, z[4] * weight],
         slip: Some(slips(model, z)),
+        at: None,
     };
     // Jacobians (dual numbers) with the coarser rule: Newton needs them close, not exact.
     let rule = if T::carries_derivatives() {
@@ -889,6 +893,7 @@ fn finish(model: &Model, drive: &SteadyDrive, rep: &NewtonReport<5>, iterations:
         psi: 0.0,
         tension: [rep.x[3] * weight, rep.x[4] * weight],
         slip: Some(slips(model, &rep.x)),
+        at: None,
     };
     let solution = forces::solution(model, &inp, 0.0, [0.0; 3], 0.0);
     Steady {

@@ -23,7 +23,7 @@ use std::borrow::Cow;
 use super::drive::Drive;
 use super::forces::{self, Inputs};
 use super::newton::{self, solve_linear};
-use super::{Model, Real, Solution, State};
+use super::{Model, Real, Solution, State, terrain};
 
 /// Integration options.
 #[derive(Clone, Debug, PartialEq)]
@@ -127,10 +127,34 @@ type Vec6 = [f64; 6];
 /// the last stage's Jacobian.
 type StepTry = (Vec6, Vec6, [f64; 2], f64, [[f64; 5]; 5]);
 
-/// Position rates from velocities and yaw angle.
-fn position_rates(v_x: f64, v_y: f64, psi: f64, r: f64) -> [f64; 3] {
+/// Position rates from velocities and yaw angle: on the model's plane, in the plane's
+/// frame; on a height grid's local plane of gradient `grad`, in the map
+/// ([`terrain::grid_rates`]).
+fn position_rates(grad: Option<[f64; 2]>, v_x: f64, v_y: f64, psi: f64, r: f64) -> [f64; 3] {
+    if let Some(g) = grad {
+        return terrain::grid_rates(g, v_x, v_y, psi, r);
+    }
     let (s, c) = psi.sin_cos();
     [v_x * c - v_y * s, v_x * s + v_y * c, r]
+}
+
+/// Where a stage stands on the model's terrain: the explicit part of its position (the
+/// stage position is this plus `h d` times the position rate at the stage's velocity) and
+/// the step's local plane on a height grid.
+#[derive(Clone, Copy, Debug)]
+struct Place {
+    pos0: [f64; 2],
+    fit: Option<terrain::Fit>,
+}
+
+impl Place {
+    /// The [`Locale`](terrain::Locale) at pose `(x, y, psi)`.
+    fn locale(&self, pose: [f64; 3]) -> terrain::Locale {
+        match &self.fit {
+            Some(f) => terrain::Locale::on_grid(pose, f),
+            None => terrain::Locale::on_plane(pose),
+        }
+    }
 }
 
 /// Result of a consistent solve at one stage.
@@ -156,6 +180,8 @@ struct Stage<'a> {
     psi0: f64,
     r0_for_psi: f64,
     hd: f64,
+    /// On a terrain, where the stage stands.
+    place: Option<Place>,
 }
 
 impl newton::System<5> for Stage<'_> {
@@ -169,6 +195,13 @@ impl newton::System<5> for Stage<'_> {
         let psi = (z[2] * hd + self.r0_for_psi) * hd + self.psi0;
         let ax = z[0] - r * vy;
         let ay = z[1] + r * vx;
+        let at = self.place.map(|pl| {
+            let grad = pl.fit.map(|f| f.gradient);
+            let (vxr, vyr, psir, rr) = (vx.re(), vy.re(), psi.re(), r.re());
+            let p = position_rates(grad, vxr, vyr, psir, rr);
+            let pose = [pl.pos0[0] + hd * p[0], pl.pos0[1] + hd * p[1], psir];
+            pl.locale(pose)
+        });
         let inp = Inputs {
             speed: self.speed.map(T::cst),
             v_x: vx,
@@ -178,6 +211,7 @@ impl newton::System<5> for Stage<'_> {
             psi,
             tension: [z[3] * weight, z[4] * weight],
             slip: None,
+            at,
         };
         // Jacobians (dual numbers) with the coarser rule: Newton needs them close only.
         let rule = if T::carries_derivatives() {
@@ -217,6 +251,7 @@ fn solve_stage(
     guess_k: [f64; 3],
     guess_t: [f64; 2],
     jac0: Option<[[f64; 5]; 5]>,
+    place: Option<Place>,
 ) -> StageSolve {
     let weight = model.vehicle.weight;
     let sys = Stage {
@@ -226,6 +261,7 @@ fn solve_stage(
         psi0,
         r0_for_psi,
         hd,
+        place,
     };
     let x0 = [
         guess_k[0],
@@ -293,6 +329,22 @@ pub struct Integrator<'a> {
     /// The last accepted step's stage Jacobian and its `h d`, to start the next step's
     /// first stage.
     jac: Option<([[f64; 5]; 5], f64)>,
+    /// On a height grid, the plane under the tracks at the current state (the next step's
+    /// ground).
+    fit: Option<terrain::Fit>,
+}
+
+/// The plane under the tracks at map pose `pose` on the model's height grid, if it has one.
+fn fit_at(model: &Model, pose: [f64; 3]) -> Option<terrain::Fit> {
+    let v = &model.vehicle;
+    model
+        .heights()
+        .map(|g| g.fit(pose, v.contact_length, v.track_width, v.tread, v.cg_offset))
+}
+
+/// Where a stage with explicit position `pos0` stands, on a model with a terrain.
+fn place_of(model: &Model, pos0: [f64; 2], fit: Option<terrain::Fit>) -> Option<Place> {
+    model.terrain.is_some().then_some(Place { pos0, fit })
 }
 
 impl<'a> Integrator<'a> {
@@ -344,6 +396,7 @@ impl<'a> Integrator<'a> {
             rejected: self.rejected,
             prev: self.prev,
             jac: self.jac,
+            fit: self.fit,
         }
     }
 
@@ -393,6 +446,7 @@ impl<'a> Integrator<'a> {
             ));
         }
         let speed = drive.speeds(initial.time);
+        let fit = fit_at(&model, [y[0], y[1], y[2]]);
         let s = solve_stage(
             &model,
             speed,
@@ -403,6 +457,7 @@ impl<'a> Integrator<'a> {
             [0.0; 3],
             initial.tension,
             None,
+            place_of(&model, [y[0], y[1]], fit),
         );
         if !s.converged {
             return Err(TransientError::NoSolution {
@@ -411,7 +466,7 @@ impl<'a> Integrator<'a> {
                 state: Box::new(*initial),
             });
         }
-        let p = position_rates(y[3], y[4], y[2], y[5]);
+        let p = position_rates(fit.map(|f| f.gradient), y[3], y[4], y[2], y[5]);
         let f = [p[0], p[1], p[2], s.k[0], s.k[1], s.k[2]];
         let h = opts.initial_step.min(opts.max_step);
         let breaks = drive.breaks();
@@ -430,6 +485,7 @@ impl<'a> Integrator<'a> {
             rejected: 0,
             prev: None,
             jac: None,
+            fit,
         })
     }
 
@@ -487,6 +543,7 @@ impl<'a> Integrator<'a> {
             .filter(|(_, hd0)| (hd / hd0 - 1.0).abs() < 0.25)
             .map(|(j, _)| j);
         let z2: Vec6 = std::array::from_fn(|i| y[i] + hd * k1[i]);
+        let grad = self.fit.map(|f| f.gradient);
         let s2 = solve_stage(
             &self.model,
             self.drive.speeds(t + C2 * h),
@@ -497,6 +554,7 @@ impl<'a> Integrator<'a> {
             k2_guess,
             self.tension,
             jac0,
+            place_of(&self.model, [z2[0], z2[1]], self.fit),
         );
         if !s2.converged {
             return None;
@@ -506,7 +564,7 @@ impl<'a> Integrator<'a> {
             let vy = z2[4] + hd * s2.k[1];
             let r = z2[5] + hd * s2.k[2];
             let psi = z2[2] + hd * r;
-            let p = position_rates(vx, vy, psi, r);
+            let p = position_rates(grad, vx, vy, psi, r);
             [p[0], p[1], p[2], s2.k[0], s2.k[1], s2.k[2]]
         };
         // Stage 3 at t + h.
@@ -523,6 +581,7 @@ impl<'a> Integrator<'a> {
             std::array::from_fn(|j| self.tension[j] + (s2.tension[j] - self.tension[j]) / C2),
             // The same step size as stage 2: its Jacobian (in k) is close.
             Some(s2.jac),
+            place_of(&self.model, [z3[0], z3[1]], self.fit),
         );
         if !s3.converged {
             return None;
@@ -531,7 +590,7 @@ impl<'a> Integrator<'a> {
         let vy = z3[4] + hd * s3.k[1];
         let r = z3[5] + hd * s3.k[2];
         let psi = z3[2] + hd * r;
-        let p3 = position_rates(vx, vy, psi, r);
+        let p3 = position_rates(grad, vx, vy, psi, r);
         let k3 = [p3[0], p3[1], p3[2], s3.k[0], s3.k[1], s3.k[2]];
         let mut y1: Vec6 = std::array::from_fn(|i| z3[i] + hd * k3[i]);
         y1[2] = psi;
@@ -602,6 +661,7 @@ impl<'a> Integrator<'a> {
                     self.f = f1;
                     self.tension = tension;
                     self.steps += 1;
+                    self.fit = fit_at(&self.model, [y1[0], y1[1], y1[2]]);
                     let fac = if err > 0.0 {
                         0.9 * err.powf(-1.0 / 3.0)
                     } else {
@@ -631,6 +691,7 @@ impl<'a> Integrator<'a> {
                     [self.f[3], self.f[4], self.f[5]],
                     self.tension,
                     None,
+                    place_of(&self.model, [self.y[0], self.y[1]], self.fit),
                 );
                 return Err(TransientError::NoSolution {
                     time: self.t,
@@ -669,10 +730,16 @@ impl<'a> Integrator<'a> {
         let speed = self.drive.speeds(t);
         // At the end of the last step the accelerations and tensions are already known (the
         // last stage is the step's end point); in between, interpolate and solve.
-        let (y, k, tension) = if (t - self.t).abs() < 1e-12 {
-            (self.y, [self.f[3], self.f[4], self.f[5]], self.tension)
+        let (y, k, tension, fit) = if (t - self.t).abs() < 1e-12 {
+            (
+                self.y,
+                [self.f[3], self.f[4], self.f[5]],
+                self.tension,
+                self.fit,
+            )
         } else {
             let y = self.interpolate(t);
+            let fit = fit_at(&self.model, [y[0], y[1], y[2]]);
             let s = solve_stage(
                 &self.model,
                 speed,
@@ -683,9 +750,11 @@ impl<'a> Integrator<'a> {
                 [self.f[3], self.f[4], self.f[5]],
                 self.tension,
                 None,
+                place_of(&self.model, [y[0], y[1]], fit),
             );
-            (y, s.k, s.tension)
+            (y, s.k, s.tension, fit)
         };
+        let at = place_of(&self.model, [y[0], y[1]], fit).map(|p| p.locale([y[0], y[1], y[2]]));
         let (vx, vy, r) = (y[3], y[4], y[5]);
         let inp = Inputs {
             speed,
@@ -696,6 +765,7 @@ impl<'a> Integrator<'a> {
             psi: y[2],
             tension,
             slip: None,
+            at,
         };
         forces::solution(&self.model, &inp, t, [y[0], y[1], y[2]], k[2])
     }
@@ -814,12 +884,70 @@ pub fn steady_start(
     time: f64,
 ) -> Result<State, super::steady::SteadyError> {
     let [left, right] = drive.speeds(time);
+    let local;
+    let model = match model.terrain {
+        Some(_) => {
+            local = local_model(model, [0.0, 0.0, 0.0])
+                .map_err(|e| super::steady::SteadyError::Ground(e.message()))?;
+            &local
+        }
+        None => model,
+    };
     let st = super::steady::solve(
         model,
         &super::steady::SteadyDrive::Tracks { left, right },
         None,
     )?;
     Ok(State::of_steady(&st.solution, time))
+}
+
+/// The plane model a run on `model`'s terrain stands on at pose `pose` (`psi = pose[2]`):
+/// on a height grid, the plane fitted under the tracks as a [`super::Ground`] at this
+/// heading (`aspect` such that `psi = 0` of the steady solvers is the hull's heading); the
+/// soil that prevails at each track's contact centre under that track; no terrain. A
+/// steady state of this model is the equilibrium a run on the terrain starts in.
+///
+/// # Errors
+/// The fitted slope out of the model's range, or a soil out of range.
+pub fn local_model(model: &Model, pose: [f64; 3]) -> Result<Model, super::ParamError> {
+    let Some(terrain) = model.terrain.as_deref() else {
+        return Ok(model.clone());
+    };
+    let at = match fit_at(model, pose) {
+        Some(fit) => terrain::Locale::on_grid(pose, &fit),
+        None => terrain::Locale::on_plane(pose),
+    };
+    let ground = match at.gradient {
+        Some(g) => {
+            let ((gx, gy), cos_eta) = terrain::grid_gravity(g, pose[2]);
+            let slope = cos_eta.clamp(-1.0, 1.0).acos();
+            let aspect = if gx == 0.0 && gy == 0.0 {
+                0.0
+            } else {
+                gy.atan2(-gx)
+            };
+            super::Ground { slope, aspect }
+        }
+        None => super::Ground {
+            slope: model.ground.slope,
+            aspect: model.ground.aspect + pose[2],
+        },
+    };
+    let veh = &model.vehicle;
+    let soils = [0, 1].map(|j| {
+        let side = super::Side::of(j);
+        let p = at.point(-veh.cg_offset, side.sign() * 0.5 * veh.tread);
+        match terrain.soil_index_at(side, p) {
+            k @ (0 | 1) => model.soil_of[k].clone(),
+            k => terrain.soils[k - 2].soil.clone(),
+        }
+    });
+    let split = (soils[0] != model.soil || soils[1] != model.soil).then_some(soils);
+    model
+        .clone()
+        .with_terrain(None)?
+        .with_ground(ground)
+        .and_then(|m| m.with_track_soils(split))
 }
 
 /// What a run amounts to.

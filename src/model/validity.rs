@@ -90,6 +90,15 @@ pub enum Warning {
         /// [`EXPERIENCE_HIGH`]), Pa.
         limit: f64,
     },
+    /// On a height grid, the planes fitted under each track alone differ by more than
+    /// [`TWIST_LIMIT`](super::terrain::TWIST_LIMIT): the ground twists under the hull,
+    /// where the model (one plane under both tracks, A50–A58) is out of its depth.
+    TerrainTwist {
+        /// The angle between the two planes' normals, rad.
+        angle: f64,
+        /// The limit, rad.
+        limit: f64,
+    },
 }
 
 impl Warning {
@@ -103,6 +112,7 @@ impl Warning {
             Self::CgFasterThanTracks { .. } => "cg-faster-than-tracks",
             Self::OffBranch => "off-branch",
             Self::OutsideExperience { .. } => "outside-experience",
+            Self::TerrainTwist { .. } => "terrain-twist",
         }
     }
 
@@ -118,7 +128,7 @@ impl Warning {
     /// The value that crossed its limit and the limit, SI (`None` for `off-branch`):
     /// power and available power (W); `X_I` and `L/2` (m); least stress and zero (Pa); CG
     /// speed and its bound (m/s); mean ground pressure and the end of the range it lies
-    /// beyond (Pa).
+    /// beyond (Pa); the terrain's twist and its limit (rad).
     #[must_use]
     pub fn value_and_limit(&self) -> Option<(f64, f64)> {
         match *self {
@@ -128,6 +138,7 @@ impl Warning {
             Self::CgFasterThanTracks { speed, bound } => Some((speed, bound)),
             Self::OffBranch => None,
             Self::OutsideExperience { pressure, limit } => Some((pressure, limit)),
+            Self::TerrainTwist { angle, limit } => Some((angle, limit)),
         }
     }
 }
@@ -176,6 +187,11 @@ impl Warning {
                     u.show(REPORT_PRESSURE, D::Pressure, if u == System::Si { 0 } else { 2 })
                 )
             }
+            Self::TerrainTwist { angle, limit } => format!(
+                "the ground twists under the hull: the planes under the two tracks differ by {:.1} deg (over {:.0} deg the model's one plane under both tracks is a poor fit)",
+                angle.to_degrees(),
+                limit.to_degrees()
+            ),
         }
     }
 }

@@ -10,6 +10,7 @@ fn base() -> Parameters {
         ground: Ground::default(),
         options: Options::default(),
         track_soils: None,
+        terrain: None,
     }
 }
 

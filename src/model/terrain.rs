@@ -1,0 +1,909 @@
+//! Ground that varies over the world (docs/model.md section 14): named soils laid in
+//! patches, and a grid of heights whose local plane each step of a transient run takes for
+//! the slope of (A50–A58).
+//!
+//! The core reads no files: the scene layer reads the height grid and the patches and hands
+//! the model a [`Terrain`] ([`super::Model::with_terrain`]).
+//!
+//! # Coordinates
+//!
+//! Patches and heights live in the frame the run's pose `(x, y, psi)` lives in. On a plane
+//! (no height grid) that is the plane's own frame, as for every run without a terrain. On a
+//! height grid it is the map: `x`, `y` horizontal, `psi` the compass heading of the hull's
+//! axis measured counter-clockwise from map x, heights up.
+//!
+//! # Soil at a node
+//!
+//! A quadrature node at body `X` of track `j` stands at `origin + (X - C_X) a + s_j (B/2) b`
+//! ([`Locale`]). Outside every patch its soil is the track's own (`soil_left` /
+//! `soil_right`, or the base soil); each patch in order then blends its soil in with the
+//! weight `w(d)` of the node's signed distance `d` to the patch's edge (negative inside):
+//! `w = 1` inside by more than `blend / 2`, `0` outside by more than that, a smoothstep in
+//! between (a step at `d = 0` when `blend = 0`). The blend is of the soil constants
+//! (`A`, `M`, `N`, `C_d`, `Lambda`, `G_e`); where `w` is 0 or 1 a node's constants are
+//! exactly one soil's. The panels of a track are split where `d = ±blend/2` (where `d = 0`
+//! for a sharp edge), so that an edge inside the contact is integrated as accurately as
+//! the rest.
+
+use super::params::{ParamError, Soil};
+use super::{Dimension, Side};
+
+/// Points sampled along a track to find where it crosses a patch's blend band.
+const CROSSING_SAMPLES: usize = 24;
+/// Points along each track and across it where the height grid is sampled for the plane.
+const FIT_ALONG: usize = 9;
+/// Points across a track for the plane fit.
+const FIT_ACROSS: usize = 3;
+/// Twist between the planes under the two tracks above which a state is flagged
+/// (`terrain-twist`), rad (3 deg).
+pub const TWIST_LIMIT: f64 = 3.0 * std::f64::consts::PI / 180.0;
+
+/// The outline of a patch, in the pose frame (see the module documentation), m.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Shape {
+    /// An axis-aligned rectangle `[x0, y0, x1, y1]`, `x0 < x1`, `y0 < y1`.
+    Rect([f64; 4]),
+    /// A circle `[x, y, radius]`.
+    Circle([f64; 3]),
+    /// A simple polygon, at least three vertices, in either winding.
+    Polygon(Vec<[f64; 2]>),
+}
+
+impl Shape {
+    /// Signed distance from `p` to the outline, m: negative inside.
+    #[must_use]
+    pub fn distance(&self, p: [f64; 2]) -> f64 {
+        match self {
+            Self::Rect([x0, y0, x1, y1]) => {
+                let dx = (x0 - p[0]).max(p[0] - x1);
+                let dy = (y0 - p[1]).max(p[1] - y1);
+                if dx > 0.0 || dy > 0.0 {
+                    dx.max(0.0).hypot(dy.max(0.0))
+                } else {
+                    dx.max(dy)
+                }
+            }
+            Self::Circle([x, y, r]) => (p[0] - x).hypot(p[1] - y) - r,
+            Self::Polygon(v) => {
+                let mut best = f64::INFINITY;
+                let mut inside = false;
+                for k in 0..v.len() {
+                    let a = v[k];
+                    let b = v[(k + 1) % v.len()];
+                    let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+                    let (wx, wy) = (p[0] - a[0], p[1] - a[1]);
+                    let len2 = ex * ex + ey * ey;
+                    let t = if len2 > 0.0 {
+                        ((wx * ex + wy * ey) / len2).clamp(0.0, 1.0)
+                    } else {
+                        0.0
+                    };
+                    best = best.min((wx - t * ex).hypot(wy - t * ey));
+                    if (a[1] > p[1]) != (b[1] > p[1]) && p[0] < a[0] + (p[1] - a[1]) * ex / ey {
+                        inside = !inside;
+                    }
+                }
+                if inside { -best } else { best }
+            }
+        }
+    }
+
+    /// The bounding box `[x0, y0, x1, y1]`, m.
+    #[must_use]
+    pub fn bounds(&self) -> [f64; 4] {
+        match self {
+            Self::Rect(r) => *r,
+            Self::Circle([x, y, r]) => [x - r, y - r, x + r, y + r],
+            Self::Polygon(v) => v.iter().fold(
+                [
+                    f64::INFINITY,
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                    f64::NEG_INFINITY,
+                ],
+                |b, p| {
+                    [
+                        b[0].min(p[0]),
+                        b[1].min(p[1]),
+                        b[2].max(p[0]),
+                        b[3].max(p[1]),
+                    ]
+                },
+            ),
+        }
+    }
+
+    fn check(&self) -> Result<(), &'static str> {
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        match self {
+            Self::Rect(r) if !finite(r) => Err("rect corners must be finite"),
+            Self::Rect([x0, y0, x1, y1]) if !(x0 < x1 && y0 < y1) => {
+                Err("rect must be [x0, y0, x1, y1] with x0 < x1 and y0 < y1")
+            }
+            Self::Circle(c) if !finite(c) => Err("circle must be finite"),
+            Self::Circle([_, _, r]) if *r <= 0.0 => Err("circle radius must be > 0"),
+            Self::Polygon(v) if v.len() < 3 => Err("polygon needs at least 3 vertices"),
+            Self::Polygon(v) if !v.iter().all(|p| finite(p)) => {
+                Err("polygon vertices must be finite")
+            }
+            Self::Polygon(v) if polygon_area(v).abs() <= 0.0 => Err("polygon must enclose an area"),
+            _ => Ok(()),
+        }
+    }
+}
+
+/// Twice the signed area of a polygon, m^2.
+fn polygon_area(v: &[[f64; 2]]) -> f64 {
+    (0..v.len())
+        .map(|k| {
+            let (a, b) = (v[k], v[(k + 1) % v.len()]);
+            a[0] * b[1] - b[0] * a[1]
+        })
+        .sum()
+}
+
+/// A region of the ground with a soil of its own.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Patch {
+    /// The outline.
+    pub shape: Shape,
+    /// Index into [`Terrain::soils`].
+    pub soil: usize,
+    /// Width of the band over which the soil changes at the edge, m (0: a sharp edge).
+    pub blend: f64,
+}
+
+impl Patch {
+    /// The weight of this patch's soil at signed distance `d` from its edge (see the module
+    /// documentation), in `[0, 1]`.
+    #[must_use]
+    pub fn weight(&self, d: f64) -> f64 {
+        if self.blend <= 0.0 {
+            return if d < 0.0 { 1.0 } else { 0.0 };
+        }
+        let t = (0.5 - d / self.blend).clamp(0.0, 1.0);
+        t * t * (3.0 - 2.0 * t)
+    }
+}
+
+/// Heights on a regular grid, bilinearly interpolated (clamped to the edge samples off the
+/// grid).
+#[derive(Clone, Debug, PartialEq)]
+pub struct HeightGrid {
+    /// Samples along x (columns), at least 2.
+    pub nx: usize,
+    /// Samples along y (rows), at least 2.
+    pub ny: usize,
+    /// Map position of the first sample (smallest x and y), m.
+    pub origin: [f64; 2],
+    /// Distance between samples along x and y, m (> 0).
+    pub spacing: [f64; 2],
+    /// Heights, row by row from the smallest y, each row from the smallest x, m.
+    pub heights: Vec<f64>,
+}
+
+impl HeightGrid {
+    /// The height at map point `p`, m (bilinear; clamped to the grid's edge).
+    #[must_use]
+    pub fn height(&self, p: [f64; 2]) -> f64 {
+        let fx = ((p[0] - self.origin[0]) / self.spacing[0]).clamp(0.0, (self.nx - 1) as f64);
+        let fy = ((p[1] - self.origin[1]) / self.spacing[1]).clamp(0.0, (self.ny - 1) as f64);
+        let (i, j) = (
+            (fx as usize).min(self.nx - 2),
+            (fy as usize).min(self.ny - 2),
+        );
+        let (u, v) = (fx - i as f64, fy - j as f64);
+        let z = |i: usize, j: usize| self.heights[j * self.nx + i];
+        let bottom = z(i, j) * (1.0 - u) + z(i + 1, j) * u;
+        let top = z(i, j + 1) * (1.0 - u) + z(i + 1, j + 1) * u;
+        bottom * (1.0 - v) + top * v
+    }
+
+    /// The map extent `[x0, y0, x1, y1]`, m.
+    #[must_use]
+    pub fn bounds(&self) -> [f64; 4] {
+        [
+            self.origin[0],
+            self.origin[1],
+            self.origin[0] + self.spacing[0] * (self.nx - 1) as f64,
+            self.origin[1] + self.spacing[1] * (self.ny - 1) as f64,
+        ]
+    }
+
+    fn check(&self) -> Result<(), &'static str> {
+        if self.nx < 2 || self.ny < 2 {
+            return Err("a height grid needs at least 2 x 2 samples");
+        }
+        if self.heights.len() != self.nx * self.ny {
+            return Err("a height grid needs nx * ny heights");
+        }
+        if !(self.spacing.iter().all(|s| s.is_finite() && *s > 0.0)
+            && self.origin.iter().all(|o| o.is_finite()))
+        {
+            return Err("a height grid's size must be > 0 and its origin finite");
+        }
+        if !self.heights.iter().all(|h| h.is_finite()) {
+            return Err("heights must be finite");
+        }
+        Ok(())
+    }
+}
+
+/// A named soil of a terrain.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NamedSoil {
+    /// Its name in the scene (`[soils.NAME]`).
+    pub name: String,
+    /// The soil.
+    pub soil: Soil,
+}
+
+/// Ground that varies: soils in patches and an optional height grid.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct Terrain {
+    /// What the tracks run on outside every patch, `[left, right]`, by name (the model's
+    /// own soils, [`super::Model::soil_under`]).
+    pub base_names: [String; 2],
+    /// The patches' soils.
+    pub soils: Vec<NamedSoil>,
+    /// Patches, later ones over earlier ones.
+    pub patches: Vec<Patch>,
+    /// Heights, or `None` for the model's plane ([`super::Ground`]).
+    pub heights: Option<HeightGrid>,
+}
+
+impl Terrain {
+    /// Checks the patches and the grid.
+    ///
+    /// # Errors
+    /// The first patch or grid value that cannot be used, named `ground.patch` or
+    /// `ground.heightfield`.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let err = |field: &'static str, value: f64, what: &str| ParamError {
+            field,
+            value,
+            dimension: Dimension::Length,
+            requirement: what.to_string(),
+            requirement_us: what.to_string(),
+        };
+        for (k, p) in self.patches.iter().enumerate() {
+            p.shape
+                .check()
+                .map_err(|e| err("ground.patch", k as f64, &format!("patch {}: {e}", k + 1)))?;
+            if p.soil >= self.soils.len() {
+                return Err(err(
+                    "ground.patch",
+                    k as f64,
+                    "patch soil not in the terrain",
+                ));
+            }
+            if !(p.blend.is_finite() && p.blend >= 0.0) {
+                return Err(err("ground.patch", p.blend, "blend must be >= 0 m"));
+            }
+        }
+        for s in &self.soils {
+            s.soil.validate().map_err(|e| ParamError {
+                field: "ground.patch",
+                requirement: format!("soil {}: {}: {}", s.name, e.field, e.requirement),
+                requirement_us: format!("soil {}: {}: {}", s.name, e.field, e.requirement_us),
+                ..e
+            })?;
+        }
+        if let Some(g) = &self.heights {
+            g.check()
+                .map_err(|e| err("ground.heightfield", g.nx as f64, e))?;
+        }
+        Ok(())
+    }
+
+    /// The name of soil `index` as [`NodeSample::soil`](super::NodeSample::soil) gives it:
+    /// 0 and 1 the left and right tracks' own, `2 + k` the patches' soil `k`.
+    #[must_use]
+    pub fn soil_name(&self, index: usize) -> &str {
+        match index {
+            0 | 1 => &self.base_names[index],
+            k => self.soils.get(k - 2).map_or("?", |s| s.name.as_str()),
+        }
+    }
+
+    /// The index ([`Terrain::soil_name`]) of the soil that prevails at map point `p` under
+    /// track `side` (the last patch covering it by more than half its weight, else the
+    /// track's own).
+    #[must_use]
+    pub fn soil_index_at(&self, side: Side, p: [f64; 2]) -> usize {
+        self.patches
+            .iter()
+            .rev()
+            .find(|q| q.weight(q.shape.distance(p)) > 0.5)
+            .map_or(side.index(), |q| 2 + q.soil)
+    }
+
+    /// Whether the segment `a`–`b` may meet patch `p`'s blend band (bounding boxes).
+    fn may_touch(p: &Patch, a: [f64; 2], b: [f64; 2]) -> bool {
+        let [x0, y0, x1, y1] = p.shape.bounds();
+        let e = 0.5 * p.blend;
+        a[0].max(b[0]) >= x0 - e
+            && a[0].min(b[0]) <= x1 + e
+            && a[1].max(b[1]) >= y0 - e
+            && a[1].min(b[1]) <= y1 + e
+    }
+}
+
+/// Where an evaluation stands on a [`Terrain`]: the pose of the hull in the pose frame and
+/// the local plane (one value per evaluation, `f64`: the soil under a node and the plane are
+/// held fixed in a Newton iteration's derivatives).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Locale {
+    /// Position of the CG, m.
+    pub origin: [f64; 2],
+    /// Directions of the body x and y axes in the pose frame (unit on a plane; the
+    /// horizontal projections of the in-plane axes on a height grid).
+    pub axes: [[f64; 2]; 2],
+    /// The local plane on a height grid: its gradient `(dh/dx, dh/dy)` in the map;
+    /// `None`: the model's [`super::Ground`].
+    pub gradient: Option<[f64; 2]>,
+    /// The angle between the planes fitted under each track alone, rad (0 on a plane).
+    pub twist: f64,
+    /// The local plane's height at the CG, m (0 on a plane).
+    pub height: f64,
+}
+
+/// Where a solution stood on a terrain ([`super::Solution::contact`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Contact {
+    /// The local plane's map gradient on a height grid; `None` on the model's plane.
+    pub gradient: Option<[f64; 2]>,
+    /// The local plane's height at the CG, m.
+    pub height: f64,
+    /// The angle between the planes under each track alone, rad.
+    pub twist: f64,
+    /// The soil that prevails at each track's contact centre ([`Terrain::soil_name`]).
+    pub soils: [u16; 2],
+}
+
+impl Locale {
+    /// On the model's plane at pose `(x, y, psi)`.
+    #[must_use]
+    pub fn on_plane(pose: [f64; 3]) -> Self {
+        let (s, c) = pose[2].sin_cos();
+        Self {
+            origin: [pose[0], pose[1]],
+            axes: [[c, s], [-s, c]],
+            gradient: None,
+            twist: 0.0,
+            height: 0.0,
+        }
+    }
+
+    /// On the plane `fit` at map pose `(x, y, psi)` (`psi` the heading).
+    #[must_use]
+    pub fn on_grid(pose: [f64; 3], fit: &Fit) -> Self {
+        let f = Frame::new(fit.gradient, pose[2]);
+        Self {
+            origin: [pose[0], pose[1]],
+            axes: [[f.e[0], f.e[1]], [f.l[0], f.l[1]]],
+            gradient: Some(fit.gradient),
+            twist: fit.twist,
+            height: fit.height,
+        }
+    }
+
+    /// The pose-frame position of body point `(x, y)` (from the CG), m.
+    #[must_use]
+    pub fn point(&self, x: f64, y: f64) -> [f64; 2] {
+        [
+            self.origin[0] + x * self.axes[0][0] + y * self.axes[1][0],
+            self.origin[1] + x * self.axes[0][1] + y * self.axes[1][1],
+        ]
+    }
+}
+
+/// The body axes on a plane of map gradient `g` at heading `psi`: unit vectors in 3D.
+#[derive(Clone, Copy, Debug)]
+pub struct Frame {
+    /// Body x (forward, in the plane, heading `psi` seen from above).
+    pub e: [f64; 3],
+    /// Body y (left, in the plane).
+    pub l: [f64; 3],
+    /// The plane's upward unit normal.
+    pub n: [f64; 3],
+}
+
+impl Frame {
+    /// The frame at heading `psi` on the plane of gradient `g`.
+    #[must_use]
+    pub fn new(g: [f64; 2], psi: f64) -> Self {
+        let (s, c) = psi.sin_cos();
+        let rise = g[0] * c + g[1] * s;
+        let en = (1.0 + rise * rise).sqrt();
+        let nn = (1.0 + g[0] * g[0] + g[1] * g[1]).sqrt();
+        let e = [c / en, s / en, rise / en];
+        let n = [-g[0] / nn, -g[1] / nn, 1.0 / nn];
+        let l = [
+            n[1] * e[2] - n[2] * e[1],
+            n[2] * e[0] - n[0] * e[2],
+            n[0] * e[1] - n[1] * e[0],
+        ];
+        Self { e, l, n }
+    }
+}
+
+/// Along-slope gravity per unit weight in the body frame `(g_x, g_y) = (-e_z, -l_z)` on the
+/// plane of map gradient `g` at heading `psi` (A54, A55 for a plane given by its gradient),
+/// and `cos(eta) = n_z`.
+pub fn grid_gravity<T: super::Real>(g: [f64; 2], psi: T) -> ((T, T), f64) {
+    let (s, c) = (psi.sin(), psi.cos());
+    let rise = c * g[0] + s * g[1];
+    let en = (rise * rise + 1.0).sqrt();
+    let nn = (1.0 + g[0] * g[0] + g[1] * g[1]).sqrt();
+    let gx = -(rise / en);
+    let gy = (s * g[0] - c * g[1]) / (en * nn);
+    ((gx, gy), 1.0 / nn)
+}
+
+/// Pose rates on a height grid's local plane of gradient `g`: the map velocity
+/// `v_x e_h + v_y l_h` and the heading rate `r n_z / |e_h|^2` (the in-plane yaw rate `r`
+/// seen from above), `[dx/dt, dy/dt, dpsi/dt]`.
+#[must_use]
+pub fn grid_rates(g: [f64; 2], v_x: f64, v_y: f64, psi: f64, r: f64) -> [f64; 3] {
+    let f = Frame::new(g, psi);
+    let eh2 = f.e[0] * f.e[0] + f.e[1] * f.e[1];
+    [
+        v_x * f.e[0] + v_y * f.l[0],
+        v_x * f.e[1] + v_y * f.l[1],
+        r * f.n[2] / eh2,
+    ]
+}
+
+/// A plane `h = h0 + g . (p - centre)` fitted to heights under the tracks.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fit {
+    /// The gradient `(dh/dx, dh/dy)`.
+    pub gradient: [f64; 2],
+    /// The height at the CG's map position, m.
+    pub height: f64,
+    /// The angle between the planes fitted under each track alone, rad.
+    pub twist: f64,
+}
+
+/// Least-squares plane through `(x, y, h)` samples relative to `c`: `(h0, gx, gy)`.
+fn plane_lsq(points: &[[f64; 3]], c: [f64; 2]) -> Option<[f64; 3]> {
+    let mut a = [[0.0; 3]; 3];
+    let mut b = [0.0; 3];
+    for p in points {
+        let row = [1.0, p[0] - c[0], p[1] - c[1]];
+        for i in 0..3 {
+            for j in 0..3 {
+                a[i][j] += row[i] * row[j];
+            }
+            b[i] += row[i] * p[2];
+        }
+    }
+    solve3(a, b)
+}
+
+/// Solves a 3 x 3 system by Cramer's rule; `None` when singular.
+fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
+    let det = |m: [[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let d = det(a);
+    if d.abs() <= 1e-300 || !d.is_finite() {
+        return None;
+    }
+    Some(std::array::from_fn(|k| {
+        let mut m = a;
+        for i in 0..3 {
+            m[i][k] = b[i];
+        }
+        det(m) / d
+    }))
+}
+
+/// The angle between the upward normals of planes of gradients `a` and `b`, rad.
+fn normal_angle(a: [f64; 2], b: [f64; 2]) -> f64 {
+    let na = [-a[0], -a[1], 1.0];
+    let nb = [-b[0], -b[1], 1.0];
+    let dot: f64 = (0..3).map(|i| na[i] * nb[i]).sum();
+    let cross = [
+        na[1] * nb[2] - na[2] * nb[1],
+        na[2] * nb[0] - na[0] * nb[2],
+        na[0] * nb[1] - na[1] * nb[0],
+    ];
+    let c = (cross[0] * cross[0] + cross[1] * cross[1] + cross[2] * cross[2]).sqrt();
+    c.atan2(dot)
+}
+
+impl HeightGrid {
+    /// The plane under both tracks of a vehicle at map pose `(x, y, psi)` (`psi` the
+    /// heading): least squares over bilinear heights at `9 x 3` points under each track's
+    /// contact (`length` long, `width` wide, centres `tread` apart, the contact's centre
+    /// `cg_offset` behind the CG), and the twist between the planes under each track alone.
+    #[must_use]
+    pub fn fit(&self, pose: [f64; 3], length: f64, width: f64, tread: f64, cg_offset: f64) -> Fit {
+        let (s, c) = pose[2].sin_cos();
+        let centre = [pose[0], pose[1]];
+        let mut all = [[0.0; 3]; 2 * FIT_ALONG * FIT_ACROSS];
+        for j in 0..2 {
+            let side = Side::of(j).sign();
+            for a in 0..FIT_ALONG {
+                let x = -cg_offset + length * (a as f64 / (FIT_ALONG - 1) as f64 - 0.5);
+                for k in 0..FIT_ACROSS {
+                    let y = side * 0.5 * tread + width * (k as f64 / (FIT_ACROSS - 1) as f64 - 0.5);
+                    let p = [centre[0] + x * c - y * s, centre[1] + x * s + y * c];
+                    all[(j * FIT_ALONG + a) * FIT_ACROSS + k] = [p[0], p[1], self.height(p)];
+                }
+            }
+        }
+        let n = FIT_ALONG * FIT_ACROSS;
+        let whole = plane_lsq(&all, centre).unwrap_or([self.height(centre), 0.0, 0.0]);
+        let gradient = [whole[1], whole[2]];
+        let twist = match (plane_lsq(&all[..n], centre), plane_lsq(&all[n..], centre)) {
+            (Some(l), Some(r)) => normal_angle([l[1], l[2]], [r[1], r[2]]),
+            _ => 0.0,
+        };
+        Fit {
+            gradient,
+            height: whole[0],
+            twist,
+        }
+    }
+}
+
+/// The soil constants at one node, possibly a blend (see the module documentation).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Mix {
+    pub a: f64,
+    pub m: f64,
+    pub n: f64,
+    pub c_d: f64,
+    pub lambda: f64,
+    pub g_e: f64,
+}
+
+impl Mix {
+    /// All constants zero (a placeholder before a node's lookup).
+    pub(crate) const ZERO: Self = Self {
+        a: 0.0,
+        m: 0.0,
+        n: 0.0,
+        c_d: 0.0,
+        lambda: 0.0,
+        g_e: 0.0,
+    };
+
+    pub(crate) fn of(soil: &Soil, g_e: f64) -> Self {
+        Self {
+            a: soil.a,
+            m: soil.m,
+            n: soil.n,
+            c_d: soil.c_d,
+            lambda: soil.lambda,
+            g_e,
+        }
+    }
+
+    /// The constants as a [`Soil`] (`G` holds `G_e`), for [`super::soil::strength`].
+    pub(crate) fn soil(&self) -> Soil {
+        Soil {
+            a: self.a,
+            m: self.m,
+            n: self.n,
+            c_d: self.c_d,
+            lambda: self.lambda,
+            g: self.g_e,
+        }
+    }
+
+    /// `self` blended toward `other` with weight `w` in `(0, 1]` (exactly `other` at 1).
+    fn toward(self, other: &Self, w: f64) -> Self {
+        if w >= 1.0 {
+            return *other;
+        }
+        let f = |a: f64, b: f64| a * (1.0 - w) + b * w;
+        Self {
+            a: f(self.a, other.a),
+            m: f(self.m, other.m),
+            n: f(self.n, other.n),
+            c_d: f(self.c_d, other.c_d),
+            lambda: f(self.lambda, other.lambda),
+            g_e: f(self.g_e, other.g_e),
+        }
+    }
+}
+
+/// What one track of one evaluation meets on a terrain: the patches its contact may touch.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TrackTerrain<'a> {
+    pub terrain: &'a Terrain,
+    /// The patch soils' constants ([`super::Model`] derives their `G_e`).
+    pub mixes: &'a [Mix],
+    /// The track's own soil.
+    pub base: Mix,
+    /// Its index (0 left, 1 right).
+    pub base_index: usize,
+    pub locale: Locale,
+    /// `s_j B/2`, m.
+    pub y: f64,
+    /// `C_X`, m.
+    pub cg: f64,
+    /// Bit `k` set: patch `k` may touch the contact (at most 64 patches are screened;
+    /// the rest are always looked at).
+    pub touching: u64,
+}
+
+impl<'a> TrackTerrain<'a> {
+    /// The terrain under track `j`'s contact `[-L/2, L/2]` at `locale`, or `None` when no
+    /// patch comes near it.
+    pub(crate) fn new(
+        model: &'a super::Model,
+        locale: Locale,
+        j: usize,
+        half: f64,
+    ) -> Option<Self> {
+        let terrain = model.terrain.as_deref()?;
+        if terrain.patches.is_empty() {
+            return None;
+        }
+        let y = Side::of(j).sign() * 0.5 * model.vehicle.tread;
+        let cg = model.vehicle.cg_offset;
+        let a = locale.point(-half - cg, y);
+        let b = locale.point(half - cg, y);
+        let mut touching = 0u64;
+        let mut any = false;
+        for (k, p) in terrain.patches.iter().enumerate() {
+            if Terrain::may_touch(p, a, b) {
+                any = true;
+                if k < 64 {
+                    touching |= 1 << k;
+                }
+            }
+        }
+        if terrain.patches.len() > 64 {
+            any = true;
+            touching = u64::MAX;
+        }
+        any.then_some(Self {
+            terrain,
+            mixes: &model.patch_mix,
+            base: Mix::of(&model.soil_of[j], model.g_e_of[j]),
+            base_index: j,
+            locale,
+            y,
+            cg,
+            touching,
+        })
+    }
+
+    fn touches(&self, k: usize) -> bool {
+        k >= 64 || self.touching & (1 << k) != 0
+    }
+
+    /// The soil constants at body `x` (from the contact's centre), the index of the soil
+    /// that prevails there ([`Terrain::soil_name`]) and its share.
+    pub(crate) fn at(&self, x: f64) -> (Mix, u16, f32) {
+        let p = self.locale.point(x - self.cg, self.y);
+        let mut mix = self.base;
+        let mut index = self.base_index;
+        let mut share = 1.0;
+        for (k, patch) in self.terrain.patches.iter().enumerate() {
+            if !self.touches(k) {
+                continue;
+            }
+            let w = patch.weight(patch.shape.distance(p));
+            if w > 0.0 {
+                mix = mix.toward(&self.mixes[patch.soil], w);
+                if w >= 0.5 {
+                    index = 2 + patch.soil;
+                    share = w;
+                } else {
+                    share = share.min(1.0 - w);
+                }
+            }
+        }
+        (mix, index as u16, share as f32)
+    }
+
+    /// The largest `Lambda` of the soils the contact may meet, s/m (the panels' grading).
+    pub(crate) fn max_lambda(&self) -> f64 {
+        let mut l = self.base.lambda;
+        for (k, p) in self.terrain.patches.iter().enumerate() {
+            if self.touches(k) {
+                l = l.max(self.mixes[p.soil].lambda);
+            }
+        }
+        l
+    }
+
+    /// Where the contact's centreline crosses the edges of the patches' blend bands, body
+    /// `X` from the contact's centre, m (pushed into `out`).
+    pub(crate) fn crossings(&self, half: f64, out: &mut impl FnMut(f64)) {
+        for (k, patch) in self.terrain.patches.iter().enumerate() {
+            if !self.touches(k) {
+                continue;
+            }
+            let e = 0.5 * patch.blend;
+            let levels: &[f64] = if e > 0.0 { &[-e, e] } else { &[0.0] };
+            let d = |x: f64| patch.shape.distance(self.locale.point(x - self.cg, self.y));
+            for &level in levels {
+                let f = |x: f64| d(x) - level;
+                let step = 2.0 * half / CROSSING_SAMPLES as f64;
+                let mut xa = -half;
+                let mut fa = f(xa);
+                for i in 1..=CROSSING_SAMPLES {
+                    let xb = -half + step * i as f64;
+                    let fb = f(xb);
+                    if (fa < 0.0) != (fb < 0.0) {
+                        out(bisect(&f, xa, xb, fa));
+                    }
+                    (xa, fa) = (xb, fb);
+                }
+            }
+        }
+    }
+}
+
+/// A root of `f` in `[a, b]`, where `f(a) = fa` and `f(b)` differ in sign (bisection to
+/// 1e-9 of the bracket).
+fn bisect(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64, mut fa: f64) -> f64 {
+    let tol = (b - a) * 1e-9;
+    while b - a > tol {
+        let m = 0.5 * (a + b);
+        let fm = f(m);
+        if (fm < 0.0) == (fa < 0.0) {
+            a = m;
+            fa = fm;
+        } else {
+            b = m;
+        }
+    }
+    0.5 * (a + b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn signed_distances_are_negative_inside_and_exact_on_simple_shapes() {
+        let r = Shape::Rect([0.0, 0.0, 4.0, 2.0]);
+        assert_eq!(r.distance([2.0, 1.0]), -1.0);
+        assert_eq!(r.distance([5.0, 1.0]), 1.0);
+        assert!((r.distance([7.0, 6.0]) - 5.0).abs() < 1e-12);
+        let c = Shape::Circle([1.0, 1.0, 2.0]);
+        assert!((c.distance([1.0, 4.0]) - 1.0).abs() < 1e-12);
+        assert!((c.distance([1.0, 1.0]) + 2.0).abs() < 1e-12);
+        // The rectangle as a polygon, both windings.
+        for v in [
+            vec![[0.0, 0.0], [4.0, 0.0], [4.0, 2.0], [0.0, 2.0]],
+            vec![[0.0, 0.0], [0.0, 2.0], [4.0, 2.0], [4.0, 0.0]],
+        ] {
+            let p = Shape::Polygon(v);
+            for q in [[2.0, 1.0], [5.0, 1.0], [7.0, 6.0], [0.5, 1.9], [-1.0, -1.0]] {
+                assert!((p.distance(q) - r.distance(q)).abs() < 1e-12, "{q:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn blend_weight_is_a_smooth_step_over_the_band() {
+        let p = Patch {
+            shape: Shape::Circle([0.0, 0.0, 1.0]),
+            soil: 0,
+            blend: 0.4,
+        };
+        assert_eq!(p.weight(-0.2), 1.0);
+        assert_eq!(p.weight(0.2), 0.0);
+        assert!((p.weight(0.0) - 0.5).abs() < 1e-15);
+        let sharp = Patch { blend: 0.0, ..p };
+        assert_eq!(sharp.weight(-1e-9), 1.0);
+        assert_eq!(sharp.weight(1e-9), 0.0);
+    }
+
+    fn tilted(slope_x: f64, slope_y: f64, nx: usize, ny: usize) -> HeightGrid {
+        let origin = [-50.0, -40.0];
+        let spacing = [100.0 / (nx - 1) as f64, 80.0 / (ny - 1) as f64];
+        let heights = (0..ny)
+            .flat_map(|j| {
+                (0..nx).map(move |i| {
+                    let x = origin[0] + spacing[0] * i as f64;
+                    let y = origin[1] + spacing[1] * j as f64;
+                    3.0 + slope_x * x + slope_y * y
+                })
+            })
+            .collect();
+        HeightGrid {
+            nx,
+            ny,
+            origin,
+            spacing,
+            heights,
+        }
+    }
+
+    #[test]
+    fn a_tilted_grid_fits_its_own_plane_without_twist() {
+        let g = tilted(0.15, -0.08, 23, 17);
+        let f = g.fit([3.0, -2.0, 0.7], 4.0, 0.4, 2.2, 0.1);
+        assert!((f.gradient[0] - 0.15).abs() < 1e-12, "{f:?}");
+        assert!((f.gradient[1] + 0.08).abs() < 1e-12, "{f:?}");
+        assert!((f.height - (3.0 + 0.15 * 3.0 - 0.08 * -2.0)).abs() < 1e-12);
+        assert!(f.twist < 1e-9);
+    }
+
+    #[test]
+    fn a_saddle_under_the_tracks_is_a_twist() {
+        // h = k x y: the left track's plane pitches up, the right's down.
+        let (nx, ny) = (41, 41);
+        let k = 0.05;
+        let heights = (0..ny)
+            .flat_map(|j| (0..nx).map(move |i| k * (i as f64 - 20.0) * (j as f64 - 20.0)))
+            .collect();
+        let g = HeightGrid {
+            nx,
+            ny,
+            origin: [-20.0, -20.0],
+            spacing: [1.0, 1.0],
+            heights,
+        };
+        let f = g.fit([0.0, 0.0, 0.0], 4.0, 0.4, 2.2, 0.0);
+        // Pitch of each track +-k B/2: angle between normals about 2 atan(k B / 2).
+        let expect = 2.0 * (k * 1.1_f64).atan();
+        assert!((f.twist - expect).abs() < 2e-3, "{} vs {expect}", f.twist);
+        assert!(f.twist > TWIST_LIMIT);
+    }
+
+    #[test]
+    fn grid_gravity_matches_the_plane_formula() {
+        // A plane of slope eta rising toward map azimuth alpha; at heading psi the body x
+        // axis is at chi from up-slope, in the plane. Check g against A54/A55.
+        let eta: f64 = 0.3;
+        let alpha: f64 = 0.4;
+        let grad = [eta.tan() * alpha.cos(), eta.tan() * alpha.sin()];
+        for psi in [0.0, 0.5, 1.7, -2.4] {
+            let f = Frame::new(grad, psi);
+            // Up-slope in-plane unit vector.
+            let u = [alpha.cos() * eta.cos(), alpha.sin() * eta.cos(), eta.sin()];
+            let cos_chi: f64 = (0..3).map(|i| f.e[i] * u[i]).sum();
+            let sin_chi: f64 = -(0..3).map(|i| f.l[i] * u[i]).sum::<f64>();
+            let ((gx, gy), cos_eta) = grid_gravity(grad, psi);
+            assert!((gx + cos_chi * eta.sin()).abs() < 1e-12);
+            assert!((gy - sin_chi * eta.sin()).abs() < 1e-12);
+            assert!((cos_eta - eta.cos()).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn crossings_find_a_rectangle_edge_across_the_track() {
+        let t = Terrain {
+            base_names: ["a".into(), "a".into()],
+            soils: vec![],
+            patches: vec![Patch {
+                shape: Shape::Rect([1.0, -10.0, 30.0, 10.0]),
+                soil: 0,
+                blend: 0.5,
+            }],
+            heights: None,
+        };
+        let tt = TrackTerrain {
+            terrain: &t,
+            mixes: &[],
+            base: Mix::of(&crate::presets::soil_139_144(), 1.0),
+            base_index: 0,
+            locale: Locale::on_plane([0.0, 0.0, 0.0]),
+            y: 1.1,
+            cg: 0.0,
+            touching: 1,
+        };
+        let mut xs = vec![];
+        tt.crossings(2.0, &mut |x| xs.push(x));
+        xs.sort_by(f64::total_cmp);
+        assert_eq!(xs.len(), 2);
+        assert!(
+            (xs[0] - 0.75).abs() < 1e-8 && (xs[1] - 1.25).abs() < 1e-8,
+            "{xs:?}"
+        );
+    }
+}
