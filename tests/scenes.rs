@@ -19,6 +19,8 @@ use files::{place, replace_line, scenes_dir};
 mod library;
 #[path = "scenes/split.rs"]
 mod split;
+#[path = "scenes/terrain.rs"]
+mod terrain;
 
 fn shipped() -> Vec<PathBuf> {
     let mut v: Vec<PathBuf> = std::fs::read_dir(scenes_dir())

@@ -82,7 +82,9 @@ pub fn run(a: &Args) -> Result<Outcome> {
             let st = match res {
                 Ok(st) => Some(st),
                 Err(SteadyError::NotConverged(n)) => Some(n.best.as_ref()),
-                Err(SteadyError::Drive(_) | SteadyError::BeyondBranch(_)) => None,
+                Err(
+                    SteadyError::Drive(_) | SteadyError::BeyondBranch(_) | SteadyError::Ground(_),
+                ) => None,
             };
             if let Some(st) = st {
                 m.extend(output::steady_json(&c.model, st));
@@ -165,7 +167,9 @@ pub fn run(a: &Args) -> Result<Outcome> {
                     Err(SteadyError::NotConverged(n)) => {
                         (Some(n.best.as_ref()), "NOT CONVERGED".to_owned())
                     }
-                    Err(SteadyError::Drive(_)) => (None, "out of range".to_owned()),
+                    Err(SteadyError::Drive(_) | SteadyError::Ground(_)) => {
+                        (None, "out of range".to_owned())
+                    }
                     Err(SteadyError::BeyondBranch(_)) => (
                         None,
                         "beyond the end of the branch: no steady turn".to_owned(),

@@ -195,7 +195,11 @@ pub fn run(a: &Args) -> Result<Outcome> {
     let (st, outcome) = match steady::solve(&c.model, &d, None) {
         Ok(st) => (st, Outcome::Done),
         Err(SteadyError::NotConverged(n)) => (*n.best, Outcome::NotConverged),
-        Err(e @ (SteadyError::Drive(_) | SteadyError::BeyondBranch(_))) => return Err(e.into()),
+        Err(
+            e @ (SteadyError::Drive(_) | SteadyError::BeyondBranch(_) | SteadyError::Ground(_)),
+        ) => {
+            return Err(e.into());
+        }
     };
     let bands = a
         .sampling

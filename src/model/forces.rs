@@ -180,6 +180,18 @@ pub(crate) struct Setup<T> {
     pub tracks: [TrackSetup<T>; 2],
 }
 
+/// The along-slope gravity per unit weight `(g_x, g_y)` (A54, A55) and `cos(eta)`: of the
+/// model's plane, or of a height grid's local plane ([`super::terrain::grid_gravity`]).
+fn plane_gravity<T: Real>(model: &Model, inp: &Inputs<T>) -> ((T, T), f64) {
+    match inp.at.and_then(|a| a.gradient) {
+        Some(g) => super::terrain::grid_gravity(g, inp.psi),
+        None => (
+            normal::slope_gravity(model.ground.slope, inp.psi + model.ground.aspect),
+            model.ground.slope.cos(),
+        ),
+    }
+}
+
 /// The normal stress, tension relief, panels and entry slip of both tracks.
 pub(crate) fn setup<T: Real>(model: &Model, inp: &Inputs<T>) -> Setup<T> {
     let veh = &model.vehicle;
@@ -189,13 +201,7 @@ pub(crate) fn setup<T: Real>(model: &Model, inp: &Inputs<T>) -> Setup<T> {
     let d = veh.track_width;
     let q0 = veh.weight / (d * l);
     let (h, b, c_x) = (veh.cg_height / l, veh.tread / l, veh.cg_offset / l);
-    let (gravity, cos_eta) = match inp.at.and_then(|a| a.gradient) {
-        Some(g) => super::terrain::grid_gravity(g, inp.psi),
-        None => (
-            normal::slope_gravity(model.ground.slope, inp.psi + model.ground.aspect),
-            model.ground.slope.cos(),
-        ),
-    };
+    let (gravity, cos_eta) = plane_gravity(model, inp);
     let f = (inp.accel.0 / opt.gravity, inp.accel.1 / opt.gravity);
     let beta = veh.road_wheel_spacing / l;
 
@@ -266,9 +272,10 @@ pub(crate) fn setup<T: Real>(model: &Model, inp: &Inputs<T>) -> Setup<T> {
         let ground = inp
             .at
             .and_then(|at| super::terrain::TrackTerrain::new(model, at, j, half));
-        let lambda = ground
-            .as_ref()
-            .map_or(model.soil_of[j].lambda, |g| g.max_lambda());
+        let lambda = ground.as_ref().map_or(
+            model.soil_of[j].lambda,
+            super::terrain::TrackTerrain::max_lambda,
+        );
         t.nb = breakpoints(
             model,
             lambda,

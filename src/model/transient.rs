@@ -138,6 +138,17 @@ fn position_rates(grad: Option<[f64; 2]>, v_x: f64, v_y: f64, psi: f64, r: f64) 
     [v_x * c - v_y * s, v_x * s + v_y * c, r]
 }
 
+/// `dpsi/dt / r` over a stage whose heading is `psi0 + hd dpsi/dt`, with `hd r = turn`:
+/// 1 on a plane; on a height grid's plane the map heading turns at `r n_z / |e_h|^2`
+/// ([`terrain::grid_rates`]), taken at the stage's heading estimated once.
+fn heading_factor(fit: Option<terrain::Fit>, psi0: f64, turn: f64) -> f64 {
+    let Some(f) = fit else {
+        return 1.0;
+    };
+    let kappa = |psi: f64| terrain::grid_rates(f.gradient, 0.0, 0.0, psi, 1.0)[2];
+    kappa(psi0 + turn * kappa(psi0))
+}
+
 /// Where a stage stands on the model's terrain: the explicit part of its position (the
 /// stage position is this plus `h d` times the position rate at the stage's velocity) and
 /// the step's local plane on a height grid.
@@ -192,7 +203,9 @@ impl newton::System<5> for Stage<'_> {
         let vx = z[0] * hd + v0[0];
         let vy = z[1] * hd + v0[1];
         let r = z[2] * hd + v0[2];
-        let psi = (z[2] * hd + self.r0_for_psi) * hd + self.psi0;
+        let r_stage = z[2] * hd + self.r0_for_psi;
+        let kappa = heading_factor(self.place.and_then(|p| p.fit), self.psi0, hd * r_stage.re());
+        let psi = r_stage * (hd * kappa) + self.psi0;
         let ax = z[0] - r * vy;
         let ay = z[1] + r * vx;
         let at = self.place.map(|pl| {
@@ -563,7 +576,7 @@ impl<'a> Integrator<'a> {
             let vx = z2[3] + hd * s2.k[0];
             let vy = z2[4] + hd * s2.k[1];
             let r = z2[5] + hd * s2.k[2];
-            let psi = z2[2] + hd * r;
+            let psi = z2[2] + hd * heading_factor(self.fit, z2[2], hd * r) * r;
             let p = position_rates(grad, vx, vy, psi, r);
             [p[0], p[1], p[2], s2.k[0], s2.k[1], s2.k[2]]
         };
@@ -589,7 +602,7 @@ impl<'a> Integrator<'a> {
         let vx = z3[3] + hd * s3.k[0];
         let vy = z3[4] + hd * s3.k[1];
         let r = z3[5] + hd * s3.k[2];
-        let psi = z3[2] + hd * r;
+        let psi = z3[2] + hd * heading_factor(self.fit, z3[2], hd * r) * r;
         let p3 = position_rates(grad, vx, vy, psi, r);
         let k3 = [p3[0], p3[1], p3[2], s3.k[0], s3.k[1], s3.k[2]];
         let mut y1: Vec6 = std::array::from_fn(|i| z3[i] + hd * k3[i]);

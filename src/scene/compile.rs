@@ -100,6 +100,9 @@ pub struct Compiled {
     pub measured: Option<Measured>,
     /// The uncertain parameters (`[uncertainty]`) about the model's values.
     pub uncertainty: Uncertainty,
+    /// What reading the scene noted that is not an error (an 8-bit heightfield's height
+    /// step), for the user.
+    pub notes: Vec<String>,
 }
 
 /// Measured track speeds named by `drive.measured`.
@@ -267,11 +270,8 @@ fn track_soils(
     c: &Ctx<'_>,
     spec: &SceneSpec,
     model: &Model,
+    named: &std::collections::BTreeMap<&str, Soil>,
 ) -> Result<Option<[Soil; 2]>, SceneError> {
-    let mut named = std::collections::BTreeMap::new();
-    for (name, s) in &spec.soils {
-        named.insert(name.as_str(), named_soil(c, name, s)?);
-    }
     let pick = |key: &str| -> Result<Soil, SceneError> {
         let Some(name) = spec.ground.text(key) else {
             return Ok(model.soil.clone());
@@ -577,8 +577,28 @@ fn steps(c: &Ctx<'_>, d: &DriveSpec) -> Result<Drive, SceneError> {
 pub fn compile(spec: &SceneSpec, origin: &Origin, base_dir: &Path) -> Result<Compiled, SceneError> {
     let c = Ctx { origin, base_dir };
     let model = Model::from_parameters(parameters(&c, spec)?).map_err(|e| c.param(&e))?;
-    let split = track_soils(&c, spec, &model)?;
+    let mut named = std::collections::BTreeMap::new();
+    for (name, s) in &spec.soils {
+        named.insert(name.as_str(), named_soil(&c, name, s)?);
+    }
+    let split = track_soils(&c, spec, &model, &named)?;
     let model = model.with_track_soils(split).map_err(|e| c.param(&e))?;
+    let base = |key: &str| {
+        spec.ground.text(key).map_or_else(
+            || spec.soil.text("name").unwrap_or("[soil]").to_owned(),
+            str::to_owned,
+        )
+    };
+    let found = super::ground::terrain(
+        origin,
+        base_dir,
+        spec,
+        &named,
+        [base("soil_left"), base("soil_right")],
+    )?;
+    let model = model
+        .with_terrain(found.terrain.map(std::sync::Arc::new))
+        .map_err(|e| c.param(&e))?;
     let uncertainty =
         super::uncertainty::compile(spec.uncertainty.as_ref(), origin, &model.parameters())?;
 
@@ -669,6 +689,27 @@ pub fn compile(spec: &SceneSpec, origin: &Origin, base_dir: &Path) -> Result<Com
         }
         DriveMode::Steps => transient(steps(&c, d)?),
     };
+    // A steady state on a terrain: on the plane and soils under the vehicle at the origin
+    // (docs/scene.md, "Ground that varies").
+    let model = if drive.steady().is_some() && model.terrain.is_some() {
+        transient::local_model(&model, [0.0, 0.0, 0.0]).map_err(|e| {
+            let key = if model.heights().is_some() {
+                "ground.heightfield"
+            } else {
+                "ground.patch"
+            };
+            origin.error(
+                key,
+                ErrorKind::Value,
+                format!(
+                    "the ground under the vehicle at the origin: {}",
+                    e.message()
+                ),
+            )
+        })?
+    } else {
+        model
+    };
     if let SceneDrive::Steady(s) = &drive {
         s.validate().map_err(|e| steady_error(&c, &e))?;
         let range = match *s {
@@ -710,5 +751,6 @@ pub fn compile(spec: &SceneSpec, origin: &Origin, base_dir: &Path) -> Result<Com
         radii,
         measured,
         uncertainty,
+        notes: found.notes,
     })
 }

@@ -76,6 +76,7 @@ pub fn top_level() -> &'static [&'static str] {
 pub fn section(name: &str) -> Option<Vec<&'static str>> {
     if let Some(s) = Section::of(name) {
         let mut keys = text_keys(s).to_vec();
+        keys.extend(super::section::raw_keys(s));
         keys.extend(extra_keys(s));
         keys.extend(registry::keys(s));
         return Some(keys);
@@ -85,6 +86,7 @@ pub fn section(name: &str) -> Option<Vec<&'static str>> {
             "drive" => fields_of::<DriveSpec>(),
             "run" => fields_of::<RunSpec>(),
             "drive.steps" => fields_of::<StepSpec>(),
+            "ground.patch" => super::ground::PATCH_KEYS,
             _ => return None,
         }
         .to_vec(),

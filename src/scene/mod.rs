@@ -12,6 +12,8 @@ mod convert;
 pub mod csv;
 pub mod error;
 mod fields;
+pub mod ground;
+pub mod heightfield;
 pub mod library;
 mod quantity;
 pub mod read;

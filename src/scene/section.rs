@@ -59,6 +59,10 @@ pub trait SectionKind {
     /// Quantities that are not model parameters (a Mohr-Coulomb soil's `c`, `phi`, ...),
     /// with their dimension.
     const EXTRA: &'static [(&'static str, Dimension)] = &[];
+    /// Keys whose values are kept as TOML and read by the scene compiler (the terrain of
+    /// `[ground]`: `size`, `patch`, ...), written back as given, in this order (arrays of
+    /// tables last).
+    const RAW: &'static [&'static str] = &[];
 }
 
 /// Marker of `[vehicle]`.
@@ -91,7 +95,8 @@ impl SectionKind for SoilKeys {
 }
 impl SectionKind for GroundKeys {
     const SECTION: Section = Section::Ground;
-    const TEXT: &'static [&'static str] = &["soil_left", "soil_right"];
+    const TEXT: &'static [&'static str] = &["soil_left", "soil_right", "heightfield"];
+    const RAW: &'static [&'static str] = &["size", "height_range", "origin", "patch"];
 }
 impl SectionKind for SolverKeys {
     const SECTION: Section = Section::Solver;
@@ -106,6 +111,17 @@ pub fn text_keys(s: Section) -> &'static [&'static str] {
         Section::Soil => SoilKeys::TEXT,
         Section::Ground => GroundKeys::TEXT,
         Section::Solver => SolverKeys::TEXT,
+    }
+}
+
+/// The TOML-valued keys of section `s` ([`SectionKind::RAW`]).
+#[must_use]
+pub fn raw_keys(s: Section) -> &'static [&'static str] {
+    match s {
+        Section::Vehicle => VehicleKeys::RAW,
+        Section::Soil => SoilKeys::RAW,
+        Section::Ground => GroundKeys::RAW,
+        Section::Solver => SolverKeys::RAW,
     }
 }
 
@@ -133,6 +149,7 @@ pub struct Params<S> {
     text: BTreeMap<&'static str, String>,
     values: BTreeMap<&'static str, Value>,
     extra: BTreeMap<&'static str, Quantity>,
+    raw: BTreeMap<&'static str, toml::Value>,
     inherited_text: BTreeMap<&'static str, String>,
     inherited: BTreeMap<&'static str, Value>,
     kind: PhantomData<S>,
@@ -144,6 +161,7 @@ impl<S> Default for Params<S> {
             text: BTreeMap::new(),
             values: BTreeMap::new(),
             extra: BTreeMap::new(),
+            raw: BTreeMap::new(),
             inherited_text: BTreeMap::new(),
             inherited: BTreeMap::new(),
             kind: PhantomData,
@@ -186,6 +204,25 @@ impl<S: SectionKind> Params<S> {
         match text {
             Some(t) => self.text.insert(k, t),
             None => self.text.remove(k),
+        };
+        true
+    }
+
+    /// The TOML value of raw key `key` ([`SectionKind::RAW`]), if given.
+    #[must_use]
+    pub fn raw(&self, key: &str) -> Option<&toml::Value> {
+        self.raw.get(key)
+    }
+
+    /// Sets (or with `None` removes) raw key `key`; `false` for a key the section does not
+    /// take.
+    pub fn put_raw(&mut self, key: &str, value: Option<toml::Value>) -> bool {
+        let Some(k) = S::RAW.iter().find(|t| **t == key) else {
+            return false;
+        };
+        match value {
+            Some(v) => self.raw.insert(k, v),
+            None => self.raw.remove(k),
         };
         true
     }
@@ -258,6 +295,11 @@ impl<S: SectionKind> Serialize for Params<S> {
             if let Some(v) = self.values.get(key)
                 && !self.is_inherited(key)
             {
+                map.serialize_entry(key, v)?;
+            }
+        }
+        for key in S::RAW {
+            if let Some(v) = self.raw.get(key) {
                 map.serialize_entry(key, v)?;
             }
         }
@@ -339,6 +381,8 @@ impl<'de, S: SectionKind> Visitor<'de> for SectionVisitor<S> {
         while let Some(key) = map.next_key::<String>()? {
             if let Some(text) = S::TEXT.iter().find(|t| **t == key) {
                 out.text.insert(text, map.next_value::<String>()?);
+            } else if let Some(raw) = S::RAW.iter().find(|t| **t == key) {
+                out.raw.insert(raw, map.next_value::<toml::Value>()?);
             } else if let Some((name, _)) = S::EXTRA.iter().find(|(k, _)| *k == key) {
                 out.extra.insert(name, map.next_value::<Quantity>()?);
             } else if let Some((name, r)) = reader(S::SECTION, &key) {

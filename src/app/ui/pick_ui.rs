@@ -322,6 +322,8 @@ mod tests {
             displacement: None,
             strength: 37_000.0,
             shear: [-3_000.0, 0.0],
+            soil: 1,
+            soil_share: 1.0,
         };
         let mut sol = Solution::default();
         sol.tracks[1].nodes = vec![n; 3];
