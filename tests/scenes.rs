@@ -58,6 +58,9 @@ fn there_are_the_promised_scenes() {
         "teach_sand",
         "teach_hard_surface",
         "teach_slope_traverse",
+        "split_soil_turn",
+        "sand_to_clay_turn",
+        "hill_drive",
     ] {
         assert!(
             names.iter().any(|n| n == want),
@@ -558,7 +561,7 @@ fn library_files() -> Vec<PathBuf> {
 #[test]
 fn every_scene_value_has_a_provenance_tag() {
     const TAGS: [&str; 4] = ["printed", "inferred", "M113 data", "assumed"];
-    const UNTAGGED: [&str; 9] = [
+    const UNTAGGED: [&str; 11] = [
         "name",
         "description",
         "source",
@@ -568,6 +571,8 @@ fn every_scene_value_has_a_provenance_tag() {
         "from",
         "soil_left",
         "soil_right",
+        "heightfield",
+        "soil",
     ];
     let mut missing = Vec::new();
     let mut seen = 0;

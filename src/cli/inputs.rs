@@ -112,6 +112,7 @@ impl Inputs<'_> {
             "mean_ground_pressure": output::num(self.pressure()),
             "soil_strength_at_mean_pressure": output::num(self.strength()),
             "track_soils": self.track_soils_json(),
+            "terrain": self.terrain_json(),
             "drive": self.drive,
             "command_line": std::env::args().collect::<Vec<_>>(),
             "version": env!("CARGO_PKG_VERSION"),
@@ -196,13 +197,20 @@ impl Inputs<'_> {
             show(v.track_width, D::Length, sys),
             show(v.tread, D::Length, sys),
         );
+        let ground = if self.model.heights().is_some() {
+            "ground: the heightfield below".to_owned()
+        } else {
+            format!(
+                "ground slope {}, aspect {}",
+                show(g.slope, D::Angle, sys),
+                show(g.aspect, D::Angle, sys)
+            )
+        };
         _ = writeln!(
             s,
-            "soil {}: strength {} at the mean pressure; ground slope {}, aspect {}",
+            "soil {}: strength {} at the mean pressure; {ground}",
             self.scene.spec.soil.text("name").unwrap_or("(unnamed)"),
             show(self.strength(), D::Pressure, sys),
-            show(g.slope, D::Angle, sys),
-            show(g.aspect, D::Angle, sys),
         );
         if let Some([l, r]) = &self.model.track_soils {
             _ = writeln!(
@@ -214,10 +222,119 @@ impl Inputs<'_> {
                 show(soil::strength(r, self.pressure(), 0.0), D::Pressure, sys),
             );
         }
+        if let Some(t) = self.terrain_words(sys) {
+            _ = writeln!(s, "{t}");
+        }
         if let Some(w) = validity::outside_experience(self.model) {
             _ = writeln!(s, "  WARNING {}: {w}", w.code());
         }
         s
+    }
+
+    /// The terrain in words: the heightfield (file, samples, size, height range) and the
+    /// patches (their soils), or for a steady scene on a terrain where its steady state
+    /// stands; `None` without one.
+    fn terrain_words(&self, sys: System) -> Option<String> {
+        use Dimension as D;
+        let g = &self.scene.spec.ground;
+        let file = g.text("heightfield");
+        let patches = g
+            .raw("patch")
+            .and_then(|p| p.as_array())
+            .map_or(0, Vec::len);
+        if file.is_none() && patches == 0 {
+            return None;
+        }
+        let Some(t) = self.model.terrain.as_deref() else {
+            return Some(format!(
+                "terrain ({}{}): a steady state stands on the plane and soils under the vehicle at the origin (the slope and soils above)",
+                file.map(|f| format!("heightfield {f}")).unwrap_or_default(),
+                if patches > 0 {
+                    format!(
+                        "{}{patches} patches",
+                        if file.is_some() { ", " } else { "" }
+                    )
+                } else {
+                    String::new()
+                }
+            ));
+        };
+        let mut out = String::from("terrain:");
+        if let (Some(h), Some(f)) = (&t.heights, file) {
+            let [x0, y0, x1, y1] = h.bounds();
+            let (lo, hi) = h
+                .heights
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), z| {
+                    (a.min(*z), b.max(*z))
+                });
+            _ = write!(
+                out,
+                " heightfield {f} ({} x {} samples over {} x {}, heights {} to {}; the slope comes from the plane under the tracks at each step)",
+                h.nx,
+                h.ny,
+                show(x1 - x0, D::Length, sys),
+                show(y1 - y0, D::Length, sys),
+                show(lo, D::Length, sys),
+                show(hi, D::Length, sys),
+            );
+        }
+        if !t.patches.is_empty() {
+            let names: Vec<&str> = t
+                .patches
+                .iter()
+                .map(|p| t.soils[p.soil].name.as_str())
+                .collect();
+            _ = write!(
+                out,
+                "{} {} soil patch{} ({}), outside them {}",
+                if t.heights.is_some() { ";" } else { "" },
+                t.patches.len(),
+                if t.patches.len() == 1 { "" } else { "es" },
+                names.join(", "),
+                if t.base_names[0] == t.base_names[1] {
+                    t.base_names[0].clone()
+                } else {
+                    format!(
+                        "{} under the left track, {} under the right",
+                        t.base_names[0], t.base_names[1]
+                    )
+                }
+            );
+        }
+        Some(out)
+    }
+
+    /// The terrain (heightfield and patches), or null.
+    fn terrain_json(&self) -> serde_json::Value {
+        let g = &self.scene.spec.ground;
+        let Some(t) = self.model.terrain.as_deref() else {
+            return if g.text("heightfield").is_some() || g.raw("patch").is_some() {
+                json!({ "steady_on_the_ground_at_the_origin": true })
+            } else {
+                serde_json::Value::Null
+            };
+        };
+        let heights = t.heights.as_ref().map(|h| {
+            json!({
+                "file": g.text("heightfield"),
+                "samples": [h.nx, h.ny],
+                "origin": [output::num(h.origin[0]), output::num(h.origin[1])],
+                "spacing": [output::num(h.spacing[0]), output::num(h.spacing[1])],
+            })
+        });
+        let patches: Vec<serde_json::Value> = t
+            .patches
+            .iter()
+            .map(|p| {
+                json!({
+                    "soil": t.soils[p.soil].name,
+                    "blend": output::num(p.blend),
+                    "bounds": p.shape.bounds().map(output::num),
+                })
+            })
+            .collect();
+        json!({ "heightfield": heights, "patches": patches, "base": t.base_names })
     }
 
     /// The name of the soil under a track (`soil_left`, `soil_right`): its `[soils.NAME]`

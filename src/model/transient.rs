@@ -180,6 +180,8 @@ struct StageSolve {
     /// Scaled residual.
     residual: f64,
     converged: bool,
+    /// On a height grid, the plane the stage stood on.
+    fit: Option<terrain::Fit>,
 }
 
 /// The equations of motion at a stage, in the unknowns `z = (k, T/W)`, scaled like the
@@ -267,6 +269,25 @@ fn solve_stage(
     place: Option<Place>,
 ) -> StageSolve {
     let weight = model.vehicle.weight;
+    // On a height grid the plane is fitted where the stage is predicted to stand (the
+    // guess's velocities, on the plane `place` brings): the ground changes continuously
+    // along the path, step by step and stage by stage.
+    let place = place.map(|mut p| {
+        if p.fit.is_some() {
+            let v = [
+                v0[0] + hd * guess_k[0],
+                v0[1] + hd * guess_k[1],
+                r0_for_psi + hd * guess_k[2],
+            ];
+            let psi = psi0 + hd * heading_factor(p.fit, psi0, hd * v[2]) * v[2];
+            let rate = position_rates(p.fit.map(|f| f.gradient), v[0], v[1], psi, v[2]);
+            p.fit = fit_at(
+                model,
+                [p.pos0[0] + hd * rate[0], p.pos0[1] + hd * rate[1], psi],
+            );
+        }
+        p
+    });
     let sys = Stage {
         model,
         speed,
@@ -298,6 +319,7 @@ fn solve_stage(
         jac: rep.jacobian,
         residual: rep.residual,
         converged: rep.converged,
+        fit: place.and_then(|p| p.fit),
     }
 }
 
@@ -556,7 +578,6 @@ impl<'a> Integrator<'a> {
             .filter(|(_, hd0)| (hd / hd0 - 1.0).abs() < 0.25)
             .map(|(j, _)| j);
         let z2: Vec6 = std::array::from_fn(|i| y[i] + hd * k1[i]);
-        let grad = self.fit.map(|f| f.gradient);
         let s2 = solve_stage(
             &self.model,
             self.drive.speeds(t + C2 * h),
@@ -576,8 +597,8 @@ impl<'a> Integrator<'a> {
             let vx = z2[3] + hd * s2.k[0];
             let vy = z2[4] + hd * s2.k[1];
             let r = z2[5] + hd * s2.k[2];
-            let psi = z2[2] + hd * heading_factor(self.fit, z2[2], hd * r) * r;
-            let p = position_rates(grad, vx, vy, psi, r);
+            let psi = z2[2] + hd * heading_factor(s2.fit, z2[2], hd * r) * r;
+            let p = position_rates(s2.fit.map(|f| f.gradient), vx, vy, psi, r);
             [p[0], p[1], p[2], s2.k[0], s2.k[1], s2.k[2]]
         };
         // Stage 3 at t + h.
@@ -602,8 +623,8 @@ impl<'a> Integrator<'a> {
         let vx = z3[3] + hd * s3.k[0];
         let vy = z3[4] + hd * s3.k[1];
         let r = z3[5] + hd * s3.k[2];
-        let psi = z3[2] + hd * heading_factor(self.fit, z3[2], hd * r) * r;
-        let p3 = position_rates(grad, vx, vy, psi, r);
+        let psi = z3[2] + hd * heading_factor(s3.fit, z3[2], hd * r) * r;
+        let p3 = position_rates(s3.fit.map(|f| f.gradient), vx, vy, psi, r);
         let k3 = [p3[0], p3[1], p3[2], s3.k[0], s3.k[1], s3.k[2]];
         let mut y1: Vec6 = std::array::from_fn(|i| z3[i] + hd * k3[i]);
         y1[2] = psi;
