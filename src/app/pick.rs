@@ -1,6 +1,7 @@
 //! Picking in the 3D view: a ray from the camera through a point of the view, cast with
 //! parry3d against the two tracks' contact belts (the boxes the view draws over each
-//! contact patch, [`VehicleOverlay`]) and the ground plane. A hit on a belt is reported at
+//! contact patch, [`VehicleOverlay`]) and the ground: its plane, or a height grid as a
+//! parry3d `HeightField` (docs/model.md section 14). A hit on a belt is reported at
 //! the nearest quadrature node of that track (`Solution::tracks[j].nodes`). Pure geometry:
 //! no egui here (the readout and the marker are in `pick_ui`).
 //!
@@ -11,7 +12,8 @@
 use glam::{Quat, Vec3, Vec4};
 use parry3d::math::Pose;
 use parry3d::query::{Ray, RayCast};
-use parry3d::shape::{Cuboid, HalfSpace};
+use parry3d::shape::{Cuboid, HalfSpace, HeightField};
+use parry3d::utils::Array2;
 
 use crate::model::{Model, Side, Solution};
 use crate::overlay::{Look, OrientedBox, VehicleOverlay, frame};
@@ -103,6 +105,34 @@ pub struct TrackHit {
     pub point: [f64; 3],
 }
 
+/// The ground's collision shape, placed about the body origin.
+#[derive(Clone, Debug)]
+enum GroundShape {
+    /// The model's plane through the world origin.
+    Plane(Pose, HalfSpace),
+    /// A height grid: parry's heightfield has y up and its grid in x-z, centred on its
+    /// pose; the pose turns it so that its y is world z and its z is world -y.
+    Terrain(Pose, HeightField),
+}
+
+/// The parry3d heightfield of a height grid (world z up), and its pose about `origin`.
+fn height_field(g: &crate::model::terrain::HeightGrid, origin: [f64; 3]) -> (Pose, HeightField) {
+    let (nx, ny) = (g.nx, g.ny);
+    let [x0, y0, x1, y1] = g.bounds();
+    let centre = [0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.0];
+    // Column-major: parry row i runs along its z (world -y), from world y1 down to y0.
+    let mut data = Vec::with_capacity(nx * ny);
+    for j in 0..nx {
+        for i in 0..ny {
+            data.push(g.heights[(ny - 1 - i) * nx + j] as f32);
+        }
+    }
+    let heights = Array2::new(ny, nx, data);
+    let shape = HeightField::new(heights, Vec3::new((x1 - x0) as f32, 1.0, (y1 - y0) as f32));
+    let turn = Quat::from_rotation_x(std::f32::consts::FRAC_PI_2);
+    (Pose::from_parts(v3(sub(centre, origin)), turn), shape)
+}
+
 /// The collision shapes of one solution: the two contact belts and the ground plane.
 #[derive(Clone, Debug)]
 pub struct PickShapes {
@@ -110,7 +140,7 @@ pub struct PickShapes {
     origin: [f64; 3],
     world_from_body: frame::Pose,
     belts: [Option<(Pose, Cuboid)>; 2],
-    ground: (Pose, HalfSpace),
+    ground: GroundShape,
     /// Body X of each track's nodes, m.
     node_x: [Vec<f64>; 2],
 }
@@ -144,13 +174,18 @@ impl PickShapes {
                 (pose, Cuboid::new(v3(b.half_size)))
             })
         };
-        let tilt = frame::world_from_plane(&model.ground);
-        let normal = frame::rotate(tilt, [0.0, 0.0, 1.0]);
-        // The plane passes through the world origin.
-        let ground = (
-            Pose::from_translation(v3(sub([0.0; 3], origin))),
-            HalfSpace::new(v3(normal).normalize()),
-        );
+        let ground = if let Some(g) = model.heights() {
+            let (pose, shape) = height_field(g, origin);
+            GroundShape::Terrain(pose, shape)
+        } else {
+            let tilt = frame::world_from_plane(&model.ground);
+            let normal = frame::rotate(tilt, [0.0, 0.0, 1.0]);
+            // The plane passes through the world origin.
+            GroundShape::Plane(
+                Pose::from_translation(v3(sub([0.0; 3], origin))),
+                HalfSpace::new(v3(normal).normalize()),
+            )
+        };
         Self {
             origin,
             world_from_body: overlay.world_from_body,
@@ -211,8 +246,23 @@ impl PickShapes {
                 }),
             ));
         }
-        let (pose, plane) = &self.ground;
-        if let Some(t) = plane.cast_ray(pose, &r, max, true)
+        let ground = match &self.ground {
+            GroundShape::Plane(pose, plane) => plane.cast_ray(pose, &r, max, true),
+            GroundShape::Terrain(pose, field) => {
+                // parry3d 0.31 misses some exactly vertical rays on a large heightfield (a
+                // top view's rays): those are tilted by 1e-4 rad (1 cm at 100 m).
+                let d = ray.dir;
+                let r = if d[0].hypot(d[1]) < 1e-4 {
+                    let t = [d[0] + 1e-4, d[1] + 0.7e-4, d[2]];
+                    let n = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
+                    Ray::new(v3(o), v3(t.map(|c| c / n)))
+                } else {
+                    r
+                };
+                field.cast_ray(pose, &r, max, true)
+            }
+        };
+        if let Some(t) = ground
             && best.is_none_or(|(b, _)| t < b)
         {
             best = Some((t, Hit::Ground { point: at(t) }));
@@ -247,7 +297,7 @@ pub fn node_near(
 #[must_use]
 pub fn track_point(model: &Model, sol: &Solution, track: Side, x: f64) -> [f64; 3] {
     let v = &model.vehicle;
-    let body = frame::world_from_body(&model.ground, sol.pose, v.cg_offset);
+    let body = frame::world_from_body_of(model, sol);
     body.apply([x, track.sign() * 0.5 * v.tread, 0.0])
 }
 
@@ -357,6 +407,66 @@ mod tests {
         let ray = camera_ray(&low, [640.0, 0.0], SIZE).expect("a ray");
         assert!(ray.dir[2] > 0.0, "{ray:?}");
         assert_eq!(shapes.cast(&ray), None);
+    }
+
+    #[test]
+    fn ground_hits_lie_on_a_height_grid() {
+        use crate::model::terrain::{HeightGrid, Terrain};
+        // A hill on a tilted plane, 61 x 41 samples 1.5 m apart, not centred on the origin.
+        let (nx, ny) = (61, 41);
+        let origin = [-30.0, -20.0];
+        let h = |x: f64, y: f64| {
+            0.1 * x - 0.05 * y + 4.0 * (-((x - 5.0).powi(2) + y * y) / 200.0).exp()
+        };
+        let heights = (0..ny)
+            .flat_map(|j| {
+                (0..nx).map(move |i| h(origin[0] + 1.5 * i as f64, origin[1] + 1.5 * j as f64))
+            })
+            .collect();
+        let grid = HeightGrid {
+            nx,
+            ny,
+            origin,
+            spacing: [1.5, 1.5],
+            heights,
+        };
+        let (model, look, sol) = scene(Ground::default());
+        let terrain = Terrain {
+            base_names: ["s".into(), "s".into()],
+            heights: Some(grid.clone()),
+            ..Terrain::default()
+        };
+        let model = model
+            .with_terrain(Some(std::sync::Arc::new(terrain)))
+            .expect("a terrain");
+        let shapes = PickShapes::new(&model, &look, &sol);
+        for (x, y) in [(12.0, 7.0), (-25.0, -3.0), (40.0, 18.0), (4.0, -15.0)] {
+            // Straight down, and slanting in from the side.
+            for dir in [[0.0, 0.0, -1.0], [0.6, -0.3, -0.742_6]] {
+                let n = (dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]) as f64;
+                let dir: [f64; 3] = dir.map(|c: f64| c / n.sqrt());
+                let t = 40.0;
+                let ray = WorldRay {
+                    origin: [
+                        x - t * dir[0],
+                        y - t * dir[1],
+                        grid.height([x, y]) - t * dir[2],
+                    ],
+                    dir,
+                };
+                let Some(Hit::Ground { point }) = shapes.cast(&ray) else {
+                    panic!("({x}, {y}): {:?}", shapes.cast(&ray));
+                };
+                assert!(
+                    (point[0] - x).hypot(point[1] - y) < 0.05,
+                    "({x}, {y}) hit at {point:?}"
+                );
+                assert!(
+                    (point[2] - grid.height([x, y])).abs() < 0.02,
+                    "({x}, {y}): {point:?}"
+                );
+            }
+        }
     }
 
     #[test]

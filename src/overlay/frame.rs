@@ -114,12 +114,114 @@ pub fn world_from_body(ground: &Ground, pose: [f64; 3], cg_offset: f64) -> Pose 
     }
 }
 
+/// The rotation whose columns are the unit vectors `x`, `y`, `z` (a right-handed
+/// orthonormal frame).
+#[must_use]
+pub fn quat_from_axes(x: [f64; 3], y: [f64; 3], z: [f64; 3]) -> Quat {
+    let (m00, m11, m22) = (x[0], y[1], z[2]);
+    let trace = m00 + m11 + m22;
+    let q = if trace > 0.0 {
+        let s = 2.0 * (trace + 1.0).sqrt();
+        [
+            (y[2] - z[1]) / s,
+            (z[0] - x[2]) / s,
+            (x[1] - y[0]) / s,
+            0.25 * s,
+        ]
+    } else if m00 > m11 && m00 > m22 {
+        let s = 2.0 * (1.0 + m00 - m11 - m22).sqrt();
+        [
+            0.25 * s,
+            (y[0] + x[1]) / s,
+            (z[0] + x[2]) / s,
+            (y[2] - z[1]) / s,
+        ]
+    } else if m11 > m22 {
+        let s = 2.0 * (1.0 + m11 - m00 - m22).sqrt();
+        [
+            (y[0] + x[1]) / s,
+            0.25 * s,
+            (z[1] + y[2]) / s,
+            (z[0] - x[2]) / s,
+        ]
+    } else {
+        let s = 2.0 * (1.0 + m22 - m00 - m11).sqrt();
+        [
+            (z[0] + x[2]) / s,
+            (z[1] + y[2]) / s,
+            0.25 * s,
+            (x[1] - y[0]) / s,
+        ]
+    };
+    let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
+    q.map(|c| c / n)
+}
+
+/// World from the body frame on a height grid's local plane of map gradient `gradient`,
+/// the plane `height` high under the CG at map pose `(x, y, psi)` (`psi` the heading seen
+/// from above; docs/model.md section 14): the hull pitched and rolled onto the plane.
+#[must_use]
+pub fn world_from_body_on_grid(
+    gradient: [f64; 2],
+    height: f64,
+    pose: [f64; 3],
+    cg_offset: f64,
+) -> Pose {
+    let f = crate::model::terrain::Frame::new(gradient, pose[2]);
+    let rotation = quat_from_axes(f.e, f.l, f.n);
+    let cg = [pose[0], pose[1], height];
+    Pose {
+        translation: add(cg, scale(-cg_offset, f.e)),
+        rotation,
+    }
+}
+
+/// World from the body frame of a solution: on its terrain contact's plane when it has
+/// one ([`world_from_body_on_grid`]), else on the model's plane ([`world_from_body`]).
+#[must_use]
+pub fn world_from_body_of(model: &crate::model::Model, sol: &crate::model::Solution) -> Pose {
+    let cg = model.vehicle.cg_offset;
+    match sol.contact.and_then(|c| c.gradient.map(|g| (g, c.height))) {
+        Some((g, h)) => world_from_body_on_grid(g, h, sol.pose, cg),
+        None => world_from_body(&model.ground, sol.pose, cg),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
     fn close(a: [f64; 3], b: [f64; 3]) -> bool {
         (0..3).all(|i| (a[i] - b[i]).abs() < 1e-12)
+    }
+
+    #[test]
+    fn axes_to_quaternion_and_back() {
+        let f = crate::model::terrain::Frame::new([0.2, -0.1], 0.7);
+        let q = quat_from_axes(f.e, f.l, f.n);
+        for (axis, want) in [
+            ([1.0, 0.0, 0.0], f.e),
+            ([0.0, 1.0, 0.0], f.l),
+            ([0.0, 0.0, 1.0], f.n),
+        ] {
+            assert!(close(rotate(q, axis), want), "{axis:?}");
+        }
+        // A frame turned far about each axis takes the other branches.
+        for a in [2.5, -2.9] {
+            for axis in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]] {
+                let r = axis_angle(axis, a);
+                let (x, y, z) = (
+                    rotate(r, [1.0, 0.0, 0.0]),
+                    rotate(r, [0.0, 1.0, 0.0]),
+                    rotate(r, [0.0, 0.0, 1.0]),
+                );
+                let q = quat_from_axes(x, y, z);
+                assert!(close(
+                    rotate(q, [0.3, -0.2, 0.9]),
+                    rotate(r, [0.3, -0.2, 0.9])
+                ));
+            }
+        }
     }
 
     #[test]

@@ -162,6 +162,66 @@ pub struct Annotations {
     /// "right" beside the belts (world, m); a top view marks them, since from above the
     /// hull's front is not obvious.
     pub directions: [(&'static str, [f64; 3]); 3],
+    /// The terrain's legend: each soil (name, colour; the ones under a track marked) and,
+    /// on a height grid, the heights and contour interval (with the grid's colour); empty
+    /// without a terrain.
+    pub ground: Vec<(String, super::palette::Rgba)>,
+}
+
+/// The terrain's legend lines of [`Annotations::ground`].
+fn ground_legend(
+    model: &Model,
+    sol: &Solution,
+    units: System,
+) -> Vec<(String, super::palette::Rgba)> {
+    let Some(t) = model.terrain.as_deref() else {
+        return Vec::new();
+    };
+    // One legend line for the tracks' own soil when it is the same under both.
+    let same = t.base_names[0] == t.base_names[1];
+    let norm = |k: u16| if same && k == 1 { 0 } else { usize::from(k) };
+    let under = sol.contact.map(|c| c.soils.map(norm));
+    let mark = |k: usize| match under {
+        Some([l, r]) if l == k && r == k => " (under both tracks)",
+        Some([l, _]) if l == k => " (under the left track)",
+        Some([_, r]) if r == k => " (under the right track)",
+        _ => "",
+    };
+    let mut out = Vec::new();
+    let own = if same {
+        format!("soil: {}{}", t.base_names[0], mark(0))
+    } else {
+        format!(
+            "soil: {} | {} (left | right track)",
+            t.base_names[0], t.base_names[1]
+        )
+    };
+    out.push((own, super::terrain::soil_colour(0)));
+    for (k, s) in t.soils.iter().enumerate() {
+        out.push((
+            format!("soil: {}{}", s.name, mark(2 + k)),
+            super::terrain::soil_colour(2 + k),
+        ));
+    }
+    if let Some(g) = &t.heights {
+        let (lo, hi) = g
+            .heights
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), z| {
+                (a.min(*z), b.max(*z))
+            });
+        let step = super::terrain::contour_interval(hi - lo);
+        out.push((
+            format!(
+                "heights {} to {}, contours every {}",
+                quantity(units, lo, Dimension::Length, 1),
+                quantity(units, hi, Dimension::Length, 1),
+                quantity(units, step, Dimension::Length, 2)
+            ),
+            super::palette::GRID,
+        ));
+    }
+    out
 }
 
 /// The radius line's label. The line runs from the turn centre (the hull's instantaneous
@@ -405,10 +465,16 @@ impl Annotations {
         // legend boxes in the corners.
         let y_bar = -0.5 * veh.tread;
         let x_bar = -0.5 * veh.contact_length - 1.0;
+        // On a height grid the bar lies on the local plane under the tracks; where the
+        // ground behind rises above that plane it is lifted onto the ground.
+        let on_top = |p: [f64; 3]| match model.heights() {
+            Some(g) => [p[0], p[1], p[2].max(g.height([p[0], p[1]]) + 0.02)],
+            None => p,
+        };
         let scale_bar = ScaleBar {
             ends: [
-                body.apply([x_bar - length, y_bar, 0.01]),
-                body.apply([x_bar, y_bar, 0.01]),
+                on_top(body.apply([x_bar - length, y_bar, 0.01])),
+                on_top(body.apply([x_bar, y_bar, 0.01])),
             ],
             length,
             stripes,
@@ -442,6 +508,7 @@ impl Annotations {
             kinematic,
             scale_bar,
             directions,
+            ground: ground_legend(model, sol, units),
         }
     }
 

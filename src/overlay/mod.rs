@@ -18,6 +18,7 @@ pub mod labels;
 pub mod palette;
 pub mod placement;
 mod readouts;
+pub mod terrain;
 pub mod trail;
 
 use crate::model::slip::Centres;
@@ -291,7 +292,7 @@ impl VehicleOverlay {
     #[must_use]
     pub fn new(model: &Model, look: &Look, sol: &Solution) -> Self {
         let v = &model.vehicle;
-        let body = frame::world_from_body(&model.ground, sol.pose, v.cg_offset);
+        let body = frame::world_from_body_of(model, sol);
         let normal = body.direction([0.0, 0.0, 1.0]);
         let on_ground = |x: f64, y: f64| body.apply([x, y, GROUND_LIFT]);
         let centres = turn_centres(model, sol);

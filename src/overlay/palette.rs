@@ -33,6 +33,8 @@ pub const TRACK: Rgba = [96, 96, 104, 255];
 pub const SCALE_LIGHT: Rgba = [250, 250, 250, 255];
 /// The scale bar's dark stripes (mid grey: reads on the dark ground too).
 pub const SCALE_DARK: Rgba = [120, 120, 120, 255];
+/// The edge of a soil patch: pale sand (a line over the ground, WCAG rule).
+pub const PATCH_EDGE: Rgba = [226, 200, 140, 255];
 /// Up-slope arrow: light grey.
 pub const UP_SLOPE: Rgba = [200, 200, 200, 255];
 

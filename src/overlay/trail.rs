@@ -50,6 +50,9 @@ pub fn steady_lap(model: &Model, sol: &Solution, n: usize) -> Option<Vec<[f64; 3
 /// The CG's ground point of a solution (world, m).
 #[must_use]
 pub fn ground_point(model: &Model, sol: &Solution) -> [f64; 3] {
+    if let Some(c) = sol.contact.filter(|c| c.gradient.is_some()) {
+        return [sol.pose[0], sol.pose[1], c.height];
+    }
     of::rotate(
         of::world_from_plane(&model.ground),
         [sol.pose[0], sol.pose[1], 0.0],

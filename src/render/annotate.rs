@@ -360,6 +360,8 @@ struct Entry {
     color: Color32,
     sample_px: f32,
     text: String,
+    /// A swatch of a surface (a soil): outlined, since surfaces are dark.
+    outlined: bool,
 }
 
 /// The legend's lines for the overlays that are on (after the focus), with their scales
@@ -512,8 +514,15 @@ fn legend(
                 color: k.colour(show.theme),
                 sample_px,
                 text,
+                outlined: false,
             }
         })
+        .chain(layer.annotations.ground.iter().map(|(text, c)| Entry {
+            color: colour(*c),
+            sample_px: 0.0,
+            text: text.clone(),
+            outlined: true,
+        }))
         .collect();
     let font = FontId::proportional(12.0);
     let glyph = entries.iter().map(|e| e.sample_px).fold(16.0, f32::max);
@@ -557,11 +566,16 @@ fn legend(
                 Stroke::NONE,
             ));
         } else {
-            painter.rect_filled(
-                Rect::from_center_size(Pos2::new(x0 + 8.0, y), Vec2::new(12.0, 8.0)),
-                2.0,
-                e.color,
-            );
+            let swatch = Rect::from_center_size(Pos2::new(x0 + 8.0, y), Vec2::new(12.0, 8.0));
+            painter.rect_filled(swatch, 2.0, e.color);
+            if e.outlined {
+                painter.rect_stroke(
+                    swatch,
+                    2.0,
+                    Stroke::new(1.0, Color32::from_gray(200)),
+                    egui::StrokeKind::Outside,
+                );
+            }
         }
         let r = painter.text(
             Pos2::new(x0 + glyph + 8.0, y),

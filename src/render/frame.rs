@@ -1,10 +1,11 @@
 //! Turns the overlay geometry of one solution (the same that the recorder logs) into a
 //! [`DrawList`]: colours, the hull's shape, markers and the ground's grid and scale.
 
-use super::draw::{DrawList, box_corners, linear};
+use super::draw::{DrawList, MeshVertex, box_corners, linear};
 use crate::model::{Model, Solution};
 use crate::overlay::hull::HullShape;
 use crate::overlay::labels::{Annotations, Kind};
+use crate::overlay::terrain::TerrainOverlay;
 use crate::overlay::{GroundOverlay, Look, OrientedBox, VehicleOverlay, frame as of};
 use crate::units::System;
 
@@ -272,6 +273,28 @@ fn hull(d: &mut DrawList, b: &OrientedBox, alpha: f32) {
     }
 }
 
+/// The terrain's mesh (soil colours, the ground's own in the theme's ground colour), its
+/// contour lines and the patches' edges.
+fn terrain_mesh(d: &mut DrawList, t: &TerrainOverlay, c: &Colours) {
+    let colour = |k: palette::Rgba| linear(if k == palette::GROUND { c.ground } else { k });
+    for tri in &t.triangles {
+        for &i in tri {
+            let i = i as usize;
+            d.triangles.push(MeshVertex {
+                position: t.positions[i].map(|x| x as f32),
+                normal: t.normals[i].map(|x| x as f32),
+                color: colour(t.colours[i]),
+            });
+        }
+    }
+    for [a, b] in &t.contours {
+        d.line(*a, *b, linear(c.grid));
+    }
+    for e in &t.edges {
+        d.polyline(e, linear(palette::PATCH_EDGE));
+    }
+}
+
 /// Opacity of the hull: enough to read its shape, little enough to see the pivot offset
 /// and the stress field under it.
 const HULL_ALPHA: f32 = 0.55;
@@ -297,14 +320,21 @@ pub fn frame(
     let ann = Annotations::new(model, sol, &v, show.units);
     let tilt = of::world_from_plane(&model.ground);
 
-    // Ground: the plane, its coarse grid, a fine grid about the vehicle and the scale bar.
-    plain_box(&mut d, &ground.plane, c.ground);
-    for [a, b] in &ground.grid {
-        d.line(*a, *b, linear(c.grid));
+    // Ground: the plane, its coarse grid, a fine grid about the vehicle and the scale bar;
+    // on a height grid the terrain's mesh instead; the soil patches over either.
+    let terrain = TerrainOverlay::new(model);
+    if !terrain.as_ref().is_some_and(|t| t.is_ground) {
+        plain_box(&mut d, &ground.plane, c.ground);
+        for [a, b] in &ground.grid {
+            d.line(*a, *b, linear(c.grid));
+        }
+        let centre = [sol.pose[0].round(), sol.pose[1].round()];
+        for [a, b] in crate::overlay::fine_grid(&model.ground, centre) {
+            d.line(a, b, linear(c.fine_grid));
+        }
     }
-    let centre = [sol.pose[0].round(), sol.pose[1].round()];
-    for [a, b] in crate::overlay::fine_grid(&model.ground, centre) {
-        d.line(a, b, linear(c.fine_grid));
+    if let Some(t) = &terrain {
+        terrain_mesh(&mut d, t, &c);
     }
     scale_bar(&mut d, &ann, 0.25, &c);
     if let Some(a) = ground.up_slope {

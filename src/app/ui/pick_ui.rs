@@ -147,12 +147,30 @@ fn place_lines(
     match place {
         Place::Track { track, x } => {
             let (i, n) = node_near(sol, track, x)?;
-            Some((
-                node_lines(sol, track, i, n, units),
-                track_point(model, sol, track, n.x),
-            ))
+            let mut lines = node_lines(sol, track, i, n, units);
+            if let Some(t) = model.terrain.as_deref() {
+                let name = t.soil_name(usize::from(n.soil));
+                let text = if n.soil_share < 0.999 {
+                    format!(
+                        "{name} ({:.0} %, blended at a patch edge)",
+                        100.0 * n.soil_share
+                    )
+                } else {
+                    name.to_owned()
+                };
+                lines.push(("soil at the node".into(), text));
+            }
+            Some((lines, track_point(model, sol, track, n.x)))
         }
-        Place::Ground { point } => Some((ground_lines(point, units), point)),
+        Place::Ground { point } => {
+            let mut lines = ground_lines(point, units);
+            if let Some(t) = model.terrain.as_deref() {
+                let p = crate::overlay::terrain::pose_point(model, point);
+                let k = t.soil_index_at(Side::Left, p);
+                lines.push(("soil here".into(), t.soil_name(k).to_owned()));
+            }
+            Some((lines, point))
+        }
     }
 }
 
