@@ -90,7 +90,69 @@ fn benches(c: &mut Criterion) {
             .expect("runs")
         });
     });
+    terrain_benches(&mut g);
     g.finish();
+}
+
+/// Issue 30: 30 s over the shipped hill heightfield with two soil patches across the path
+/// (a plane fitted per stage, soils looked up per node), against the same drive on the
+/// plain level plane.
+fn terrain_benches(g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>) {
+    use tracksteer::model::terrain::{Patch, Shape};
+    let hill = tracksteer::scene::Scene::load(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/hill_drive.toml"),
+        &[],
+    )
+    .and_then(|s| s.compile())
+    .expect("hill scene");
+    let hd = hill.drive.transient().expect("a transient scene").clone();
+    let mut terrain = hill.model.terrain.as_deref().expect("a terrain").clone();
+    let soft = tracksteer::model::Soil {
+        a: 0.6 * hill.model.soil.a,
+        m: 0.6 * hill.model.soil.m,
+        ..hill.model.soil.clone()
+    };
+    terrain.soils.push(tracksteer::model::terrain::NamedSoil {
+        name: "soft".into(),
+        soil: soft,
+    });
+    terrain.patches = vec![
+        Patch {
+            shape: Shape::Rect([20.0, -20.0, 45.0, 30.0]),
+            soil: 0,
+            blend: 1.0,
+        },
+        Patch {
+            shape: Shape::Circle([80.0, 20.0, 10.0]),
+            soil: 0,
+            blend: 0.0,
+        },
+    ];
+    let on_hill = hill
+        .model
+        .clone()
+        .with_terrain(Some(std::sync::Arc::new(terrain)))
+        .expect("valid");
+    let plain = hill.model.clone().with_terrain(None).expect("valid");
+    for (name, m) in [
+        ("transient_30s_hill_patches", &on_hill),
+        ("transient_30s_plain", &plain),
+    ] {
+        let start = transient::steady_start(m, &hd.drive, 0.0).expect("a start");
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                transient::simulate(
+                    black_box(m),
+                    &hd.drive,
+                    &start,
+                    30.0,
+                    0.1,
+                    &TransientOptions::default(),
+                )
+                .expect("runs")
+            });
+        });
+    }
 }
 
 criterion_group!(model_benches, benches);

@@ -7,6 +7,15 @@ use std::path::PathBuf;
 use crate::model::steady::SteadyDrive;
 use crate::model::{Options, Soil, TensionRule, Vehicle};
 
+/// Where a soil of the terrain lies ([`Command::SetTerrainSoil`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SoilPlace {
+    /// Under a track, outside every patch (`ground.soil_left`, `ground.soil_right`).
+    Track(crate::model::Side),
+    /// The patch of this index (`[[ground.patch]]`, from 0).
+    Patch(usize),
+}
+
 /// How the steady turn (and the transient drive) is set: the model's own steady drive
 /// (track speeds; steering ratio, CG speed and direction; radius, CG speed and direction).
 pub type Control = SteadyDrive;
@@ -82,6 +91,15 @@ pub enum Command {
     /// [`crate::scene::library`]): its values replace the model's, and a saved scene
     /// `use`s the file.
     UseLibrary(String),
+    /// Put the scene's soil `soil` (a `[soils.NAME]`, or `""` for `[soil]`) under a track
+    /// outside every patch, or in a patch of the terrain (docs/scene.md, "Ground that
+    /// varies"); a saved scene writes it.
+    SetTerrainSoil {
+        /// Where.
+        place: SoilPlace,
+        /// The name of a `[soils.NAME]` table; `""`: `[soil]` (tracks only).
+        soil: String,
+    },
     /// Set the registry parameter `key` to `value` (SI); validated like the others, a
     /// refusal marks the field.
     SetParam {

@@ -443,7 +443,7 @@ mod tests {
         for (x, y) in [(12.0, 7.0), (-25.0, -3.0), (40.0, 18.0), (4.0, -15.0)] {
             // Straight down, and slanting in from the side.
             for dir in [[0.0, 0.0, -1.0], [0.6, -0.3, -0.742_6]] {
-                let n = (dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]) as f64;
+                let n: f64 = dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2];
                 let dir: [f64; 3] = dir.map(|c: f64| c / n.sqrt());
                 let t = 40.0;
                 let ray = WorldRay {

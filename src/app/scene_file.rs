@@ -287,6 +287,9 @@ pub fn spec_of(sim: &Sim, dir: &Path) -> SceneSpec {
         // The picked soil's solver flag (off for a Mohr-Coulomb soil) is the model's now.
         picked.solver.put("shear_box_correction", None);
     }
+    if let Some(g) = &sim.picks().ground {
+        picked.ground = g.clone();
+    }
     let base = &picked;
     let edited = |k: &str| sim.edit_system(k);
     let mut s = with_model(base, sim.model(), &edited);

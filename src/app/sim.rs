@@ -169,6 +169,9 @@ pub struct Picks {
     pub vehicle: Option<crate::scene::spec::VehicleSpec>,
     /// The picked `[soil]`.
     pub soil: Option<crate::scene::spec::SoilSpec>,
+    /// The `[ground]` with the soils chosen for the tracks and patches
+    /// ([`Command::SetTerrainSoil`]).
+    pub ground: Option<crate::scene::spec::GroundSpec>,
 }
 
 /// Where the drive of a transient run last changed (the fan of sample paths starts there).
@@ -625,6 +628,62 @@ impl Sim {
         }
     }
 
+    /// Puts the scene's soil `soil` at `place` ([`Command::SetTerrainSoil`]): the scene's
+    /// `[ground]` edited and its terrain compiled again, the rest of the model kept.
+    fn set_terrain_soil(&mut self, place: super::command::SoilPlace, soil: &str) {
+        use super::command::SoilPlace;
+        let mut ground = self
+            .picks
+            .ground
+            .clone()
+            .unwrap_or_else(|| self.scene.spec.ground.clone());
+        match place {
+            SoilPlace::Track(side) => {
+                let key = if side == crate::model::Side::Left {
+                    "soil_left"
+                } else {
+                    "soil_right"
+                };
+                ground.put_text(key, (!soil.is_empty()).then(|| soil.to_owned()));
+            }
+            SoilPlace::Patch(k) => {
+                let mut patches = ground.raw("patch").cloned();
+                let Some(t) = patches
+                    .as_mut()
+                    .and_then(toml::Value::as_array_mut)
+                    .and_then(|a| a.get_mut(k))
+                    .and_then(toml::Value::as_table_mut)
+                else {
+                    self.warn(format!("not taken: the scene has no patch {}", k + 1));
+                    return;
+                };
+                t.insert("soil".into(), toml::Value::String(soil.to_owned()));
+                ground.put_raw("patch", patches);
+            }
+        }
+        let mut scene = self.scene.clone();
+        scene.spec.ground = ground.clone();
+        let compiled = match scene.compile() {
+            Ok(c) => c,
+            Err(e) => {
+                self.warn(format!("not taken: {e}"));
+                return;
+            }
+        };
+        let m = self
+            .model
+            .clone()
+            .with_track_soils(compiled.model.track_soils.clone())
+            .and_then(|m| m.with_terrain(compiled.model.terrain.clone()));
+        match m {
+            Ok(m) => {
+                self.picks.ground = Some(ground);
+                self.set_model(m);
+            }
+            Err(e) => self.warn(format!("not taken: {}", e.message())),
+        }
+    }
+
     /// Stops time (an undone state is shown paused).
     pub(crate) fn pause(&mut self) {
         self.transient.playing = false;
@@ -806,6 +865,7 @@ impl Sim {
                 }
             }
             Command::UseLibrary(path) => self.use_library(&path),
+            Command::SetTerrainSoil { place, soil } => self.set_terrain_soil(place, &soil),
             Command::SetOptions(options) => {
                 let m = self.model.with_options(options);
                 if self.rebuild(m) {

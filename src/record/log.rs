@@ -14,6 +14,7 @@ use crate::model::{Model, Side, Solution};
 use crate::overlay::frame::Pose;
 use crate::overlay::hull::HullShape;
 use crate::overlay::labels::{Annotations, Kind};
+use crate::overlay::terrain::TerrainOverlay;
 use crate::overlay::{
     self, Arrow, GroundOverlay, Look, OrientedBox, Readouts, VehicleOverlay, palette, placement,
 };
@@ -80,6 +81,61 @@ pub const SCALE_BAR_MIN_STRIPES: usize = 4;
 /// Width of the recorded scale bar across its length, m.
 pub const SCALE_BAR_WIDTH: f64 = 0.25;
 
+/// The terrain, logged once: its mesh (vertex colours by soil), contour lines and the
+/// patches' edges.
+fn terrain_statics(rec: &RecordingStream, t: &TerrainOverlay) -> Result<(), RecordError> {
+    rec.log_static(
+        paths::TERRAIN,
+        &Mesh3D::new(t.positions.iter().map(|p| v3(*p)))
+            .with_vertex_normals(t.normals.iter().map(|n| v3(*n)))
+            .with_vertex_colors(t.colours.clone())
+            .with_triangle_indices(t.triangles.clone()),
+    )?;
+    if !t.contours.is_empty() {
+        rec.log_static(
+            paths::TERRAIN_CONTOURS,
+            &LineStrips3D::new(t.contours.iter().map(|l| l.map(v3)))
+                .with_colors([palette::GRID])
+                .with_radii([-0.75]),
+        )?;
+    }
+    if !t.edges.is_empty() {
+        rec.log_static(
+            paths::PATCH_EDGES,
+            &LineStrips3D::new(
+                t.edges
+                    .iter()
+                    .map(|e| e.iter().map(|p| v3(*p)).collect::<Vec<_>>()),
+            )
+            .with_colors([palette::PATCH_EDGE])
+            .with_radii([-1.5]),
+        )?;
+    }
+    Ok(())
+}
+
+/// The soil under each track of `sol` (on a terrain), as a text document.
+pub fn soils(rec: &RecordingStream, model: &Model, sol: &Solution) -> Result<(), RecordError> {
+    let Some([l, r]) = TerrainOverlay::soils_of(model, sol) else {
+        return Ok(());
+    };
+    let mut text = format!("left track on {l}, right track on {r}");
+    if let Some(c) = sol.contact.filter(|c| c.gradient.is_some()) {
+        let g = sol.slope_gravity;
+        let _ = std::fmt::Write::write_fmt(
+            &mut text,
+            format_args!(
+                "; the plane under the tracks rises {:.1} deg ahead and {:.1} deg to the left (twist {:.1} deg)",
+                (-g[0]).asin().to_degrees(),
+                (-g[1]).asin().to_degrees(),
+                c.twist.to_degrees()
+            ),
+        );
+    }
+    rec.log(paths::INFO_SOILS, &TextDocument::new(text))?;
+    Ok(())
+}
+
 /// The static part: view coordinates, ground, hull mesh, series styles, texts.
 pub fn statics(
     rec: &RecordingStream,
@@ -89,16 +145,22 @@ pub fn statics(
     about: &About,
 ) -> Result<(), RecordError> {
     rec.log_static(paths::WORLD, &ViewCoordinates::RIGHT_HAND_Z_UP())?;
-    rec.log_static(
-        paths::GROUND_PLANE,
-        &boxes(&[ground.plane], palette::GROUND),
-    )?;
-    rec.log_static(
-        paths::GROUND_GRID,
-        &LineStrips3D::new(ground.grid.iter().map(|l| [v3(l[0]), v3(l[1])]))
-            .with_colors([palette::GRID])
-            .with_radii([0.03]),
-    )?;
+    let terrain = TerrainOverlay::new(model);
+    if !terrain.as_ref().is_some_and(|t| t.is_ground) {
+        rec.log_static(
+            paths::GROUND_PLANE,
+            &boxes(&[ground.plane], palette::GROUND),
+        )?;
+        rec.log_static(
+            paths::GROUND_GRID,
+            &LineStrips3D::new(ground.grid.iter().map(|l| [v3(l[0]), v3(l[1])]))
+                .with_colors([palette::GRID])
+                .with_radii([0.03]),
+        )?;
+    }
+    if let Some(t) = &terrain {
+        terrain_statics(rec, t)?;
+    }
     let shape = HullShape::new(overlay::hull_half_size(model, look));
     rec.log_static(paths::HULL, &hull_mesh(&shape))?;
     rec.log_static(

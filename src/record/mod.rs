@@ -30,7 +30,7 @@ use std::time::{Duration, Instant};
 
 use rerun::{RecordingStream, RecordingStreamBuilder};
 
-use crate::model::{Model, Solution};
+use crate::model::{Model, Side, Solution};
 use crate::overlay::{GroundOverlay, Look};
 
 /// Application id of every recording.
@@ -150,6 +150,8 @@ struct Core {
     start: Option<[f64; 3]>,
     /// The fine grid's centre last logged (plane x, y, whole metres).
     fine_grid: Option<[i64; 2]>,
+    /// The soil under each track's contact centre at the last step (on a terrain).
+    soils: Option<[u16; 2]>,
     /// Every step's place on the timeline and plotted values (the final layout chooses
     /// each plot's range and legend corner from them).
     steps_logged: plots::Steps,
@@ -222,6 +224,7 @@ impl Core {
             bounds: None,
             start: None,
             fine_grid: None,
+            soils: None,
             steps_logged: plots::Steps::default(),
             panel: if timeline == Timeline::SweepStep {
                 PanelKind::Views(sweep_figures::views)
@@ -302,10 +305,11 @@ impl Core {
         }
         let (o, values) = log::step(&self.rec, model, &self.look, sol, &follow_eye())?;
         let centre = [0, 1].map(|k| sol.pose[k].round() as i64);
-        if self.fine_grid != Some(centre) {
+        if self.fine_grid != Some(centre) && model.heights().is_none() {
             log::fine_grid(&self.rec, model, centre)?;
             self.fine_grid = Some(centre);
         }
+        log::soils(&self.rec, model, sol)?;
         let at = match self.timeline {
             Timeline::SimTime => sol.time,
             Timeline::SweepStep => sol.speed(),
@@ -330,6 +334,19 @@ impl Core {
         self.include(o.cg_ground);
         for e in self.events.check(sol) {
             self.event(e)?;
+        }
+        if let (Some(c), Some(t)) = (sol.contact, model.terrain.as_deref()) {
+            for j in Side::BOTH {
+                let now = c.soils[j.index()];
+                if self.soils.is_some_and(|last| last[j.index()] != now) {
+                    self.event(events::Event::info(format!(
+                        "{} track onto {}",
+                        j.name(),
+                        t.soil_name(usize::from(now))
+                    )))?;
+                }
+            }
+            self.soils = Some(c.soils);
         }
         if self.layout.is_none() {
             self.event(events::Event::info(format!(

@@ -8,6 +8,15 @@ pub const WORLD: &str = "world";
 pub const GROUND_PLANE: &str = "world/ground/plane";
 /// The ground grid (static line strips; its spacing is the scale).
 pub const GROUND_GRID: &str = "world/ground/grid";
+/// The terrain (docs/model.md section 14): the height grid as a static mesh coloured by
+/// soil, or the soil patches as a sheet over the plane.
+pub const TERRAIN: &str = "world/ground/terrain";
+/// The terrain's contour lines (static line strips).
+pub const TERRAIN_CONTOURS: &str = "world/ground/terrain/contours";
+/// The edges of the soil patches (static line strips).
+pub const PATCH_EDGES: &str = "world/ground/terrain/patch_edges";
+/// The soil under each track now (a text document per step, on a terrain).
+pub const INFO_SOILS: &str = "info/soils";
 /// The up-slope direction (an arrow per step beside the vehicle; sloping ground only).
 pub const UP_SLOPE: &str = "world/ground/up_slope";
 /// The fine (1 m) ground grid about the vehicle (line strips, logged when the vehicle has

@@ -350,14 +350,19 @@ pub fn controls_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
     }
     ui.separator();
     ui.heading("Ground");
+    let plane = super::terrain_ui::terrain_controls(ui, sim, system, &mut out);
     let g = sim.ground();
-    let [a, b] = values(
-        [
-            quantity_slider(ui, g.slope, &SLOPE, system),
-            quantity_slider(ui, g.aspect, &HEADING, system),
-        ],
-        &mut out,
-    );
+    let [a, b] = if plane {
+        values(
+            [
+                quantity_slider(ui, g.slope, &SLOPE, system),
+                quantity_slider(ui, g.aspect, &HEADING, system),
+            ],
+            &mut out,
+        )
+    } else {
+        [None, None]
+    };
     if a.is_some() || b.is_some() {
         out.push(Command::SetGround {
             slope_rad: a.unwrap_or(g.slope),

@@ -24,6 +24,7 @@ pub mod profiles_ui;
 pub mod radius_ui;
 pub mod scene_ui;
 pub mod soil_ui;
+pub mod terrain_ui;
 pub mod transport_ui;
 pub mod vehicle_ui;
 pub mod view_ui;
