@@ -355,3 +355,53 @@ fn an_edit_over_a_library_vehicle_is_saved_as_an_override() {
         h.state().sim.model().vehicle.tread
     );
 }
+
+/// The soil of a patch and under a track, chosen in the Ground panel (issue 30): the
+/// model's terrain follows, undo restores it, and a saved scene writes the choice and
+/// loads back with it.
+#[test]
+fn terrain_soils_are_chosen_undone_and_saved() {
+    use tracksteer::app::command::SoilPlace;
+    use tracksteer::model::Side;
+    let dir = temp_dir("terrain-soils");
+    let src = scene("sand_to_clay_turn.toml");
+    let mut text = std::fs::read_to_string(&src).expect("reads");
+    text.push_str("\n[soils.clay]\nuse = \"soils/redwood_7b_139_144.toml\"\n");
+    let path = dir.join("mine.toml");
+    std::fs::write(&path, &text).expect("writes");
+    let mut h = common::harness_with(Sim::load(&path).expect("loads"));
+    h.run();
+    let before = h.state().sim.model().clone();
+    let terrain = before.terrain.clone().expect("a terrain");
+    assert_eq!(terrain.soils[terrain.patches[0].soil].name, "sand");
+    h.state_mut().push(Command::SetTerrainSoil {
+        place: SoilPlace::Patch(0),
+        soil: "clay".into(),
+    });
+    h.run();
+    h.state_mut().push(Command::SetTerrainSoil {
+        place: SoilPlace::Track(Side::Right),
+        soil: "sand".into(),
+    });
+    h.run();
+    let m = h.state().sim.model().clone();
+    let t = m.terrain.clone().expect("a terrain");
+    assert_eq!(t.soils[t.patches[0].soil].name, "clay");
+    assert_eq!(t.base_names[1], "sand");
+    assert!(m.split_soil());
+    let out = dir.join("chosen.toml");
+    h.state_mut().io.push(IoCommand::SaveScene(out.clone()));
+    h.run();
+    let saved = std::fs::read_to_string(&out).expect("written");
+    assert!(saved.contains("soil_right = \"sand\""), "{saved}");
+    let back = Sim::load(&out).expect("the saved scene loads");
+    let bt = back.model().terrain.clone().expect("a terrain");
+    assert_eq!(bt.soils[bt.patches[0].soil].name, "clay");
+    assert_eq!(back.model().track_soils, m.track_soils);
+    h.state_mut().push(Command::Undo);
+    h.run();
+    h.state_mut().push(Command::Undo);
+    h.run();
+    assert_eq!(h.state().sim.model().terrain, before.terrain);
+    assert_eq!(h.state().sim.model().track_soils, None);
+}

@@ -1017,7 +1017,21 @@ impl Sim {
         }
         let drive = self.control;
         let start = self.steady.as_ref().map(|s| &s.solution);
-        let (sol, conv, keep) = match steady::solve(&self.model, &drive, start) {
+        // On a terrain: the steady state on the plane and soils under the vehicle where a
+        // run starts (docs/model.md section 14), shown standing there.
+        let local = self
+            .model
+            .terrain
+            .is_some()
+            .then(|| crate::model::transient::local_model(&self.model, [0.0; 3]).ok())
+            .flatten();
+        let solved =
+            steady::solve(local.as_ref().unwrap_or(&self.model), &drive, start).map(|mut s| {
+                s.solution.contact =
+                    crate::model::transient::contact_at(&self.model, s.solution.pose);
+                s
+            });
+        let (sol, conv, keep) = match solved {
             Ok(s) => {
                 let c = Convergence::Steady {
                     iterations: s.iterations,

@@ -935,6 +935,30 @@ pub fn steady_start(
     Ok(State::of_steady(&st.solution, time))
 }
 
+/// Where a vehicle at pose `pose` stands on `model`'s terrain ([`Solution::contact`]): the
+/// plane under its tracks on a height grid and the soil at each track's contact centre;
+/// `None` without a terrain. For a steady state shown on a terrain (the sandbox).
+#[must_use]
+pub fn contact_at(model: &Model, pose: [f64; 3]) -> Option<terrain::Contact> {
+    let t = model.terrain.as_deref()?;
+    let at = match fit_at(model, pose) {
+        Some(fit) => terrain::Locale::on_grid(pose, &fit),
+        None => terrain::Locale::on_plane(pose),
+    };
+    let veh = &model.vehicle;
+    let soils = [0, 1].map(|j| {
+        let side = super::Side::of(j);
+        let p = at.point(-veh.cg_offset, side.sign() * 0.5 * veh.tread);
+        t.soil_index_at(side, p) as u16
+    });
+    Some(terrain::Contact {
+        gradient: at.gradient,
+        height: at.height,
+        twist: at.twist,
+        soils,
+    })
+}
+
 /// The plane model a run on `model`'s terrain stands on at pose `pose` (`psi = pose[2]`):
 /// on a height grid, the plane fitted under the tracks as a [`super::Ground`] at this
 /// heading (`aspect` such that `psi = 0` of the steady solvers is the hull's heading); the

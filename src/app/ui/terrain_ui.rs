@@ -97,21 +97,21 @@ pub fn terrain_controls(
     if names.is_empty() {
         return plane;
     }
-    ui.horizontal(|ui| {
-        for (side, key) in [(Side::Left, "soil_left"), (Side::Right, "soil_right")] {
-            let label = format!("{} track", side.name());
+    for (side, key) in [(Side::Left, "soil_left"), (Side::Right, "soil_right")] {
+        let label = format!("{} track", side.name());
+        ui.horizontal(|ui| {
             if let Some(s) = chooser(ui, key, &label, g.text(key), &names, true) {
                 out.push(Command::SetTerrainSoil {
                     place: SoilPlace::Track(side),
                     soil: s,
                 });
             }
-        }
-    })
-    .response
-    .on_hover_text(
-        "the soil under each track outside every patch: [soil] or a [soils.NAME] of the scene",
-    );
+        })
+        .response
+        .on_hover_text(
+            "the soil under this track outside every patch: [soil] or a [soils.NAME] of the scene",
+        );
+    }
     if let Some(t) = model.terrain.as_deref() {
         for (k, p) in t.patches.iter().enumerate() {
             ui.horizontal(|ui| {
