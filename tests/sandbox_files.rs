@@ -361,7 +361,7 @@ fn an_edit_over_a_library_vehicle_is_saved_as_an_override() {
 /// loads back with it.
 #[test]
 fn terrain_soils_are_chosen_undone_and_saved() {
-    use tracksteer::app::command::SoilPlace;
+    use tracksteer::app::command::{GroundEdit, SoilPlace};
     use tracksteer::model::Side;
     let dir = temp_dir("terrain-soils");
     let src = scene("sand_to_clay_turn.toml");
@@ -374,15 +374,15 @@ fn terrain_soils_are_chosen_undone_and_saved() {
     let before = h.state().sim.model().clone();
     let terrain = before.terrain.clone().expect("a terrain");
     assert_eq!(terrain.soils[terrain.patches[0].soil].name, "sand");
-    h.state_mut().push(Command::SetTerrainSoil {
+    h.state_mut().push(Command::EditGround(GroundEdit::Soil {
         place: SoilPlace::Patch(0),
         soil: "clay".into(),
-    });
+    }));
     h.run();
-    h.state_mut().push(Command::SetTerrainSoil {
+    h.state_mut().push(Command::EditGround(GroundEdit::Soil {
         place: SoilPlace::Track(Side::Right),
         soil: "sand".into(),
-    });
+    }));
     h.run();
     let m = h.state().sim.model().clone();
     let t = m.terrain.clone().expect("a terrain");
@@ -404,4 +404,58 @@ fn terrain_soils_are_chosen_undone_and_saved() {
     h.run();
     assert_eq!(h.state().sim.model().terrain, before.terrain);
     assert_eq!(h.state().sim.model().track_soils, None);
+    // A patch added, its blend changed, the first removed: the terrain follows.
+    h.state_mut()
+        .push(Command::EditGround(GroundEdit::AddPatch {
+            soil: "clay".into(),
+            rect: [30.0, -5.0, 40.0, 5.0],
+            blend: 0.5,
+        }));
+    h.run();
+    h.state_mut().push(Command::EditGround(GroundEdit::Blend {
+        patch: 1,
+        blend: 2.0,
+    }));
+    h.run();
+    h.state_mut()
+        .push(Command::EditGround(GroundEdit::RemovePatch(0)));
+    h.run();
+    let t = h.state().sim.model().terrain.clone().expect("a terrain");
+    assert_eq!(t.patches.len(), 1);
+    assert_eq!(t.patches[0].blend, 2.0);
+    assert_eq!(t.soils[t.patches[0].soil].name, "clay");
+    // A patch that names no soil of the scene is refused and changes nothing.
+    h.state_mut()
+        .push(Command::EditGround(GroundEdit::AddPatch {
+            soil: "nowhere".into(),
+            rect: [0.0, 0.0, 1.0, 1.0],
+            blend: 0.0,
+        }));
+    h.run();
+    assert_eq!(h.state().sim.model().terrain.as_deref(), Some(&*t));
+    // A heightfield from a CSV beside the scene, then back to the plane.
+    std::fs::write(dir.join("tilt.csv"), "0,0.5,1\n0,0.5,1\n0,0.5,1\n").expect("writes");
+    h.state_mut()
+        .push(Command::EditGround(GroundEdit::Heightfield(Some(
+            tracksteer::app::command::HeightfieldEdit {
+                file: "tilt.csv".into(),
+                size: [20.0, 20.0],
+                height_range: None,
+                origin: None,
+            },
+        ))));
+    h.run();
+    let g = h
+        .state()
+        .sim
+        .model()
+        .heights()
+        .cloned()
+        .expect("a heightfield");
+    assert_eq!((g.nx, g.ny), (3, 3));
+    assert!((g.height([5.0, 0.0]) - 0.75).abs() < 1e-12);
+    h.state_mut()
+        .push(Command::EditGround(GroundEdit::Heightfield(None)));
+    h.run();
+    assert!(h.state().sim.model().heights().is_none());
 }

@@ -7,7 +7,55 @@ use std::path::PathBuf;
 use crate::model::steady::SteadyDrive;
 use crate::model::{Options, Soil, TensionRule, Vehicle};
 
-/// Where a soil of the terrain lies ([`Command::SetTerrainSoil`]).
+/// One change of the ground that varies ([`Command::EditGround`]).
+#[derive(Clone, Debug, PartialEq)]
+pub enum GroundEdit {
+    /// Put the scene's soil (a `[soils.NAME]`; `""`: `[soil]`, tracks only) at a place.
+    Soil {
+        /// Where.
+        place: SoilPlace,
+        /// The name of a `[soils.NAME]` table, or `""`.
+        soil: String,
+    },
+    /// A new patch of soil `soil`: the rectangle `[x0, y0, x1, y1]`, m, blended over
+    /// `blend` m.
+    AddPatch {
+        /// The name of a `[soils.NAME]` table.
+        soil: String,
+        /// `[x0, y0, x1, y1]`, m.
+        rect: [f64; 4],
+        /// Blend width, m.
+        blend: f64,
+    },
+    /// Remove the patch of this index.
+    RemovePatch(usize),
+    /// The blend width of a patch, m.
+    Blend {
+        /// The patch's index.
+        patch: usize,
+        /// Blend width, m (>= 0).
+        blend: f64,
+    },
+    /// The heightfield (its file relative to the scene's folder, and how it lies), or
+    /// none (the plane).
+    Heightfield(Option<HeightfieldEdit>),
+}
+
+/// A heightfield as the Ground panel sets it ([`GroundEdit::Heightfield`]); the keys of
+/// docs/scene.md, in metres.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HeightfieldEdit {
+    /// The file, relative to the scene's folder (`.png` or `.csv`).
+    pub file: String,
+    /// `size`: first sample's centre to the last's, x and y, m.
+    pub size: [f64; 2],
+    /// `height_range` of a PNG (black, white), m; `None` for a CSV.
+    pub height_range: Option<[f64; 2]>,
+    /// `origin`: the first sample's map position, m; `None`: centred on the origin.
+    pub origin: Option<[f64; 2]>,
+}
+
+/// Where a soil of the terrain lies ([`GroundEdit::Soil`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SoilPlace {
     /// Under a track, outside every patch (`ground.soil_left`, `ground.soil_right`).
@@ -91,15 +139,10 @@ pub enum Command {
     /// [`crate::scene::library`]): its values replace the model's, and a saved scene
     /// `use`s the file.
     UseLibrary(String),
-    /// Put the scene's soil `soil` (a `[soils.NAME]`, or `""` for `[soil]`) under a track
-    /// outside every patch, or in a patch of the terrain (docs/scene.md, "Ground that
-    /// varies"); a saved scene writes it.
-    SetTerrainSoil {
-        /// Where.
-        place: SoilPlace,
-        /// The name of a `[soils.NAME]` table; `""`: `[soil]` (tracks only).
-        soil: String,
-    },
+    /// Change the scene's ground that varies (docs/scene.md, "Ground that varies"): the
+    /// soil under a track or of a patch, the patch list, the heightfield file. The scene's
+    /// `[ground]` is edited and its terrain compiled again; a saved scene writes it.
+    EditGround(GroundEdit),
     /// Set the registry parameter `key` to `value` (SI); validated like the others, a
     /// refusal marks the field.
     SetParam {

@@ -15,6 +15,7 @@ pub mod command;
 pub mod compare;
 pub mod frame_log;
 pub mod ghost;
+pub mod ground_edit;
 pub mod history;
 pub mod io;
 pub mod limit_readout;

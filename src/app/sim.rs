@@ -628,38 +628,19 @@ impl Sim {
         }
     }
 
-    /// Puts the scene's soil `soil` at `place` ([`Command::SetTerrainSoil`]): the scene's
-    /// `[ground]` edited and its terrain compiled again, the rest of the model kept.
-    fn set_terrain_soil(&mut self, place: super::command::SoilPlace, soil: &str) {
-        use super::command::SoilPlace;
+    /// Applies a change of the ground that varies ([`Command::EditGround`]): the scene's
+    /// `[ground]` edited and its terrain compiled again, the rest of the model kept. A
+    /// change the scene cannot take (an unknown soil, a missing heightfield file) is
+    /// refused with the compiler's message and changes nothing.
+    fn edit_ground(&mut self, edit: &super::command::GroundEdit) {
         let mut ground = self
             .picks
             .ground
             .clone()
             .unwrap_or_else(|| self.scene.spec.ground.clone());
-        match place {
-            SoilPlace::Track(side) => {
-                let key = if side == crate::model::Side::Left {
-                    "soil_left"
-                } else {
-                    "soil_right"
-                };
-                ground.put_text(key, (!soil.is_empty()).then(|| soil.to_owned()));
-            }
-            SoilPlace::Patch(k) => {
-                let mut patches = ground.raw("patch").cloned();
-                let Some(t) = patches
-                    .as_mut()
-                    .and_then(toml::Value::as_array_mut)
-                    .and_then(|a| a.get_mut(k))
-                    .and_then(toml::Value::as_table_mut)
-                else {
-                    self.warn(format!("not taken: the scene has no patch {}", k + 1));
-                    return;
-                };
-                t.insert("soil".into(), toml::Value::String(soil.to_owned()));
-                ground.put_raw("patch", patches);
-            }
+        if let Err(e) = super::ground_edit::apply(&mut ground, edit) {
+            self.warn(format!("not taken: {e}"));
+            return;
         }
         let mut scene = self.scene.clone();
         scene.spec.ground = ground.clone();
@@ -670,14 +651,24 @@ impl Sim {
                 return;
             }
         };
+        // The plane's slope is the scene's after a heightfield change (a heightfield has
+        // none); other edits keep the slope set here.
+        let plane = match edit {
+            super::command::GroundEdit::Heightfield(_) => compiled.model.ground.clone(),
+            _ => self.model.ground.clone(),
+        };
         let m = self
             .model
             .clone()
-            .with_track_soils(compiled.model.track_soils.clone())
+            .with_ground(plane)
+            .and_then(|m| m.with_track_soils(compiled.model.track_soils.clone()))
             .and_then(|m| m.with_terrain(compiled.model.terrain.clone()));
         match m {
             Ok(m) => {
                 self.picks.ground = Some(ground);
+                for n in compiled.notes {
+                    self.warn(n);
+                }
                 self.set_model(m);
             }
             Err(e) => self.warn(format!("not taken: {}", e.message())),
@@ -865,7 +856,7 @@ impl Sim {
                 }
             }
             Command::UseLibrary(path) => self.use_library(&path),
-            Command::SetTerrainSoil { place, soil } => self.set_terrain_soil(place, &soil),
+            Command::EditGround(edit) => self.edit_ground(&edit),
             Command::SetOptions(options) => {
                 let m = self.model.with_options(options);
                 if self.rebuild(m) {

@@ -24,7 +24,8 @@ pub fn kind(c: &Command) -> Option<String> {
         Command::SetVehicle(_) => "vehicle".to_owned(),
         Command::SetOptions(_) => "options".to_owned(),
         Command::UseLibrary(_) => "library".to_owned(),
-        Command::SetTerrainSoil { .. } => "terrain".to_owned(),
+        // Each edit its own step (a blend typed in is one value).
+        Command::EditGround(e) => format!("ground {e:?}"),
         Command::SetParam { key, .. } => format!("param {key}"),
         Command::LoadScene(_) | Command::LoadDefaultScene | Command::ConfirmLoad => {
             "scene".to_owned()

@@ -657,18 +657,23 @@ fn turning_guess(model: &Model, drive: &SteadyDrive) -> [f64; 5] {
             2.0 * speed * (ratio - 1.0) / (ratio + 1.0),
         ),
     };
-    let q = (0.1 * dv / s).asinh();
-    let (ql, qr) = if faster_left { (q, -q) } else { (-q, q) };
-    let mut z = [ql, qr, 0.0, 0.0, 0.0];
-    // Friction coefficient at the mean pressure, fast shearing, large displacement (the
-    // mean of the two tracks' on a split soil).
+    // Friction coefficient at the mean pressure, fast shearing, large displacement, of
+    // each track's soil, and their mean.
     let sigma = veh.weight / (2.0 * veh.track_width * veh.contact_length);
-    let mu = model
+    let mu_of = model
         .soil_of
-        .iter()
-        .map(|s| 0.5 * super::soil::strength(s, sigma, 1.0) / sigma)
-        .sum::<f64>()
-        .max(0.05);
+        .each_ref()
+        .map(|s| (super::soil::strength(s, sigma, 1.0) / sigma).max(0.05));
+    let mu = 0.5 * (mu_of[0] + mu_of[1]);
+    // Each track slips a tenth of the speed difference, more on a weaker soil (a split
+    // soil: for the same share of the thrust the softer track needs more slip).
+    let q = |j: usize| (0.1 * dv * mu / mu_of[j] / s).asinh();
+    let (ql, qr) = if faster_left {
+        (q(0), -q(1))
+    } else {
+        (-q(0), q(1))
+    };
+    let mut z = [ql, qr, 0.0, 0.0, 0.0];
     let rolling = 0.5 * veh.rolling_resistance;
     let steeds = if dv > 0.0 {
         mu * veh.contact_length / (4.0 * b)

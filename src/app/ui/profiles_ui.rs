@@ -55,6 +55,55 @@ pub fn series(sol: &Solution, track: Side, q: &Quantity, units: System) -> Vec<[
         .collect()
 }
 
+/// The runs of one soil along `track` of `sol`: `(soil index, first x, last x)` of the
+/// nodes (body x, m), rear to front.
+#[must_use]
+pub fn soil_runs(sol: &Solution, track: Side) -> Vec<(u16, f64, f64)> {
+    let mut out: Vec<(u16, f64, f64)> = Vec::new();
+    for n in &sol.tracks[track].nodes {
+        match out.last_mut() {
+            Some((k, _, end)) if *k == n.soil => *end = n.x,
+            _ => out.push((n.soil, n.x, n.x)),
+        }
+    }
+    out
+}
+
+/// Where the soil changes along each track, in words ("left: sand to x = 0.31 m, then
+/// clay"); `None` when each track is on one soil.
+fn soil_words(model: &crate::model::Model, sol: &Solution, units: System) -> Option<String> {
+    let t = model.terrain.as_deref()?;
+    let mut parts = Vec::new();
+    for j in Side::BOTH {
+        let runs = soil_runs(sol, j);
+        if runs.len() < 2 {
+            continue;
+        }
+        let words: Vec<String> = runs
+            .iter()
+            .enumerate()
+            .map(|(i, (k, _, end))| {
+                let name = t.soil_name(usize::from(*k));
+                if i + 1 < runs.len() {
+                    format!(
+                        "{name} to x = {}",
+                        quantity(units, *end, Dimension::Length, 2)
+                    )
+                } else {
+                    name.to_owned()
+                }
+            })
+            .collect();
+        parts.push(format!("{}: {}", j.name(), words.join(", then ")));
+    }
+    (!parts.is_empty()).then(|| {
+        format!(
+            "soils along the tracks (rear to front) {}",
+            parts.join("; ")
+        )
+    })
+}
+
 /// The place marked in the profiles: the hovered track point, else the pinned one;
 /// `(track, body X, whether pinned)`.
 #[must_use]
@@ -101,16 +150,20 @@ pub fn profiles_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
         };
         ui.add(egui::Label::new(text).truncate());
     });
-    ui.add(
-        egui::Label::new(
-            egui::RichText::new(format!(
-                "x: {} forward of the contact centre; left blue, right orange; shear: |tau| solid, tau_x long dashes, tau_y short dashes",
-                units.unit(len)
-            ))
-            .weak(),
-        )
-        .truncate(),
+    let soils = soil_words(cx.sim.model(), sol, units);
+    let legend = format!(
+        "x: {} forward of the contact centre; left blue, right orange; shear: |tau| solid, tau_x long dashes, tau_y short dashes{}",
+        units.unit(len),
+        if soils.is_some() {
+            "; dotted: soil edges"
+        } else {
+            ""
+        }
     );
+    ui.add(egui::Label::new(egui::RichText::new(legend).weak()).truncate());
+    if let Some(text) = soils {
+        ui.add(egui::Label::new(egui::RichText::new(text).weak()).truncate());
+    }
     // The name above each plot and only the unit on its y axis (as the time plots do), so
     // that no axis label is longer than the plot is high.
     let height = (ui.available_height() - 8.0 - ui.text_style_height(&egui::TextStyle::Body))
@@ -142,6 +195,18 @@ pub fn profiles_ui(ui: &mut egui::Ui, cx: &mut Panel<'_>) {
                                 Line::new(name, PlotPoints::from(series(sol, j, q, units)))
                                     .color(c)
                                     .style(style),
+                            );
+                        }
+                    }
+                    // Where the soil changes along a track (a terrain's patch edge).
+                    for j in Side::BOTH {
+                        let runs = soil_runs(sol, j);
+                        for w in runs.windows(2) {
+                            let x = 0.5 * (w[0].2 + w[1].1);
+                            p.vline(
+                                VLine::new(format!("soil edge {}", j.name()), units.value(x, len))
+                                    .color(colour(palette::SIDES[j]))
+                                    .style(LineStyle::dotted_dense()),
                             );
                         }
                     }

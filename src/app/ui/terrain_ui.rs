@@ -4,7 +4,7 @@
 //! them).
 
 use super::widgets::show;
-use crate::app::command::{Command, SoilPlace};
+use crate::app::command::{Command, GroundEdit, SoilPlace};
 use crate::app::sim::Sim;
 use crate::model::Side;
 use crate::model::terrain::Shape;
@@ -95,16 +95,17 @@ pub fn terrain_controls(
         ));
     }
     if names.is_empty() {
+        heightfield_controls(ui, sim, units, out);
         return plane;
     }
     for (side, key) in [(Side::Left, "soil_left"), (Side::Right, "soil_right")] {
         let label = format!("{} track", side.name());
         ui.horizontal(|ui| {
             if let Some(s) = chooser(ui, key, &label, g.text(key), &names, true) {
-                out.push(Command::SetTerrainSoil {
+                out.push(Command::EditGround(GroundEdit::Soil {
                     place: SoilPlace::Track(side),
                     soil: s,
-                });
+                }));
             }
         })
         .response
@@ -112,22 +113,55 @@ pub fn terrain_controls(
             "the soil under this track outside every patch: [soil] or a [soils.NAME] of the scene",
         );
     }
+    patch_controls(ui, sim, units, &names, out);
+    heightfield_controls(ui, sim, units, out);
+    plane
+}
+
+/// The patch list: each patch's soil, blend and a remove button; a new patch under the
+/// vehicle.
+fn patch_controls(
+    ui: &mut egui::Ui,
+    sim: &Sim,
+    units: System,
+    names: &[String],
+    out: &mut Vec<Command>,
+) {
+    let model = sim.model();
     if let Some(t) = model.terrain.as_deref() {
         for (k, p) in t.patches.iter().enumerate() {
             ui.horizontal(|ui| {
                 let current = t.soils.get(p.soil).map(|s| s.name.as_str());
-                if let Some(s) = chooser(
-                    ui,
-                    &format!("patch {k}"),
-                    &format!("patch {}", k + 1),
-                    current,
-                    &names,
-                    false,
-                ) {
-                    out.push(Command::SetTerrainSoil {
+                let label = format!("patch {}", k + 1);
+                if let Some(s) = chooser(ui, &format!("patch {k}"), &label, current, names, false) {
+                    out.push(Command::EditGround(GroundEdit::Soil {
                         place: SoilPlace::Patch(k),
                         soil: s,
-                    });
+                    }));
+                }
+                let mut blend = units.value(p.blend, Dimension::Length);
+                let r = ui
+                    .add(
+                        egui::DragValue::new(&mut blend)
+                            .range(0.0..=f64::MAX)
+                            .speed(0.05)
+                            .suffix(format!(" {}", units.unit(Dimension::Length))),
+                    )
+                    .on_hover_text(
+                        "blend: the width over which the soil changes at the patch's edge",
+                    );
+                if r.changed() {
+                    let si = blend
+                        * Dimension::Length
+                            .factor(units.unit(Dimension::Length))
+                            .unwrap_or(1.0);
+                    out.push(Command::EditGround(GroundEdit::Blend {
+                        patch: k,
+                        blend: si,
+                    }));
+                }
+                if ui.small_button("remove").clicked() {
+                    out.push(Command::EditGround(GroundEdit::RemovePatch(k)));
                 }
             })
             .response
@@ -138,5 +172,106 @@ pub fn terrain_controls(
             ));
         }
     }
-    plane
+    // A new patch: a 10 m square of a scene soil about where the vehicle stands.
+    let id = egui::Id::unique("new patch soil");
+    let mut soil: String = ui
+        .data(|d| d.get_temp(id))
+        .unwrap_or_else(|| names[0].clone());
+    ui.horizontal(|ui| {
+        if let Some(s) = chooser(ui, "new patch", "soil", Some(&soil), names, false) {
+            soil = s;
+        }
+        if ui
+            .button("add a patch here")
+            .on_hover_text("a 10 m square patch of this soil centred under the vehicle, blended over 0.5 m (a transient run's: patches apply to runs)")
+            .clicked()
+        {
+            let [x, y, _] = sim.solution().pose;
+            out.push(Command::EditGround(GroundEdit::AddPatch {
+                soil: soil.clone(),
+                rect: [x - 5.0, y - 5.0, x + 5.0, y + 5.0],
+                blend: 0.5,
+            }));
+        }
+    });
+    ui.data_mut(|d| d.insert_temp(id, soil));
+}
+
+/// The heightfield's file and lie, typed in and applied (or removed): a collapsed section.
+fn heightfield_controls(ui: &mut egui::Ui, sim: &Sim, units: System, out: &mut Vec<Command>) {
+    let g = ground(sim);
+    let model = sim.model();
+    let id = egui::Id::unique("heightfield edit");
+    let len = Dimension::Length;
+    let factor = len.factor(units.unit(len)).unwrap_or(1.0);
+    // file, size x, size y, low, high (display units; empty low/high for a CSV).
+    let mut f: [String; 5] = ui.data(|d| d.get_temp(id)).unwrap_or_else(|| {
+        let num = |x: f64| crate::units::tidy_number(x / factor);
+        let h = model.heights();
+        let size = h.map(|h| {
+            let b = h.bounds();
+            [b[2] - b[0], b[3] - b[1]]
+        });
+        let range = g.raw("height_range").and_then(|_| {
+            h.map(|h| {
+                h.heights
+                    .iter()
+                    .fold([f64::INFINITY, f64::NEG_INFINITY], |[a, b], z| {
+                        [a.min(*z), b.max(*z)]
+                    })
+            })
+        });
+        [
+            g.text("heightfield").unwrap_or("").to_owned(),
+            size.map_or_else(String::new, |s| num(s[0])),
+            size.map_or_else(String::new, |s| num(s[1])),
+            range.map_or_else(String::new, |r| num(r[0])),
+            range.map_or_else(String::new, |r| num(r[1])),
+        ]
+    });
+    egui::CollapsingHeader::new("heightfield").show(ui, |ui| {
+        let unit = units.unit(len);
+        ui.horizontal(|ui| {
+            ui.label("file");
+            ui.add(egui::TextEdit::singleline(&mut f[0]).hint_text("hill.png or heights.csv").desired_width(130.0));
+        });
+        ui.horizontal(|ui| {
+            ui.label(format!("size x, y ({unit})"));
+            ui.add(egui::TextEdit::singleline(&mut f[1]).desired_width(50.0));
+            ui.add(egui::TextEdit::singleline(&mut f[2]).desired_width(50.0));
+        });
+        ui.horizontal(|ui| {
+            ui.label(format!("PNG black, white ({unit})"));
+            ui.add(egui::TextEdit::singleline(&mut f[3]).desired_width(50.0));
+            ui.add(egui::TextEdit::singleline(&mut f[4]).desired_width(50.0));
+        });
+        ui.horizontal(|ui| {
+            if ui.button("apply").on_hover_text("read the file (relative to the scene's folder) and drive over it; the grid is centred on the origin").clicked() {
+                let num = |s: &str| s.trim().parse::<f64>().ok().map(|x| x * factor);
+                match (num(&f[1]), num(&f[2])) {
+                    (Some(x), Some(y)) => {
+                        let range = match (num(&f[3]), num(&f[4])) {
+                            (Some(a), Some(b)) => Some([a, b]),
+                            _ => None,
+                        };
+                        out.push(Command::EditGround(GroundEdit::Heightfield(Some(
+                            crate::app::command::HeightfieldEdit {
+                                file: f[0].trim().to_owned(),
+                                size: [x, y],
+                                height_range: range,
+                                origin: None,
+                            },
+                        ))));
+                    }
+                    _ => out.push(Command::Warn(format!(
+                        "not taken: the heightfield's size must be two numbers in {unit}"
+                    ))),
+                }
+            }
+            if g.text("heightfield").is_some() && ui.button("remove").on_hover_text("back to the plane").clicked() {
+                out.push(Command::EditGround(GroundEdit::Heightfield(None)));
+            }
+        });
+    });
+    ui.data_mut(|d| d.insert_temp(id, f));
 }
