@@ -136,6 +136,7 @@ fn terrain_benches(g: &mut criterion::BenchmarkGroup<'_, criterion::measurement:
     let plain = hill.model.clone().with_terrain(None).expect("valid");
     for (name, m) in [
         ("transient_30s_hill_patches", &on_hill),
+        ("transient_30s_hill", &hill.model),
         ("transient_30s_plain", &plain),
     ] {
         let start = transient::steady_start(m, &hd.drive, 0.0).expect("a start");

@@ -165,13 +165,13 @@ impl<T: Real> Block<T> {
 /// What one track's nodes share.
 struct Track<'a, T> {
     model: &'a Model,
-    /// The soil under this track and its `G_e`.
-    soil: &'a super::params::Soil,
-    g_e: f64,
-    /// The patches the contact meets, if any: then the soil is looked up node by node.
-    ground: Option<TrackTerrain<'a>>,
-    /// The track's index.
+    /// The soil under the whole contact (the track's own, or a patch covering it), with
+    /// its `G_e`, and its index ([`super::terrain::Terrain::soil_name`]).
+    consts: Mix,
     index: usize,
+    /// The patches whose edges cross the contact, if any: then the soil is looked up node
+    /// by node.
+    ground: Option<TrackTerrain<'a>>,
     /// `w_x`, `w_x^2`, `|V|`, `Delta_I |V|`.
     wx: T,
     a2: T,
@@ -208,7 +208,7 @@ impl<T: Real> Track<'_, T> {
     #[inline]
     fn block(&self, blk: &mut Block<T>, sums: &mut Sums<T>, sink: Option<&mut Vec<NodeSample>>) {
         let model = self.model;
-        let soil = self.soil;
+        let soil = &self.consts;
         let veh = &model.vehicle;
         let half = 0.5 * veh.contact_length;
         let cg = veh.cg_offset;
@@ -270,7 +270,7 @@ impl<T: Real> Track<'_, T> {
         // Kondner's law and the direction (A3, A7–A9), and the sums.
         for i in 0..n {
             let tm = blk.strength[i];
-            let g_e = if varied { blk.mix[i].0.g_e } else { self.g_e };
+            let g_e = if varied { blk.mix[i].0.g_e } else { soil.g_e };
             let gj = blk.jr[i] * g_e;
             let den = tm * self.speed_abs + gj;
             let c = if den.re() <= 0.0 {
@@ -331,14 +331,19 @@ pub(crate) fn evaluate<T: Real>(
         let (wx, speed) = (t.wx, t.speed);
         let a2 = wx * wx;
         let speed_abs = speed.abs();
+        let ground = inp
+            .at
+            .and_then(|at| TrackTerrain::new(model, at, j, 0.5 * l));
+        let (consts, index) = ground
+            .as_ref()
+            .map_or((Mix::of(&model.soil_of[j], model.g_e_of[j]), j), |g| {
+                (g.base, g.base_index)
+            });
         let track = Track {
             model,
-            soil: &model.soil_of[j],
-            g_e: model.g_e_of[j],
-            ground: inp
-                .at
-                .and_then(|at| TrackTerrain::new(model, at, j, 0.5 * l)),
-            index: j,
+            consts,
+            index,
+            ground: ground.filter(TrackTerrain::varies),
             wx,
             a2,
             speed_abs,

@@ -28,8 +28,6 @@
 use super::params::{ParamError, Soil};
 use super::{Dimension, Side};
 
-/// Points sampled along a track to find where it crosses a patch's blend band.
-const CROSSING_SAMPLES: usize = 24;
 /// Points along each track and across it where the height grid is sampled for the plane.
 const FIT_ALONG: usize = 9;
 /// Points across a track for the plane fit.
@@ -58,12 +56,16 @@ impl Shape {
                 let dx = (x0 - p[0]).max(p[0] - x1);
                 let dy = (y0 - p[1]).max(p[1] - y1);
                 if dx > 0.0 || dy > 0.0 {
-                    dx.max(0.0).hypot(dy.max(0.0))
+                    let (x, y) = (dx.max(0.0), dy.max(0.0));
+                    (x * x + y * y).sqrt()
                 } else {
                     dx.max(dy)
                 }
             }
-            Self::Circle([x, y, r]) => (p[0] - x).hypot(p[1] - y) - r,
+            Self::Circle([x, y, r]) => {
+                let (dx, dy) = (p[0] - x, p[1] - y);
+                (dx * dx + dy * dy).sqrt() - r
+            }
             Self::Polygon(v) => {
                 let mut best = f64::INFINITY;
                 let mut inside = false;
@@ -78,11 +80,13 @@ impl Shape {
                     } else {
                         0.0
                     };
-                    best = best.min((wx - t * ex).hypot(wy - t * ey));
+                    let (qx, qy) = (wx - t * ex, wy - t * ey);
+                    best = best.min(qx * qx + qy * qy);
                     if (a[1] > p[1]) != (b[1] > p[1]) && p[0] < a[0] + (p[1] - a[1]) * ex / ey {
                         inside = !inside;
                     }
                 }
+                let best = best.sqrt();
                 if inside { -best } else { best }
             }
         }
@@ -466,42 +470,6 @@ pub struct Fit {
     pub twist: f64,
 }
 
-/// Least-squares plane through `(x, y, h)` samples relative to `c`: `(h0, gx, gy)`.
-fn plane_lsq(points: &[[f64; 3]], c: [f64; 2]) -> Option<[f64; 3]> {
-    let mut a = [[0.0; 3]; 3];
-    let mut b = [0.0; 3];
-    for p in points {
-        let row = [1.0, p[0] - c[0], p[1] - c[1]];
-        for i in 0..3 {
-            for j in 0..3 {
-                a[i][j] += row[i] * row[j];
-            }
-            b[i] += row[i] * p[2];
-        }
-    }
-    solve3(a, b)
-}
-
-/// Solves a 3 x 3 system by Cramer's rule; `None` when singular.
-fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
-    let det = |m: [[f64; 3]; 3]| {
-        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
-    };
-    let d = det(a);
-    if d.abs() <= 1e-300 || !d.is_finite() {
-        return None;
-    }
-    Some(std::array::from_fn(|k| {
-        let mut m = a;
-        for i in 0..3 {
-            m[i][k] = b[i];
-        }
-        det(m) / d
-    }))
-}
-
 /// The angle between the upward normals of planes of gradients `a` and `b`, rad.
 fn normal_angle(a: [f64; 2], b: [f64; 2]) -> f64 {
     let na = [-a[0], -a[1], 1.0];
@@ -521,32 +489,53 @@ impl HeightGrid {
     /// heading): least squares over bilinear heights at `9 x 3` points under each track's
     /// contact (`length` long, `width` wide, centres `tread` apart, the contact's centre
     /// `cg_offset` behind the CG), and the twist between the planes under each track alone.
+    ///
+    /// The points form a grid in the body's plan axes, symmetric about the contact's
+    /// centre and about each track's centre line, so the least-squares normal equations
+    /// are diagonal: each slope is `Σ h u / Σ u^2` over the offsets `u` from the centre.
     #[must_use]
     pub fn fit(&self, pose: [f64; 3], length: f64, width: f64, tread: f64, cg_offset: f64) -> Fit {
         let (s, c) = pose[2].sin_cos();
-        let centre = [pose[0], pose[1]];
-        let mut all = [[0.0; 3]; 2 * FIT_ALONG * FIT_ACROSS];
-        for j in 0..2 {
-            let side = Side::of(j).sign();
+        let along = |a: usize| length * (a as f64 / (FIT_ALONG - 1) as f64 - 0.5);
+        let across = |k: usize| width * (k as f64 / (FIT_ACROSS - 1) as f64 - 0.5);
+        // Per track: Σ h, Σ h u_x, Σ h u_y (u from the track's own centre).
+        let mut sums = [[0.0; 3]; 2];
+        for (j, sum) in sums.iter_mut().enumerate() {
+            let y0 = Side::of(j).sign() * 0.5 * tread;
             for a in 0..FIT_ALONG {
-                let x = -cg_offset + length * (a as f64 / (FIT_ALONG - 1) as f64 - 0.5);
+                let (ux, x) = (along(a), along(a) - cg_offset);
                 for k in 0..FIT_ACROSS {
-                    let y = side * 0.5 * tread + width * (k as f64 / (FIT_ACROSS - 1) as f64 - 0.5);
-                    let p = [centre[0] + x * c - y * s, centre[1] + x * s + y * c];
-                    all[(j * FIT_ALONG + a) * FIT_ACROSS + k] = [p[0], p[1], self.height(p)];
+                    let (uy, y) = (across(k), y0 + across(k));
+                    let h = self.height([pose[0] + x * c - y * s, pose[1] + x * s + y * c]);
+                    sum[0] += h;
+                    sum[1] += h * ux;
+                    sum[2] += h * uy;
                 }
             }
         }
-        let n = FIT_ALONG * FIT_ACROSS;
-        let whole = plane_lsq(&all, centre).unwrap_or([self.height(centre), 0.0, 0.0]);
-        let gradient = [whole[1], whole[2]];
-        let twist = match (plane_lsq(&all[..n], centre), plane_lsq(&all[n..], centre)) {
-            (Some(l), Some(r)) => normal_angle([l[1], l[2]], [r[1], r[2]]),
-            _ => 0.0,
+        let n = (FIT_ALONG * FIT_ACROSS) as f64;
+        let sxx = FIT_ACROSS as f64 * (0..FIT_ALONG).map(|a| along(a).powi(2)).sum::<f64>();
+        let syy = FIT_ALONG as f64 * (0..FIT_ACROSS).map(|k| across(k).powi(2)).sum::<f64>();
+        // Body-frame plan slopes of each track's plane, and of both together: across the
+        // tracks the offsets are ±B/2 plus the track's own, and the two tracks' means.
+        let track = |j: usize| {
+            let sum = sums[j];
+            [sum[1] / sxx, if syy > 0.0 { sum[2] / syy } else { 0.0 }]
         };
+        let mean = [sums[0][0] / n, sums[1][0] / n];
+        let gx = (sums[0][1] + sums[1][1]) / (2.0 * sxx);
+        let half = 0.5 * tread;
+        // Σ h v over both tracks with v = ±B/2 + u_y; Σ v^2 = 2 (n B^2/4 + syy).
+        let shv = half * (sums[0][0] - sums[1][0]) + sums[0][2] + sums[1][2];
+        let svv = 2.0 * (n * half * half + syy);
+        let gy = if svv > 0.0 { shv / svv } else { 0.0 };
+        let h0 = 0.5 * (mean[0] + mean[1]);
+        let to_map = |g: [f64; 2]| [g[0] * c - g[1] * s, g[0] * s + g[1] * c];
+        let twist = normal_angle(to_map(track(0)), to_map(track(1)));
         Fit {
-            gradient,
-            height: whole[0],
+            gradient: to_map([gx, gy]),
+            // The contact's centre is `cg_offset` behind the CG.
+            height: h0 + gx * cg_offset,
             twist,
         }
     }
@@ -614,29 +603,35 @@ impl Mix {
     }
 }
 
-/// What one track of one evaluation meets on a terrain: the patches its contact may touch.
+/// What one track of one evaluation meets on a terrain: the soil under the whole contact
+/// outside the patches whose edges cross it, and those patches.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct TrackTerrain<'a> {
     pub terrain: &'a Terrain,
     /// The patch soils' constants ([`super::Model`] derives their `G_e`).
     pub mixes: &'a [Mix],
-    /// The track's own soil.
+    /// The soil under the whole contact before the crossing patches: the track's own, or
+    /// the last patch that covers the whole contact.
     pub base: Mix,
-    /// Its index (0 left, 1 right).
+    /// Its index ([`Terrain::soil_name`]).
     pub base_index: usize,
     pub locale: Locale,
     /// `s_j B/2`, m.
     pub y: f64,
     /// `C_X`, m.
     pub cg: f64,
-    /// Bit `k` set: patch `k` may touch the contact (at most 64 patches are screened;
-    /// the rest are always looked at).
+    /// Bit `k` set: the blend band of patch `k` may cross the contact (patches from 64 on
+    /// are always looked at); none: one soil under the whole contact.
     pub touching: u64,
 }
 
 impl<'a> TrackTerrain<'a> {
     /// The terrain under track `j`'s contact `[-L/2, L/2]` at `locale`, or `None` when no
     /// patch comes near it.
+    ///
+    /// The signed distance to an edge changes by at most the distance moved, so a patch
+    /// whose distance at the contact's middle exceeds `L/2 + blend/2` is off the contact
+    /// (or covers all of it, when inside): only the others are looked at node by node.
     pub(crate) fn new(
         model: &'a super::Model,
         locale: Locale,
@@ -651,25 +646,37 @@ impl<'a> TrackTerrain<'a> {
         let cg = model.vehicle.cg_offset;
         let a = locale.point(-half - cg, y);
         let b = locale.point(half - cg, y);
+        let middle = locale.point(-cg, y);
         let mut touching = 0u64;
+        let mut base = Mix::of(&model.soil_of[j], model.g_e_of[j]);
+        let mut base_index = j;
         let mut any = false;
         for (k, p) in terrain.patches.iter().enumerate() {
-            if Terrain::may_touch(p, a, b) {
-                any = true;
-                if k < 64 {
-                    touching |= 1 << k;
-                }
+            if !Terrain::may_touch(p, a, b) {
+                continue;
             }
-        }
-        if terrain.patches.len() > 64 {
+            let reach = half + 0.5 * p.blend;
+            let d = p.shape.distance(middle);
+            if d >= reach {
+                continue;
+            }
             any = true;
-            touching = u64::MAX;
+            if d <= -reach {
+                // Covers the contact: what lay under it before no longer shows.
+                base = model.patch_mix[p.soil];
+                base_index = 2 + p.soil;
+                touching &= if k >= 64 { 0 } else { !((1u64 << k) - 1) };
+            } else if k < 64 {
+                touching |= 1 << k;
+            } else {
+                touching = u64::MAX;
+            }
         }
         any.then_some(Self {
             terrain,
             mixes: &model.patch_mix,
-            base: Mix::of(&model.soil_of[j], model.g_e_of[j]),
-            base_index: j,
+            base,
+            base_index,
             locale,
             y,
             cg,
@@ -678,7 +685,16 @@ impl<'a> TrackTerrain<'a> {
     }
 
     fn touches(&self, k: usize) -> bool {
-        k >= 64 || self.touching & (1 << k) != 0
+        if k >= 64 {
+            self.touching == u64::MAX
+        } else {
+            self.touching & (1 << k) != 0
+        }
+    }
+
+    /// Whether the soil changes along the contact (some patch edge crosses it).
+    pub(crate) fn varies(&self) -> bool {
+        self.touching != 0
     }
 
     /// The soil constants at body `x` (from the contact's centre), the index of the soil
@@ -729,34 +745,82 @@ impl<'a> TrackTerrain<'a> {
             let d = |x: f64| patch.shape.distance(self.locale.point(x - self.cg, self.y));
             for &level in levels {
                 let f = |x: f64| d(x) - level;
-                let step = 2.0 * half / CROSSING_SAMPLES as f64;
-                let mut xa = -half;
-                let mut fa = f(xa);
-                for i in 1..=CROSSING_SAMPLES {
-                    let xb = -half + step * i as f64;
-                    let fb = f(xb);
-                    if (fa < 0.0) != (fb < 0.0) {
-                        out(bisect(&f, xa, xb, fa));
-                    }
-                    (xa, fa) = (xb, fb);
-                }
+                roots(&f, -half, half, f(-half), f(half), 0, out);
             }
         }
     }
 }
 
-/// A root of `f` in `[a, b]`, where `f(a) = fa` and `f(b)` differ in sign (bisection to
-/// 1e-9 of the bracket).
+/// Deepest halving of the contact when looking for where it crosses an edge (2^5 = 32
+/// pieces, 8 cm on a 2.7 m contact).
+const MAX_DEPTH: u32 = 5;
+
+/// The roots of a 1-Lipschitz `f` (a signed distance less a level) in `[a, b]`, with
+/// `f(a) = fa`, `f(b) = fb`, pushed into `out`: a piece whose ends lie on the same side
+/// farther from zero than its length allows (`|fa| + |fb| > b - a`) holds none; a sign
+/// change is solved for; else the piece is halved, to [`MAX_DEPTH`].
+fn roots(
+    f: &impl Fn(f64) -> f64,
+    a: f64,
+    b: f64,
+    fa: f64,
+    fb: f64,
+    depth: u32,
+    out: &mut impl FnMut(f64),
+) {
+    if (fa < 0.0) != (fb < 0.0) {
+        out(bisect(f, a, b, fa));
+        return;
+    }
+    if fa.abs() + fb.abs() > b - a || depth >= MAX_DEPTH {
+        return;
+    }
+    let m = 0.5 * (a + b);
+    let fm = f(m);
+    roots(f, a, m, fa, fm, depth + 1, out);
+    if (fm < 0.0) == (fb < 0.0) || (fa < 0.0) == (fm < 0.0) {
+        roots(f, m, b, fm, fb, depth + 1, out);
+    }
+}
+
+/// A root of `f` in `[a, b]`, where `f(a) = fa` and `f(b)` differ in sign: the Illinois
+/// variant of regula falsi, to 1e-9 of the bracket (a handful of evaluations for a
+/// distance, which is linear along a line but for corners and arcs).
 fn bisect(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64, mut fa: f64) -> f64 {
     let tol = (b - a) * 1e-9;
-    while b - a > tol {
-        let m = 0.5 * (a + b);
+    let mut fb = f(b);
+    let mut side = 0;
+    for _ in 0..100 {
+        if b - a <= tol {
+            break;
+        }
+        let m = if fb != fa {
+            (a * fb - b * fa) / (fb - fa)
+        } else {
+            0.5 * (a + b)
+        };
+        let m = if m > a && m < b { m } else { 0.5 * (a + b) };
         let fm = f(m);
+        if fm == 0.0 {
+            return m;
+        }
         if (fm < 0.0) == (fa < 0.0) {
             a = m;
             fa = fm;
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
         } else {
             b = m;
+            fb = fm;
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+        if (b - a).abs() <= tol || fm.abs() <= 1e-12 {
+            return m;
         }
     }
     0.5 * (a + b)

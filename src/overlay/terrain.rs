@@ -40,6 +40,18 @@ pub fn soil_colour(index: usize) -> Rgba {
     }
 }
 
+/// `c` scaled by `k` (alpha kept).
+#[must_use]
+pub fn shaded(c: Rgba, k: f64) -> Rgba {
+    [0, 1, 2, 3].map(|i| {
+        if i == 3 {
+            c[3]
+        } else {
+            (f64::from(c[i]) * k).min(255.0) as u8
+        }
+    })
+}
+
 /// A terrain drawn.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct TerrainOverlay {
@@ -49,6 +61,9 @@ pub struct TerrainOverlay {
     pub normals: Vec<[f64; 3]>,
     /// Colours of the vertices (by soil, blended at patch edges).
     pub colours: Vec<Rgba>,
+    /// A factor on each vertex's colour by its height (higher ground lighter, 0.85 to
+    /// 1.6; empty for a sheet over a plane).
+    pub shades: Vec<f64>,
     /// Triangles, indices into `positions`.
     pub triangles: Vec<[u32; 3]>,
     /// Whether the mesh is the ground itself (a height grid) or a sheet over the plane.
@@ -176,6 +191,21 @@ impl TerrainOverlay {
             ]
         };
         let h = |i: usize, j: usize| g.heights[j * g.nx + i];
+        let (lo, hi) = g
+            .heights
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), z| {
+                (a.min(*z), b.max(*z))
+            });
+        // Higher ground a little lighter, so the relief reads from any side; the
+        // lighting does the rest.
+        let shade = |z: f64| {
+            if hi > lo {
+                0.85 + 0.75 * (z - lo) / (hi - lo)
+            } else {
+                1.0
+            }
+        };
         for &j in &rows {
             for &i in &cols {
                 let p = at(i, j);
@@ -189,6 +219,7 @@ impl TerrainOverlay {
                     [-dx / nn, -dy / nn, 1.0 / nn],
                     colour_at(t, p),
                 );
+                self.shades.push(shade(h(i, j)));
             }
         }
         let w = cols.len() as u32;

@@ -88,7 +88,15 @@ fn terrain_statics(rec: &RecordingStream, t: &TerrainOverlay) -> Result<(), Reco
         paths::TERRAIN,
         &Mesh3D::new(t.positions.iter().map(|p| v3(*p)))
             .with_vertex_normals(t.normals.iter().map(|n| v3(*n)))
-            .with_vertex_colors(t.colours.clone())
+            .with_vertex_colors(
+                t.colours
+                    .iter()
+                    .enumerate()
+                    .map(|(i, c)| {
+                        crate::overlay::terrain::shaded(*c, t.shades.get(i).copied().unwrap_or(1.0))
+                    })
+                    .collect::<Vec<_>>(),
+            )
             .with_triangle_indices(t.triangles.clone()),
     )?;
     if !t.contours.is_empty() {

@@ -276,14 +276,21 @@ fn hull(d: &mut DrawList, b: &OrientedBox, alpha: f32) {
 /// The terrain's mesh (soil colours, the ground's own in the theme's ground colour), its
 /// contour lines and the patches' edges.
 fn terrain_mesh(d: &mut DrawList, t: &TerrainOverlay, c: &Colours) {
-    let colour = |k: palette::Rgba| linear(if k == palette::GROUND { c.ground } else { k });
+    let colour = |i: usize| {
+        let k = t.colours[i];
+        let base = if k == palette::GROUND { c.ground } else { k };
+        linear(crate::overlay::terrain::shaded(
+            base,
+            t.shades.get(i).copied().unwrap_or(1.0),
+        ))
+    };
     for tri in &t.triangles {
         for &i in tri {
             let i = i as usize;
             d.triangles.push(MeshVertex {
                 position: t.positions[i].map(|x| x as f32),
                 normal: t.normals[i].map(|x| x as f32),
-                color: colour(t.colours[i]),
+                color: colour(i),
             });
         }
     }

@@ -43,7 +43,7 @@ fn chooser(
     let shown = current.unwrap_or("[soil]");
     egui::ComboBox::new(id, label)
         .selected_text(shown)
-        .width(120.0)
+        .width(96.0)
         .show_ui(ui, |ui| {
             if base
                 && ui.selectable_label(current.is_none(), "[soil]").clicked()
@@ -160,7 +160,11 @@ fn patch_controls(
                         blend: si,
                     }));
                 }
-                if ui.small_button("remove").clicked() {
+                if ui
+                    .small_button("x")
+                    .on_hover_text("remove this patch")
+                    .clicked()
+                {
                     out.push(Command::EditGround(GroundEdit::RemovePatch(k)));
                 }
             })
@@ -178,11 +182,11 @@ fn patch_controls(
         .data(|d| d.get_temp(id))
         .unwrap_or_else(|| names[0].clone());
     ui.horizontal(|ui| {
-        if let Some(s) = chooser(ui, "new patch", "soil", Some(&soil), names, false) {
+        if let Some(s) = chooser(ui, "new patch", "new", Some(&soil), names, false) {
             soil = s;
         }
         if ui
-            .button("add a patch here")
+            .button("add here")
             .on_hover_text("a 10 m square patch of this soil centred under the vehicle, blended over 0.5 m (a transient run's: patches apply to runs)")
             .clicked()
         {
