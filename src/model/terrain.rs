@@ -794,10 +794,10 @@ fn bisect(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64, mut fa: f64) -> f64 {
         if b - a <= tol {
             break;
         }
-        let m = if fb != fa {
-            (a * fb - b * fa) / (fb - fa)
-        } else {
+        let m = if fb == fa {
             0.5 * (a + b)
+        } else {
+            (a * fb - b * fa) / (fb - fa)
         };
         let m = if m > a && m < b { m } else { 0.5 * (a + b) };
         let fm = f(m);
