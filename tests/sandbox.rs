@@ -101,9 +101,10 @@ fn every_shipped_scene_loads() {
             app.sim.warnings()
         );
         assert!(finite(app), "{p:?}");
-        let transient = std::fs::read_to_string(&p)
-            .expect("readable")
-            .contains("mode = \"fourier\"");
+        let text = std::fs::read_to_string(&p).expect("readable");
+        let transient = ["fourier", "steps", "csv"]
+            .iter()
+            .any(|m| text.contains(&format!("mode = \"{m}\"")));
         assert_eq!(app.sim.mode() == Mode::Transient, transient, "{p:?}");
     }
     h.state_mut().push(Command::LoadDefaultScene);
