@@ -175,7 +175,27 @@ fn ground_legend(
     units: System,
 ) -> Vec<(String, super::palette::Rgba)> {
     let Some(t) = model.terrain.as_deref() else {
-        return Vec::new();
+        // A split soil without a terrain: each track's strength at the mean pressure.
+        return model
+            .track_soils
+            .as_ref()
+            .filter(|_| model.split_soil())
+            .map(|[l, r]| {
+                let v = &model.vehicle;
+                let q = v.weight / (2.0 * v.track_width * v.contact_length);
+                let tau = |s: &crate::model::Soil| {
+                    quantity(units, crate::model::soil::strength(s, q, 0.0), Dimension::Pressure, 1)
+                };
+                vec![(
+                    format!(
+                        "split soil: strength {} under the left track, {} under the right (at the mean pressure)",
+                        tau(l),
+                        tau(r)
+                    ),
+                    super::palette::GRID,
+                )]
+            })
+            .unwrap_or_default();
     };
     // One legend line for the tracks' own soil when it is the same under both.
     let same = t.base_names[0] == t.base_names[1];
