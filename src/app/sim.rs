@@ -170,7 +170,7 @@ pub struct Picks {
     /// The picked `[soil]`.
     pub soil: Option<crate::scene::spec::SoilSpec>,
     /// The `[ground]` with the soils chosen for the tracks and patches
-    /// ([`Command::SetTerrainSoil`]).
+    /// ([`Command::EditGround`]).
     pub ground: Option<crate::scene::spec::GroundSpec>,
 }
 

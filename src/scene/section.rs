@@ -114,7 +114,7 @@ pub fn text_keys(s: Section) -> &'static [&'static str] {
     }
 }
 
-/// The TOML-valued keys of section `s` ([`SectionKind::RAW`]).
+/// The TOML-valued keys of section `s` (`SectionKind::RAW`).
 #[must_use]
 pub fn raw_keys(s: Section) -> &'static [&'static str] {
     match s {
@@ -208,7 +208,7 @@ impl<S: SectionKind> Params<S> {
         true
     }
 
-    /// The TOML value of raw key `key` ([`SectionKind::RAW`]), if given.
+    /// The TOML value of raw key `key` (`SectionKind::RAW`), if given.
     #[must_use]
     pub fn raw(&self, key: &str) -> Option<&toml::Value> {
         self.raw.get(key)
