@@ -621,7 +621,14 @@ pub fn solution(
             height: at.height,
             twist: at.twist,
             soils,
+            off_grid: at.off_grid,
         });
+        if at.off_grid {
+            sol.warnings.push(super::Warning::OffHeightfield {
+                x: at.origin[0],
+                y: at.origin[1],
+            });
+        }
         if at.twist > super::terrain::TWIST_LIMIT {
             sol.warnings.push(super::Warning::TerrainTwist {
                 angle: at.twist,

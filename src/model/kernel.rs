@@ -523,6 +523,7 @@ mod tests {
                 gradient: [g.in_range(-0.4, 0.4), g.in_range(-0.4, 0.4)],
                 height: 0.0,
                 twist: 0.0,
+                off_grid: false,
             };
             Locale::on_grid(pose, &fit)
         }

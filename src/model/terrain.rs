@@ -350,6 +350,8 @@ pub struct Locale {
     pub twist: f64,
     /// The local plane's height at the CG, m (0 on a plane).
     pub height: f64,
+    /// Some of the ground under the tracks lies off the height grid.
+    pub off_grid: bool,
 }
 
 /// Where a solution stood on a terrain ([`super::Solution::contact`]).
@@ -363,6 +365,8 @@ pub struct Contact {
     pub twist: f64,
     /// The soil that prevails at each track's contact centre ([`Terrain::soil_name`]).
     pub soils: [u16; 2],
+    /// Some of the ground under the tracks lies off the height grid.
+    pub off_grid: bool,
 }
 
 impl Locale {
@@ -376,6 +380,7 @@ impl Locale {
             gradient: None,
             twist: 0.0,
             height: 0.0,
+            off_grid: false,
         }
     }
 
@@ -389,6 +394,7 @@ impl Locale {
             gradient: Some(fit.gradient),
             twist: fit.twist,
             height: fit.height,
+            off_grid: fit.off_grid,
         }
     }
 
@@ -468,6 +474,9 @@ pub struct Fit {
     pub height: f64,
     /// The angle between the planes fitted under each track alone, rad.
     pub twist: f64,
+    /// Some of the points under the tracks lie off the grid (where the edge samples'
+    /// heights hold).
+    pub off_grid: bool,
 }
 
 /// The angle between the upward normals of planes of gradients `a` and `b`, rad.
@@ -500,13 +509,17 @@ impl HeightGrid {
         let across = |k: usize| width * (k as f64 / (FIT_ACROSS - 1) as f64 - 0.5);
         // Per track: Σ h, Σ h u_x, Σ h u_y (u from the track's own centre).
         let mut sums = [[0.0; 3]; 2];
+        let [bx0, by0, bx1, by1] = self.bounds();
+        let mut off_grid = false;
         for (j, sum) in sums.iter_mut().enumerate() {
             let y0 = Side::of(j).sign() * 0.5 * tread;
             for a in 0..FIT_ALONG {
                 let (ux, x) = (along(a), along(a) - cg_offset);
                 for k in 0..FIT_ACROSS {
                     let (uy, y) = (across(k), y0 + across(k));
-                    let h = self.height([pose[0] + x * c - y * s, pose[1] + x * s + y * c]);
+                    let p = [pose[0] + x * c - y * s, pose[1] + x * s + y * c];
+                    off_grid |= p[0] < bx0 || p[0] > bx1 || p[1] < by0 || p[1] > by1;
+                    let h = self.height(p);
                     sum[0] += h;
                     sum[1] += h * ux;
                     sum[2] += h * uy;
@@ -537,6 +550,7 @@ impl HeightGrid {
             // The contact's centre is `cg_offset` behind the CG.
             height: h0 + gx * cg_offset,
             twist,
+            off_grid,
         }
     }
 }

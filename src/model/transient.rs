@@ -956,6 +956,7 @@ pub fn contact_at(model: &Model, pose: [f64; 3]) -> Option<terrain::Contact> {
         height: at.height,
         twist: at.twist,
         soils,
+        off_grid: at.off_grid,
     })
 }
 

@@ -99,6 +99,14 @@ pub enum Warning {
         /// The limit, rad.
         limit: f64,
     },
+    /// On a height grid, some of the ground under the tracks lies beyond the grid's edge,
+    /// where the heights of the edge samples hold (a level shelf nobody measured).
+    OffHeightfield {
+        /// The CG's map position, m.
+        x: f64,
+        /// The CG's map position, m.
+        y: f64,
+    },
 }
 
 impl Warning {
@@ -113,6 +121,7 @@ impl Warning {
             Self::OffBranch => "off-branch",
             Self::OutsideExperience { .. } => "outside-experience",
             Self::TerrainTwist { .. } => "terrain-twist",
+            Self::OffHeightfield { .. } => "off-heightfield",
         }
     }
 
@@ -128,7 +137,7 @@ impl Warning {
     /// The value that crossed its limit and the limit, SI (`None` for `off-branch`):
     /// power and available power (W); `X_I` and `L/2` (m); least stress and zero (Pa); CG
     /// speed and its bound (m/s); mean ground pressure and the end of the range it lies
-    /// beyond (Pa); the terrain's twist and its limit (rad).
+    /// beyond (Pa); the terrain's twist and its limit (rad); `None` for `off-heightfield`.
     #[must_use]
     pub fn value_and_limit(&self) -> Option<(f64, f64)> {
         match *self {
@@ -136,7 +145,7 @@ impl Warning {
             Self::PivotBeyondContact { icr_x, half_length } => Some((icr_x, half_length)),
             Self::LiftOff { min_stress, .. } => Some((min_stress, 0.0)),
             Self::CgFasterThanTracks { speed, bound } => Some((speed, bound)),
-            Self::OffBranch => None,
+            Self::OffBranch | Self::OffHeightfield { .. } => None,
             Self::OutsideExperience { pressure, limit } => Some((pressure, limit)),
             Self::TerrainTwist { angle, limit } => Some((angle, limit)),
         }
@@ -191,6 +200,11 @@ impl Warning {
                 "the ground twists under the hull: the planes under the two tracks differ by {:.1} deg (over {:.0} deg the model's one plane under both tracks is a poor fit)",
                 angle.to_degrees(),
                 limit.to_degrees()
+            ),
+            Self::OffHeightfield { x, y } => format!(
+                "the tracks run off the heightfield (CG at x {}, y {}): beyond its edge the edge samples' heights hold, ground nobody measured",
+                u.show(x, D::Length, 1),
+                u.show(y, D::Length, 1)
             ),
         }
     }

@@ -466,3 +466,42 @@ fn bad_heightfields_are_refused_with_their_file_line_or_pixel() {
         Err(ErrorKind::Value)
     ));
 }
+
+#[test]
+fn driving_off_the_heightfield_is_flagged() {
+    let dir = scratch("terrain_off");
+    // 20 m x 20 m about the origin, a gentle tilt: the vehicle leaves it at x = 10 m.
+    let mut csv = String::new();
+    for j in 0..11_u32 {
+        let row: Vec<String> = (0..11_u32)
+            .map(|i| format!("{:.3}", 0.02 * f64::from(i) + 0.01 * f64::from(j)))
+            .collect();
+        csv.push_str(&row.join(","));
+        csv.push('\n');
+    }
+    std::fs::write(dir.join("small.csv"), csv).expect("writes");
+    let straight = "[drive]\nmode = \"steps\"\nleft = \"4 m/s\"\nright = \"4 m/s\"\nduration = \"5 s\"\n[[drive.steps]]\nat = \"1 s\"\nleft = \"4 m/s\"\n";
+    let c = compile_at(
+        &dir,
+        "off.toml",
+        &scene_text(
+            straight,
+            "heightfield = \"small.csv\"\nsize = [\"20 m\", \"20 m\"]",
+            "",
+        ),
+    );
+    let samples = run(&c);
+    let off = |s: &Solution| s.warnings.iter().any(|w| w.code() == "off-heightfield");
+    assert!(!off(&samples[0]), "on the grid at the start");
+    let first = samples
+        .iter()
+        .find(|s| off(s))
+        .expect("flagged once off the grid");
+    // The front of the contact reaches x = 10 m with the CG L/2 (1.33 m) short of it.
+    assert!(
+        first.pose[0] > 8.0 && first.pose[0] < 10.0,
+        "first flagged at x = {}",
+        first.pose[0]
+    );
+    assert!(off(samples.last().expect("samples")));
+}
