@@ -262,12 +262,7 @@ impl Inputs<'_> {
         let mut out = String::from("terrain:");
         if let (Some(h), Some(f)) = (&t.heights, file) {
             let [x0, y0, x1, y1] = h.bounds();
-            let (lo, hi) = h
-                .heights
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), z| {
-                    (a.min(*z), b.max(*z))
-                });
+            let [lo, hi] = h.range();
             _ = write!(
                 out,
                 " heightfield {f} ({} x {} samples over {} x {}, heights {} to {}; the slope comes from the plane under the tracks at each step)",

@@ -165,6 +165,8 @@ pub(crate) struct TrackSetup<T> {
     pub entry: (T, T),
     /// Least base stress (A5 without the relief), Pa.
     pub min_base_stress: f64,
+    /// The terrain's soil patches under this track, if any come near it.
+    pub ground: Option<super::terrain::TrackTerrain>,
 }
 
 /// What both tracks share, and each track's [`TrackSetup`].
@@ -248,6 +250,7 @@ pub(crate) fn setup<T: Real>(model: &Model, inp: &Inputs<T>) -> Setup<T> {
         speed: T::cst(0.0),
         entry: (T::cst(0.0), T::cst(0.0)),
         min_base_stress: 0.0,
+        ground: None,
     };
     // Filled in place: a track's breakpoints are a large array in dual numbers, and moving
     // them through array-building closures cost an evaluation more than its arithmetic.
@@ -272,10 +275,10 @@ pub(crate) fn setup<T: Real>(model: &Model, inp: &Inputs<T>) -> Setup<T> {
         let ground = inp
             .at
             .and_then(|at| super::terrain::TrackTerrain::new(model, at, j, half));
-        let lambda = ground.as_ref().map_or(
-            model.soil_of[j].lambda,
-            super::terrain::TrackTerrain::max_lambda,
-        );
+        let lambda = match (&ground, model.patches()) {
+            (Some(g), Some((terrain, mixes))) => g.max_lambda(terrain, mixes),
+            _ => model.soil_of[j].lambda,
+        };
         t.nb = breakpoints(
             model,
             lambda,
@@ -297,6 +300,7 @@ pub(crate) fn setup<T: Real>(model: &Model, inp: &Inputs<T>) -> Setup<T> {
         t.speed = speed;
         t.entry = (entry_y, entry_w);
         t.min_base_stress = base.c0.re() - 0.5 * base.c1.re().abs();
+        t.ground = ground;
     }
     st
 }
@@ -312,7 +316,7 @@ pub(crate) fn setup<T: Real>(model: &Model, inp: &Inputs<T>) -> Setup<T> {
 fn breakpoints<T: Real>(
     model: &Model,
     lambda: f64,
-    ground: Option<&super::terrain::TrackTerrain<'_>>,
+    ground: Option<&super::terrain::TrackTerrain>,
     pieces: &[Linear<T>; 3],
     seg_x: [f64; 2],
     x_icr: Option<T>,
@@ -352,8 +356,8 @@ fn breakpoints<T: Real>(
         }
     }
     // The edges of the soil patches' blend bands.
-    if let Some(g) = ground {
-        g.crossings(half, &mut |x| push(T::cst(x), bp, &mut nb));
+    if let (Some(g), Some((terrain, _))) = (ground, model.patches()) {
+        g.crossings(terrain, half, &mut |x| push(T::cst(x), bp, &mut nb));
     }
     if let Some(xi) = x_icr {
         let xi_re = xi.re();
@@ -470,9 +474,6 @@ pub fn evaluate_generic<T: Real>(
         let a2 = wx * wx;
         let speed_abs = speed.abs();
         let (entry_y, entry_w) = t.entry;
-        let ground = inp
-            .at
-            .and_then(|at| super::terrain::TrackTerrain::new(model, at, j, half));
         let bp = &t.bp[..t.nb];
         for k in 0..t.nb - 1 {
             let (xa, xb) = (bp[k], bp[k + 1]);
@@ -504,14 +505,14 @@ pub fn evaluate_generic<T: Real>(
                     )
                 };
                 // Out of contact the displacement is needed for the per-node data only.
-                let (mix, soil_index, soil_share) = ground.as_ref().map_or(
-                    (
+                let (mix, soil_index, soil_share) = match (&t.ground, model.patches()) {
+                    (Some(g), Some((terrain, mixes))) => g.at(terrain, mixes, x.re()),
+                    _ => (
                         super::terrain::Mix::of(&model.soil_of[j], model.g_e_of[j]),
                         j as u16,
                         1.0,
                     ),
-                    |g| g.at(x.re()),
-                );
+                };
                 let (tau, tau_max, jr) = if in_contact {
                     let tau_max = soil::strength(&mix.soil(), sigma, w);
                     let jr = jrate();
@@ -609,20 +610,8 @@ pub fn solution(
         contact: None,
     };
     sol.warnings = super::validity::assess(model, &sol);
-    if let (Some(at), Some(terrain)) = (inp.at, model.terrain.as_deref()) {
-        let cg = veh.cg_offset;
-        let soils = [0, 1].map(|j| {
-            let side = super::Side::of(j);
-            let p = at.point(-cg, side.sign() * 0.5 * veh.tread);
-            terrain.soil_index_at(side, p) as u16
-        });
-        sol.contact = Some(super::terrain::Contact {
-            gradient: at.gradient,
-            height: at.height,
-            twist: at.twist,
-            soils,
-            off_grid: at.off_grid,
-        });
+    if let Some(at) = inp.at {
+        sol.contact = super::terrain::Contact::of(model, &at);
         if at.off_grid {
             sol.warnings.push(super::Warning::OffHeightfield {
                 x: at.origin[0],

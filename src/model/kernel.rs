@@ -171,7 +171,7 @@ struct Track<'a, T> {
     index: usize,
     /// The patches whose edges cross the contact, if any: then the soil is looked up node
     /// by node.
-    ground: Option<TrackTerrain<'a>>,
+    ground: Option<TrackTerrain>,
     /// `w_x`, `w_x^2`, `|V|`, `Delta_I |V|`.
     wx: T,
     a2: T,
@@ -217,9 +217,9 @@ impl<T: Real> Track<'_, T> {
         let (ey, ew) = self.integral.entry;
         let n = blk.len;
         let varied = self.ground.is_some();
-        if let Some(g) = &self.ground {
+        if let (Some(g), Some((terrain, mixes))) = (&self.ground, model.patches()) {
             for i in 0..n {
-                blk.mix[i] = g.at(blk.x[i].re());
+                blk.mix[i] = g.at(terrain, mixes, blk.x[i].re());
             }
         }
         // Slip, slip speed and the arguments of the slip integral.
@@ -331,9 +331,7 @@ pub(crate) fn evaluate<T: Real>(
         let (wx, speed) = (t.wx, t.speed);
         let a2 = wx * wx;
         let speed_abs = speed.abs();
-        let ground = inp
-            .at
-            .and_then(|at| TrackTerrain::new(model, at, j, 0.5 * l));
+        let ground = t.ground;
         let (consts, index) = ground
             .as_ref()
             .map_or((Mix::of(&model.soil_of[j], model.g_e_of[j]), j), |g| {

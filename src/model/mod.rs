@@ -358,6 +358,11 @@ impl Model {
         Ok(self)
     }
 
+    /// The terrain and its patch soils' constants, for the node lookups.
+    pub(crate) fn patches(&self) -> Option<(&terrain::Terrain, &[terrain::Mix])> {
+        Some((self.terrain.as_deref()?, &self.patch_mix))
+    }
+
     /// The height grid of the terrain, if any.
     #[must_use]
     pub fn heights(&self) -> Option<&terrain::HeightGrid> {

@@ -203,6 +203,16 @@ impl HeightGrid {
         bottom * (1.0 - v) + top * v
     }
 
+    /// The lowest and highest height, m.
+    #[must_use]
+    pub fn range(&self) -> [f64; 2] {
+        self.heights
+            .iter()
+            .fold([f64::INFINITY, f64::NEG_INFINITY], |[a, b], z| {
+                [a.min(*z), b.max(*z)]
+            })
+    }
+
     /// The map extent `[x0, y0, x1, y1]`, m.
     #[must_use]
     pub fn bounds(&self) -> [f64; 4] {
@@ -367,6 +377,28 @@ pub struct Contact {
     pub soils: [u16; 2],
     /// Some of the ground under the tracks lies off the height grid.
     pub off_grid: bool,
+}
+
+impl Contact {
+    /// Where a hull standing at `at` on `model`'s terrain stands: the local plane and the
+    /// soil that prevails at each track's contact centre; `None` without a terrain.
+    #[must_use]
+    pub fn of(model: &super::Model, at: &Locale) -> Option<Self> {
+        let t = model.terrain.as_deref()?;
+        let veh = &model.vehicle;
+        let soils = [0, 1].map(|j| {
+            let side = Side::of(j);
+            let p = at.point(-veh.cg_offset, side.sign() * 0.5 * veh.tread);
+            t.soil_index_at(side, p) as u16
+        });
+        Some(Self {
+            gradient: at.gradient,
+            height: at.height,
+            twist: at.twist,
+            soils,
+            off_grid: at.off_grid,
+        })
+    }
 }
 
 impl Locale {
@@ -619,11 +651,12 @@ impl Mix {
 
 /// What one track of one evaluation meets on a terrain: the soil under the whole contact
 /// outside the patches whose edges cross it, and those patches.
+///
+/// It holds no reference (it is kept in `forces::TrackSetup` between the panels and the
+/// node loop); its lookups take the terrain and the patch soils' constants
+/// ([`super::Model::patches`]).
 #[derive(Clone, Copy, Debug)]
-pub(crate) struct TrackTerrain<'a> {
-    pub terrain: &'a Terrain,
-    /// The patch soils' constants ([`super::Model`] derives their `G_e`).
-    pub mixes: &'a [Mix],
+pub(crate) struct TrackTerrain {
     /// The soil under the whole contact before the crossing patches: the track's own, or
     /// the last patch that covers the whole contact.
     pub base: Mix,
@@ -639,19 +672,14 @@ pub(crate) struct TrackTerrain<'a> {
     pub touching: u64,
 }
 
-impl<'a> TrackTerrain<'a> {
+impl TrackTerrain {
     /// The terrain under track `j`'s contact `[-L/2, L/2]` at `locale`, or `None` when no
     /// patch comes near it.
     ///
     /// The signed distance to an edge changes by at most the distance moved, so a patch
     /// whose distance at the contact's middle exceeds `L/2 + blend/2` is off the contact
     /// (or covers all of it, when inside): only the others are looked at node by node.
-    pub(crate) fn new(
-        model: &'a super::Model,
-        locale: Locale,
-        j: usize,
-        half: f64,
-    ) -> Option<Self> {
+    pub(crate) fn new(model: &super::Model, locale: Locale, j: usize, half: f64) -> Option<Self> {
         let terrain = model.terrain.as_deref()?;
         if terrain.patches.is_empty() {
             return None;
@@ -687,8 +715,6 @@ impl<'a> TrackTerrain<'a> {
             }
         }
         any.then_some(Self {
-            terrain,
-            mixes: &model.patch_mix,
             base,
             base_index,
             locale,
@@ -713,18 +739,18 @@ impl<'a> TrackTerrain<'a> {
 
     /// The soil constants at body `x` (from the contact's centre), the index of the soil
     /// that prevails there ([`Terrain::soil_name`]) and its share.
-    pub(crate) fn at(&self, x: f64) -> (Mix, u16, f32) {
+    pub(crate) fn at(&self, terrain: &Terrain, mixes: &[Mix], x: f64) -> (Mix, u16, f32) {
         let p = self.locale.point(x - self.cg, self.y);
         let mut mix = self.base;
         let mut index = self.base_index;
         let mut share = 1.0;
-        for (k, patch) in self.terrain.patches.iter().enumerate() {
+        for (k, patch) in terrain.patches.iter().enumerate() {
             if !self.touches(k) {
                 continue;
             }
             let w = patch.weight(patch.shape.distance(p));
             if w > 0.0 {
-                mix = mix.toward(&self.mixes[patch.soil], w);
+                mix = mix.toward(&mixes[patch.soil], w);
                 if w >= 0.5 {
                     index = 2 + patch.soil;
                     share = w;
@@ -737,11 +763,11 @@ impl<'a> TrackTerrain<'a> {
     }
 
     /// The largest `Lambda` of the soils the contact may meet, s/m (the panels' grading).
-    pub(crate) fn max_lambda(&self) -> f64 {
+    pub(crate) fn max_lambda(&self, terrain: &Terrain, mixes: &[Mix]) -> f64 {
         let mut l = self.base.lambda;
-        for (k, p) in self.terrain.patches.iter().enumerate() {
+        for (k, p) in terrain.patches.iter().enumerate() {
             if self.touches(k) {
-                l = l.max(self.mixes[p.soil].lambda);
+                l = l.max(mixes[p.soil].lambda);
             }
         }
         l
@@ -749,8 +775,8 @@ impl<'a> TrackTerrain<'a> {
 
     /// Where the contact's centreline crosses the edges of the patches' blend bands, body
     /// `X` from the contact's centre, m (pushed into `out`).
-    pub(crate) fn crossings(&self, half: f64, out: &mut impl FnMut(f64)) {
-        for (k, patch) in self.terrain.patches.iter().enumerate() {
+    pub(crate) fn crossings(&self, terrain: &Terrain, half: f64, out: &mut impl FnMut(f64)) {
+        for (k, patch) in terrain.patches.iter().enumerate() {
             if !self.touches(k) {
                 continue;
             }
@@ -966,8 +992,6 @@ mod tests {
             heights: None,
         };
         let tt = TrackTerrain {
-            terrain: &t,
-            mixes: &[],
             base: Mix::of(&crate::presets::soil_139_144(), 1.0),
             base_index: 0,
             locale: Locale::on_plane([0.0, 0.0, 0.0]),
@@ -976,7 +1000,7 @@ mod tests {
             touching: 1,
         };
         let mut xs = vec![];
-        tt.crossings(2.0, &mut |x| xs.push(x));
+        tt.crossings(&t, 2.0, &mut |x| xs.push(x));
         xs.sort_by(f64::total_cmp);
         assert_eq!(xs.len(), 2);
         assert!(

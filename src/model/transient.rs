@@ -940,24 +940,17 @@ pub fn steady_start(
 /// `None` without a terrain. For a steady state shown on a terrain (the sandbox).
 #[must_use]
 pub fn contact_at(model: &Model, pose: [f64; 3]) -> Option<terrain::Contact> {
-    let t = model.terrain.as_deref()?;
-    let at = match fit_at(model, pose) {
+    model.terrain.as_ref()?;
+    terrain::Contact::of(model, &locale_at(model, pose))
+}
+
+/// The [`Locale`](terrain::Locale) of a hull at pose `pose` on `model`'s ground: on the
+/// plane fitted under its tracks on a height grid, else on the model's plane.
+fn locale_at(model: &Model, pose: [f64; 3]) -> terrain::Locale {
+    match fit_at(model, pose) {
         Some(fit) => terrain::Locale::on_grid(pose, &fit),
         None => terrain::Locale::on_plane(pose),
-    };
-    let veh = &model.vehicle;
-    let soils = [0, 1].map(|j| {
-        let side = super::Side::of(j);
-        let p = at.point(-veh.cg_offset, side.sign() * 0.5 * veh.tread);
-        t.soil_index_at(side, p) as u16
-    });
-    Some(terrain::Contact {
-        gradient: at.gradient,
-        height: at.height,
-        twist: at.twist,
-        soils,
-        off_grid: at.off_grid,
-    })
+    }
 }
 
 /// The plane model a run on `model`'s terrain stands on at pose `pose` (`psi = pose[2]`):
@@ -972,10 +965,7 @@ pub fn local_model(model: &Model, pose: [f64; 3]) -> Result<Model, super::ParamE
     let Some(terrain) = model.terrain.as_deref() else {
         return Ok(model.clone());
     };
-    let at = match fit_at(model, pose) {
-        Some(fit) => terrain::Locale::on_grid(pose, &fit),
-        None => terrain::Locale::on_plane(pose),
-    };
+    let at = locale_at(model, pose);
     let ground = match at.gradient {
         Some(g) => {
             let ((gx, gy), cos_eta) = terrain::grid_gravity(g, pose[2]);
@@ -992,14 +982,10 @@ pub fn local_model(model: &Model, pose: [f64; 3]) -> Result<Model, super::ParamE
             aspect: model.ground.aspect + pose[2],
         },
     };
-    let veh = &model.vehicle;
-    let soils = [0, 1].map(|j| {
-        let side = super::Side::of(j);
-        let p = at.point(-veh.cg_offset, side.sign() * 0.5 * veh.tread);
-        match terrain.soil_index_at(side, p) {
-            k @ (0 | 1) => model.soil_of[k].clone(),
-            k => terrain.soils[k - 2].soil.clone(),
-        }
+    let under = terrain::Contact::of(model, &at).map_or([0, 1], |c| c.soils);
+    let soils = under.map(|k| match usize::from(k) {
+        k @ (0 | 1) => model.soil_of[k].clone(),
+        k => terrain.soils[k - 2].soil.clone(),
     });
     let split = (soils[0] != model.soil || soils[1] != model.soil).then_some(soils);
     model

@@ -224,12 +224,7 @@ fn ground_legend(
         ));
     }
     if let Some(g) = &t.heights {
-        let (lo, hi) = g
-            .heights
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), z| {
-                (a.min(*z), b.max(*z))
-            });
+        let [lo, hi] = g.range();
         let step = super::terrain::contour_interval(hi - lo);
         out.push((
             format!(

@@ -1,5 +1,6 @@
 //! The drawing of a terrain ([`crate::model::terrain`]): the height grid as a shaded mesh
-//! coloured by soil, contour lines, the patches' edges and the legend of soils; a soil
+//! coloured by soil, contour lines and the patches' edges (the legend of soils is
+//! `labels::Annotations::ground`); a soil
 //! patch on a plane as a coloured sheet just above it. Shared by the renderer, the
 //! recorder and the sandbox.
 
@@ -70,14 +71,8 @@ pub struct TerrainOverlay {
     pub is_ground: bool,
     /// The patches' edges on the surface, each a closed polyline (world, m).
     pub edges: Vec<Vec<[f64; 3]>>,
-    /// Contour lines of the height grid (world, m) and their interval, m.
+    /// Contour lines of the height grid (world, m), at [`contour_interval`] of its range.
     pub contours: Vec<[[f64; 3]; 2]>,
-    /// Interval of the contour lines, m (0 without a height grid).
-    pub contour_interval: f64,
-    /// The soils drawn: name and colour, the ground's own first.
-    pub legend: Vec<(String, Rgba)>,
-    /// Lowest and highest height of the grid, m.
-    pub heights: Option<[f64; 2]>,
 }
 
 /// The world point of pose-frame point `p` on the model's ground: on a height grid
@@ -139,18 +134,6 @@ impl TerrainOverlay {
     pub fn new(model: &Model) -> Option<Self> {
         let t = model.terrain.as_deref()?;
         let mut o = Self::default();
-        let base = if t.base_names[0] == t.base_names[1] {
-            t.base_names[0].clone()
-        } else {
-            format!(
-                "{} | {} (left | right track)",
-                t.base_names[0], t.base_names[1]
-            )
-        };
-        o.legend.push((base, soil_colour(0)));
-        for (k, s) in t.soils.iter().enumerate() {
-            o.legend.push((s.name.clone(), soil_colour(2 + k)));
-        }
         match &t.heights {
             Some(g) => o.grid_mesh(t, g),
             None => o.sheet(model, t),
@@ -191,12 +174,7 @@ impl TerrainOverlay {
             ]
         };
         let h = |i: usize, j: usize| g.heights[j * g.nx + i];
-        let (lo, hi) = g
-            .heights
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), z| {
-                (a.min(*z), b.max(*z))
-            });
+        let [lo, hi] = g.range();
         // Higher ground a little lighter, so the relief reads from any side; the
         // lighting does the rest.
         let shade = |z: f64| {
@@ -230,15 +208,7 @@ impl TerrainOverlay {
                 self.triangles.push([k, k + w + 1, k + w]);
             }
         }
-        let (lo, hi) = g
-            .heights
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), z| {
-                (a.min(*z), b.max(*z))
-            });
-        self.heights = Some([lo, hi]);
         let step = contour_interval(hi - lo);
-        self.contour_interval = step;
         if step > 0.0 {
             self.contours = contours(g, &cols, &rows, lo, hi, step);
         }

@@ -76,12 +76,7 @@ pub fn terrain_controls(
     if let (Some(file), Some(h)) = (g.text("heightfield"), model.heights()) {
         plane = false;
         let [x0, y0, x1, y1] = h.bounds();
-        let (lo, hi) = h
-            .heights
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), z| {
-                (a.min(*z), b.max(*z))
-            });
+        let [lo, hi] = h.range();
         let l = |x: f64| show(units, x, Dimension::Length, 1);
         ui.label(format!("heightfield {file}"));
         ui.weak(format!(
@@ -216,15 +211,9 @@ fn heightfield_controls(ui: &mut egui::Ui, sim: &Sim, units: System, out: &mut V
             let b = h.bounds();
             [b[2] - b[0], b[3] - b[1]]
         });
-        let range = g.raw("height_range").and_then(|_| {
-            h.map(|h| {
-                h.heights
-                    .iter()
-                    .fold([f64::INFINITY, f64::NEG_INFINITY], |[a, b], z| {
-                        [a.min(*z), b.max(*z)]
-                    })
-            })
-        });
+        let range = g
+            .raw("height_range")
+            .and_then(|_| h.map(crate::model::terrain::HeightGrid::range));
         [
             g.text("heightfield").unwrap_or("").to_owned(),
             size.map_or_else(String::new, |s| num(s[0])),
