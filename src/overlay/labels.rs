@@ -225,7 +225,7 @@ fn ground_legend(
     }
     if let Some(g) = &t.heights {
         let [lo, hi] = g.range();
-        let step = super::terrain::contour_interval(hi - lo);
+        let step = super::terrain::contour_step(hi - lo, units);
         out.push((
             format!(
                 "heights {} to {}, contours every {}",

@@ -128,14 +128,24 @@ pub fn contour_interval(range: f64) -> f64 {
         .unwrap_or(10.0 * p)
 }
 
+/// The contour interval of a height range `range` (m) in the length unit of `units`: a
+/// round number of feet in US units, of metres in SI (returned in metres).
+#[must_use]
+pub fn contour_step(range: f64, units: crate::units::System) -> f64 {
+    let len = crate::units::Dimension::Length;
+    let per = len.factor(units.unit(len)).unwrap_or(1.0);
+    contour_interval(range / per) * per
+}
+
 impl TerrainOverlay {
-    /// The drawing of `model`'s terrain; `None` without one.
+    /// The drawing of `model`'s terrain, its contours at round heights in `units`; `None`
+    /// without one.
     #[must_use]
-    pub fn new(model: &Model) -> Option<Self> {
+    pub fn new(model: &Model, units: crate::units::System) -> Option<Self> {
         let t = model.terrain.as_deref()?;
         let mut o = Self::default();
         match &t.heights {
-            Some(g) => o.grid_mesh(t, g),
+            Some(g) => o.grid_mesh(t, g, units),
             None => o.sheet(model, t),
         }
         for p in &t.patches {
@@ -156,7 +166,12 @@ impl TerrainOverlay {
         (self.positions.len() - 1) as u32
     }
 
-    fn grid_mesh(&mut self, t: &Terrain, g: &crate::model::terrain::HeightGrid) {
+    fn grid_mesh(
+        &mut self,
+        t: &Terrain,
+        g: &crate::model::terrain::HeightGrid,
+        units: crate::units::System,
+    ) {
         self.is_ground = true;
         let stride = |n: usize| (n - 1).div_ceil(MAX_CELLS).max(1);
         let (sx, sy) = (stride(g.nx), stride(g.ny));
@@ -208,7 +223,7 @@ impl TerrainOverlay {
                 self.triangles.push([k, k + w + 1, k + w]);
             }
         }
-        let step = contour_interval(hi - lo);
+        let step = contour_step(hi - lo, units);
         if step > 0.0 {
             self.contours = contours(g, &cols, &rows, lo, hi, step);
         }
@@ -391,6 +406,10 @@ mod tests {
         assert_eq!(contour_interval(35.0), 5.0);
         assert_eq!(contour_interval(0.3), 0.05);
         assert_eq!(contour_interval(0.0), 0.0);
+        // 6.6 m is 21.7 ft: every 5 ft in US units (every 1 m in SI).
+        let us = contour_step(6.6, crate::units::System::Us);
+        assert!((us - 5.0 * 0.3048).abs() < 1e-12, "{us}");
+        assert!((contour_step(6.6, crate::units::System::Si) - 1.0).abs() < 1e-12);
     }
 
     #[test]

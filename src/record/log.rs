@@ -153,7 +153,8 @@ pub fn statics(
     about: &About,
 ) -> Result<(), RecordError> {
     rec.log_static(paths::WORLD, &ViewCoordinates::RIGHT_HAND_Z_UP())?;
-    let terrain = TerrainOverlay::new(model);
+    // Recordings are SI: contours at round metres.
+    let terrain = TerrainOverlay::new(model, crate::units::System::Si);
     if !terrain.as_ref().is_some_and(|t| t.is_ground) {
         rec.log_static(
             paths::GROUND_PLANE,

@@ -329,7 +329,7 @@ pub fn frame(
 
     // Ground: the plane, its coarse grid, a fine grid about the vehicle and the scale bar;
     // on a height grid the terrain's mesh instead; the soil patches over either.
-    let terrain = TerrainOverlay::new(model);
+    let terrain = TerrainOverlay::new(model, show.units);
     if !terrain.as_ref().is_some_and(|t| t.is_ground) {
         plain_box(&mut d, &ground.plane, c.ground);
         for [a, b] in &ground.grid {
