@@ -47,10 +47,16 @@ fn benches(c: &mut Criterion) {
     };
     let split = m
         .clone()
-        .with_track_soils(Some([soft, m.soil.clone()]))
+        .with_track_soils(Some([soft.clone(), m.soil.clone()]))
         .expect("valid");
     c.bench_function("steady_solve_tracks_6_4_split_soil", |b| {
         b.iter(|| steady::solve(black_box(&split), black_box(&drive), None).expect("converges"));
+    });
+    // The split's weaker soil under both tracks: Newton's work follows the soils (7
+    // iterations for the split, 5 on the stronger soil alone, 11 on the weaker).
+    let weak = m.with_soil(soft).expect("valid");
+    c.bench_function("steady_solve_tracks_6_4_weak_soil", |b| {
+        b.iter(|| steady::solve(black_box(&weak), black_box(&drive), None).expect("converges"));
     });
     let opts = LimitOptions::default();
     c.bench_function("speed_limit_sweep_64ft", |b| {
@@ -134,25 +140,75 @@ fn terrain_benches(g: &mut criterion::BenchmarkGroup<'_, criterion::measurement:
         .with_terrain(Some(std::sync::Arc::new(terrain)))
         .expect("valid");
     let plain = hill.model.clone().with_terrain(None).expect("valid");
-    for (name, m) in [
+    let steady_drive = [
         ("transient_30s_hill_patches", &on_hill),
         ("transient_30s_hill", &hill.model),
         ("transient_30s_plain", &plain),
-    ] {
-        let start = transient::steady_start(m, &hd.drive, 0.0).expect("a start");
-        g.bench_function(name, |b| {
-            b.iter(|| {
-                transient::simulate(
-                    black_box(m),
-                    &hd.drive,
-                    &start,
-                    30.0,
-                    0.1,
-                    &TransientOptions::default(),
-                )
-                .expect("runs")
+    ];
+    // The same grounds under test 140's measured track speeds (Eq. 1) and its soil: on the
+    // plain plane the hill scene's drive settles into a steady turn, where each stage's
+    // Newton starts at its answer, so its ratio above measures the hill's unsteadiness as
+    // much as the terrain's cost; under a drive that never settles both runs work at every
+    // step. The path (x -14..35 m, y -62..0 m) crosses the hill's ridge, a 1 m-blended
+    // rectangle and a sharp-edged circle of the weaker soil.
+    let t140 = tracksteer::scene::Scene::load(
+        concat!(env!("CARGO_MANIFEST_DIR"), "/scenes/test140_fourier.toml"),
+        &[],
+    )
+    .and_then(|s| s.compile())
+    .expect("test 140 scene");
+    let fourier = t140.drive.transient().expect("a transient scene").clone();
+    let mut ground = hill.model.terrain.as_deref().expect("a terrain").clone();
+    ground.soils.push(tracksteer::model::terrain::NamedSoil {
+        name: "soft".into(),
+        soil: tracksteer::model::Soil {
+            a: 0.6 * t140.model.soil.a,
+            m: 0.6 * t140.model.soil.m,
+            ..t140.model.soil.clone()
+        },
+    });
+    let bare = ground.clone();
+    ground.patches = vec![
+        Patch {
+            shape: Shape::Rect([10.0, -15.0, 25.0, 5.0]),
+            soil: 0,
+            blend: 1.0,
+        },
+        Patch {
+            shape: Shape::Circle([34.0, -36.0, 6.0]),
+            soil: 0,
+            blend: 0.0,
+        },
+    ];
+    let on = |t: tracksteer::model::terrain::Terrain| {
+        t140.model
+            .clone()
+            .with_terrain(Some(std::sync::Arc::new(t)))
+            .expect("valid")
+    };
+    let (t_patches, t_hill) = (on(ground), on(bare));
+    let varying = [
+        ("transient_30s_test140_hill_patches", &t_patches),
+        ("transient_30s_test140_hill", &t_hill),
+        ("transient_30s_test140_plain", &t140.model),
+    ];
+    for (drive, runs) in [(&hd.drive, steady_drive), (&fourier.drive, varying)] {
+        for (name, m) in runs {
+            let start = transient::steady_start(m, drive, 0.0).expect("a start");
+            g.bench_function(name, |b| {
+                b.iter(|| {
+                    transient::simulate(
+                        black_box(m),
+                        drive,
+                        &start,
+                        30.0,
+                        0.1,
+                        &TransientOptions::default(),
+                    )
+                    .expect("runs")
+                });
             });
-        });
+        }
     }
 }
 

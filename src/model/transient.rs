@@ -271,9 +271,10 @@ fn solve_stage(
     let weight = model.vehicle.weight;
     // On a height grid the plane is fitted where the stage is predicted to stand (the
     // guess's velocities, on the plane `place` brings): the ground changes continuously
-    // along the path, step by step and stage by stage.
+    // along the path, step by step and stage by stage. With `hd = 0` the stage stands where
+    // it starts, and every such caller passes the plane fitted there.
     let place = place.map(|mut p| {
-        if p.fit.is_some() {
+        if p.fit.is_some() && hd != 0.0 {
             let v = [
                 v0[0] + hd * guess_k[0],
                 v0[1] + hd * guess_k[1],
