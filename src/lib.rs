@@ -34,6 +34,8 @@
 #[cfg(feature = "gui")]
 pub mod app;
 pub mod calibrate;
+#[cfg(feature = "cli")]
+pub mod cli;
 pub mod figure;
 pub mod model;
 pub mod overlay;

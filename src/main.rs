@@ -1,7 +1,6 @@
-//! `tracksteer`: the command-line tool (see README, "Command-line tool").
-
-mod cli;
+//! `tracksteer`: the command-line tool (see README, "Command-line tool"); the commands live
+//! in the library's `cli` module (feature `cli`), which the Python module shares.
 
 fn main() -> std::process::ExitCode {
-    cli::main()
+    tracksteer::cli::main()
 }

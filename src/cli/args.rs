@@ -4,10 +4,10 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
+use crate::model::Turn;
+use crate::scene::{Compiled, Scene};
+use crate::units::{Dimension, System, parse_quantity};
 use anyhow::{Context, Result, bail};
-use tracksteer::model::Turn;
-use tracksteer::scene::{Compiled, Scene};
-use tracksteer::units::{Dimension, System, parse_quantity};
 
 /// The scene and how to print.
 #[derive(Debug, clap::Args)]

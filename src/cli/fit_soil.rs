@@ -5,20 +5,20 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use crate::calibrate::Estimate;
+use crate::calibrate::rate::LambdaFit;
+use crate::calibrate::soil::{FitOptions, Rate, ShearTest, SoilFit, fit_soil};
+use crate::model::soil::{kondner, strength};
+use crate::scene::shear::read_shear_tests;
+use crate::units::{Dimension, IN, PSI};
 use anyhow::{Context, Result};
 use serde_json::{Value, json};
-use tracksteer::calibrate::Estimate;
-use tracksteer::calibrate::rate::LambdaFit;
-use tracksteer::calibrate::soil::{FitOptions, Rate, ShearTest, SoilFit, fit_soil};
-use tracksteer::model::soil::{kondner, strength};
-use tracksteer::scene::shear::read_shear_tests;
-use tracksteer::units::{Dimension, IN, PSI};
 
 use super::Outcome;
 use super::args;
 use super::output::{self, num, opt, sig};
 use super::plot::{self, Figure, Series, Style};
-use tracksteer::figure::XAxis;
+use crate::figure::XAxis;
 
 /// Options of `fit-soil`.
 #[derive(Debug, clap::Args)]
@@ -124,7 +124,7 @@ fn lambda_json(l: &LambdaFit) -> Value {
 
 fn to_json(fit: &SoilFit, tests: &[ShearTest], file: &Path) -> Value {
     let se = fit.slow.std_errors();
-    let env = |e: &tracksteer::calibrate::envelope::Envelope| {
+    let env = |e: &crate::calibrate::envelope::Envelope| {
         let s = e.std_errors();
         json!({
             "a": num(e.a), "m": num(e.m), "n": num(e.n),

@@ -5,18 +5,18 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use crate::calibrate::fourier::{FourierFit, crossings, filter, filtered_crossings};
+use crate::scene::table::read_samples;
+use crate::units::{Dimension, unit_factor};
 use anyhow::{Context, Result, bail};
 use serde_json::{Value, json};
-use tracksteer::calibrate::fourier::{FourierFit, crossings, filter, filtered_crossings};
-use tracksteer::scene::table::read_samples;
-use tracksteer::units::{Dimension, unit_factor};
 
 use super::Outcome;
 use super::args;
 use super::fit_soil::stem;
 use super::output::{self, num, sig};
 use super::plot::{self, Figure, Series, Style};
-use tracksteer::figure::XAxis;
+use crate::figure::XAxis;
 
 /// Options of `fourier-fit`.
 #[derive(Debug, clap::Args)]

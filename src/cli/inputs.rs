@@ -5,12 +5,12 @@
 
 use std::fmt::Write as _;
 
+use crate::model::registry::{self, CHOICES, FLAGS, PARAMS};
+use crate::model::{Model, soil, validity};
+use crate::scene::Scene;
+use crate::scene::spec::Value as SpecValue;
+use crate::units::{self, Dimension, System};
 use serde_json::{Map, Value, json};
-use tracksteer::model::registry::{self, CHOICES, FLAGS, PARAMS};
-use tracksteer::model::{Model, soil, validity};
-use tracksteer::scene::Scene;
-use tracksteer::scene::spec::Value as SpecValue;
-use tracksteer::units::{self, Dimension, System};
 
 use super::output::{self, show};
 
@@ -42,7 +42,7 @@ fn split(arg: &str) -> (&str, &str) {
 /// The weight as the scene (or `--set`) wrote it, when that is a mass (`"14 t"`).
 fn weight_as_mass(scene: &Scene) -> Option<String> {
     match scene.spec.value("vehicle.weight")? {
-        SpecValue::Quantity(tracksteer::scene::Quantity::Text(t)) if units::is_mass(t) => {
+        SpecValue::Quantity(crate::scene::Quantity::Text(t)) if units::is_mass(t) => {
             Some(t.trim().to_owned())
         }
         _ => None,

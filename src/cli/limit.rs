@@ -1,12 +1,13 @@
 //! `tracksteer limit`: the speed limit on radii (or steering ratios) and what governs it.
 
+use crate::model::limits::{self, Criterion, LimitError, LimitOptions, SpeedLimit};
+use crate::model::steady::SteadyDrive;
+use crate::model::{Model, Side, Turn};
+use crate::scene::{Compiled, Scene};
+use crate::units::{Dimension, System};
 use anyhow::{Result, bail};
 use serde_json::{Value, json};
 use std::fmt::Write as _;
-use tracksteer::model::limits::{self, Criterion, LimitError, LimitOptions, SpeedLimit};
-use tracksteer::model::steady::SteadyDrive;
-use tracksteer::model::{Model, Side, Turn};
-use tracksteer::units::{Dimension, System};
 
 use super::Outcome;
 use super::args::{self, Common, Format};
@@ -143,7 +144,7 @@ fn label(c: Criterion) -> String {
 }
 
 /// Builds the head of a row's `uncertainty` object from its failures.
-type Head<'a> = &'a dyn Fn(&tracksteer::uncertainty::Failures) -> serde_json::Map<String, Value>;
+type Head<'a> = &'a dyn Fn(&crate::uncertainty::Failures) -> serde_json::Map<String, Value>;
 
 fn row_json(model: &Model, power: f64, row: &Row, head: Option<Head<'_>>) -> Value {
     let mut m = serde_json::Map::new();
@@ -281,14 +282,14 @@ fn search_json(radii: &[f64], ratios: &[f64], turn: Turn, o: &LimitOptions, powe
 }
 
 /// The warning codes of a state, `  [a, b]`, or nothing.
-fn warning_codes(sol: &tracksteer::model::Solution) -> String {
+fn warning_codes(sol: &crate::model::Solution) -> String {
     if sol.warnings.is_empty() {
         String::new()
     } else {
         let codes: Vec<&str> = sol
             .warnings
             .iter()
-            .map(tracksteer::model::Warning::code)
+            .map(crate::model::Warning::code)
             .collect();
         format!("  [{}]", codes.join(", "))
     }
@@ -363,15 +364,15 @@ fn table(model: &Model, power: f64, rows: &[Row], sys: System) -> String {
 
 /// The band table of the rows' speed limits.
 fn band_table(
-    u: &tracksteer::uncertainty::Uncertainty,
-    base: &tracksteer::model::Parameters,
+    u: &crate::uncertainty::Uncertainty,
+    base: &crate::model::Parameters,
     n: usize,
     seed: u64,
     rows: &[Row],
     sys: System,
 ) -> String {
     let bands: Vec<&LimitBand> = rows.iter().filter_map(|r| r.band.as_ref()).collect();
-    let all = tracksteer::uncertainty::Failures::sum(bands.iter().map(|b| &b.failures));
+    let all = crate::uncertainty::Failures::sum(bands.iter().map(|b| &b.failures));
     let mut s = uncertain::head_text(u, base, n, seed, &all);
     let h = uncertain::band_header("speed limit at");
     let _ = writeln!(s, "{}  {:>6}  governing", h.trim_end(), "failed");
@@ -389,16 +390,98 @@ fn band_table(
     s
 }
 
+/// What `limit` found on a loaded scene, before it is printed.
+pub struct Report {
+    /// The model searched (with `--power` applied).
+    model: Model,
+    turn: Turn,
+    opts: LimitOptions,
+    radii: Vec<f64>,
+    ratios: Vec<f64>,
+    rows: Vec<Row>,
+    samples: Option<usize>,
+    seed: u64,
+    /// The scene's uncertainty as sampled (without the power's under `--power`).
+    u: crate::uncertainty::Uncertainty,
+    base: crate::model::registry::Parameters,
+}
+
+impl Report {
+    /// Whether every search converged (and, with `--samples`, every row's band has a
+    /// limit): the CLI's exit 0, else 3.
+    #[must_use]
+    pub fn outcome(&self) -> Outcome {
+        let all_ok = self.rows.iter().all(|r| {
+            r.result.as_ref().is_ok_and(|l| l.state.converged)
+                && r.band.as_ref().is_none_or(|b| b.speed.is_some())
+        });
+        if all_ok {
+            Outcome::Done
+        } else {
+            Outcome::NotConverged
+        }
+    }
+
+    fn power(&self) -> f64 {
+        self.opts.power.unwrap_or(self.model.vehicle.sprocket_power)
+    }
+
+    fn inputs<'a>(&'a self, scene: &'a Scene, overrides: &'a [String]) -> Inputs<'a> {
+        Inputs {
+            scene,
+            model: &self.model,
+            overrides,
+            drive: search_json(
+                &self.radii,
+                &self.ratios,
+                self.turn,
+                &self.opts,
+                self.power(),
+            ),
+        }
+    }
+
+    /// Each row's JSON (`limits[i]` of `--json`) or CSV row, with the band's head.
+    fn rows_with(&self, row: fn(&Model, f64, &Row, Option<Head<'_>>) -> Value) -> Vec<Value> {
+        let n = self.samples.unwrap_or(0);
+        let head = |f: &crate::uncertainty::Failures| {
+            uncertain::head(&self.u, &self.base, n, self.seed, f)
+        };
+        let head: Option<Head<'_>> = self.samples.map(|_| &head as Head<'_>);
+        self.rows
+            .iter()
+            .map(|r| row(&self.model, self.power(), r, head))
+            .collect()
+    }
+
+    /// The object `limit --json` prints (SI), its `inputs` from `scene` and the `--set`
+    /// arguments `overrides`.
+    #[must_use]
+    pub fn json(&self, scene: &Scene, overrides: &[String]) -> Value {
+        json!({
+            "scene": scene.spec.name,
+            "turn": self.turn.as_str(),
+            "limits": self.rows_with(row_json),
+            "inputs": self.inputs(scene, overrides).json(),
+        })
+    }
+}
+
+/// `limit` on the scene `scene` compiled to `c`, without printing: the searches and their
+/// `--samples` bands.
+///
+/// # Errors
+/// Bad options, radii or ratios out of range (the CLI's exit 2).
 #[expect(
     clippy::too_many_lines,
-    reason = "the command from reading to writing, one output after the other"
+    reason = "the command from its options to the bands, one step after the other"
 )]
-pub fn run(a: &Args) -> Result<Outcome> {
-    let (scene, mut c) = a.common.load()?;
+pub fn compute(a: &Args, scene: &Scene, c: &Compiled) -> Result<Report> {
+    let mut c = c.clone();
     let opts = options(a)?;
     if let Some(p) = opts.power {
         // The states' power flag compares with the power of the search.
-        let vehicle = tracksteer::model::Vehicle {
+        let vehicle = crate::model::Vehicle {
             sprocket_power: p,
             ..c.model.vehicle.clone()
         };
@@ -507,15 +590,11 @@ pub fn run(a: &Args) -> Result<Outcome> {
                         (Some(r), _) => limits::speed_limit(m, r, turn, &opts),
                         (None, e) => limits::speed_limit_at_ratio(m, e.unwrap_or(1.0), turn, &opts),
                     };
-                    tracksteer::uncertainty::limit::sample_limit(l)
+                    crate::uncertainty::limit::sample_limit(l)
                 },
             ));
         }
     }
-    let head = |f: &tracksteer::uncertainty::Failures| {
-        uncertain::head(&u, &base, samples.unwrap_or(0), a.sampling.seed, f)
-    };
-    let head: Option<Head<'_>> = samples.map(|_| &head as Head<'_>);
     // Bad options are bad input, not a failure to converge.
     if let Some(Row {
         result: Err(e @ LimitError::Input(_)),
@@ -524,28 +603,31 @@ pub fn run(a: &Args) -> Result<Outcome> {
     {
         bail!("{e}");
     }
-    let power = opts.power.unwrap_or(c.model.vehicle.sprocket_power);
-    let inputs = Inputs {
-        scene: &scene,
-        model: &c.model,
-        overrides: &a.common.set,
-        drive: search_json(&radii, &ratios, turn, &opts, power),
-    };
+    Ok(Report {
+        model: c.model,
+        turn,
+        opts,
+        radii,
+        ratios,
+        rows,
+        samples,
+        seed: a.sampling.seed,
+        u,
+        base,
+    })
+}
+
+pub fn run(a: &Args) -> Result<Outcome> {
+    let (scene, c) = a.common.load()?;
+    let report = compute(a, &scene, &c)?;
+    let inputs = report.inputs(&scene, &a.common.set);
     match a.common.format() {
         Format::Json => {
-            let out = json!({
-                "scene": scene.spec.name,
-                "turn": turn.as_str(),
-                "limits": rows.iter().map(|r| row_json(&c.model, power, r, head)).collect::<Vec<_>>(),
-                "inputs": inputs.json(),
-            });
+            let out = report.json(&scene, &a.common.set);
             outln!("{}", output::json_text(&out)?);
         }
         Format::Csv => {
-            let v: Vec<Value> = rows
-                .iter()
-                .map(|r| row_csv(&c.model, power, r, head))
-                .collect();
+            let v = report.rows_with(row_csv);
             let body = output::csv(
                 &v,
                 &[
@@ -559,28 +641,23 @@ pub fn run(a: &Args) -> Result<Outcome> {
             out!("{}{body}", inputs.csv_comment()?);
         }
         Format::Human(sys) => {
+            let power = report.power();
             out!("{}", inputs.header(sys));
             outln!(
                 "speed limits, turning {}, power available {}",
-                turn.as_str(),
+                report.turn.as_str(),
                 show(power, Dimension::Power, sys)
             );
             outln!();
-            out!("{}", table(&c.model, power, &rows, sys));
-            if let Some(n) = samples {
+            out!("{}", table(&report.model, power, &report.rows, sys));
+            if let Some(n) = report.samples {
                 outln!();
-                out!("{}", band_table(&u, &base, n, a.sampling.seed, &rows, sys));
+                out!(
+                    "{}",
+                    band_table(&report.u, &report.base, n, report.seed, &report.rows, sys)
+                );
             }
         }
     }
-    // Exit 3 also when no sample of a row gave a limit (failed samples alone are counted).
-    let all_ok = rows.iter().all(|r| {
-        r.result.as_ref().is_ok_and(|l| l.state.converged)
-            && r.band.as_ref().is_none_or(|b| b.speed.is_some())
-    });
-    Ok(if all_ok {
-        Outcome::Done
-    } else {
-        Outcome::NotConverged
-    })
+    Ok(report.outcome())
 }

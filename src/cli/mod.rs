@@ -1,7 +1,7 @@
-//! The command-line tool: one file per command; exit codes 0 success, 2 bad input,
+//! The command-line tool (the `tracksteer` binary; feature `cli`): one file per command; exit codes 0 success, 2 bad input,
 //! 3 no converged solution (the best state is still printed on stdout).
 //!
-//! Commands print through [`outln!`] and [`out!`], which end the process quietly (exit 0)
+//! Commands print through `outln!` and `out!`, which end the process quietly (exit 0)
 //! when the reader closes stdout (`tracksteer limit scene.toml | head`), where `println!`
 //! would panic.
 
@@ -16,6 +16,7 @@ macro_rules! out {
     ($($t:tt)*) => { $crate::cli::emit(format_args!($($t)*), false) };
 }
 
+pub mod api;
 mod args;
 mod fit_soil;
 mod fourier_fit;
@@ -130,6 +131,9 @@ const EXIT_BAD_INPUT: u8 = 2;
 /// Exit code when no converged solution was found.
 const EXIT_NOT_CONVERGED: u8 = 3;
 
+/// The `tracksteer` command line: parses `std::env::args`, runs the command, and returns
+/// its exit code (0 success, 2 bad input, 3 no converged solution).
+#[must_use]
 pub fn main() -> ExitCode {
     // A first word that is neither a command, an option nor a scene is a usage error
     // naming the commands, whatever follows it (clap alone would report a conflict with
@@ -212,6 +216,13 @@ fn is_scene(arg: &std::path::Path) -> bool {
 
 /// `tracksteer <scene.toml>`: the sandbox on that scene. A first word that is neither a
 /// command nor a scene is a usage error (exit 2) naming the commands.
+#[cfg_attr(
+    not(feature = "gui"),
+    expect(
+        clippy::needless_pass_by_value,
+        reason = "the sandbox (feature `gui`) takes it"
+    )
+)]
 fn scene_command(scene: std::path::PathBuf) -> ExitCode {
     if !is_scene(&scene) {
         return not_a_command(&scene.to_string_lossy());

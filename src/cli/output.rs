@@ -1,10 +1,10 @@
 //! Steady states as JSON (SI), CSV (SI) and readable tables (SI or US units).
 
+use crate::model::steady::Steady;
+use crate::model::{Model, Side, Solution, TrackSolution, Warning};
+use crate::units::{Dimension, System, tidy_number};
 use serde_json::{Map, Value, json};
 use std::fmt::Write as _;
-use tracksteer::model::steady::Steady;
-use tracksteer::model::{Model, Side, Solution, TrackSolution, Warning};
-use tracksteer::units::{Dimension, System, tidy_number};
 
 /// A number for JSON: `null` when not finite (never NaN).
 pub fn num(x: f64) -> Value {
@@ -53,6 +53,19 @@ pub fn checked(v: &Value) -> anyhow::Result<&Value> {
     }
 }
 
+/// [`checked`] for the object `m`.
+///
+/// # Errors
+/// As [`checked`].
+pub fn checked_map(m: &Map<String, Value>) -> anyhow::Result<()> {
+    match m.iter().find_map(|(k, v)| non_finite_path(v, k)) {
+        Some(p) => Err(super::unsolved(format!(
+            "the result is not finite: {p} is NaN or infinite (the arithmetic overflowed); nothing was printed"
+        ))),
+        None => Ok(()),
+    }
+}
+
 /// `v` as pretty JSON, after [`checked`].
 ///
 /// # Errors
@@ -69,9 +82,9 @@ pub fn opt(x: Option<f64>) -> Value {
 /// Turn direction of a solution: `left`, `right` or `straight`.
 pub fn turn_name(sol: &Solution) -> &'static str {
     let r = sol.yaw_rate;
-    if r > tracksteer::model::slip::STRAIGHT_YAW_RATE {
+    if r > crate::model::slip::STRAIGHT_YAW_RATE {
         "left"
-    } else if r < -tracksteer::model::slip::STRAIGHT_YAW_RATE {
+    } else if r < -crate::model::slip::STRAIGHT_YAW_RATE {
         "right"
     } else {
         "straight"

@@ -10,7 +10,7 @@ use std::sync::OnceLock;
 use anyhow::{Result, anyhow};
 use plotters::prelude::*;
 
-pub use tracksteer::figure::{Figure, Series, Style};
+pub use crate::figure::{Figure, Series, Style};
 
 /// DejaVu Sans 2.37 (Debian's fonts-dejavu-core), `assets/fonts/LICENSE-DejaVu.txt`.
 static BUNDLED_FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
@@ -44,7 +44,7 @@ pub fn font() -> bool {
 }
 
 pub fn palette(k: usize) -> RGBColor {
-    let [r, g, b] = tracksteer::figure::palette(k);
+    let [r, g, b] = crate::figure::palette(k);
     RGBColor(r, g, b)
 }
 
@@ -159,7 +159,7 @@ pub fn write_rrd(
     #[cfg(feature = "record")]
     {
         let pictures = figs.iter().map(png_bytes).collect::<Result<Vec<_>>>()?;
-        Ok(tracksteer::record::figures::write(
+        Ok(crate::record::figures::write(
             path, name, figs, &pictures, notes,
         )?)
     }

@@ -5,13 +5,13 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
+use crate::model::soil::strength;
+use crate::model::validity::mean_ground_pressure;
+use crate::presets::experience;
+use crate::scene::library::{self, BUILTIN, Entry, Kind};
+use crate::units::{Dimension, System};
 use anyhow::{Context, Result};
 use serde_json::{Value, json};
-use tracksteer::model::soil::strength;
-use tracksteer::model::validity::mean_ground_pressure;
-use tracksteer::presets::experience;
-use tracksteer::scene::library::{self, BUILTIN, Entry, Kind};
-use tracksteer::units::{Dimension, System};
 
 use super::Outcome;
 use super::output::{self, num};
@@ -66,7 +66,7 @@ fn vehicle_json(e: &Entry) -> Value {
     let v = &e.compiled.model.vehicle;
     json!({
         "weight": num(v.weight),
-        "mass": num(v.weight / tracksteer::model::params::STANDARD_GRAVITY),
+        "mass": num(v.weight / crate::model::params::STANDARD_GRAVITY),
         "ground_pressure": num(mean_ground_pressure(&e.compiled.model)),
         "contact_length": num(v.contact_length),
         "track_width": num(v.track_width),

@@ -1,12 +1,22 @@
 //! Progress bars on a terminal; nothing when stderr is piped.
 
 use std::io::IsTerminal;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use indicatif::{ProgressBar, ProgressStyle};
 
-/// A bar of `len` steps on stderr if it is a terminal, hidden otherwise.
+/// No bars at all (a front end other than the command line: [`super::api::quiet`]).
+static QUIET: AtomicBool = AtomicBool::new(false);
+
+/// Turns the bars off (`true`) or back on.
+pub fn quiet(on: bool) {
+    QUIET.store(on, Ordering::Relaxed);
+}
+
+/// A bar of `len` steps on stderr if it is a terminal (and bars are not off), hidden
+/// otherwise.
 pub fn bar(len: u64, what: &str) -> ProgressBar {
-    if !std::io::stderr().is_terminal() {
+    if QUIET.load(Ordering::Relaxed) || !std::io::stderr().is_terminal() {
         return ProgressBar::hidden();
     }
     let pb = ProgressBar::new(len);

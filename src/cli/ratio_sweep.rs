@@ -1,11 +1,11 @@
 //! `tracksteer ratio-sweep`: turning radius against steering ratio at one speed.
 
+use crate::model::Turn;
+use crate::model::limits;
+use crate::model::steady::{SteadyDrive, SteadyError};
+use crate::units::Dimension;
 use anyhow::{Result, bail};
 use serde_json::{Value, json};
-use tracksteer::model::Turn;
-use tracksteer::model::limits;
-use tracksteer::model::steady::{SteadyDrive, SteadyError};
-use tracksteer::units::Dimension;
 
 use super::Outcome;
 use super::args::{self, Common, Format};
@@ -181,7 +181,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
                             .solution
                             .warnings
                             .iter()
-                            .map(tracksteer::model::Warning::code)
+                            .map(crate::model::Warning::code)
                             .collect();
                         format!("{flag} [{}]", codes.join(", "))
                     }

@@ -8,16 +8,16 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
+use crate::model::limits::LimitOptions;
+use crate::model::steady::{self, SteadyError};
+use crate::model::transient::{self, Integrator, TransientError, TransientOptions};
+use crate::model::{Model, Solution};
+use crate::overlay::trail;
+use crate::record::run::{self, RunError};
+use crate::record::{self, About, FileOptions, Recorder, Timeline, paths};
+use crate::scene::{Compiled, Scene, SceneDrive};
+use crate::units::{Dimension, System};
 use anyhow::{Context, Result, bail};
-use tracksteer::model::limits::LimitOptions;
-use tracksteer::model::steady::{self, SteadyError};
-use tracksteer::model::transient::{self, Integrator, TransientError, TransientOptions};
-use tracksteer::model::{Model, Solution};
-use tracksteer::overlay::trail;
-use tracksteer::record::run::{self, RunError};
-use tracksteer::record::{self, About, FileOptions, Recorder, Timeline, paths};
-use tracksteer::scene::{Compiled, Scene, SceneDrive};
-use tracksteer::units::{Dimension, System};
 
 use super::output::{self, show};
 use super::{Outcome, simulate};
@@ -209,7 +209,7 @@ fn run_warnings(
     r: &Recorder<'_>,
     done: &run::TransientRun,
     start: transient::Start,
-    initial: &tracksteer::model::State,
+    initial: &crate::model::State,
 ) -> Vec<String> {
     let mut out: Vec<String> = simulate::warning_counts(&done.samples, start, initial)
         .lines()
@@ -236,7 +236,7 @@ fn noted(r: &Recorder<'_>) -> Vec<String> {
 }
 
 /// Points of a steady lap.
-use tracksteer::record::LAP_POINTS;
+use crate::record::LAP_POINTS;
 
 fn lap_note(sol: &Solution) -> String {
     if sol.yaw_rate.abs() < 1e-9 {
@@ -420,7 +420,7 @@ fn sweep(a: &Args, c: &Compiled, about: &About) -> Result<Outcome> {
 }
 
 /// The speed limit with every criterion that tripped and the power at the limit.
-fn limit_text(model: &Model, limit: &tracksteer::model::limits::SpeedLimit) -> String {
+fn limit_text(model: &Model, limit: &crate::model::limits::SpeedLimit) -> String {
     let sol = &limit.state.solution;
     let mut s = format!(
         "## Speed limit {:.3} m/s ({}), governed by {}\n\n",

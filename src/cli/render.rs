@@ -2,18 +2,18 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::app::sim::{DEFAULT_SCENE, DEFAULT_SCENE_PATH};
+use crate::model::steady;
+use crate::model::transient::{self, TransientError, TransientOptions};
+use crate::overlay::labels::{self, Annotations};
+use crate::overlay::trail;
+use crate::overlay::{Look, VehicleOverlay};
+use crate::render::annotate::Layer;
+use crate::render::{self, Focus, Framing, HullStyle, Offscreen, Show, Theme};
+use crate::scene::{Scene, SceneDrive};
+use crate::units::Dimension;
+use crate::units::System;
 use anyhow::{Context, Result, bail};
-use tracksteer::app::sim::{DEFAULT_SCENE, DEFAULT_SCENE_PATH};
-use tracksteer::model::steady;
-use tracksteer::model::transient::{self, TransientError, TransientOptions};
-use tracksteer::overlay::labels::{self, Annotations};
-use tracksteer::overlay::trail;
-use tracksteer::overlay::{Look, VehicleOverlay};
-use tracksteer::render::annotate::Layer;
-use tracksteer::render::{self, Focus, Framing, HullStyle, Offscreen, Show, Theme};
-use tracksteer::scene::{Scene, SceneDrive};
-use tracksteer::units::Dimension;
-use tracksteer::units::System;
 
 use super::Outcome;
 use super::args;
@@ -109,8 +109,8 @@ pub const INSET_CAPTION: &str = "the vehicle, enlarged";
 /// Draws `sol` of model `m` (with the CG's path `path`) as the options ask and writes it.
 fn draw(
     a: &Args,
-    m: &tracksteer::model::Model,
-    sol: &tracksteer::model::Solution,
+    m: &crate::model::Model,
+    sol: &crate::model::Solution,
     path: &[[f64; 3]],
     top: bool,
 ) -> Result<()> {

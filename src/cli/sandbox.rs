@@ -19,6 +19,6 @@ pub struct Args {
 
 /// Opens the window and returns when it closes.
 pub fn run(a: &Args) -> Result<Outcome> {
-    tracksteer::app::run(a.scene.as_deref())?;
+    crate::app::run(a.scene.as_deref())?;
     Ok(Outcome::Done)
 }

@@ -4,16 +4,16 @@
 
 use std::path::PathBuf;
 
+use crate::model::limits::{self, LimitOptions};
+use crate::model::registry;
+use crate::model::steady::{self, SteadyDrive};
+use crate::model::{Model, Turn};
+use crate::scene::SceneDrive;
+use crate::uncertainty::Failure;
+use crate::uncertainty::sobol::{self, Bar};
+use crate::units::{Dimension, System};
 use anyhow::{Result, bail};
 use serde_json::{Value, json};
-use tracksteer::model::limits::{self, LimitOptions};
-use tracksteer::model::registry;
-use tracksteer::model::steady::{self, SteadyDrive};
-use tracksteer::model::{Model, Turn};
-use tracksteer::scene::SceneDrive;
-use tracksteer::uncertainty::Failure;
-use tracksteer::uncertainty::sobol::{self, Bar};
-use tracksteer::units::{Dimension, System};
 
 use super::Outcome;
 use super::args::{self, Common, Format};
@@ -94,7 +94,7 @@ impl Quantity {
     }
 }
 
-fn study(a: &Args, c: &tracksteer::scene::Compiled) -> Result<Study> {
+fn study(a: &Args, c: &crate::scene::Compiled) -> Result<Study> {
     let scene_turn = match c.drive.steady() {
         Some(SteadyDrive::Radius { turn, .. } | SteadyDrive::Ratio { turn, .. }) => Some(*turn),
         _ => None,
@@ -208,7 +208,7 @@ fn param_value(key: &str, v: f64, sys: System) -> String {
         System::Si => p.units.si,
         System::Us => p.units.us,
     };
-    let factor = tracksteer::units::unit_factor(unit, p.dimension).unwrap_or(1.0);
+    let factor = crate::units::unit_factor(unit, p.dimension).unwrap_or(1.0);
     let n = sig(v / factor);
     if unit.is_empty() {
         n
@@ -324,7 +324,7 @@ struct Report<'a> {
     indices: &'a sobol::Indices,
     bars: &'a [Bar],
     order: Vec<usize>,
-    u: &'a tracksteer::uncertainty::Uncertainty,
+    u: &'a crate::uncertainty::Uncertainty,
     /// The inputs as JSON, as a CSV comment block and as the readable header.
     inputs: (Value, String, String),
 }

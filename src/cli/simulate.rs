@@ -1,14 +1,14 @@
 //! `tracksteer simulate`: a transient run driven by the scene's track-speed histories.
 
+use crate::model::drive::{Drive, History};
+use crate::model::steady::{self, SteadyDrive, SteadyError};
+use crate::model::transient::{self, Start, Summary, TransientError, TransientOptions};
+use crate::model::{Model, Solution, State, validity};
+use crate::scene::{Compiled, Scene, SceneDrive};
+use crate::units::{Dimension, System};
 use anyhow::{Context as _, Result, bail};
 use serde_json::{Value, json};
 use std::fmt::Write as _;
-use tracksteer::model::drive::{Drive, History};
-use tracksteer::model::steady::{self, SteadyDrive, SteadyError};
-use tracksteer::model::transient::{self, Start, Summary, TransientError, TransientOptions};
-use tracksteer::model::{Model, Solution, State, validity};
-use tracksteer::scene::{Compiled, SceneDrive};
-use tracksteer::units::{Dimension, System};
 
 use super::Outcome;
 use super::args::{self, Common, Format};
@@ -214,12 +214,93 @@ pub fn warning_counts(samples: &[Solution], start: Start, initial: &State) -> St
     s
 }
 
-#[expect(
-    clippy::too_many_lines,
-    reason = "the command from reading to writing, one output after the other"
-)]
-pub fn run(a: &Args) -> Result<Outcome> {
-    let (scene, c) = a.common.load()?;
+/// What `simulate` ran on a loaded scene, before it is printed.
+pub struct Report {
+    duration: f64,
+    rate: f64,
+    opts: TransientOptions,
+    initial: State,
+    start: Start,
+    /// The output samples (without per-node data).
+    samples: Vec<Solution>,
+    /// Whether the run reached its end.
+    completed: bool,
+    error: Option<String>,
+    steps: Option<(usize, usize)>,
+    summary: Summary,
+    bands: Option<super::simulate_bands::Bands>,
+}
+
+impl Report {
+    /// The CLI's exit status: 0 when the run reached its end, else 3.
+    #[must_use]
+    pub fn outcome(&self) -> Outcome {
+        if self.completed {
+            Outcome::Done
+        } else {
+            Outcome::NotConverged
+        }
+    }
+
+    fn inputs<'a>(
+        &self,
+        scene: &'a Scene,
+        c: &'a Compiled,
+        overrides: &'a [String],
+    ) -> super::inputs::Inputs<'a> {
+        super::inputs::Inputs {
+            scene,
+            model: &c.model,
+            overrides,
+            drive: json!({
+                "mode": scene.spec.drive.mode.as_str(),
+                "duration": output::num(self.duration),
+                "rate": output::num(self.rate),
+                "rtol": output::num(self.opts.rtol),
+            }),
+        }
+    }
+
+    /// The samples as `simulate --json` prints them (`samples[i]`, SI).
+    #[must_use]
+    pub fn sample_rows(&self, c: &Compiled) -> Vec<Value> {
+        self.samples
+            .iter()
+            .map(|s| sample_json(&c.model, s))
+            .collect()
+    }
+
+    /// The object `simulate --json` prints, without its `samples` ([`Report::sample_rows`]),
+    /// its `inputs` from `scene`, `c` and the `--set` arguments `overrides`.
+    #[must_use]
+    pub fn json_head(
+        &self,
+        scene: &Scene,
+        c: &Compiled,
+        overrides: &[String],
+    ) -> serde_json::Map<String, Value> {
+        let mut m = serde_json::Map::new();
+        m.insert("inputs".into(), self.inputs(scene, c, overrides).json());
+        m.insert("scene".into(), json!(scene.spec.name));
+        m.insert("completed".into(), json!(self.completed));
+        m.insert("converged".into(), json!(self.completed));
+        m.insert("error".into(), json!(self.error));
+        m.insert("steps".into(), json!(self.steps.map(|s| s.0)));
+        m.insert("rejected".into(), json!(self.steps.map(|s| s.1)));
+        m.insert("summary".into(), summary_json(&self.summary, &self.samples));
+        if let Some(b) = &self.bands {
+            m.insert("uncertainty".into(), b.json(c));
+        }
+        m
+    }
+}
+
+/// `simulate` on the scene `scene` compiled to `c`, without printing: the run and its
+/// `--samples` bands. A run that stops early is a result (its samples stand), not an error.
+///
+/// # Errors
+/// Bad options or an initial state that cannot be used (the CLI's exit 2).
+pub fn compute(a: &Args, scene: &Scene, c: &Compiled) -> Result<Report> {
     let duration = match &a.duration {
         Some(d) => args::quantity("--duration", d, Dimension::Time)?,
         None => match c.duration {
@@ -245,7 +326,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
     if let Some(r) = a.rtol {
         opts.rtol = r;
     }
-    let (drive, initial, start) = transient_drive(&c).with_context(|| scene.origin.file.clone())?;
+    let (drive, initial, start) = transient_drive(c).with_context(|| scene.origin.file.clone())?;
     let interval = 1.0 / rate;
     let pb = progress::bar(n, "simulating");
     let mut samples: Vec<Solution> = Vec::new();
@@ -265,9 +346,9 @@ pub fn run(a: &Args) -> Result<Outcome> {
         Err(e) => (false, Some(e.to_string()), None),
     };
     let summary = transient::summary(&samples, c.model.options.gravity, start);
-    let bands = match a.sampling.samples(&c, &scene.origin.file)? {
+    let bands = match a.sampling.samples(c, &scene.origin.file)? {
         Some(n) => Some(super::simulate_bands::bands(
-            &c,
+            c,
             &samples,
             n,
             a.sampling.seed,
@@ -277,38 +358,33 @@ pub fn run(a: &Args) -> Result<Outcome> {
         )?),
         None => None,
     };
-    let inputs = super::inputs::Inputs {
-        scene: &scene,
-        model: &c.model,
-        overrides: &a.common.set,
-        drive: json!({
-            "mode": scene.spec.drive.mode.as_str(),
-            "duration": output::num(duration),
-            "rate": output::num(rate),
-            "rtol": output::num(opts.rtol),
-        }),
-    };
+    Ok(Report {
+        duration,
+        rate,
+        opts,
+        initial,
+        start,
+        samples,
+        completed,
+        error,
+        steps,
+        summary,
+        bands,
+    })
+}
+
+pub fn run(a: &Args) -> Result<Outcome> {
+    let (scene, c) = a.common.load()?;
+    let r = compute(a, &scene, &c)?;
+    let inputs = r.inputs(&scene, &c, &a.common.set);
     match a.common.format() {
         Format::Json => {
-            let out = json!({
-                "inputs": inputs.json(),
-                "scene": scene.spec.name,
-                "completed": completed,
-                "converged": completed,
-                "error": error,
-                "steps": steps.map(|s| s.0),
-                "rejected": steps.map(|s| s.1),
-                "summary": summary_json(&summary, &samples),
-                "samples": samples.iter().map(|s| sample_json(&c.model, s)).collect::<Vec<_>>(),
-            });
-            let mut out = out;
-            if let (Some(b), Value::Object(m)) = (&bands, &mut out) {
-                m.insert("uncertainty".into(), b.json(&c));
-            }
-            outln!("{}", output::json_text(&out)?);
+            let mut out = r.json_head(&scene, &c, &a.common.set);
+            out.insert("samples".into(), Value::Array(r.sample_rows(&c)));
+            outln!("{}", output::json_text(&Value::Object(out))?);
         }
         Format::Csv => {
-            let rows: Vec<Value> = samples.iter().map(|s| sample_json(&c.model, s)).collect();
+            let rows = r.sample_rows(&c);
             let body = output::csv(&rows, &["time", "x", "y", "psi"])?;
             out!("{}{body}", inputs.csv_comment()?);
         }
@@ -316,27 +392,24 @@ pub fn run(a: &Args) -> Result<Outcome> {
             out!("{}", inputs.header(sys));
             outln!(
                 "transient run of {} ({} samples at {} Hz){}, {}",
-                show(duration, Dimension::Time, sys),
-                samples.len(),
-                sig(rate),
-                steps.map_or(String::new(), |(s, r)| format!(", {s} steps, {r} rejected")),
-                start.describe(&initial)
+                show(r.duration, Dimension::Time, sys),
+                r.samples.len(),
+                sig(r.rate),
+                r.steps
+                    .map_or(String::new(), |(s, j)| format!(", {s} steps, {j} rejected")),
+                r.start.describe(&r.initial)
             );
-            if let Some(e) = &error {
+            if let Some(e) = &r.error {
                 outln!("NOT COMPLETED: {e}; summary of the samples before the failure:");
             }
             outln!();
-            out!("{}", summary_table(&summary, samples.last(), sys));
-            out!("{}", warning_counts(&samples, start, &initial));
-            if let Some(b) = &bands {
+            out!("{}", summary_table(&r.summary, r.samples.last(), sys));
+            out!("{}", warning_counts(&r.samples, r.start, &r.initial));
+            if let Some(b) = &r.bands {
                 outln!();
                 out!("{}", b.text(&c, sys));
             }
         }
     }
-    Ok(if completed {
-        Outcome::Done
-    } else {
-        Outcome::NotConverged
-    })
+    Ok(r.outcome())
 }

@@ -1,13 +1,13 @@
 //! `simulate --samples N`: percentile bands of the time histories over the scene's
 //! uncertainty, the final-position scatter and the fitted radius's statistics.
 
+use crate::model::transient::{self, TransientOptions};
+use crate::model::{Model, Solution};
+use crate::scene::Compiled;
+use crate::uncertainty::{self, Failure, Failures, Outcome, Stats};
+use crate::units::{Dimension, System};
 use anyhow::{Result, bail};
 use serde_json::{Map, Value, json};
-use tracksteer::model::transient::{self, TransientOptions};
-use tracksteer::model::{Model, Solution};
-use tracksteer::scene::Compiled;
-use tracksteer::uncertainty::{self, Failure, Failures, Outcome, Stats};
-use tracksteer::units::{Dimension, System};
 
 use super::output::{self, show};
 use super::uncertain::{self, OUTPUTS};
@@ -30,7 +30,7 @@ const PATH_LIFT: f64 = 0.02;
 
 /// The CG of `s` on the ground in the world frame (z up, the plane tilted by the slope), m.
 fn on_ground(model: &Model, s: &Solution) -> [f64; 3] {
-    use tracksteer::overlay::frame;
+    use crate::overlay::frame;
     frame::rotate(
         frame::world_from_plane(&model.ground),
         [s.pose[0], s.pose[1], PATH_LIFT],
@@ -191,12 +191,20 @@ fn finish(
 
 impl Bands {
     /// The output times, s.
+    #[cfg_attr(
+        not(feature = "record"),
+        expect(dead_code, reason = "read by `record` (feature `record`)")
+    )]
     pub fn times(&self) -> &[f64] {
         &self.times
     }
 
     /// The series called `name` (`x`, `y`, `psi` or a key of [`OUTPUTS`]): per output
     /// time, its statistics over the samples (`None` where no sample defines it).
+    #[cfg_attr(
+        not(feature = "record"),
+        expect(dead_code, reason = "read by `record` (feature `record`)")
+    )]
     pub fn series(&self, name: &str) -> Option<&[Option<Stats>]> {
         self.series
             .iter()
@@ -205,6 +213,10 @@ impl Bands {
     }
 
     /// The CG paths of the first completed samples (at most [`MAX_PATHS`]), world frame, m.
+    #[cfg_attr(
+        not(feature = "record"),
+        expect(dead_code, reason = "read by `record` (feature `record`)")
+    )]
     pub fn paths(&self) -> &[Vec<[f64; 3]>] {
         &self.paths
     }

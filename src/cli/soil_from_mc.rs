@@ -5,13 +5,13 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
+use crate::model::mohr_coulomb::{DEFAULT_REFERENCE_STRESS, DEFAULT_SATURATION, MohrCoulomb};
+use crate::model::registry;
+use crate::model::soil::strength;
+use crate::model::{Model, Soil};
+use crate::units::{self, Dimension, System, tidy_number};
 use anyhow::{Context, Result};
 use serde_json::json;
-use tracksteer::model::mohr_coulomb::{DEFAULT_REFERENCE_STRESS, DEFAULT_SATURATION, MohrCoulomb};
-use tracksteer::model::registry;
-use tracksteer::model::soil::strength;
-use tracksteer::model::{Model, Soil};
-use tracksteer::units::{self, Dimension, System, tidy_number};
 
 use super::Outcome;
 use super::args;
@@ -199,10 +199,10 @@ pub fn run(a: &Args) -> Result<Outcome> {
     })?;
     // The conversion is for this model: check it builds one with the report's vehicle.
     let _ = Model::new(
-        tracksteer::presets::m113(),
+        crate::presets::m113(),
         soil.clone(),
-        tracksteer::model::Ground::default(),
-        tracksteer::model::Options::default(),
+        crate::model::Ground::default(),
+        crate::model::Options::default(),
     )
     .context("the converted soil does not make a model")?;
     let text = file_text(a, &mc, &soil);

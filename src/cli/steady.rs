@@ -1,12 +1,12 @@
 //! `tracksteer steady`: one steady state.
 
+use crate::model::Turn;
+use crate::model::steady::{self, SteadyDrive, SteadyError};
+use crate::scene::error::ErrorKind;
+use crate::scene::{Compiled, Scene};
+use crate::units::{Dimension, System};
 use anyhow::{Result, bail};
-use serde_json::{Value, json};
-use tracksteer::model::Turn;
-use tracksteer::model::steady::{self, SteadyDrive, SteadyError};
-use tracksteer::scene::error::ErrorKind;
-use tracksteer::scene::{Compiled, Scene};
-use tracksteer::units::{Dimension, System};
+use serde_json::{Map, Value, json};
 
 use super::Outcome;
 use super::args::{self, Common, Format};
@@ -135,7 +135,7 @@ pub fn drive(a: &Args, scene: &Scene, c: &Compiled) -> Result<SteadyDrive> {
         } else {
             "drive.radius"
         };
-        tracksteer::model::limits::check_radius(&c.model, radius)
+        crate::model::limits::check_radius(&c.model, radius)
             .map_err(|e| anyhow::anyhow!("{from}: {e}"))?;
     }
     d.validate()?;
@@ -189,9 +189,25 @@ pub fn drive_json(d: &SteadyDrive) -> Value {
     }
 }
 
-pub fn run(a: &Args) -> Result<Outcome> {
-    let (scene, c) = a.common.load()?;
-    let d = drive(a, &scene, &c)?;
+/// What `steady` found on a loaded scene, before it is printed.
+pub struct Report {
+    /// The drive solved for.
+    pub drive: SteadyDrive,
+    /// The state found (the best state when Newton failed).
+    pub steady: crate::model::steady::Steady,
+    /// Whether it converged.
+    pub outcome: Outcome,
+    /// The `--samples` statistics, if asked for.
+    pub bands: Option<crate::uncertainty::steady::SteadyBands>,
+}
+
+/// `steady` on the scene `scene` compiled to `c`, without printing: the drive from the
+/// options, the solve and the `--samples` bands.
+///
+/// # Errors
+/// Bad options or a drive out of range (the CLI's exit 2); a drive with no steady state.
+pub fn compute(a: &Args, scene: &Scene, c: &Compiled) -> Result<Report> {
+    let d = drive(a, scene, c)?;
     let (st, outcome) = match steady::solve(&c.model, &d, None) {
         Ok(st) => (st, Outcome::Done),
         Err(SteadyError::NotConverged(n)) => (*n.best, Outcome::NotConverged),
@@ -203,28 +219,61 @@ pub fn run(a: &Args) -> Result<Outcome> {
     };
     let bands = a
         .sampling
-        .samples(&c, &scene.origin.file)?
-        .map(|n| uncertain::steady_bands(&c, &d, &st, n, a.sampling.seed));
+        .samples(c, &scene.origin.file)?
+        .map(|n| uncertain::steady_bands(c, &d, &st, n, a.sampling.seed));
+    Ok(Report {
+        drive: d,
+        steady: st,
+        outcome,
+        bands,
+    })
+}
+
+/// The object `steady --json` prints for `report` (SI), without its `inputs`.
+#[must_use]
+pub fn state_json(report: &Report, scene: &Scene, c: &Compiled) -> Map<String, Value> {
+    let mut m = output::steady_json(&c.model, &report.steady);
+    m.insert("scene".into(), json!(scene.spec.name));
+    m.insert("drive".into(), drive_json(&report.drive));
+    if let Some(b) = &report.bands {
+        m.insert("uncertainty".into(), b.json(c));
+    }
+    m
+}
+
+/// The object `steady --json` prints for `report` (SI), its `inputs` from `scene`, `c` and
+/// the `--set` arguments `overrides`.
+#[must_use]
+pub fn json(report: &Report, scene: &Scene, c: &Compiled, overrides: &[String]) -> Value {
+    let mut m = state_json(report, scene, c);
+    let inputs = Inputs {
+        scene,
+        model: &c.model,
+        overrides,
+        drive: drive_json(&report.drive),
+    };
+    m.insert("inputs".into(), inputs.json());
+    Value::Object(m)
+}
+
+pub fn run(a: &Args) -> Result<Outcome> {
+    let (scene, c) = a.common.load()?;
+    let report = compute(a, &scene, &c)?;
+    let (d, st, bands) = (&report.drive, &report.steady, &report.bands);
     let inputs = Inputs {
         scene: &scene,
         model: &c.model,
         overrides: &a.common.set,
-        drive: drive_json(&d),
+        drive: drive_json(d),
     };
     match a.common.format() {
         Format::Json => {
-            let mut m = output::steady_json(&c.model, &st);
-            m.insert("scene".into(), json!(scene.spec.name));
-            m.insert("drive".into(), drive_json(&d));
-            if let Some(b) = &bands {
-                m.insert("uncertainty".into(), b.json(&c));
-            }
-            m.insert("inputs".into(), inputs.json());
-            outln!("{}", output::json_text(&Value::Object(m))?);
+            let v = json(&report, &scene, &c, &a.common.set);
+            outln!("{}", output::json_text(&v)?);
         }
         Format::Csv => {
-            let mut m = output::steady_json(&c.model, &st);
-            if let Some(b) = &bands {
+            let mut m = output::steady_json(&c.model, st);
+            if let Some(b) = bands {
                 m.insert("uncertainty".into(), b.json(&c));
             }
             let body = output::csv(
@@ -235,16 +284,16 @@ pub fn run(a: &Args) -> Result<Outcome> {
         }
         Format::Human(sys) => {
             out!("{}", inputs.header(sys));
-            outln!("steady state, {}", describe(&d, sys));
-            out!("{}", output::steady_header(&st));
+            outln!("steady state, {}", describe(d, sys));
+            out!("{}", output::steady_header(st));
             outln!();
             out!("{}", output::solution_table(&c.model, &st.solution, sys));
             out!("{}", output::warnings_text(&st.solution.warnings));
-            if let Some(b) = &bands {
+            if let Some(b) = bands {
                 outln!();
                 out!("{}", b.text(&c, sys));
             }
         }
     }
-    Ok(outcome)
+    Ok(report.outcome)
 }

@@ -1,19 +1,17 @@
 //! `--samples N --seed S`: Monte Carlo over the scene's `[uncertainty]` for `steady`,
-//! `limit` and `simulate` (the core is `tracksteer::uncertainty`); the shared options,
+//! `limit` and `simulate` (the core is `crate::uncertainty`); the shared options,
 //! JSON objects and band tables.
 
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
+use crate::model::{Model, Parameters};
+use crate::scene::Compiled;
+pub use crate::uncertainty::steady::{OUTPUTS, Output, SteadyBands};
+use crate::uncertainty::{self, Failure, Failures, Outcome, Sampling as Draw, Stats, Uncertainty};
+use crate::units::System;
 use anyhow::{Result, bail};
 use serde_json::{Map, Value, json};
-use tracksteer::model::{Model, Parameters};
-use tracksteer::scene::Compiled;
-pub use tracksteer::uncertainty::steady::{OUTPUTS, Output, SteadyBands};
-use tracksteer::uncertainty::{
-    self, Failure, Failures, Outcome, Sampling as Draw, Stats, Uncertainty,
-};
-use tracksteer::units::System;
 
 use super::output::{self, show, sig};
 use super::progress;
@@ -211,8 +209,8 @@ pub fn shares(sh: &BTreeMap<String, f64>, all: &[&str]) -> (Value, String) {
 /// ([`uncertainty::steady::steady_bands`]) with a progress bar.
 pub fn steady_bands(
     c: &Compiled,
-    d: &tracksteer::model::steady::SteadyDrive,
-    point: &tracksteer::model::steady::Steady,
+    d: &crate::model::steady::SteadyDrive,
+    point: &crate::model::steady::Steady,
     n: usize,
     seed: u64,
 ) -> SteadyBands {
@@ -317,11 +315,11 @@ pub fn limit_band(
 
 #[cfg(test)]
 mod tests {
-    use tracksteer::uncertainty::limit::CRITERIA;
+    use crate::uncertainty::limit::CRITERIA;
 
     #[test]
     fn every_criterion_has_its_share() {
-        let sh = tracksteer::uncertainty::shares([Some("power"), None]);
+        let sh = crate::uncertainty::shares([Some("power"), None]);
         let (json, text) = super::shares(&sh, &CRITERIA);
         assert_eq!(json["power"], 0.5);
         assert_eq!(json["failed"], 0.5);
