@@ -4,8 +4,9 @@
 //! (`tracksteer::cli::api`) and turned into plain dicts, lists and numpy arrays. Values
 //! are SI numbers or texts with units, as in scene files; errors carry the CLI's message.
 
+use std::collections::HashMap;
 use std::path::PathBuf;
-use std::sync::Arc;
+use std::sync::{Arc, Mutex};
 
 use numpy::PyArray1;
 use pyo3::create_exception;
@@ -341,6 +342,97 @@ struct Model {
     inner: Arc<Loaded>,
     /// `inputs` with `drive: null` as Python objects, made once; each result gets a copy.
     inputs: PyOnceLock<Py<PyDict>>,
+    /// The result's keys as Python strings, made once ([`PyFields`]).
+    keys: Mutex<Keys>,
+}
+
+/// What a model is made again from: its scene's text, path and overrides.
+type Parts = (String, PathBuf, Vec<String>);
+
+/// Python strings of the result's keys, by the address of the key's `&'static str`.
+type Keys = HashMap<usize, Py<PyString>>;
+
+/// [`api::Fields`] straight into Python dicts (no JSON in between): the keys from the
+/// model's cache, numbers as floats, counts as ints; the path of the first non-finite
+/// number is kept, for the error the CLI would give.
+struct PyFields<'py, 'a> {
+    py: Python<'py>,
+    dict: Bound<'py, PyDict>,
+    keys: &'a mut Keys,
+    path: &'a str,
+    bad: &'a mut Option<String>,
+    failed: &'a mut Option<PyErr>,
+}
+
+impl<'py> PyFields<'py, '_> {
+    fn put(&mut self, key: &'static str, value: PyResult<Bound<'py, PyAny>>) {
+        let py = self.py;
+        let k = self
+            .keys
+            .entry(key.as_ptr() as usize)
+            .or_insert_with(|| PyString::intern(py, key).unbind())
+            .bind(py);
+        if let Err(e) = value.and_then(|v| self.dict.set_item(k, v))
+            && self.failed.is_none()
+        {
+            *self.failed = Some(e);
+        }
+    }
+}
+
+impl api::Fields for PyFields<'_, '_> {
+    fn number(&mut self, key: &'static str, x: f64) {
+        if !x.is_finite() && self.bad.is_none() {
+            *self.bad = Some(if self.path.is_empty() {
+                key.to_owned()
+            } else {
+                format!("{}.{key}", self.path)
+            });
+        }
+        let v = PyFloat::new(self.py, x).into_any();
+        self.put(key, Ok(v));
+    }
+    fn null(&mut self, key: &'static str) {
+        let v = self.py.None().into_bound(self.py);
+        self.put(key, Ok(v));
+    }
+    fn text(&mut self, key: &'static str, s: &str) {
+        let v = PyString::new(self.py, s).into_any();
+        self.put(key, Ok(v));
+    }
+    fn flag(&mut self, key: &'static str, b: bool) {
+        let v = PyBool::new(self.py, b).to_owned().into_any();
+        self.put(key, Ok(v));
+    }
+    fn count(&mut self, key: &'static str, n: u64) {
+        let v = n
+            .into_pyobject(self.py)
+            .map(Bound::into_any)
+            .map_err(PyErr::from);
+        self.put(key, v);
+    }
+    fn json(&mut self, key: &'static str, v: Value) {
+        let v = to_py(self.py, &v);
+        self.put(key, v);
+    }
+    fn object(&mut self, key: &'static str, fill: &mut dyn FnMut(&mut dyn api::Fields)) {
+        let path = if self.path.is_empty() {
+            key.to_owned()
+        } else {
+            format!("{}.{key}", self.path)
+        };
+        let mut child = PyFields {
+            py: self.py,
+            dict: PyDict::new(self.py),
+            keys: &mut *self.keys,
+            path: &path,
+            bad: &mut *self.bad,
+            failed: &mut *self.failed,
+        };
+        fill(&mut child);
+        let d = child.dict.into_any();
+        self.put(key, Ok(d));
+    }
 }
 
 impl Model {
@@ -352,6 +444,7 @@ impl Model {
         Ok(Self {
             inner: Arc::new(loaded),
             inputs: PyOnceLock::new(),
+            keys: Mutex::new(HashMap::new()),
         })
     }
 
@@ -486,6 +579,27 @@ impl Model {
         self.inner.overrides.clone()
     }
 
+    /// A model made again from its scene's text, path and overrides (for pickling).
+    #[staticmethod]
+    fn _restore(
+        py: Python<'_>,
+        text: String,
+        path: PathBuf,
+        overrides: Vec<String>,
+    ) -> PyResult<Self> {
+        Self::load(py, move || Loaded::from_text(text, &path, overrides))
+    }
+
+    /// Pickles as the scene's text, path and overrides: a worker process compiles it again.
+    fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<(Bound<'py, PyAny>, Parts)> {
+        let restore = py.get_type::<Self>().getattr("_restore")?;
+        let (text, path, overrides) = self.inner.parts();
+        Ok((
+            restore,
+            (text.to_owned(), path.to_path_buf(), overrides.to_vec()),
+        ))
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "Model({:?} from {:?}{})",
@@ -501,7 +615,7 @@ impl Model {
 
     /// For benchmarks (`python/benches/`): the median time of `n` bare Rust steady solves
     /// (`tracksteer::model::steady::solve`, no options parsed and no result made) at track
-    /// speeds `left`, `right` (m/s), s. The overhead of [`Model::steady`] is its own time
+    /// speeds `left`, `right` (m/s), s. The overhead of `Model.steady` is its own time
     /// less this.
     fn _time_solve(&self, py: Python<'_>, left: f64, right: f64, n: usize) -> f64 {
         let model = &self.inner.compiled.model;
@@ -559,20 +673,35 @@ impl Model {
         let [left, right, radius, speed, turn, ratio] = texts;
         let options = Self::steady_options(left, right, radius, speed, turn, ratio, samples, seed)?;
         let inner = &self.inner;
-        let (m, drive, outcome) = py
-            .detach(|| inner.steady_state(&options))
+        let run = py
+            .detach(|| inner.steady_run(&options))
             .map_err(|e| api_error(py, &e))?;
-        let d = map_to_py(py, &m)?;
-        d.set_item("inputs", self.inputs_with(py, &drive, call)?)?;
-        if outcome == Outcome::NotConverged {
-            let msg = format!(
-                "no steady state converged: scaled residual {:.3e} after {} iterations",
-                m.get("residual")
-                    .and_then(Value::as_f64)
-                    .unwrap_or(f64::NAN),
-                m.get("iterations").and_then(Value::as_u64).unwrap_or(0)
-            );
-            return Err(not_converged(py, msg, d.into_any()));
+        let (mut bad, mut failed) = (None, None);
+        let d = {
+            let mut keys = self
+                .keys
+                .lock()
+                .map_err(|_| PyRuntimeError::new_err("steady: the key cache was poisoned"))?;
+            let mut out = PyFields {
+                py,
+                dict: PyDict::new(py),
+                keys: &mut keys,
+                path: "",
+                bad: &mut bad,
+                failed: &mut failed,
+            };
+            run.fields(inner, &mut out);
+            out.dict
+        };
+        if let Some(e) = failed {
+            return Err(e);
+        }
+        if let Some(path) = bad {
+            return Err(api_error(py, &api::not_finite(&path)));
+        }
+        d.set_item("inputs", self.inputs_with(py, &run.drive(), call)?)?;
+        if run.outcome() == Outcome::NotConverged {
+            return Err(not_converged(py, run.failure(), d.into_any()));
         }
         Ok(d)
     }

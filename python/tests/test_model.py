@@ -190,6 +190,24 @@ def test_results_pickle() -> None:
     assert pickle.loads(pickle.dumps(s)) == s
 
 
+def test_a_model_pickles_for_worker_processes() -> None:
+    m = ts.Model.from_scene(scene("m113_redwood_7b.toml"), set={"soil.a": "7 psi"})
+    back = pickle.loads(pickle.dumps(m))
+    assert back.overrides == m.overrides and back.name == m.name
+    assert without_call(back.steady(left=6, right=4)) == without_call(m.steady(left=6, right=4))
+
+
+def test_results_share_nothing() -> None:
+    m = ts.Model.from_scene(scene("m113_redwood_7b.toml"))
+    a = m.steady(left=6, right=4)
+    a["inputs"]["parameters"]["soil.a"] = -1.0
+    a["inputs"]["overrides"].append("x")
+    a["tracks"]["left"]["power"] = -1.0
+    b = m.steady(left=6, right=4)
+    assert b["inputs"]["parameters"]["soil.a"] == m.get("soil.a")
+    assert b["inputs"]["overrides"] == [] and b["tracks"]["left"]["power"] > 0
+
+
 def test_bad_input_carries_the_cli_message() -> None:
     m = ts.Model.from_scene(scene("m113_redwood_7b.toml"))
     with pytest.raises(ts.InputError) as e:

@@ -55,6 +55,14 @@ class Model:
     def overrides(self) -> list[str]:
         """The overrides applied, as ``--set`` arguments."""
 
+    @staticmethod
+    def _restore(text: str, path: str, overrides: list[str]) -> Model:
+        """A model made again from its scene's text, path and overrides (pickling)."""
+
+    def __reduce__(self) -> tuple[Any, tuple[str, str, list[str]]]: ...
+    def _time_solve(self, left: float, right: float, n: int) -> float:
+        """For benchmarks: the median seconds of ``n`` bare Rust solves at these track speeds."""
+
     def steady(
         self,
         *,

@@ -8,6 +8,7 @@ use std::path::{Path, PathBuf};
 use serde_json::{Map, Value};
 
 use super::args::Common;
+pub use super::output::Fields;
 use super::uncertain::Sampling;
 use super::{Outcome, args, limit, simulate, steady};
 use crate::scene::{Compiled, Scene};
@@ -122,6 +123,46 @@ pub struct SimulateOptions {
     pub seed: u64,
 }
 
+/// A steady state found by [`Loaded::steady_run`], not yet written anywhere.
+pub struct SteadyRun(steady::Report);
+
+impl SteadyRun {
+    /// Writes the fields of `steady --json`'s object but `inputs` ([`Loaded::inputs`] and
+    /// [`SteadyRun::drive`]) to `out`, in its order. A non-finite number makes the result
+    /// refused: the caller checks with [`not_finite`].
+    pub fn fields(&self, loaded: &Loaded, out: &mut dyn Fields) {
+        steady::fields(&self.0, &loaded.scene, &loaded.compiled, out);
+    }
+
+    /// The drive as `inputs.drive` writes it.
+    #[must_use]
+    pub fn drive(&self) -> Value {
+        steady::drive_json(&self.0.drive)
+    }
+
+    /// [`Outcome::Done`] when the state converged.
+    #[must_use]
+    pub fn outcome(&self) -> Outcome {
+        self.0.outcome
+    }
+
+    /// Why it did not converge, in words: the residual and the iterations.
+    #[must_use]
+    pub fn failure(&self) -> String {
+        format!(
+            "no steady state converged: scaled residual {:.3e} after {} iterations",
+            self.0.steady.residual, self.0.steady.iterations
+        )
+    }
+}
+
+/// The error for a result whose quantity at `path` (`tracks.left.power`) is not finite, as
+/// the CLI reports it (exit 3).
+#[must_use]
+pub fn not_finite(path: &str) -> Error {
+    super::output::not_finite(path).into()
+}
+
 /// A transient run: the `--json` object without its samples, the samples' rows, and
 /// whether the run reached its end.
 pub struct Run {
@@ -161,6 +202,13 @@ impl Loaded {
             inputs: std::sync::OnceLock::new(),
             path: path.to_path_buf(),
         })
+    }
+
+    /// The scene's text, where it is said to be, and its overrides: what
+    /// [`Loaded::from_text`] makes this scene again from (for pickling).
+    #[must_use]
+    pub fn parts(&self) -> (&str, &Path, &[String]) {
+        (&self.text, &self.path, &self.overrides)
     }
 
     /// The same scene with `more` overrides after its own (later ones win).
@@ -211,20 +259,14 @@ impl Loaded {
         Ok((v, r.outcome))
     }
 
-    /// [`Loaded::steady`] in two parts: the object without `inputs`, and the `drive`
-    /// that [`Loaded::inputs`] leaves out (`inputs` is the same for every drive but that).
+    /// `steady` without writing its result: [`SteadyRun::fields`] writes it where the
+    /// caller wants it (the Python module's dicts), with the same keys as [`Loaded::steady`].
     ///
     /// # Errors
     /// As [`Loaded::steady`].
-    pub fn steady_state(
-        &self,
-        o: &SteadyOptions,
-    ) -> Result<(Map<String, Value>, Value, Outcome), Error> {
+    pub fn steady_run(&self, o: &SteadyOptions) -> Result<SteadyRun, Error> {
         let a = self.steady_args(o);
-        let r = steady::compute(&a, &self.scene, &self.compiled)?;
-        let m = steady::state_json(&r, &self.scene, &self.compiled);
-        super::output::checked_map(&m)?;
-        Ok((m, steady::drive_json(&r.drive), r.outcome))
+        Ok(SteadyRun(steady::compute(&a, &self.scene, &self.compiled)?))
     }
 
     /// The `inputs` object of `steady` with `drive: null` (made once): what every result

@@ -19,8 +19,22 @@ pub fn num(x: f64) -> Value {
 /// anything is printed (JSON `null` is kept for quantities undefined in straight running).
 const NON_FINITE: &str = "\u{1}non-finite";
 
+/// Whether `v` holds a non-finite number anywhere (no allocation: the path is made only
+/// for the message, by [`non_finite_path`]).
+fn has_non_finite(v: &Value) -> bool {
+    match v {
+        Value::String(s) => s == NON_FINITE,
+        Value::Array(a) => a.iter().any(has_non_finite),
+        Value::Object(m) => m.values().any(has_non_finite),
+        _ => false,
+    }
+}
+
 /// The path (`samples[3].tracks.left.tension`) of the first non-finite number in `v`.
 fn non_finite_path(v: &Value, path: &str) -> Option<String> {
+    if !has_non_finite(v) {
+        return None;
+    }
     match v {
         Value::String(s) if s == NON_FINITE => Some(path.to_owned()),
         Value::Array(a) => a
@@ -46,24 +60,16 @@ fn non_finite_path(v: &Value, path: &str) -> Option<String> {
 /// The first non-finite quantity, by its JSON path.
 pub fn checked(v: &Value) -> anyhow::Result<&Value> {
     match non_finite_path(v, "") {
-        Some(p) => Err(super::unsolved(format!(
-            "the result is not finite: {p} is NaN or infinite (the arithmetic overflowed); nothing was printed"
-        ))),
+        Some(p) => Err(not_finite(&p)),
         None => Ok(v),
     }
 }
 
-/// [`checked`] for the object `m`.
-///
-/// # Errors
-/// As [`checked`].
-pub fn checked_map(m: &Map<String, Value>) -> anyhow::Result<()> {
-    match m.iter().find_map(|(k, v)| non_finite_path(v, k)) {
-        Some(p) => Err(super::unsolved(format!(
-            "the result is not finite: {p} is NaN or infinite (the arithmetic overflowed); nothing was printed"
-        ))),
-        None => Ok(()),
-    }
+/// The exit-3 error for a result whose quantity at `path` is not finite.
+pub fn not_finite(path: &str) -> anyhow::Error {
+    super::unsolved(format!(
+        "the result is not finite: {path} is NaN or infinite (the arithmetic overflowed); nothing was printed"
+    ))
 }
 
 /// `v` as pretty JSON, after [`checked`].
@@ -91,59 +97,117 @@ pub fn turn_name(sol: &Solution) -> &'static str {
     }
 }
 
-fn track_json(t: &TrackSolution) -> Value {
-    json!({
-        "speed": num(t.speed),
-        "slip_long": num(t.slip_long),
-        "tension": num(t.tension),
-        "lateral_force": num(t.lateral_force),
-        "normal_load": num(t.normal_load),
-        "min_pressure": num(t.min_normal_stress),
-        "min_base_pressure": num(t.min_base_stress),
-        "rolling_resistance": num(t.rolling_resistance),
-        "dissipation": num(t.dissipation),
-        "power": num(t.power),
-        "sprocket_power": num(t.sprocket_power),
-    })
+/// Where the fields of a result go, in the order and with the keys `--json` writes them:
+/// a JSON object ([`JsonFields`]), or another front end's own objects (the Python
+/// module's dicts, without the JSON in between). The one list of a state's keys is
+/// [`solution_fields`].
+pub trait Fields {
+    /// A number, SI (a non-finite one makes the result refused: [`checked`]).
+    fn number(&mut self, key: &'static str, x: f64);
+    /// JSON `null`: a quantity undefined here (straight running).
+    fn null(&mut self, key: &'static str);
+    /// A text.
+    fn text(&mut self, key: &'static str, s: &str);
+    /// `true` or `false`.
+    fn flag(&mut self, key: &'static str, b: bool);
+    /// A count.
+    fn count(&mut self, key: &'static str, n: u64);
+    /// A value made as JSON (the warnings, the bands).
+    fn json(&mut self, key: &'static str, v: Value);
+    /// An object under `key`, its fields from `fill`.
+    fn object(&mut self, key: &'static str, fill: &mut dyn FnMut(&mut dyn Fields));
+    /// A number, or `null` for `None`.
+    fn optional(&mut self, key: &'static str, x: Option<f64>) {
+        match x {
+            Some(x) => self.number(key, x),
+            None => self.null(key),
+        }
+    }
+}
+
+/// [`Fields`] into a JSON object (numbers through [`num`]).
+pub struct JsonFields<'a>(pub &'a mut Map<String, Value>);
+
+impl Fields for JsonFields<'_> {
+    fn number(&mut self, key: &'static str, x: f64) {
+        self.0.insert(key.to_owned(), num(x));
+    }
+    fn null(&mut self, key: &'static str) {
+        self.0.insert(key.to_owned(), Value::Null);
+    }
+    fn text(&mut self, key: &'static str, s: &str) {
+        self.0.insert(key.to_owned(), Value::String(s.to_owned()));
+    }
+    fn flag(&mut self, key: &'static str, b: bool) {
+        self.0.insert(key.to_owned(), Value::Bool(b));
+    }
+    fn count(&mut self, key: &'static str, n: u64) {
+        self.0.insert(key.to_owned(), json!(n));
+    }
+    fn json(&mut self, key: &'static str, v: Value) {
+        self.0.insert(key.to_owned(), v);
+    }
+    fn object(&mut self, key: &'static str, fill: &mut dyn FnMut(&mut dyn Fields)) {
+        let mut m = Map::new();
+        fill(&mut JsonFields(&mut m));
+        self.0.insert(key.to_owned(), Value::Object(m));
+    }
+}
+
+/// The fields of one track's result.
+fn track_fields(t: &TrackSolution, out: &mut dyn Fields) {
+    out.number("speed", t.speed);
+    out.number("slip_long", t.slip_long);
+    out.number("tension", t.tension);
+    out.number("lateral_force", t.lateral_force);
+    out.number("normal_load", t.normal_load);
+    out.number("min_pressure", t.min_normal_stress);
+    out.number("min_base_pressure", t.min_base_stress);
+    out.number("rolling_resistance", t.rolling_resistance);
+    out.number("dissipation", t.dissipation);
+    out.number("power", t.power);
+    out.number("sprocket_power", t.sprocket_power);
 }
 
 /// The quantities of a solution (the keys documented in README, "Command-line tool").
-pub fn solution_json(model: &Model, sol: &Solution) -> Map<String, Value> {
+pub fn solution_fields(model: &Model, sol: &Solution, out: &mut dyn Fields) {
     let l = model.vehicle.contact_length;
     let o = sol.outer();
     let xi = sol.xi(l);
     let c = sol.centres;
-    let mut m = Map::new();
-    let mut put = |k: &str, v: Value| {
-        m.insert(k.to_owned(), v);
-    };
-    put("v_x", num(sol.velocity[0]));
-    put("v_y", num(sol.velocity[1]));
-    put("yaw_rate", num(sol.yaw_rate));
-    put("speed", num(sol.speed()));
-    put("radius", opt(sol.radius()));
-    put("side_slip", num(sol.side_slip()));
-    put("pivot_offset", opt(c.map(|c| c.pivot_offset)));
-    put("icr_x", opt(c.map(|c| c.hull[0])));
-    put("icr_y", opt(c.map(|c| c.hull[1])));
-    put("xi_outer", opt(xi.and_then(|x| x.get(o).copied())));
-    put("xi_inner", opt(xi.and_then(|x| x.get(1 - o).copied())));
-    put("steering_ratio", opt(sol.steering_ratio()));
-    put("turn", json!(turn_name(sol)));
-    put(
+    out.number("v_x", sol.velocity[0]);
+    out.number("v_y", sol.velocity[1]);
+    out.number("yaw_rate", sol.yaw_rate);
+    out.number("speed", sol.speed());
+    out.optional("radius", sol.radius());
+    out.number("side_slip", sol.side_slip());
+    out.optional("pivot_offset", c.map(|c| c.pivot_offset));
+    out.optional("icr_x", c.map(|c| c.hull[0]));
+    out.optional("icr_y", c.map(|c| c.hull[1]));
+    out.optional("xi_outer", xi.and_then(|x| x.get(o).copied()));
+    out.optional("xi_inner", xi.and_then(|x| x.get(1 - o).copied()));
+    out.optional("steering_ratio", sol.steering_ratio());
+    out.text("turn", turn_name(sol));
+    out.number(
         "lateral_accel_g",
-        num(sol.lateral_accel_g(model.options.gravity)),
+        sol.lateral_accel_g(model.options.gravity),
     );
-    put("power_total", num(sol.power_total()));
-    put("power_diff", num(sol.power_diff()));
-    put("dissipation", num(sol.dissipation()));
-    put("sprocket_power_total", num(sol.sprocket_power_total()));
-    put("power_available", num(model.vehicle.sprocket_power));
-    put(
-        "tracks",
-        json!({ "left": track_json(&sol.tracks[Side::Left]), "right": track_json(&sol.tracks[Side::Right]) }),
-    );
-    put("warnings", warnings_json(&sol.warnings));
+    out.number("power_total", sol.power_total());
+    out.number("power_diff", sol.power_diff());
+    out.number("dissipation", sol.dissipation());
+    out.number("sprocket_power_total", sol.sprocket_power_total());
+    out.number("power_available", model.vehicle.sprocket_power);
+    out.object("tracks", &mut |t| {
+        t.object("left", &mut |f| track_fields(&sol.tracks[Side::Left], f));
+        t.object("right", &mut |f| track_fields(&sol.tracks[Side::Right], f));
+    });
+    out.json("warnings", warnings_json(&sol.warnings));
+}
+
+/// The quantities of a solution as JSON ([`solution_fields`]).
+pub fn solution_json(model: &Model, sol: &Solution) -> Map<String, Value> {
+    let mut m = Map::new();
+    solution_fields(model, sol, &mut JsonFields(&mut m));
     m
 }
 
@@ -175,13 +239,18 @@ pub fn warnings_text(warnings: &[Warning]) -> String {
     s
 }
 
-/// A steady state as JSON: convergence first, then [`solution_json`].
+/// The fields of a steady state: convergence first, then [`solution_fields`].
+pub fn steady_fields(model: &Model, st: &Steady, out: &mut dyn Fields) {
+    out.flag("converged", st.converged);
+    out.count("iterations", st.iterations as u64);
+    out.number("residual", st.residual);
+    solution_fields(model, &st.solution, out);
+}
+
+/// A steady state as JSON ([`steady_fields`]).
 pub fn steady_json(model: &Model, st: &Steady) -> Map<String, Value> {
     let mut m = Map::new();
-    m.insert("converged".into(), json!(st.converged));
-    m.insert("iterations".into(), json!(st.iterations));
-    m.insert("residual".into(), num(st.residual));
-    m.extend(solution_json(model, &st.solution));
+    steady_fields(model, st, &mut JsonFields(&mut m));
     m
 }
 

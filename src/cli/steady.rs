@@ -229,15 +229,23 @@ pub fn compute(a: &Args, scene: &Scene, c: &Compiled) -> Result<Report> {
     })
 }
 
-/// The object `steady --json` prints for `report` (SI), without its `inputs`.
+/// The fields of the object `steady --json` prints for `report` (SI), without its
+/// `inputs`: the state, the scene's name, the drive and the bands.
+pub fn fields(report: &Report, scene: &Scene, c: &Compiled, out: &mut dyn output::Fields) {
+    output::steady_fields(&c.model, &report.steady, out);
+    out.text("scene", &scene.spec.name);
+    out.json("drive", drive_json(&report.drive));
+    if let Some(b) = &report.bands {
+        out.json("uncertainty", b.json(c));
+    }
+}
+
+/// The object `steady --json` prints for `report` (SI), without its `inputs`
+/// ([`fields`]).
 #[must_use]
 pub fn state_json(report: &Report, scene: &Scene, c: &Compiled) -> Map<String, Value> {
-    let mut m = output::steady_json(&c.model, &report.steady);
-    m.insert("scene".into(), json!(scene.spec.name));
-    m.insert("drive".into(), drive_json(&report.drive));
-    if let Some(b) = &report.bands {
-        m.insert("uncertainty".into(), b.json(c));
-    }
+    let mut m = Map::new();
+    fields(report, scene, c, &mut output::JsonFields(&mut m));
     m
 }
 
