@@ -31,3 +31,13 @@ def test_the_example_runs_and_draws(tmp_path: Path) -> None:
     assert p.returncode == 0, p.stderr
     png = tmp_path / "limit_curve.png"
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
+
+
+def test_the_top_readme_python_block_runs(monkeypatch: pytest.MonkeyPatch) -> None:
+    readme = (ROOT / "README.md").read_text()
+    section = readme[readme.index("\n## Python\n") :]
+    block = re.findall(r"```python\n(.*?)```", section, flags=re.S)[0]
+    monkeypatch.chdir(ROOT)
+    names: dict[str, object] = {}
+    exec(compile(block, "README.md, Python", "exec"), names)
+    assert {"s", "lim", "sw", "run"} <= set(names)
