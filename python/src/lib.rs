@@ -5,6 +5,7 @@
 //! are SI numbers or texts with units, as in scene files; errors carry the CLI's message.
 
 use std::collections::HashMap;
+use std::fmt::Write as _;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 
@@ -12,8 +13,8 @@ use numpy::PyArray1;
 use pyo3::create_exception;
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
-use pyo3::sync::PyOnceLock;
-use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString};
+use pyo3::sync::{MutexExt as _, PyOnceLock};
+use pyo3::types::{PyBool, PyDict, PyFloat, PyList, PyString};
 use rayon::prelude::*;
 use serde_json::{Map, Value};
 use tracksteer::cli::Outcome;
@@ -61,7 +62,7 @@ fn text_of(v: &Bound<'_, PyAny>, name: &str) -> PyResult<String> {
     if let Ok(s) = v.cast::<PyString>() {
         return Ok(s.to_str()?.to_owned());
     }
-    if v.is_instance_of::<PyBool>() {
+    if is_bool(v) {
         return Err(input_error(format!(
             "{name}: expected a number (SI) or a text with a unit, got a bool"
         )));
@@ -75,43 +76,76 @@ fn text_of(v: &Bound<'_, PyAny>, name: &str) -> PyResult<String> {
     }
 }
 
+/// `samples=` and `seed=` as the CLI's `--samples N` and `--seed S` (counts).
+fn sampling(samples: Option<i64>, seed: i64) -> PyResult<(Option<usize>, u64)> {
+    let samples = samples
+        .map(|n| {
+            usize::try_from(n)
+                .map_err(|_| input_error(format!("--samples {n}: must be a count of at least 2")))
+        })
+        .transpose()?;
+    let seed = u64::try_from(seed)
+        .map_err(|_| input_error(format!("--seed {seed}: must be a count (0 or more)")))?;
+    Ok((samples, seed))
+}
+
 fn opt_text(v: Option<&Bound<'_, PyAny>>, name: &str) -> PyResult<Option<String>> {
     v.filter(|x| !x.is_none())
         .map(|x| text_of(x, name))
         .transpose()
 }
 
-/// A value as TOML, for an override (`key=<TOML>`): texts quoted, numbers and bools as
-/// they are, lists of them.
+/// Whether `v` is a bool, Python's or numpy's.
+fn is_bool(v: &Bound<'_, PyAny>) -> bool {
+    v.is_instance_of::<PyBool>()
+        || v.get_type()
+            .name()
+            .is_ok_and(|n| n.to_str().is_ok_and(|n| n == "bool_" || n == "bool"))
+}
+
+/// A text as a TOML basic string: quotes, backslashes and every control character but
+/// the tab escaped.
+fn toml_string(s: &str) -> String {
+    let mut out = String::with_capacity(s.len() + 2);
+    out.push('"');
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\t' => out.push('\t'),
+            c if c.is_control() => {
+                let _ = write!(out, "\\u{:04X}", u32::from(c));
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+/// A value as TOML, for an override (`key=<TOML>`): texts quoted, bools, integers and
+/// floats as they are (numpy's too), and lists or tuples of them.
 fn toml_of(v: &Bound<'_, PyAny>, key: &str) -> PyResult<String> {
     if let Ok(s) = v.cast::<PyString>() {
-        let s = s.to_str()?;
-        let mut out = String::with_capacity(s.len() + 2);
-        out.push('"');
-        for c in s.chars() {
-            match c {
-                '"' => out.push_str("\\\""),
-                '\\' => out.push_str("\\\\"),
-                '\n' => out.push_str("\\n"),
-                c => out.push(c),
-            }
-        }
-        out.push('"');
-        return Ok(out);
+        return Ok(toml_string(s.to_str()?));
     }
-    if let Ok(b) = v.cast::<PyBool>() {
-        return Ok(if b.is_true() { "true" } else { "false" }.to_owned());
+    if is_bool(v) {
+        return Ok(if v.is_truthy()? { "true" } else { "false" }.to_owned());
     }
-    if v.is_instance_of::<PyInt>()
-        && let Ok(i) = v.extract::<i64>()
+    if !v.is_instance_of::<PyFloat>()
+        && v.hasattr("__index__")?
+        && let Ok(i) = v.call_method0("__index__").and_then(|i| i.extract::<i64>())
     {
         return Ok(i.to_string());
     }
     if let Ok(x) = v.extract::<f64>() {
         return Ok(format!("{x:?}"));
     }
-    if let Ok(items) = v.cast::<PyList>() {
-        let parts: PyResult<Vec<String>> = items.iter().map(|i| toml_of(&i, key)).collect();
+    if v.cast::<PyList>().is_ok() || v.cast::<pyo3::types::PyTuple>().is_ok() {
+        let parts: PyResult<Vec<String>> = v
+            .try_iter()?
+            .map(|i| i.and_then(|i| toml_of(&i, key)))
+            .collect();
         return Ok(format!("[{}]", parts?.join(", ")));
     }
     Err(input_error(format!(
@@ -130,6 +164,11 @@ fn overrides_of(values: Option<&Bound<'_, PyDict>>) -> PyResult<Vec<String>> {
             let key: String = k
                 .extract()
                 .map_err(|_| input_error("set: keys must be texts such as \"soil.a\""))?;
+            if key.contains('=') || key.trim().is_empty() {
+                return Err(input_error(format!(
+                    "set: {key:?} is not a key: keys are dotted names such as \"soil.a\""
+                )));
+            }
             Ok(format!("{key}={}", toml_of(&v, &key)?))
         })
         .collect()
@@ -218,31 +257,34 @@ fn call_words(what: &str, args: &[(&str, Option<String>)]) -> Vec<String> {
     v
 }
 
-/// Rows of cells as columns: numbers (and `null`) as float64 arrays with NaN, `converged`
-/// and other flags as bool arrays, texts as object arrays; a row that is `None` (not
-/// converged in a sweep) is NaN, `False` or `None` in every column.
-fn columns<'py>(py: Python<'py>, rows: &[Row], out: &Bound<'py, PyDict>) -> PyResult<()> {
-    let Some(keys) = rows
-        .iter()
-        .flatten()
-        .next()
-        .map(|r| r.iter().map(|(k, _)| k.clone()).collect::<Vec<_>>())
-    else {
+/// Rows of cells as columns: numbers (and `null`) as float64 arrays with NaN, flags as
+/// bool arrays, texts as object arrays. A column's kind comes from every row's cell; a
+/// row that is not `ok` (a sweep's point that did not converge) is NaN, `False` or `None`
+/// in every column. Cells are matched by key, so rows may list them in any order.
+fn columns<'py>(py: Python<'py>, rows: &[Point], out: &Bound<'py, PyDict>) -> PyResult<()> {
+    let Some(first) = rows.first() else {
         return Ok(());
     };
     let np = py.import("numpy")?;
-    for (j, key) in keys.iter().enumerate() {
-        let cell = |r: &Row| {
-            r.as_ref()
-                .and_then(|r| r.get(j).filter(|(k, _)| k == key).map(|(_, c)| c.clone()))
+    for (j, (key, _)) in first.cells.iter().enumerate() {
+        let lookup = |r: &Point| -> Option<Cell> {
+            match r.cells.get(j) {
+                Some((k, c)) if k == key => Some(c.clone()),
+                _ => r
+                    .cells
+                    .iter()
+                    .find(|(k, _)| k == key)
+                    .map(|(_, c)| c.clone()),
+            }
         };
-        let cells: Vec<Option<Cell>> = rows.iter().map(cell).collect();
-        let text = cells.iter().any(|c| matches!(c, Some(Cell::Text(_))));
-        let flag = !text
-            && cells.iter().any(|c| matches!(c, Some(Cell::Bool(_))))
-            && cells
-                .iter()
-                .all(|c| matches!(c, Some(Cell::Bool(_)) | None));
+        let all: Vec<Option<Cell>> = rows.iter().map(lookup).collect();
+        let text = all.iter().any(|c| matches!(c, Some(Cell::Text(_))));
+        let flag = !text && all.iter().all(|c| matches!(c, Some(Cell::Bool(_))));
+        let cells: Vec<Option<&Cell>> = rows
+            .iter()
+            .zip(&all)
+            .map(|(r, c)| c.as_ref().filter(|_| r.ok))
+            .collect();
         if text {
             let list = PyList::empty(py);
             for c in &cells {
@@ -275,8 +317,12 @@ fn columns<'py>(py: Python<'py>, rows: &[Row], out: &Bound<'py, PyDict>) -> PyRe
     Ok(())
 }
 
-/// A row of cells (`None`: a point that did not converge).
-type Row = Option<Vec<(String, Cell)>>;
+/// One row of a sweep or a run: its flattened cells, and whether it is a result (a
+/// converged state) or only keeps the columns' kinds.
+struct Point {
+    cells: Vec<(String, Cell)>,
+    ok: bool,
+}
 
 /// A sweep's argument: one value for every point, or one per point.
 enum Arg {
@@ -294,11 +340,7 @@ impl Arg {
         }
         if let Ok(a) = v.extract::<numpy::PyReadonlyArray1<'_, f64>>() {
             return Ok(Self::Each(
-                a.as_slice()
-                    .map_err(|e| input_error(format!("{name}: {e}")))?
-                    .iter()
-                    .map(|x| format!("{x}"))
-                    .collect(),
+                a.as_array().iter().map(|x| format!("{x}")).collect(),
             ));
         }
         let items: Vec<Bound<'_, PyAny>> = v
@@ -349,8 +391,8 @@ struct Model {
 /// What a model is made again from: its scene's text, path and overrides.
 type Parts = (String, PathBuf, Vec<String>);
 
-/// Python strings of the result's keys, by the address of the key's `&'static str`.
-type Keys = HashMap<usize, Py<PyString>>;
+/// Python strings of the result's keys.
+type Keys = HashMap<&'static str, Py<PyString>>;
 
 /// [`api::Fields`] straight into Python dicts (no JSON in between): the keys from the
 /// model's cache, numbers as floats, counts as ints; the path of the first non-finite
@@ -369,7 +411,7 @@ impl<'py> PyFields<'py, '_> {
         let py = self.py;
         let k = self
             .keys
-            .entry(key.as_ptr() as usize)
+            .entry(key)
             .or_insert_with(|| PyString::intern(py, key).unbind())
             .bind(py);
         if let Err(e) = value.and_then(|v| self.dict.set_item(k, v))
@@ -412,6 +454,14 @@ impl api::Fields for PyFields<'_, '_> {
         self.put(key, v);
     }
     fn json(&mut self, key: &'static str, v: Value) {
+        if self.bad.is_none() {
+            let at = if self.path.is_empty() {
+                key.to_owned()
+            } else {
+                format!("{}.{key}", self.path)
+            };
+            *self.bad = api::non_finite_at(&v, &at);
+        }
         let v = to_py(self.py, &v);
         self.put(key, v);
     }
@@ -479,8 +529,8 @@ impl Model {
         speed: Option<String>,
         turn: Option<String>,
         ratio: Option<String>,
-        samples: Option<usize>,
-        seed: u64,
+        samples: Option<i64>,
+        seed: i64,
     ) -> PyResult<api::SteadyOptions> {
         let tracks = match (left, right) {
             (Some(l), Some(r)) => Some(format!("{l},{r}")),
@@ -491,6 +541,7 @@ impl Model {
                 ));
             }
         };
+        let (samples, seed) = sampling(samples, seed)?;
         Ok(api::SteadyOptions {
             tracks,
             radius,
@@ -654,8 +705,8 @@ impl Model {
         speed: Option<&Bound<'py, PyAny>>,
         turn: Option<String>,
         ratio: Option<&Bound<'py, PyAny>>,
-        samples: Option<usize>,
-        seed: u64,
+        samples: Option<i64>,
+        seed: i64,
     ) -> PyResult<Bound<'py, PyDict>> {
         let texts = [
             opt_text(left, "left")?,
@@ -678,9 +729,11 @@ impl Model {
             .map_err(|e| api_error(py, &e))?;
         let (mut bad, mut failed) = (None, None);
         let d = {
+            // Locked with the thread detached while it waits, so that a thread holding the
+            // lock can always take the interpreter back.
             let mut keys = self
                 .keys
-                .lock()
+                .lock_py_attached(py)
                 .map_err(|_| PyRuntimeError::new_err("steady: the key cache was poisoned"))?;
             let mut out = PyFields {
                 py,
@@ -750,6 +803,11 @@ impl Model {
             }
         }
         let n = n.map_or(1, |(k, _)| k);
+        if n == 0 {
+            return Err(input_error(
+                "steady_sweep: no points (every sequence is empty)",
+            ));
+        }
         if n > MAX_SWEEP {
             return Err(input_error(format!(
                 "steady_sweep: {n} points; at most {MAX_SWEEP}"
@@ -763,48 +821,40 @@ impl Model {
             .collect::<PyResult<_>>()?;
         let inner = &self.inner;
         let first = ["converged", "iterations", "residual"];
-        let rows: Vec<Result<Row, api::Error>> = py.detach(|| {
+        let rows: Vec<Result<Point, api::Error>> = py.detach(|| {
             opts.par_iter()
                 .map(|o| {
-                    inner.steady_row(o).map(|(m, outcome)| {
-                        let cells = api::flatten(&m, &first);
-                        Some(cells).filter(|_| outcome == Outcome::Done)
+                    inner.steady_row(o).map(|(m, outcome)| Point {
+                        cells: api::flatten(&m, &first),
+                        ok: outcome == Outcome::Done,
                     })
                 })
                 .collect()
         });
-        let mut cells = Vec::with_capacity(n);
+        let mut points = Vec::with_capacity(n);
         for (i, r) in rows.into_iter().enumerate() {
             match r {
-                Ok(c) => cells.push(c),
-                Err(e) if !e.unsolved => {
-                    return Err(input_error(format!("point {i}: {}", e.message)));
+                Ok(p) => points.push(p),
+                Err(e) => {
+                    // Every point's options are checked the same way, so an error is the
+                    // input's (a radius out of range), never a failed solve.
+                    return Err(if e.unsolved {
+                        not_converged(
+                            py,
+                            format!("point {i}: {}", e.message),
+                            py.None().into_bound(py),
+                        )
+                    } else {
+                        input_error(format!("point {i}: {}", e.message))
+                    });
                 }
-                Err(_) => cells.push(None),
             }
         }
         let out = PyDict::new(py);
-        if cells.iter().all(Option::is_none) {
-            // No point converged: the columns are still those of a state.
-            let o = &opts[0];
-            if let Ok((m, _)) = py.detach(|| inner.steady_row(o)) {
-                let keys: Vec<(String, Cell)> = api::flatten(&m, &first)
-                    .into_iter()
-                    .map(|(k, _)| (k, Cell::Null))
-                    .collect();
-                let mut blank = vec![None; n];
-                blank.push(Some(keys));
-                columns(py, &blank, &out)?;
-                for (_, v) in out.iter() {
-                    v.call_method1("resize", (n,))?;
-                }
-            }
-        } else {
-            columns(py, &cells, &out)?;
-        }
+        columns(py, &points, &out)?;
         out.set_item(
             "converged",
-            PyArray1::from_vec(py, cells.iter().map(Option::is_some).collect::<Vec<bool>>()),
+            PyArray1::from_vec(py, points.iter().map(|p| p.ok).collect::<Vec<bool>>()),
         )?;
         Ok(out)
     }
@@ -831,8 +881,8 @@ impl Model {
         step: Option<&Bound<'py, PyAny>>,
         max_speed: Option<&Bound<'py, PyAny>>,
         elasticity_limit: Option<f64>,
-        samples: Option<usize>,
-        seed: u64,
+        samples: Option<i64>,
+        seed: i64,
     ) -> PyResult<Bound<'py, PyAny>> {
         let list_of =
             |v: Option<&Bound<'py, PyAny>>, name: &str| -> PyResult<(Option<String>, bool)> {
@@ -841,6 +891,7 @@ impl Model {
                     Arg::Each(items) => Ok((Some(items.join(",")), true)),
                 }
             };
+        let (samples, seed) = sampling(samples, seed)?;
         let (radius, many_r) = list_of(radius, "radius")?;
         let (ratio, many_e) = list_of(ratio, "ratio")?;
         let o = api::LimitOptions {
@@ -865,7 +916,7 @@ impl Model {
             .cloned()
             .unwrap_or_default();
         let neither = o.radius.is_none() && o.ratio.is_none();
-        let result = if many_r || many_e || neither {
+        let result = if many_r || many_e || neither || rows.len() != 1 {
             to_py(py, &Value::Array(rows.clone()))?
         } else {
             match rows.first() {
@@ -902,9 +953,10 @@ impl Model {
         duration: Option<&Bound<'py, PyAny>>,
         rate: Option<&Bound<'py, PyAny>>,
         rtol: Option<f64>,
-        samples: Option<usize>,
-        seed: u64,
+        samples: Option<i64>,
+        seed: i64,
     ) -> PyResult<Bound<'py, PyDict>> {
+        let (samples, seed) = sampling(samples, seed)?;
         let o = api::SimulateOptions {
             duration: opt_text(duration, "duration")?,
             rate: opt_text(rate, "rate")?,
@@ -925,11 +977,14 @@ impl Model {
         let (run, rows) = py
             .detach(|| {
                 inner.simulate(&o).map(|run| {
-                    let rows: Vec<Row> = run
+                    let rows: Vec<Point> = run
                         .samples
                         .iter()
                         .filter_map(Value::as_object)
-                        .map(|m| Some(api::flatten(m, &["time", "x", "y", "psi"])))
+                        .map(|m| Point {
+                            cells: api::flatten(m, &["time", "x", "y", "psi"]),
+                            ok: true,
+                        })
                         .collect();
                     (run, rows)
                 })

@@ -181,6 +181,36 @@ def test_sweep_broadcasts_and_checks_lengths() -> None:
         m.steady_sweep(radius=[20.0, -1.0], speed=3.0, turn="left")
 
 
+def test_a_sweep_where_nothing_converges_keeps_its_columns() -> None:
+    m = ts.Model.from_scene(scene("teach_slope_traverse.toml"))
+    sw = m.steady_sweep(left=[39.0, 39.0], right=11.0)
+    assert not sw["converged"].any()
+    assert sw["radius"].dtype == np.float64 and np.isnan(sw["radius"]).all()
+    assert sw["turn"].dtype == object and list(sw["turn"]) == [None, None]
+    assert set(sw) == set(m.steady_sweep(left=6.0, right=4.0))
+
+
+def test_sweep_inputs_at_the_edges() -> None:
+    m = ts.Model.from_scene(scene("m113_redwood_7b.toml"))
+    with pytest.raises(ts.InputError, match="no points"):
+        m.steady_sweep(left=[], right=[])
+    left = np.linspace(4.0, 7.0, 7)
+    strided = m.steady_sweep(left=left[::3], right=4.0)
+    assert list(strided["tracks.left.speed"]) == list(left[::3])
+    assert len(m.limit(radius="10 m,20 m")) == 2
+    with pytest.raises(ts.InputError, match="--samples -1"):
+        m.steady(left=6, right=4, samples=-1)
+
+
+def test_override_values_are_quoted_and_typed() -> None:
+    m = ts.Model.from_scene(scene("m113_redwood_7b.toml"))
+    assert m.with_values({"name": "a\rb \"c\" \\ d\te"}).name == "a\rb \"c\" \\ d\te"
+    n = m.with_values({"solver.shear_box_correction": np.False_, "solver.nodes_per_panel": np.int64(8)})
+    assert n.get("solver.shear_box_correction") is False and n.get("solver.nodes_per_panel") == 8.0
+    with pytest.raises(ts.InputError, match="is not a key"):
+        m.with_values({"name=x": "y"})
+
+
 def test_results_pickle() -> None:
     m = ts.Model.from_scene(scene("m113_redwood_7b.toml"))
     sw = m.steady_sweep(left=np.linspace(4.5, 6, 4), right=4.0)

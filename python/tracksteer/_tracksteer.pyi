@@ -14,7 +14,17 @@ Quantity = Union[float, int, str]
 Quantities = Union[Quantity, Sequence[Quantity], npt.NDArray[np.float64]]
 #: A value of an override (``set=``, ``with_values``): a text with a unit, a number, a
 #: bool, or a list of them.
-Setting = Union[str, float, int, bool, Sequence[Union[str, float, int, bool]]]
+Setting = Union[
+    str,
+    float,
+    int,
+    bool,
+    np.bool_,
+    np.integer[Any],
+    np.floating[Any],
+    list[Union[str, float, int, bool]],
+    tuple[Union[str, float, int, bool], ...],
+]
 
 class InputError(ValueError):
     """Bad input; the message is the command line's (file, line, key, valid range)."""
@@ -56,10 +66,10 @@ class Model:
         """The overrides applied, as ``--set`` arguments."""
 
     @staticmethod
-    def _restore(text: str, path: str, overrides: list[str]) -> Model:
+    def _restore(text: str, path: Union[str, "PathLike[str]"], overrides: list[str]) -> Model:
         """A model made again from its scene's text, path and overrides (pickling)."""
 
-    def __reduce__(self) -> tuple[Any, tuple[str, str, list[str]]]: ...
+    def __reduce__(self) -> tuple[Any, tuple[str, "PathLike[str]", list[str]]]: ...
     def _time_solve(self, left: float, right: float, n: int) -> float:
         """For benchmarks: the median seconds of ``n`` bare Rust solves at these track speeds."""
 

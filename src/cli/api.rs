@@ -156,6 +156,13 @@ impl SteadyRun {
     }
 }
 
+/// The path of the first non-finite quantity in `v`, itself at `path`
+/// (`tracks.left.power`), if any: a result the CLI refuses ([`not_finite`]).
+#[must_use]
+pub fn non_finite_at(v: &Value, path: &str) -> Option<String> {
+    super::output::non_finite_path(v, path)
+}
+
 /// The error for a result whose quantity at `path` (`tracks.left.power`) is not finite, as
 /// the CLI reports it (exit 3).
 #[must_use]
@@ -291,9 +298,19 @@ impl Loaded {
     pub fn steady_row(&self, o: &SteadyOptions) -> Result<(Map<String, Value>, Outcome), Error> {
         let a = self.steady_args(o);
         let r = steady::compute(&a, &self.scene, &self.compiled)?;
+        let m = super::output::steady_json(&self.compiled.model, &r.steady);
+        // A state with a non-finite quantity is no result (the CLI's exit 3): a sweep's
+        // point that did not converge.
+        let finite = m
+            .iter()
+            .all(|(k, v)| super::output::non_finite_path(v, k).is_none());
         Ok((
-            super::output::steady_json(&self.compiled.model, &r.steady),
-            r.outcome,
+            m,
+            if finite {
+                r.outcome
+            } else {
+                Outcome::NotConverged
+            },
         ))
     }
 

@@ -31,7 +31,7 @@ fn has_non_finite(v: &Value) -> bool {
 }
 
 /// The path (`samples[3].tracks.left.tension`) of the first non-finite number in `v`.
-fn non_finite_path(v: &Value, path: &str) -> Option<String> {
+pub fn non_finite_path(v: &Value, path: &str) -> Option<String> {
     if !has_non_finite(v) {
         return None;
     }
