@@ -98,11 +98,11 @@ pub fn turn_name(sol: &Solution) -> &'static str {
 }
 
 /// Where the fields of a result go, in the order and with the keys `--json` writes them:
-/// a JSON object ([`JsonFields`]), or another front end's own objects (the Python
+/// a JSON object (`JsonFields`), or another front end's own objects (the Python
 /// module's dicts, without the JSON in between). The one list of a state's keys is
-/// [`solution_fields`].
+/// `solution_fields`.
 pub trait Fields {
-    /// A number, SI (a non-finite one makes the result refused: [`checked`]).
+    /// A number, SI (a non-finite one makes the result refused: `checked`).
     fn number(&mut self, key: &'static str, x: f64);
     /// JSON `null`: a quantity undefined here (straight running).
     fn null(&mut self, key: &'static str);
