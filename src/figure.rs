@@ -57,6 +57,8 @@ pub struct Figure {
     pub x_axis: XAxis,
     /// The series.
     pub series: Vec<Series>,
+    /// One unit on each axis the same length on the page (a path in a plane).
+    pub equal_aspect: bool,
 }
 
 /// The shared palette (sRGB), indexed modulo its length.

@@ -795,3 +795,129 @@ fn ratio_sweep_ends_where_its_branch_ends() {
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("the branch ends at ratio"), "{text}");
 }
+
+/// Rows `(series, x, y)` of a `figures` CSV.
+fn figure_rows(path: &Path) -> Vec<(String, f64, f64)> {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    text.lines()
+        .skip(1)
+        .map(|l| {
+            let mut it = l.rsplitn(3, ',');
+            let y: f64 = it.next().and_then(|v| v.parse().ok()).expect("y");
+            let x: f64 = it.next().and_then(|v| v.parse().ok()).expect("x");
+            (
+                it.next().expect("series").trim_matches('"').to_owned(),
+                x,
+                y,
+            )
+        })
+        .collect()
+}
+
+#[test]
+fn figures_are_the_commands_own_numbers_and_the_index_says_what_is_lost() {
+    let dir = files::fresh_dir("figures");
+    let scenes = files::scenes_dir().display().to_string();
+    let out_dir = dir.display().to_string();
+    let only = "fig011,fig032,fig093,fig096,fig107,fig108";
+    let out = run(&[
+        "figures", "--out", &out_dir, "--scenes", &scenes, "--only", only,
+    ]);
+    cli::assert_exit(&out, 0);
+    // The vehicle speed of test 140 (Figure 93) is `simulate`'s, in ft/s.
+    let sim = run(&[
+        "simulate",
+        &scene("test140_fourier.toml").display().to_string(),
+        "--json",
+    ]);
+    cli::assert_exit(&sim, 0);
+    let samples = json(&sim)["samples"].as_array().expect("samples").clone();
+    let rows = figure_rows(&dir.join("fig093.csv"));
+    assert_eq!(rows.len(), samples.len());
+    for ((_, t, v), s) in rows.iter().zip(&samples) {
+        assert_eq!(*t, f(s, "time"));
+        assert!((v * 0.3048 - f(s, "speed")).abs() <= 1e-12 * f(s, "speed").abs().max(1.0));
+    }
+    // Its path (Figure 96) in ft.
+    let path = figure_rows(&dir.join("fig096.csv"));
+    let last = samples.last().expect("a sample");
+    let (_, x, y) = path.last().expect("a point");
+    assert!((x * 0.3048 - f(last, "x")).abs() < 1e-9 && (y * 0.3048 - f(last, "y")).abs() < 1e-9);
+    // The static envelope of series 131-134 (Figure 11) starts at the cohesion A - M.
+    let env = figure_rows(&dir.join("fig011.csv"));
+    assert_eq!(
+        (env[0].1, (env[0].2 - (5.4 - 3.65)).abs() < 1e-9),
+        (0.0, true),
+        "{:?}",
+        env[0]
+    );
+    assert!(
+        env.windows(2).all(|w| w[1].2 >= w[0].2),
+        "the envelope rises with the normal stress"
+    );
+    // Figure 107: radius falls with the steering ratio and lies above the kinematic radius.
+    let f107 = figure_rows(&dir.join("fig107.csv"));
+    let model: Vec<&(String, f64, f64)> = f107.iter().filter(|r| r.0 == "model").collect();
+    let kinematic: Vec<&(String, f64, f64)> = f107
+        .iter()
+        .filter(|r| r.0.starts_with("kinematic"))
+        .collect();
+    assert!(model.len() > 10 && model.windows(2).all(|w| w[1].2 < w[0].2));
+    for m in &model {
+        let k = kinematic.iter().find(|k| k.1 == m.1).expect("same ratios");
+        assert!(
+            m.2 > k.2,
+            "slip makes the turn wider than kinematic at ratio {}",
+            m.1
+        );
+    }
+    // A test without a Fourier table is lost, and no file is written for it.
+    assert!(!dir.join("fig032.png").exists() && !dir.join("fig032.csv").exists());
+    for n in ["011", "093", "096", "107", "108"] {
+        assert!(dir.join(format!("fig{n}.png")).is_file(), "fig{n}.png");
+    }
+    let index = std::fs::read_to_string(dir.join("index.md")).expect("index.md");
+    let row = |n: u32| {
+        index
+            .lines()
+            .find(|l| l.starts_with(&format!("| {n} |")))
+            .unwrap_or_else(|| panic!("no row for Figure {n}"))
+            .to_owned()
+    };
+    assert_eq!(
+        (1..=112)
+            .filter(|n| index.contains(&format!("\n| {n} |")))
+            .count(),
+        112
+    );
+    assert!(
+        row(32).contains("lost: no Fourier table survives for test 101"),
+        "{}",
+        row(32)
+    );
+    assert!(
+        row(93).contains("partial") && row(93).contains("fig093.png"),
+        "{}",
+        row(93)
+    );
+    assert!(
+        row(14).contains("lost: Table 2's row of series 98-102 is lost"),
+        "{}",
+        row(14)
+    );
+    assert!(row(21).contains("lost: a schematic"), "{}", row(21));
+    assert!(row(94).contains("not drawn in this run"), "{}", row(94));
+    // Figure 108 compares what governs at the report's radii.
+    assert!(
+        index.contains("| 108 | what governs at 63.69 ft | stability |"),
+        "{index}"
+    );
+    // A figure the report does not have is bad input.
+    let bad = run(&["figures", "--out", &out_dir, "--only", "fig113"]);
+    cli::assert_exit(&bad, 2);
+    assert!(
+        cli::stderr(&bad).contains("Figures 1-112"),
+        "{}",
+        cli::stderr(&bad)
+    );
+}

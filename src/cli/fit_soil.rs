@@ -388,6 +388,7 @@ fn figures(fit: &SoilFit, tests: &[ShearTest], fast_velocity: f64) -> Vec<Figure
                 color: 1,
             },
         ],
+        equal_aspect: false,
     };
     figs.push(env);
     // Replicate tests (same normal stress and rate) share a colour, a series and a line.
@@ -457,6 +458,7 @@ fn figures(fit: &SoilFit, tests: &[ShearTest], fast_velocity: f64) -> Vec<Figure
                 per_unit: 1000.0,
             },
             series,
+            equal_aspect: false,
         });
     }
     figs

@@ -379,5 +379,6 @@ fn figure(
                 color: 3,
             },
         ],
+        equal_aspect: false,
     }
 }

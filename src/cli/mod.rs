@@ -18,6 +18,7 @@ macro_rules! out {
 
 pub mod api;
 mod args;
+mod figures;
 mod fit_soil;
 mod fourier_fit;
 mod inputs;
@@ -98,6 +99,8 @@ enum Command {
     RatioSweep(ratio_sweep::Args),
     /// A transient run driven by the scene's track-speed histories.
     Simulate(simulate::Args),
+    /// The report's figures drawn again (PNG and CSV each) with an index of all 112.
+    Figures(figures::Args),
     /// Which uncertain parameters matter: Sobol indices and a tornado of one output.
     Sensitivity(sensitivity::Args),
     /// One frame of the 3D view to PNG, offscreen (no window or display needed).
@@ -159,6 +162,7 @@ pub fn main() -> ExitCode {
         Command::Limit(a) => limit::run(&a),
         Command::RatioSweep(a) => ratio_sweep::run(&a),
         Command::Simulate(a) => simulate::run(&a),
+        Command::Figures(a) => figures::run(&a),
         Command::Sensitivity(a) => sensitivity::run(&a),
         #[cfg(feature = "gui")]
         Command::Render(a) => render::run(&a),

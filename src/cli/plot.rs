@@ -72,8 +72,20 @@ pub fn draw(path: &Path, plot: &Figure) -> Result<()> {
     let labels = font();
     let root = BitMapBackend::new(path, (900, 600)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
-    let (x0, x1) = range(&plot.series, |p| p.0);
-    let (y0, y1) = range(&plot.series, |p| p.1);
+    let (mut x0, mut x1) = range(&plot.series, |p| p.0);
+    let (mut y0, mut y1) = range(&plot.series, |p| p.1);
+    if plot.equal_aspect {
+        // The plotting area of a 900 x 600 picture less the label areas and margins.
+        let page = (900.0 - 70.0 - 30.0) / (600.0 - 45.0 - 30.0 - 30.0);
+        let (w, h) = (x1 - x0, y1 - y0);
+        if w / h < page {
+            let c = 0.5 * (x0 + x1);
+            (x0, x1) = (c - 0.5 * h * page, c + 0.5 * h * page);
+        } else {
+            let c = 0.5 * (y0 + y1);
+            (y0, y1) = (c - 0.5 * w / page, c + 0.5 * w / page);
+        }
+    }
     let mut builder = ChartBuilder::on(&root);
     builder.margin(15);
     if labels {

@@ -261,6 +261,12 @@ impl Report {
         }
     }
 
+    /// The output samples (without per-node data).
+    #[must_use]
+    pub fn samples(&self) -> &[Solution] {
+        &self.samples
+    }
+
     /// The samples as `simulate --json` prints them (`samples[i]`, SI).
     #[must_use]
     pub fn sample_rows(&self, c: &Compiled) -> Vec<Value> {
