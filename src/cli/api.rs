@@ -409,18 +409,7 @@ fn flatten_into(key: &str, v: &Value, out: &mut Vec<(String, Cell)>) {
         }
         Value::String(s) => out.push((key.to_owned(), Cell::Text(s.clone()))),
         Value::Array(items) => {
-            let words: Vec<String> = items
-                .iter()
-                .map(|i| match i {
-                    Value::String(s) => s.clone(),
-                    Value::Object(o) => o
-                        .get("code")
-                        .and_then(Value::as_str)
-                        .map_or_else(|| i.to_string(), str::to_owned),
-                    other => other.to_string(),
-                })
-                .collect();
-            out.push((key.to_owned(), Cell::Text(words.join(" "))));
+            out.push((key.to_owned(), Cell::Text(super::output::list_words(items))));
         }
     }
 }

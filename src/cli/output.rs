@@ -254,6 +254,22 @@ pub fn steady_json(model: &Model, st: &Steady) -> Map<String, Value> {
     m
 }
 
+/// A list (the warnings) as one cell: its items' codes (or texts), space-separated.
+pub fn list_words(items: &[Value]) -> String {
+    let words: Vec<String> = items
+        .iter()
+        .map(|i| match i {
+            Value::String(s) => s.clone(),
+            Value::Object(o) => o
+                .get("code")
+                .and_then(Value::as_str)
+                .map_or_else(|| i.to_string(), str::to_owned),
+            other => other.to_string(),
+        })
+        .collect();
+    words.join(" ")
+}
+
 /// Flattens a JSON object to `(dotted key, value)` pairs, for CSV.
 pub fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
     match v {
@@ -270,18 +286,7 @@ pub fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
         Value::Null => out.push((prefix.to_owned(), String::new())),
         // Lists (the warnings) in one cell: their codes, space-separated.
         Value::Array(items) => {
-            let words: Vec<String> = items
-                .iter()
-                .map(|i| match i {
-                    Value::String(s) => s.clone(),
-                    Value::Object(o) => o
-                        .get("code")
-                        .and_then(Value::as_str)
-                        .map_or_else(|| i.to_string(), str::to_owned),
-                    other => other.to_string(),
-                })
-                .collect();
-            out.push((prefix.to_owned(), csv_cell(&words.join(" "))));
+            out.push((prefix.to_owned(), csv_cell(&list_words(items))));
         }
         Value::String(s) => out.push((prefix.to_owned(), csv_cell(s))),
         other => out.push((prefix.to_owned(), other.to_string())),
