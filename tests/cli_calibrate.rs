@@ -430,9 +430,11 @@ fn plots_carry_labels_in_the_bundled_font() {
     let v = json(&out);
     assert!(err.contains("using the bundled font"), "{err}");
     let path = v["plots"][0].as_str().expect("a plot").to_owned();
-    let decoder = png::Decoder::new(std::io::BufReader::new(
+    let mut decoder = png::Decoder::new(std::io::BufReader::new(
         std::fs::File::open(&path).expect("written"),
     ));
+    // Plots are palette PNGs: expand them to RGB.
+    decoder.set_transformations(png::Transformations::EXPAND);
     let mut reader = decoder.read_info().expect("a PNG");
     let mut buf = vec![0; reader.output_buffer_size().expect("size")];
     let info = reader.next_frame(&mut buf).expect("pixels");

@@ -25,6 +25,7 @@ mod inputs;
 mod limit;
 mod output;
 mod plot;
+mod png_indexed;
 mod presets;
 mod progress;
 mod ratio_sweep;

@@ -63,14 +63,71 @@ fn range(series: &[Series], f: impl Fn(&(f64, f64)) -> f64) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
-/// Draws `plot` to a PNG at `path` (900 x 600).
+/// The corner for the legend with the fewest data points under it (ties: lower right,
+/// upper right, upper left, lower left). The legend is taken as 35 % of the plot's width
+/// and 24 px a named series (of the about 490 px of the plotting area) tall.
+fn legend_corner(plot: &Figure, (x0, x1): (f64, f64), (y0, y1): (f64, f64)) -> SeriesLabelPosition {
+    let named = plot
+        .series
+        .iter()
+        .filter(|s| s.legend && !s.name.is_empty())
+        .count();
+    let h = ((24 * named + 16) as f64 / 490.0).min(0.9);
+    let w = 0.35;
+    let corners = [
+        (SeriesLabelPosition::LowerRight, true, false),
+        (SeriesLabelPosition::UpperRight, true, true),
+        (SeriesLabelPosition::UpperLeft, false, true),
+        (SeriesLabelPosition::LowerLeft, false, false),
+    ];
+    let under = |right: bool, upper: bool| {
+        plot.series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .filter(|&&(x, y)| {
+                let u = (x - x0) / (x1 - x0);
+                let v = (y - y0) / (y1 - y0);
+                let in_x = if right { u >= 1.0 - w } else { u <= w };
+                let in_y = if upper { v >= 1.0 - h } else { v <= h };
+                in_x && in_y && u.is_finite() && v.is_finite()
+            })
+            .count()
+    };
+    corners
+        .into_iter()
+        .min_by_key(|&(_, right, upper)| under(right, upper))
+        .map_or(SeriesLabelPosition::LowerRight, |c| c.0)
+}
+
+/// Width and height of a plot, px.
+const SIZE: (u32, u32) = (900, 600);
+
+/// Draws `plot` to a PNG at `path` (900 x 600, 8-bit palette: `png_indexed`).
 ///
 /// # Errors
 /// The file cannot be written or the drawing fails.
 pub fn draw(path: &Path, plot: &Figure) -> Result<()> {
-    let err = |e: &dyn std::fmt::Display| anyhow!("plot {}: {e}", path.display());
+    let bytes = png_bytes(plot).map_err(|e| anyhow!("plot {}: {e}", path.display()))?;
+    std::fs::write(path, bytes).map_err(|e| anyhow!("plot {}: {e}", path.display()))
+}
+
+/// `plot` as the bytes of a PNG (900 x 600, 8-bit palette).
+///
+/// # Errors
+/// The drawing or the encoding fails.
+pub fn png_bytes(plot: &Figure) -> Result<Vec<u8>> {
+    let mut rgb = vec![0u8; SIZE.0 as usize * SIZE.1 as usize * 3];
+    paint(&mut rgb, plot)?;
+    let mut out = Vec::new();
+    super::png_indexed::write(&mut out, SIZE.0, SIZE.1, &rgb)?;
+    Ok(out)
+}
+
+/// Paints `plot` into `rgb` (3 bytes a pixel, [`SIZE`]).
+fn paint(rgb: &mut [u8], plot: &Figure) -> Result<()> {
+    let err = |e: &dyn std::fmt::Display| anyhow!("{e}");
     let labels = font();
-    let root = BitMapBackend::new(path, (900, 600)).into_drawing_area();
+    let root = BitMapBackend::with_buffer(rgb, SIZE).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
     let (mut x0, mut x1) = range(&plot.series, |p| p.0);
     let (mut y0, mut y1) = range(&plot.series, |p| p.1);
@@ -131,29 +188,12 @@ pub fn draw(path: &Path, plot: &Figure) -> Result<()> {
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK)
             .label_font(("sans-serif", 14))
-            .position(SeriesLabelPosition::LowerRight)
+            .position(legend_corner(plot, (x0, x1), (y0, y1)))
             .draw()
             .map_err(|e| err(&e))?;
     }
     root.present().map_err(|e| err(&e))?;
     Ok(())
-}
-
-/// `plot` as PNG bytes (drawn through a temporary file, which is removed).
-///
-/// # Errors
-/// The temporary file cannot be written or read.
-#[cfg(feature = "record")]
-pub fn png_bytes(plot: &Figure) -> Result<Vec<u8>> {
-    let path = std::env::temp_dir().join(format!(
-        "tracksteer-{}-{}.png",
-        std::process::id(),
-        plot.slug
-    ));
-    draw(&path, plot)?;
-    let bytes = std::fs::read(&path);
-    let _ = std::fs::remove_file(&path);
-    Ok(bytes?)
 }
 
 /// Writes `figs` (drawn as 2D figures, and their PNG pictures) and the markdown `notes` to

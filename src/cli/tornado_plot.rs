@@ -20,7 +20,7 @@ pub struct TornadoBar {
     pub high: Option<f64>,
 }
 
-/// Draws the tornado about `point` to `path` (1000 x 120 + 40 per bar).
+/// Draws the tornado about `point` to `path` (1000 x 140 + 40 per bar, an 8-bit palette PNG).
 ///
 /// # Errors
 /// The file cannot be written or the drawing fails.
@@ -32,10 +32,27 @@ pub fn draw(
     bars: &[TornadoBar],
 ) -> Result<()> {
     let err = |e: &dyn std::fmt::Display| anyhow!("plot {}: {e}", path.display());
+    let height = u32::try_from(140 + 40 * bars.len().max(1)).unwrap_or(800);
+    let mut rgb = vec![0u8; 1000 * height as usize * 3];
+    paint(&mut rgb, height, title, x_label, point, bars).map_err(|e| err(&e))?;
+    let mut out = Vec::new();
+    super::png_indexed::write(&mut out, 1000, height, &rgb).map_err(|e| err(&e))?;
+    std::fs::write(path, out).map_err(|e| err(&e))
+}
+
+/// Paints the tornado into `rgb` (1000 x `height`, 3 bytes a pixel).
+fn paint(
+    rgb: &mut [u8],
+    height: u32,
+    title: &str,
+    x_label: &str,
+    point: f64,
+    bars: &[TornadoBar],
+) -> Result<()> {
+    let err = |e: &dyn std::fmt::Display| anyhow!("{e}");
     let labels = font();
     let k = bars.len().max(1);
-    let height = u32::try_from(140 + 40 * k).unwrap_or(800);
-    let root = BitMapBackend::new(path, (1000, height)).into_drawing_area();
+    let root = BitMapBackend::with_buffer(rgb, (1000, height)).into_drawing_area();
     root.fill(&WHITE).map_err(|e| err(&e))?;
     let values = bars.iter().flat_map(|b| [b.low, b.high]).flatten();
     let (lo, hi) = values.fold((point, point), |(a, b), v| (a.min(v), b.max(v)));
