@@ -11,9 +11,20 @@ use std::process::Command;
 use cli::{f, run, stdout_json};
 use files::{scene, scratch};
 
-/// The 64 ft report scene with `extra` appended, written to a scratch folder.
-fn with_section(name: &str, extra: &str) -> (PathBuf, usize) {
+/// The 64 ft report scene without its own `[uncertainty]` (which comes last, after the
+/// comment that opens it).
+fn report_scene_without_doubts() -> String {
     let text = std::fs::read_to_string(scene("report_steady_R064ft.toml")).expect("scene");
+    let end = text
+        .find("\n# The doubts of this scene's values")
+        .expect("the scene's doubts come last");
+    text[..=end].to_owned()
+}
+
+/// The 64 ft report scene with `extra` in place of its own doubts, written to a scratch
+/// folder.
+fn with_section(name: &str, extra: &str) -> (PathBuf, usize) {
+    let text = report_scene_without_doubts();
     let lines = text.lines().count();
     let path = scratch("uq", name).join("scene.toml");
     std::fs::write(&path, format!("{text}\n{extra}")).expect("write");
@@ -259,7 +270,7 @@ fn fit_soil_output_round_trips_its_uncertainties() {
     cli::assert_exit(&out, 0);
     let fit = stdout_json(&out);
     // A scene on the fitted soil: the report's 64 ft scene with its [soil] replaced.
-    let text = std::fs::read_to_string(scene("report_steady_R064ft.toml")).expect("scene");
+    let text = report_scene_without_doubts();
     let (head, rest) = text.split_at(text.find("[soil]").expect("[soil]"));
     let tail = &rest[rest.find("[ground]").expect("[ground]")..];
     let written = std::fs::read_to_string(&soil).expect("soil.toml");

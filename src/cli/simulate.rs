@@ -267,6 +267,12 @@ impl Report {
         &self.samples
     }
 
+    /// The `--samples` bands, when they were asked for.
+    #[must_use]
+    pub fn bands(&self) -> Option<&super::simulate_bands::Bands> {
+        self.bands.as_ref()
+    }
+
     /// The samples as `simulate --json` prints them (`samples[i]`, SI).
     #[must_use]
     pub fn sample_rows(&self, c: &Compiled) -> Vec<Value> {

@@ -191,20 +191,12 @@ fn finish(
 
 impl Bands {
     /// The output times, s.
-    #[cfg_attr(
-        not(feature = "record"),
-        expect(dead_code, reason = "read by `record` (feature `record`)")
-    )]
     pub fn times(&self) -> &[f64] {
         &self.times
     }
 
     /// The series called `name` (`x`, `y`, `psi` or a key of [`OUTPUTS`]): per output
     /// time, its statistics over the samples (`None` where no sample defines it).
-    #[cfg_attr(
-        not(feature = "record"),
-        expect(dead_code, reason = "read by `record` (feature `record`)")
-    )]
     pub fn series(&self, name: &str) -> Option<&[Option<Stats>]> {
         self.series
             .iter()
@@ -213,12 +205,18 @@ impl Bands {
     }
 
     /// The CG paths of the first completed samples (at most [`MAX_PATHS`]), world frame, m.
-    #[cfg_attr(
-        not(feature = "record"),
-        expect(dead_code, reason = "read by `record` (feature `record`)")
-    )]
     pub fn paths(&self) -> &[Vec<[f64; 3]>] {
         &self.paths
+    }
+
+    /// The failed samples by kind.
+    pub fn failures(&self) -> &Failures {
+        &self.failures
+    }
+
+    /// The samples asked for.
+    pub fn samples(&self) -> usize {
+        self.samples
     }
 
     /// The `uncertainty` object: head, `bands` keyed by series (`{time, p05, p50, p95}`,

@@ -3,8 +3,10 @@
 //! caption (from the scan, `docs/figures/catalog.toml`), what was drawn from which scene by
 //! which command, and its status: regenerated, partial (what is missing) or lost (why).
 
+mod bands;
 mod soil;
 mod steady;
+mod steady_bands;
 mod transient;
 
 use std::fmt::Write as _;
@@ -34,6 +36,13 @@ pub struct Args {
     /// The folder of the shipped scenes the figures are drawn from.
     #[arg(long, value_name = "DIR", default_value = "scenes")]
     pub scenes: PathBuf,
+    /// Each curve's 5-95 % band over N samples of its scene's [uncertainty] (Latin
+    /// hypercube; a figure whose scene declares no doubts says so in the index).
+    #[arg(long, value_name = "N")]
+    pub samples: Option<usize>,
+    /// Seed of the sampler (with --samples).
+    #[arg(long, value_name = "S", default_value_t = 1)]
+    pub seed: u64,
 }
 
 /// What a figure shows, from the catalog.
@@ -174,6 +183,8 @@ pub struct Drawn {
     /// Numbers the report prints that the figure shows, and the model's: `(what, report,
     /// model)`.
     pub marks: Vec<(String, String, String)>,
+    /// With `--samples`: the band drawn (samples, seed, failures) or why there is none.
+    pub band: Option<String>,
 }
 
 /// How much of a figure is drawn again. None is regenerated whole: every data figure of
@@ -283,6 +294,17 @@ pub fn run(a: &Args) -> Result<Outcome> {
             a.scenes.display()
         );
     }
+    let request = match a.samples {
+        None => None,
+        Some(n) if (2..=super::uncertain::MAX_SAMPLES).contains(&n) => Some(bands::Request {
+            samples: n,
+            seed: a.seed,
+        }),
+        Some(n) => bail!(
+            "--samples {n}: must be in [2, {}]",
+            super::uncertain::MAX_SAMPLES
+        ),
+    };
     std::fs::create_dir_all(&a.out).with_context(|| format!("--out {}", a.out.display()))?;
     let mut drawn: Vec<Drawn> = Vec::new();
     let mut tests: Vec<u32> = catalog
@@ -294,10 +316,19 @@ pub fn run(a: &Args) -> Result<Outcome> {
         .collect();
     tests.dedup();
     for t in tests {
-        drawn.extend(transient::draw(&catalog, t, &a.scenes, units, &wanted)?);
+        drawn.extend(transient::draw(
+            &catalog, t, &a.scenes, units, &wanted, request,
+        )?);
     }
-    drawn.extend(steady::draw(&catalog, &a.scenes, units, &wanted)?);
+    drawn.extend(steady::draw(&catalog, &a.scenes, units, &wanted, request)?);
     drawn.extend(soil::draw(&catalog, &a.scenes, units, &wanted)?);
+    if request.is_some() {
+        for d in drawn.iter_mut().filter(|d| d.band.is_none()) {
+            d.band = Some(bands::absent(
+                "a soil file declares no doubts (`[uncertainty]` belongs to a scene)",
+            ));
+        }
+    }
     drawn.sort_by_key(|d| d.number);
     for d in &drawn {
         let png = a.out.join(format!("{}.png", d.figure.slug));
@@ -305,7 +336,7 @@ pub fn run(a: &Args) -> Result<Outcome> {
         let path = a.out.join(format!("{}.csv", d.figure.slug));
         std::fs::write(&path, csv(&d.figure)).with_context(|| path.display().to_string())?;
     }
-    let index = index(&catalog, &drawn, &a.scenes, units);
+    let index = index(&catalog, &drawn, &a.scenes, units, request);
     let path = a.out.join("index.md");
     std::fs::write(&path, index).with_context(|| path.display().to_string())?;
     let counts = |w: &str| {
@@ -327,23 +358,96 @@ pub fn run(a: &Args) -> Result<Outcome> {
     Ok(Outcome::Done)
 }
 
+/// The figures drawn, a row of up to five for each scene they are drawn from (the soil
+/// files together), each a thumbnail linking its full-size PNG.
+fn gallery(s: &mut String, drawn: &[Drawn]) {
+    if drawn.is_empty() {
+        return;
+    }
+    let group = |d: &Drawn| {
+        if d.scene.contains("soils/") {
+            "the soils".to_owned()
+        } else {
+            Path::new(&d.scene)
+                .file_stem()
+                .map_or_else(String::new, |f| format!("`{}`", f.to_string_lossy()))
+        }
+    };
+    let _ = writeln!(
+        s,
+        "## The figures drawn\n\n| from | | | | | |\n|---|---|---|---|---|---|"
+    );
+    let mut rest = drawn;
+    while let Some(first) = rest.first() {
+        let g = group(first);
+        let n = rest.iter().take_while(|d| group(d) == g).count();
+        for (k, row) in rest[..n].chunks(5).enumerate() {
+            let cells: Vec<String> = row
+                .iter()
+                .map(|d| {
+                    format!(
+                        "[![{}]({}.png)]({1}.png)<br>Figure {}",
+                        d.figure.title.replace('|', "\\|"),
+                        d.figure.slug,
+                        d.number
+                    )
+                })
+                .collect();
+            let label = if k == 0 { g.as_str() } else { "" };
+            let _ = writeln!(
+                s,
+                "| {label} | {} |{}",
+                cells.join(" | "),
+                " |".repeat(5 - row.len())
+            );
+        }
+        rest = &rest[n..];
+    }
+    let _ = writeln!(s);
+}
+
 /// `index.md`: every figure, its caption, status, scene, command and files.
-fn index(catalog: &Catalog, drawn: &[Drawn], scenes: &Path, units: Units) -> String {
+fn index(
+    catalog: &Catalog,
+    drawn: &[Drawn],
+    scenes: &Path,
+    units: Units,
+    request: Option<bands::Request>,
+) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
         "# The figures of GL-82-4, drawn again\n\n\
-         Made by `tracksteer figures` ({} units). Each figure the model can draw is a PNG and\n\
+         Made by `tracksteer figures{}` ({} units). Each figure the model can draw is a PNG and\n\
          the CSV of its data (`series,x,y`, the axes' units in the header). The captions are\n\
          the report's as printed in the scan, or reconstructed where the scan lost them\n\
          (marked *reconstructed*; `docs/figures/catalog.toml` says from what). The report's\n\
          measured data are lost with its figures: every figure here is the model's side of\n\
-         the comparison.\n",
+         the comparison.{}\n",
+        match (units, request) {
+            (Units::Us, None) => String::new(),
+            (Units::Si, None) => " --si".to_owned(),
+            (u, Some(r)) => format!(
+                "{} --samples {} --seed {}",
+                if u == Units::Si { " --si" } else { "" },
+                r.samples,
+                r.seed
+            ),
+        },
         match units {
             Units::Us => "the report's US",
             Units::Si => "SI",
+        },
+        if request.is_some() {
+            " With `--samples`, each curve has the 5-95 % band of the doubts its scene\n\
+             declares (`[uncertainty]`: assumed vehicle values, the scatter of the soil\n\
+             constants, wider for a proxy series), drawn in violet under the model's line."
+        } else {
+            ""
         }
     );
+    gallery(&mut s, drawn);
+    let _ = writeln!(s, "## Every figure of the report\n");
     let _ = writeln!(s, "| figure | caption | status | drawn from |");
     let _ = writeln!(s, "|---|---|---|---|");
     for e in &catalog.figures {
@@ -355,8 +459,9 @@ fn index(catalog: &Catalog, drawn: &[Drawn], scenes: &Path, units: Units) -> Str
             format!("{} (*reconstructed*)", e.caption)
         };
         let files = d.map_or_else(String::new, |d| {
+            let band = d.band.as_ref().map_or_else(String::new, |b| format!("; {b}"));
             format!(
-                "[PNG]({0}.png), [CSV]({0}.csv): `tracksteer figures --only {0}`, from `{1}`; the same data: {2}",
+                "[PNG]({0}.png), [CSV]({0}.csv): `tracksteer figures --only {0}`, from `{1}`; the same data: {2}{band}",
                 d.figure.slug, d.scene, d.command
             )
         });

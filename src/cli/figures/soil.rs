@@ -153,6 +153,7 @@ pub fn draw(
             scene: format!("scenes/{file}"),
             command,
             marks: Vec::new(),
+            band: None,
         });
     }
     Ok(out)

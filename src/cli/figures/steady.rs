@@ -3,10 +3,12 @@
 
 use anyhow::{Context as _, Result};
 
+use super::bands::{self, Request};
 use super::{Catalog, Drawn, Entry, Kind, Units};
 use crate::figure::{Figure, Series, Style, XAxis};
 use crate::model::limits::{self, LimitOptions, SpeedLimit};
 use crate::model::{Model, Turn};
+use crate::scene::Compiled;
 use crate::scene::Scene;
 use crate::units::{Dimension, FT, FT_PER_S};
 
@@ -66,6 +68,7 @@ pub fn draw(
     scenes: &std::path::Path,
     units: Units,
     wanted: &dyn Fn(u32) -> bool,
+    request: Option<Request>,
 ) -> Result<Vec<Drawn>> {
     let entries: Vec<&Entry> = catalog
         .figures
@@ -77,14 +80,17 @@ pub fn draw(
     }
     let path = scenes.join(SCENE);
     let scene = Scene::load(&path, &[]).with_context(|| path.display().to_string())?;
-    let model = scene.compile()?.model;
+    let c = scene.compile()?;
+    let model = &c.model;
     let scene_name = path.display().to_string();
+    // Bands only where the scene declares its doubts.
+    let sampled = request.filter(|_| !c.uncertainty.entries().is_empty());
     let mut out = Vec::new();
     let limits_at = |radii: &[f64]| -> Vec<(f64, SpeedLimit)> {
         radii
             .iter()
             .filter_map(|&r| {
-                limits::speed_limit(&model, r, Turn::Right, &LimitOptions::default())
+                limits::speed_limit(model, r, Turn::Right, &LimitOptions::default())
                     .ok()
                     .map(|l| (r, l))
             })
@@ -94,19 +100,51 @@ pub fn draw(
     let curve = limits_at(&curve);
     let report: Vec<f64> = REPORT_RADII.iter().map(|(r, _)| r * FT).collect();
     let report = limits_at(&report);
+    let limit_bands = sampled
+        .filter(|_| entries.iter().any(|e| e.kind != Kind::SteadyRadiusRatio))
+        .map(|r| super::steady_bands::at_limits(&c, &curve, r));
     for e in entries {
-        if e.kind == Kind::SteadyRadiusRatio {
-            out.push(ratio_figure(e, &model, units, &scene_name));
+        let mut d = if e.kind == Kind::SteadyRadiusRatio {
+            ratio_figure(e, &c, units, &scene_name, sampled)
         } else {
-            out.push(limit_figure(e, &model, units, &scene_name, &curve, &report));
+            limit_figure(e, model, units, &scene_name, &curve, &report)
+        };
+        if let (Some(r), Some(b)) = (sampled, &limit_bands)
+            && e.kind != Kind::SteadyRadiusRatio
+        {
+            super::steady_bands::add_to_limit_figure(
+                &mut d,
+                e.kind,
+                b,
+                r,
+                units,
+                model.options.gravity,
+            );
+            d.command = format!(
+                "`tracksteer limit {scene_name} --radius 30ft,35ft,...,170ft --samples {} --seed {} --json` (the speed's band; the other quantities are each sample's state at its limit)",
+                r.samples, r.seed
+            );
         }
+        if d.band.is_none() && request.is_some() {
+            d.band = Some(bands::absent(&format!(
+                "{scene_name} declares no `[uncertainty]`"
+            )));
+        }
+        out.push(d);
     }
     Ok(out)
 }
 
 /// Figure 107: the radius against the steering ratio at a low speed, with the kinematic
 /// radius and the Coulomb limit of the slip geometry (docs/model.md check 9).
-fn ratio_figure(e: &Entry, model: &Model, units: Units, scene: &str) -> Drawn {
+fn ratio_figure(
+    e: &Entry,
+    c: &Compiled,
+    units: Units,
+    scene: &str,
+    sampled: Option<Request>,
+) -> Drawn {
+    let model = &c.model;
     let sys = units.system();
     let l = |si: f64| sys.value(si, Dimension::Length);
     let ratios: Vec<f64> = (0..=39).map(|k| 1.05 + 0.05 * f64::from(k)).collect();
@@ -128,6 +166,14 @@ fn ratio_figure(e: &Entry, model: &Model, units: Units, scene: &str) -> Drawn {
     let factor = 1.0 + 2.0 * x * model.vehicle.contact_length / b;
     let kinematic: Vec<(f64, f64)> = ratios.iter().map(|&r| (r, l(kin(r)))).collect();
     let coulomb: Vec<(f64, f64)> = ratios.iter().map(|&r| (r, l(factor * kin(r)))).collect();
+    // The band: each converged state of the sweep solved again on the samples.
+    let (band_series, band) = match sampled {
+        Some(r) => {
+            let (lines, note) = super::steady_bands::ratio(c, &sweep, RATIO_SPEED, r, &l);
+            (lines, Some(note))
+        }
+        None => (Vec::new(), None),
+    };
     let mut marks = vec![(
         "Coulomb limit R / R_kin (docs/model.md check 9)".to_owned(),
         "-".to_owned(),
@@ -161,23 +207,32 @@ fn ratio_figure(e: &Entry, model: &Model, units: Units, scene: &str) -> Drawn {
                 name: "ratio_milli",
                 per_unit: 1000.0,
             },
-            series: vec![
-                series("model", points, Style::Line, 0),
-                series("kinematic (no slip)", kinematic, Style::Line, 7),
-                series(
-                    &format!("Coulomb limit, {factor:.3} x kinematic"),
-                    coulomb,
-                    Style::Line,
-                    3,
-                ),
-            ],
+            series: band_series
+                .into_iter()
+                .chain([
+                    series("model", points, Style::Line, 0),
+                    series("kinematic (no slip)", kinematic, Style::Line, 7),
+                    series(
+                        &format!("Coulomb limit, {factor:.3} x kinematic"),
+                        coulomb,
+                        Style::Line,
+                        3,
+                    ),
+                ])
+                .collect(),
             equal_aspect: false,
         },
         scene: scene.to_owned(),
         command: format!(
-            "`tracksteer ratio-sweep {scene} --ratios 1.05:3:0.05 --speed \"10 ft/s\" --turn right`"
+            "`tracksteer ratio-sweep {scene} --ratios 1.05:3:0.05 --speed \"10 ft/s\" --turn right`{}",
+            if band.is_some() {
+                " (the band: `steady --ratio R --speed \"10 ft/s\" --turn right --samples N` at each ratio)"
+            } else {
+                ""
+            }
         ),
         marks,
+        band,
     }
 }
 
@@ -268,6 +323,7 @@ fn limit_figure(
         scene: scene.to_owned(),
         command: format!("`tracksteer limit {scene} --radius 30ft,35ft,...,170ft --json`"),
         marks,
+        band: None,
     }
 }
 

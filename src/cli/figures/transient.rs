@@ -3,6 +3,7 @@
 
 use anyhow::{Context as _, Result};
 
+use super::bands::{self, Request};
 use super::{Catalog, Drawn, Entry, Kind, Units};
 use crate::cli::args::Common;
 use crate::cli::simulate;
@@ -27,6 +28,7 @@ pub fn draw(
     scenes: &std::path::Path,
     units: Units,
     wanted: &dyn Fn(u32) -> bool,
+    request: Option<Request>,
 ) -> Result<Vec<Drawn>> {
     let entries: Vec<&Entry> = catalog
         .figures
@@ -39,6 +41,8 @@ pub fn draw(
     let path = scene_path(scenes, test);
     let scene = Scene::load(&path, &[]).with_context(|| path.display().to_string())?;
     let c = scene.compile()?;
+    // Bands only where the scene declares its doubts.
+    let sampled = request.filter(|_| !c.uncertainty.entries().is_empty());
     let a = simulate::Args {
         common: Common {
             scene: path.clone(),
@@ -48,8 +52,8 @@ pub fn draw(
             us: false,
         },
         sampling: Sampling {
-            samples: None,
-            seed: 1,
+            samples: sampled.map(|r| r.samples),
+            seed: sampled.map_or(1, |r| r.seed),
         },
         duration: None,
         rate: None,
@@ -58,20 +62,70 @@ pub fn draw(
     let run = simulate::compute(&a, &scene, &c)?;
     let samples = run.samples();
     let outer = outer_index(&scene);
-    let command = format!("`tracksteer simulate {} --csv`", path.display());
+    let command = match sampled {
+        Some(r) => format!(
+            "`tracksteer simulate {} --samples {} --seed {} --json`",
+            path.display(),
+            r.samples,
+            r.seed
+        ),
+        None => format!("`tracksteer simulate {} --csv`", path.display()),
+    };
     Ok(entries
         .into_iter()
         .filter_map(|e| {
-            let figure = figure(e, samples, outer, units, c.model.options.gravity)?;
+            let mut figure = figure(e, samples, outer, units, c.model.options.gravity)?;
+            let band = request.map(|r| match run.bands() {
+                Some(b) if e.kind != Kind::TrackSpeeds => {
+                    // Under the model's line: the model is drawn last, on top.
+                    let mut under = band(e.kind, b, units);
+                    under.append(&mut figure.series);
+                    figure.series = under;
+                    bands::note(r, b.failures())
+                }
+                Some(_) => bands::absent("the track speeds are the input (Eq. 1 with its table)"),
+                None => bands::absent(&format!("{} declares no `[uncertainty]`", path.display())),
+            });
             Some(Drawn {
                 number: e.number,
                 figure,
                 scene: path.display().to_string(),
                 command: command.clone(),
                 marks: Vec::new(),
+                band,
             })
         })
         .collect())
+}
+
+/// The band of figure kind `kind` from the run's sample statistics, in `units`.
+fn band(
+    kind: Kind,
+    b: &crate::cli::simulate_bands::Bands,
+    units: Units,
+) -> Vec<crate::figure::Series> {
+    let sys = units.system();
+    let times = b.times();
+    let of = |key: &str| -> Vec<(f64, Option<crate::uncertainty::Stats>)> {
+        b.series(key).map_or_else(Vec::new, |v| {
+            times.iter().copied().zip(v.iter().copied()).collect()
+        })
+    };
+    match kind {
+        Kind::Speed => bands::lines(&of("speed"), &|v| sys.value(v, Dimension::Speed)),
+        Kind::LateralAccel => bands::lines(&of("lateral_accel_g"), &|v| v),
+        Kind::Power => bands::lines(&of("power_total"), &|v| sys.value(v, Dimension::Power)),
+        Kind::Trajectory => {
+            let l = |v: f64| sys.value(v, Dimension::Length);
+            let paths = b
+                .paths()
+                .iter()
+                .map(|p| p.iter().map(|q| (l(q[0]), l(q[1]))).collect())
+                .collect();
+            bands::paths(paths, b.samples())
+        }
+        _ => Vec::new(),
+    }
 }
 
 /// Which track the scene says is the outer one (0 left, 1 right; `drive.outer`).
