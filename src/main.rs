@@ -1,4 +1,4 @@
-//! `tracksteer`: the command-line tool (see README, "Command-line tool"); the commands live
+//! `tracksteer`: the command-line tool (see docs/guide/command-line.md); the commands live
 //! in the library's `cli` module (feature `cli`), which the Python module shares.
 
 fn main() -> std::process::ExitCode {

@@ -1,4 +1,4 @@
-"""The README's example is the example file, and it runs as written."""
+"""The README's example is the example file, and it runs as written; so does the guide's Python block."""
 
 from __future__ import annotations
 
@@ -33,11 +33,10 @@ def test_the_example_runs_and_draws(tmp_path: Path) -> None:
     assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
 
 
-def test_the_top_readme_python_block_runs(monkeypatch: pytest.MonkeyPatch) -> None:
-    readme = (ROOT / "README.md").read_text()
-    section = readme[readme.index("\n## Python\n") :]
-    block = re.findall(r"```python\n(.*?)```", section, flags=re.S)[0]
+def test_the_guide_python_block_runs(monkeypatch: pytest.MonkeyPatch) -> None:
+    page = (ROOT / "docs" / "guide" / "python.md").read_text()
+    block = re.findall(r"```python\n(.*?)```", page, flags=re.S)[0]
     monkeypatch.chdir(ROOT)
     names: dict[str, object] = {}
-    exec(compile(block, "README.md, Python", "exec"), names)
+    exec(compile(block, "docs/guide/python.md, Python", "exec"), names)
     assert {"s", "lim", "sw", "run"} <= set(names)

@@ -24,6 +24,7 @@ pub mod messages;
 mod native;
 pub mod persist;
 pub mod pick;
+pub mod quit_after;
 pub mod sandbox;
 pub mod scene_file;
 pub mod sim;

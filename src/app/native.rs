@@ -40,6 +40,9 @@ pub enum RunError {
     /// The scene given does not load.
     #[error(transparent)]
     Scene(#[from] LoadError),
+    /// An environment variable of the sandbox's has a value it cannot take.
+    #[error("{0}")]
+    Environment(String),
 }
 
 fn display_present() -> bool {
@@ -67,6 +70,7 @@ pub fn run(scene: Option<&Path>) -> Result<(), RunError> {
     // the last scene of the previous run (eframe storage) if it still loads, else the
     // built-in default.
     let given = scene.map(Sim::load).transpose()?;
+    let quit_after = super::quit_after::frames_requested().map_err(RunError::Environment)?;
     let scenes = find_scenes(scene);
     let mut viewport = egui::ViewportBuilder::default()
         .with_title("tracksteer sandbox")
@@ -95,11 +99,24 @@ pub fn run(scene: Option<&Path>) -> Result<(), RunError> {
                 Some(s) => s,
                 None => Settings::start_scene(settings.as_ref())?,
             };
+            let what = format!(
+                "{} (3D view {})",
+                sim.scene_name(),
+                if has_view {
+                    "drawn"
+                } else {
+                    "without a renderer"
+                }
+            );
             let mut app = App::new(sim, scenes, has_view);
             if let Some(s) = &settings {
                 s.apply(&mut app);
             }
-            Ok(super::frame_log::wrap(app))
+            let app = super::frame_log::wrap(app);
+            Ok(match quit_after {
+                Some(n) => super::quit_after::wrap(app, n, what),
+                None => app,
+            })
         }),
     )
     .map_err(|e| {

@@ -79,7 +79,7 @@ impl Common {
     pub fn check_units(&self) -> Result<()> {
         if self.us && (self.json || self.csv) {
             bail!(
-                "--us with --{}: JSON and CSV are always in SI base units (m, m/s, N, Pa, W, rad; README, \"JSON keys\"); --us applies to the readable tables only: drop --us, or drop --{}",
+                "--us with --{}: JSON and CSV are always in SI base units (m, m/s, N, Pa, W, rad; docs/guide/output.md); --us applies to the readable tables only: drop --us, or drop --{}",
                 if self.json { "json" } else { "csv" },
                 if self.json { "json" } else { "csv" }
             );

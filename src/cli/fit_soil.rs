@@ -27,7 +27,7 @@ use crate::figure::XAxis;
     reason = "clap prints these doc comments as the --help text, where backticks would show"
 )]
 pub struct Args {
-    /// Direct-shear tests, one row per test (CSV; see README, "Calibration").
+    /// Direct-shear tests, one row per test (CSV; see docs/guide/calibration.md).
     pub tests: PathBuf,
     /// JSON on stdout, SI units.
     #[arg(long)]

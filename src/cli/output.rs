@@ -169,7 +169,7 @@ fn track_fields(t: &TrackSolution, out: &mut dyn Fields) {
     out.number("sprocket_power", t.sprocket_power);
 }
 
-/// The quantities of a solution (the keys documented in README, "Command-line tool").
+/// The quantities of a solution (the keys documented in docs/guide/output.md).
 pub fn solution_fields(model: &Model, sol: &Solution, out: &mut dyn Fields) {
     let l = model.vehicle.contact_length;
     let o = sol.outer();

@@ -4,7 +4,7 @@
 //! ([`crate::model::Warning`]: power over the available, pivot beyond the contact, lift-off
 //! by load transfer, CG faster than the tracks, off the branch) raised or cleared. Each is
 //! reported once, when it starts (edge-triggered); the thresholds are constants here and
-//! stated in README ("Recordings").
+//! stated in docs/guide/recordings.md ("Events").
 
 use crate::model::Side;
 use crate::model::Solution;

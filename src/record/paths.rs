@@ -1,4 +1,4 @@
-//! The entity-path tree of a recording (documented in README, "Recordings").
+//! The entity-path tree of a recording (documented in docs/guide/recordings.md, "Entity paths").
 
 use crate::model::Side;
 

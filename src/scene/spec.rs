@@ -172,7 +172,7 @@ impl<'de> Deserialize<'de> for Turn {
     }
 }
 
-/// `[drive]`: which keys apply depends on `mode` (see the README section "Scene files").
+/// `[drive]`: which keys apply depends on `mode` (see docs/scene.md, the `[drive]` section).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DriveSpec {

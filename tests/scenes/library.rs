@@ -477,23 +477,6 @@ fn every_preset_runs_steady_and_limit() {
             None => panic!("{}: neither a vehicle nor a soil", b.path),
         }
     }
-    // The README shows the same table.
-    let begin = "<!-- presets: generated from the library; `UPDATE_DOCS=1 cargo test --test scenes every_preset_runs` rewrites it -->\n";
-    let end = "<!-- end of the generated presets -->";
-    let readme_path = super::files::root().join("README.md");
-    let readme = std::fs::read_to_string(&readme_path).expect("README.md");
-    let start = readme.find(begin).expect("README has the presets marker") + begin.len();
-    let stop = start + readme[start..].find(end).expect("the end marker");
-    if std::env::var_os("UPDATE_DOCS").is_some() {
-        let new = format!("{}{table}{}", &readme[..start], &readme[stop..]);
-        std::fs::write(&readme_path, new).expect("writes README.md");
-    } else {
-        assert_eq!(
-            readme[start..stop],
-            table,
-            "README's table of the presets' speed limits differs from the model; rerun with UPDATE_DOCS=1"
-        );
-    }
     super::generated_section(
         "<!-- presets: generated from the library; `UPDATE_DOCS=1 cargo test --test scenes every_preset_runs` rewrites it -->\n",
         "<!-- end of the generated presets -->",
