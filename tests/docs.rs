@@ -459,25 +459,30 @@ fn every_command_of_the_readme_and_the_guide_runs() {
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
+/// The lines of `text` outside fenced code blocks, with their 1-based numbers.
+fn prose(text: &str) -> Vec<(usize, &str)> {
+    let mut fence = false;
+    let mut out = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        if line.trim_start().starts_with("```") {
+            fence = !fence;
+        } else if !fence {
+            out.push((i + 1, line));
+        }
+    }
+    out
+}
+
 /// The inline code spans of `text` (outside fenced blocks) that start with `tracksteer ` or
 /// `cargo run --release -- `, with their line numbers.
 fn inline_commands(text: &str) -> Vec<(usize, String)> {
     let mut out = Vec::new();
-    let mut fence = false;
-    for (i, line) in text.lines().enumerate() {
-        if line.trim_start().starts_with("```") {
-            fence = !fence;
-            continue;
-        }
-        if fence {
-            continue;
-        }
-        let parts: Vec<&str> = line.split('`').collect();
-        for (j, p) in parts.iter().enumerate() {
+    for (n, line) in prose(text) {
+        for (j, p) in line.split('`').enumerate() {
             if j % 2 == 1
                 && (p.starts_with("tracksteer ") || p.starts_with("cargo run --release -- "))
             {
-                out.push((i + 1, (*p).to_owned()));
+                out.push((n, p.to_owned()));
             }
         }
     }
@@ -545,15 +550,7 @@ fn slug(heading: &str) -> String {
 /// The anchors of `text`'s headings (a repeated heading's with `-1`, `-2`, ...).
 fn anchors(text: &str) -> BTreeSet<String> {
     let mut seen = BTreeSet::new();
-    let mut fence = false;
-    for line in text.lines() {
-        if line.trim_start().starts_with("```") {
-            fence = !fence;
-            continue;
-        }
-        if fence || !line.starts_with('#') {
-            continue;
-        }
+    for (_, line) in prose(text).into_iter().filter(|(_, l)| l.starts_with('#')) {
         let base = slug(line.trim_start_matches('#'));
         let mut a = base.clone();
         let mut k = 1;
@@ -570,15 +567,7 @@ fn anchors(text: &str) -> BTreeSet<String> {
 /// line numbers.
 fn links(text: &str) -> Vec<(usize, String)> {
     let mut out = Vec::new();
-    let mut fence = false;
-    for (i, line) in text.lines().enumerate() {
-        if line.trim_start().starts_with("```") {
-            fence = !fence;
-            continue;
-        }
-        if fence {
-            continue;
-        }
+    for (n, line) in prose(text) {
         // Drop inline code spans.
         let plain: String = line
             .split('`')
@@ -591,7 +580,7 @@ fn links(text: &str) -> Vec<(usize, String)> {
         while let Some(k) = rest.find("](") {
             let after = &rest[k + 2..];
             let Some(end) = after.find(')') else { break };
-            out.push((i + 1, after[..end].to_owned()));
+            out.push((n, after[..end].to_owned()));
             rest = &after[end..];
         }
     }

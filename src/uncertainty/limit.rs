@@ -53,10 +53,23 @@ impl LimitBand {
 /// # Errors
 /// As above.
 pub fn sample_limit(l: Result<SpeedLimit, LimitError>) -> Result<(f64, &'static str), Failure> {
-    match l {
-        Ok(l) if l.governing == Criterion::SearchBound => Err(Failure::SearchBound),
-        Ok(l) if l.state.converged => Ok((l.speed, l.governing.name())),
-        _ => Err(Failure::NoSolution),
+    let l = l.map_err(|_| Failure::NoSolution)?;
+    match failure(&l) {
+        Some(f) => Err(f),
+        None => Ok((l.speed, l.governing.name())),
+    }
+}
+
+/// Why a found limit is a failed sample, if it is: at the search bound
+/// ([`Failure::SearchBound`]), or on a state that did not converge ([`Failure::NoSolution`]).
+#[must_use]
+pub fn failure(l: &SpeedLimit) -> Option<Failure> {
+    if l.governing == Criterion::SearchBound {
+        Some(Failure::SearchBound)
+    } else if l.state.converged {
+        None
+    } else {
+        Some(Failure::NoSolution)
     }
 }
 

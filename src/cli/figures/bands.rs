@@ -48,6 +48,12 @@ const MAX_PATHS: usize = 8;
 /// 900 px a few hundred points draw a smooth curve, and the CSV stays small.
 const MAX_PATH_POINTS: usize = 300;
 
+/// `band` put before `series`, so that it is drawn under the model's lines (drawn last).
+pub fn beneath(series: &mut Vec<Series>, mut band: Vec<Series>) {
+    band.append(series);
+    *series = band;
+}
+
 /// The first [`MAX_PATHS`] sample paths (already in the figure's units) as lines, each
 /// thinned to [`MAX_PATH_POINTS`], one legend entry; `of` is the number of samples.
 pub fn paths(paths: Vec<Vec<(f64, f64)>>, of: usize) -> Vec<Series> {

@@ -44,7 +44,9 @@ pub fn at_limits(c: &Compiled, curve: &[(f64, SpeedLimit)], r: Request) -> Limit
                     .map_err(|_| Failure::NoSolution)?;
                 // A limit at the search bound, or on a state that did not converge, is
                 // a failed sample, as in `limit --samples`.
-                uncertainty::limit::sample_limit(Ok(l.clone()))?;
+                if let Some(f) = uncertainty::limit::failure(&l) {
+                    return Err(f);
+                }
                 let s = &l.state.solution;
                 Ok([
                     s.tracks[1 - s.outer()].speed,
@@ -99,10 +101,7 @@ pub fn add_to_limit_figure(
         .iter()
         .map(|(rad, st)| (sys.value(*rad, Dimension::Length), st[k]))
         .collect();
-    // Under the model's line, which is drawn last.
-    let mut under = bands::lines(&points, &*unit);
-    under.append(&mut d.figure.series);
-    d.figure.series = under;
+    bands::beneath(&mut d.figure.series, bands::lines(&points, &*unit));
     d.band = Some(bands::note(r, &b.failures));
 }
 

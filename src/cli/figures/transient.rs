@@ -77,10 +77,7 @@ pub fn draw(
             let mut figure = figure(e, samples, outer, units, c.model.options.gravity)?;
             let band = request.map(|r| match run.bands() {
                 Some(b) if e.kind != Kind::TrackSpeeds => {
-                    // Under the model's line: the model is drawn last, on top.
-                    let mut under = band(e.kind, b, units);
-                    under.append(&mut figure.series);
-                    figure.series = under;
+                    bands::beneath(&mut figure.series, band(e.kind, b, units));
                     bands::note(r, b.failures())
                 }
                 Some(_) => bands::absent("the track speeds are the input (Eq. 1 with its table)"),
