@@ -54,9 +54,23 @@ fn benches(c: &mut Criterion) {
     });
     // The split's weaker soil under both tracks: Newton's work follows the soils (7
     // iterations for the split, 5 on the stronger soil alone, 11 on the weaker).
-    let weak = m.with_soil(soft).expect("valid");
+    let weak = m.clone().with_soil(soft).expect("valid");
     c.bench_function("steady_solve_tracks_6_4_weak_soil", |b| {
         b.iter(|| steady::solve(black_box(&weak), black_box(&drive), None).expect("converges"));
+    });
+    // One soil of the split's mean strength (0.75) under both tracks: as many iterations
+    // as the split (7), the uniform problem as hard as the split one.
+    let mean = m
+        .clone()
+        .with_soil(tracksteer::model::Soil {
+            a: 0.75 * m.soil.a,
+            m: 0.75 * m.soil.m,
+            c_d: 0.75 * m.soil.c_d,
+            ..m.soil.clone()
+        })
+        .expect("valid");
+    c.bench_function("steady_solve_tracks_6_4_mean_soil", |b| {
+        b.iter(|| steady::solve(black_box(&mean), black_box(&drive), None).expect("converges"));
     });
     let opts = LimitOptions::default();
     c.bench_function("speed_limit_sweep_64ft", |b| {

@@ -534,24 +534,39 @@ impl HeightGrid {
     /// The points form a grid in the body's plan axes, symmetric about the contact's
     /// centre and about each track's centre line, so the least-squares normal equations
     /// are diagonal: each slope is `Σ h u / Σ u^2` over the offsets `u` from the centre.
+    ///
+    /// It runs at every stage of a transient step (the ground under a moving hull), so the
+    /// points are walked in the grid's own coordinates (samples from the first, one
+    /// multiplication by the inverse spacing per axis) and each bilinear lookup reads its
+    /// two rows as slices.
     #[must_use]
     pub fn fit(&self, pose: [f64; 3], length: f64, width: f64, tread: f64, cg_offset: f64) -> Fit {
         let (s, c) = pose[2].sin_cos();
-        let along = |a: usize| length * (a as f64 / (FIT_ALONG - 1) as f64 - 0.5);
-        let across = |k: usize| width * (k as f64 / (FIT_ACROSS - 1) as f64 - 0.5);
+        let along: [f64; FIT_ALONG] =
+            std::array::from_fn(|a| length * (a as f64 / (FIT_ALONG - 1) as f64 - 0.5));
+        let across: [f64; FIT_ACROSS] =
+            std::array::from_fn(|k| width * (k as f64 / (FIT_ACROSS - 1) as f64 - 0.5));
+        let inv = [1.0 / self.spacing[0], 1.0 / self.spacing[1]];
+        let top = [(self.nx - 1) as f64, (self.ny - 1) as f64];
+        // Grid coordinates of the CG and of the body axes' unit steps.
+        let g0 = [
+            (pose[0] - self.origin[0]) * inv[0],
+            (pose[1] - self.origin[1]) * inv[1],
+        ];
+        let (ex, ey) = ([c * inv[0], s * inv[1]], [-s * inv[0], c * inv[1]]);
         // Per track: Σ h, Σ h u_x, Σ h u_y (u from the track's own centre).
         let mut sums = [[0.0; 3]; 2];
-        let [bx0, by0, bx1, by1] = self.bounds();
         let mut off_grid = false;
         for (j, sum) in sums.iter_mut().enumerate() {
             let y0 = Side::of(j).sign() * 0.5 * tread;
-            for a in 0..FIT_ALONG {
-                let (ux, x) = (along(a), along(a) - cg_offset);
-                for k in 0..FIT_ACROSS {
-                    let (uy, y) = (across(k), y0 + across(k));
-                    let p = [pose[0] + x * c - y * s, pose[1] + x * s + y * c];
-                    off_grid |= p[0] < bx0 || p[0] > bx1 || p[1] < by0 || p[1] > by1;
-                    let h = self.height(p);
+            for &ux in &along {
+                let x = ux - cg_offset;
+                for &uy in &across {
+                    let y = y0 + uy;
+                    let f = [g0[0] + x * ex[0] + y * ey[0], g0[1] + x * ex[1] + y * ey[1]];
+                    let fc = [f[0].clamp(0.0, top[0]), f[1].clamp(0.0, top[1])];
+                    off_grid |= fc != f;
+                    let h = self.bilinear(fc);
                     sum[0] += h;
                     sum[1] += h * ux;
                     sum[2] += h * uy;
@@ -559,8 +574,46 @@ impl HeightGrid {
             }
         }
         let n = (FIT_ALONG * FIT_ACROSS) as f64;
-        let sxx = FIT_ACROSS as f64 * (0..FIT_ALONG).map(|a| along(a).powi(2)).sum::<f64>();
-        let syy = FIT_ALONG as f64 * (0..FIT_ACROSS).map(|k| across(k).powi(2)).sum::<f64>();
+        let sxx = FIT_ACROSS as f64 * along.iter().map(|u| u * u).sum::<f64>();
+        let syy = FIT_ALONG as f64 * across.iter().map(|u| u * u).sum::<f64>();
+        Fit {
+            off_grid,
+            ..Fit::of_sums(&sums, n, sxx, syy, tread, cg_offset, [s, c])
+        }
+    }
+
+    /// The bilinear height at grid coordinates `f` (in samples from the first, within
+    /// `[0, nx - 1] x [0, ny - 1]`), m.
+    #[inline]
+    fn bilinear(&self, f: [f64; 2]) -> f64 {
+        let (i, j) = (
+            (f[0] as usize).min(self.nx - 2),
+            (f[1] as usize).min(self.ny - 2),
+        );
+        let (u, v) = (f[0] - i as f64, f[1] - j as f64);
+        let k = j * self.nx + i;
+        let (bottom, top) = (
+            &self.heights[k..k + 2],
+            &self.heights[k + self.nx..k + self.nx + 2],
+        );
+        let b = bottom[0] * (1.0 - u) + bottom[1] * u;
+        let t = top[0] * (1.0 - u) + top[1] * u;
+        b * (1.0 - v) + t * v
+    }
+}
+
+impl Fit {
+    /// The fit from the sums over each track's points (`Σ h`, `Σ h u_x`, `Σ h u_y`), `n`
+    /// points a track with `Σ u_x^2 = sxx`, `Σ u_y^2 = syy`, at the heading of `sin, cos`.
+    fn of_sums(
+        sums: &[[f64; 3]; 2],
+        n: f64,
+        sxx: f64,
+        syy: f64,
+        tread: f64,
+        cg_offset: f64,
+        [s, c]: [f64; 2],
+    ) -> Self {
         // Body-frame plan slopes of each track's plane, and of both together: across the
         // tracks the offsets are ±B/2 plus the track's own, and the two tracks' means.
         let track = |j: usize| {
@@ -577,12 +630,12 @@ impl HeightGrid {
         let h0 = 0.5 * (mean[0] + mean[1]);
         let to_map = |g: [f64; 2]| [g[0] * c - g[1] * s, g[0] * s + g[1] * c];
         let twist = normal_angle(to_map(track(0)), to_map(track(1)));
-        Fit {
+        Self {
             gradient: to_map([gx, gy]),
             // The contact's centre is `cg_offset` behind the CG.
             height: h0 + gx * cg_offset,
             twist,
-            off_grid,
+            off_grid: false,
         }
     }
 }
@@ -904,6 +957,123 @@ mod tests {
         let sharp = Patch { blend: 0.0, ..p };
         assert_eq!(sharp.weight(-1e-9), 1.0);
         assert_eq!(sharp.weight(1e-9), 0.0);
+    }
+
+    /// The fit as first written (a point's map position, then `height`), for the
+    /// walked-in-grid-coordinates [`HeightGrid::fit`] to agree with.
+    fn fit_reference(
+        g: &HeightGrid,
+        pose: [f64; 3],
+        length: f64,
+        width: f64,
+        tread: f64,
+        cg_offset: f64,
+    ) -> Fit {
+        let (s, c) = pose[2].sin_cos();
+        let along = |a: usize| length * (a as f64 / (FIT_ALONG - 1) as f64 - 0.5);
+        let across = |k: usize| width * (k as f64 / (FIT_ACROSS - 1) as f64 - 0.5);
+        // Per track: Σ h, Σ h u_x, Σ h u_y (u from the track's own centre).
+        let mut sums = [[0.0; 3]; 2];
+        let [bx0, by0, bx1, by1] = g.bounds();
+        let mut off_grid = false;
+        for (j, sum) in sums.iter_mut().enumerate() {
+            let y0 = Side::of(j).sign() * 0.5 * tread;
+            for a in 0..FIT_ALONG {
+                let (ux, x) = (along(a), along(a) - cg_offset);
+                for k in 0..FIT_ACROSS {
+                    let (uy, y) = (across(k), y0 + across(k));
+                    let p = [pose[0] + x * c - y * s, pose[1] + x * s + y * c];
+                    off_grid |= p[0] < bx0 || p[0] > bx1 || p[1] < by0 || p[1] > by1;
+                    let h = g.height(p);
+                    sum[0] += h;
+                    sum[1] += h * ux;
+                    sum[2] += h * uy;
+                }
+            }
+        }
+        let n = (FIT_ALONG * FIT_ACROSS) as f64;
+        let sxx = FIT_ACROSS as f64 * (0..FIT_ALONG).map(|a| along(a).powi(2)).sum::<f64>();
+        let syy = FIT_ALONG as f64 * (0..FIT_ACROSS).map(|k| across(k).powi(2)).sum::<f64>();
+        // Body-frame plan slopes of each track's plane, and of both together: across the
+        // tracks the offsets are ±B/2 plus the track's own, and the two tracks' means.
+        let track = |j: usize| {
+            let sum = sums[j];
+            [sum[1] / sxx, if syy > 0.0 { sum[2] / syy } else { 0.0 }]
+        };
+        let mean = [sums[0][0] / n, sums[1][0] / n];
+        let gx = (sums[0][1] + sums[1][1]) / (2.0 * sxx);
+        let half = 0.5 * tread;
+        // Σ h v over both tracks with v = ±B/2 + u_y; Σ v^2 = 2 (n B^2/4 + syy).
+        let shv = half * (sums[0][0] - sums[1][0]) + sums[0][2] + sums[1][2];
+        let svv = 2.0 * (n * half * half + syy);
+        let gy = if svv > 0.0 { shv / svv } else { 0.0 };
+        let h0 = 0.5 * (mean[0] + mean[1]);
+        let to_map = |g: [f64; 2]| [g[0] * c - g[1] * s, g[0] * s + g[1] * c];
+        let twist = normal_angle(to_map(track(0)), to_map(track(1)));
+        Fit {
+            gradient: to_map([gx, gy]),
+            // The contact's centre is `cg_offset` behind the CG.
+            height: h0 + gx * cg_offset,
+            twist,
+            off_grid,
+        }
+    }
+
+    #[test]
+    fn the_fit_agrees_with_its_plain_form_on_and_off_the_grid() {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..400 {
+            let (nx, ny) = (2 + (next() * 30.0) as usize, 2 + (next() * 30.0) as usize);
+            let spacing = [0.2 + 3.0 * next(), 0.2 + 3.0 * next()];
+            let heights = (0..nx * ny).map(|_| 20.0 * next() - 10.0).collect();
+            let g = HeightGrid {
+                nx,
+                ny,
+                origin: [40.0 * next() - 20.0, 40.0 * next() - 20.0],
+                spacing,
+                heights,
+            };
+            let [x0, y0, x1, y1] = g.bounds();
+            // Poses over the grid and up to 5 m beyond each edge.
+            let pose = [
+                x0 - 5.0 + (x1 - x0 + 10.0) * next(),
+                y0 - 5.0 + (y1 - y0 + 10.0) * next(),
+                7.0 * next() - 3.5,
+            ];
+            let dims = (
+                1.0 + 4.0 * next(),
+                0.5 * next(),
+                1.0 + 2.0 * next(),
+                next() - 0.5,
+            );
+            let a = g.fit(pose, dims.0, dims.1, dims.2, dims.3);
+            let b = fit_reference(&g, pose, dims.0, dims.1, dims.2, dims.3);
+            let close = |p: f64, q: f64| (p - q).abs() <= 1e-9 * (1.0 + q.abs());
+            assert!(
+                close(a.gradient[0], b.gradient[0])
+                    && close(a.gradient[1], b.gradient[1])
+                    && close(a.height, b.height)
+                    && close(a.twist, b.twist),
+                "case {case}: {a:?} vs {b:?}"
+            );
+            // Off the grid only where a point is off by more than rounding.
+            if a.off_grid != b.off_grid {
+                let near = [x0, y0, x1, y1]
+                    .iter()
+                    .any(|e| (pose[0] - e).abs() < 6.0 || (pose[1] - e).abs() < 6.0);
+                assert!(
+                    near,
+                    "case {case}: off_grid {} vs {}",
+                    a.off_grid, b.off_grid
+                );
+            }
+        }
     }
 
     fn tilted(slope_x: f64, slope_y: f64, nx: usize, ny: usize) -> HeightGrid {

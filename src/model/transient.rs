@@ -123,9 +123,16 @@ const B_HAT: [f64; 3] = [(1.0 - W) / 3.0, (3.0 * W + 1.0) / 3.0, D / 3.0];
 const C2: f64 = GAMMA;
 
 type Vec6 = [f64; 6];
-/// One attempted step: the new state, its derivative, the belt tensions, the error norm and
-/// the last stage's Jacobian.
-type StepTry = (Vec6, Vec6, [f64; 2], f64, [[f64; 5]; 5]);
+/// One attempted step: the new state, its derivative, the belt tensions, the error norm,
+/// the last stage's Jacobian and, on a height grid, the plane the last stage stood on.
+type StepTry = (
+    Vec6,
+    Vec6,
+    [f64; 2],
+    f64,
+    [[f64; 5]; 5],
+    Option<terrain::Fit>,
+);
 
 /// Position rates from velocities and yaw angle: on the model's plane, in the plane's
 /// frame; on a height grid's local plane of gradient `grad`, in the map
@@ -365,8 +372,8 @@ pub struct Integrator<'a> {
     /// The last accepted step's stage Jacobian and its `h d`, to start the next step's
     /// first stage.
     jac: Option<([[f64; 5]; 5], f64)>,
-    /// On a height grid, the plane under the tracks at the current state (the next step's
-    /// ground).
+    /// On a height grid, the plane under the tracks at the current state: the one its
+    /// last stage stood on (the next step's ground).
     fit: Option<terrain::Fit>,
 }
 
@@ -653,7 +660,7 @@ impl<'a> Integrator<'a> {
             e[5] = fe[2];
         }
         let err = self.err_norm(&y1, &e);
-        Some((y1, k3, s3.tension, err, s3.jac))
+        Some((y1, k3, s3.tension, err, s3.jac, s3.fit))
     }
 
     /// Advances to exactly `t_end` (landing on every break of the drive histories on the
@@ -688,7 +695,7 @@ impl<'a> Integrator<'a> {
                 h = limit - self.t;
             }
             match self.try_step(h) {
-                Some((y1, f1, tension, err, jac)) if err <= 1.0 => {
+                Some((y1, f1, tension, err, jac, fit)) if err <= 1.0 => {
                     self.jac = Some((jac, h * D));
                     self.prev = Some((self.t, self.y, self.f));
                     self.t = if landing { limit } else { self.t + h };
@@ -696,7 +703,11 @@ impl<'a> Integrator<'a> {
                     self.f = f1;
                     self.tension = tension;
                     self.steps += 1;
-                    self.fit = fit_at(&self.model, [y1[0], y1[1], y1[2]]);
+                    // The step's end is its last stage, solved on this plane (fitted where
+                    // the stage was predicted to stand, a distance of order `(h d)^2`
+                    // times the change of acceleration from the step's end): its
+                    // accelerations and tensions and the plane reported with them agree.
+                    self.fit = fit;
                     let fac = if err > 0.0 {
                         0.9 * err.powf(-1.0 / 3.0)
                     } else {
@@ -706,7 +717,7 @@ impl<'a> Integrator<'a> {
                     // Keep the proposal when a landing step was forced short.
                     self.h = if landing { h_new.max(self.h) } else { h_new };
                 }
-                Some((_, _, _, err, _)) => {
+                Some((_, _, _, err, _, _)) => {
                     self.rejected += 1;
                     self.h = h * (0.9 * err.powf(-1.0 / 3.0)).clamp(0.1, 0.5);
                 }
