@@ -49,7 +49,11 @@ pub enum Shape {
 
 impl Shape {
     /// Signed distance from `p` to the outline, m: negative inside.
+    ///
+    /// Inlined where the soil of every quadrature node is looked up; a polygon's loop
+    /// stays out of line.
     #[must_use]
+    #[inline]
     pub fn distance(&self, p: [f64; 2]) -> f64 {
         match self {
             Self::Rect([x0, y0, x1, y1]) => {
@@ -66,29 +70,7 @@ impl Shape {
                 let (dx, dy) = (p[0] - x, p[1] - y);
                 (dx * dx + dy * dy).sqrt() - r
             }
-            Self::Polygon(v) => {
-                let mut best = f64::INFINITY;
-                let mut inside = false;
-                for k in 0..v.len() {
-                    let a = v[k];
-                    let b = v[(k + 1) % v.len()];
-                    let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
-                    let (wx, wy) = (p[0] - a[0], p[1] - a[1]);
-                    let len2 = ex * ex + ey * ey;
-                    let t = if len2 > 0.0 {
-                        ((wx * ex + wy * ey) / len2).clamp(0.0, 1.0)
-                    } else {
-                        0.0
-                    };
-                    let (qx, qy) = (wx - t * ex, wy - t * ey);
-                    best = best.min(qx * qx + qy * qy);
-                    if (a[1] > p[1]) != (b[1] > p[1]) && p[0] < a[0] + (p[1] - a[1]) * ex / ey {
-                        inside = !inside;
-                    }
-                }
-                let best = best.sqrt();
-                if inside { -best } else { best }
-            }
+            Self::Polygon(v) => polygon_distance(v, p),
         }
     }
 
@@ -134,6 +116,33 @@ impl Shape {
             _ => Ok(()),
         }
     }
+}
+
+/// Signed distance from `p` to the simple polygon `v` (either winding), m: negative
+/// inside (the even-odd rule).
+#[inline(never)]
+fn polygon_distance(v: &[[f64; 2]], p: [f64; 2]) -> f64 {
+    let mut best = f64::INFINITY;
+    let mut inside = false;
+    for k in 0..v.len() {
+        let a = v[k];
+        let b = v[(k + 1) % v.len()];
+        let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+        let (wx, wy) = (p[0] - a[0], p[1] - a[1]);
+        let len2 = ex * ex + ey * ey;
+        let t = if len2 > 0.0 {
+            ((wx * ex + wy * ey) / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let (qx, qy) = (wx - t * ex, wy - t * ey);
+        best = best.min(qx * qx + qy * qy);
+        if (a[1] > p[1]) != (b[1] > p[1]) && p[0] < a[0] + (p[1] - a[1]) * ex / ey {
+            inside = !inside;
+        }
+    }
+    let best = best.sqrt();
+    if inside { -best } else { best }
 }
 
 /// Twice the signed area of a polygon, m^2.
