@@ -201,15 +201,7 @@ impl HeightGrid {
     pub fn height(&self, p: [f64; 2]) -> f64 {
         let fx = ((p[0] - self.origin[0]) / self.spacing[0]).clamp(0.0, (self.nx - 1) as f64);
         let fy = ((p[1] - self.origin[1]) / self.spacing[1]).clamp(0.0, (self.ny - 1) as f64);
-        let (i, j) = (
-            (fx as usize).min(self.nx - 2),
-            (fy as usize).min(self.ny - 2),
-        );
-        let (u, v) = (fx - i as f64, fy - j as f64);
-        let z = |i: usize, j: usize| self.heights[j * self.nx + i];
-        let bottom = z(i, j) * (1.0 - u) + z(i + 1, j) * u;
-        let top = z(i, j + 1) * (1.0 - u) + z(i + 1, j + 1) * u;
-        bottom * (1.0 - v) + top * v
+        self.bilinear([fx, fy])
     }
 
     /// The lowest and highest height, m.
@@ -968,8 +960,9 @@ mod tests {
         assert_eq!(sharp.weight(1e-9), 0.0);
     }
 
-    /// The fit as first written (a point's map position, then `height`), for the
-    /// walked-in-grid-coordinates [`HeightGrid::fit`] to agree with.
+    /// The fit's point walk as first written (each point's map position, then `height`),
+    /// with the same plane from the sums, for the walk in grid coordinates of
+    /// [`HeightGrid::fit`] to agree with.
     fn fit_reference(
         g: &HeightGrid,
         pose: [f64; 3],
@@ -1003,28 +996,9 @@ mod tests {
         let n = (FIT_ALONG * FIT_ACROSS) as f64;
         let sxx = FIT_ACROSS as f64 * (0..FIT_ALONG).map(|a| along(a).powi(2)).sum::<f64>();
         let syy = FIT_ALONG as f64 * (0..FIT_ACROSS).map(|k| across(k).powi(2)).sum::<f64>();
-        // Body-frame plan slopes of each track's plane, and of both together: across the
-        // tracks the offsets are ±B/2 plus the track's own, and the two tracks' means.
-        let track = |j: usize| {
-            let sum = sums[j];
-            [sum[1] / sxx, if syy > 0.0 { sum[2] / syy } else { 0.0 }]
-        };
-        let mean = [sums[0][0] / n, sums[1][0] / n];
-        let gx = (sums[0][1] + sums[1][1]) / (2.0 * sxx);
-        let half = 0.5 * tread;
-        // Σ h v over both tracks with v = ±B/2 + u_y; Σ v^2 = 2 (n B^2/4 + syy).
-        let shv = half * (sums[0][0] - sums[1][0]) + sums[0][2] + sums[1][2];
-        let svv = 2.0 * (n * half * half + syy);
-        let gy = if svv > 0.0 { shv / svv } else { 0.0 };
-        let h0 = 0.5 * (mean[0] + mean[1]);
-        let to_map = |g: [f64; 2]| [g[0] * c - g[1] * s, g[0] * s + g[1] * c];
-        let twist = normal_angle(to_map(track(0)), to_map(track(1)));
         Fit {
-            gradient: to_map([gx, gy]),
-            // The contact's centre is `cg_offset` behind the CG.
-            height: h0 + gx * cg_offset,
-            twist,
             off_grid,
+            ..Fit::of_sums(&sums, n, sxx, syy, tread, cg_offset, [s, c])
         }
     }
 
